@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(tensorloom VERSION 0.1.0 LANGUAGES CXX C)
+
+# Release unless told otherwise: the renderer is numeric code that is useless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TENSORLOOM_WERROR "Treat warnings in project code as errors" ON)
+option(TENSORLOOM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TENSORLOOM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TENSORLOOM_BUILD_BENCH "Build the benchmark programs in tools/bench" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TensorloomDependencies)
+include(TensorloomWarnings)
+
+enable_testing()
+add_subdirectory(src)
+if(TENSORLOOM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(TENSORLOOM_BUILD_BENCH)
+  add_subdirectory(tools/bench)
+endif()

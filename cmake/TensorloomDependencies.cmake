@@ -1,0 +1,47 @@
+# Finds every third-party library with find_package and, when one is missing, stops with the
+# name of the Debian package that provides it (tools/setup.sh installs them all).
+
+macro(tensorloom_require name debian_package)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    message(FATAL_ERROR
+      "tensorloom: ${name} not found. Install the Debian package '${debian_package}' "
+      "(or run tools/setup.sh, which installs every dependency).")
+  endif()
+endmacro()
+
+# Eigen first and in CONFIG mode: CGAL puts its own FindEigen3.cmake on the module path,
+# which defines no Eigen3::Eigen target.
+tensorloom_require(Eigen3 libeigen3-dev 3.3 NO_MODULE)
+tensorloom_require(TBB libtbb-dev)
+tensorloom_require(embree libembree-dev 3)
+tensorloom_require(OpenEXR libopenexr-dev)
+tensorloom_require(Imath libopenexr-dev)
+tensorloom_require(OpenImageIO libopenimageio-dev)
+tensorloom_require(CGAL libcgal-dev)
+tensorloom_require(ZLIB zlib1g-dev)
+tensorloom_require(nlohmann_json nlohmann-json3-dev)
+tensorloom_require(CLI11 libcli11-dev)
+tensorloom_require(fmt libfmt-dev)
+if(TENSORLOOM_BUILD_TESTS)
+  tensorloom_require(GTest libgtest-dev)
+endif()
+if(TENSORLOOM_BUILD_BENCH)
+  tensorloom_require(benchmark libbenchmark-dev)
+endif()
+
+# Debian's exported OpenImageIO target names /usr/include/opencv4, which exists only with
+# libopencv-dev installed; CMake then refuses to generate. Drop directories that do not exist.
+if(TARGET OpenImageIO::OpenImageIO)
+  get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+  if(_oiio_inc)
+    set(_oiio_kept "")
+    foreach(_dir IN LISTS _oiio_inc)
+      if(EXISTS "${_dir}" OR _dir MATCHES "^\\$<")
+        list(APPEND _oiio_kept "${_dir}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
+                                                              "${_oiio_kept}")
+  endif()
+endif()

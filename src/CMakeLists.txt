@@ -1,0 +1,39 @@
+# One library per pipeline stage; each links only what it needs, so that test binaries stay
+# small and CGAL's -frounding-math never reaches render code.
+
+add_library(tl_core core/error.cpp core/atomic_file.cpp)
+target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(tl_core)
+
+add_library(tl_field
+  field/eigen2.cpp
+  field/invariants.cpp
+  field/mesh_validation.cpp
+  field/point_locator.cpp
+  field/field_summary.cpp)
+target_link_libraries(tl_field PUBLIC tl_core)
+tensorloom_target_defaults(tl_field)
+
+add_library(tl_sources
+  sources/boussinesq.cpp
+  sources/cube_load.cpp
+  sources/plane_cut.cpp
+  sources/byte_reader.cpp
+  sources/base64.cpp
+  sources/xml_lite.cpp
+  sources/vtk_dataset.cpp
+  sources/vtk_legacy_reader.cpp
+  sources/vtu_reader.cpp
+  sources/vtu_writer.cpp
+  sources/read_field.cpp)
+target_link_libraries(tl_sources PUBLIC tl_field PRIVATE Eigen3::Eigen TBB::tbb ZLIB::ZLIB)
+tensorloom_target_defaults(tl_sources)
+
+add_executable(tensorloom
+  app/main.cpp
+  app/field_options.cpp
+  app/cmd_field.cpp
+  app/cmd_info.cpp)
+target_link_libraries(tensorloom PRIVATE tl_sources CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
+tensorloom_target_defaults(tensorloom)

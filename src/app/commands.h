@@ -1,0 +1,11 @@
+// commands.h — each subcommand registers itself on the application; its callback does the work.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace tl {
+
+void register_field_command(CLI::App& app);
+void register_info_command(CLI::App& app);
+
+}  // namespace tl

@@ -1,0 +1,50 @@
+// point_locator.h — which triangle holds a point, in O(1) expected time.
+//
+// A uniform grid of bins over the bounding box, about one bin per triangle; each triangle is
+// listed in every bin its bounding box overlaps (compressed rows: one offsets array, one
+// index array). A query tests the few triangles of its bin with barycentric coordinates.
+// Points on a shared edge are inside both triangles; the lowest-numbered one is returned,
+// so the answer is deterministic.
+//
+//   PointLocator locator(field.mesh);
+//   if (auto hit = locator.locate({0.1, 0.2})) use(hit->triangle, hit->bary);
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "field/tensor_field.h"
+
+namespace tl {
+
+struct PointLocation {
+  uint32_t triangle = 0;
+  std::array<double, 3> bary{};  // weights of the triangle's three vertices, sum 1
+};
+
+class PointLocator {
+ public:
+  explicit PointLocator(const TriMesh2& mesh);
+
+  // The triangle holding p, or nothing when p is outside the domain (beyond a relative
+  // tolerance of 1e-12 of the triangle's size, so points on the boundary are inside).
+  std::optional<PointLocation> locate(Vec2 p) const;
+
+ private:
+  const TriMesh2& mesh_;
+  double x0_ = 0, y0_ = 0, inv_bin_w_ = 0, inv_bin_h_ = 0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<uint32_t> bin_start_;  // nx*ny + 1 offsets into bin_items_
+  std::vector<uint32_t> bin_items_;  // triangle indices
+
+  int bin_x(double x) const;
+  int bin_y(double y) const;
+};
+
+// The field's tensor at p, linearly interpolated; nothing outside the domain.
+std::optional<SymTensor2> interpolate(const TensorField2& field, const PointLocator& locator,
+                                      Vec2 p);
+
+}  // namespace tl

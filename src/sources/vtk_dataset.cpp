@@ -1,0 +1,179 @@
+#include "sources/vtk_dataset.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "field/mesh_validation.h"
+
+namespace tl {
+namespace {
+
+// Chooses the plane frame of the points; throws when they are not planar.
+PlaneFrame find_plane(const std::vector<Vec3>& pts, const std::string& file) {
+  Vec3 lo{std::numeric_limits<double>::infinity(), 0, 0};
+  lo.y = lo.z = lo.x;
+  Vec3 hi{-lo.x, -lo.x, -lo.x};
+  for (const Vec3& p : pts) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const Vec3 ext = hi - lo;
+  const double extent = std::max({ext.x, ext.y, ext.z});
+  const double tol = 1e-6 * extent;
+  if (ext.z <= tol) return {{0, 0, 0.5 * (lo.z + hi.z)}, {1, 0, 0}, {0, 1, 0}};
+  if (ext.y <= tol) return {{0, 0.5 * (lo.y + hi.y), 0}, {1, 0, 0}, {0, 0, 1}};
+  if (ext.x <= tol) return {{0.5 * (lo.x + hi.x), 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+  // Best-fit plane through the centroid: the normal is the covariance's smallest eigenvector.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Vec3& p : pts) centroid += Eigen::Vector3d(p.x, p.y, p.z);
+  centroid /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : pts) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - centroid;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const Eigen::Vector3d n = solver.eigenvectors().col(0);
+  const Vec3 normal{n.x(), n.y(), n.z()};
+  const Vec3 c{centroid.x(), centroid.y(), centroid.z()};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (std::abs(dot(pts[i] - c, normal)) > tol) {
+      throw InputError(file, "point " + std::to_string(i),
+                       "the points do not lie in one plane (this point is " +
+                           std::to_string(dot(pts[i] - c, normal)) + " off the best-fit plane)",
+                       "tensorloom renders planar fields: cut the volume by a plane first");
+    }
+  }
+  // e1: the world axis least aligned with the normal, projected into the plane.
+  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(dot(axes[k], normal)) < std::abs(dot(axes[best], normal))) best = k;
+  const Vec3 e1 = normalized(axes[best] - dot(axes[best], normal) * normal);
+  const Vec3 e2 = cross(normal, e1);
+  return {c, e1, e2};
+}
+
+const VtkArray& pick_tensor_array(const VtkDataset& ds, const std::string& file,
+                                  const std::string& wanted) {
+  std::string available;
+  for (const VtkArray& a : ds.point_arrays)
+    available += (available.empty() ? "" : ", ") + a.name + " (" +
+                 std::to_string(a.components) + " components)";
+  if (available.empty()) available = "none";
+  const auto find = [&](const std::string& name) -> const VtkArray* {
+    for (const VtkArray& a : ds.point_arrays)
+      if (a.name == name) return &a;
+    return nullptr;
+  };
+  if (!wanted.empty()) {
+    if (const VtkArray* a = find(wanted)) return *a;
+    throw InputError(file, "point data", "no point array named '" + wanted + "'; found: " + available,
+                     "pass --array with one of the names found");
+  }
+  if (!ds.active_tensors.empty())
+    if (const VtkArray* a = find(ds.active_tensors)) return *a;
+  const VtkArray* only = nullptr;
+  int count = 0;
+  for (const VtkArray& a : ds.point_arrays)
+    if (a.components == 9) only = &a, ++count;
+  if (count == 1) return *only;
+  throw InputError(file, "point data",
+                   count == 0 ? "missing tensor array: no TENSORS attribute and no 9-component "
+                                "point array; found: " + available
+                              : "several 9-component point arrays and none marked as the active "
+                                "tensors; found: " + available,
+                   "pass --array NAME to choose the tensor array");
+}
+
+SymTensor2 project(const double* m, const PlaneFrame& f) {
+  // m is a 3×3 row-major tensor; returns Eᵀ·sym(m)·E.
+  const double e[2][3] = {{f.e1.x, f.e1.y, f.e1.z}, {f.e2.x, f.e2.y, f.e2.z}};
+  double r[2][2] = {{0, 0}, {0, 0}};
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r[a][b] += e[a][i] * 0.5 * (m[3 * i + j] + m[3 * j + i]) * e[b][j];
+  return {r[0][0], 0.5 * (r[0][1] + r[1][0]), r[1][1]};
+}
+
+std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points, const PlaneFrame& frame,
+                                     const std::string& file) {
+  const std::size_t c = static_cast<std::size_t>(a.components);
+  if (a.values.size() != n_points * c) {
+    throw InputError(file, "array '" + a.name + "'",
+                     "expected " + std::to_string(n_points) + " tuples, found " +
+                         std::to_string(c ? a.values.size() / c : 0),
+                     "give one tensor per point");
+  }
+  std::vector<SymTensor2> out(n_points);
+  for (std::size_t i = 0; i < n_points; ++i) {
+    const double* v = a.values.data() + i * c;
+    switch (a.components) {
+      case 9: out[i] = project(v, frame); break;
+      case 6: {
+        const double m[9] = {v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2]};
+        out[i] = project(m, frame);
+        break;
+      }
+      case 4: out[i] = {v[0], 0.5 * (v[1] + v[2]), v[3]}; break;
+      case 3: out[i] = {v[0], v[2], v[1]}; break;
+      default:
+        throw InputError(file, "array '" + a.name + "'",
+                         "a tensor array needs 3, 4, 6 or 9 components, found " +
+                             std::to_string(a.components),
+                         "pass --array with a tensor array");
+    }
+  }
+  return out;
+}
+
+const VtkArray* find_field_array(const VtkDataset& ds, const std::string& name) {
+  for (const VtkArray& a : ds.field_arrays)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+}  // namespace
+
+TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::string& wanted) {
+  if (ds.points.empty()) throw InputError(file, "", "the file has no points", "");
+  TensorField2 field;
+  field.origin = file;
+  const PlaneFrame frame = find_plane(ds.points, file);
+  field.mesh.points.resize(ds.points.size());
+  for (std::size_t i = 0; i < ds.points.size(); ++i) {
+    const Vec3 d = ds.points[i] - frame.origin;
+    field.mesh.points[i] = {dot(d, frame.e1), dot(d, frame.e2)};
+  }
+  field.mesh.triangles = std::move(ds.triangles);
+  field.tensors = read_tensors(pick_tensor_array(ds, file, wanted), ds.points.size(), frame, file);
+  field.frame = frame;
+  // Our own files store the field in its 2D coordinates (z = 0) and the cut's frame aside.
+  const VtkArray* stored = find_field_array(ds, "tensorloom.plane_frame");
+  if (stored && stored->values.size() == 9 && frame.origin.z == 0 && frame.e1.x == 1 &&
+      frame.e2.y == 1) {
+    const auto& v = stored->values;
+    field.frame = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}};
+  }
+  for (VtkArray& a : ds.field_arrays)
+    field.metadata.push_back({a.name, std::move(a.values), a.components});
+  validate_and_repair(field, file);
+  return field;
+}
+
+std::string vtk_cell_type_name(int type) {
+  static const char* names[] = {"VTK_EMPTY_CELL", "VTK_VERTEX",   "VTK_POLY_VERTEX",
+                                "VTK_LINE",       "VTK_POLY_LINE", "VTK_TRIANGLE",
+                                "VTK_TRIANGLE_STRIP", "VTK_POLYGON", "VTK_PIXEL",
+                                "VTK_QUAD",       "VTK_TETRA",    "VTK_VOXEL",
+                                "VTK_HEXAHEDRON", "VTK_WEDGE",    "VTK_PYRAMID"};
+  const std::string n = type >= 0 && type < 15 ? names[type] : "cell type";
+  return n + " (" + std::to_string(type) + ")";
+}
+
+}  // namespace tl

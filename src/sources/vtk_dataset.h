@@ -1,0 +1,48 @@
+// vtk_dataset.h — what the VTK readers hand over, and how it becomes a TensorField2.
+//
+// Both readers (legacy .vtk and XML .vtu) fill a VtkDataset: 3D points, triangles (any other
+// cell is rejected by the reader with its index and type), and the point and field arrays as
+// doubles. `to_tensor_field` then
+//   1. finds the plane of the points: an axis plane keeps world axes (z=c → (x, y),
+//      y=c → (x, z), x=c → (y, z)); any other plane gets a best-fit frame; points off the
+//      plane by more than 1e-6 of the extent are an error;
+//   2. picks the tensor array: the one named by the caller, else the active tensors
+//      (legacy TENSORS, XML PointData Tensors="..."), else the only 9-component array;
+//   3. reads each tensor as 9 components (3×3 row-major, projected into the plane: Eᵀ·T·E),
+//      6 (VTK's symmetric order xx, yy, zz, xy, yz, xz, projected likewise),
+//      4 (2×2 row-major in the plane's frame) or 3 (xx, yy, xy in the plane's frame);
+//   4. validates the mesh (see mesh_validation.h).
+// A file written by tensorloom (points in z = 0, field data `tensorloom.plane_frame`) gets
+// its original frame back, so a write/read round trip is exact.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "field/tensor_field.h"
+
+namespace tl {
+
+struct VtkArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;  // tuples × components
+};
+
+struct VtkDataset {
+  std::vector<Vec3> points;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  std::vector<VtkArray> point_arrays;
+  std::vector<VtkArray> field_arrays;
+  std::string active_tensors;  // name of the active tensor array, or empty
+};
+
+TensorField2 to_tensor_field(VtkDataset dataset, const std::string& file,
+                             const std::string& tensor_array = "");
+
+// VTK cell type number → its name, for error messages ("VTK_QUAD (9)").
+std::string vtk_cell_type_name(int type);
+
+}  // namespace tl

@@ -1,0 +1,20 @@
+// vtu_reader.h — reads VTK XML UnstructuredGrid files (.vtu) into a VtkDataset.
+//
+// Supported: DataArray format "ascii", "binary" (inline base64) and "appended" (AppendedData
+// encoding "raw" or "base64"); `compressor="vtkZLibDataCompressor"` (zlib blocks);
+// header_type UInt32 or UInt64; byte_order LittleEndian or BigEndian; all numeric types
+// Int8…UInt64, Float32, Float64; several Pieces (merged); PointData with Tensors="name";
+// FieldData arrays. Cells must be VTK_TRIANGLE (5), or VTK_POLYGON (7) with 3 vertices.
+// Errors name the file, the element (and its line) and what was expected and found.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sources/vtk_dataset.h"
+
+namespace tl {
+
+VtkDataset read_vtu(const std::vector<char>& bytes, const std::string& file);
+
+}  // namespace tl

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that tensorloom's build and tests need.
+# Non-interactive and idempotent: packages already present are skipped by apt.
+# Works as root (no sudo needed) and as a user with sudo.
+#
+#   tools/setup.sh            build + test dependencies
+#   tools/setup.sh --fixtures also python3-vtk9, needed only to regenerate tests/data/
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config clang-format
+  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev openexr
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libfmt-dev
+)
+if [[ "${1:-}" == "--fixtures" ]]; then
+  packages+=(python3-vtk9)
+fi
+
+if [[ $(id -u) -eq 0 ]]; then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+  as_root=(sudo)
+else
+  echo "tools/setup.sh: run as root or install sudo" >&2
+  exit 1
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "tools/setup.sh: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "tools/setup.sh: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
