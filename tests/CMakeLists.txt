@@ -8,3 +8,28 @@ function(tensorloom_test name)
   tensorloom_target_defaults(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+tensorloom_test(test_field
+  field/test_eigen2.cpp
+  field/test_point_locator.cpp
+  field/test_mesh_validation.cpp)
+target_link_libraries(test_field PRIVATE tl_sources Eigen3::Eigen)
+
+tensorloom_test(test_sources
+  sources/test_boussinesq.cpp
+  sources/test_vtk_readers.cpp
+  sources/test_vtu_roundtrip.cpp
+  sources/test_malformed_inputs.cpp)
+target_link_libraries(test_sources PRIVATE tl_sources)
+
+# The command line: a field is written and read back; a bad file is a one-line error, exit 2.
+add_test(NAME cli.field_then_info
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> field --load two-point --plane z=0.5 --resolution 33 -q -o cli_field.vtu && $<TARGET_FILE:tensorloom> info --json cli_field.vtu")
+set_tests_properties(cli.field_then_info PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices\": 1089")
+add_test(NAME cli.bad_file_fails
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")
+add_test(NAME cli.bad_file_message
+         COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+set_tests_properties(cli.bad_file_message PROPERTIES PASS_REGULAR_EXPRESSION "tensorloom: error: .*CMakeLists.txt:byte 0: neither a legacy VTK file")
+add_test(NAME cli.bad_parameter_fails
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> field --plane z=3 -o never.vtu 2>&1; test $? -eq 2 && test ! -e never.vtu")

@@ -15,7 +15,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev
 )
 if [[ "${1:-}" == "--fixtures" ]]; then
-  packages+=(python3-vtk9)
+  packages+=(python3-vtk9 python3-numpy)
 fi
 
 if [[ $(id -u) -eq 0 ]]; then

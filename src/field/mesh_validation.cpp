@@ -103,7 +103,8 @@ void check_edges(const TriMesh2& mesh, const std::string& file) {
       EdgeUse& use = edges[key];
       if (use.forward + use.backward == 0) use.first_triangle = t;
       (a < b ? use.forward : use.backward) += 1;
-      const std::string edge = "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+      const std::string edge =
+          "edge (" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) + ")";
       if (use.forward + use.backward > 2) {
         throw InputError(file, triangle_place(t),
                          "non-manifold " + edge + ": shared by more than two triangles",

@@ -1,1 +1,4 @@
-
+# Benchmark programs: plain executables that print figures (never run by ctest).
+add_executable(field_bench field_bench.cpp)
+target_link_libraries(field_bench PRIVATE tl_sources)
+tensorloom_target_defaults(field_bench)

@@ -1,0 +1,95 @@
+// Point location and linear interpolation: exact for linear fields, "outside" reported cleanly.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "field/point_locator.h"
+#include "sources/plane_cut.h"
+
+namespace tl {
+namespace {
+
+// A regular grid over [x0, x1] × [y0, y1] with a linear tensor field.
+TensorField2 linear_field(int n, double x0, double x1, double y0, double y1) {
+  TensorField2 f;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = x0 + (x1 - x0) * i / (n - 1), y = y0 + (y1 - y0) * j / (n - 1);
+      f.mesh.points.push_back({x, y});
+      f.tensors.push_back({1 + 2 * x - y, 0.5 * x + 3 * y, -x + 0.25 * y - 2});
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1, c = a + static_cast<uint32_t>(n), d = c + 1;
+      f.mesh.triangles.push_back({a, b, d});
+      f.mesh.triangles.push_back({a, d, c});
+    }
+  return f;
+}
+
+TEST(PointLocator, LinearFieldIsInterpolatedExactly) {
+  const TensorField2 f = linear_field(17, -2, 3, -1, 1);
+  const PointLocator locator(f.mesh);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> ux(-2, 3), uy(-1, 1);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p{ux(rng), uy(rng)};
+    const auto t = interpolate(f, locator, p);
+    ASSERT_TRUE(t.has_value()) << p.x << " " << p.y;
+    EXPECT_NEAR(t->xx, 1 + 2 * p.x - p.y, 1e-12);
+    EXPECT_NEAR(t->xy, 0.5 * p.x + 3 * p.y, 1e-12);
+    EXPECT_NEAR(t->yy, -p.x + 0.25 * p.y - 2, 1e-12);
+  }
+}
+
+TEST(PointLocator, BarycentricWeightsReproducePosition) {
+  const TensorField2 f = linear_field(9, 0, 1, 0, 1);
+  const PointLocator locator(f.mesh);
+  const Vec2 p{0.3141, 0.2718};
+  const auto hit = locator.locate(p);
+  ASSERT_TRUE(hit);
+  const auto& tri = f.mesh.triangles[hit->triangle];
+  Vec2 q{0, 0};
+  for (int i = 0; i < 3; ++i) q = q + hit->bary[i] * f.mesh.points[tri[i]];
+  EXPECT_NEAR(q.x, p.x, 1e-15);
+  EXPECT_NEAR(q.y, p.y, 1e-15);
+}
+
+TEST(PointLocator, OutsideAndNonFiniteAreReported) {
+  const TensorField2 f = linear_field(5, 0, 1, 0, 1);
+  const PointLocator locator(f.mesh);
+  EXPECT_FALSE(locator.locate({-0.01, 0.5}));
+  EXPECT_FALSE(locator.locate({0.5, 1.01}));
+  EXPECT_FALSE(locator.locate({1e300, 0}));
+  EXPECT_FALSE(locator.locate({NAN, 0.5}));
+  // Boundary points, vertices and corners are inside.
+  EXPECT_TRUE(locator.locate({0, 0}));
+  EXPECT_TRUE(locator.locate({1, 1}));
+  EXPECT_TRUE(locator.locate({0.5, 0}));
+  EXPECT_TRUE(locator.locate({1, 0.3}));
+}
+
+TEST(PointLocator, NonConvexDomainHasHoles) {
+  // An L-shaped domain: the grid minus its upper-right quarter.
+  TensorField2 f = linear_field(9, 0, 1, 0, 1);
+  std::vector<std::array<uint32_t, 3>> kept;
+  for (const auto& t : f.mesh.triangles) {
+    const Vec2 c = (1.0 / 3) * (f.mesh.points[t[0]] + f.mesh.points[t[1]] + f.mesh.points[t[2]]);
+    if (!(c.x > 0.5 && c.y > 0.5)) kept.push_back(t);
+  }
+  f.mesh.triangles = kept;
+  const PointLocator locator(f.mesh);
+  EXPECT_FALSE(locator.locate({0.75, 0.75}));
+  EXPECT_TRUE(locator.locate({0.25, 0.75}));
+  EXPECT_TRUE(locator.locate({0.75, 0.25}));
+}
+
+TEST(PointLocator, BinsScaleWithTheMesh) {
+  // A large field: queries must still land (guards the bin arithmetic at the far edges).
+  const TensorField2 f = sample_plane_cut(two_point_load(), parse_axis_plane("z=0.5", 1.0), 301, 301);
+  const PointLocator locator(f.mesh);
+  for (const Vec2& p : f.mesh.points) ASSERT_TRUE(locator.locate(p));
+}
+
+}  // namespace
+}  // namespace tl

@@ -1,0 +1,119 @@
+// The readers on fixtures written by real VTK 9.1 (tools/make_vtk_fixtures.py): every format
+// gives the same field, and that field is VTK's own vtkPointLoad — Boussinesq — so its
+// eigenvalues must equal our closed form at the same points.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "field/eigen2.h"
+#include "sources/cube_load.h"
+#include "sources/plane_cut.h"
+#include "sources/read_field.h"
+
+namespace tl {
+namespace {
+
+std::string fixture(const std::string& name) { return std::string(TL_TEST_DATA) + "/vtk/" + name; }
+
+const char* kZSliceFiles[] = {
+    "poly_ascii_42.vtk",   "poly_binary_42.vtk",  "poly_ascii_51.vtk",          "poly_binary_51.vtk",
+    "ugrid_ascii_42.vtk",  "ugrid_binary_42.vtk", "ugrid_ascii_51.vtk",         "ugrid_binary_51.vtk",
+    "ascii.vtu",           "binary.vtu",          "binary_uint64.vtu",          "appended_raw.vtu",
+    "appended_base64.vtu", "zlib_binary.vtu",     "zlib_appended_raw_uint64.vtu", "zlib_appended_base64.vtu",
+};
+
+// VTK's vtkPointLoad over [-1,1]^3 puts the load (P = 1, ν = 0.3) at the top-face centre.
+// It mirrors y internally, which flips the sign of τxy but not the eigenvalues.
+void expect_eigenvalues_match_closed_form(const TensorField2& f, double tol) {
+  const CubeLoadCase c = one_point_load(1.0, 0.3);
+  for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
+    const Vec3 w = f.frame.to_world(f.mesh.points[i]);
+    const Eigen2 ours = eigen_decompose(in_plane_part(c.stress_at(w), f.frame));
+    const Eigen2 theirs = eigen_decompose(f.tensors[i]);
+    const double scale = std::max(std::abs(ours.lambda1), std::abs(ours.lambda2));
+    EXPECT_NEAR(theirs.lambda1, ours.lambda1, tol * scale) << "point " << i;
+    EXPECT_NEAR(theirs.lambda2, ours.lambda2, tol * scale) << "point " << i;
+  }
+}
+
+TEST(VtkReaders, EveryFormatGivesTheSameField) {
+  const TensorField2 ref = read_tensor_field(fixture("binary.vtu"));
+  ASSERT_EQ(ref.mesh.points.size(), 81u);
+  ASSERT_EQ(ref.mesh.triangles.size(), 128u);
+  EXPECT_EQ(ref.frame.origin.z, 0.5);
+  for (const char* name : kZSliceFiles) {
+    SCOPED_TRACE(name);
+    const TensorField2 f = read_tensor_field(fixture(name));
+    ASSERT_EQ(f.mesh.points.size(), ref.mesh.points.size());
+    ASSERT_EQ(f.mesh.triangles.size(), ref.mesh.triangles.size());
+    // ASCII files carry 6 significant digits, binary ones float32.
+    const bool ascii = std::string(name).find("ascii") != std::string::npos;
+    const double tol = ascii ? 2e-6 : 0.0;
+    double max_t = 0;
+    for (const SymTensor2& t : ref.tensors) max_t = std::max({max_t, std::abs(t.xx), std::abs(t.xy), std::abs(t.yy)});
+    for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
+      EXPECT_NEAR(f.mesh.points[i].x, ref.mesh.points[i].x, tol);
+      EXPECT_NEAR(f.mesh.points[i].y, ref.mesh.points[i].y, tol);
+      EXPECT_NEAR(f.tensors[i].xx, ref.tensors[i].xx, tol * max_t);
+      EXPECT_NEAR(f.tensors[i].xy, ref.tensors[i].xy, tol * max_t);
+      EXPECT_NEAR(f.tensors[i].yy, ref.tensors[i].yy, tol * max_t);
+    }
+    for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) EXPECT_EQ(f.mesh.triangles[t], ref.mesh.triangles[t]);
+  }
+}
+
+TEST(VtkReaders, VtkPointLoadAgreesWithOurBoussinesq) {
+  expect_eigenvalues_match_closed_form(read_tensor_field(fixture("binary.vtu")), 1e-6);
+  expect_eigenvalues_match_closed_form(read_tensor_field(fixture("poly_ascii_42.vtk")), 2e-5);
+}
+
+TEST(VtkReaders, VerticalSliceUsesXZCoordinates) {
+  const TensorField2 f = read_tensor_field(fixture("yslice_ascii_51.vtk"));
+  EXPECT_EQ(f.frame.origin.y, 0.25);
+  EXPECT_EQ(f.frame.e1.x, 1);
+  EXPECT_EQ(f.frame.e2.z, 1);
+  // The top row touches the load point, where VTK clamps the singularity: skip depth < 0.2.
+  const CubeLoadCase c = one_point_load(1.0, 0.3);
+  int compared = 0;
+  for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
+    const Vec3 w = f.frame.to_world(f.mesh.points[i]);
+    if (w.z > 0.8) continue;
+    const Eigen2 ours = eigen_decompose(in_plane_part(c.stress_at(w), f.frame));
+    const Eigen2 theirs = eigen_decompose(f.tensors[i]);
+    const double scale = std::max(std::abs(ours.lambda1), std::abs(ours.lambda2));
+    EXPECT_NEAR(theirs.lambda1, ours.lambda1, 2e-5 * scale);
+    EXPECT_NEAR(theirs.lambda2, ours.lambda2, 2e-5 * scale);
+    ++compared;
+  }
+  EXPECT_GT(compared, 60);
+}
+
+TEST(VtkReaders, ObliquePlaneKeepsInPlaneEigenvalues) {
+  // The same slice rotated in space, points and tensors together: the 2D field must have the
+  // same eigenvalues at corresponding points (same order of points).
+  const TensorField2 flat = read_tensor_field(fixture("binary.vtu"));
+  const TensorField2 oblique = read_tensor_field(fixture("oblique.vtu"));
+  ASSERT_EQ(oblique.mesh.points.size(), flat.mesh.points.size());
+  for (std::size_t i = 0; i < flat.tensors.size(); ++i) {
+    const Eigen2 a = eigen_decompose(flat.tensors[i]), b = eigen_decompose(oblique.tensors[i]);
+    EXPECT_NEAR(a.lambda1, b.lambda1, 1e-6 * std::abs(a.lambda2));
+    EXPECT_NEAR(a.lambda2, b.lambda2, 1e-6 * std::abs(a.lambda2));
+  }
+  // Distances between points are preserved by the plane frame.
+  const Vec2 d0 = flat.mesh.points[10] - flat.mesh.points[0], d1 = oblique.mesh.points[10] - oblique.mesh.points[0];
+  EXPECT_NEAR(length(d0), length(d1), 1e-6);
+}
+
+TEST(VtkReaders, ActiveTensorsWinOverOtherArrays) {
+  // The fixtures also hold the 1-component "ImageScalars": the tensors must still be found,
+  // and asking for the scalar array by name is an error about its component count.
+  EXPECT_NO_THROW(read_tensor_field(fixture("poly_binary_51.vtk")));
+  ReadOptions o;
+  o.tensor_array = "ImageScalars";
+  EXPECT_THROW(read_tensor_field(fixture("poly_binary_51.vtk"), o), InputError);
+}
+
+}  // namespace
+}  // namespace tl
