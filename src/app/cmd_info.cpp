@@ -18,12 +18,16 @@ void register_info_command(CLI::App& app) {
     double A = 1.0;
   };
   auto state = std::make_shared<State>();
-  CLI::App* cmd = app.add_subcommand("info", "Print vertex and triangle counts, bounds and eigenvalue ranges of a field file");
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Print vertex and triangle counts, bounds and eigenvalue ranges of a field file");
   cmd->add_option("file", state->input, "A .vtk or .vtu file")->required();
   cmd->add_flag("--json", state->json, "Print JSON instead of text");
-  cmd->add_option("--array", state->read.tensor_array, "Name of the tensor point array (default: the active tensors)");
-  cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")->capture_default_str();
-  cmd->add_option("--relative-shear-constant", state->A, "A of Eq. 1 for the tauR range")->capture_default_str();
+  cmd->add_option("--array", state->read.tensor_array,
+                  "Name of the tensor point array (default: the active tensors)");
+  cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
+      ->capture_default_str();
+  cmd->add_option("--relative-shear-constant", state->A, "A of Eq. 1 for the tauR range")
+      ->capture_default_str();
   cmd->callback([state] {
     const TensorField2 field = read_tensor_field(state->input, state->read);
     const FieldSummary s = summarize(field, state->A);
@@ -38,9 +42,10 @@ void register_info_command(CLI::App& app) {
           {"lambda2", {s.lambda2.min, s.lambda2.max}},
           {"tauR", {s.tau_r.min, s.tau_r.max}},
           {"isotropic_vertices", s.isotropic_vertices},
-          {"plane", {{"origin", {field.frame.origin.x, field.frame.origin.y, field.frame.origin.z}},
-                     {"e1", {field.frame.e1.x, field.frame.e1.y, field.frame.e1.z}},
-                     {"e2", {field.frame.e2.x, field.frame.e2.y, field.frame.e2.z}}}},
+          {"plane",
+           {{"origin", {field.frame.origin.x, field.frame.origin.y, field.frame.origin.z}},
+            {"e1", {field.frame.e1.x, field.frame.e1.y, field.frame.e1.z}},
+            {"e2", {field.frame.e2.x, field.frame.e2.y, field.frame.e2.z}}}},
       };
       for (const FieldMetadata& m : field.metadata) j["metadata"][m.name] = m.values;
       fmt::print("{}\n", j.dump(2));
@@ -48,14 +53,16 @@ void register_info_command(CLI::App& app) {
     }
     fmt::print("{}\n", state->input);
     fmt::print("  vertices   {}\n  triangles  {}\n", s.vertices, s.triangles);
-    fmt::print("  bounds     x [{:.6g}, {:.6g}]  y [{:.6g}, {:.6g}]  area {:.6g}\n", s.x.min, s.x.max, s.y.min,
-               s.y.max, s.area);
-    fmt::print("  lambda1    [{:.6g}, {:.6g}]\n  lambda2    [{:.6g}, {:.6g}]\n", s.lambda1.min, s.lambda1.max,
-               s.lambda2.min, s.lambda2.max);
+    fmt::print("  bounds     x [{:.6g}, {:.6g}]  y [{:.6g}, {:.6g}]  area {:.6g}\n", s.x.min,
+               s.x.max, s.y.min, s.y.max, s.area);
+    fmt::print("  lambda1    [{:.6g}, {:.6g}]\n  lambda2    [{:.6g}, {:.6g}]\n", s.lambda1.min,
+               s.lambda1.max, s.lambda2.min, s.lambda2.max);
     fmt::print("  tauR       [{:.4g}, {:.4g}] (A = {})\n", s.tau_r.min, s.tau_r.max, state->A);
     const PlaneFrame& f = field.frame;
-    fmt::print("  plane      origin ({:.6g}, {:.6g}, {:.6g})  e1 ({:.6g}, {:.6g}, {:.6g})  e2 ({:.6g}, {:.6g}, {:.6g})\n",
-               f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y, f.e1.z, f.e2.x, f.e2.y, f.e2.z);
+    fmt::print(
+        "  plane      origin ({:.6g}, {:.6g}, {:.6g})  e1 ({:.6g}, {:.6g}, {:.6g})  e2 ({:.6g}, "
+        "{:.6g}, {:.6g})\n",
+        f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y, f.e1.z, f.e2.x, f.e2.y, f.e2.z);
   });
 }
 

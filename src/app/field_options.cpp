@@ -18,7 +18,9 @@ std::vector<double> parse_numbers(const std::string& text, char sep, const std::
     const char* e = text.data() + end;
     const auto [p, ec] = std::from_chars(b, e, v);
     if (ec != std::errc() || p != e)
-      throw InputError("", option, "'" + text + "' is not a list of numbers separated by '" + std::string(1, sep) + "'", "");
+      throw InputError(
+          "", option,
+          "'" + text + "' is not a list of numbers separated by '" + std::string(1, sep) + "'", "");
     out.push_back(v);
     start = end + 1;
   }
@@ -26,35 +28,56 @@ std::vector<double> parse_numbers(const std::string& text, char sep, const std::
 }
 
 Vec3 to_vec3(const std::vector<double>& v, const char* option) {
-  if (v.size() != 3) throw InputError("", option, "expected three numbers x,y,z", "e.g. " + std::string(option) + " 0,0,0.5");
+  if (v.size() != 3)
+    throw InputError("", option, "expected three numbers x,y,z",
+                     "e.g. " + std::string(option) + " 0,0,0.5");
   return {v[0], v[1], v[2]};
 }
 
 }  // namespace
 
 void add_field_options(CLI::App& app, FieldOptions& o) {
-  app.add_option("--load", o.load, "Built-in load case")->check(CLI::IsMember({"one-point", "two-point"}))->capture_default_str();
-  app.add_option("--plane", o.plane, "Axis-aligned cut through the cube [-1,1]^3: x=c, y=c or z=c")->capture_default_str();
-  app.add_option("--plane-origin", o.plane_origin, "General cut: a corner of the rectangle (x,y,z)")->delimiter(',')->expected(3);
-  app.add_option("--plane-u", o.plane_u, "General cut: first edge vector (x,y,z)")->delimiter(',')->expected(3);
-  app.add_option("--plane-v", o.plane_v, "General cut: second edge vector, orthogonal to u")->delimiter(',')->expected(3);
-  app.add_option("--resolution", o.resolution, "Grid vertices per side: N or NxM")->capture_default_str();
-  app.add_option("--magnitude", o.magnitude, "Load magnitude P (positive pushes into the cube)")->capture_default_str();
+  app.add_option("--load", o.load, "Built-in load case")
+      ->check(CLI::IsMember({"one-point", "two-point"}))
+      ->capture_default_str();
+  app.add_option("--plane", o.plane, "Axis-aligned cut through the cube [-1,1]^3: x=c, y=c or z=c")
+      ->capture_default_str();
+  app.add_option("--plane-origin", o.plane_origin, "General cut: a corner of the rectangle (x,y,z)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--plane-u", o.plane_u, "General cut: first edge vector (x,y,z)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--plane-v", o.plane_v, "General cut: second edge vector, orthogonal to u")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--resolution", o.resolution, "Grid vertices per side: N or NxM")
+      ->capture_default_str();
+  app.add_option("--magnitude", o.magnitude, "Load magnitude P (positive pushes into the cube)")
+      ->capture_default_str();
   app.add_option("--poisson", o.poisson, "Poisson's ratio nu, in (-1, 0.5)")->capture_default_str();
-  app.add_option("--half-separation", o.half_separation, "Two-point load: loads at (-d,0) and (+d,0)")->capture_default_str();
-  app.add_option("--load-at", o.load_at, "Custom load x,y,P on the top face (repeatable; replaces --load)");
-  app.add_option("--min-depth", o.min_depth, "Points closer to the top face are evaluated at this depth")->capture_default_str();
+  app.add_option("--half-separation", o.half_separation,
+                 "Two-point load: loads at (-d,0) and (+d,0)")
+      ->capture_default_str();
+  app.add_option("--load-at", o.load_at,
+                 "Custom load x,y,P on the top face (repeatable; replaces --load)");
+  app.add_option("--min-depth", o.min_depth,
+                 "Points closer to the top face are evaluated at this depth")
+      ->capture_default_str();
 }
 
 TensorField2 make_field(const FieldOptions& o) {
-  CubeLoadCase loads = o.load == "one-point" ? one_point_load(o.magnitude, o.poisson)
-                                             : two_point_load(o.magnitude, o.poisson, o.half_separation);
+  CubeLoadCase loads = o.load == "one-point"
+                           ? one_point_load(o.magnitude, o.poisson)
+                           : two_point_load(o.magnitude, o.poisson, o.half_separation);
   loads.min_depth = o.min_depth;
   if (!o.load_at.empty()) {
     loads.loads.clear();
     for (const std::string& spec : o.load_at) {
       const auto v = parse_numbers(spec, ',', "--load-at");
-      if (v.size() != 3) throw InputError("", "--load-at '" + spec + "'", "expected x,y,P", "e.g. --load-at -0.5,0,1");
+      if (v.size() != 3)
+        throw InputError("", "--load-at '" + spec + "'", "expected x,y,P",
+                         "e.g. --load-at -0.5,0,1");
       loads.loads.push_back({v[0], v[1], v[2]});
     }
   }
@@ -77,10 +100,12 @@ TensorField2 make_field(const FieldOptions& o) {
       const auto a = parse_numbers(o.resolution.substr(0, x), ',', "--resolution");
       const auto b = parse_numbers(o.resolution.substr(x + 1), ',', "--resolution");
       nx = static_cast<int>(a.at(0)), ny = static_cast<int>(b.at(0));
-      if (a.size() != 1 || b.size() != 1 || a[0] != nx || b[0] != ny) throw std::invalid_argument("");
+      if (a.size() != 1 || b.size() != 1 || a[0] != nx || b[0] != ny)
+        throw std::invalid_argument("");
     }
   } catch (const std::exception&) {
-    throw InputError("", "--resolution '" + o.resolution + "'", "expected N or NxM (whole numbers)", "e.g. --resolution 257");
+    throw InputError("", "--resolution '" + o.resolution + "'", "expected N or NxM (whole numbers)",
+                     "e.g. --resolution 257");
   }
   return sample_plane_cut(loads, cut, nx, ny);
 }

@@ -15,10 +15,10 @@
 namespace tl {
 
 struct Eigen2 {
-  double lambda1 = 0;  // major eigenvalue, λ1 ≥ λ2
-  double lambda2 = 0;  // minor eigenvalue
-  Vec2 major;          // unit eigenvector of λ1 (sign arbitrary: eigenvectors are lines)
-  Vec2 minor;          // unit eigenvector of λ2, major rotated by +90°
+  double lambda1 = 0;      // major eigenvalue, λ1 ≥ λ2
+  double lambda2 = 0;      // minor eigenvalue
+  Vec2 major;              // unit eigenvector of λ1 (sign arbitrary: eigenvectors are lines)
+  Vec2 minor;              // unit eigenvector of λ2, major rotated by +90°
   bool isotropic = false;  // λ1 == λ2 exactly: the eigenvectors are arbitrary
 };
 

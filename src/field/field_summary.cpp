@@ -31,7 +31,8 @@ FieldSummary summarize(const TensorField2& field, double A) {
     s.isotropic_vertices += e.isotropic;
   }
   for (const auto& t : field.mesh.triangles) {
-    const Vec2 a = field.mesh.points[t[0]], b = field.mesh.points[t[1]], c = field.mesh.points[t[2]];
+    const Vec2 a = field.mesh.points[t[0]], b = field.mesh.points[t[1]],
+               c = field.mesh.points[t[2]];
     s.area += 0.5 * cross(b - a, c - a);
   }
   return s;

@@ -13,10 +13,10 @@ struct Range {
 
 struct FieldSummary {
   std::size_t vertices = 0, triangles = 0;
-  Range x, y;              // bounds in the field's 2D coordinates
-  double area = 0;         // domain area
-  Range lambda1, lambda2;  // eigenvalue ranges over the vertices
-  Range tau_r;             // relative shear (Eq. 1) with the given A
+  Range x, y;                          // bounds in the field's 2D coordinates
+  double area = 0;                     // domain area
+  Range lambda1, lambda2;              // eigenvalue ranges over the vertices
+  Range tau_r;                         // relative shear (Eq. 1) with the given A
   std::size_t isotropic_vertices = 0;  // vertices with λ1 == λ2 exactly
 };
 

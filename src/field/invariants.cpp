@@ -16,7 +16,9 @@ Invariants compute_invariants(const Eigen2& e, double A) {
   return inv;
 }
 
-double EigenvalueMapping::operator()(double lambda) const { return a + sigma * std::tanh(lambda); }
+double EigenvalueMapping::operator()(double lambda) const {
+  return a + sigma * std::tanh(lambda);
+}
 
 void EigenvalueMapping::validate(const char* where) const {
   if (!std::isfinite(a) || !std::isfinite(sigma) || a <= std::abs(sigma)) {

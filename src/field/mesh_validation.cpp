@@ -10,7 +10,9 @@
 namespace tl {
 namespace {
 
-std::string triangle_place(std::size_t t) { return "triangle " + std::to_string(t); }
+std::string triangle_place(std::size_t t) {
+  return "triangle " + std::to_string(t);
+}
 
 // Only points that a triangle uses are checked: unused ones are removed anyway.
 void check_finite(const TensorField2& field, const std::string& file) {
@@ -149,8 +151,8 @@ std::size_t remove_unreferenced(TensorField2& field) {
 ValidationReport validate_and_repair(TensorField2& field, const std::string& file) {
   if (field.tensors.size() != field.mesh.points.size()) {
     throw InputError(file, "",
-                     "the field has " + std::to_string(field.tensors.size()) +
-                         " tensors for " + std::to_string(field.mesh.points.size()) + " points",
+                     "the field has " + std::to_string(field.tensors.size()) + " tensors for " +
+                         std::to_string(field.mesh.points.size()) + " points",
                      "give one tensor per point");
   }
   ValidationReport report;

@@ -30,7 +30,8 @@ PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(mesh) {
     for (int by = by0; by <= by1; ++by)
       for (int bx = bx0; bx <= bx1; ++bx) visit(static_cast<std::size_t>(by) * nx_ + bx);
   };
-  for (const auto& tri : mesh.triangles) for_each_bin(tri, [&](std::size_t bin) { ++count[bin + 1]; });
+  for (const auto& tri : mesh.triangles)
+    for_each_bin(tri, [&](std::size_t bin) { ++count[bin + 1]; });
   for (std::size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
   bin_start_ = count;
   bin_items_.resize(bin_start_.back());
@@ -49,7 +50,8 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   if (bin_start_.empty() || !std::isfinite(p.x) || !std::isfinite(p.y)) return std::nullopt;
   const double fx = (p.x - x0_) * inv_bin_w_, fy = (p.y - y0_) * inv_bin_h_;
   // Allow points a hair outside the box (on the boundary up to rounding).
-  if (fx < -1e-9 || fy < -1e-9 || fx > nx_ * (1 + 1e-9) || fy > ny_ * (1 + 1e-9)) return std::nullopt;
+  if (fx < -1e-9 || fy < -1e-9 || fx > nx_ * (1 + 1e-9) || fy > ny_ * (1 + 1e-9))
+    return std::nullopt;
   const std::size_t bin = static_cast<std::size_t>(bin_y(p.y)) * nx_ + bin_x(p.x);
   for (uint32_t k = bin_start_[bin]; k < bin_start_[bin + 1]; ++k) {
     const uint32_t t = bin_items_[k];

@@ -18,6 +18,8 @@ struct SymTensor2 {
 inline SymTensor2 operator+(const SymTensor2& a, const SymTensor2& b) {
   return {a.xx + b.xx, a.xy + b.xy, a.yy + b.yy};
 }
-inline SymTensor2 operator*(double s, const SymTensor2& a) { return {s * a.xx, s * a.xy, s * a.yy}; }
+inline SymTensor2 operator*(double s, const SymTensor2& a) {
+  return {s * a.xx, s * a.xy, s * a.yy};
+}
 
 }  // namespace tl

@@ -14,7 +14,9 @@ int value_of(char c) {
   return -1;
 }
 
-bool is_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\n' || c == '\r' || c == '\t';
+}
 
 }  // namespace
 
@@ -43,7 +45,8 @@ bool Base64Stream::next_group() {
         throw std::invalid_argument(std::string("invalid base64 character '") + group[i] + "'");
     }
   }
-  const unsigned bits = (unsigned(v[0]) << 18) | (unsigned(v[1]) << 12) | (unsigned(v[2]) << 6) | unsigned(v[3]);
+  const unsigned bits =
+      (unsigned(v[0]) << 18) | (unsigned(v[1]) << 12) | (unsigned(v[2]) << 6) | unsigned(v[3]);
   pending_[0] = static_cast<unsigned char>(bits >> 16);
   pending_[1] = static_cast<unsigned char>(bits >> 8);
   pending_[2] = static_cast<unsigned char>(bits);

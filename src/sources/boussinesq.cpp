@@ -14,7 +14,7 @@ Stress3 boussinesq_stress(double load, double poisson, double x, double y, doubl
   const double k = 1.0 - 2.0 * poisson;
   const double pre = -load / (2.0 * std::numbers::pi * rho2);
   const double tail = (2.0 * rho + z) / (rho * rz * rz);  // (2ρ+z)/(ρ(ρ+z)²)
-  const double common = z / rho - rho / rz;                // z/ρ − ρ/(ρ+z)
+  const double common = z / rho - rho / rz;               // z/ρ − ρ/(ρ+z)
 
   Stress3 s;
   s.xx = pre * (3.0 * z * x * x / rho3 - k * (common + x * x * tail));
@@ -26,8 +26,8 @@ Stress3 boussinesq_stress(double load, double poisson, double x, double y, doubl
   return s;
 }
 
-Vec3 boussinesq_displacement(double load, double poisson, double shear_modulus, double x,
-                             double y, double z) {
+Vec3 boussinesq_displacement(double load, double poisson, double shear_modulus, double x, double y,
+                             double z) {
   const double rho = std::sqrt(x * x + y * y + z * z);
   const double rho3 = rho * rho * rho;
   const double pre = load / (4.0 * std::numbers::pi * shear_modulus);

@@ -34,7 +34,7 @@ inline Stress3 operator+(const Stress3& a, const Stress3& b) {
 Stress3 boussinesq_stress(double load, double poisson, double x, double y, double depth);
 
 // Displacement at (x, y, depth) in the half-space frame (z component positive into the body).
-Vec3 boussinesq_displacement(double load, double poisson, double shear_modulus, double x,
-                             double y, double depth);
+Vec3 boussinesq_displacement(double load, double poisson, double shear_modulus, double x, double y,
+                             double depth);
 
 }  // namespace tl

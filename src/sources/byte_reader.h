@@ -12,7 +12,8 @@ namespace tl {
 
 // Reads a whole file; throws InputError when it cannot be opened or is larger than
 // `max_bytes` (default 8 GiB: a bound on memory, raised with --max-input-bytes).
-std::vector<char> read_file_bytes(const std::string& path, std::size_t max_bytes = std::size_t{8} << 30);
+std::vector<char> read_file_bytes(const std::string& path,
+                                  std::size_t max_bytes = std::size_t{8} << 30);
 
 class ByteReader {
  public:

@@ -27,8 +27,7 @@ void CubeLoadCase::validate() const {
     throw InputError("", "load case", what, fix);
   };
   if (!(half_size > 0) || !std::isfinite(half_size))
-    fail("the cube half size must be positive, got " + std::to_string(half_size),
-         "use e.g. 1");
+    fail("the cube half size must be positive, got " + std::to_string(half_size), "use e.g. 1");
   if (!(poisson > -1.0 && poisson < 0.5))
     fail("Poisson's ratio must lie in (−1, 0.5), got " + std::to_string(poisson),
          "use e.g. 0.3 (steel) or 0.45 (rubber-like)");

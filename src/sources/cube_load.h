@@ -22,7 +22,7 @@
 namespace tl {
 
 struct PointLoad {
-  double x = 0, y = 0;  // position on the top face
+  double x = 0, y = 0;   // position on the top face
   double magnitude = 1;  // P; positive pushes into the body
 };
 

@@ -1,8 +1,8 @@
 #include "sources/plane_cut.h"
 
+#include <tbb/parallel_for.h>
 #include <cmath>
 #include <cstdlib>
-#include <tbb/parallel_for.h>
 
 #include "core/error.h"
 
@@ -26,9 +26,15 @@ PlaneCut parse_axis_plane(const std::string& text, double h) {
   cut.lower = {-h, -h};
   cut.upper = {h, h};
   switch (text[0]) {
-    case 'z': cut.frame = {{0, 0, c}, {1, 0, 0}, {0, 1, 0}}; break;
-    case 'y': cut.frame = {{0, c, 0}, {1, 0, 0}, {0, 0, 1}}; break;
-    default: cut.frame = {{c, 0, 0}, {0, 1, 0}, {0, 0, 1}}; break;
+    case 'z':
+      cut.frame = {{0, 0, c}, {1, 0, 0}, {0, 1, 0}};
+      break;
+    case 'y':
+      cut.frame = {{0, c, 0}, {1, 0, 0}, {0, 0, 1}};
+      break;
+    default:
+      cut.frame = {{c, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+      break;
   }
   return cut;
 }
@@ -64,7 +70,8 @@ namespace {
 
 std::vector<FieldMetadata> generator_metadata(const CubeLoadCase& c, const PlaneCut& cut) {
   FieldMetadata loads{"tensorloom.loads", {}, 3};  // x, y (on the top face), P
-  for (const PointLoad& l : c.loads) loads.values.insert(loads.values.end(), {l.x, l.y, l.magnitude});
+  for (const PointLoad& l : c.loads)
+    loads.values.insert(loads.values.end(), {l.x, l.y, l.magnitude});
   const PlaneFrame& f = cut.frame;
   return {
       loads,
@@ -91,8 +98,8 @@ TensorField2 sample_plane_cut(const CubeLoadCase& loads, const PlaneCut& cut, in
                      "choose e.g. 257");
   }
   const double h = loads.half_size, tol = 1e-9 * h;
-  for (Vec2 corner : {cut.lower, cut.upper, Vec2{cut.lower.x, cut.upper.y},
-                      Vec2{cut.upper.x, cut.lower.y}}) {
+  for (Vec2 corner :
+       {cut.lower, cut.upper, Vec2{cut.lower.x, cut.upper.y}, Vec2{cut.upper.x, cut.lower.y}}) {
     const Vec3 p = cut.frame.to_world(corner);
     if (std::abs(p.x) > h + tol || std::abs(p.y) > h + tol || std::abs(p.z) > h + tol) {
       throw InputError("", "plane " + cut.description,

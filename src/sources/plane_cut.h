@@ -21,9 +21,9 @@
 namespace tl {
 
 struct PlaneCut {
-  PlaneFrame frame;        // 2D → 3D; e1, e2 orthonormal
-  Vec2 lower{-1, -1};      // domain corner in 2D coordinates
-  Vec2 upper{1, 1};        // opposite corner
+  PlaneFrame frame;         // 2D → 3D; e1, e2 orthonormal
+  Vec2 lower{-1, -1};       // domain corner in 2D coordinates
+  Vec2 upper{1, 1};         // opposite corner
   std::string description;  // "z=0.5" or "origin (..), u (..), v (..)"
 };
 

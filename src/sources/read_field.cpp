@@ -15,17 +15,20 @@ TensorField2 read_tensor_field(const std::string& path, const ReadOptions& optio
   if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xEF &&
       static_cast<unsigned char>(bytes[1]) == 0xBB && static_cast<unsigned char>(bytes[2]) == 0xBF)
     start = 3;  // UTF-8 byte order mark
-  while (start < bytes.size() && (bytes[start] == ' ' || bytes[start] == '\n' || bytes[start] == '\r' || bytes[start] == '\t'))
+  while (start < bytes.size() && (bytes[start] == ' ' || bytes[start] == '\n' ||
+                                  bytes[start] == '\r' || bytes[start] == '\t'))
     ++start;
   const auto starts_with = [&](const char* s) {
     const std::size_t n = std::strlen(s);
     return bytes.size() - start >= n && std::memcmp(bytes.data() + start, s, n) == 0;
   };
-  if (starts_with("# vtk")) return to_tensor_field(read_vtk_legacy(bytes, path), path, options.tensor_array);
+  if (starts_with("# vtk"))
+    return to_tensor_field(read_vtk_legacy(bytes, path), path, options.tensor_array);
   if (starts_with("<?xml") || starts_with("<VTKFile"))
     return to_tensor_field(read_vtu(bytes, path), path, options.tensor_array);
   throw InputError(path, "byte 0",
-                   bytes.empty() ? "the file is empty" : "neither a legacy VTK file ('# vtk ...') nor a VTK XML file",
+                   bytes.empty() ? "the file is empty"
+                                 : "neither a legacy VTK file ('# vtk ...') nor a VTK XML file",
                    "give a .vtk or .vtu file");
 }
 

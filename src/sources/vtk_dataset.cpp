@@ -62,8 +62,8 @@ const VtkArray& pick_tensor_array(const VtkDataset& ds, const std::string& file,
                                   const std::string& wanted) {
   std::string available;
   for (const VtkArray& a : ds.point_arrays)
-    available += (available.empty() ? "" : ", ") + a.name + " (" +
-                 std::to_string(a.components) + " components)";
+    available += (available.empty() ? "" : ", ") + a.name + " (" + std::to_string(a.components) +
+                 " components)";
   if (available.empty()) available = "none";
   const auto find = [&](const std::string& name) -> const VtkArray* {
     for (const VtkArray& a : ds.point_arrays)
@@ -72,7 +72,8 @@ const VtkArray& pick_tensor_array(const VtkDataset& ds, const std::string& file,
   };
   if (!wanted.empty()) {
     if (const VtkArray* a = find(wanted)) return *a;
-    throw InputError(file, "point data", "no point array named '" + wanted + "'; found: " + available,
+    throw InputError(file, "point data",
+                     "no point array named '" + wanted + "'; found: " + available,
                      "pass --array with one of the names found");
   }
   if (!ds.active_tensors.empty())
@@ -84,9 +85,11 @@ const VtkArray& pick_tensor_array(const VtkDataset& ds, const std::string& file,
   if (count == 1) return *only;
   throw InputError(file, "point data",
                    count == 0 ? "missing tensor array: no TENSORS attribute and no 9-component "
-                                "point array; found: " + available
+                                "point array; found: " +
+                                    available
                               : "several 9-component point arrays and none marked as the active "
-                                "tensors; found: " + available,
+                                "tensors; found: " +
+                                    available,
                    "pass --array NAME to choose the tensor array");
 }
 
@@ -97,12 +100,13 @@ SymTensor2 project(const double* m, const PlaneFrame& f) {
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r[a][b] += e[a][i] * 0.5 * (m[3 * i + j] + m[3 * j + i]) * e[b][j];
+        for (int j = 0; j < 3; ++j)
+          r[a][b] += e[a][i] * 0.5 * (m[3 * i + j] + m[3 * j + i]) * e[b][j];
   return {r[0][0], 0.5 * (r[0][1] + r[1][0]), r[1][1]};
 }
 
-std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points, const PlaneFrame& frame,
-                                     const std::string& file) {
+std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points,
+                                     const PlaneFrame& frame, const std::string& file) {
   const std::size_t c = static_cast<std::size_t>(a.components);
   if (a.values.size() != n_points * c) {
     throw InputError(file, "array '" + a.name + "'",
@@ -114,19 +118,25 @@ std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points, co
   for (std::size_t i = 0; i < n_points; ++i) {
     const double* v = a.values.data() + i * c;
     switch (a.components) {
-      case 9: out[i] = project(v, frame); break;
+      case 9:
+        out[i] = project(v, frame);
+        break;
       case 6: {
         const double m[9] = {v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2]};
         out[i] = project(m, frame);
         break;
       }
-      case 4: out[i] = {v[0], 0.5 * (v[1] + v[2]), v[3]}; break;
-      case 3: out[i] = {v[0], v[2], v[1]}; break;
+      case 4:
+        out[i] = {v[0], 0.5 * (v[1] + v[2]), v[3]};
+        break;
+      case 3:
+        out[i] = {v[0], v[2], v[1]};
+        break;
       default:
-        throw InputError(file, "array '" + a.name + "'",
-                         "a tensor array needs 3, 4, 6 or 9 components, found " +
-                             std::to_string(a.components),
-                         "pass --array with a tensor array");
+        throw InputError(
+            file, "array '" + a.name + "'",
+            "a tensor array needs 3, 4, 6 or 9 components, found " + std::to_string(a.components),
+            "pass --array with a tensor array");
     }
   }
   return out;
@@ -167,11 +177,10 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
 }
 
 std::string vtk_cell_type_name(int type) {
-  static const char* names[] = {"VTK_EMPTY_CELL", "VTK_VERTEX",   "VTK_POLY_VERTEX",
-                                "VTK_LINE",       "VTK_POLY_LINE", "VTK_TRIANGLE",
-                                "VTK_TRIANGLE_STRIP", "VTK_POLYGON", "VTK_PIXEL",
-                                "VTK_QUAD",       "VTK_TETRA",    "VTK_VOXEL",
-                                "VTK_HEXAHEDRON", "VTK_WEDGE",    "VTK_PYRAMID"};
+  static const char* names[] = {
+      "VTK_EMPTY_CELL", "VTK_VERTEX",         "VTK_POLY_VERTEX", "VTK_LINE",  "VTK_POLY_LINE",
+      "VTK_TRIANGLE",   "VTK_TRIANGLE_STRIP", "VTK_POLYGON",     "VTK_PIXEL", "VTK_QUAD",
+      "VTK_TETRA",      "VTK_VOXEL",          "VTK_HEXAHEDRON",  "VTK_WEDGE", "VTK_PYRAMID"};
   const std::string n = type >= 0 && type < 15 ? names[type] : "cell type";
   return n + " (" + std::to_string(type) + ")";
 }

@@ -81,7 +81,8 @@ void LegacyParser::parse_header() {
   }
   in_.rest_of_line();  // title
   const std::string_view format = in_.expect_token("ASCII or BINARY");
-  if (format == "BINARY") binary_ = true;
+  if (format == "BINARY")
+    binary_ = true;
   else if (format != "ASCII")
     in_.fail("expected ASCII or BINARY, found '" + std::string(format) + "'");
   const std::string_view dataset = in_.expect_token("DATASET");
@@ -137,7 +138,8 @@ std::vector<double> LegacyParser::read_values(std::size_t n, std::string_view ty
     double v = 0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec == std::errc::result_out_of_range) {
-      v = t[0] == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+      v = t[0] == '-' ? -std::numeric_limits<double>::infinity()
+                      : std::numeric_limits<double>::infinity();
     } else if (ec != std::errc() || ptr != t.data() + t.size()) {
       // VTK writes non-finite values as "nan", "inf", "-inf" (from_chars takes them).
       in_.fail("expected a number in " + what + ", found '" + std::string(t) + "'");
@@ -161,7 +163,8 @@ void LegacyParser::read_cell_block(const std::string& section, std::vector<int64
     const std::string type(in_.expect_token("OFFSETS type"));
     const auto off = read_values(a, type, section + " OFFSETS");
     const std::string_view conn = in_.expect_token("CONNECTIVITY");
-    if (conn != "CONNECTIVITY") in_.fail("expected CONNECTIVITY, found '" + std::string(conn) + "'");
+    if (conn != "CONNECTIVITY")
+      in_.fail("expected CONNECTIVITY, found '" + std::string(conn) + "'");
     const std::string ctype(in_.expect_token("CONNECTIVITY type"));
     const auto con = read_values(b, ctype, section + " CONNECTIVITY");
     offsets.assign(off.begin(), off.end());
@@ -171,7 +174,8 @@ void LegacyParser::read_cell_block(const std::string& section, std::vector<int64
       in_.fail(section + " OFFSETS must start at 0 and end at the connectivity size " +
                std::to_string(ids.size()));
     for (std::size_t i = 1; i < offsets.size(); ++i)
-      if (offsets[i] < offsets[i - 1]) in_.fail(section + " OFFSETS decrease at entry " + std::to_string(i));
+      if (offsets[i] < offsets[i - 1])
+        in_.fail(section + " OFFSETS decrease at entry " + std::to_string(i));
     return;
   }
   const auto raw = read_values(b, "int", section);
@@ -179,7 +183,9 @@ void LegacyParser::read_cell_block(const std::string& section, std::vector<int64
   offsets.push_back(0);
   std::size_t k = 0;
   for (std::size_t c = 0; c < a; ++c) {
-    if (k >= raw.size()) in_.fail(section + ": cell " + std::to_string(c) + " lies beyond the declared size " + std::to_string(b));
+    if (k >= raw.size())
+      in_.fail(section + ": cell " + std::to_string(c) + " lies beyond the declared size " +
+               std::to_string(b));
     const int64_t count = static_cast<int64_t>(raw[k++]);
     if (count < 0 || static_cast<std::size_t>(count) > raw.size() - k)
       in_.fail(section + ": cell " + std::to_string(c) + " claims " + std::to_string(count) +
@@ -206,12 +212,14 @@ void LegacyParser::read_polygons(const std::string& section) {
   for (std::size_t c = 0; c < cells; ++c) {
     if (offsets[c + 1] - offsets[c] != 3)
       in_.fail("POLYGONS cell " + std::to_string(c) + " has " +
-                   std::to_string(offsets[c + 1] - offsets[c]) + " vertices; only triangles are supported",
+                   std::to_string(offsets[c + 1] - offsets[c]) +
+                   " vertices; only triangles are supported",
                "triangulate the surface first (e.g. vtkTriangleFilter)");
     std::array<uint32_t, 3> tri{};
     for (int j = 0; j < 3; ++j) {
       const int64_t id = ids[static_cast<std::size_t>(offsets[c]) + j];
-      if (id < 0 || id > UINT32_MAX) in_.fail("POLYGONS cell " + std::to_string(c) + ": bad point id " + std::to_string(id));
+      if (id < 0 || id > UINT32_MAX)
+        in_.fail("POLYGONS cell " + std::to_string(c) + ": bad point id " + std::to_string(id));
       tri[j] = static_cast<uint32_t>(id);
     }
     ds_.triangles.push_back(tri);
@@ -243,10 +251,14 @@ void LegacyParser::read_field(std::size_t tuples, bool keep, std::vector<VtkArra
     const std::size_t n = read_count("field array tuples");
     const std::string type(in_.expect_token("field array type"));
     if (tuples != 0 && n != tuples)
-      in_.fail("field array '" + a.name + "' has " + std::to_string(n) + " tuples, expected " + std::to_string(tuples));
-    if (a.components < 1 || (a.components > 0 && n > in_.remaining() / static_cast<std::size_t>(a.components)))
-      in_.fail("field array '" + a.name + "' claims more values than the file holds", "the file is truncated or corrupt");
-    a.values = read_values(n * static_cast<std::size_t>(a.components), type, "array '" + a.name + "'");
+      in_.fail("field array '" + a.name + "' has " + std::to_string(n) + " tuples, expected " +
+               std::to_string(tuples));
+    if (a.components < 1 ||
+        (a.components > 0 && n > in_.remaining() / static_cast<std::size_t>(a.components)))
+      in_.fail("field array '" + a.name + "' claims more values than the file holds",
+               "the file is truncated or corrupt");
+    a.values =
+        read_values(n * static_cast<std::size_t>(a.components), type, "array '" + a.name + "'");
     if (keep) out.push_back(std::move(a));
   }
 }
@@ -256,12 +268,21 @@ void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
   while (!in_.at_end()) {
     ByteReader peek = in_;
     const std::string_view key = peek.token();
-    if (key.empty()) { in_ = peek; return; }
+    if (key.empty()) {
+      in_ = peek;
+      return;
+    }
     if (key == "POINT_DATA" || key == "CELL_DATA") return;
     in_.token();
     const std::string k(key);
-    if (k == "METADATA") { skip_metadata(); continue; }
-    if (k == "FIELD") { read_field(tuples, keep, ds_.point_arrays); continue; }
+    if (k == "METADATA") {
+      skip_metadata();
+      continue;
+    }
+    if (k == "FIELD") {
+      read_field(tuples, keep, ds_.point_arrays);
+      continue;
+    }
     VtkArray a;
     a.name = std::string(in_.expect_token("attribute name"));
     std::string type;
@@ -270,10 +291,12 @@ void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
       // Optional component count, then LOOKUP_TABLE.
       ByteReader p2 = in_;
       std::string_view maybe = p2.token();
-      if (maybe != "LOOKUP_TABLE") a.components = static_cast<int>(read_count("SCALARS components"));
+      if (maybe != "LOOKUP_TABLE")
+        a.components = static_cast<int>(read_count("SCALARS components"));
       if (a.components < 1 || a.components > 4) in_.fail("SCALARS needs 1 to 4 components");
       const std::string_view lut = in_.expect_token("LOOKUP_TABLE");
-      if (lut != "LOOKUP_TABLE") in_.fail("expected LOOKUP_TABLE, found '" + std::string(lut) + "'");
+      if (lut != "LOOKUP_TABLE")
+        in_.fail("expected LOOKUP_TABLE, found '" + std::string(lut) + "'");
       in_.expect_token("lookup table name");
     } else if (k == "VECTORS" || k == "NORMALS") {
       type = in_.expect_token("type");
@@ -301,8 +324,10 @@ void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
                "expected SCALARS, VECTORS, NORMALS, TENSORS, FIELD, POINT_DATA or CELL_DATA");
     }
     if (a.components < 1 || tuples > in_.remaining() / static_cast<std::size_t>(a.components))
-      in_.fail("attribute '" + a.name + "' claims more values than the file holds", "the file is truncated or corrupt");
-    a.values = read_values(tuples * static_cast<std::size_t>(a.components), type, k + " '" + a.name + "'");
+      in_.fail("attribute '" + a.name + "' claims more values than the file holds",
+               "the file is truncated or corrupt");
+    a.values =
+        read_values(tuples * static_cast<std::size_t>(a.components), type, k + " '" + a.name + "'");
     if (keep) ds_.point_arrays.push_back(std::move(a));
   }
 }
@@ -326,7 +351,8 @@ void LegacyParser::build_triangles() {
     for (int j = 0; j < 3; ++j) {
       const int64_t id = cell_ids_[static_cast<std::size_t>(cell_offsets_[c]) + j];
       if (id < 0 || id > UINT32_MAX)
-        throw InputError(in_.file(), "cell " + std::to_string(c), "bad point id " + std::to_string(id), "");
+        throw InputError(in_.file(), "cell " + std::to_string(c),
+                         "bad point id " + std::to_string(id), "");
       tri[j] = static_cast<uint32_t>(id);
     }
     ds_.triangles.push_back(tri);
@@ -344,10 +370,13 @@ VtkDataset LegacyParser::parse() {
     if (k == "POINTS") {
       const std::size_t n = read_count("POINTS count");
       const std::string type(in_.expect_token("POINTS type"));
-      if (n > in_.remaining() / 3) in_.fail("POINTS claims more values than the file holds", "the file is truncated or corrupt");
+      if (n > in_.remaining() / 3)
+        in_.fail("POINTS claims more values than the file holds",
+                 "the file is truncated or corrupt");
       const auto xyz = read_values(3 * n, type, "POINTS");
       ds_.points.resize(n);
-      for (std::size_t i = 0; i < n; ++i) ds_.points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+      for (std::size_t i = 0; i < n; ++i)
+        ds_.points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
       have_points = true;
     } else if (k == "POLYGONS" || k == "VERTICES" || k == "LINES" || k == "TRIANGLE_STRIPS") {
       read_polygons(k);

@@ -24,9 +24,9 @@ struct DataType {
 
 std::optional<DataType> parse_type(const std::string& t) {
   static const std::pair<const char*, DataType> table[] = {
-      {"Int8", {Kind::kInt, 1}},     {"UInt8", {Kind::kUInt, 1}},    {"Int16", {Kind::kInt, 2}},
-      {"UInt16", {Kind::kUInt, 2}},  {"Int32", {Kind::kInt, 4}},     {"UInt32", {Kind::kUInt, 4}},
-      {"Int64", {Kind::kInt, 8}},    {"UInt64", {Kind::kUInt, 8}},   {"Float32", {Kind::kFloat, 4}},
+      {"Int8", {Kind::kInt, 1}},     {"UInt8", {Kind::kUInt, 1}},  {"Int16", {Kind::kInt, 2}},
+      {"UInt16", {Kind::kUInt, 2}},  {"Int32", {Kind::kInt, 4}},   {"UInt32", {Kind::kUInt, 4}},
+      {"Int64", {Kind::kInt, 8}},    {"UInt64", {Kind::kUInt, 8}}, {"Float32", {Kind::kFloat, 4}},
       {"Float64", {Kind::kFloat, 8}}};
   for (const auto& [name, type] : table)
     if (t == name) return type;
@@ -88,7 +88,8 @@ class ArrayDecoder {
     const std::string* type_name = e_.attribute("type");
     if (!type_name) fail("DataArray has no type attribute");
     const auto type = parse_type(*type_name);
-    if (!type) fail("unsupported DataArray type '" + *type_name + "'", "use a numeric type (Int8…Float64)");
+    if (!type)
+      fail("unsupported DataArray type '" + *type_name + "'", "use a numeric type (Int8…Float64)");
     const std::string* format = e_.attribute("format");
     const std::string fmt = format ? *format : "ascii";
     if (fmt == "ascii") return decode_ascii(count);
@@ -126,8 +127,10 @@ class ArrayDecoder {
       while (q < end && !(*q == ' ' || *q == '\n' || *q == '\r' || *q == '\t')) ++q;
       double v = 0;
       const auto [ptr, ec] = std::from_chars(p, q, v);
-      if (ec == std::errc::result_out_of_range) v = *p == '-' ? -HUGE_VAL : HUGE_VAL;
-      else if (ec != std::errc() || ptr != q) fail("expected a number, found '" + std::string(p, q) + "'");
+      if (ec == std::errc::result_out_of_range)
+        v = *p == '-' ? -HUGE_VAL : HUGE_VAL;
+      else if (ec != std::errc() || ptr != q)
+        fail("expected a number, found '" + std::string(p, q) + "'");
       out.push_back(v);
       if (out.size() > count) break;
       p = q;
@@ -159,16 +162,20 @@ class ArrayDecoder {
     if (!ctx_.compressed) {
       const uint64_t n = header_word(header, 0);
       if (n != expected_bytes)
-        fail("the data block holds " + std::to_string(n) + " bytes, expected " + std::to_string(expected_bytes));
+        fail("the data block holds " + std::to_string(n) + " bytes, expected " +
+             std::to_string(expected_bytes));
       std::vector<unsigned char> data;
       data.reserve(expected_bytes);
-      if (!src.read(expected_bytes, data)) fail("truncated data: fewer than the " + std::to_string(n) + " bytes announced");
+      if (!src.read(expected_bytes, data))
+        fail("truncated data: fewer than the " + std::to_string(n) + " bytes announced");
       return data;
     }
     // zlib: [blocks, block size, last block size (0: full), compressed size of each block].
     const uint64_t blocks = header_word(header, 0);
-    if (blocks > ctx_.bytes.size()) fail("the compression header claims " + std::to_string(blocks) + " blocks");
-    if (!src.read(ctx_.header_size * (2 + blocks), header)) fail("data ends inside its compression header");
+    if (blocks > ctx_.bytes.size())
+      fail("the compression header claims " + std::to_string(blocks) + " blocks");
+    if (!src.read(ctx_.header_size * (2 + blocks), header))
+      fail("data ends inside its compression header");
     const uint64_t block_size = header_word(header, 1);
     const uint64_t last = header_word(header, 2);
     const uint64_t total = blocks == 0 ? 0 : (blocks - 1) * block_size + (last ? last : block_size);
@@ -179,7 +186,8 @@ class ArrayDecoder {
     std::size_t written = 0;
     for (uint64_t k = 0; k < blocks; ++k) {
       const uint64_t csize = header_word(header, 3 + k);
-      if (csize > ctx_.bytes.size()) fail("compressed block " + std::to_string(k) + " is larger than the file");
+      if (csize > ctx_.bytes.size())
+        fail("compressed block " + std::to_string(k) + " is larger than the file");
       std::vector<unsigned char> comp;
       comp.reserve(csize);
       if (!src.read(csize, comp)) fail("truncated compressed block " + std::to_string(k));
@@ -188,7 +196,10 @@ class ArrayDecoder {
       const int rc = uncompress(out.data() + written, &got, comp.data(), static_cast<uLong>(csize));
       if (rc != Z_OK || got != want)
         fail("zlib block " + std::to_string(k) + " does not decompress (" +
-             (rc == Z_DATA_ERROR ? std::string("corrupt data") : rc == Z_BUF_ERROR ? "wrong size" : "error " + std::to_string(rc)) + ")");
+             (rc == Z_DATA_ERROR  ? std::string("corrupt data")
+              : rc == Z_BUF_ERROR ? "wrong size"
+                                  : "error " + std::to_string(rc)) +
+             ")");
       written += static_cast<std::size_t>(want);
     }
     return out;
@@ -202,7 +213,8 @@ class ArrayDecoder {
     const auto [p, ec] = std::from_chars(off->data(), off->data() + off->size(), offset);
     if (ec != std::errc() || p != off->data() + off->size()) fail("bad offset '" + *off + "'");
     const std::size_t start = *ctx_.doc.appended_offset;
-    if (offset > ctx_.bytes.size() - start) fail("offset " + *off + " lies beyond the end of the file");
+    if (offset > ctx_.bytes.size() - start)
+      fail("offset " + *off + " lies beyond the end of the file");
     const char* base = ctx_.bytes.data() + start + offset;
     const std::size_t left = ctx_.bytes.size() - start - static_cast<std::size_t>(offset);
     if (ctx_.doc.appended_encoding == "base64") {
@@ -210,12 +222,14 @@ class ArrayDecoder {
       return read_block(src, expected_bytes);
     }
     if (ctx_.doc.appended_encoding != "raw")
-      fail("unknown AppendedData encoding '" + ctx_.doc.appended_encoding + "'", "use raw or base64");
+      fail("unknown AppendedData encoding '" + ctx_.doc.appended_encoding + "'",
+           "use raw or base64");
     ByteSource src{base, left};
     return read_block(src, expected_bytes);
   }
 
-  std::vector<double> convert(const std::vector<unsigned char>& raw, DataType t, std::size_t count) const {
+  std::vector<double> convert(const std::vector<unsigned char>& raw, DataType t,
+                              std::size_t count) const {
     std::vector<double> out(count);
     const bool swap = ctx_.little_endian != (std::endian::native == std::endian::little);
     for (std::size_t i = 0; i < count; ++i) {
@@ -225,20 +239,49 @@ class ArrayDecoder {
       double v = 0;
       switch (t.kind) {
         case Kind::kFloat:
-          if (t.size == 4) { float f; std::memcpy(&f, b, 4); v = f; }
-          else { std::memcpy(&v, b, 8); }
+          if (t.size == 4) {
+            float f;
+            std::memcpy(&f, b, 4);
+            v = f;
+          } else {
+            std::memcpy(&v, b, 8);
+          }
           break;
         case Kind::kInt:
-          if (t.size == 1) { int8_t x; std::memcpy(&x, b, 1); v = x; }
-          else if (t.size == 2) { int16_t x; std::memcpy(&x, b, 2); v = x; }
-          else if (t.size == 4) { int32_t x; std::memcpy(&x, b, 4); v = x; }
-          else { int64_t x; std::memcpy(&x, b, 8); v = static_cast<double>(x); }
+          if (t.size == 1) {
+            int8_t x;
+            std::memcpy(&x, b, 1);
+            v = x;
+          } else if (t.size == 2) {
+            int16_t x;
+            std::memcpy(&x, b, 2);
+            v = x;
+          } else if (t.size == 4) {
+            int32_t x;
+            std::memcpy(&x, b, 4);
+            v = x;
+          } else {
+            int64_t x;
+            std::memcpy(&x, b, 8);
+            v = static_cast<double>(x);
+          }
           break;
         case Kind::kUInt:
-          if (t.size == 1) v = b[0];
-          else if (t.size == 2) { uint16_t x; std::memcpy(&x, b, 2); v = x; }
-          else if (t.size == 4) { uint32_t x; std::memcpy(&x, b, 4); v = x; }
-          else { uint64_t x; std::memcpy(&x, b, 8); v = static_cast<double>(x); }
+          if (t.size == 1)
+            v = b[0];
+          else if (t.size == 2) {
+            uint16_t x;
+            std::memcpy(&x, b, 2);
+            v = x;
+          } else if (t.size == 4) {
+            uint32_t x;
+            std::memcpy(&x, b, 4);
+            v = x;
+          } else {
+            uint64_t x;
+            std::memcpy(&x, b, 8);
+            v = static_cast<double>(x);
+          }
           break;
       }
       out[i] = v;
@@ -249,8 +292,9 @@ class ArrayDecoder {
 
 std::size_t count_attribute(const FileContext& ctx, const XmlElement& e, const char* key) {
   const std::string* s = e.attribute(key);
-  if (!s) throw InputError(ctx.file, "<" + e.name + "> (line " + std::to_string(e.line) + ")",
-                           std::string("missing attribute ") + key, "the file is not a valid .vtu");
+  if (!s)
+    throw InputError(ctx.file, "<" + e.name + "> (line " + std::to_string(e.line) + ")",
+                     std::string("missing attribute ") + key, "the file is not a valid .vtu");
   uint64_t v = 0;
   const auto [p, ec] = std::from_chars(s->data(), s->data() + s->size(), v);
   if (ec != std::errc() || p != s->data() + s->size())
@@ -283,11 +327,14 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
 
   const XmlElement* points = piece.child("Points");
   const XmlElement* parr = points ? points->child("DataArray") : nullptr;
-  if (!parr) throw InputError(ctx.file, where("Points"), "missing <Points><DataArray>", "the file is not a valid .vtu");
+  if (!parr)
+    throw InputError(ctx.file, where("Points"), "missing <Points><DataArray>",
+                     "the file is not a valid .vtu");
   ArrayDecoder pdec(ctx, *parr, "Points DataArray");
   if (pdec.components() != 3) pdec.fail("Points need 3 components");
   const auto xyz = pdec.decode(3 * n_points);
-  for (std::size_t i = 0; i < n_points; ++i) ds.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+  for (std::size_t i = 0; i < n_points; ++i)
+    ds.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
 
   const XmlElement* cells = piece.child("Cells");
   const XmlElement* conn = named_array(cells, "connectivity");
@@ -300,8 +347,10 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
   const auto type_ids = ArrayDecoder(ctx, *types, "DataArray 'types'").decode(n_cells);
   const double last = n_cells ? offsets.back() : 0.0;
   if (!(last >= 0) || last > static_cast<double>(ctx.bytes.size()))
-    ArrayDecoder(ctx, *offs, "DataArray 'offsets'").fail("the last offset " + std::to_string(last) + " is impossible");
-  const auto ids = ArrayDecoder(ctx, *conn, "DataArray 'connectivity'").decode(static_cast<std::size_t>(last));
+    ArrayDecoder(ctx, *offs, "DataArray 'offsets'")
+        .fail("the last offset " + std::to_string(last) + " is impossible");
+  const auto ids =
+      ArrayDecoder(ctx, *conn, "DataArray 'connectivity'").decode(static_cast<std::size_t>(last));
   double prev = 0;
   for (std::size_t c = 0; c < n_cells; ++c) {
     const double size = offsets[c] - prev;
@@ -309,15 +358,19 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
     const std::string cell = "cell " + std::to_string(c);
     if (size < 0) throw InputError(ctx.file, cell, "offsets decrease", "the file is corrupt");
     if (!(type == 5 || (type == 7 && size == 3)))
-      throw InputError(ctx.file, cell,
-                       "unsupported cell " + vtk_cell_type_name(type) + "; tensorloom reads triangle meshes",
-                       "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
-    if (size != 3) throw InputError(ctx.file, cell, "triangle with " + std::to_string(size) + " vertices", "repair the cells");
+      throw InputError(
+          ctx.file, cell,
+          "unsupported cell " + vtk_cell_type_name(type) + "; tensorloom reads triangle meshes",
+          "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
+    if (size != 3)
+      throw InputError(ctx.file, cell, "triangle with " + std::to_string(size) + " vertices",
+                       "repair the cells");
     std::array<uint32_t, 3> tri{};
     for (int j = 0; j < 3; ++j) {
       const double id = ids[static_cast<std::size_t>(prev) + j];
       if (!(id >= 0 && id < static_cast<double>(n_points)))
-        throw InputError(ctx.file, cell, "point id " + std::to_string(id) + " out of range", "the file is corrupt");
+        throw InputError(ctx.file, cell, "point id " + std::to_string(id) + " out of range",
+                         "the file is corrupt");
       tri[j] = static_cast<uint32_t>(base + static_cast<std::size_t>(id));
     }
     ds.triangles.push_back(tri);
@@ -325,7 +378,8 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
   }
 
   if (const XmlElement* pd = piece.child("PointData")) {
-    if (const std::string* t = pd->attribute("Tensors"); t && ds.active_tensors.empty()) ds.active_tensors = *t;
+    if (const std::string* t = pd->attribute("Tensors"); t && ds.active_tensors.empty())
+      ds.active_tensors = *t;
     for (const XmlElement* a : pd->children_named("DataArray")) {
       const std::string* name = a->attribute("Name");
       VtkArray arr;
@@ -355,22 +409,29 @@ VtkDataset read_vtu(const std::vector<char>& bytes, const std::string& file) {
   const auto fail_root = [&](const std::string& what, const std::string& fix) {
     throw InputError(file, "<VTKFile> (line " + std::to_string(root.line) + ")", what, fix);
   };
-  if (root.name != "VTKFile") fail_root("the root element is <" + root.name + ">, expected <VTKFile>", "give a VTK XML file");
+  if (root.name != "VTKFile")
+    fail_root("the root element is <" + root.name + ">, expected <VTKFile>", "give a VTK XML file");
   const std::string* type = root.attribute("type");
   if (!type || *type != "UnstructuredGrid")
-    fail_root("expected type=\"UnstructuredGrid\", found \"" + (type ? *type : std::string()) + "\"",
-              "save the data as .vtu (an unstructured grid of triangles)");
+    fail_root(
+        "expected type=\"UnstructuredGrid\", found \"" + (type ? *type : std::string()) + "\"",
+        "save the data as .vtu (an unstructured grid of triangles)");
   FileContext ctx{bytes, file, doc};
   if (const std::string* bo = root.attribute("byte_order")) {
-    if (*bo == "BigEndian") ctx.little_endian = false;
-    else if (*bo != "LittleEndian") fail_root("unknown byte_order '" + *bo + "'", "use LittleEndian or BigEndian");
+    if (*bo == "BigEndian")
+      ctx.little_endian = false;
+    else if (*bo != "LittleEndian")
+      fail_root("unknown byte_order '" + *bo + "'", "use LittleEndian or BigEndian");
   }
   if (const std::string* ht = root.attribute("header_type")) {
-    if (*ht == "UInt64") ctx.header_size = 8;
-    else if (*ht != "UInt32") fail_root("unsupported header_type '" + *ht + "'", "use UInt32 or UInt64");
+    if (*ht == "UInt64")
+      ctx.header_size = 8;
+    else if (*ht != "UInt32")
+      fail_root("unsupported header_type '" + *ht + "'", "use UInt32 or UInt64");
   }
   if (const std::string* comp = root.attribute("compressor")) {
-    if (*comp == "vtkZLibDataCompressor") ctx.compressed = true;
+    if (*comp == "vtkZLibDataCompressor")
+      ctx.compressed = true;
     else if (!comp->empty())
       fail_root("unsupported compressor '" + *comp + "'",
                 "write the file with vtkZLibDataCompressor or without compression");

@@ -32,11 +32,16 @@ Block make_block(const std::string& attrs, const std::vector<T>& values) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -44,11 +49,13 @@ std::string escape(const std::string& s) {
 }  // namespace
 
 void write_vtu(const TensorField2& field, const std::string& path, const VtuWriteOptions& options) {
-  static_assert(std::endian::native == std::endian::little, "the writer assumes a little-endian host");
+  static_assert(std::endian::native == std::endian::little,
+                "the writer assumes a little-endian host");
   const std::size_t n = field.mesh.points.size();
   const std::size_t m = field.mesh.triangles.size();
 
-  std::vector<double> xyz(3 * n), tensor(9 * n), tensor2d(3 * n), eig(2 * n), major(3 * n), tau(n), taur(n);
+  std::vector<double> xyz(3 * n), tensor(9 * n), tensor2d(3 * n), eig(2 * n), major(3 * n), tau(n),
+      taur(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 p = field.mesh.points[i];
     const SymTensor2& t = field.tensors[i];
@@ -76,15 +83,18 @@ void write_vtu(const TensorField2& field, const std::string& path, const VtuWrit
   bool frame_in_metadata = false;
   for (const FieldMetadata& md : field.metadata) {
     frame_in_metadata |= md.name == "tensorloom.plane_frame";
-    const std::size_t tuples = md.values.size() / static_cast<std::size_t>(std::max(1, md.components));
-    field_blocks.push_back(make_block("type=\"Float64\" Name=\"" + escape(md.name) +
-                                          "\" NumberOfComponents=\"" + std::to_string(md.components) +
-                                          "\" NumberOfTuples=\"" + std::to_string(tuples) + "\"",
-                                      md.values));
+    const std::size_t tuples =
+        md.values.size() / static_cast<std::size_t>(std::max(1, md.components));
+    field_blocks.push_back(make_block(
+        "type=\"Float64\" Name=\"" + escape(md.name) + "\" NumberOfComponents=\"" +
+            std::to_string(md.components) + "\" NumberOfTuples=\"" + std::to_string(tuples) + "\"",
+        md.values));
   }
   if (!frame_in_metadata)
-    field_blocks.push_back(make_block(
-        "type=\"Float64\" Name=\"tensorloom.plane_frame\" NumberOfComponents=\"3\" NumberOfTuples=\"3\"", frame));
+    field_blocks.push_back(
+        make_block("type=\"Float64\" Name=\"tensorloom.plane_frame\" NumberOfComponents=\"3\" "
+                   "NumberOfTuples=\"3\"",
+                   frame));
 
   std::vector<Block> point_blocks = {
       make_block("type=\"Float64\" Name=\"tensor\" NumberOfComponents=\"9\"", tensor),
@@ -129,10 +139,12 @@ void write_vtu(const TensorField2& field, const std::string& path, const VtuWrit
     const std::string head = xml.str();
     out.write(head.data(), static_cast<std::streamsize>(head.size()));
     for (const auto* group : {&field_blocks, &point_blocks}) {
-      for (const Block& b : *group) out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
+      for (const Block& b : *group)
+        out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
     }
     out.write(points.bytes.data(), static_cast<std::streamsize>(points.bytes.size()));
-    for (const Block& b : cell_blocks) out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
+    for (const Block& b : cell_blocks)
+      out.write(b.bytes.data(), static_cast<std::streamsize>(b.bytes.size()));
     out << "\n  </AppendedData>\n</VTKFile>\n";
   });
 }

@@ -20,6 +20,7 @@ struct VtuWriteOptions {
 };
 
 // Writes atomically (temporary name, then rename); throws InputError on failure.
-void write_vtu(const TensorField2& field, const std::string& path, const VtuWriteOptions& options = {});
+void write_vtu(const TensorField2& field, const std::string& path,
+               const VtuWriteOptions& options = {});
 
 }  // namespace tl

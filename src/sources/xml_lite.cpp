@@ -63,7 +63,8 @@ class XmlParser {
                      "the file is truncated or not a VTK XML file; write it again");
   }
   void skip_space() {
-    while (!at_end() && (peek() == ' ' || peek() == '\t' || peek() == '\r' || peek() == '\n')) advance();
+    while (!at_end() && (peek() == ' ' || peek() == '\t' || peek() == '\r' || peek() == '\n'))
+      advance();
   }
   void skip_until(const char* end) {
     while (!at_end() && !starts_with(end)) advance();
@@ -74,9 +75,12 @@ class XmlParser {
   void skip_misc() {
     while (true) {
       skip_space();
-      if (starts_with("<?")) skip_until("?>");
-      else if (starts_with("<!--")) skip_until("-->");
-      else return;
+      if (starts_with("<?"))
+        skip_until("?>");
+      else if (starts_with("<!--"))
+        skip_until("-->");
+      else
+        return;
     }
   }
   static bool name_char(char c) {
@@ -92,12 +96,20 @@ class XmlParser {
   std::string unescape(std::string_view raw) {
     std::string out;
     for (std::size_t i = 0; i < raw.size(); ++i) {
-      if (raw[i] != '&') { out += raw[i]; continue; }
+      if (raw[i] != '&') {
+        out += raw[i];
+        continue;
+      }
       static const std::pair<const char*, char> entities[] = {
           {"&lt;", '<'}, {"&gt;", '>'}, {"&amp;", '&'}, {"&quot;", '"'}, {"&apos;", '\''}};
       bool found = false;
       for (const auto& [e, c] : entities) {
-        if (raw.substr(i, std::strlen(e)) == e) { out += c; i += std::strlen(e) - 1; found = true; break; }
+        if (raw.substr(i, std::strlen(e)) == e) {
+          out += c;
+          i += std::strlen(e) - 1;
+          found = true;
+          break;
+        }
       }
       if (!found) fail("unknown entity in an attribute");
     }
@@ -114,8 +126,14 @@ class XmlParser {
     while (true) {
       skip_space();
       if (at_end()) fail("unterminated tag <" + e->name + ">");
-      if (starts_with("/>")) { advance(2); return e; }
-      if (peek() == '>') { advance(); break; }
+      if (starts_with("/>")) {
+        advance(2);
+        return e;
+      }
+      if (peek() == '>') {
+        advance();
+        break;
+      }
       std::string key = name();
       skip_space();
       if (peek() != '=') fail("expected '=' after attribute " + key);
@@ -147,7 +165,10 @@ class XmlParser {
       while (!at_end() && peek() != '<') advance();
       if (at_end()) fail("missing </" + e->name + ">");
       if (e->children.empty()) text_end = pos_;
-      if (starts_with("<!--")) { skip_until("-->"); continue; }
+      if (starts_with("<!--")) {
+        skip_until("-->");
+        continue;
+      }
       if (starts_with("</")) {
         advance(2);
         const std::string closing = name();

@@ -52,7 +52,8 @@ TEST(Eigen2, StableNearIsotropic) {
     const SymTensor2 t{m + eps * u(rng), eps * u(rng), m + eps * u(rng)};
     const Eigen2 e = eigen_decompose(t);
     // The gap is exact to rounding of the inputs: 2·hypot(α, β).
-    EXPECT_NEAR(e.lambda1 - e.lambda2, 2 * std::hypot(t.alpha(), t.beta()), 1e-13 * std::abs(m) + 1e-300);
+    EXPECT_NEAR(e.lambda1 - e.lambda2, 2 * std::hypot(t.alpha(), t.beta()),
+                1e-13 * std::abs(m) + 1e-300);
     expect_matches_eigen(t, 1e-12);
     // The eigenvector is still a true eigenvector of the deviator (relative to the gap).
     const double a = t.alpha(), b = t.beta(), r = std::hypot(a, b);
@@ -77,7 +78,10 @@ TEST(Invariants, Definitions) {
   const double A = 0.7;
   const Invariants inv = compute_invariants(e, A);
   EXPECT_NEAR(inv.tau, e.lambda1 - e.lambda2, 1e-14);
-  EXPECT_NEAR(inv.tau_r, (e.lambda1 - e.lambda2) / std::sqrt(e.lambda1 * e.lambda1 + e.lambda2 * e.lambda2 + A * A), 1e-14);
+  EXPECT_NEAR(
+      inv.tau_r,
+      (e.lambda1 - e.lambda2) / std::sqrt(e.lambda1 * e.lambda1 + e.lambda2 * e.lambda2 + A * A),
+      1e-14);
   EXPECT_NEAR(inv.det, 5 * -1 - 4, 1e-12);
   EXPECT_NEAR(inv.trace, 4, 1e-14);
   // τ_R of an isotropic tensor is 0, of a pure shear of large magnitude → √2.

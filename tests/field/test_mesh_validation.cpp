@@ -43,13 +43,25 @@ TEST(MeshValidation, ErrorsNameTheElement) {
     const char* expected;
   };
   const Case cases[] = {
-      {"index out of range", [](TensorField2& f) { f.mesh.triangles[1][2] = 9; }, "triangle 1: vertex index 9 out of range"},
-      {"repeated vertex", [](TensorField2& f) { f.mesh.triangles[0] = {0, 1, 1}; }, "triangle 0: triangle uses the same vertex twice"},
-      {"zero area", [](TensorField2& f) { f.mesh.points[2] = {0.5, 0}; }, "triangle 0: zero-area triangle"},
+      {"index out of range", [](TensorField2& f) { f.mesh.triangles[1][2] = 9; },
+       "triangle 1: vertex index 9 out of range"},
+      {"repeated vertex",
+       [](TensorField2& f) {
+         f.mesh.triangles[0] = {0, 1, 1};
+       },
+       "triangle 0: triangle uses the same vertex twice"},
+      {"zero area",
+       [](TensorField2& f) {
+         f.mesh.points[2] = {0.5, 0};
+       },
+       "triangle 0: zero-area triangle"},
       {"NaN tensor", [](TensorField2& f) { f.tensors[3].xy = NAN; }, "point 3: non-finite tensor"},
-      {"infinite point", [](TensorField2& f) { f.mesh.points[1].x = INFINITY; }, "point 1: non-finite coordinate"},
-      {"no triangles", [](TensorField2& f) { f.mesh.triangles.clear(); }, "the mesh has no triangles"},
-      {"tensor count", [](TensorField2& f) { f.tensors.pop_back(); }, "the field has 3 tensors for 4 points"},
+      {"infinite point", [](TensorField2& f) { f.mesh.points[1].x = INFINITY; },
+       "point 1: non-finite coordinate"},
+      {"no triangles", [](TensorField2& f) { f.mesh.triangles.clear(); },
+       "the mesh has no triangles"},
+      {"tensor count", [](TensorField2& f) { f.tensors.pop_back(); },
+       "the field has 3 tensors for 4 points"},
       {"non-manifold edge",
        [](TensorField2& f) {
          f.mesh.points.push_back({0.5, -1});
@@ -68,13 +80,14 @@ TEST(MeshValidation, ErrorsNameTheElement) {
   for (const Case& c : cases) {
     TensorField2 f = square();
     c.mutate(f);
-    EXPECT_NE(error_of(f).find(c.expected), std::string::npos) << c.name << " gave: " << error_of(f);
+    EXPECT_NE(error_of(f).find(c.expected), std::string::npos)
+        << c.name << " gave: " << error_of(f);
   }
 }
 
 TEST(MeshValidation, RepairsWindingAndUnusedVertices) {
   TensorField2 f = square();
-  f.mesh.triangles[1] = {0, 3, 2};  // clockwise
+  f.mesh.triangles[1] = {0, 3, 2};                      // clockwise
   f.mesh.points.insert(f.mesh.points.begin(), {5, 5});  // unused, with a NaN tensor
   f.tensors.insert(f.tensors.begin(), SymTensor2{NAN, 0, 0});
   for (auto& t : f.mesh.triangles)

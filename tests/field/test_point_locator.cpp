@@ -20,7 +20,8 @@ TensorField2 linear_field(int n, double x0, double x1, double y0, double y1) {
     }
   for (int j = 0; j + 1 < n; ++j)
     for (int i = 0; i + 1 < n; ++i) {
-      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1, c = a + static_cast<uint32_t>(n), d = c + 1;
+      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1,
+                     c = a + static_cast<uint32_t>(n), d = c + 1;
       f.mesh.triangles.push_back({a, b, d});
       f.mesh.triangles.push_back({a, d, c});
     }
@@ -86,7 +87,8 @@ TEST(PointLocator, NonConvexDomainHasHoles) {
 
 TEST(PointLocator, BinsScaleWithTheMesh) {
   // A large field: queries must still land (guards the bin arithmetic at the far edges).
-  const TensorField2 f = sample_plane_cut(two_point_load(), parse_axis_plane("z=0.5", 1.0), 301, 301);
+  const TensorField2 f =
+      sample_plane_cut(two_point_load(), parse_axis_plane("z=0.5", 1.0), 301, 301);
   const PointLocator locator(f.mesh);
   for (const Vec2& p : f.mesh.points) ASSERT_TRUE(locator.locate(p));
 }

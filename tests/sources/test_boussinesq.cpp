@@ -27,7 +27,8 @@ double norm(const Stress3& s) {
   return std::sqrt(n);
 }
 
-const double kSamples[][3] = {{0.3, -0.2, 0.5}, {-1.1, 0.7, 0.9}, {0.05, 0.02, 0.1}, {2.0, -1.5, 0.4}, {0.4, 0.6, 2.5}};
+const double kSamples[][3] = {
+    {0.3, -0.2, 0.5}, {-1.1, 0.7, 0.9}, {0.05, 0.02, 0.1}, {2.0, -1.5, 0.4}, {0.4, 0.6, 2.5}};
 
 TEST(Boussinesq, Equilibrium) {
   // div σ = 0: ∂σij/∂xj by central differences, relative to |σ|/h.
@@ -44,7 +45,8 @@ TEST(Boussinesq, Equilibrium) {
         const Stress3 sm = boussinesq_stress(kP, kNu, q[0], q[1], q[2]);
         div += (component(sp, i, j) - component(sm, i, j)) / (2 * h);
       }
-      EXPECT_LT(std::abs(div) * h / norm(s0), 1e-8) << "row " << i << " at " << p[0] << "," << p[1] << "," << p[2];
+      EXPECT_LT(std::abs(div) * h / norm(s0), 1e-8)
+          << "row " << i << " at " << p[0] << "," << p[1] << "," << p[2];
     }
   }
 }
@@ -68,7 +70,8 @@ TEST(Boussinesq, VerticalForceBalance) {
   double sum = 0;
   for (int k = 0; k < n; ++k) {
     const double phi = (k + 0.5) * (std::numbers::pi / 2) / n;
-    const double r = z * std::tan(phi), dr = z / (std::cos(phi) * std::cos(phi)) * (std::numbers::pi / 2) / n;
+    const double r = z * std::tan(phi),
+                 dr = z / (std::cos(phi) * std::cos(phi)) * (std::numbers::pi / 2) / n;
     sum += boussinesq_stress(kP, kNu, r, 0, z).zz * 2 * std::numbers::pi * r * dr;
   }
   EXPECT_NEAR(sum, -kP, 0.01 * kP);
@@ -95,7 +98,8 @@ TEST(Boussinesq, AgreesWithHookesLawOnTheDisplacement) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const double hooke = G * (grad[i][j] + grad[j][i]) + (i == j ? lambda * trace : 0.0);
-        EXPECT_NEAR(hooke, component(s, i, j), 1e-6 * norm(s)) << i << j << " at " << p[0] << "," << p[1] << "," << p[2];
+        EXPECT_NEAR(hooke, component(s, i, j), 1e-6 * norm(s))
+            << i << j << " at " << p[0] << "," << p[1] << "," << p[2];
       }
   }
 }
@@ -116,7 +120,8 @@ TEST(CubeLoad, TwoPointLoadSymmetry) {
   const CubeLoadCase c = two_point_load(1.0, 0.3, 0.5);
   for (const auto& p : kSamples) {
     const Vec3 q{p[0] * 0.4, p[1] * 0.4, 1.0 - p[2] * 0.3};
-    const Stress3 s = c.stress_at(q), mx = c.stress_at({-q.x, q.y, q.z}), my = c.stress_at({q.x, -q.y, q.z});
+    const Stress3 s = c.stress_at(q), mx = c.stress_at({-q.x, q.y, q.z}),
+                  my = c.stress_at({q.x, -q.y, q.z});
     const double tol = 1e-13 * norm(s);
     EXPECT_NEAR(mx.xx, -s.xx, tol);
     EXPECT_NEAR(mx.yy, -s.yy, tol);
@@ -180,15 +185,18 @@ TEST(PlaneCut, SampledFieldMatchesTheClosedForm) {
   ASSERT_EQ(f.mesh.points.size(), 33u * 17u);
   ASSERT_EQ(f.mesh.triangles.size(), 32u * 16u * 2u);
   for (std::size_t i = 0; i < f.mesh.points.size(); i += 37) {
-    const SymTensor2 expected = in_plane_part(c.stress_at(cut.frame.to_world(f.mesh.points[i])), cut.frame);
+    const SymTensor2 expected =
+        in_plane_part(c.stress_at(cut.frame.to_world(f.mesh.points[i])), cut.frame);
     EXPECT_EQ(f.tensors[i].xx, expected.xx);
     EXPECT_EQ(f.tensors[i].xy, expected.xy);
     EXPECT_EQ(f.tensors[i].yy, expected.yy);
   }
   // The top edge touches the load points: the depth clamp keeps everything finite.
-  for (const SymTensor2& t : f.tensors) ASSERT_TRUE(std::isfinite(t.xx) && std::isfinite(t.xy) && std::isfinite(t.yy));
+  for (const SymTensor2& t : f.tensors)
+    ASSERT_TRUE(std::isfinite(t.xx) && std::isfinite(t.xy) && std::isfinite(t.yy));
   EXPECT_THROW(sample_plane_cut(c, cut, 1, 10), InputError);
-  EXPECT_THROW(sample_plane_cut(c, make_plane_cut({0, 0, 0}, {2, 0, 0}, {0, 1, 0}), 4, 4), InputError);
+  EXPECT_THROW(sample_plane_cut(c, make_plane_cut({0, 0, 0}, {2, 0, 0}, {0, 1, 0}), 4, 4),
+               InputError);
 }
 
 }  // namespace

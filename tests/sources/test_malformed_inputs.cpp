@@ -60,29 +60,50 @@ std::vector<BadInput> cases() {
   return {
       {"truncated ascii", "a.vtk", ascii42.substr(0, ascii42.size() / 2), "truncated file"},
       {"truncated binary", "b.vtk", bin51.substr(0, bin51.size() - 500), "truncated file"},
-      {"point count too high", "c.vtk", replace_once(ascii42, "POINTS 81 float", "POINTS 82 float"), "expected a number in POINTS"},
-      {"polygon size mismatch", "d.vtk", replace_once(ascii42, "POLYGONS 128 512", "POLYGONS 128 500"), "POLYGONS"},
-      {"quad cell", "e.vtk", replace_once(ugrid42, "CELL_TYPES 128\n5\n", "CELL_TYPES 128\n9\n"), "unsupported cell VTK_QUAD (9)"},
+      {"point count too high", "c.vtk", replace_once(ascii42, "POINTS 81 float", "POINTS 82 float"),
+       "expected a number in POINTS"},
+      {"polygon size mismatch", "d.vtk",
+       replace_once(ascii42, "POLYGONS 128 512", "POLYGONS 128 500"), "POLYGONS"},
+      {"quad cell", "e.vtk", replace_once(ugrid42, "CELL_TYPES 128\n5\n", "CELL_TYPES 128\n9\n"),
+       "unsupported cell VTK_QUAD (9)"},
       {"polygon of four", "f.vtk",
-       "# vtk DataFile Version 4.2\nq\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 1 1 0 0 1 0\n"
-       "POLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\nTENSORS t float\n" + std::string(36 * 2, '0').replace(0, 0, "") ,
+       "# vtk DataFile Version 4.2\nq\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 1 1 0 "
+       "0 1 0\n"
+       "POLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\nTENSORS t float\n" +
+           std::string(36 * 2, '0').replace(0, 0, ""),
        "has 4 vertices; only triangles"},
-      {"NaN tensor", "g.vtk", replace_once(ascii42, "TENSORS PointLoadTensors float\n-0.0267223", "TENSORS PointLoadTensors float\nnan"),
+      {"NaN tensor", "g.vtk",
+       replace_once(ascii42, "TENSORS PointLoadTensors float\n-0.0267223",
+                    "TENSORS PointLoadTensors float\nnan"),
        "point 0: non-finite tensor"},
       {"missing tensor array", "h.vtk", kTinyLegacyNoTensors, "missing tensor array"},
-      {"huge point count", "i.vtk", replace_once(ascii42, "POINTS 81 float", "POINTS 1000000000000 float"), "more than the file's remaining"},
-      {"unsupported dataset", "j.vtk", replace_once(ascii42, "DATASET POLYDATA", "DATASET STRUCTURED_POINTS"), "unsupported dataset type"},
-      {"unknown keyword", "k.vtk", replace_once(ascii42, "POINT_DATA 81", "PIONT_DATA 81"), "unknown keyword 'PIONT_DATA'"},
+      {"huge point count", "i.vtk",
+       replace_once(ascii42, "POINTS 81 float", "POINTS 1000000000000 float"),
+       "more than the file's remaining"},
+      {"unsupported dataset", "j.vtk",
+       replace_once(ascii42, "DATASET POLYDATA", "DATASET STRUCTURED_POINTS"),
+       "unsupported dataset type"},
+      {"unknown keyword", "k.vtk", replace_once(ascii42, "POINT_DATA 81", "PIONT_DATA 81"),
+       "unknown keyword 'PIONT_DATA'"},
       {"bad base64", "l.vtu", corrupt_array_text(vtu, "Points", 20, '*'), "bad base64 data"},
-      {"bad zlib", "m.vtu", corrupt_array_text(zlib, "PointLoadTensors", 40, 'Q'), "does not decompress"},
+      {"bad zlib", "m.vtu", corrupt_array_text(zlib, "PointLoadTensors", 40, 'Q'),
+       "does not decompress"},
       {"truncated xml", "n.vtu", vtu.substr(0, vtu.size() / 2), "malformed XML"},
-      {"huge vtu point count", "o.vtu", replace_once(vtu, "NumberOfPoints=\"81\"", "NumberOfPoints=\"99999999999\""), "more than the file's"},
-      {"wrong vtu type", "p.vtu", replace_once(vtu, "type=\"UnstructuredGrid\"", "type=\"PolyData\""), "expected type=\"UnstructuredGrid\""},
-      {"appended offset past the end", "q.vtu", replace_once(appended, "offset=\"0\"", "offset=\"99999999\""), "beyond the end of the file"},
-      {"vtu point count mismatch", "r.vtu", replace_once(vtu, "NumberOfPoints=\"81\"", "NumberOfPoints=\"80\""), "the data block holds"},
+      {"huge vtu point count", "o.vtu",
+       replace_once(vtu, "NumberOfPoints=\"81\"", "NumberOfPoints=\"99999999999\""),
+       "more than the file's"},
+      {"wrong vtu type", "p.vtu",
+       replace_once(vtu, "type=\"UnstructuredGrid\"", "type=\"PolyData\""),
+       "expected type=\"UnstructuredGrid\""},
+      {"appended offset past the end", "q.vtu",
+       replace_once(appended, "offset=\"0\"", "offset=\"99999999\""), "beyond the end of the file"},
+      {"vtu point count mismatch", "r.vtu",
+       replace_once(vtu, "NumberOfPoints=\"81\"", "NumberOfPoints=\"80\""), "the data block holds"},
       {"empty file", "s.vtk", "", "the file is empty"},
       {"not vtk", "t.vtk", "hello world\n", "neither a legacy VTK file"},
-      {"unknown compressor", "u.vtu", replace_once(zlib, "vtkZLibDataCompressor", "vtkLZ4DataCompressor"), "unsupported compressor"},
+      {"unknown compressor", "u.vtu",
+       replace_once(zlib, "vtkZLibDataCompressor", "vtkLZ4DataCompressor"),
+       "unsupported compressor"},
   };
 }
 
@@ -102,7 +123,8 @@ TEST(MalformedInputs, EachGivesItsError) {
       const std::string msg = e.what();
       EXPECT_NE(msg.find(c.expected), std::string::npos) << c.name << " gave: " << msg;
       EXPECT_EQ(e.file(), path) << c.name;
-      EXPECT_FALSE(e.fix().empty() && e.place().empty()) << c.name << ": no place and no fix in: " << msg;
+      EXPECT_FALSE(e.fix().empty() && e.place().empty())
+          << c.name << ": no place and no fix in: " << msg;
     }
   }
   fs::remove_all(dir);

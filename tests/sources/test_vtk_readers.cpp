@@ -15,13 +15,27 @@
 namespace tl {
 namespace {
 
-std::string fixture(const std::string& name) { return std::string(TL_TEST_DATA) + "/vtk/" + name; }
+std::string fixture(const std::string& name) {
+  return std::string(TL_TEST_DATA) + "/vtk/" + name;
+}
 
 const char* kZSliceFiles[] = {
-    "poly_ascii_42.vtk",   "poly_binary_42.vtk",  "poly_ascii_51.vtk",          "poly_binary_51.vtk",
-    "ugrid_ascii_42.vtk",  "ugrid_binary_42.vtk", "ugrid_ascii_51.vtk",         "ugrid_binary_51.vtk",
-    "ascii.vtu",           "binary.vtu",          "binary_uint64.vtu",          "appended_raw.vtu",
-    "appended_base64.vtu", "zlib_binary.vtu",     "zlib_appended_raw_uint64.vtu", "zlib_appended_base64.vtu",
+    "poly_ascii_42.vtk",
+    "poly_binary_42.vtk",
+    "poly_ascii_51.vtk",
+    "poly_binary_51.vtk",
+    "ugrid_ascii_42.vtk",
+    "ugrid_binary_42.vtk",
+    "ugrid_ascii_51.vtk",
+    "ugrid_binary_51.vtk",
+    "ascii.vtu",
+    "binary.vtu",
+    "binary_uint64.vtu",
+    "appended_raw.vtu",
+    "appended_base64.vtu",
+    "zlib_binary.vtu",
+    "zlib_appended_raw_uint64.vtu",
+    "zlib_appended_base64.vtu",
 };
 
 // VTK's vtkPointLoad over [-1,1]^3 puts the load (P = 1, ν = 0.3) at the top-face centre.
@@ -52,7 +66,8 @@ TEST(VtkReaders, EveryFormatGivesTheSameField) {
     const bool ascii = std::string(name).find("ascii") != std::string::npos;
     const double tol = ascii ? 2e-6 : 0.0;
     double max_t = 0;
-    for (const SymTensor2& t : ref.tensors) max_t = std::max({max_t, std::abs(t.xx), std::abs(t.xy), std::abs(t.yy)});
+    for (const SymTensor2& t : ref.tensors)
+      max_t = std::max({max_t, std::abs(t.xx), std::abs(t.xy), std::abs(t.yy)});
     for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
       EXPECT_NEAR(f.mesh.points[i].x, ref.mesh.points[i].x, tol);
       EXPECT_NEAR(f.mesh.points[i].y, ref.mesh.points[i].y, tol);
@@ -60,7 +75,8 @@ TEST(VtkReaders, EveryFormatGivesTheSameField) {
       EXPECT_NEAR(f.tensors[i].xy, ref.tensors[i].xy, tol * max_t);
       EXPECT_NEAR(f.tensors[i].yy, ref.tensors[i].yy, tol * max_t);
     }
-    for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) EXPECT_EQ(f.mesh.triangles[t], ref.mesh.triangles[t]);
+    for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t)
+      EXPECT_EQ(f.mesh.triangles[t], ref.mesh.triangles[t]);
   }
 }
 
@@ -102,7 +118,8 @@ TEST(VtkReaders, ObliquePlaneKeepsInPlaneEigenvalues) {
     EXPECT_NEAR(a.lambda2, b.lambda2, 1e-6 * std::abs(a.lambda2));
   }
   // Distances between points are preserved by the plane frame.
-  const Vec2 d0 = flat.mesh.points[10] - flat.mesh.points[0], d1 = oblique.mesh.points[10] - oblique.mesh.points[0];
+  const Vec2 d0 = flat.mesh.points[10] - flat.mesh.points[0],
+             d1 = oblique.mesh.points[10] - oblique.mesh.points[0];
   EXPECT_NEAR(length(d0), length(d1), 1e-6);
 }
 

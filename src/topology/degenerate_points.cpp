@@ -1,0 +1,156 @@
+#include "topology/degenerate_points.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tl {
+namespace {
+
+double g_of(double theta, double a, double b, double c, double d) {
+  const double al = a * std::cos(theta) + b * std::sin(theta);
+  const double be = c * std::cos(theta) + d * std::sin(theta);
+  return be * std::cos(2 * theta) - al * std::sin(2 * theta);
+}
+
+// Roots of g on [0, π): g is a trigonometric polynomial of degree 3 with at most 3 roots
+// there. Dense sampling brackets them (a double root, the unstable case, can be missed) and
+// bisection refines each to machine precision.
+std::vector<double> separatrix_roots(double a, double b, double c, double d) {
+  constexpr int kSamples = 3600;
+  std::vector<double> roots;
+  const double step = std::numbers::pi / kSamples;
+  double t0 = 0, g0 = g_of(0, a, b, c, d);
+  for (int i = 1; i <= kSamples; ++i) {
+    const double t1 = i * step, g1 = g_of(t1, a, b, c, d);
+    if (g0 == 0) {
+      roots.push_back(t0);
+    } else if ((g0 < 0) != (g1 < 0) && g1 != 0) {
+      double lo = t0, hi = t1, glo = g0;
+      for (int k = 0; k < 80 && hi - lo > 1e-16; ++k) {
+        const double mid = 0.5 * (lo + hi), gm = g_of(mid, a, b, c, d);
+        if ((gm < 0) == (glo < 0))
+          lo = mid, glo = gm;
+        else
+          hi = mid;
+      }
+      roots.push_back(0.5 * (lo + hi));
+    }
+    t0 = t1, g0 = g1;
+  }
+  return roots;
+}
+
+}  // namespace
+
+DegeneratePoint classify_degenerate_point(Vec2 position, double a, double b, double c, double d,
+                                          const DegenerateParams& params) {
+  DegeneratePoint p;
+  p.position = position;
+  p.a = a, p.b = b, p.c = c, p.d = d;
+  p.delta = a * d - b * c;
+  const double scale = std::abs(a) + std::abs(b) + std::abs(c) + std::abs(d);
+  if (std::abs(p.delta) <= params.unstable_delta * scale * scale)
+    p.type = DegenerateType::kUnstable;
+  else
+    p.type = p.delta > 0 ? DegenerateType::kWedge : DegenerateType::kTrisector;
+
+  for (double theta : separatrix_roots(a, b, c, d)) {
+    for (double ray : {theta, theta + std::numbers::pi}) {
+      const double al = a * std::cos(ray) + b * std::sin(ray);
+      const double be = c * std::cos(ray) + d * std::sin(ray);
+      DegenerateRay r;
+      r.angle = ray;
+      r.field = al * std::cos(2 * ray) + be * std::sin(2 * ray) > 0 ? EigenField::kMajor
+                                                                    : EigenField::kMinor;
+      const double k = p.delta / (2 * (al * al + be * be)) - 1;
+      r.separatrix = k < 0;
+      p.rays.push_back(r);
+    }
+  }
+  std::sort(p.rays.begin(), p.rays.end(),
+            [](const DegenerateRay& x, const DegenerateRay& y) { return x.angle < y.angle; });
+  return p;
+}
+
+DegenerateSearch find_degenerate_points(const TensorField2& field, const DegenerateParams& params) {
+  const TriMesh2& mesh = field.mesh;
+  DegenerateSearch out;
+  double edge_sum = 0;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) edge_sum += length(mesh.points[t[(k + 1) % 3]] - mesh.points[t[k]]);
+  const double merge_radius = 1e-9 * edge_sum / std::max<std::size_t>(1, 3 * mesh.triangles.size());
+
+  std::vector<std::pair<Vec2, uint32_t>> found;  // position, triangle
+  for (uint32_t ti = 0; ti < mesh.triangles.size(); ++ti) {
+    const auto& t = mesh.triangles[ti];
+    double al[3], be[3];
+    for (int k = 0; k < 3; ++k)
+      al[k] = field.tensors[t[k]].alpha(), be[k] = field.tensors[t[k]].beta();
+    const bool zero[3] = {al[0] == 0 && be[0] == 0, al[1] == 0 && be[1] == 0,
+                          al[2] == 0 && be[2] == 0};
+    if (zero[0] && zero[1] && zero[2]) {
+      out.elements.push_back({DegenerateElement::Kind::kTriangle, ti, {t[0], t[1], t[2]}});
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3;
+      // Each degenerate edge is reported by the triangle that has it as (low → high).
+      if (zero[k] && zero[k1] && t[k] < t[k1])
+        out.elements.push_back({DegenerateElement::Kind::kEdge, ti, {t[k], t[k1], t[k1]}});
+    }
+    // α0 + l1(α1 − α0) + l2(α2 − α0) = 0, and the same for β.
+    const double m11 = al[1] - al[0], m12 = al[2] - al[0], m21 = be[1] - be[0], m22 = be[2] - be[0];
+    const double det = m11 * m22 - m12 * m21;
+    if (det == 0 || !std::isfinite(det)) continue;
+    const double l1 = (-al[0] * m22 + m12 * be[0]) / det;
+    const double l2 = (-m11 * be[0] + m21 * al[0]) / det;
+    const double l0 = 1 - l1 - l2;
+    constexpr double kTol = -1e-12;
+    if (l0 < kTol || l1 < kTol || l2 < kTol) continue;
+    const Vec2 p = l0 * mesh.points[t[0]] + l1 * mesh.points[t[1]] + l2 * mesh.points[t[2]];
+    found.push_back({p, ti});
+  }
+
+  // Merge duplicates from shared edges and vertices: sort by x, compare within the radius.
+  std::sort(found.begin(), found.end(), [](const auto& u, const auto& v) {
+    return u.first.x < v.first.x || (u.first.x == v.first.x && u.second < v.second);
+  });
+  std::vector<bool> taken(found.size(), false);
+  std::vector<std::pair<Vec2, uint32_t>> unique;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (taken[i]) continue;
+    uint32_t tri = found[i].second;
+    for (std::size_t j = i + 1;
+         j < found.size() && found[j].first.x - found[i].first.x <= merge_radius; ++j) {
+      if (!taken[j] && length(found[j].first - found[i].first) <= merge_radius) {
+        taken[j] = true;
+        tri = std::min(tri, found[j].second);
+      }
+    }
+    unique.push_back({found[i].first, tri});
+  }
+  std::sort(unique.begin(), unique.end(),
+            [](const auto& u, const auto& v) { return u.second < v.second; });
+
+  for (const auto& [p, ti] : unique) {
+    const auto& t = mesh.triangles[ti];
+    const Vec2 p0 = mesh.points[t[0]], e1 = mesh.points[t[1]] - p0, e2 = mesh.points[t[2]] - p0;
+    const double area2 = cross(e1, e2);
+    const auto gradient = [&](double f0, double f1, double f2) {
+      // ∇f for a linear f with values at the vertices: solve [e1 e2]ᵀ ∇f = (f1 − f0, f2 − f0).
+      const double d1 = f1 - f0, d2 = f2 - f0;
+      return Vec2{(d1 * e2.y - d2 * e1.y) / area2, (d2 * e1.x - d1 * e2.x) / area2};
+    };
+    const Vec2 ga = gradient(field.tensors[t[0]].alpha(), field.tensors[t[1]].alpha(),
+                             field.tensors[t[2]].alpha());
+    const Vec2 gb = gradient(field.tensors[t[0]].beta(), field.tensors[t[1]].beta(),
+                             field.tensors[t[2]].beta());
+    DegeneratePoint dp = classify_degenerate_point(p, ga.x, ga.y, gb.x, gb.y, params);
+    dp.triangle = ti;
+    out.points.push_back(std::move(dp));
+  }
+  return out;
+}
+
+}  // namespace tl
