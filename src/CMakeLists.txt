@@ -10,7 +10,8 @@ add_library(tl_field
   field/invariants.cpp
   field/mesh_validation.cpp
   field/point_locator.cpp
-  field/field_summary.cpp)
+  field/field_summary.cpp
+  field/mesh_boundary.cpp)
 target_link_libraries(tl_field PUBLIC tl_core)
 tensorloom_target_defaults(tl_field)
 
@@ -37,3 +38,10 @@ add_executable(tensorloom
 target_link_libraries(tensorloom PRIVATE tl_sources CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
 tensorloom_target_defaults(tensorloom)
+
+add_library(tl_topology
+  topology/degenerate_points.cpp
+  topology/tensorline.cpp
+  topology/topology_graph.cpp)
+target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
+tensorloom_target_defaults(tl_topology)

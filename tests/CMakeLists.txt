@@ -33,3 +33,8 @@ add_test(NAME cli.bad_file_message
 set_tests_properties(cli.bad_file_message PROPERTIES PASS_REGULAR_EXPRESSION "tensorloom: error: .*CMakeLists.txt:byte 0: neither a legacy VTK file")
 add_test(NAME cli.bad_parameter_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> field --plane z=3 -o never.vtu 2>&1; test $? -eq 2 && test ! -e never.vtu")
+
+tensorloom_test(test_topology
+  topology/test_degenerate_points.cpp
+  topology/test_tensorline.cpp)
+target_link_libraries(test_topology PRIVATE tl_topology)

@@ -1,5 +1,7 @@
 #include "topology/degenerate_points.h"
 
+#include "field/field_summary.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -76,12 +78,10 @@ DegeneratePoint classify_degenerate_point(Vec2 position, double a, double b, dou
 DegenerateSearch find_degenerate_points(const TensorField2& field, const DegenerateParams& params) {
   const TriMesh2& mesh = field.mesh;
   DegenerateSearch out;
-  double edge_sum = 0;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) edge_sum += length(mesh.points[t[(k + 1) % 3]] - mesh.points[t[k]]);
-  const double merge_radius = 1e-9 * edge_sum / std::max<std::size_t>(1, 3 * mesh.triangles.size());
+  const double merge_radius = 1e-9 * mean_edge_length(mesh);
 
   std::vector<std::pair<Vec2, uint32_t>> found;  // position, triangle
+  std::vector<std::pair<uint32_t, uint32_t>> zero_edges, triangle_edges;
   for (uint32_t ti = 0; ti < mesh.triangles.size(); ++ti) {
     const auto& t = mesh.triangles[ti];
     double al[3], be[3];
@@ -91,13 +91,13 @@ DegenerateSearch find_degenerate_points(const TensorField2& field, const Degener
                           al[2] == 0 && be[2] == 0};
     if (zero[0] && zero[1] && zero[2]) {
       out.elements.push_back({DegenerateElement::Kind::kTriangle, ti, {t[0], t[1], t[2]}});
+      for (int k = 0; k < 3; ++k)
+        triangle_edges.push_back({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
       continue;
     }
     for (int k = 0; k < 3; ++k) {
       const int k1 = (k + 1) % 3;
-      // Each degenerate edge is reported by the triangle that has it as (low → high).
-      if (zero[k] && zero[k1] && t[k] < t[k1])
-        out.elements.push_back({DegenerateElement::Kind::kEdge, ti, {t[k], t[k1], t[k1]}});
+      if (zero[k] && zero[k1]) zero_edges.push_back({std::min(t[k], t[k1]), std::max(t[k], t[k1])});
     }
     // α0 + l1(α1 − α0) + l2(α2 − α0) = 0, and the same for β.
     const double m11 = al[1] - al[0], m12 = al[2] - al[0], m21 = be[1] - be[0], m22 = be[2] - be[0];
@@ -111,6 +111,14 @@ DegenerateSearch find_degenerate_points(const TensorField2& field, const Degener
     const Vec2 p = l0 * mesh.points[t[0]] + l1 * mesh.points[t[1]] + l2 * mesh.points[t[2]];
     found.push_back({p, ti});
   }
+
+  // Degenerate edges that are not already part of a degenerate triangle: lines of isotropy.
+  std::sort(zero_edges.begin(), zero_edges.end());
+  zero_edges.erase(std::unique(zero_edges.begin(), zero_edges.end()), zero_edges.end());
+  std::sort(triangle_edges.begin(), triangle_edges.end());
+  for (const auto& e : zero_edges)
+    if (!std::binary_search(triangle_edges.begin(), triangle_edges.end(), e))
+      out.elements.push_back({DegenerateElement::Kind::kEdge, 0, {e.first, e.second, e.second}});
 
   // Merge duplicates from shared edges and vertices: sort by x, compare within the radius.
   std::sort(found.begin(), found.end(), [](const auto& u, const auto& v) {

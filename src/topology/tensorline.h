@@ -1,0 +1,95 @@
+// tensorline.h — integral lines of the major or minor eigenvector field.
+//
+// Classical RK4 with adaptive steps by step doubling: one step of h and two of h/2 are
+// compared, the error estimate |y_h − y_h/2| / 15 must stay below `tolerance` (a length), and
+// the next step is h·clamp(0.9·(tol/err)^(1/5), 0.2, 2). Eigenvectors are lines, not arrows:
+// at every RK stage the eigenvector is flipped to agree with the direction of the last
+// accepted step, never with a rejected one or with another stage.
+//
+// A line stops, and records why, when it
+//   - leaves the domain: the last segment is clipped at the boundary by bisection on the
+//     inside test to 1e-12 of the step (kBoundary);
+//   - comes within `snap_radius` of a degenerate point: the point itself is appended
+//     (kDegeneratePoint, with its index);
+//   - reaches a tensor with τ_R below `min_relative_shear` (kLowAnisotropy; the end is moved
+//     back along the last segment to the crossing of the threshold);
+//   - returns to its seed: a step crosses the line through the seed normal to the start
+//     direction, in the start direction, within `closing_radius` of the seed, after the line
+//     has been farther than 2·closing_radius away (kClosedOrbit; the last point is the seed);
+//   - exceeds `max_length` (kLengthCap) or `max_steps` accepted steps (kLengthCap too);
+//   - needs a step below `min_step` (kStepUnderflow);
+//   - leaves a caller-given region (kLeftRegion; used to split a cell).
+// `max_steps` is clamped to a hard limit so that no input can make a line run forever.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "topology/degenerate_points.h"
+#include "topology/eigen_field.h"
+
+namespace tl {
+
+enum class StopReason {
+  kBoundary,
+  kDegeneratePoint,
+  kLowAnisotropy,
+  kClosedOrbit,
+  kLengthCap,
+  kStepUnderflow,
+  kLeftRegion,
+};
+const char* to_string(StopReason r);
+
+struct TensorlineParams {
+  double tolerance = 1e-5;  // local error per step (length units)
+  double initial_step = 1e-2;
+  double min_step = 1e-9;
+  double max_step = 5e-2;
+  double max_length = 100;
+  int max_steps = 200000;        // clamped to kHardMaxSteps
+  double snap_radius = 1e-3;     // degenerate points closer than this capture the line
+  double closing_radius = 1e-3;  // closed-orbit detection
+  double min_relative_shear = 1e-4;
+  double relative_shear_constant = 1.0;  // A of Eq. 1 for the τ_R test
+  static constexpr int kHardMaxSteps = 2'000'000;
+};
+
+struct Tensorline {
+  std::vector<Vec2> points;
+  EigenField field = EigenField::kMajor;
+  StopReason stop = StopReason::kLengthCap;
+  int degenerate_point = -1;  // index when stop == kDegeneratePoint
+  double length = 0;
+};
+
+class TensorlineTracer {
+ public:
+  // `degenerate` may be empty; it must outlive the tracer.
+  TensorlineTracer(const TensorSource& source, const std::vector<DegeneratePoint>& degenerate,
+                   const TensorlineParams& params);
+
+  // Traces from `seed` along `field`, starting in `direction` (need not be unit).
+  // `ignore_point` is a degenerate point the line starts at (not snapped to until the line
+  // has left its snap radius); `inside_region`, when given, stops the line where it turns
+  // false (the last point is then the first one outside).
+  Tensorline trace(Vec2 seed, Vec2 direction, EigenField field, int ignore_point = -1,
+                   const std::function<bool(Vec2)>& inside_region = {}) const;
+
+  const TensorlineParams& params() const { return params_; }
+
+ private:
+  const TensorSource& source_;
+  const std::vector<DegeneratePoint>& degenerate_;
+  TensorlineParams params_;
+
+  // The unit eigenvector at p, flipped to agree with `reference`; false outside the domain.
+  bool direction_at(Vec2 p, EigenField field, Vec2 reference, Vec2& out) const;
+  // One RK4 step of size h; false when a stage leaves the domain.
+  bool rk4(Vec2 p, double h, EigenField field, Vec2 reference, Vec2& out) const;
+  int nearby_degenerate_point(Vec2 p, int ignore) const;
+  double relative_shear(const SymTensor2& t) const;
+};
+
+}  // namespace tl
