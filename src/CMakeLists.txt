@@ -45,3 +45,10 @@ add_library(tl_topology
   topology/topology_graph.cpp)
 target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_topology)
+
+# CGAL lives here only, linked PRIVATE so that -frounding-math stays in this library.
+add_library(tl_segmentation
+  segmentation/planar_map.cpp
+  segmentation/segmentation.cpp)
+target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE CGAL::CGAL TBB::tbb)
+tensorloom_target_defaults(tl_segmentation)

@@ -22,6 +22,7 @@ const char* to_string(StopReason r) {
       return "length_cap";
     case StopReason::kStepUnderflow:
       return "step_underflow";
+    case StopReason::kJoinedLine: return "joined_line";
     case StopReason::kLeftRegion:
       return "left_region";
   }

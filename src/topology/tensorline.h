@@ -39,6 +39,7 @@ enum class StopReason {
   kLengthCap,
   kStepUnderflow,
   kLeftRegion,
+  kJoinedLine,  // set by the topology graph: the line converged onto an earlier one
 };
 const char* to_string(StopReason r);
 

@@ -21,7 +21,7 @@ TensorlineParams derive_tensorline_params(const TensorField2& field, TensorlineP
   if (p.initial_step <= 0) p.initial_step = 0.5 * h;
   if (p.max_step <= 0) p.max_step = 2 * h;
   if (p.min_step <= 0) p.min_step = 1e-7 * h;
-  if (p.snap_radius <= 0) p.snap_radius = 0.5 * h;
+  if (p.snap_radius <= 0) p.snap_radius = 1.5 * h;
   if (p.closing_radius <= 0) p.closing_radius = 0.25 * h;
   if (p.max_length <= 0) p.max_length = 20 * diagonal;
   return p;
@@ -54,7 +54,92 @@ bool duplicates(const Separatrix& a, const Separatrix& b, double tol) {
   return true;
 }
 
+// Segments of accepted lines in a uniform grid, for "is any segment within d of p" queries.
+class SegmentGrid {
+ public:
+  SegmentGrid(double cell, Vec2 lo, Vec2 hi) : cell_(cell), lo_(lo) {
+    nx_ = std::clamp(static_cast<int>((hi.x - lo.x) / cell) + 1, 1, 4096);
+    ny_ = std::clamp(static_cast<int>((hi.y - lo.y) / cell) + 1, 1, 4096);
+    bins_.resize(static_cast<std::size_t>(nx_) * ny_);
+  }
+  void add(const std::vector<Vec2>* line, int tag) {
+    for (std::size_t i = 0; i + 1 < line->size(); ++i) {
+      const Vec2 a = (*line)[i], b = (*line)[i + 1];
+      const int x0 = bx(std::min(a.x, b.x)), x1 = bx(std::max(a.x, b.x));
+      const int y0 = by(std::min(a.y, b.y)), y1 = by(std::max(a.y, b.y));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) bins_[static_cast<std::size_t>(y) * nx_ + x].push_back({line, i, tag});
+    }
+  }
+  // The closest point within d on a segment with the given tag, if any.
+  bool near(Vec2 p, double d, int tag, Vec2& closest) const {
+    double best = d;
+    bool found = false;
+    for (int y = by(p.y - d); y <= by(p.y + d); ++y)
+      for (int x = bx(p.x - d); x <= bx(p.x + d); ++x)
+        for (const Item& it : bins_[static_cast<std::size_t>(y) * nx_ + x]) {
+          if (it.tag != tag) continue;
+          const Vec2 a = (*it.line)[it.index], b = (*it.line)[it.index + 1], ab = b - a;
+          const double len2 = dot(ab, ab);
+          const double s = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+          const Vec2 q = a + s * ab;
+          const double dist = length(p - q);
+          if (dist <= best) best = dist, closest = q, found = true;
+        }
+    return found;
+  }
+
+ private:
+  struct Item {
+    const std::vector<Vec2>* line;
+    std::size_t index;
+    int tag;
+  };
+  double cell_;
+  Vec2 lo_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<Item>> bins_;
+  int bx(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, nx_ - 1); }
+  int by(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, ny_ - 1); }
+};
+
 }  // namespace
+
+// Cuts each separatrix where it first comes within the join distance of an earlier one of the
+// same field (away from degenerate points), and ends it just across that line.
+void join_converging(TopologyGraph& g, const TensorField2& field, const TopologyParams& params) {
+  const double h = mean_edge_length(field.mesh);
+  const double d = params.join_distance > 0 ? params.join_distance : 0.1 * h;
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  for (const Vec2& p : field.mesh.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  SegmentGrid grid(std::max(4 * d, 2 * h), lo, hi);
+  const double keep_out = 2 * g.tensorline.snap_radius;
+  const auto near_degenerate = [&](Vec2 p) {
+    for (const DegeneratePoint& q : g.degenerate.points)
+      if (length(q.position - p) < keep_out) return true;
+    return false;
+  };
+  for (Separatrix& s : g.separatrices) {
+    auto& pts = s.line.points;
+    const int tag = static_cast<int>(s.line.field);
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      Vec2 q;
+      if (near_degenerate(pts[i]) || !grid.near(pts[i], d, tag, q)) continue;
+      // End just across the other line: the exact arrangement makes the junction.
+      const Vec2 step = q - pts[i];
+      const double len = length(step);
+      const Vec2 heading = len > 0 ? (1.0 / len) * step : pts[i] - pts[i - 1];
+      const double hl = length(heading);
+      pts.resize(i + 1);
+      pts.push_back(q + (hl > 0 ? 1e-6 * h / hl : 0.0) * heading);
+      s.line.stop = StopReason::kJoinedLine;
+      s.line.degenerate_point = -1;
+      ++g.joined;
+      break;
+    }
+    grid.add(&pts, tag);
+  }
+}
 
 TopologyGraph compute_topology(const TensorField2& field, const MeshTensorSource& source,
                                const TopologyParams& params) {
@@ -106,6 +191,7 @@ TopologyGraph compute_topology(const TensorField2& field, const MeshTensorSource
     else
       g.separatrices.push_back(std::move(traced[j]));
   }
+  join_converging(g, field, params);
   return g;
 }
 

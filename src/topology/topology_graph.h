@@ -5,7 +5,11 @@
 // itself (the polyline starts exactly at the point's coordinates, so lines meeting there
 // share a vertex). A separatrix that runs into another degenerate point is often found from
 // both ends; the second copy (same field, same two end points, every point within
-// 10·tolerance... of the first) is dropped so that no sliver cells appear between them.
+// 10·snap_radius of the first) is dropped so that no sliver cells appear between them.
+// Lines of one field may also converge (near parabolic sectors, or where the piecewise-linear
+// field squeezes them together) until they cross back and forth within the integration
+// error; a separatrix that comes closer than `join_distance` to an earlier one of the same
+// field (away from degenerate points) is cut there and joined onto it (kJoinedLine).
 #pragma once
 
 #include <vector>
@@ -20,6 +24,7 @@ struct TopologyParams {
   DegenerateParams degenerate;
   TensorlineParams tensorline;  // 0 in snap_radius / closing_radius / steps: derived from the mesh
   bool trace_parabolic_rays = false;  // also trace rays inside parabolic sectors
+  double join_distance = 0;           // 0: 0.1 × mean edge length
 };
 
 struct Separatrix {
@@ -34,6 +39,7 @@ struct TopologyGraph {
   std::vector<BoundaryLoop> boundary;
   TensorlineParams tensorline;  // the parameters used, after deriving defaults
   int duplicates_dropped = 0;
+  int joined = 0;
 };
 
 // Fills unset (zero) tensorline parameters from the mesh: steps and radii relative to the

@@ -1,0 +1,563 @@
+#include "segmentation/segmentation.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "field/eigen2.h"
+#include "field/field_summary.h"
+#include "field/invariants.h"
+#include "segmentation/planar_map.h"
+
+namespace tl {
+
+const char* to_string(Scalar s) {
+  switch (s) {
+    case Scalar::kLambda1: return "lambda1";
+    case Scalar::kLambda2: return "lambda2";
+    case Scalar::kTau: return "tau";
+    case Scalar::kTauR: return "tauR";
+    case Scalar::kDet: return "det";
+  }
+  return "?";
+}
+
+bool parse_scalar(const std::string& text, Scalar& out) {
+  for (Scalar s : {Scalar::kLambda1, Scalar::kLambda2, Scalar::kTau, Scalar::kTauR, Scalar::kDet})
+    if (text == to_string(s)) return out = s, true;
+  return false;
+}
+
+double scalar_value(Scalar s, const SymTensor2& t, double A) {
+  const Eigen2 e = eigen_decompose(t);
+  switch (s) {
+    case Scalar::kLambda1: return e.lambda1;
+    case Scalar::kLambda2: return e.lambda2;
+    case Scalar::kTau: return e.lambda1 - e.lambda2;
+    case Scalar::kTauR: return compute_invariants(e, A).tau_r;
+    case Scalar::kDet: return e.lambda1 * e.lambda2;
+  }
+  return 0;
+}
+
+const char* to_string(LineOrigin o) {
+  return o == LineOrigin::kBoundary ? "boundary" : o == LineOrigin::kSeparatrix ? "separatrix" : "refinement";
+}
+const char* to_string(SideKind k) { return k == SideKind::kBoundary ? "boundary" : k == SideKind::kMajor ? "major" : "minor"; }
+const char* to_string(CellClass c) {
+  switch (c) {
+    case CellClass::kQuad: return "quad";
+    case CellClass::kBoundary: return "boundary";
+    case CellClass::kDegenerate: return "degenerate";
+    case CellClass::kOther: return "other";
+  }
+  return "?";
+}
+
+std::vector<Vec2> chain_loop_polygon(const Segmentation& s, const std::vector<ChainUse>& loop) {
+  std::vector<Vec2> poly;
+  for (const ChainUse& u : loop) {
+    const auto& pts = s.chains[u.chain].points;
+    if (u.reversed) poly.insert(poly.end(), pts.rbegin(), pts.rend() - 1);
+    else poly.insert(poly.end(), pts.begin(), pts.end() - 1);
+  }
+  return poly;
+}
+
+std::vector<Vec2> cell_polygon(const Segmentation& s, const Cell& c) { return chain_loop_polygon(s, c.outer); }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<Vec2> loop_points(const MapSnapshot& snap, const std::vector<ChainUse>& loop) {
+  std::vector<Vec2> poly;
+  for (const ChainUse& u : loop) {
+    const auto& pts = snap.chains[u.chain].points;
+    if (u.reversed) poly.insert(poly.end(), pts.rbegin(), pts.rend() - 1);
+    else poly.insert(poly.end(), pts.begin(), pts.end() - 1);
+  }
+  return poly;
+}
+
+// Even-odd point-in-polygon over the outer loop and the holes of a face.
+struct FaceRegion {
+  std::vector<std::vector<Vec2>> loops;
+  std::vector<std::vector<SideKind>> kinds;  // kinds[l][i]: the edge from loops[l][i] to the next
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+
+  bool contains(Vec2 p) const {
+    if (p.x < xmin || p.x > xmax || p.y < ymin || p.y > ymax) return false;
+    bool inside = false;
+    for (const auto& poly : loops) {
+      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Vec2 a = poly[i], b = poly[j];
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+      }
+    }
+    return inside;
+  }
+
+  // The kind of the boundary edge nearest to p.
+  SideKind nearest_kind(Vec2 p) const {
+    double best = 1e300;
+    SideKind kind = SideKind::kBoundary;
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const auto& poly = loops[l];
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], ab = b - a;
+        const double len2 = dot(ab, ab);
+        const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+        const double d = length(p - (a + t * ab));
+        if (d < best) best = d, kind = kinds[l][i];
+      }
+    }
+    return kind;
+  }
+};
+
+SideKind side_kind(const std::vector<SegLine>& lines, const Chain& chain) {
+  const SegLine& l = lines[chain.line];
+  if (l.origin == LineOrigin::kBoundary) return SideKind::kBoundary;
+  return l.field == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
+}
+
+FaceRegion region_of(const MapSnapshot& snap, const std::vector<SegLine>& lines, const MapFace& f) {
+  FaceRegion r;
+  const auto add = [&](const std::vector<ChainUse>& loop) {
+    r.loops.push_back(loop_points(snap, loop));
+    std::vector<SideKind> k;
+    for (const ChainUse& u : loop)
+      k.insert(k.end(), snap.chains[u.chain].points.size() - 1, side_kind(lines, snap.chains[u.chain]));
+    r.kinds.push_back(std::move(k));
+  };
+  add(f.outer);
+  for (const auto& h : f.holes) add(h);
+  for (const auto& l : r.loops)
+    for (const Vec2& p : l) r.xmin = std::min(r.xmin, p.x), r.xmax = std::max(r.xmax, p.x), r.ymin = std::min(r.ymin, p.y), r.ymax = std::max(r.ymax, p.y);
+  return r;
+}
+
+// What refinement needs to know of a face.
+struct FaceStats {
+  std::vector<uint32_t> vertices;         // mesh vertices strictly inside
+  std::vector<double> min, max;           // per scalar, over the vertices and boundary samples
+  Vec2 centroid{0, 0};
+};
+
+class Refiner {
+ public:
+  Refiner(const TensorField2& field, const MeshTensorSource& source, const SegmentationParams& params,
+          const TopologyGraph& topo, std::vector<SegLine>& lines, PlanarMap& map, SegmentationStats& stats)
+      : field_(field), source_(source), params_(params), rp_(params.refine), topo_(topo), lines_(lines), map_(map),
+        stats_(stats), tracer_(source, topo.degenerate.points, topo.tensorline) {
+    const std::size_t n = field.mesh.points.size(), k = rp_.scalars.size();
+    values_.assign(k, std::vector<double>(n));
+    range_.assign(k, 0.0);
+    for (std::size_t s = 0; s < k; ++s) {
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = scalar_value(rp_.scalars[s], field.tensors[i], params.relative_shear_constant);
+        values_[s][i] = v, lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      range_[s] = hi - lo;
+    }
+    h_ = mean_edge_length(field.mesh);
+    min_area_ = rp_.min_area > 0 ? rp_.min_area : 25 * 0.433 * h_ * h_;
+  }
+
+  void split_until_stable() {
+    const int rounds = std::clamp(rp_.max_iterations, 0, 64);
+    const int max_cells = std::clamp(rp_.max_cells, 1, 1'000'000);
+    for (int round = 0; round < rounds; ++round) {
+      MapSnapshot snap = map_.snapshot();
+      const auto stats = face_stats(snap);
+      int inside = 0;
+      for (const MapFace& f : snap.faces) inside += f.inside_domain;
+      if (inside >= max_cells) break;
+
+      struct Plan {
+        int face;
+        uint32_t seed;
+        EigenField field;
+      };
+      std::vector<Plan> plans;
+      for (std::size_t fi = 0; fi < snap.faces.size(); ++fi) {
+        if (!snap.faces[fi].inside_domain) continue;
+        if (inside + static_cast<int>(plans.size()) >= max_cells) break;
+        Plan p{static_cast<int>(fi), 0, EigenField::kMajor};
+        if (plan_split(snap.faces[fi], stats[fi], p.seed, p.field)) plans.push_back(p);
+      }
+      if (plans.empty()) break;
+      std::vector<std::vector<Vec2>> traced(plans.size());
+      // Each split line is traced by one task into its own slot: thread-count independent.
+      tbb::parallel_for(std::size_t{0}, plans.size(), [&](std::size_t i) {
+        const FaceRegion region = region_of(snap, lines_, snap.faces[plans[i].face]);
+        traced[i] = trace_split(region, plans[i].seed, plans[i].field);
+        if (traced[i].empty()) {
+          // The preferred field ran into a side of its own field: try the other one.
+          plans[i].field = other(plans[i].field);
+          traced[i] = trace_split(region, plans[i].seed, plans[i].field);
+        }
+      });
+      std::vector<std::vector<Vec2>> new_lines;
+      std::vector<int> ids;
+      for (std::size_t i = 0; i < plans.size(); ++i) {
+        failed_seeds_.insert(plans[i].seed);  // a seed is tried once, whatever happens
+        if (traced[i].size() < 2) {
+          ++stats_.failed_splits;
+          continue;
+        }
+        SegLine line;
+        line.points = traced[i];
+        line.origin = LineOrigin::kRefinement;
+        line.field = plans[i].field;
+        line.stop = StopReason::kLeftRegion;
+        lines_.push_back(line);
+        const int id = map_.add_origin(LineOrigin::kRefinement);
+        new_lines.push_back(traced[i]);
+        ids.push_back(id);
+      }
+      const std::size_t before = map_.edge_count();
+      map_.insert(new_lines, ids);
+      map_.prune();
+      stats_.split_rounds = round + 1;
+      stats_.splits += static_cast<int>(new_lines.size());
+      if (map_.edge_count() == before) break;
+    }
+  }
+
+  void merge_until_stable() {
+    if (!rp_.merge) return;
+    for (int round = 0; round < std::clamp(rp_.max_merge_rounds, 0, 64); ++round) {
+      MapSnapshot snap = map_.snapshot();
+      const auto stats = face_stats(snap);
+      // Pairs of inside faces separated only by refinement chains.
+      std::map<std::pair<int, int>, std::vector<int>> between;
+      std::set<std::pair<int, int>> blocked;
+      for (std::size_t c = 0; c < snap.chains.size(); ++c) {
+        const auto [l, r] = snap.chain_faces[c];
+        if (l < 0 || r < 0 || l == r || !snap.faces[l].inside_domain || !snap.faces[r].inside_domain) continue;
+        const std::pair<int, int> key{std::min(l, r), std::max(l, r)};
+        bool refinement_only = true;
+        for (int id : snap.chains[c].lines) refinement_only &= lines_[id].origin == LineOrigin::kRefinement;
+        if (refinement_only) between[key].push_back(static_cast<int>(c));
+        else blocked.insert(key);
+      }
+      std::vector<bool> used(snap.faces.size(), false);
+      std::vector<int> doomed;
+      for (const auto& [key, chains] : between) {
+        if (blocked.count(key) || used[key.first] || used[key.second]) continue;
+        if (!union_is_homogeneous(snap, stats, key.first, key.second)) continue;
+        used[key.first] = used[key.second] = true;
+        doomed.insert(doomed.end(), chains.begin(), chains.end());
+        ++stats_.merges;
+      }
+      if (doomed.empty()) break;
+      std::sort(doomed.begin(), doomed.end());
+      map_.remove_chains(doomed);
+      map_.prune();
+    }
+  }
+
+  std::vector<FaceStats> face_stats(const MapSnapshot& snap) const {
+    std::vector<FaceStats> out(snap.faces.size());
+    const std::size_t k = rp_.scalars.size();
+    for (auto& s : out) s.min.assign(k, 1e300), s.max.assign(k, -1e300);
+    const std::vector<int> where = map_.locate(field_.mesh.points);
+    for (uint32_t v = 0; v < where.size(); ++v) {
+      if (where[v] < 0) continue;
+      FaceStats& s = out[where[v]];
+      s.vertices.push_back(v);
+      s.centroid = s.centroid + field_.mesh.points[v];
+      for (std::size_t j = 0; j < k; ++j) s.min[j] = std::min(s.min[j], values_[j][v]), s.max[j] = std::max(s.max[j], values_[j][v]);
+    }
+    for (std::size_t fi = 0; fi < out.size(); ++fi) {
+      FaceStats& s = out[fi];
+      if (!s.vertices.empty()) s.centroid = (1.0 / static_cast<double>(s.vertices.size())) * s.centroid;
+      // Boundary samples: thin cells without interior vertices still get a variation.
+      for (const Vec2& p : loop_points(snap, snap.faces[fi].outer)) {
+        const auto t = source_.sample(p);
+        if (!t) continue;
+        for (std::size_t j = 0; j < k; ++j) {
+          const double v = scalar_value(rp_.scalars[j], *t, params_.relative_shear_constant);
+          s.min[j] = std::min(s.min[j], v), s.max[j] = std::max(s.max[j], v);
+        }
+      }
+    }
+    return out;
+  }
+
+  // The largest variation over the scalars, as a fraction of each one's range.
+  double variation(const std::vector<double>& lo, const std::vector<double>& hi, int* which = nullptr) const {
+    double worst = 0;
+    for (std::size_t j = 0; j < lo.size(); ++j) {
+      if (range_[j] <= 0 || hi[j] < lo[j]) continue;
+      const double v = (hi[j] - lo[j]) / range_[j];
+      if (v > worst) {
+        worst = v;
+        if (which) *which = static_cast<int>(j);
+      }
+    }
+    return worst;
+  }
+
+ private:
+  const TensorField2& field_;
+  const MeshTensorSource& source_;
+  const SegmentationParams& params_;
+  const RefineParams& rp_;
+  const TopologyGraph& topo_;
+  std::vector<SegLine>& lines_;
+  PlanarMap& map_;
+  SegmentationStats& stats_;
+  TensorlineTracer tracer_;
+  std::vector<std::vector<double>> values_;
+  std::vector<double> range_;
+  double h_ = 0, min_area_ = 0;
+  std::set<uint32_t> failed_seeds_;
+
+  bool plan_split(const MapFace& f, const FaceStats& s, uint32_t& seed, EigenField& field) const {
+    if (f.area < min_area_ || s.vertices.size() < 3) return false;
+    int which = 0;
+    const bool too_varied = variation(s.min, s.max, &which) > rp_.accuracy;
+    const bool too_large = rp_.max_area > 0 && f.area > rp_.max_area;
+    if (!too_varied && !too_large) return false;
+
+    // Least-squares gradient of the scalar over the interior vertices, and the long axis.
+    double sxx = 0, sxy = 0, syy = 0, sxv = 0, syv = 0, mean_v = 0;
+    for (uint32_t v : s.vertices) mean_v += values_[which][v];
+    mean_v /= static_cast<double>(s.vertices.size());
+    for (uint32_t v : s.vertices) {
+      const Vec2 d = field_.mesh.points[v] - s.centroid;
+      const double dv = values_[which][v] - mean_v;
+      sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y, sxv += d.x * dv, syv += d.y * dv;
+    }
+    const double det = sxx * syy - sxy * sxy;
+    Vec2 across{1, 0};  // the split line should run perpendicular to this
+    if (too_varied && det > 0) {
+      across = {(syy * sxv - sxy * syv) / det, (sxx * syv - sxy * sxv) / det};  // the gradient
+    } else {
+      const Eigen2 axes = eigen_decompose({sxx, sxy, syy});
+      across = axes.major;  // the long axis
+    }
+    // Seed: for variation, the vertex closest to the mid value (halving the range); for size,
+    // the vertex closest to the centroid. Ties go to the lower vertex index.
+    const double mid = 0.5 * (s.min[which] + s.max[which]);
+    double best = 1e300;
+    bool found = false;
+    for (uint32_t v : s.vertices) {
+      if (failed_seeds_.count(v)) continue;
+      const double dist = length(field_.mesh.points[v] - s.centroid);
+      const double score = too_varied ? std::abs(values_[which][v] - mid) + 1e-9 * dist : dist;
+      if (score < best) best = score, seed = v, found = true;
+    }
+    if (!found) return false;
+    const Eigen2 e = eigen_decompose(field_.tensors[seed]);
+    const double lc = length(across);
+    if (lc == 0) return false;
+    field = std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor : EigenField::kMinor;
+    return true;
+  }
+
+  // Traces both ways from the seed until the line leaves the face; the ends are clipped at the
+  // face boundary and pushed a hair beyond it, so that the exact arrangement sees a crossing.
+  // A split must run from sides of the other field (or the boundary) to such sides: a line
+  // that leaves through a side of its own field has converged onto it and would cut a lens,
+  // not a quad, so the split is refused (empty result). A line that stops inside the face
+  // for another reason is refused too.
+  std::vector<Vec2> trace_split(const FaceRegion& region, uint32_t seed, EigenField field) const {
+    const Vec2 p = field_.mesh.points[seed];
+    const Eigen2 e = eigen_decompose(field_.tensors[seed]);
+    const Vec2 dir = field == EigenField::kMajor ? e.major : e.minor;
+    const auto inside = [&](Vec2 q) { return region.contains(q); };
+    auto half = [&](Vec2 d) {
+      Tensorline l = tracer_.trace(p, d, field, -1, inside);
+      if (l.stop == StopReason::kLeftRegion && l.points.size() >= 2) {
+        const Vec2 a = l.points[l.points.size() - 2], b = l.points.back();
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 60; ++k) {
+          const double m = 0.5 * (lo + hi);
+          (inside(a + m * (b - a)) ? lo : hi) = m;
+        }
+        const Vec2 ab = b - a;
+        const double len = length(ab);
+        l.points.back() = a + hi * ab + (len > 0 ? (1e-6 * h_ / len) : 0.0) * ab;
+      }
+      return l;
+    };
+    const Tensorline fwd = half(dir), back = half(-1.0 * dir);
+    const SideKind own = field == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
+    for (const Tensorline* l : {&fwd, &back}) {
+      if (l->stop == StopReason::kDegeneratePoint) continue;  // ends exactly on a cell corner
+      if (l->stop != StopReason::kLeftRegion || region.nearest_kind(l->points.back()) == own) return {};
+    }
+    std::vector<Vec2> line(back.points.rbegin(), back.points.rend());
+    line.insert(line.end(), fwd.points.begin() + 1, fwd.points.end());
+    return line;
+  }
+
+  bool union_is_homogeneous(const MapSnapshot& snap, const std::vector<FaceStats>& stats, int a, int b) const {
+    std::vector<double> lo = stats[a].min, hi = stats[a].max;
+    for (std::size_t j = 0; j < lo.size(); ++j) lo[j] = std::min(lo[j], stats[b].min[j]), hi[j] = std::max(hi[j], stats[b].max[j]);
+    if (variation(lo, hi) > rp_.accuracy) return false;
+    if (rp_.max_area > 0 && snap.faces[a].area + snap.faces[b].area > rp_.max_area) return false;
+    return true;
+  }
+};
+
+void validate(const SegmentationParams& p) {
+  const RefineParams& r = p.refine;
+  const auto fail = [](const std::string& key, const std::string& what, const std::string& fix) {
+    throw InputError("", key, what, fix);
+  };
+  if (r.scalars.empty()) fail("refine.scalars", "at least one scalar is needed", "use e.g. [\"tauR\"]");
+  if (!(r.accuracy > 0) || !std::isfinite(r.accuracy)) fail("refine.accuracy", "must be positive", "use e.g. 0.25");
+  if (r.max_area < 0 || r.min_area < 0) fail("refine.max_area/min_area", "must not be negative", "use 0 for the defaults");
+  if (r.max_area > 0 && r.min_area > r.max_area) fail("refine.min_area", "exceeds max_area", "choose min_area < max_area");
+  validate_relative_shear_constant(p.relative_shear_constant, "relative_shear_constant");
+}
+
+// Sides: maximal runs of chains of the same kind around the outer boundary.
+void describe_cell(const Segmentation& seg, const MapSnapshot& snap, Cell& cell) {
+  const auto kind_of = [&](uint32_t chain) {
+    const SegLine& l = seg.lines[snap.chains[chain].line];
+    if (l.origin == LineOrigin::kBoundary) return SideKind::kBoundary;
+    return l.field == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
+  };
+  const auto& uses = cell.outer;
+  const std::size_t n = uses.size();
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (kind_of(uses[i].chain) != kind_of(uses[(i + n - 1) % n].chain)) {
+      start = i;
+      break;
+    }
+  for (std::size_t k = 0; k < n; ++k) {
+    const ChainUse& u = uses[(start + k) % n];
+    const SideKind kind = kind_of(u.chain);
+    const auto& pts = snap.chains[u.chain].points;
+    const Vec2 first = u.reversed ? pts.back() : pts.front();
+    if (cell.sides.empty() || cell.sides.back().kind != kind) {
+      cell.sides.push_back({kind, {first}});
+    } else if (snap.chain_degrees[u.chain][u.reversed ? 1 : 0] >= 3) {
+      // The side runs straight on through a node where another edge leaves: a T-junction.
+      cell.hanging_nodes.push_back(first);
+    }
+    auto& side = cell.sides.back().points;
+    if (u.reversed) side.insert(side.end(), pts.rbegin() + 1, pts.rend());
+    else side.insert(side.end(), pts.begin() + 1, pts.end());
+  }
+}
+
+}  // namespace
+
+Segmentation segment_field(const TensorField2& field, const SegmentationParams& params) {
+  validate(params);
+  const auto t0 = Clock::now();
+  Segmentation seg;
+  const MeshTensorSource source(field);
+  SegmentationParams p = params;
+  p.topology.tensorline.relative_shear_constant = params.relative_shear_constant;
+  seg.topology = compute_topology(field, source, p.topology);
+  seg.stats.seconds_topology = since(t0);
+
+  // Lines: the boundary loops first, then the separatrices.
+  const auto t1 = Clock::now();
+  const double h = mean_edge_length(field.mesh);
+  for (const BoundaryLoop& loop : seg.topology.boundary) {
+    SegLine l;
+    l.origin = LineOrigin::kBoundary;
+    for (uint32_t v : loop.vertices) l.points.push_back(field.mesh.points[v]);
+    l.points.push_back(field.mesh.points[loop.vertices.front()]);
+    seg.lines.push_back(std::move(l));
+  }
+  for (const Separatrix& s : seg.topology.separatrices) {
+    SegLine l;
+    l.origin = LineOrigin::kSeparatrix;
+    l.field = s.line.field;
+    l.stop = s.line.stop;
+    l.from = s.from;
+    l.points = s.line.points;
+    // A line clipped at the boundary ends a hair inside it: push the end a little beyond so
+    // the exact arrangement sees the crossing (the piece outside is pruned).
+    if (l.stop == StopReason::kBoundary && l.points.size() >= 2) {
+      const Vec2 a = l.points[l.points.size() - 2], b = l.points.back();
+      const double len = length(b - a);
+      if (len > 0) l.points.back() = b + (1e-6 * h / len) * (b - a);
+    }
+    seg.lines.push_back(std::move(l));
+  }
+  std::vector<LineOrigin> origins;
+  std::vector<std::vector<Vec2>> polylines;
+  std::vector<int> ids;
+  for (std::size_t i = 0; i < seg.lines.size(); ++i) {
+    origins.push_back(seg.lines[i].origin);
+    polylines.push_back(seg.lines[i].points);
+    ids.push_back(static_cast<int>(i));
+  }
+  PlanarMap map(origins);
+  map.insert(polylines, ids);
+  map.prune();
+  seg.stats.seconds_arrangement = since(t1);
+
+  const auto t2 = Clock::now();
+  Refiner refiner(field, source, p, seg.topology, seg.lines, map, seg.stats);
+  refiner.split_until_stable();
+  refiner.merge_until_stable();
+  seg.stats.seconds_refine = since(t2);
+
+  // The final cells.
+  MapSnapshot snap = map.snapshot();
+  seg.stats.arrangement_edges = map.edge_count();
+  const auto stats = refiner.face_stats(snap);
+  std::vector<Vec2> degenerate_positions;
+  for (const DegeneratePoint& d : seg.topology.degenerate.points) degenerate_positions.push_back(d.position);
+  const std::vector<int> holding = map.locate(degenerate_positions);
+  seg.chains = snap.chains;
+  for (std::size_t fi = 0; fi < snap.faces.size(); ++fi) {
+    const MapFace& f = snap.faces[fi];
+    if (!f.inside_domain) continue;
+    Cell cell;
+    cell.id = static_cast<uint32_t>(seg.cells.size());
+    cell.outer = f.outer;
+    cell.holes = f.holes;
+    cell.area = f.area;
+    cell.scalar_min = stats[fi].min;
+    cell.scalar_max = stats[fi].max;
+    describe_cell(seg, snap, cell);
+    // Degenerate points on the boundary (chain end points are exact copies) or inside.
+    for (std::size_t d = 0; d < degenerate_positions.size(); ++d) {
+      bool touches = holding[d] == static_cast<int>(fi);
+      for (const auto* loop : {&f.outer}) {
+        for (const ChainUse& u : *loop) {
+          const auto& pts = snap.chains[u.chain].points;
+          for (const Vec2& q : {pts.front(), pts.back()})
+            if (q.x == degenerate_positions[d].x && q.y == degenerate_positions[d].y) touches = true;
+        }
+      }
+      if (touches) cell.degenerate_points.push_back(static_cast<int>(d));
+    }
+    bool on_boundary = false;
+    for (const CellSide& s : cell.sides) on_boundary |= s.kind == SideKind::kBoundary;
+    bool alternating = cell.sides.size() == 4;
+    for (std::size_t i = 0; alternating && i < 4; ++i)
+      alternating = cell.sides[i].kind != SideKind::kBoundary && cell.sides[i].kind != cell.sides[(i + 1) % 4].kind;
+    if (!cell.degenerate_points.empty()) cell.cls = CellClass::kDegenerate;
+    else if (on_boundary) cell.cls = CellClass::kBoundary;
+    else if (alternating && cell.holes.empty()) cell.cls = CellClass::kQuad;
+    else cell.cls = CellClass::kOther;
+    seg.cells.push_back(std::move(cell));
+  }
+  seg.stats.seconds_total = since(t0);
+  return seg;
+}
+
+}  // namespace tl

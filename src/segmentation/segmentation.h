@@ -1,0 +1,116 @@
+// segmentation.h — cells of the integral topological graph, refined by eigenvalue criteria
+// (paper §4; Auer et al. 2011). Plain data in, plain data out; CGAL stays inside the stage.
+//
+// The steps (docs/segmentation.md explains the rules in full):
+//   1. topology: degenerate points and the separatrices of both fields (src/topology/);
+//   2. all separatrices and the domain boundary go into one planar arrangement with exact
+//      predicates and constructions; dangling pieces (lines that stop inside a face) are
+//      pruned; the bounded faces inside the domain are the cells;
+//   3. split: a cell whose scalar variation exceeds `accuracy` (a fraction of the scalar's
+//      range over the field), or whose area exceeds `max_area`, is split by a tensorline
+//      seeded inside it and traced both ways to its boundary — unless it is smaller than
+//      `min_area` or holds no mesh vertex; repeated until no cell splits (`max_iterations`);
+//   4. merge: two cells separated only by refinement edges are joined when their union
+//      still meets the criteria (separatrices are never deleted: topology is preserved);
+//   5. classify: quad (four sides alternating major/minor, no degenerate point, not on the
+//      boundary), boundary, degenerate (touching or holding a degenerate point), other.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "topology/topology_graph.h"
+
+namespace tl {
+
+enum class Scalar { kLambda1, kLambda2, kTau, kTauR, kDet };
+const char* to_string(Scalar s);
+bool parse_scalar(const std::string& text, Scalar& out);
+double scalar_value(Scalar s, const SymTensor2& t, double relative_shear_constant);
+
+struct RefineParams {
+  std::vector<Scalar> scalars = {Scalar::kTauR};
+  double accuracy = 0.25;   // max in-cell variation, as a fraction of each scalar's range
+  double max_area = 0;      // 0: no limit; else cells larger than this are split
+  double min_area = 0;      // 0: derived (25 mean mesh triangles); smaller cells never split
+  int max_iterations = 8;   // split rounds (hard limit 64)
+  int max_cells = 20000;    // splitting stops when this many cells exist (hard limit 10⁶)
+  bool merge = true;
+  int max_merge_rounds = 8;
+};
+
+struct SegmentationParams {
+  TopologyParams topology;
+  RefineParams refine;
+  double relative_shear_constant = 1.0;  // A of Eq. 1 (τ_R for refinement and tensorlines)
+};
+
+enum class LineOrigin { kBoundary, kSeparatrix, kRefinement };
+const char* to_string(LineOrigin o);
+
+struct SegLine {
+  std::vector<Vec2> points;
+  LineOrigin origin = LineOrigin::kSeparatrix;
+  EigenField field = EigenField::kMajor;  // meaningless for the boundary
+  StopReason stop = StopReason::kBoundary;  // for a refinement line: the forward half's stop
+  int from = -1;                          // separatrix: its degenerate point
+};
+
+// A maximal path of the arrangement between two nodes, along one set of lines.
+struct Chain {
+  std::vector<Vec2> points;
+  int line = -1;           // the line that decides its kind (boundary > separatrix > refinement)
+  std::vector<int> lines;  // all lines running along it (overlaps)
+};
+
+struct ChainUse {
+  uint32_t chain = 0;
+  bool reversed = false;
+};
+
+enum class SideKind { kBoundary, kMajor, kMinor };
+const char* to_string(SideKind k);
+
+struct CellSide {
+  SideKind kind = SideKind::kMajor;
+  std::vector<Vec2> points;  // in the cell's counter-clockwise order
+};
+
+enum class CellClass { kQuad, kBoundary, kDegenerate, kOther };
+const char* to_string(CellClass c);
+
+struct Cell {
+  uint32_t id = 0;
+  CellClass cls = CellClass::kOther;
+  std::vector<ChainUse> outer;                  // counter-clockwise
+  std::vector<std::vector<ChainUse>> holes;     // clockwise
+  std::vector<CellSide> sides;                  // of the outer boundary, in order
+  double area = 0;
+  std::vector<Vec2> hanging_nodes;              // T-junctions on the boundary
+  std::vector<int> degenerate_points;           // touching or inside
+  std::vector<double> scalar_min, scalar_max;   // per RefineParams::scalars
+};
+
+struct SegmentationStats {
+  double seconds_topology = 0, seconds_arrangement = 0, seconds_refine = 0, seconds_total = 0;
+  int split_rounds = 0, splits = 0, failed_splits = 0, merges = 0;
+  std::size_t arrangement_edges = 0;
+};
+
+struct Segmentation {
+  TopologyGraph topology;
+  std::vector<SegLine> lines;  // boundary loops, separatrices, refinement lines
+  std::vector<Chain> chains;
+  std::vector<Cell> cells;
+  SegmentationStats stats;
+};
+
+// Throws InputError on impossible parameters.
+Segmentation segment_field(const TensorField2& field, const SegmentationParams& params = {});
+
+// The cell's outer boundary as a closed polygon (counter-clockwise, last point ≠ first).
+std::vector<Vec2> cell_polygon(const Segmentation& s, const Cell& c);
+std::vector<Vec2> chain_loop_polygon(const Segmentation& s, const std::vector<ChainUse>& loop);
+
+}  // namespace tl
