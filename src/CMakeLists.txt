@@ -1,8 +1,9 @@
 # One library per pipeline stage; each links only what it needs, so that test binaries stay
 # small and CGAL's -frounding-math never reaches render code.
 
-add_library(tl_core core/error.cpp core/atomic_file.cpp)
+add_library(tl_core core/error.cpp core/atomic_file.cpp core/json_reader.cpp)
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_core)
 
 add_library(tl_field
@@ -25,19 +26,12 @@ add_library(tl_sources
   sources/vtk_dataset.cpp
   sources/vtk_legacy_reader.cpp
   sources/vtu_reader.cpp
+  sources/vtu_builder.cpp
   sources/vtu_writer.cpp
   sources/read_field.cpp)
 target_link_libraries(tl_sources PUBLIC tl_field PRIVATE Eigen3::Eigen TBB::tbb ZLIB::ZLIB)
 tensorloom_target_defaults(tl_sources)
 
-add_executable(tensorloom
-  app/main.cpp
-  app/field_options.cpp
-  app/cmd_field.cpp
-  app/cmd_info.cpp)
-target_link_libraries(tensorloom PRIVATE tl_sources CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
-tensorloom_target_defaults(tensorloom)
 
 add_library(tl_topology
   topology/degenerate_points.cpp
@@ -49,6 +43,21 @@ tensorloom_target_defaults(tl_topology)
 # CGAL lives here only, linked PRIVATE so that -frounding-math stays in this library.
 add_library(tl_segmentation
   segmentation/planar_map.cpp
-  segmentation/segmentation.cpp)
-target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE CGAL::CGAL TBB::tbb)
+  segmentation/segmentation.cpp
+  segmentation/params_json.cpp
+  segmentation/cache.cpp
+  segmentation/export.cpp)
+target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE tl_sources CGAL::CGAL TBB::tbb)
 tensorloom_target_defaults(tl_segmentation)
+
+add_executable(tensorloom
+  app/main.cpp
+  app/field_options.cpp
+  app/cmd_field.cpp
+  app/cmd_info.cpp
+  app/cmd_segment.cpp
+  app/segmentation_png.cpp)
+target_link_libraries(tensorloom PRIVATE tl_sources tl_segmentation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                                         OpenImageIO::OpenImageIO TBB::tbb)
+target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
+tensorloom_target_defaults(tensorloom)

@@ -1,6 +1,7 @@
 // tensorloom — the command line. One executable, one subcommand per task:
 //   tensorloom field  …   make a built-in stress field and write it as .vtu
 //   tensorloom info FILE  print what a field file holds
+//   tensorloom segment …  topology and cells of a field (cached), with report and pictures
 // Errors a user can fix are printed as one line on stderr with a non-zero exit (2).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tensorloom ") + TENSORLOOM_VERSION);
   tl::register_field_command(app);
   tl::register_info_command(app);
+  tl::register_segment_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

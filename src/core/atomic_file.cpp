@@ -15,6 +15,14 @@ std::string temporary_name_for(const std::string& path) {
   return path + ".tmp-" + std::to_string(::getpid());
 }
 
+std::string temporary_name_keeping_extension(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return temporary_name_for(path);
+  return path.substr(0, dot) + ".tmp-" + std::to_string(::getpid()) + path.substr(dot);
+}
+
 void commit_temporary(const std::string& temporary, const std::string& final_path) {
   if (std::rename(temporary.c_str(), final_path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

@@ -21,6 +21,10 @@ void write_file_atomically(const std::string& path,
 // such as image libraries, that need a file name rather than a stream).
 std::string temporary_name_for(const std::string& path);
 
+// Like temporary_name_for, but keeps the extension last ("a/b.tmp-123.png"), for writers that
+// choose the file format by the extension.
+std::string temporary_name_keeping_extension(const std::string& path);
+
 // Renames `temporary` to `final_path`, or removes it and throws InputError.
 void commit_temporary(const std::string& temporary, const std::string& final_path);
 

@@ -26,7 +26,9 @@ using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
 using Point = Kernel::Point_2;
 using Segment = Kernel::Segment_2;
 
-Vec2 to_vec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+Vec2 to_vec(const Point& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
 
 }  // namespace
 
@@ -39,9 +41,12 @@ struct PlanarMap::Impl {
     int best = -1;
     auto rank = [&](int id) {
       switch (origins[id]) {
-        case LineOrigin::kBoundary: return 0;
-        case LineOrigin::kSeparatrix: return 1;
-        default: return 2;
+        case LineOrigin::kBoundary:
+          return 0;
+        case LineOrigin::kSeparatrix:
+          return 1;
+        default:
+          return 2;
       }
     };
     for (auto it = he->curve().data().begin(); it != he->curve().data().end(); ++it) {
@@ -72,15 +77,19 @@ int PlanarMap::add_origin(LineOrigin origin) {
   return static_cast<int>(impl_->origins.size()) - 1;
 }
 
-std::size_t PlanarMap::edge_count() const { return impl_->arr.number_of_edges(); }
+std::size_t PlanarMap::edge_count() const {
+  return impl_->arr.number_of_edges();
+}
 
-void PlanarMap::insert(const std::vector<std::vector<Vec2>>& lines, const std::vector<int>& line_ids) {
+void PlanarMap::insert(const std::vector<std::vector<Vec2>>& lines,
+                       const std::vector<int>& line_ids) {
   std::vector<Traits::Curve_2> curves;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const auto& pts = lines[i];
     for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
       if (pts[k].x == pts[k + 1].x && pts[k].y == pts[k + 1].y) continue;
-      curves.emplace_back(Segment(Point(pts[k].x, pts[k].y), Point(pts[k + 1].x, pts[k + 1].y)), line_ids[i]);
+      curves.emplace_back(Segment(Point(pts[k].x, pts[k].y), Point(pts[k + 1].x, pts[k + 1].y)),
+                          line_ids[i]);
     }
   }
   // Aggregated insertion: one sweep over the new curves and the existing edges.
@@ -141,7 +150,8 @@ MapSnapshot PlanarMap::snapshot() {
       he = next;
     }
     snap.chains.push_back(std::move(chain));
-    snap.chain_degrees.push_back({static_cast<int>(first->source()->degree()), static_cast<int>(he->target()->degree())});
+    snap.chain_degrees.push_back(
+        {static_cast<int>(first->source()->degree()), static_cast<int>(he->target()->degree())});
   };
   for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) {
     if (!is_node(v)) continue;
@@ -157,7 +167,8 @@ MapSnapshot PlanarMap::snapshot() {
     if (he->data().first >= 0) continue;
     Arrangement::Halfedge_handle start = he, walk = he;
     do {
-      if (CGAL::compare_xy(walk->source()->point(), start->source()->point()) == CGAL::SMALLER) start = walk;
+      if (CGAL::compare_xy(walk->source()->point(), start->source()->point()) == CGAL::SMALLER)
+        start = walk;
       walk = walk->next();
     } while (walk != he);
     add_chain(start);
@@ -200,14 +211,16 @@ MapSnapshot PlanarMap::snapshot() {
     auto end = c;
     do {
       const auto [chain, reversed] = c->data();
-      if (uses.empty() || uses.back().chain != static_cast<uint32_t>(chain) || uses.back().reversed != reversed)
+      if (uses.empty() || uses.back().chain != static_cast<uint32_t>(chain) ||
+          uses.back().reversed != reversed)
         uses.push_back({static_cast<uint32_t>(chain), reversed});
       const Vec2 a = to_vec(c->source()->point()), b = to_vec(c->target()->point());
       area2 += cross(a, b);
       ++c;
     } while (c != end);
     // A loop may start in the middle of a chain: merge the last use into the first.
-    if (uses.size() > 1 && uses.front().chain == uses.back().chain && uses.front().reversed == uses.back().reversed)
+    if (uses.size() > 1 && uses.front().chain == uses.back().chain &&
+        uses.front().reversed == uses.back().reversed)
       uses.pop_back();
     return uses;
   };
@@ -217,7 +230,8 @@ MapSnapshot PlanarMap::snapshot() {
     mf.inside_domain = state[i] == 1;
     double a2 = 0;
     mf.outer = loop_of(f->outer_ccb(), a2);
-    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) mf.holes.push_back(loop_of(*h, a2));
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
+      mf.holes.push_back(loop_of(*h, a2));
     mf.area = 0.5 * a2;
   }
   snap.chain_faces.assign(snap.chains.size(), {-1, -1});
@@ -240,7 +254,8 @@ std::vector<int> PlanarMap::locate(const std::vector<Vec2>& points) const {
   std::map<std::pair<double, double>, int> face_of;
   for (const auto& [p, r] : results) {
     int face = -1;
-    if (const auto* f = boost::get<Arrangement::Face_const_handle>(&r)) face = (*f)->is_unbounded() ? -1 : (*f)->data();
+    if (const auto* f = boost::get<Arrangement::Face_const_handle>(&r))
+      face = (*f)->is_unbounded() ? -1 : (*f)->data();
     face_of[{CGAL::to_double(p.x()), CGAL::to_double(p.y())}] = face;
   }
   std::vector<int> out(points.size(), -1);

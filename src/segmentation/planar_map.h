@@ -21,13 +21,14 @@ struct MapFace {
   std::vector<ChainUse> outer;               // counter-clockwise
   std::vector<std::vector<ChainUse>> holes;  // clockwise
   bool inside_domain = false;
-  double area = 0;                           // outer minus holes
+  double area = 0;  // outer minus holes
 };
 
 struct MapSnapshot {
   std::vector<Chain> chains;
-  std::vector<MapFace> faces;                       // bounded faces only
-  std::vector<std::array<int, 2>> chain_faces;   // per chain: faces on its left and right (−1: unbounded)
+  std::vector<MapFace> faces;  // bounded faces only
+  std::vector<std::array<int, 2>>
+      chain_faces;  // per chain: faces on its left and right (−1: unbounded)
   std::vector<std::array<int, 2>> chain_degrees;  // per chain: degree of its first and last node
 };
 

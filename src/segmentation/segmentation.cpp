@@ -19,11 +19,16 @@ namespace tl {
 
 const char* to_string(Scalar s) {
   switch (s) {
-    case Scalar::kLambda1: return "lambda1";
-    case Scalar::kLambda2: return "lambda2";
-    case Scalar::kTau: return "tau";
-    case Scalar::kTauR: return "tauR";
-    case Scalar::kDet: return "det";
+    case Scalar::kLambda1:
+      return "lambda1";
+    case Scalar::kLambda2:
+      return "lambda2";
+    case Scalar::kTau:
+      return "tau";
+    case Scalar::kTauR:
+      return "tauR";
+    case Scalar::kDet:
+      return "det";
   }
   return "?";
 }
@@ -37,25 +42,38 @@ bool parse_scalar(const std::string& text, Scalar& out) {
 double scalar_value(Scalar s, const SymTensor2& t, double A) {
   const Eigen2 e = eigen_decompose(t);
   switch (s) {
-    case Scalar::kLambda1: return e.lambda1;
-    case Scalar::kLambda2: return e.lambda2;
-    case Scalar::kTau: return e.lambda1 - e.lambda2;
-    case Scalar::kTauR: return compute_invariants(e, A).tau_r;
-    case Scalar::kDet: return e.lambda1 * e.lambda2;
+    case Scalar::kLambda1:
+      return e.lambda1;
+    case Scalar::kLambda2:
+      return e.lambda2;
+    case Scalar::kTau:
+      return e.lambda1 - e.lambda2;
+    case Scalar::kTauR:
+      return compute_invariants(e, A).tau_r;
+    case Scalar::kDet:
+      return e.lambda1 * e.lambda2;
   }
   return 0;
 }
 
 const char* to_string(LineOrigin o) {
-  return o == LineOrigin::kBoundary ? "boundary" : o == LineOrigin::kSeparatrix ? "separatrix" : "refinement";
+  return o == LineOrigin::kBoundary     ? "boundary"
+         : o == LineOrigin::kSeparatrix ? "separatrix"
+                                        : "refinement";
 }
-const char* to_string(SideKind k) { return k == SideKind::kBoundary ? "boundary" : k == SideKind::kMajor ? "major" : "minor"; }
+const char* to_string(SideKind k) {
+  return k == SideKind::kBoundary ? "boundary" : k == SideKind::kMajor ? "major" : "minor";
+}
 const char* to_string(CellClass c) {
   switch (c) {
-    case CellClass::kQuad: return "quad";
-    case CellClass::kBoundary: return "boundary";
-    case CellClass::kDegenerate: return "degenerate";
-    case CellClass::kOther: return "other";
+    case CellClass::kQuad:
+      return "quad";
+    case CellClass::kBoundary:
+      return "boundary";
+    case CellClass::kDegenerate:
+      return "degenerate";
+    case CellClass::kOther:
+      return "other";
   }
   return "?";
 }
@@ -64,25 +82,33 @@ std::vector<Vec2> chain_loop_polygon(const Segmentation& s, const std::vector<Ch
   std::vector<Vec2> poly;
   for (const ChainUse& u : loop) {
     const auto& pts = s.chains[u.chain].points;
-    if (u.reversed) poly.insert(poly.end(), pts.rbegin(), pts.rend() - 1);
-    else poly.insert(poly.end(), pts.begin(), pts.end() - 1);
+    if (u.reversed)
+      poly.insert(poly.end(), pts.rbegin(), pts.rend() - 1);
+    else
+      poly.insert(poly.end(), pts.begin(), pts.end() - 1);
   }
   return poly;
 }
 
-std::vector<Vec2> cell_polygon(const Segmentation& s, const Cell& c) { return chain_loop_polygon(s, c.outer); }
+std::vector<Vec2> cell_polygon(const Segmentation& s, const Cell& c) {
+  return chain_loop_polygon(s, c.outer);
+}
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 std::vector<Vec2> loop_points(const MapSnapshot& snap, const std::vector<ChainUse>& loop) {
   std::vector<Vec2> poly;
   for (const ChainUse& u : loop) {
     const auto& pts = snap.chains[u.chain].points;
-    if (u.reversed) poly.insert(poly.end(), pts.rbegin(), pts.rend() - 1);
-    else poly.insert(poly.end(), pts.begin(), pts.end() - 1);
+    if (u.reversed)
+      poly.insert(poly.end(), pts.rbegin(), pts.rend() - 1);
+    else
+      poly.insert(poly.end(), pts.begin(), pts.end() - 1);
   }
   return poly;
 }
@@ -99,28 +125,39 @@ struct FaceRegion {
     for (const auto& poly : loops) {
       for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
         const Vec2 a = poly[i], b = poly[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+          inside = !inside;
       }
     }
     return inside;
   }
 
-  // The kind of the boundary edge nearest to p.
-  SideKind nearest_kind(Vec2 p) const {
+  // Distance from p to the nearest boundary edge (of the given kind, or any), and its kind.
+  double nearest(Vec2 p, const SideKind* only, SideKind* kind) const {
     double best = 1e300;
-    SideKind kind = SideKind::kBoundary;
     for (std::size_t l = 0; l < loops.size(); ++l) {
       const auto& poly = loops[l];
       for (std::size_t i = 0; i < poly.size(); ++i) {
+        if (only && kinds[l][i] != *only) continue;
         const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], ab = b - a;
         const double len2 = dot(ab, ab);
         const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
         const double d = length(p - (a + t * ab));
-        if (d < best) best = d, kind = kinds[l][i];
+        if (d < best) {
+          best = d;
+          if (kind) *kind = kinds[l][i];
+        }
       }
     }
-    return kind;
+    return best;
   }
+  SideKind nearest_kind(Vec2 p) const {
+    SideKind k = SideKind::kBoundary;
+    nearest(p, nullptr, &k);
+    return k;
+  }
+  double distance_to_boundary(Vec2 p) const { return nearest(p, nullptr, nullptr); }
+  double distance_to_kind(Vec2 p, SideKind k) const { return nearest(p, &k, nullptr); }
 };
 
 SideKind side_kind(const std::vector<SegLine>& lines, const Chain& chain) {
@@ -135,36 +172,48 @@ FaceRegion region_of(const MapSnapshot& snap, const std::vector<SegLine>& lines,
     r.loops.push_back(loop_points(snap, loop));
     std::vector<SideKind> k;
     for (const ChainUse& u : loop)
-      k.insert(k.end(), snap.chains[u.chain].points.size() - 1, side_kind(lines, snap.chains[u.chain]));
+      k.insert(k.end(), snap.chains[u.chain].points.size() - 1,
+               side_kind(lines, snap.chains[u.chain]));
     r.kinds.push_back(std::move(k));
   };
   add(f.outer);
   for (const auto& h : f.holes) add(h);
   for (const auto& l : r.loops)
-    for (const Vec2& p : l) r.xmin = std::min(r.xmin, p.x), r.xmax = std::max(r.xmax, p.x), r.ymin = std::min(r.ymin, p.y), r.ymax = std::max(r.ymax, p.y);
+    for (const Vec2& p : l)
+      r.xmin = std::min(r.xmin, p.x), r.xmax = std::max(r.xmax, p.x),
+      r.ymin = std::min(r.ymin, p.y), r.ymax = std::max(r.ymax, p.y);
   return r;
 }
 
 // What refinement needs to know of a face.
 struct FaceStats {
-  std::vector<uint32_t> vertices;         // mesh vertices strictly inside
-  std::vector<double> min, max;           // per scalar, over the vertices and boundary samples
+  std::vector<uint32_t> vertices;  // mesh vertices strictly inside
+  std::vector<double> min, max;    // per scalar, over the vertices and boundary samples
   Vec2 centroid{0, 0};
 };
 
 class Refiner {
  public:
-  Refiner(const TensorField2& field, const MeshTensorSource& source, const SegmentationParams& params,
-          const TopologyGraph& topo, std::vector<SegLine>& lines, PlanarMap& map, SegmentationStats& stats)
-      : field_(field), source_(source), params_(params), rp_(params.refine), topo_(topo), lines_(lines), map_(map),
-        stats_(stats), tracer_(source, topo.degenerate.points, topo.tensorline) {
+  Refiner(const TensorField2& field, const MeshTensorSource& source,
+          const SegmentationParams& params, const TopologyGraph& topo, std::vector<SegLine>& lines,
+          PlanarMap& map, SegmentationStats& stats)
+      : field_(field),
+        source_(source),
+        params_(params),
+        rp_(params.refine),
+        topo_(topo),
+        lines_(lines),
+        map_(map),
+        stats_(stats),
+        tracer_(source, topo.degenerate.points, topo.tensorline) {
     const std::size_t n = field.mesh.points.size(), k = rp_.scalars.size();
     values_.assign(k, std::vector<double>(n));
     range_.assign(k, 0.0);
     for (std::size_t s = 0; s < k; ++s) {
       double lo = 1e300, hi = -1e300;
       for (std::size_t i = 0; i < n; ++i) {
-        const double v = scalar_value(rp_.scalars[s], field.tensors[i], params.relative_shear_constant);
+        const double v =
+            scalar_value(rp_.scalars[s], field.tensors[i], params.relative_shear_constant);
         values_[s][i] = v, lo = std::min(lo, v), hi = std::max(hi, v);
       }
       range_[s] = hi - lo;
@@ -225,6 +274,8 @@ class Refiner {
         new_lines.push_back(traced[i]);
         ids.push_back(id);
       }
+      for (const Plan& p : plans)
+        relocate_.insert(stats[p.face].vertices.begin(), stats[p.face].vertices.end());
       const std::size_t before = map_.edge_count();
       map_.insert(new_lines, ids);
       map_.prune();
@@ -244,18 +295,24 @@ class Refiner {
       std::set<std::pair<int, int>> blocked;
       for (std::size_t c = 0; c < snap.chains.size(); ++c) {
         const auto [l, r] = snap.chain_faces[c];
-        if (l < 0 || r < 0 || l == r || !snap.faces[l].inside_domain || !snap.faces[r].inside_domain) continue;
+        if (l < 0 || r < 0 || l == r || !snap.faces[l].inside_domain ||
+            !snap.faces[r].inside_domain)
+          continue;
         const std::pair<int, int> key{std::min(l, r), std::max(l, r)};
         bool refinement_only = true;
-        for (int id : snap.chains[c].lines) refinement_only &= lines_[id].origin == LineOrigin::kRefinement;
-        if (refinement_only) between[key].push_back(static_cast<int>(c));
-        else blocked.insert(key);
+        for (int id : snap.chains[c].lines)
+          refinement_only &= lines_[id].origin == LineOrigin::kRefinement;
+        if (refinement_only)
+          between[key].push_back(static_cast<int>(c));
+        else
+          blocked.insert(key);
       }
       std::vector<bool> used(snap.faces.size(), false);
       std::vector<int> doomed;
       for (const auto& [key, chains] : between) {
         if (blocked.count(key) || used[key.first] || used[key.second]) continue;
         if (!union_is_homogeneous(snap, stats, key.first, key.second)) continue;
+        if (!union_keeps_shape(snap, key.first, key.second)) continue;
         used[key.first] = used[key.second] = true;
         doomed.insert(doomed.end(), chains.begin(), chains.end());
         ++stats_.merges;
@@ -267,21 +324,52 @@ class Refiner {
     }
   }
 
-  std::vector<FaceStats> face_stats(const MapSnapshot& snap) const {
+  // Keeps `vertex_face_` (mesh vertex → snapshot face) up to date without locating every
+  // vertex after every change: a face that was not split is still the same region, so one
+  // representative vertex tells where all of its vertices went; only the vertices of faces
+  // that were split are located one by one.
+  void update_location() {
+    const auto& pts = field_.mesh.points;
+    if (!located_) {
+      vertex_face_ = map_.locate(pts);
+      located_ = true;
+      return;
+    }
+    std::map<int, uint32_t> rep;  // old face → its first vertex
+    for (uint32_t v = 0; v < vertex_face_.size(); ++v)
+      if (vertex_face_[v] >= 0 && !rep.count(vertex_face_[v]) && !relocate_.count(v))
+        rep[vertex_face_[v]] = v;
+    std::vector<Vec2> queries;
+    std::vector<uint32_t> which;
+    for (const auto& [f, v] : rep) queries.push_back(pts[v]), which.push_back(v);
+    for (uint32_t v : relocate_) queries.push_back(pts[v]), which.push_back(v);
+    const std::vector<int> found = map_.locate(queries);
+    std::map<int, int> moved;  // old face → new face
+    for (std::size_t i = 0; i < rep.size(); ++i) moved[vertex_face_[which[i]]] = found[i];
+    for (uint32_t v = 0; v < vertex_face_.size(); ++v)
+      if (vertex_face_[v] >= 0 && !relocate_.count(v)) vertex_face_[v] = moved[vertex_face_[v]];
+    for (std::size_t i = rep.size(); i < which.size(); ++i) vertex_face_[which[i]] = found[i];
+    relocate_.clear();
+  }
+
+  std::vector<FaceStats> face_stats(const MapSnapshot& snap) {
+    update_location();
     std::vector<FaceStats> out(snap.faces.size());
     const std::size_t k = rp_.scalars.size();
     for (auto& s : out) s.min.assign(k, 1e300), s.max.assign(k, -1e300);
-    const std::vector<int> where = map_.locate(field_.mesh.points);
+    const std::vector<int>& where = vertex_face_;
     for (uint32_t v = 0; v < where.size(); ++v) {
       if (where[v] < 0) continue;
       FaceStats& s = out[where[v]];
       s.vertices.push_back(v);
       s.centroid = s.centroid + field_.mesh.points[v];
-      for (std::size_t j = 0; j < k; ++j) s.min[j] = std::min(s.min[j], values_[j][v]), s.max[j] = std::max(s.max[j], values_[j][v]);
+      for (std::size_t j = 0; j < k; ++j)
+        s.min[j] = std::min(s.min[j], values_[j][v]), s.max[j] = std::max(s.max[j], values_[j][v]);
     }
     for (std::size_t fi = 0; fi < out.size(); ++fi) {
       FaceStats& s = out[fi];
-      if (!s.vertices.empty()) s.centroid = (1.0 / static_cast<double>(s.vertices.size())) * s.centroid;
+      if (!s.vertices.empty())
+        s.centroid = (1.0 / static_cast<double>(s.vertices.size())) * s.centroid;
       // Boundary samples: thin cells without interior vertices still get a variation.
       for (const Vec2& p : loop_points(snap, snap.faces[fi].outer)) {
         const auto t = source_.sample(p);
@@ -296,7 +384,8 @@ class Refiner {
   }
 
   // The largest variation over the scalars, as a fraction of each one's range.
-  double variation(const std::vector<double>& lo, const std::vector<double>& hi, int* which = nullptr) const {
+  double variation(const std::vector<double>& lo, const std::vector<double>& hi,
+                   int* which = nullptr) const {
     double worst = 0;
     for (std::size_t j = 0; j < lo.size(); ++j) {
       if (range_[j] <= 0 || hi[j] < lo[j]) continue;
@@ -323,6 +412,9 @@ class Refiner {
   std::vector<double> range_;
   double h_ = 0, min_area_ = 0;
   std::set<uint32_t> failed_seeds_;
+  std::vector<int> vertex_face_;
+  bool located_ = false;
+  std::set<uint32_t> relocate_;  // vertices of faces split since the last update
 
   bool plan_split(const MapFace& f, const FaceStats& s, uint32_t& seed, EigenField& field) const {
     if (f.area < min_area_ || s.vertices.size() < 3) return false;
@@ -363,7 +455,8 @@ class Refiner {
     const Eigen2 e = eigen_decompose(field_.tensors[seed]);
     const double lc = length(across);
     if (lc == 0) return false;
-    field = std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor : EigenField::kMinor;
+    field = std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor
+                                                                             : EigenField::kMinor;
     return true;
   }
 
@@ -380,7 +473,13 @@ class Refiner {
     const auto inside = [&](Vec2 q) { return region.contains(q); };
     auto half = [&](Vec2 d) {
       Tensorline l = tracer_.trace(p, d, field, -1, inside);
-      if (l.stop == StopReason::kLeftRegion && l.points.size() >= 2) {
+      if (l.stop == StopReason::kBoundary && l.points.size() >= 2) {
+        // Clipped at the domain boundary, a hair inside: push it across.
+        const Vec2 a = l.points[l.points.size() - 2], b = l.points.back();
+        const double len = length(b - a);
+        if (len > 0) l.points.back() = b + (1e-6 * h_ / len) * (b - a);
+        l.stop = StopReason::kLeftRegion;
+      } else if (l.stop == StopReason::kLeftRegion && l.points.size() >= 2) {
         const Vec2 a = l.points[l.points.size() - 2], b = l.points.back();
         double lo = 0, hi = 1;
         for (int k = 0; k < 60; ++k) {
@@ -396,17 +495,65 @@ class Refiner {
     const Tensorline fwd = half(dir), back = half(-1.0 * dir);
     const SideKind own = field == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
     for (const Tensorline* l : {&fwd, &back}) {
-      if (l->stop == StopReason::kDegeneratePoint) continue;  // ends exactly on a cell corner
-      if (l->stop != StopReason::kLeftRegion || region.nearest_kind(l->points.back()) == own) return {};
+      if (l->stop == StopReason::kDegeneratePoint) {
+        // Fine when the point is a corner of this face; otherwise the line ends inside it.
+        if (region.distance_to_boundary(l->points.back()) > 1e-9 * h_) return {};
+        continue;
+      }
+      if (l->stop != StopReason::kLeftRegion || region.nearest_kind(l->points.back()) == own)
+        return {};
+      // A line squeezed against a side of its own field would cut a sliver: refuse it.
+      for (std::size_t i = 1; i + 1 < l->points.size(); ++i)
+        if (region.distance_to_kind(l->points[i], own) < 0.25 * h_) return {};
     }
     std::vector<Vec2> line(back.points.rbegin(), back.points.rend());
     line.insert(line.end(), fwd.points.begin() + 1, fwd.points.end());
     return line;
   }
 
-  bool union_is_homogeneous(const MapSnapshot& snap, const std::vector<FaceStats>& stats, int a, int b) const {
+  int count_sides(const MapSnapshot& snap, const std::vector<ChainUse>& loop) const {
+    const std::size_t n = loop.size();
+    int sides = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      sides += side_kind(lines_, snap.chains[loop[i].chain]) !=
+               side_kind(lines_, snap.chains[loop[(i + n - 1) % n].chain]);
+    return std::max(sides, 1);
+  }
+
+  // Merging must not make a worse shape: the union may have no more sides than the larger of
+  // the two cells (two quads merge only into a quad), and the shared chains must form one
+  // run (else the union would enclose a hole).
+  bool union_keeps_shape(const MapSnapshot& snap, int a, int b) const {
+    const auto& la = snap.faces[a].outer;
+    const auto& lb = snap.faces[b].outer;
+    if (!snap.faces[a].holes.empty() || !snap.faces[b].holes.empty()) return false;
+    const auto shared = [&](const ChainUse& u) {
+      const auto [l, r] = snap.chain_faces[u.chain];
+      return (l == a && r == b) || (l == b && r == a);
+    };
+    // The run of shared uses in a loop: where it starts and how long it is (−1: not one run).
+    const auto run = [&](const std::vector<ChainUse>& loop, std::size_t& after) {
+      const std::size_t n = loop.size();
+      int starts = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!shared(loop[i]) && shared(loop[(i + n - 1) % n])) ++starts, after = i;
+      return starts == 1;
+    };
+    std::size_t after_a = 0, after_b = 0;
+    if (!run(la, after_a) || !run(lb, after_b)) return false;
+    std::vector<ChainUse> joined;
+    for (std::size_t k = 0; k < la.size() && !shared(la[(after_a + k) % la.size()]); ++k)
+      joined.push_back(la[(after_a + k) % la.size()]);
+    for (std::size_t k = 0; k < lb.size() && !shared(lb[(after_b + k) % lb.size()]); ++k)
+      joined.push_back(lb[(after_b + k) % lb.size()]);
+    return count_sides(snap, joined) <= std::max(count_sides(snap, la), count_sides(snap, lb));
+  }
+
+  bool union_is_homogeneous(const MapSnapshot& snap, const std::vector<FaceStats>& stats, int a,
+                            int b) const {
     std::vector<double> lo = stats[a].min, hi = stats[a].max;
-    for (std::size_t j = 0; j < lo.size(); ++j) lo[j] = std::min(lo[j], stats[b].min[j]), hi[j] = std::max(hi[j], stats[b].max[j]);
+    for (std::size_t j = 0; j < lo.size(); ++j)
+      lo[j] = std::min(lo[j], stats[b].min[j]), hi[j] = std::max(hi[j], stats[b].max[j]);
     if (variation(lo, hi) > rp_.accuracy) return false;
     if (rp_.max_area > 0 && snap.faces[a].area + snap.faces[b].area > rp_.max_area) return false;
     return true;
@@ -418,10 +565,14 @@ void validate(const SegmentationParams& p) {
   const auto fail = [](const std::string& key, const std::string& what, const std::string& fix) {
     throw InputError("", key, what, fix);
   };
-  if (r.scalars.empty()) fail("refine.scalars", "at least one scalar is needed", "use e.g. [\"tauR\"]");
-  if (!(r.accuracy > 0) || !std::isfinite(r.accuracy)) fail("refine.accuracy", "must be positive", "use e.g. 0.25");
-  if (r.max_area < 0 || r.min_area < 0) fail("refine.max_area/min_area", "must not be negative", "use 0 for the defaults");
-  if (r.max_area > 0 && r.min_area > r.max_area) fail("refine.min_area", "exceeds max_area", "choose min_area < max_area");
+  if (r.scalars.empty())
+    fail("refine.scalars", "at least one scalar is needed", "use e.g. [\"tauR\"]");
+  if (!(r.accuracy > 0) || !std::isfinite(r.accuracy))
+    fail("refine.accuracy", "must be positive", "use e.g. 0.25");
+  if (r.max_area < 0 || r.min_area < 0)
+    fail("refine.max_area/min_area", "must not be negative", "use 0 for the defaults");
+  if (r.max_area > 0 && r.min_area > r.max_area)
+    fail("refine.min_area", "exceeds max_area", "choose min_area < max_area");
   validate_relative_shear_constant(p.relative_shear_constant, "relative_shear_constant");
 }
 
@@ -452,8 +603,10 @@ void describe_cell(const Segmentation& seg, const MapSnapshot& snap, Cell& cell)
       cell.hanging_nodes.push_back(first);
     }
     auto& side = cell.sides.back().points;
-    if (u.reversed) side.insert(side.end(), pts.rbegin() + 1, pts.rend());
-    else side.insert(side.end(), pts.begin() + 1, pts.end());
+    if (u.reversed)
+      side.insert(side.end(), pts.rbegin() + 1, pts.rend());
+    else
+      side.insert(side.end(), pts.begin() + 1, pts.end());
   }
 }
 
@@ -466,25 +619,30 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   const MeshTensorSource source(field);
   SegmentationParams p = params;
   p.topology.tensorline.relative_shear_constant = params.relative_shear_constant;
-  seg.topology = compute_topology(field, source, p.topology);
+  const TopologyGraph topology = compute_topology(field, source, p.topology);
+  seg.degenerate = topology.degenerate;
+  seg.tensorline = topology.tensorline;
+  seg.duplicate_separatrices = topology.duplicates_dropped;
+  seg.joined_separatrices = topology.joined;
   seg.stats.seconds_topology = since(t0);
 
   // Lines: the boundary loops first, then the separatrices.
   const auto t1 = Clock::now();
   const double h = mean_edge_length(field.mesh);
-  for (const BoundaryLoop& loop : seg.topology.boundary) {
+  for (const BoundaryLoop& loop : topology.boundary) {
     SegLine l;
     l.origin = LineOrigin::kBoundary;
     for (uint32_t v : loop.vertices) l.points.push_back(field.mesh.points[v]);
     l.points.push_back(field.mesh.points[loop.vertices.front()]);
     seg.lines.push_back(std::move(l));
   }
-  for (const Separatrix& s : seg.topology.separatrices) {
+  for (const Separatrix& s : topology.separatrices) {
     SegLine l;
     l.origin = LineOrigin::kSeparatrix;
     l.field = s.line.field;
     l.stop = s.line.stop;
     l.from = s.from;
+    l.ray = s.ray;
     l.points = s.line.points;
     // A line clipped at the boundary ends a hair inside it: push the end a little beyond so
     // the exact arrangement sees the crossing (the piece outside is pruned).
@@ -509,7 +667,7 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   seg.stats.seconds_arrangement = since(t1);
 
   const auto t2 = Clock::now();
-  Refiner refiner(field, source, p, seg.topology, seg.lines, map, seg.stats);
+  Refiner refiner(field, source, p, topology, seg.lines, map, seg.stats);
   refiner.split_until_stable();
   refiner.merge_until_stable();
   seg.stats.seconds_refine = since(t2);
@@ -519,7 +677,7 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   seg.stats.arrangement_edges = map.edge_count();
   const auto stats = refiner.face_stats(snap);
   std::vector<Vec2> degenerate_positions;
-  for (const DegeneratePoint& d : seg.topology.degenerate.points) degenerate_positions.push_back(d.position);
+  for (const DegeneratePoint& d : seg.degenerate.points) degenerate_positions.push_back(d.position);
   const std::vector<int> holding = map.locate(degenerate_positions);
   seg.chains = snap.chains;
   for (std::size_t fi = 0; fi < snap.faces.size(); ++fi) {
@@ -533,27 +691,28 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
     cell.scalar_min = stats[fi].min;
     cell.scalar_max = stats[fi].max;
     describe_cell(seg, snap, cell);
-    // Degenerate points on the boundary (chain end points are exact copies) or inside.
-    for (std::size_t d = 0; d < degenerate_positions.size(); ++d) {
-      bool touches = holding[d] == static_cast<int>(fi);
-      for (const auto* loop : {&f.outer}) {
-        for (const ChainUse& u : *loop) {
-          const auto& pts = snap.chains[u.chain].points;
-          for (const Vec2& q : {pts.front(), pts.back()})
-            if (q.x == degenerate_positions[d].x && q.y == degenerate_positions[d].y) touches = true;
-        }
-      }
-      if (touches) cell.degenerate_points.push_back(static_cast<int>(d));
-    }
+    // Degenerate points inside the cell or within the snap radius of its boundary (lines
+    // that end at a point end exactly on it; lines that pass a point closely belong to it
+    // just the same: the eigenvectors there are too weak to texture).
+    const FaceRegion region = region_of(snap, seg.lines, f);
+    for (std::size_t d = 0; d < degenerate_positions.size(); ++d)
+      if (holding[d] == static_cast<int>(fi) ||
+          region.distance_to_boundary(degenerate_positions[d]) <= seg.tensorline.snap_radius)
+        cell.degenerate_points.push_back(static_cast<int>(d));
     bool on_boundary = false;
     for (const CellSide& s : cell.sides) on_boundary |= s.kind == SideKind::kBoundary;
     bool alternating = cell.sides.size() == 4;
     for (std::size_t i = 0; alternating && i < 4; ++i)
-      alternating = cell.sides[i].kind != SideKind::kBoundary && cell.sides[i].kind != cell.sides[(i + 1) % 4].kind;
-    if (!cell.degenerate_points.empty()) cell.cls = CellClass::kDegenerate;
-    else if (on_boundary) cell.cls = CellClass::kBoundary;
-    else if (alternating && cell.holes.empty()) cell.cls = CellClass::kQuad;
-    else cell.cls = CellClass::kOther;
+      alternating = cell.sides[i].kind != SideKind::kBoundary &&
+                    cell.sides[i].kind != cell.sides[(i + 1) % 4].kind;
+    if (!cell.degenerate_points.empty())
+      cell.cls = CellClass::kDegenerate;
+    else if (on_boundary)
+      cell.cls = CellClass::kBoundary;
+    else if (alternating && cell.holes.empty())
+      cell.cls = CellClass::kQuad;
+    else
+      cell.cls = CellClass::kOther;
     seg.cells.push_back(std::move(cell));
   }
   seg.stats.seconds_total = since(t0);

@@ -31,11 +31,11 @@ double scalar_value(Scalar s, const SymTensor2& t, double relative_shear_constan
 
 struct RefineParams {
   std::vector<Scalar> scalars = {Scalar::kTauR};
-  double accuracy = 0.25;   // max in-cell variation, as a fraction of each scalar's range
-  double max_area = 0;      // 0: no limit; else cells larger than this are split
-  double min_area = 0;      // 0: derived (25 mean mesh triangles); smaller cells never split
-  int max_iterations = 8;   // split rounds (hard limit 64)
-  int max_cells = 20000;    // splitting stops when this many cells exist (hard limit 10⁶)
+  double accuracy = 0.25;  // max in-cell variation, as a fraction of each scalar's range
+  double max_area = 0;     // 0: no limit; else cells larger than this are split
+  double min_area = 0;     // 0: derived (25 mean mesh triangles); smaller cells never split
+  int max_iterations = 8;  // split rounds (hard limit 64)
+  int max_cells = 20000;   // splitting stops when this many cells exist (hard limit 10⁶)
   bool merge = true;
   int max_merge_rounds = 8;
 };
@@ -52,9 +52,10 @@ const char* to_string(LineOrigin o);
 struct SegLine {
   std::vector<Vec2> points;
   LineOrigin origin = LineOrigin::kSeparatrix;
-  EigenField field = EigenField::kMajor;  // meaningless for the boundary
+  EigenField field = EigenField::kMajor;    // meaningless for the boundary
   StopReason stop = StopReason::kBoundary;  // for a refinement line: the forward half's stop
-  int from = -1;                          // separatrix: its degenerate point
+  int from = -1;                            // separatrix: its degenerate point
+  int ray = -1;                             // separatrix: the index of its ray at that point
 };
 
 // A maximal path of the arrangement between two nodes, along one set of lines.
@@ -83,13 +84,13 @@ const char* to_string(CellClass c);
 struct Cell {
   uint32_t id = 0;
   CellClass cls = CellClass::kOther;
-  std::vector<ChainUse> outer;                  // counter-clockwise
-  std::vector<std::vector<ChainUse>> holes;     // clockwise
-  std::vector<CellSide> sides;                  // of the outer boundary, in order
+  std::vector<ChainUse> outer;               // counter-clockwise
+  std::vector<std::vector<ChainUse>> holes;  // clockwise
+  std::vector<CellSide> sides;               // of the outer boundary, in order
   double area = 0;
-  std::vector<Vec2> hanging_nodes;              // T-junctions on the boundary
-  std::vector<int> degenerate_points;           // touching or inside
-  std::vector<double> scalar_min, scalar_max;   // per RefineParams::scalars
+  std::vector<Vec2> hanging_nodes;             // T-junctions on the boundary
+  std::vector<int> degenerate_points;          // touching or inside
+  std::vector<double> scalar_min, scalar_max;  // per RefineParams::scalars
 };
 
 struct SegmentationStats {
@@ -99,7 +100,9 @@ struct SegmentationStats {
 };
 
 struct Segmentation {
-  TopologyGraph topology;
+  DegenerateSearch degenerate;
+  TensorlineParams tensorline;  // as used (defaults derived from the mesh)
+  int duplicate_separatrices = 0, joined_separatrices = 0;
   std::vector<SegLine> lines;  // boundary loops, separatrices, refinement lines
   std::vector<Chain> chains;
   std::vector<Cell> cells;

@@ -22,7 +22,8 @@ const char* to_string(StopReason r) {
       return "length_cap";
     case StopReason::kStepUnderflow:
       return "step_underflow";
-    case StopReason::kJoinedLine: return "joined_line";
+    case StopReason::kJoinedLine:
+      return "joined_line";
     case StopReason::kLeftRegion:
       return "left_region";
   }
@@ -34,6 +35,16 @@ TensorlineTracer::TensorlineTracer(const TensorSource& source,
                                    const TensorlineParams& params)
     : source_(source), degenerate_(degenerate), params_(params) {
   params_.max_steps = std::clamp(params_.max_steps, 1, TensorlineParams::kHardMaxSteps);
+  const auto fallback = [](double& v, double value) {
+    if (!(v > 0)) v = value;
+  };
+  fallback(params_.tolerance, 1e-6);
+  fallback(params_.initial_step, 1e-2);
+  fallback(params_.min_step, 1e-9);
+  fallback(params_.max_step, 5e-2);
+  fallback(params_.max_length, 100);
+  fallback(params_.snap_radius, 1e-3);
+  fallback(params_.closing_radius, 1e-3);
 }
 
 double TensorlineTracer::relative_shear(const SymTensor2& t) const {

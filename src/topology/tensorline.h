@@ -43,15 +43,17 @@ enum class StopReason {
 };
 const char* to_string(StopReason r);
 
+// Lengths of 0 are "not set": the topology stage derives them from the mesh (see
+// derive_tensorline_params); a tracer used on its own falls back to the values in brackets.
 struct TensorlineParams {
-  double tolerance = 1e-5;  // local error per step (length units)
-  double initial_step = 1e-2;
-  double min_step = 1e-9;
-  double max_step = 5e-2;
-  double max_length = 100;
-  int max_steps = 200000;        // clamped to kHardMaxSteps
-  double snap_radius = 1e-3;     // degenerate points closer than this capture the line
-  double closing_radius = 1e-3;  // closed-orbit detection
+  double tolerance = 0;       // local error per step, a length [1e-6]
+  double initial_step = 0;    // [1e-2]
+  double min_step = 0;        // [1e-9]
+  double max_step = 0;        // [5e-2]
+  double max_length = 0;      // [100]
+  int max_steps = 200000;     // clamped to kHardMaxSteps
+  double snap_radius = 0;     // degenerate points closer than this capture the line [1e-3]
+  double closing_radius = 0;  // closed-orbit detection [1e-3]
   double min_relative_shear = 1e-4;
   double relative_shear_constant = 1.0;  // A of Eq. 1 for the τ_R test
   static constexpr int kHardMaxSteps = 2'000'000;

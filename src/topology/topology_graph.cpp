@@ -68,7 +68,8 @@ class SegmentGrid {
       const int x0 = bx(std::min(a.x, b.x)), x1 = bx(std::max(a.x, b.x));
       const int y0 = by(std::min(a.y, b.y)), y1 = by(std::max(a.y, b.y));
       for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) bins_[static_cast<std::size_t>(y) * nx_ + x].push_back({line, i, tag});
+        for (int x = x0; x <= x1; ++x)
+          bins_[static_cast<std::size_t>(y) * nx_ + x].push_back({line, i, tag});
     }
   }
   // The closest point within d on a segment with the given tag, if any.
@@ -111,7 +112,9 @@ void join_converging(TopologyGraph& g, const TensorField2& field, const Topology
   const double h = mean_edge_length(field.mesh);
   const double d = params.join_distance > 0 ? params.join_distance : 0.1 * h;
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (const Vec2& p : field.mesh.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  for (const Vec2& p : field.mesh.points)
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   SegmentGrid grid(std::max(4 * d, 2 * h), lo, hi);
   const double keep_out = 2 * g.tensorline.snap_radius;
   const auto near_degenerate = [&](Vec2 p) {

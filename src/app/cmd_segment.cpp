@@ -1,0 +1,130 @@
+// tensorloom segment — topology, cells and refinement of a field, cached.
+//   tensorloom segment [FIELD.vtu] [field options] [--config seg.json] [--json report.json]
+//                      [--vtk cells.vtu] [--png seg.png] [--cache-dir DIR] [--no-cache]
+// Without a file, the field comes from the `tensorloom field` options (built-in loads).
+#include <tbb/global_control.h>
+
+#include <fmt/core.h>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/field_options.h"
+#include "app/segmentation_png.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/json_reader.h"
+#include "segmentation/cache.h"
+#include "segmentation/export.h"
+#include "segmentation/params_json.h"
+#include "sources/read_field.h"
+
+namespace tl {
+
+void register_segment_command(CLI::App& app) {
+  struct State {
+    std::string input, config, json, vtk, png, cache_dir;
+    FieldOptions field;
+    ReadOptions read;
+    bool no_cache = false, quiet = false;
+    int threads = 0;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand(
+      "segment", "Segment a field into cells (topology, refinement) and report them");
+  cmd->add_option("input", st->input,
+                  "A .vtk or .vtu field (default: a built-in field from the options below)");
+  add_field_options(*cmd, st->field);
+  cmd->add_option("--array", st->read.tensor_array, "Tensor point array of the input file");
+  cmd->add_option("--config", st->config,
+                  "Segmentation parameters (JSON; see src/segmentation/params_json.h)");
+  cmd->add_option("--json", st->json,
+                  "Write the report (degenerate points, separatrices, cells, timings)");
+  cmd->add_option("--vtk", st->vtk,
+                  "Write cells, lines and degenerate points as .vtu for ParaView");
+  cmd->add_option("--png", st->png, "Write a picture of the segmentation");
+  cmd->add_option("--cache-dir", st->cache_dir,
+                  "Where segmentations are cached (default: " + default_cache_dir() + ")");
+  cmd->add_flag("--no-cache", st->no_cache, "Neither read nor write the cache");
+  cmd->add_option("--threads", st->threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_flag("-q,--quiet", st->quiet, "Print nothing on success");
+  cmd->callback([st] {
+    std::unique_ptr<tbb::global_control> threads;
+    if (st->threads > 0)
+      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      st->threads);
+    const auto t0 = std::chrono::steady_clock::now();
+    const TensorField2 field =
+        st->input.empty() ? make_field(st->field) : read_tensor_field(st->input, st->read);
+    const SegmentationParams params =
+        st->config.empty() ? SegmentationParams{}
+                           : read_segmentation_params(parse_json_file(st->config), st->config);
+
+    const std::string key = segmentation_cache_key(field, params);
+    const std::string dir = st->cache_dir.empty() ? default_cache_dir() : st->cache_dir;
+    const std::string cache_file = dir + "/segmentation-" + key + ".bin";
+    std::optional<Segmentation> seg;
+    bool from_cache = false;
+    if (!st->no_cache) {
+      std::string why;
+      seg = load_segmentation(cache_file, key, why);
+      from_cache = seg.has_value();
+      if (!seg && why != "no cache file")
+        fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", cache_file, why);
+    }
+    if (!seg) {
+      seg = segment_field(field, params);
+      if (!st->no_cache) {
+        std::error_code ec;
+        std::filesystem::create_directories(dir, ec);
+        try {
+          save_segmentation(*seg, cache_file, key);
+        } catch (const InputError& e) {
+          fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
+        }
+      }
+    }
+    if (!st->json.empty()) {
+      const std::string text = segmentation_report(*seg, params).dump(1) + "\n";
+      write_file_atomically(st->json, [&](std::ostream& o) { o << text; });
+    }
+    if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
+    if (!st->png.empty()) write_segmentation_png(*seg, st->png);
+    if (st->quiet) return;
+    int wedges = 0, trisectors = 0, unstable = 0, classes[4] = {0, 0, 0, 0}, separatrices = 0,
+        refinement = 0;
+    for (const auto& p : seg->degenerate.points)
+      (p.type == DegenerateType::kWedge       ? wedges
+       : p.type == DegenerateType::kTrisector ? trisectors
+                                              : unstable) += 1;
+    for (const auto& c : seg->cells) classes[static_cast<int>(c.cls)] += 1;
+    for (const auto& l : seg->lines)
+      (l.origin == LineOrigin::kSeparatrix   ? separatrices
+       : l.origin == LineOrigin::kRefinement ? refinement
+                                             : unstable) +=
+          l.origin == LineOrigin::kBoundary ? 0 : 1;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print("{}: {} vertices, {} triangles\n", field.origin, field.mesh.points.size(),
+               field.mesh.triangles.size());
+    fmt::print(
+        "  degenerate points  {} wedges, {} trisectors, {} unstable; {} higher-dimensional "
+        "elements\n",
+        wedges, trisectors, unstable, seg->degenerate.elements.size());
+    fmt::print("  lines              {} separatrices, {} refinement lines\n", separatrices,
+               refinement);
+    fmt::print("  cells              {} ({} quad, {} boundary, {} degenerate, {} other)\n",
+               seg->cells.size(), classes[0], classes[1], classes[2], classes[3]);
+    if (from_cache)
+      fmt::print("  from cache         {} ({:.2f} s)\n", cache_file, seconds);
+    else
+      fmt::print(
+          "  seconds            {:.2f} (topology {:.2f}, arrangement {:.2f}, refinement {:.2f})\n",
+          seconds, seg->stats.seconds_topology, seg->stats.seconds_arrangement,
+          seg->stats.seconds_refine);
+  });
+}
+
+}  // namespace tl

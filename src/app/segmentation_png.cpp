@@ -1,0 +1,165 @@
+#include "app/segmentation_png.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace tl {
+namespace {
+
+using Rgb = std::array<float, 3>;
+
+class Canvas {
+ public:
+  Canvas(int w, int h, Vec2 lo, double scale)
+      : w_(w), h_(h), lo_(lo), scale_(scale), px_(static_cast<std::size_t>(w) * h, Rgb{1, 1, 1}) {}
+
+  Vec2 to_pixel(Vec2 p) const { return {(p.x - lo_.x) * scale_, h_ - (p.y - lo_.y) * scale_}; }
+
+  // Even-odd scanline fill of several loops (outer boundary and holes).
+  void fill(const std::vector<std::vector<Vec2>>& loops, Rgb c) {
+    std::vector<std::vector<Vec2>> px;
+    double ymin = 1e300, ymax = -1e300;
+    for (const auto& l : loops) {
+      std::vector<Vec2> q;
+      for (const Vec2& p : l)
+        q.push_back(to_pixel(p)), ymin = std::min(ymin, q.back().y),
+                                  ymax = std::max(ymax, q.back().y);
+      px.push_back(std::move(q));
+    }
+    for (int y = std::max(0, static_cast<int>(ymin));
+         y <= std::min(h_ - 1, static_cast<int>(ymax) + 1); ++y) {
+      const double yc = y + 0.5;
+      std::vector<double> xs;
+      for (const auto& poly : px)
+        for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+          if ((poly[i].y > yc) != (poly[j].y > yc))
+            xs.push_back(poly[i].x +
+                         (yc - poly[i].y) * (poly[j].x - poly[i].x) / (poly[j].y - poly[i].y));
+      std::sort(xs.begin(), xs.end());
+      for (std::size_t k = 0; k + 1 < xs.size(); k += 2)
+        for (int x = std::max(0, static_cast<int>(std::ceil(xs[k] - 0.5)));
+             x <= std::min(w_ - 1, static_cast<int>(std::floor(xs[k + 1] - 0.5))); ++x)
+          at(x, y) = c;
+    }
+  }
+
+  void disc(Vec2 centre, double radius, Rgb c) {
+    const Vec2 q = to_pixel(centre);
+    for (int y = static_cast<int>(q.y - radius - 1); y <= static_cast<int>(q.y + radius + 1); ++y)
+      for (int x = static_cast<int>(q.x - radius - 1); x <= static_cast<int>(q.x + radius + 1); ++x)
+        if (x >= 0 && y >= 0 && x < w_ && y < h_ &&
+            std::hypot(x + 0.5 - q.x, y + 0.5 - q.y) <= radius)
+          at(x, y) = c;
+  }
+
+  void polyline(const std::vector<Vec2>& pts, double width, Rgb c) {
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Vec2 a = to_pixel(pts[i]), b = to_pixel(pts[i + 1]);
+      const int steps = std::max(1, static_cast<int>(length(b - a) * 2));
+      for (int k = 0; k <= steps; ++k) {
+        const Vec2 p = a + (static_cast<double>(k) / steps) * (b - a);
+        for (int y = static_cast<int>(p.y - width); y <= static_cast<int>(p.y + width); ++y)
+          for (int x = static_cast<int>(p.x - width); x <= static_cast<int>(p.x + width); ++x)
+            if (x >= 0 && y >= 0 && x < w_ && y < h_ &&
+                std::hypot(x + 0.5 - p.x, y + 0.5 - p.y) <= 0.5 * width)
+              at(x, y) = c;
+      }
+    }
+  }
+
+  const std::vector<Rgb>& pixels() const { return px_; }
+
+ private:
+  int w_, h_;
+  Vec2 lo_;
+  double scale_;
+  std::vector<Rgb> px_;
+  Rgb& at(int x, int y) { return px_[static_cast<std::size_t>(y) * w_ + x]; }
+};
+
+Rgb class_colour(CellClass c, uint32_t id) {
+  // A light tint per class, varied per cell so that neighbours differ.
+  const float v = 0.06f * static_cast<float>((id * 2654435761u >> 28) & 3);
+  switch (c) {
+    case CellClass::kQuad:
+      return {0.82f + v, 0.90f, 0.82f + v};
+    case CellClass::kBoundary:
+      return {0.95f, 0.92f - v, 0.75f};
+    case CellClass::kDegenerate:
+      return {0.86f - v, 0.80f, 0.95f};
+    default:
+      return {0.98f, 0.72f + v, 0.72f};
+  }
+}
+
+}  // namespace
+
+void write_segmentation_png(const Segmentation& s, const std::string& path, int size) {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  for (const SegLine& l : s.lines)
+    if (l.origin == LineOrigin::kBoundary)
+      for (const Vec2& p : l.points)
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  const double margin = 0.03 * extent;
+  lo = {lo.x - margin, lo.y - margin};
+  const double scale = size / (extent + 2 * margin);
+  const int w = std::max(1, static_cast<int>(std::ceil((hi.x - lo.x + margin) * scale)));
+  const int h = std::max(1, static_cast<int>(std::ceil((hi.y - lo.y + margin) * scale)));
+  Canvas canvas(w, h, lo, scale);
+  const double px = size / 512.0;  // line widths scale with the picture
+  for (const Cell& c : s.cells) {
+    std::vector<std::vector<Vec2>> loops = {cell_polygon(s, c)};
+    for (const auto& hole : c.holes) loops.push_back(chain_loop_polygon(s, hole));
+    canvas.fill(loops, class_colour(c.cls, c.id));
+  }
+  for (const Chain& ch : s.chains) {
+    const SegLine& l = s.lines[ch.line];
+    if (l.origin == LineOrigin::kRefinement)
+      canvas.polyline(
+          ch.points, 1.0 * px,
+          l.field == EigenField::kMajor ? Rgb{0.95f, 0.45f, 0.45f} : Rgb{0.45f, 0.55f, 0.95f});
+  }
+  for (const Chain& ch : s.chains) {
+    const SegLine& l = s.lines[ch.line];
+    if (l.origin == LineOrigin::kSeparatrix)
+      canvas.polyline(
+          ch.points, 2.5 * px,
+          l.field == EigenField::kMajor ? Rgb{0.8f, 0.0f, 0.0f} : Rgb{0.0f, 0.15f, 0.8f});
+    else if (l.origin == LineOrigin::kBoundary)
+      canvas.polyline(ch.points, 2.0 * px, {0, 0, 0});
+  }
+  for (const DegeneratePoint& d : s.degenerate.points) {
+    canvas.disc(d.position, 5 * px, {0, 0, 0});
+    if (d.type == DegenerateType::kTrisector) canvas.disc(d.position, 3 * px, {1, 1, 1});
+  }
+
+  const std::string temporary = temporary_name_keeping_extension(path);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw InputError(path, "", "no image writer for this file name", "use .png or .tif");
+  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(w) * h * 3);
+  for (std::size_t i = 0; i < canvas.pixels().size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      // sRGB transfer of the linear colour.
+      const float v = std::clamp(canvas.pixels()[i][k], 0.0f, 1.0f);
+      const float e = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
+      bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * e));
+    }
+  if (!out->open(temporary, spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
+      !out->close()) {
+    std::remove(temporary.c_str());
+    throw InputError(path, "", "writing the image failed: " + out->geterror(),
+                     "check the folder and free space");
+  }
+  commit_temporary(temporary, path);
+}
+
+}  // namespace tl

@@ -1,0 +1,55 @@
+// json_reader.h — reads parameters from a JSON object with errors that name the key path.
+//
+//   JsonReader r(json, "refine", "seg.json");
+//   r.number("accuracy", params.accuracy, 0, 1);     // "seg.json:refine.accuracy: expected a
+//   r.integer("max_iterations", params.max_iterations, 0, 64);  // number in (0, 1], got "x""
+//   r.finish();  // an unknown key is an error, with a "did you mean" hint
+//
+// Every reader leaves the value untouched when the key is absent (the caller's default).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tl {
+
+class JsonReader {
+ public:
+  JsonReader(const nlohmann::json& object, std::string path, std::string file);
+
+  void number(const char* key, double& out, double min, double max, bool min_exclusive = false);
+  void integer(const char* key, int& out, long long min, long long max);
+  void boolean(const char* key, bool& out);
+  void string(const char* key, std::string& out, const std::vector<std::string>& allowed = {});
+  void string_list(const char* key, std::vector<std::string>& out,
+                   const std::vector<std::string>& allowed);
+  void number_list(const char* key, std::vector<double>& out, std::size_t count);
+  // A nested object ({} when absent).
+  JsonReader object(const char* key);
+  bool has(const char* key) const;
+
+  // Throws for the first key that no reader asked for.
+  void finish() const;
+
+  const std::string& path() const { return path_; }
+
+ private:
+  const nlohmann::json* object_;
+  nlohmann::json empty_;
+  std::string path_, file_;
+  mutable std::set<std::string> known_;
+
+  const nlohmann::json* find(const char* key) const;
+  [[noreturn]] void fail(const char* key, const std::string& what,
+                         const std::string& fix = "") const;
+};
+
+// Parses a JSON file; a syntax error names the file, line and column.
+nlohmann::json parse_json_file(const std::string& path);
+
+// The closest of `candidates` to `word` by edit distance ("" when none is close).
+std::string closest_word(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace tl

@@ -1,0 +1,232 @@
+#include "segmentation/cache.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+
+#include "core/atomic_file.h"
+#include "segmentation/params_json.h"
+
+namespace tl {
+namespace {
+
+constexpr char kMagic[] = "TLSEGv1\n";
+
+uint64_t fnv1a(const void* data, std::size_t n, uint64_t h = 1469598103934665603ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+class Writer {
+ public:
+  std::string bytes;
+  template <typename T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <typename T>
+  void pods(const std::vector<T>& v) {
+    pod<uint64_t>(v.size());
+    if (!v.empty()) bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+};
+
+class Reader {
+ public:
+  Reader(const char* p, std::size_t n) : p_(p), n_(n) {}
+  template <typename T>
+  T pod() {
+    T v{};
+    need(sizeof(T));
+    std::memcpy(&v, p_ + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  template <typename T>
+  std::vector<T> pods() {
+    const uint64_t count = pod<uint64_t>();
+    if (count > (n_ - at_) / std::max<std::size_t>(1, sizeof(T)))
+      throw std::runtime_error("bad length");
+    std::vector<T> v(count);
+    if (count) std::memcpy(v.data(), p_ + at_, count * sizeof(T));
+    at_ += count * sizeof(T);
+    return v;
+  }
+  bool done() const { return at_ == n_; }
+
+ private:
+  const char* p_;
+  std::size_t n_, at_ = 0;
+  void need(std::size_t k) const {
+    if (k > n_ - at_) throw std::runtime_error("truncated");
+  }
+};
+
+std::string payload_of(const Segmentation& s) {
+  Writer w;
+  w.pod<uint64_t>(s.degenerate.points.size());
+  for (const DegeneratePoint& p : s.degenerate.points) {
+    w.pod(p.position), w.pod(p.triangle), w.pod(p.type), w.pod(p.delta), w.pod(p.a), w.pod(p.b),
+        w.pod(p.c), w.pod(p.d);
+    w.pods(p.rays);
+  }
+  w.pods(s.degenerate.elements);
+  w.pod(s.tensorline);
+  w.pod(s.duplicate_separatrices), w.pod(s.joined_separatrices);
+  w.pod<uint64_t>(s.lines.size());
+  for (const SegLine& l : s.lines)
+    w.pods(l.points), w.pod(l.origin), w.pod(l.field), w.pod(l.stop), w.pod(l.from), w.pod(l.ray);
+  w.pod<uint64_t>(s.chains.size());
+  for (const Chain& c : s.chains) w.pods(c.points), w.pod(c.line), w.pods(c.lines);
+  w.pod<uint64_t>(s.cells.size());
+  for (const Cell& c : s.cells) {
+    w.pod(c.id), w.pod(c.cls), w.pods(c.outer);
+    w.pod<uint64_t>(c.holes.size());
+    for (const auto& h : c.holes) w.pods(h);
+    w.pod<uint64_t>(c.sides.size());
+    for (const CellSide& side : c.sides) w.pod(side.kind), w.pods(side.points);
+    w.pod(c.area), w.pods(c.hanging_nodes), w.pods(c.degenerate_points), w.pods(c.scalar_min),
+        w.pods(c.scalar_max);
+  }
+  w.pod(s.stats);
+  return w.bytes;
+}
+
+Segmentation segmentation_of(Reader& r) {
+  Segmentation s;
+  const uint64_t points = r.pod<uint64_t>();
+  for (uint64_t i = 0; i < points; ++i) {
+    DegeneratePoint p;
+    p.position = r.pod<Vec2>(), p.triangle = r.pod<uint32_t>(), p.type = r.pod<DegenerateType>();
+    p.delta = r.pod<double>(), p.a = r.pod<double>(), p.b = r.pod<double>(), p.c = r.pod<double>(),
+    p.d = r.pod<double>();
+    p.rays = r.pods<DegenerateRay>();
+    s.degenerate.points.push_back(std::move(p));
+  }
+  s.degenerate.elements = r.pods<DegenerateElement>();
+  s.tensorline = r.pod<TensorlineParams>();
+  s.duplicate_separatrices = r.pod<int>(), s.joined_separatrices = r.pod<int>();
+  const uint64_t lines = r.pod<uint64_t>();
+  for (uint64_t i = 0; i < lines; ++i) {
+    SegLine l;
+    l.points = r.pods<Vec2>(), l.origin = r.pod<LineOrigin>(), l.field = r.pod<EigenField>(),
+    l.stop = r.pod<StopReason>();
+    l.from = r.pod<int>(), l.ray = r.pod<int>();
+    s.lines.push_back(std::move(l));
+  }
+  const uint64_t chains = r.pod<uint64_t>();
+  for (uint64_t i = 0; i < chains; ++i) {
+    Chain c;
+    c.points = r.pods<Vec2>(), c.line = r.pod<int>(), c.lines = r.pods<int>();
+    s.chains.push_back(std::move(c));
+  }
+  const uint64_t cells = r.pod<uint64_t>();
+  for (uint64_t i = 0; i < cells; ++i) {
+    Cell c;
+    c.id = r.pod<uint32_t>(), c.cls = r.pod<CellClass>(), c.outer = r.pods<ChainUse>();
+    const uint64_t holes = r.pod<uint64_t>();
+    for (uint64_t h = 0; h < holes; ++h) c.holes.push_back(r.pods<ChainUse>());
+    const uint64_t sides = r.pod<uint64_t>();
+    for (uint64_t k = 0; k < sides; ++k) {
+      CellSide side;
+      side.kind = r.pod<SideKind>(), side.points = r.pods<Vec2>();
+      c.sides.push_back(std::move(side));
+    }
+    c.area = r.pod<double>(), c.hanging_nodes = r.pods<Vec2>(), c.degenerate_points = r.pods<int>();
+    c.scalar_min = r.pods<double>(), c.scalar_max = r.pods<double>();
+    s.cells.push_back(std::move(c));
+  }
+  s.stats = r.pod<SegmentationStats>();
+  // Indices must be in range, whatever the file says.
+  for (const Chain& c : s.chains)
+    if (c.line < 0 || static_cast<std::size_t>(c.line) >= s.lines.size())
+      throw std::runtime_error("bad line index");
+  for (const Cell& c : s.cells) {
+    for (const ChainUse& u : c.outer)
+      if (u.chain >= s.chains.size()) throw std::runtime_error("bad chain index");
+    for (const auto& h : c.holes)
+      for (const ChainUse& u : h)
+        if (u.chain >= s.chains.size()) throw std::runtime_error("bad chain index");
+  }
+  if (!r.done()) throw std::runtime_error("trailing bytes");
+  return s;
+}
+
+}  // namespace
+
+std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params) {
+  uint64_t h = fnv1a(kMagic, sizeof(kMagic));
+  h = fnv1a(field.mesh.points.data(), field.mesh.points.size() * sizeof(Vec2), h);
+  h = fnv1a(field.mesh.triangles.data(),
+            field.mesh.triangles.size() * sizeof(field.mesh.triangles[0]), h);
+  h = fnv1a(field.tensors.data(), field.tensors.size() * sizeof(SymTensor2), h);
+  const std::string p = to_json(params).dump();
+  h = fnv1a(p.data(), p.size(), h);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+void save_segmentation(const Segmentation& s, const std::string& path, const std::string& key) {
+  const std::string payload = payload_of(s);
+  const uint64_t size = payload.size(), sum = fnv1a(payload.data(), payload.size());
+  write_file_atomically(path, [&](std::ostream& out) {
+    out.write(kMagic, sizeof(kMagic) - 1);
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    out.write(reinterpret_cast<const char*>(&size), 8);
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    out.write(reinterpret_cast<const char*>(&sum), 8);
+  });
+}
+
+std::optional<Segmentation> load_segmentation(const std::string& path, const std::string& key,
+                                              std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = "no cache file";
+    return std::nullopt;
+  }
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string bytes = buf.str();
+  const std::size_t head = sizeof(kMagic) - 1 + 16 + 8;
+  if (bytes.size() < head + 8 || bytes.compare(0, sizeof(kMagic) - 1, kMagic) != 0) {
+    why = "not a tensorloom cache file, or truncated";
+    return std::nullopt;
+  }
+  if (bytes.compare(sizeof(kMagic) - 1, 16, key) != 0) {
+    why = "made for other inputs";
+    return std::nullopt;
+  }
+  uint64_t size = 0, sum = 0;
+  std::memcpy(&size, bytes.data() + head - 8, 8);
+  if (size != bytes.size() - head - 8) {
+    why = "truncated (size mismatch)";
+    return std::nullopt;
+  }
+  std::memcpy(&sum, bytes.data() + head + size, 8);
+  if (sum != fnv1a(bytes.data() + head, size)) {
+    why = "checksum mismatch (corrupt or tampered)";
+    return std::nullopt;
+  }
+  try {
+    Reader r(bytes.data() + head, size);
+    return segmentation_of(r);
+  } catch (const std::exception& e) {
+    why = std::string("unreadable: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+std::string default_cache_dir() {
+  if (const char* d = std::getenv("TENSORLOOM_CACHE"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return std::string(d) + "/tensorloom";
+  if (const char* d = std::getenv("HOME"); d && *d) return std::string(d) + "/.cache/tensorloom";
+  return ".tensorloom-cache";
+}
+
+}  // namespace tl

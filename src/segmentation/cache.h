@@ -1,0 +1,30 @@
+// cache.h — preprocessing runs once: a segmentation is saved under a key made from the field
+// and every parameter, and loaded instead of recomputed when nothing changed.
+//
+// File layout (little endian): "TLSEGv1\n", the 16-hex-digit key, the payload size (u64),
+// the payload, and an FNV-1a 64 checksum of the payload. A file with another key, a wrong
+// size or checksum (truncated, tampered) is not used: the caller recomputes and says why.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "segmentation/segmentation.h"
+
+namespace tl {
+
+// Hash of the field (points, triangles, tensors) and of the parameters' JSON.
+std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params);
+
+// Atomic write (temporary name, then rename).
+void save_segmentation(const Segmentation& s, const std::string& path, const std::string& key);
+
+// The segmentation, or nothing with `why` set ("no cache file", "checksum mismatch", ...).
+std::optional<Segmentation> load_segmentation(const std::string& path, const std::string& key,
+                                              std::string& why);
+
+// The default cache folder: $TENSORLOOM_CACHE, else $XDG_CACHE_HOME/tensorloom, else
+// ~/.cache/tensorloom, else ./.tensorloom-cache.
+std::string default_cache_dir();
+
+}  // namespace tl

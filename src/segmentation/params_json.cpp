@@ -1,0 +1,88 @@
+#include "segmentation/params_json.h"
+
+#include "core/json_reader.h"
+
+namespace tl {
+
+SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::string& file) {
+  SegmentationParams p;  // the defaults, overridden key by key
+  JsonReader top(j, "", file);
+  top.number("relative_shear_constant", p.relative_shear_constant, 0, 1e300, true);
+
+  JsonReader r = top.object("refine");
+  std::vector<std::string> scalars;
+  r.string_list("scalars", scalars, {"lambda1", "lambda2", "tau", "tauR", "det"});
+  if (!scalars.empty()) {
+    p.refine.scalars.clear();
+    for (const auto& s : scalars) {
+      Scalar v;
+      parse_scalar(s, v);
+      p.refine.scalars.push_back(v);
+    }
+  }
+  r.number("accuracy", p.refine.accuracy, 0, 1e300, true);
+  r.number("max_area", p.refine.max_area, 0, 1e300);
+  r.number("min_area", p.refine.min_area, 0, 1e300);
+  r.integer("max_iterations", p.refine.max_iterations, 0, 64);
+  r.integer("max_cells", p.refine.max_cells, 1, 1'000'000);
+  r.boolean("merge", p.refine.merge);
+  r.integer("max_merge_rounds", p.refine.max_merge_rounds, 0, 64);
+  r.finish();
+
+  JsonReader t = top.object("topology");
+  t.boolean("trace_parabolic_rays", p.topology.trace_parabolic_rays);
+  t.number("join_distance", p.topology.join_distance, 0, 1e300);
+  JsonReader tl = t.object("tensorline");
+  TensorlineParams& q = p.topology.tensorline;
+  tl.number("tolerance", q.tolerance, 0, 1e300);
+  tl.number("initial_step", q.initial_step, 0, 1e300);
+  tl.number("min_step", q.min_step, 0, 1e300);
+  tl.number("max_step", q.max_step, 0, 1e300);
+  tl.number("max_length", q.max_length, 0, 1e300);
+  tl.integer("max_steps", q.max_steps, 1, TensorlineParams::kHardMaxSteps);
+  tl.number("snap_radius", q.snap_radius, 0, 1e300);
+  tl.number("closing_radius", q.closing_radius, 0, 1e300);
+  tl.number("min_relative_shear", q.min_relative_shear, 0, 2);
+  tl.finish();
+  t.finish();
+
+  JsonReader d = top.object("degenerate");
+  d.number("unstable_delta", p.topology.degenerate.unstable_delta, 0, 1);
+  d.finish();
+  top.finish();
+  return p;
+}
+
+nlohmann::json to_json(const SegmentationParams& p) {
+  nlohmann::json scalars = nlohmann::json::array();
+  for (Scalar s : p.refine.scalars) scalars.push_back(to_string(s));
+  const TensorlineParams& q = p.topology.tensorline;
+  return {
+      {"relative_shear_constant", p.relative_shear_constant},
+      {"refine",
+       {{"scalars", scalars},
+        {"accuracy", p.refine.accuracy},
+        {"max_area", p.refine.max_area},
+        {"min_area", p.refine.min_area},
+        {"max_iterations", p.refine.max_iterations},
+        {"max_cells", p.refine.max_cells},
+        {"merge", p.refine.merge},
+        {"max_merge_rounds", p.refine.max_merge_rounds}}},
+      {"topology",
+       {{"trace_parabolic_rays", p.topology.trace_parabolic_rays},
+        {"join_distance", p.topology.join_distance},
+        {"tensorline",
+         {{"tolerance", q.tolerance},
+          {"initial_step", q.initial_step},
+          {"min_step", q.min_step},
+          {"max_step", q.max_step},
+          {"max_length", q.max_length},
+          {"max_steps", q.max_steps},
+          {"snap_radius", q.snap_radius},
+          {"closing_radius", q.closing_radius},
+          {"min_relative_shear", q.min_relative_shear}}}}},
+      {"degenerate", {{"unstable_delta", p.topology.degenerate.unstable_delta}}},
+  };
+}
+
+}  // namespace tl

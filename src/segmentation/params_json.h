@@ -1,0 +1,27 @@
+// params_json.h — segmentation parameters to and from JSON (the `--config seg.json` file, the
+// cache key and the report).
+//
+// {
+//   "relative_shear_constant": 1.0,                 // A of Eq. 1
+//   "refine": {"scalars": ["tauR"], "accuracy": 0.25, "max_area": 0, "min_area": 0,
+//              "max_iterations": 8, "max_cells": 20000, "merge": true, "max_merge_rounds": 8},
+//   "topology": {"trace_parabolic_rays": false, "join_distance": 0,
+//                "tensorline": {"tolerance": 0, "initial_step": 0, "min_step": 0, "max_step": 0,
+//                               "max_length": 0, "max_steps": 200000, "snap_radius": 0,
+//                               "closing_radius": 0, "min_relative_shear": 1e-4}},
+//   "degenerate": {"unstable_delta": 1e-9}
+// }
+// Lengths of 0 are derived from the mesh (see topology_graph.h). Unknown keys are errors.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "segmentation/segmentation.h"
+
+namespace tl {
+
+SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::string& file);
+nlohmann::json to_json(const SegmentationParams& p);
+
+}  // namespace tl
