@@ -38,3 +38,9 @@ tensorloom_test(test_topology
   topology/test_degenerate_points.cpp
   topology/test_tensorline.cpp)
 target_link_libraries(test_topology PRIVATE tl_topology)
+
+tensorloom_test(test_segmentation segmentation/test_segmentation.cpp)
+target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::tbb)
+# Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).
+target_compile_definitions(test_segmentation PRIVATE
+  TL_EXPECT_TWO_POINT_Z_CELLS=262 TL_EXPECT_TWO_POINT_Z_QUADS=172 TL_EXPECT_TWO_POINT_Y_CELLS=97 TL_EXPECT_ONE_POINT_CELLS=153)

@@ -90,7 +90,7 @@ std::string payload_of(const Segmentation& s) {
     w.pod<uint64_t>(c.sides.size());
     for (const CellSide& side : c.sides) w.pod(side.kind), w.pods(side.points);
     w.pod(c.area), w.pods(c.hanging_nodes), w.pods(c.degenerate_points), w.pods(c.scalar_min),
-        w.pods(c.scalar_max);
+        w.pods(c.scalar_max), w.pod<uint8_t>(c.split_refused);
   }
   w.pod(s.stats);
   return w.bytes;
@@ -138,6 +138,7 @@ Segmentation segmentation_of(Reader& r) {
     }
     c.area = r.pod<double>(), c.hanging_nodes = r.pods<Vec2>(), c.degenerate_points = r.pods<int>();
     c.scalar_min = r.pods<double>(), c.scalar_max = r.pods<double>();
+    c.split_refused = r.pod<uint8_t>() != 0;
     s.cells.push_back(std::move(c));
   }
   s.stats = r.pod<SegmentationStats>();

@@ -262,6 +262,7 @@ class Refiner {
         failed_seeds_.insert(plans[i].seed);  // a seed is tried once, whatever happens
         if (traced[i].size() < 2) {
           ++stats_.failed_splits;
+          refused_seeds_.insert(plans[i].seed);
           continue;
         }
         SegLine line;
@@ -398,6 +399,9 @@ class Refiner {
     return worst;
   }
 
+  const std::set<uint32_t>& refused_seeds() const { return refused_seeds_; }
+  double min_area() const { return min_area_; }
+
  private:
   const TensorField2& field_;
   const MeshTensorSource& source_;
@@ -411,7 +415,8 @@ class Refiner {
   std::vector<std::vector<double>> values_;
   std::vector<double> range_;
   double h_ = 0, min_area_ = 0;
-  std::set<uint32_t> failed_seeds_;
+  std::set<uint32_t> failed_seeds_;   // seeds tried (successfully or not): never reused
+  std::set<uint32_t> refused_seeds_;  // seeds whose split line was refused
   std::vector<int> vertex_face_;
   bool located_ = false;
   std::set<uint32_t> relocate_;  // vertices of faces split since the last update
@@ -670,6 +675,7 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   Refiner refiner(field, source, p, topology, seg.lines, map, seg.stats);
   refiner.split_until_stable();
   refiner.merge_until_stable();
+  seg.stats.min_area = refiner.min_area();
   seg.stats.seconds_refine = since(t2);
 
   // The final cells.
@@ -691,6 +697,7 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
     cell.scalar_min = stats[fi].min;
     cell.scalar_max = stats[fi].max;
     describe_cell(seg, snap, cell);
+    for (uint32_t v : stats[fi].vertices) cell.split_refused |= refiner.refused_seeds().count(v) > 0;
     // Degenerate points inside the cell or within the snap radius of its boundary (lines
     // that end at a point end exactly on it; lines that pass a point closely belong to it
     // just the same: the eigenvectors there are too weak to texture).

@@ -91,12 +91,14 @@ struct Cell {
   std::vector<Vec2> hanging_nodes;             // T-junctions on the boundary
   std::vector<int> degenerate_points;          // touching or inside
   std::vector<double> scalar_min, scalar_max;  // per RefineParams::scalars
+  bool split_refused = false;  // a split was tried from a vertex of this cell and refused
 };
 
 struct SegmentationStats {
   double seconds_topology = 0, seconds_arrangement = 0, seconds_refine = 0, seconds_total = 0;
   int split_rounds = 0, splits = 0, failed_splits = 0, merges = 0;
   std::size_t arrangement_edges = 0;
+  double min_area = 0;  // the smallest area a cell may be split at (derived or given)
 };
 
 struct Segmentation {

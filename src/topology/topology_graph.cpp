@@ -63,7 +63,10 @@ class SegmentGrid {
     bins_.resize(static_cast<std::size_t>(nx_) * ny_);
   }
   void add(const std::vector<Vec2>* line, int tag) {
-    for (std::size_t i = 0; i + 1 < line->size(); ++i) {
+    for (std::size_t i = 0; i + 1 < line->size(); ++i) add_segment(line, i, tag);
+  }
+  void add_segment(const std::vector<Vec2>* line, std::size_t i, int tag) {
+    {
       const Vec2 a = (*line)[i], b = (*line)[i + 1];
       const int x0 = bx(std::min(a.x, b.x)), x1 = bx(std::max(a.x, b.x));
       const int y0 = by(std::min(a.y, b.y)), y1 = by(std::max(a.y, b.y));
@@ -122,12 +125,22 @@ void join_converging(TopologyGraph& g, const TensorField2& field, const Topology
       if (length(q.position - p) < keep_out) return true;
     return false;
   };
-  for (Separatrix& s : g.separatrices) {
+  // A line that comes back along itself (wrapping round a closed orbit that does not pass
+  // through its seed, e.g. a circle of isotropy) is closed where it first meets itself.
+  const double loop_min = 4 * h;
+  for (std::size_t li = 0; li < g.separatrices.size(); ++li) {
+    Separatrix& s = g.separatrices[li];
     auto& pts = s.line.points;
-    const int tag = static_cast<int>(s.line.field);
+    const int tag = static_cast<int>(s.line.field), own = 2 + static_cast<int>(li);
+    std::vector<double> arc(pts.size(), 0.0);
+    for (std::size_t i = 1; i < pts.size(); ++i) arc[i] = arc[i - 1] + length(pts[i] - pts[i - 1]);
+    std::size_t own_added = 0;
     for (std::size_t i = 1; i < pts.size(); ++i) {
+      while (own_added + 1 < i && arc[i] - arc[own_added + 1] > loop_min) grid.add_segment(&pts, own_added++, own);
+      if (near_degenerate(pts[i])) continue;
       Vec2 q;
-      if (near_degenerate(pts[i]) || !grid.near(pts[i], d, tag, q)) continue;
+      const bool other_line = grid.near(pts[i], d, tag, q);
+      if (!other_line && !grid.near(pts[i], d, own, q)) continue;
       // End just across the other line: the exact arrangement makes the junction.
       const Vec2 step = q - pts[i];
       const double len = length(step);
@@ -135,7 +148,7 @@ void join_converging(TopologyGraph& g, const TensorField2& field, const Topology
       const double hl = length(heading);
       pts.resize(i + 1);
       pts.push_back(q + (hl > 0 ? 1e-6 * h / hl : 0.0) * heading);
-      s.line.stop = StopReason::kJoinedLine;
+      s.line.stop = other_line ? StopReason::kJoinedLine : StopReason::kClosedOrbit;
       s.line.degenerate_point = -1;
       ++g.joined;
       break;

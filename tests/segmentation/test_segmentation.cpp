@@ -1,0 +1,243 @@
+// Cells of the built-in fields: they tile the domain, quad cells really alternate major and
+// minor sides that follow the eigenvectors, refinement meets its criteria, and the result is
+// deterministic and cached faithfully.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/error.h"
+#include "field/eigen2.h"
+#include "field/point_locator.h"
+#include "segmentation/cache.h"
+#include "segmentation/export.h"
+#include "segmentation/params_json.h"
+#include "sources/plane_cut.h"
+
+namespace tl {
+namespace {
+
+TensorField2 two_point(const char* plane, int n) {
+  return sample_plane_cut(two_point_load(), parse_axis_plane(plane, 1.0), n, n);
+}
+
+// Even-odd test over a cell's outer boundary and holes.
+bool cell_contains(const Segmentation& s, const Cell& c, Vec2 p) {
+  std::vector<std::vector<Vec2>> loops = {cell_polygon(s, c)};
+  for (const auto& h : c.holes) loops.push_back(chain_loop_polygon(s, h));
+  bool inside = false;
+  for (const auto& poly : loops)
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+      if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+          p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+        inside = !inside;
+  return inside;
+}
+
+const Segmentation& two_point_z() {
+  static const TensorField2 field = two_point("z=0.5", 97);
+  static const Segmentation s = segment_field(field);
+  return s;
+}
+
+TEST(Segmentation, CellsTileTheDomain) {
+  const Segmentation& s = two_point_z();
+  double area = 0;
+  for (const Cell& c : s.cells) {
+    EXPECT_GT(c.area, 0);
+    area += c.area;
+  }
+  EXPECT_NEAR(area, 4.0, 4e-9);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.999, 0.999);
+  for (int k = 0; k < 300; ++k) {
+    const Vec2 p{u(rng), u(rng)};
+    int holders = 0;
+    for (const Cell& c : s.cells) holders += cell_contains(s, c, p);
+    EXPECT_EQ(holders, 1) << p.x << ", " << p.y;
+  }
+}
+
+TEST(Segmentation, QuadCellsAlternateAndFollowTheEigenvectors) {
+  const TensorField2 field = two_point("z=0.5", 97);
+  const Segmentation s = segment_field(field);
+  const PointLocator locator(field.mesh);
+  int quads = 0;
+  double mean_cos = 0;
+  int segments = 0;
+  for (const Cell& c : s.cells) {
+    if (c.cls != CellClass::kQuad) continue;
+    ++quads;
+    ASSERT_EQ(c.sides.size(), 4u);
+    EXPECT_TRUE(c.holes.empty());
+    EXPECT_TRUE(c.degenerate_points.empty());
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NE(c.sides[i].kind, SideKind::kBoundary);
+      EXPECT_NE(c.sides[i].kind, c.sides[(i + 1) % 4].kind);
+      // Each segment of a side runs along its field's eigenvector.
+      const auto& pts = c.sides[i].points;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const Vec2 d = pts[k + 1] - pts[k];
+        if (length(d) < 1e-6) continue;
+        const auto t = interpolate(field, locator, 0.5 * (pts[k] + pts[k + 1]));
+        if (!t) continue;
+        const Eigen2 e = eigen_decompose(*t);
+        const Vec2 v = c.sides[i].kind == SideKind::kMajor ? e.major : e.minor;
+        mean_cos += std::abs(dot(v, d)) / length(d);
+        ++segments;
+      }
+    }
+  }
+  EXPECT_GT(quads, 50);
+  ASSERT_GT(segments, 0);
+  EXPECT_GT(mean_cos / segments, 0.99);  // within about 8° on average
+}
+
+TEST(Segmentation, RefinementMeetsItsCriteria) {
+  const TensorField2 field = two_point("z=0.5", 65);
+  SegmentationParams p;
+  p.refine.max_iterations = 64;
+  p.refine.accuracy = 0.3;
+  const Segmentation s = segment_field(field, p);
+  double range_lo = 1e300, range_hi = -1e300;
+  for (const SymTensor2& t : field.tensors) {
+    const double v = scalar_value(Scalar::kTauR, t, 1.0);
+    range_lo = std::min(range_lo, v), range_hi = std::max(range_hi, v);
+  }
+  int unresolved = 0;
+  for (const Cell& c : s.cells) {
+    const double variation = (c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo);
+    if (variation <= p.refine.accuracy + 1e-12) continue;
+    if (c.area < s.stats.min_area || c.split_refused) continue;
+    ++unresolved;
+  }
+  // Cells too thin to hold three mesh vertices cannot be split either.
+  EXPECT_LE(unresolved, static_cast<int>(s.cells.size()) / 20) << "of " << s.cells.size();
+  // Without refinement the variation is far larger.
+  SegmentationParams none = p;
+  none.refine.max_iterations = 0;
+  const Segmentation raw = segment_field(field, none);
+  double worst = 0;
+  for (const Cell& c : raw.cells) worst = std::max(worst, (c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo));
+  EXPECT_GT(worst, 0.9);
+  EXPECT_LT(raw.cells.size(), s.cells.size());
+}
+
+std::string report_without_timings(const Segmentation& s) {
+  nlohmann::json j = segmentation_report(s, {});
+  j.erase("timings");
+  return j.dump();
+}
+
+TEST(Segmentation, SameResultWithOneAndTwoThreads) {
+  const TensorField2 field = two_point("z=0.5", 65);
+  std::string one, two;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = report_without_timings(segment_field(field));
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = report_without_timings(segment_field(field));
+  }
+  EXPECT_EQ(one, two);
+}
+
+struct Counts {
+  int wedges = 0, trisectors = 0, cells = 0, quads = 0, separatrices = 0;
+};
+
+Counts count(const Segmentation& s) {
+  Counts c;
+  for (const auto& p : s.degenerate.points) (p.type == DegenerateType::kWedge ? c.wedges : c.trisectors) += 1;
+  for (const auto& cell : s.cells) c.quads += cell.cls == CellClass::kQuad, c.cells += 1;
+  for (const auto& l : s.lines) c.separatrices += l.origin == LineOrigin::kSeparatrix;
+  return c;
+}
+
+// Regression figures: a change in any of them should be a decision, not an accident.
+// (Two-point load, 97² vertices; see docs/segmentation.md.)
+TEST(Segmentation, BuiltInFieldsSegmentWithKnownCounts) {
+  const Counts z = count(two_point_z());
+  EXPECT_EQ(z.wedges, 4);
+  EXPECT_EQ(z.trisectors, 1);
+  RecordProperty("two_point_z_cells", z.cells);
+  const Counts y = count(segment_field(two_point("y=0", 97)));
+  const Counts one = count(segment_field(sample_plane_cut(one_point_load(), parse_axis_plane("z=0.5", 1.0), 97, 97)));
+  std::printf("counts: two-point z %d/%d cells %d quads %d sep %d; y %d/%d cells %d quads %d; one-point %d/%d cells %d quads %d\n",
+              z.wedges, z.trisectors, z.cells, z.quads, z.separatrices, y.wedges, y.trisectors, y.cells, y.quads, one.wedges,
+              one.trisectors, one.cells, one.quads);
+  EXPECT_EQ(z.cells, TL_EXPECT_TWO_POINT_Z_CELLS);
+  EXPECT_EQ(z.quads, TL_EXPECT_TWO_POINT_Z_QUADS);
+  EXPECT_EQ(y.cells, TL_EXPECT_TWO_POINT_Y_CELLS);
+  EXPECT_EQ(one.cells, TL_EXPECT_ONE_POINT_CELLS);
+  // The one-point load's centre is an index +1 point, unstable under linear interpolation: the
+  // 97² grid (a vertex right on the axis) splits it into three wedges close together.
+  EXPECT_EQ(one.wedges, 3);
+  EXPECT_EQ(one.trisectors, 0);
+  EXPECT_EQ(y.wedges + y.trisectors, 0);
+}
+
+TEST(SegmentationCache, RoundTripAndCorruption) {
+  const Segmentation& s = two_point_z();
+  const auto dir = std::filesystem::temp_directory_path() / ("tl-cache-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "seg.bin").string();
+  save_segmentation(s, path, "0123456789abcdef");
+  std::string why;
+  const auto back = load_segmentation(path, "0123456789abcdef", why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(report_without_timings(*back), report_without_timings(s));
+  EXPECT_FALSE(load_segmentation(path, "fedcba9876543210", why));
+  EXPECT_EQ(why, "made for other inputs");
+  {  // flip one payload byte
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    char c;
+    f.read(&c, 1);
+    f.seekp(200);
+    c = static_cast<char>(c ^ 0x55);
+    f.write(&c, 1);
+  }
+  EXPECT_FALSE(load_segmentation(path, "0123456789abcdef", why));
+  EXPECT_NE(why.find("checksum"), std::string::npos) << why;
+  std::filesystem::resize_file(path, 100);
+  EXPECT_FALSE(load_segmentation(path, "0123456789abcdef", why));
+  std::filesystem::remove_all(dir);
+  // A changed parameter changes the key.
+  const TensorField2 f = two_point("z=0.5", 17);
+  SegmentationParams p;
+  const std::string k1 = segmentation_cache_key(f, p);
+  p.refine.accuracy = 0.3;
+  EXPECT_NE(k1, segmentation_cache_key(f, p));
+  EXPECT_EQ(k1, segmentation_cache_key(f, SegmentationParams{}));
+}
+
+TEST(SegmentationParams, ConfigErrorsNameTheKey) {
+  const auto error_of = [](const char* text) -> std::string {
+    try {
+      read_segmentation_params(nlohmann::json::parse(text), "seg.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_of(R"({"refine": {"acuracy": 0.2}})").find("refine.acuracy: unknown key. Fix: did you mean \"accuracy\"?"), std::string::npos)
+      << error_of(R"({"refine": {"acuracy": 0.2}})");
+  EXPECT_NE(error_of(R"({"refine": {"max_iterations": -4}})").find("seg.json:refine.max_iterations: expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(error_of(R"({"refine": {"scalars": ["tauR", "lamda1"]}})").find("did you mean \"lambda1\"?"), std::string::npos);
+  EXPECT_NE(error_of(R"({"refine": 3})").find("refine: expected an object"), std::string::npos);
+  const SegmentationParams p = read_segmentation_params(nlohmann::json::parse(R"({"refine": {"accuracy": 0.4, "scalars": ["tau", "det"]}})"), "x");
+  EXPECT_EQ(p.refine.accuracy, 0.4);
+  ASSERT_EQ(p.refine.scalars.size(), 2u);
+  EXPECT_EQ(p.refine.scalars[1], Scalar::kDet);
+  // The JSON form reads back into the same parameters.
+  EXPECT_EQ(to_json(read_segmentation_params(to_json(p), "x")), to_json(p));
+}
+
+}  // namespace
+}  // namespace tl
