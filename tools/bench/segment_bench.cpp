@@ -1,0 +1,57 @@
+// segment_bench — segmentation time and peak memory of the two-point load (z = 0.5 cut).
+//
+//   build/tools/bench/segment_bench [resolution ...]      (default: 129 257 513)
+//
+// Each resolution runs in a child process so that its peak resident memory is its own.
+// Prints the field generation time, the segmentation time split by stage, the cell counts,
+// and the peak RSS. A plain program: figures for reading, not asserting.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "segmentation/segmentation.h"
+#include "sources/plane_cut.h"
+
+namespace {
+
+void run(int n) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const tl::TensorField2 f = tl::sample_plane_cut(tl::two_point_load(), tl::parse_axis_plane("z=0.5", 1.0), n, n);
+  const double gen = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const tl::Segmentation s = tl::segment_field(f);
+  int quads = 0;
+  for (const auto& c : s.cells) quads += c.cls == tl::CellClass::kQuad;
+  std::printf("%-7s %10zu %8.3f %8.3f %8.3f %8.3f %8.3f %7zu %7d", (std::to_string(n) + "^2").c_str(),
+              f.mesh.triangles.size(), gen, s.stats.seconds_topology, s.stats.seconds_arrangement, s.stats.seconds_refine,
+              s.stats.seconds_total, s.cells.size(), quads);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes;
+  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  if (sizes.empty()) sizes = {129, 257, 513};
+  std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s\n", "grid", "triangles", "field s", "topo s", "arr s", "refine s",
+              "total s", "cells", "quads", "peak MB");
+  for (int n : sizes) {
+    std::fflush(stdout);
+    const pid_t child = fork();
+    if (child == 0) {
+      run(n);
+      std::_Exit(0);
+    }
+    int status = 0;
+    rusage usage{};
+    wait4(child, &status, 0, &usage);
+    std::printf(" %9.1f\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+  }
+  return 0;
+}
