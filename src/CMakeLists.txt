@@ -50,6 +50,16 @@ add_library(tl_segmentation
 target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE tl_sources CGAL::CGAL TBB::tbb)
 tensorloom_target_defaults(tl_segmentation)
 
+
+add_library(tl_cells
+  cells/resample.cpp
+  cells/triangulate.cpp
+  cells/parameterize.cpp
+  cells/barycentroid.cpp
+  cells/cell_geometry.cpp)
+target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE CGAL::CGAL Eigen3::Eigen TBB::tbb)
+tensorloom_target_defaults(tl_cells)
+
 add_executable(tensorloom
   app/main.cpp
   app/field_options.cpp

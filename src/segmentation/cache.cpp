@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "core/atomic_file.h"
+#include "core/binary_io.h"
 #include "segmentation/params_json.h"
 
 namespace tl {
@@ -14,60 +15,8 @@ namespace {
 
 constexpr char kMagic[] = "TLSEGv1\n";
 
-uint64_t fnv1a(const void* data, std::size_t n, uint64_t h = 1469598103934665603ull) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
-
-class Writer {
- public:
-  std::string bytes;
-  template <typename T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <typename T>
-  void pods(const std::vector<T>& v) {
-    pod<uint64_t>(v.size());
-    if (!v.empty()) bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-};
-
-class Reader {
- public:
-  Reader(const char* p, std::size_t n) : p_(p), n_(n) {}
-  template <typename T>
-  T pod() {
-    T v{};
-    need(sizeof(T));
-    std::memcpy(&v, p_ + at_, sizeof(T));
-    at_ += sizeof(T);
-    return v;
-  }
-  template <typename T>
-  std::vector<T> pods() {
-    const uint64_t count = pod<uint64_t>();
-    if (count > (n_ - at_) / std::max<std::size_t>(1, sizeof(T)))
-      throw std::runtime_error("bad length");
-    std::vector<T> v(count);
-    if (count) std::memcpy(v.data(), p_ + at_, count * sizeof(T));
-    at_ += count * sizeof(T);
-    return v;
-  }
-  bool done() const { return at_ == n_; }
-
- private:
-  const char* p_;
-  std::size_t n_, at_ = 0;
-  void need(std::size_t k) const {
-    if (k > n_ - at_) throw std::runtime_error("truncated");
-  }
-};
-
 std::string payload_of(const Segmentation& s) {
-  Writer w;
+  BinaryWriter w;
   w.pod<uint64_t>(s.degenerate.points.size());
   for (const DegeneratePoint& p : s.degenerate.points) {
     w.pod(p.position), w.pod(p.triangle), w.pod(p.type), w.pod(p.delta), w.pod(p.a), w.pod(p.b),
@@ -96,7 +45,7 @@ std::string payload_of(const Segmentation& s) {
   return w.bytes;
 }
 
-Segmentation segmentation_of(Reader& r) {
+Segmentation segmentation_of(BinaryReader& r) {
   Segmentation s;
   const uint64_t points = r.pod<uint64_t>();
   for (uint64_t i = 0; i < points; ++i) {
@@ -215,7 +164,7 @@ std::optional<Segmentation> load_segmentation(const std::string& path, const std
     return std::nullopt;
   }
   try {
-    Reader r(bytes.data() + head, size);
+    BinaryReader r(bytes.data() + head, size);
     return segmentation_of(r);
   } catch (const std::exception& e) {
     why = std::string("unreadable: ") + e.what();
