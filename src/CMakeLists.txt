@@ -56,8 +56,9 @@ add_library(tl_cells
   cells/triangulate.cpp
   cells/parameterize.cpp
   cells/barycentroid.cpp
-  cells/cell_geometry.cpp)
-target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE CGAL::CGAL Eigen3::Eigen TBB::tbb)
+  cells/cell_geometry.cpp
+  cells/cells_io.cpp)
+target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE tl_sources CGAL::CGAL Eigen3::Eigen TBB::tbb)
 tensorloom_target_defaults(tl_cells)
 
 add_executable(tensorloom
@@ -67,7 +68,7 @@ add_executable(tensorloom
   app/cmd_info.cpp
   app/cmd_segment.cpp
   app/segmentation_png.cpp)
-target_link_libraries(tensorloom PRIVATE tl_sources tl_segmentation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(tensorloom PRIVATE tl_sources tl_segmentation tl_cells CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
 tensorloom_target_defaults(tensorloom)

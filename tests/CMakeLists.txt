@@ -44,3 +44,6 @@ target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::
 # Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).
 target_compile_definitions(test_segmentation PRIVATE
   TL_EXPECT_TWO_POINT_Z_CELLS=262 TL_EXPECT_TWO_POINT_Z_QUADS=172 TL_EXPECT_TWO_POINT_Y_CELLS=97 TL_EXPECT_ONE_POINT_CELLS=153)
+
+tensorloom_test(test_cells cells/test_cells.cpp)
+target_link_libraries(test_cells PRIVATE tl_cells tl_sources)

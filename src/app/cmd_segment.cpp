@@ -1,6 +1,7 @@
 // tensorloom segment — topology, cells and refinement of a field, cached.
 //   tensorloom segment [FIELD.vtu] [field options] [--config seg.json] [--json report.json]
-//                      [--vtk cells.vtu] [--png seg.png] [--cache-dir DIR] [--no-cache]
+//                      [--vtk seg.vtu] [--cells cells.vtu] [--png seg.png] [--cache-dir DIR]
+//                      [--no-cache]
 // Without a file, the field comes from the `tensorloom field` options (built-in loads).
 #include <tbb/global_control.h>
 
@@ -12,6 +13,7 @@
 #include "app/commands.h"
 #include "app/field_options.h"
 #include "app/segmentation_png.h"
+#include "cells/cells_io.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_reader.h"
@@ -24,7 +26,7 @@ namespace tl {
 
 void register_segment_command(CLI::App& app) {
   struct State {
-    std::string input, config, json, vtk, png, cache_dir;
+    std::string input, config, json, vtk, cells, png, cache_dir;
     FieldOptions field;
     ReadOptions read;
     bool no_cache = false, quiet = false;
@@ -43,6 +45,8 @@ void register_segment_command(CLI::App& app) {
                   "Write the report (degenerate points, separatrices, cells, timings)");
   cmd->add_option("--vtk", st->vtk,
                   "Write cells, lines and degenerate points as .vtu for ParaView");
+  cmd->add_option("--cells", st->cells,
+                  "Write the triangulated cells with (s,t), tensors and barycentroids as .vtu");
   cmd->add_option("--png", st->png, "Write a picture of the segmentation");
   cmd->add_option("--cache-dir", st->cache_dir,
                   "Where segmentations are cached (default: " + default_cache_dir() + ")");
@@ -86,10 +90,38 @@ void register_segment_command(CLI::App& app) {
         }
       }
     }
+    // The cell geometry (resampling, triangulation, (s,t), barycentroids), cached as well.
+    std::optional<CellGeometry> cells;
+    bool cells_from_cache = false;
+    if (!st->cells.empty() || !st->json.empty()) {
+      const CellParams cell_params;
+      const std::string cells_key = cell_geometry_cache_key(key, cell_params);
+      const std::string cells_file = dir + "/cells-" + cells_key + ".bin";
+      if (!st->no_cache) {
+        std::string why;
+        cells = load_cell_geometry(cells_file, cells_key, why);
+        cells_from_cache = cells.has_value();
+        if (!cells && why != "no cache file")
+          fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", cells_file, why);
+      }
+      if (!cells) {
+        cells = build_cell_geometry(field, *seg, cell_params);
+        if (!st->no_cache) {
+          try {
+            save_cell_geometry(*cells, cells_file, cells_key);
+          } catch (const InputError& e) {
+            fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
+          }
+        }
+      }
+    }
     if (!st->json.empty()) {
-      const std::string text = segmentation_report(*seg, params).dump(1) + "\n";
+      nlohmann::json report = segmentation_report(*seg, params);
+      add_cells_to_report(report, *cells);
+      const std::string text = report.dump(1) + "\n";
       write_file_atomically(st->json, [&](std::ostream& o) { o << text; });
     }
+    if (!st->cells.empty()) write_cells_vtu(*cells, st->cells, params.relative_shear_constant);
     if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
     if (!st->png.empty()) write_segmentation_png(*seg, st->png);
     if (st->quiet) return;
@@ -117,6 +149,13 @@ void register_segment_command(CLI::App& app) {
                refinement);
     fmt::print("  cells              {} ({} quad, {} boundary, {} degenerate, {} other)\n",
                seg->cells.size(), classes[0], classes[1], classes[2], classes[3]);
+    if (cells)
+      fmt::print(
+          "  cell geometry      {} vertices, {} triangles; (s,t): {} quad, {} fallback, {} "
+          "none{}\n",
+          cells->stats.vertices, cells->stats.triangles, cells->stats.quad, cells->stats.fallback,
+          cells->stats.none,
+          cells_from_cache ? " (cached)" : fmt::format(" ({:.2f} s)", cells->stats.seconds));
     if (from_cache)
       fmt::print("  from cache         {} ({:.2f} s)\n", cache_file, seconds);
     else

@@ -81,6 +81,12 @@ BarycentroidResult barycentroid(const std::vector<Vec2>& poly, const std::vector
     return true;
   };
   std::vector<double> P(dims);
+  // Each boundary vertex stands for half of each edge beside it: an arc-length mean, not a
+  // mean over however the boundary happens to be sampled.
+  std::vector<double> wj(n);
+  for (std::size_t j = 0; j < n; ++j)
+    wj[j] =
+        0.5 * (length(poly[j] - poly[(j + n - 1) % n]) + length(poly[(j + 1) % n] - poly[j])) / L;
   const auto f = [&](Vec2 x) {
     const std::vector<double> b = mean_value_coordinates(poly, x);
     std::fill(P.begin(), P.end(), 0.0);
@@ -89,10 +95,11 @@ BarycentroidResult barycentroid(const std::vector<Vec2>& poly, const std::vector
     double total = 0;
     for (std::size_t j = 0; j < n; ++j) {
       double d2 = 0;
-      for (std::size_t d = 0; d < dims; ++d) d2 += (P[d] - E[j * dims + d]) * (P[d] - E[j * dims + d]);
-      total += std::sqrt(d2);
+      for (std::size_t d = 0; d < dims; ++d)
+        d2 += (P[d] - E[j * dims + d]) * (P[d] - E[j * dims + d]);
+      total += wj[j] * std::sqrt(d2);
     }
-    return total / static_cast<double>(n);
+    return total;
   };
 
   BarycentroidResult best;
@@ -109,7 +116,8 @@ BarycentroidResult barycentroid(const std::vector<Vec2>& poly, const std::vector
   Vec2 x = best.point;
   double fx = best.mean_distance;
   for (int it = 0; it < 200 && step > min_step; ++it) {
-    const Vec2 g{(f({x.x + h, x.y}) - f({x.x - h, x.y})) / (2 * h), (f({x.x, x.y + h}) - f({x.x, x.y - h})) / (2 * h)};
+    const Vec2 g{(f({x.x + h, x.y}) - f({x.x - h, x.y})) / (2 * h),
+                 (f({x.x, x.y + h}) - f({x.x, x.y - h})) / (2 * h)};
     const double gl = length(g);
     if (!(gl > 0)) break;
     const Vec2 trial = x - (step / gl) * g;

@@ -8,9 +8,12 @@
 //    |E_i − E_j| = d_ij.
 // 2. Any interior point x gets P(x) = Σ b_i(x)·E_i with b the mean value coordinates (Hormann
 //    & Floater 2006), and the interior distance D(x, y) = |P(x) − P(y)|.
-// 3. The barycentroid minimizes the mean interior distance to the boundary vertices,
-//    f(x) = (1/n)·Σ_j |P(x) − E_j|: evaluated at the candidate points given (the cell's
-//    triangulation vertices and triangle centroids), then refined by gradient descent with
+// 3. The barycentroid minimizes the mean interior distance to the boundary,
+//    f(x) = Σ_j w_j·|P(x) − E_j| with arc-length weights w_j (half of each edge beside vertex j,
+//    over L). A plain mean over the vertices would weight densely sampled parts of the
+//    boundary more: measured on a 3×1 rectangle sampled 24 points per side, it has two minima,
+//    at x = 0.64 and 2.36, instead of the centre. Evaluated at the candidate points given (the
+//    cell's triangulation vertices and triangle centroids), then refined by gradient descent with
 //    backtracking that never leaves the polygon. The result is always inside: at worst, the
 //    best candidate.
 //
@@ -33,7 +36,8 @@ struct BarycentroidResult {
 
 // `polygon` counter-clockwise (holes are ignored for the distance, but respected by
 // `inside`); `candidates` must be inside the polygon (at least one).
-BarycentroidResult barycentroid(const std::vector<Vec2>& polygon, const std::vector<Vec2>& candidates,
+BarycentroidResult barycentroid(const std::vector<Vec2>& polygon,
+                                const std::vector<Vec2>& candidates,
                                 const std::vector<std::vector<Vec2>>& holes = {});
 
 // Mean value coordinates of x with respect to the polygon's vertices (sum 1).

@@ -18,7 +18,9 @@
 namespace tl {
 
 const char* to_string(Parameterization p) {
-  return p == Parameterization::kQuad ? "quad" : p == Parameterization::kFallback ? "fallback" : "none";
+  return p == Parameterization::kQuad       ? "quad"
+         : p == Parameterization::kFallback ? "fallback"
+                                            : "none";
 }
 
 namespace {
@@ -38,7 +40,8 @@ struct Loop {
   std::vector<SideKind> kinds;
 };
 
-Loop assemble(const Segmentation& seg, const std::vector<std::vector<Vec2>>& chains, const std::vector<ChainUse>& uses) {
+Loop assemble(const Segmentation& seg, const std::vector<std::vector<Vec2>>& chains,
+              const std::vector<ChainUse>& uses) {
   Loop loop;
   for (const ChainUse& u : uses) {
     const auto& pts = chains[u.chain];
@@ -61,7 +64,8 @@ std::vector<std::size_t> corners_of(const Loop& loop, double corner_angle) {
     if (loop.kinds[i] != loop.kinds[prev]) {
       corners.push_back(i);
     } else if (loop.kinds[i] == SideKind::kBoundary) {
-      const Vec2 in = loop.points[i] - loop.points[prev], out = loop.points[(i + 1) % n] - loop.points[i];
+      const Vec2 in = loop.points[i] - loop.points[prev],
+                 out = loop.points[(i + 1) % n] - loop.points[i];
       if (std::abs(std::atan2(cross(in, out), dot(in, out))) > corner_angle) corners.push_back(i);
     }
   }
@@ -116,7 +120,8 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
       return true;
     };
     for (const auto& t : tri.triangles)
-      if (t[0] < n && t[1] < n && t[2] < n && same_side(t[0], t[1]) && same_side(t[1], t[2]) && same_side(t[0], t[2]))
+      if (t[0] < n && t[1] < n && t[2] < n && same_side(t[0], t[1]) && same_side(t[1], t[2]) &&
+          same_side(t[0], t[2]))
         ears.push_back((1.0 / 3) * (tri.points[t[0]] + tri.points[t[1]] + tri.points[t[2]]));
     if (!ears.empty()) tri = triangulate_cell(loops, ctx.spacing, ears);
   }
@@ -146,7 +151,8 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
   bool inside = false;
   for (const auto& t : m.triangles) {
     const Vec2 a = m.points[t[0]], bb = m.points[t[1]], c = m.points[t[2]];
-    const double w0 = cross(bb - b.point, c - b.point), w1 = cross(c - b.point, a - b.point), w2 = cross(a - b.point, bb - b.point);
+    const double w0 = cross(bb - b.point, c - b.point), w1 = cross(c - b.point, a - b.point),
+                 w2 = cross(a - b.point, bb - b.point);
     if (w0 >= 0 && w1 >= 0 && w2 >= 0) {
       inside = true;
       break;
@@ -159,8 +165,9 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
 
   // Texture coordinates.
   const bool quad_like = cell.cls == CellClass::kQuad || cell.cls == CellClass::kBoundary;
-  std::vector<std::size_t> corners = quad_like ? corners_of(outer, ctx.params.corner_angle_degrees * std::numbers::pi / 180)
-                                               : std::vector<std::size_t>{};
+  std::vector<std::size_t> corners =
+      quad_like ? corners_of(outer, ctx.params.corner_angle_degrees * std::numbers::pi / 180)
+                : std::vector<std::size_t>{};
   // A loop that visits a point twice (pinched) cannot map onto the square's boundary.
   bool simple = true;
   for (std::size_t i = 0; i < m.outer_points && simple; ++i) simple = tri.loop_index[i] == i;
@@ -172,8 +179,10 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
       const std::size_t a = corners[k];
       const SideKind kind = outer.kinds[a];
       double s = 0;
-      if (kind == SideKind::kMajor) s = 1;
-      else if (kind == SideKind::kMinor) s = -1;
+      if (kind == SideKind::kMajor)
+        s = 1;
+      else if (kind == SideKind::kMinor)
+        s = -1;
       else {
         const Vec2 dir = outer.points[corners[(k + 1) % 4]] - outer.points[a];
         const Eigen2 e = eigen_decompose(tensor_at(ctx, outer.points[a] + 0.5 * dir));
@@ -200,7 +209,8 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
   // Fallback: coordinates in the barycentroid's eigen frame, scaled into [0, 1].
   double extent = 0;
   for (const Vec2& p : m.points)
-    extent = std::max({extent, std::abs(dot(p - m.barycentroid, m.frame.major)), std::abs(dot(p - m.barycentroid, m.frame.minor))});
+    extent = std::max({extent, std::abs(dot(p - m.barycentroid, m.frame.major)),
+                       std::abs(dot(p - m.barycentroid, m.frame.minor))});
   const double scale = extent > 0 ? 0.5 / extent : 1;
   m.st.resize(m.points.size());
   for (std::size_t i = 0; i < m.points.size(); ++i)
@@ -212,19 +222,32 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
 
 }  // namespace
 
-CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& seg, const CellParams& params) {
+CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& seg,
+                                 const CellParams& params) {
   const auto t0 = std::chrono::steady_clock::now();
   CellGeometry g;
   const double h = mean_edge_length(field.mesh);
   const double d_min = params.resample.d_min > 0 ? params.resample.d_min : 0.5 * h;
   const double d_max = params.resample.d_max > 0 ? params.resample.d_max : 1.5 * h;
   if (!(d_min > 0) || !(d_max >= d_min) || !std::isfinite(d_max))
-    throw InputError("", "cells.resample", "need 0 < d_min ≤ d_max, got d_min = " + std::to_string(d_min) + ", d_max = " + std::to_string(d_max),
+    throw InputError("", "cells.resample",
+                     "need 0 < d_min ≤ d_max, got d_min = " + std::to_string(d_min) +
+                         ", d_max = " + std::to_string(d_max),
                      "use 0 for the defaults (0.5 and 1.5 mean edge lengths)");
   g.stats.d_min = d_min, g.stats.d_max = d_max;
   const PointLocator locator(field.mesh);
 
-  // Each chain once, so that neighbouring cells share its vertices exactly.
+  // Each chain once, so that neighbouring cells share its vertices exactly. The spacing also
+  // follows the smaller of its two cells (at most a tenth of √area), so that thin or tiny cells
+  // keep their shape and area.
+  std::vector<double> chain_cell_area(seg.chains.size(), 1e300);
+  for (const Cell& cell : seg.cells) {
+    for (const ChainUse& u : cell.outer)
+      chain_cell_area[u.chain] = std::min(chain_cell_area[u.chain], cell.area);
+    for (const auto& hole : cell.holes)
+      for (const ChainUse& u : hole)
+        chain_cell_area[u.chain] = std::min(chain_cell_area[u.chain], cell.area);
+  }
   g.chains.resize(seg.chains.size());
   std::vector<int> kept(seg.chains.size(), 0);
   tbb::parallel_for(std::size_t{0}, seg.chains.size(), [&](std::size_t c) {
@@ -241,22 +264,26 @@ CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& 
         return true;
       };
     }
-    ResampleResult r = resample_polyline(seg.chains[c].points, d_min, d_max, params.resample.max_angle_degrees, direction);
+    const double local = std::min(1.0, 0.1 * std::sqrt(chain_cell_area[c]) / d_max);
+    ResampleResult r = resample_polyline(seg.chains[c].points, local * d_min, local * d_max,
+                                         params.resample.max_angle_degrees, direction);
     g.chains[c] = std::move(r.points);
     kept[c] = r.kept_by_angle;
   });
   for (int k : kept) g.stats.kept_by_angle += k;
 
-  const Context ctx{field, seg, params, locator, g.chains, params.steiner_spacing > 0 ? params.steiner_spacing : d_max};
+  const Context ctx{field,   seg,      params,
+                    locator, g.chains, params.steiner_spacing > 0 ? params.steiner_spacing : d_max};
   g.cells.resize(seg.cells.size());
   // One task per cell, writing its own slot: the result does not depend on the thread count.
-  tbb::parallel_for(std::size_t{0}, seg.cells.size(), [&](std::size_t i) { g.cells[i] = build_one(ctx, seg.cells[i]); });
+  tbb::parallel_for(std::size_t{0}, seg.cells.size(),
+                    [&](std::size_t i) { g.cells[i] = build_one(ctx, seg.cells[i]); });
   for (const CellMesh& m : g.cells) {
     g.stats.vertices += m.points.size();
     g.stats.triangles += m.triangles.size();
-    (m.parameterization == Parameterization::kQuad ? g.stats.quad
+    (m.parameterization == Parameterization::kQuad       ? g.stats.quad
      : m.parameterization == Parameterization::kFallback ? g.stats.fallback
-                                                          : g.stats.none) += 1;
+                                                         : g.stats.none) += 1;
   }
   g.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return g;

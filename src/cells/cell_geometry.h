@@ -65,6 +65,7 @@ struct CellGeometry {
   CellGeometryStats stats;
 };
 
-CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& seg, const CellParams& params = {});
+CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& seg,
+                                 const CellParams& params = {});
 
 }  // namespace tl

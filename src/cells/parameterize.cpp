@@ -29,7 +29,8 @@ std::vector<Vec2> map_quad_to_unit_square(const QuadMapInput& in, int* flipped) 
     const std::size_t a = c[k], b = c[(k + 1) % 4];
     const std::size_t count = (b + nb - a) % nb;
     double total = 0;
-    for (std::size_t i = 0; i < count; ++i) total += length(pts[(a + i + 1) % nb] - pts[(a + i) % nb]);
+    for (std::size_t i = 0; i < count; ++i)
+      total += length(pts[(a + i + 1) % nb] - pts[(a + i) % nb]);
     double run = 0;
     for (std::size_t i = 0; i < count; ++i) {
       const double f = total > 0 ? run / total : 0;
@@ -65,15 +66,18 @@ std::vector<Vec2> map_quad_to_unit_square(const QuadMapInput& in, int* flipped) 
         add(i, l, half_tan / l2);
       }
     }
-    for (std::size_t i = nb; i < n; ++i) entries.emplace_back(static_cast<int>(i - nb), static_cast<int>(i - nb), diag[i]);
-    Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(n - nb), static_cast<Eigen::Index>(n - nb));
+    for (std::size_t i = nb; i < n; ++i)
+      entries.emplace_back(static_cast<int>(i - nb), static_cast<int>(i - nb), diag[i]);
+    Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(n - nb),
+                                  static_cast<Eigen::Index>(n - nb));
     A.setFromTriplets(entries.begin(), entries.end());
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(A);
     if (lu.info() != Eigen::Success) return {};
     const Eigen::VectorXd u = lu.solve(bu), v = lu.solve(bv);
     if (lu.info() != Eigen::Success) return {};
-    for (std::size_t i = nb; i < n; ++i) st[i] = {u[static_cast<Eigen::Index>(i - nb)], v[static_cast<Eigen::Index>(i - nb)]};
+    for (std::size_t i = nb; i < n; ++i)
+      st[i] = {u[static_cast<Eigen::Index>(i - nb)], v[static_cast<Eigen::Index>(i - nb)]};
   }
   if (flipped) {
     *flipped = 0;

@@ -21,11 +21,11 @@
 namespace tl {
 
 struct QuadMapInput {
-  const std::vector<Vec2>* points;                       // boundary first, then interior
+  const std::vector<Vec2>* points;  // boundary first, then interior
   const std::vector<std::array<uint32_t, 3>>* triangles;
-  std::size_t boundary_points = 0;                       // the outer loop, counter-clockwise
-  std::array<std::size_t, 4> corners{};                  // boundary indices: bottom-left,
-                                                         // bottom-right, top-right, top-left
+  std::size_t boundary_points = 0;       // the outer loop, counter-clockwise
+  std::array<std::size_t, 4> corners{};  // boundary indices: bottom-left,
+                                         // bottom-right, top-right, top-left
 };
 
 // (s, t) per point; empty when the input cannot be mapped (corners out of order, a singular

@@ -16,7 +16,8 @@ double line_angle(Vec2 a, Vec2 b) {
 
 }  // namespace
 
-ResampleResult resample_polyline(const std::vector<Vec2>& line, double d_min, double d_max, double max_angle_degrees,
+ResampleResult resample_polyline(const std::vector<Vec2>& line, double d_min, double d_max,
+                                 double max_angle_degrees,
                                  const std::function<bool(Vec2, Vec2&)>& direction_at) {
   ResampleResult out;
   if (line.size() < 2) {
@@ -67,15 +68,18 @@ ResampleResult resample_polyline(const std::vector<Vec2>& line, double d_min, do
     for (std::size_t i = 1; i + 1 < line.size(); ++i) {
       if (arc[i] <= sa || arc[i] >= sb) continue;
       if (!direction_at)
-        dev = std::max({dev, line_angle(chord, line[i] - line[i - 1]), line_angle(chord, line[i + 1] - line[i])});
-      const double off = chord_len > 0 ? std::abs(cross(chord, line[i] - a)) / chord_len : length(line[i] - a);
+        dev = std::max({dev, line_angle(chord, line[i] - line[i - 1]),
+                        line_angle(chord, line[i + 1] - line[i])});
+      const double off =
+          chord_len > 0 ? std::abs(cross(chord, line[i] - a)) / chord_len : length(line[i] - a);
       if (off > farthest) farthest = off, worst = i;
     }
     return dev;
   };
   std::vector<Sample> result = {samples.front()};
   std::vector<std::pair<Sample, Sample>> todo;
-  for (std::size_t k = samples.size() - 1; k >= 1; --k) todo.push_back({samples[k - 1], samples[k]});
+  for (std::size_t k = samples.size() - 1; k >= 1; --k)
+    todo.push_back({samples[k - 1], samples[k]});
   while (!todo.empty()) {
     const auto [a, b] = todo.back();
     todo.pop_back();

@@ -31,7 +31,8 @@ struct ResampleResult {
 
 // `direction_at(p)`, when given, returns the unit line direction the chain should follow at p
 // (an eigenvector); without it the original polyline is the reference.
-ResampleResult resample_polyline(const std::vector<Vec2>& line, double d_min, double d_max, double max_angle_degrees,
+ResampleResult resample_polyline(const std::vector<Vec2>& line, double d_min, double d_max,
+                                 double max_angle_degrees,
                                  const std::function<bool(Vec2, Vec2&)>& direction_at = {});
 
 }  // namespace tl

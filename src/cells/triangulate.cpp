@@ -71,9 +71,13 @@ CellTriangulation triangulate_cell(const std::vector<std::vector<Vec2>>& loops, 
 
   if (spacing > 0 && !loops.empty() && !loops[0].empty()) {
     Vec2 lo = loops[0][0], hi = loops[0][0];
-    for (const Vec2& p : loops[0]) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    const long long i0 = static_cast<long long>(std::ceil(lo.x / spacing)), i1 = static_cast<long long>(std::floor(hi.x / spacing));
-    const long long j0 = static_cast<long long>(std::ceil(lo.y / spacing)), j1 = static_cast<long long>(std::floor(hi.y / spacing));
+    for (const Vec2& p : loops[0])
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    const long long i0 = static_cast<long long>(std::ceil(lo.x / spacing)),
+                    i1 = static_cast<long long>(std::floor(hi.x / spacing));
+    const long long j0 = static_cast<long long>(std::ceil(lo.y / spacing)),
+                    j1 = static_cast<long long>(std::floor(hi.y / spacing));
     for (long long j = j0; j <= j1; ++j)
       for (long long i = i0; i <= i1; ++i) {
         const Vec2 p{static_cast<double>(i) * spacing, static_cast<double>(j) * spacing};

@@ -20,7 +20,7 @@ namespace tl {
 struct CellTriangulation {
   std::vector<Vec2> points;  // the loops' points first, in order, then Steiner points
   std::vector<std::array<uint32_t, 3>> triangles;  // counter-clockwise
-  std::size_t boundary_points = 0;  // how many of `points` are loop points
+  std::size_t boundary_points = 0;                 // how many of `points` are loop points
   std::vector<uint32_t> loop_index;  // per loop point (all loops, in order): its index in `points`
                                      // (a point a loop visits twice is stored once)
 };

@@ -697,7 +697,8 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
     cell.scalar_min = stats[fi].min;
     cell.scalar_max = stats[fi].max;
     describe_cell(seg, snap, cell);
-    for (uint32_t v : stats[fi].vertices) cell.split_refused |= refiner.refused_seeds().count(v) > 0;
+    for (uint32_t v : stats[fi].vertices)
+      cell.split_refused |= refiner.refused_seeds().count(v) > 0;
     // Degenerate points inside the cell or within the snap radius of its boundary (lines
     // that end at a point end exactly on it; lines that pass a point closely belong to it
     // just the same: the eigenvectors there are too weak to texture).

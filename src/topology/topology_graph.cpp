@@ -136,7 +136,8 @@ void join_converging(TopologyGraph& g, const TensorField2& field, const Topology
     for (std::size_t i = 1; i < pts.size(); ++i) arc[i] = arc[i - 1] + length(pts[i] - pts[i - 1]);
     std::size_t own_added = 0;
     for (std::size_t i = 1; i < pts.size(); ++i) {
-      while (own_added + 1 < i && arc[i] - arc[own_added + 1] > loop_min) grid.add_segment(&pts, own_added++, own);
+      while (own_added + 1 < i && arc[i] - arc[own_added + 1] > loop_min)
+        grid.add_segment(&pts, own_added++, own);
       if (near_degenerate(pts[i])) continue;
       Vec2 q;
       const bool other_line = grid.near(pts[i], d, tag, q);

@@ -122,7 +122,8 @@ TEST(Segmentation, RefinementMeetsItsCriteria) {
   none.refine.max_iterations = 0;
   const Segmentation raw = segment_field(field, none);
   double worst = 0;
-  for (const Cell& c : raw.cells) worst = std::max(worst, (c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo));
+  for (const Cell& c : raw.cells)
+    worst = std::max(worst, (c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo));
   EXPECT_GT(worst, 0.9);
   EXPECT_LT(raw.cells.size(), s.cells.size());
 }
@@ -153,7 +154,8 @@ struct Counts {
 
 Counts count(const Segmentation& s) {
   Counts c;
-  for (const auto& p : s.degenerate.points) (p.type == DegenerateType::kWedge ? c.wedges : c.trisectors) += 1;
+  for (const auto& p : s.degenerate.points)
+    (p.type == DegenerateType::kWedge ? c.wedges : c.trisectors) += 1;
   for (const auto& cell : s.cells) c.quads += cell.cls == CellClass::kQuad, c.cells += 1;
   for (const auto& l : s.lines) c.separatrices += l.origin == LineOrigin::kSeparatrix;
   return c;
@@ -167,10 +169,13 @@ TEST(Segmentation, BuiltInFieldsSegmentWithKnownCounts) {
   EXPECT_EQ(z.trisectors, 1);
   RecordProperty("two_point_z_cells", z.cells);
   const Counts y = count(segment_field(two_point("y=0", 97)));
-  const Counts one = count(segment_field(sample_plane_cut(one_point_load(), parse_axis_plane("z=0.5", 1.0), 97, 97)));
-  std::printf("counts: two-point z %d/%d cells %d quads %d sep %d; y %d/%d cells %d quads %d; one-point %d/%d cells %d quads %d\n",
-              z.wedges, z.trisectors, z.cells, z.quads, z.separatrices, y.wedges, y.trisectors, y.cells, y.quads, one.wedges,
-              one.trisectors, one.cells, one.quads);
+  const Counts one = count(
+      segment_field(sample_plane_cut(one_point_load(), parse_axis_plane("z=0.5", 1.0), 97, 97)));
+  std::printf(
+      "counts: two-point z %d/%d cells %d quads %d sep %d; y %d/%d cells %d quads %d; one-point "
+      "%d/%d cells %d quads %d\n",
+      z.wedges, z.trisectors, z.cells, z.quads, z.separatrices, y.wedges, y.trisectors, y.cells,
+      y.quads, one.wedges, one.trisectors, one.cells, one.quads);
   EXPECT_EQ(z.cells, TL_EXPECT_TWO_POINT_Z_CELLS);
   EXPECT_EQ(z.quads, TL_EXPECT_TWO_POINT_Z_QUADS);
   EXPECT_EQ(y.cells, TL_EXPECT_TWO_POINT_Y_CELLS);
@@ -184,7 +189,8 @@ TEST(Segmentation, BuiltInFieldsSegmentWithKnownCounts) {
 
 TEST(SegmentationCache, RoundTripAndCorruption) {
   const Segmentation& s = two_point_z();
-  const auto dir = std::filesystem::temp_directory_path() / ("tl-cache-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tl-cache-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "seg.bin").string();
   save_segmentation(s, path, "0123456789abcdef");
@@ -226,12 +232,19 @@ TEST(SegmentationParams, ConfigErrorsNameTheKey) {
     }
     return "no error";
   };
-  EXPECT_NE(error_of(R"({"refine": {"acuracy": 0.2}})").find("refine.acuracy: unknown key. Fix: did you mean \"accuracy\"?"), std::string::npos)
+  EXPECT_NE(error_of(R"({"refine": {"acuracy": 0.2}})")
+                .find("refine.acuracy: unknown key. Fix: did you mean \"accuracy\"?"),
+            std::string::npos)
       << error_of(R"({"refine": {"acuracy": 0.2}})");
-  EXPECT_NE(error_of(R"({"refine": {"max_iterations": -4}})").find("seg.json:refine.max_iterations: expected a non-negative integer"), std::string::npos);
-  EXPECT_NE(error_of(R"({"refine": {"scalars": ["tauR", "lamda1"]}})").find("did you mean \"lambda1\"?"), std::string::npos);
+  EXPECT_NE(error_of(R"({"refine": {"max_iterations": -4}})")
+                .find("seg.json:refine.max_iterations: expected a non-negative integer"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"refine": {"scalars": ["tauR", "lamda1"]}})").find("did you mean \"lambda1\"?"),
+      std::string::npos);
   EXPECT_NE(error_of(R"({"refine": 3})").find("refine: expected an object"), std::string::npos);
-  const SegmentationParams p = read_segmentation_params(nlohmann::json::parse(R"({"refine": {"accuracy": 0.4, "scalars": ["tau", "det"]}})"), "x");
+  const SegmentationParams p = read_segmentation_params(
+      nlohmann::json::parse(R"({"refine": {"accuracy": 0.4, "scalars": ["tau", "det"]}})"), "x");
   EXPECT_EQ(p.refine.accuracy, 0.4);
   ASSERT_EQ(p.refine.scalars.size(), 2u);
   EXPECT_EQ(p.refine.scalars[1], Scalar::kDet);

@@ -22,13 +22,15 @@ namespace {
 
 void run(int n) {
   const auto t0 = std::chrono::steady_clock::now();
-  const tl::TensorField2 f = tl::sample_plane_cut(tl::two_point_load(), tl::parse_axis_plane("z=0.5", 1.0), n, n);
+  const tl::TensorField2 f =
+      tl::sample_plane_cut(tl::two_point_load(), tl::parse_axis_plane("z=0.5", 1.0), n, n);
   const double gen = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const tl::Segmentation s = tl::segment_field(f);
   int quads = 0;
   for (const auto& c : s.cells) quads += c.cls == tl::CellClass::kQuad;
-  std::printf("%-7s %10zu %8.3f %8.3f %8.3f %8.3f %8.3f %7zu %7d", (std::to_string(n) + "^2").c_str(),
-              f.mesh.triangles.size(), gen, s.stats.seconds_topology, s.stats.seconds_arrangement, s.stats.seconds_refine,
+  std::printf("%-7s %10zu %8.3f %8.3f %8.3f %8.3f %8.3f %7zu %7d",
+              (std::to_string(n) + "^2").c_str(), f.mesh.triangles.size(), gen,
+              s.stats.seconds_topology, s.stats.seconds_arrangement, s.stats.seconds_refine,
               s.stats.seconds_total, s.cells.size(), quads);
   std::fflush(stdout);
 }
@@ -39,8 +41,8 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {129, 257, 513};
-  std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s\n", "grid", "triangles", "field s", "topo s", "arr s", "refine s",
-              "total s", "cells", "quads", "peak MB");
+  std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s\n", "grid", "triangles", "field s",
+              "topo s", "arr s", "refine s", "total s", "cells", "quads", "peak MB");
   for (int n : sizes) {
     std::fflush(stdout);
     const pid_t child = fork();

@@ -1,0 +1,312 @@
+// Cell geometry: resampling, constrained Delaunay triangulation, the (s,t) map and the
+// barycentroids, on synthetic polygons and on the built-in fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "cells/barycentroid.h"
+#include "cells/cell_geometry.h"
+#include "cells/resample.h"
+#include "cells/triangulate.h"
+#include "sources/plane_cut.h"
+
+namespace tl {
+namespace {
+
+bool inside(const std::vector<Vec2>& poly, Vec2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      in = !in;
+  return in;
+}
+
+double area(const std::vector<Vec2>& p) {
+  double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
+  return 0.5 * a;
+}
+
+// Densely sampled polygons (counter-clockwise) from corner lists.
+std::vector<Vec2> densify(const std::vector<Vec2>& corners, int per_edge = 8) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    for (int k = 0; k < per_edge; ++k)
+      out.push_back(corners[i] + (static_cast<double>(k) / per_edge) *
+                                     (corners[(i + 1) % corners.size()] - corners[i]));
+  return out;
+}
+
+std::vector<Vec2> l_shape() {
+  return densify({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+}
+std::vector<Vec2> u_shape() {
+  return densify({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}});
+}
+std::vector<Vec2> comb() {
+  std::vector<Vec2> c = {{0, 0}, {5, 0}, {5, 3}};
+  for (int k = 4; k >= 0; --k) {
+    c.push_back({k + 0.8, 3});
+    c.push_back({k + 0.8, 1});
+    c.push_back({k + 0.2, 1});
+    c.push_back({k + 0.2, 3});
+  }
+  c.push_back({0, 3});
+  c.erase(c.begin() + 3);  // (4.8, 3) duplicates the corner's x: keep the tooth
+  return densify(c, 4);
+}
+std::vector<Vec2> spiral() {
+  // A thick spiral arm: outer edge r = 1 + 0.25·θ, inner edge r = 0.6 + 0.25·θ, θ in [0, 3π].
+  std::vector<Vec2> out, back;
+  for (int k = 0; k <= 150; ++k) {
+    const double th = 3 * std::numbers::pi * k / 150;
+    out.push_back({(1 + 0.25 * th) * std::cos(th), (1 + 0.25 * th) * std::sin(th)});
+    back.push_back({(0.6 + 0.25 * th) * std::cos(th), (0.6 + 0.25 * th) * std::sin(th)});
+  }
+  out.insert(out.end(), back.rbegin(), back.rend());
+  if (area(out) < 0) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+std::vector<Vec2> centroids(const CellTriangulation& t) {
+  std::vector<Vec2> c;
+  for (const auto& tri : t.triangles)
+    c.push_back((1.0 / 3) * (t.points[tri[0]] + t.points[tri[1]] + t.points[tri[2]]));
+  return c;
+}
+
+TEST(Resample, SpacingWithinTheIntervalAndEndsKept) {
+  std::vector<Vec2> line;
+  for (int k = 0; k <= 97; ++k) {  // irregular spacing along a gentle arc
+    const double s = std::pow(k / 97.0, 1.7) * 3;
+    line.push_back({s, 0.1 * std::sin(s)});
+  }
+  const ResampleResult r = resample_polyline(line, 0.05, 0.15, 10);
+  EXPECT_EQ(r.points.front().x, line.front().x);
+  EXPECT_EQ(r.points.back().x, line.back().x);
+  int outside = 0;
+  for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+    const double d = length(r.points[i + 1] - r.points[i]);
+    outside += d < 0.05 || d > 0.15;
+  }
+  EXPECT_LE(outside, r.kept_by_angle);
+  // A sharp corner is kept by the angle criterion.
+  const ResampleResult corner =
+      resample_polyline(densify({{0, 0}, {1, 0}, {1, 1}}, 10), 0.3, 0.5, 10);
+  bool has_corner = false;
+  for (const Vec2& p : corner.points) has_corner |= length(p - Vec2{1, 0}) < 1e-12;
+  EXPECT_TRUE(has_corner);
+  EXPECT_GT(corner.kept_by_angle, 0);
+}
+
+TEST(Triangulate, NonConvexAndHoledPolygons) {
+  const std::vector<Vec2> hole_outer = densify({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  std::vector<Vec2> hole = densify({{1, 1}, {3, 1}, {3, 3}, {1, 3}});
+  std::reverse(hole.begin(), hole.end());  // clockwise
+  const std::vector<std::vector<std::vector<Vec2>>> cases = {
+      {l_shape()}, {u_shape()}, {comb()}, {spiral()}, {hole_outer, hole}};
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto& loops = cases[c];
+    const CellTriangulation t = triangulate_cell(loops, 0.2);
+    ASSERT_FALSE(t.triangles.empty()) << c;
+    double sum = 0;
+    for (const auto& tri : t.triangles) {
+      const double a =
+          0.5 * cross(t.points[tri[1]] - t.points[tri[0]], t.points[tri[2]] - t.points[tri[0]]);
+      EXPECT_GT(a, 0) << "case " << c;
+      sum += a;
+    }
+    double expected = area(loops[0]);
+    for (std::size_t h = 1; h < loops.size(); ++h)
+      expected += area(loops[h]);  // holes are clockwise
+    EXPECT_NEAR(sum, expected, 1e-9 * expected) << "case " << c;
+    for (const Vec2& p : centroids(t)) {
+      EXPECT_TRUE(inside(loops[0], p)) << "case " << c;
+      for (std::size_t h = 1; h < loops.size(); ++h)
+        EXPECT_FALSE(inside(loops[h], p)) << "case " << c;
+    }
+    // Every boundary segment is an edge of the triangulation.
+    std::map<std::pair<uint32_t, uint32_t>, int> edges;
+    for (const auto& tri : t.triangles)
+      for (int k = 0; k < 3; ++k)
+        edges[{std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3])}]++;
+    std::size_t at = 0;
+    for (const auto& loop : loops) {
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const uint32_t a = t.loop_index[at + i], b = t.loop_index[at + (i + 1) % loop.size()];
+        EXPECT_TRUE(edges.count({std::min(a, b), std::max(a, b)}))
+            << "case " << c << " segment " << i;
+      }
+      at += loop.size();
+    }
+    EXPECT_GT(t.points.size(), t.boundary_points) << "Steiner points expected, case " << c;
+  }
+}
+
+Vec2 barycentroid_of(const std::vector<Vec2>& poly) {
+  const CellTriangulation t = triangulate_cell({poly}, 0);
+  return barycentroid(poly, centroids(t)).point;
+}
+
+TEST(Barycentroid, InsideAnyShape) {
+  for (const auto& poly :
+       {densify({{0, 0}, {3, 0}, {1, 2}}), l_shape(), u_shape(), comb(), spiral()}) {
+    const Vec2 b = barycentroid_of(poly);
+    EXPECT_TRUE(inside(poly, b)) << b.x << ", " << b.y;
+  }
+  // An L's barycentroid sits in the bend's arms, unlike the area centroid of a U, which
+  // falls outside the U.
+  const Vec2 u = barycentroid_of(u_shape());
+  EXPECT_TRUE(inside(u_shape(), u));
+}
+
+TEST(Barycentroid, CentreOfSymmetricShapes) {
+  std::vector<Vec2> hexagon;
+  for (int k = 0; k < 6; ++k)
+    hexagon.push_back(
+        {2 + std::cos(k * std::numbers::pi / 3), -1 + std::sin(k * std::numbers::pi / 3)});
+  const Vec2 h = barycentroid_of(densify(hexagon, 6));
+  EXPECT_NEAR(h.x, 2, 1e-3);
+  EXPECT_NEAR(h.y, -1, 1e-3);
+  const Vec2 r = barycentroid_of(densify({{0, 0}, {3, 0}, {3, 1}, {0, 1}}, 12));
+  EXPECT_NEAR(r.x, 1.5, 1e-3);
+  EXPECT_NEAR(r.y, 0.5, 1e-3);
+}
+
+TEST(Barycentroid, InvariantUnderRotationAndTranslation) {
+  const std::vector<Vec2> poly = l_shape();
+  const Vec2 b = barycentroid_of(poly);
+  const double a = 0.7;
+  const Vec2 shift{5, -3};
+  const auto move = [&](Vec2 p) {
+    return Vec2{std::cos(a) * p.x - std::sin(a) * p.y, std::sin(a) * p.x + std::cos(a) * p.y} +
+           shift;
+  };
+  std::vector<Vec2> moved;
+  for (const Vec2& p : poly) moved.push_back(move(p));
+  const Vec2 bm = barycentroid_of(moved);
+  EXPECT_NEAR(length(bm - move(b)), 0, 2e-3);
+}
+
+TEST(CellGeometry, TwoPointLoadWholeChain) {
+  const TensorField2 f = sample_plane_cut(two_point_load(), parse_axis_plane("z=0.5", 1.0), 97, 97);
+  const Segmentation s = segment_field(f);
+  const CellGeometry g = build_cell_geometry(f, s);
+  ASSERT_EQ(g.cells.size(), s.cells.size());
+  int quad_maps = 0;
+  for (const CellMesh& m : g.cells) {
+    ASSERT_FALSE(m.triangles.empty()) << "cell " << m.cell;
+    // Barycentroid inside its cell's triangulation.
+    bool in = false;
+    for (const auto& t : m.triangles) {
+      const Vec2 a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]], p = m.barycentroid;
+      in |= cross(b - p, c - p) >= 0 && cross(c - p, a - p) >= 0 && cross(a - p, b - p) >= 0;
+    }
+    EXPECT_TRUE(in) << "cell " << m.cell;
+    // Area kept by resampling.
+    const Cell& cell = s.cells[m.cell];
+    EXPECT_LT(std::abs(m.area - cell.area), 0.005 * cell.area) << "cell " << m.cell;
+    if (cell.cls == CellClass::kQuad) {
+      EXPECT_EQ(m.parameterization, Parameterization::kQuad) << "cell " << m.cell;
+    }
+    if (m.parameterization != Parameterization::kQuad) continue;
+    ++quad_maps;
+    for (const auto& t : m.triangles)
+      EXPECT_GE(cross(m.st[t[1]] - m.st[t[0]], m.st[t[2]] - m.st[t[0]]), 0) << "cell " << m.cell;
+    for (std::size_t i = 0; i < m.outer_points; ++i) {
+      const Vec2 st = m.st[i];
+      EXPECT_LT(std::min({st.x, 1 - st.x, st.y, 1 - st.y}), 1e-12)
+          << "boundary point off the square, cell " << m.cell;
+    }
+    for (const Vec2& st : m.st)
+      EXPECT_TRUE(st.x >= -1e-12 && st.x <= 1 + 1e-12 && st.y >= -1e-12 && st.y <= 1 + 1e-12);
+  }
+  EXPECT_GT(quad_maps, 150);
+  // Shared chains: both neighbours hold exactly the resampled chain's points.
+  for (std::size_t c = 0; c < g.chains.size(); ++c) {
+    std::vector<uint32_t> users;
+    for (const Cell& cell : s.cells)
+      for (const ChainUse& u : cell.outer)
+        if (u.chain == c) users.push_back(cell.id);
+    for (uint32_t id : users) {
+      const CellMesh& m = g.cells[id];
+      for (const Vec2& p : g.chains[c]) {
+        bool found = false;
+        for (std::size_t i = 0; i < m.outer_points && !found; ++i)
+          found = m.points[i].x == p.x && m.points[i].y == p.y;
+        EXPECT_TRUE(found) << "chain " << c << " point missing in cell " << id;
+      }
+    }
+  }
+}
+
+TEST(CellGeometry, IsoLinesOfTFollowStraightMajorLines) {
+  // T = diag(3 + x, 1 + y/2): the major eigenvector is x everywhere, the lines are straight;
+  // τ_R varies, so refinement cuts the square into rectangles along both fields.
+  TensorField2 f;
+  const int n = 65;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p{-1 + 2.0 * i / (n - 1), -1 + 2.0 * j / (n - 1)};
+      f.mesh.points.push_back(p);
+      f.tensors.push_back({3 + p.x, 0.0, 1 + 0.5 * p.y});
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1,
+                     c = a + static_cast<uint32_t>(n), d = c + 1;
+      f.mesh.triangles.push_back({a, b, d});
+      f.mesh.triangles.push_back({a, d, c});
+    }
+  SegmentationParams p;
+  p.refine.accuracy = 0.2;
+  const Segmentation s = segment_field(f, p);
+  const CellGeometry g = build_cell_geometry(f, s);
+  double sum = 0;
+  int count = 0;
+  for (const CellMesh& m : g.cells) {
+    if (m.parameterization != Parameterization::kQuad) continue;
+    for (const auto& t : m.triangles) {
+      // ∇t in the triangle; the iso-t direction is perpendicular to it.
+      const Vec2 e1 = m.points[t[1]] - m.points[t[0]], e2 = m.points[t[2]] - m.points[t[0]];
+      const double d1 = m.st[t[1]].y - m.st[t[0]].y, d2 = m.st[t[2]].y - m.st[t[0]].y;
+      const double det = cross(e1, e2);
+      const Vec2 grad{(d1 * e2.y - d2 * e1.y) / det, (d2 * e1.x - d1 * e2.x) / det};
+      if (length(grad) == 0) continue;
+      const Vec2 iso{-grad.y, grad.x};
+      sum += std::acos(std::min(1.0, std::abs(iso.x) / length(iso)));  // angle to the x axis
+      ++count;
+    }
+  }
+  ASSERT_GT(count, 100);
+  const double mean_degrees = sum / count * 180 / std::numbers::pi;
+  std::printf("iso-t lines vs major direction: mean %.3f degrees over %d triangles in %d cells\n",
+              mean_degrees, count, g.stats.quad);
+  EXPECT_LT(mean_degrees, 2.0);
+}
+
+TEST(CellGeometry, OnePointLoadEveryCellHasAnInsideBarycentroid) {
+  const TensorField2 f = sample_plane_cut(one_point_load(), parse_axis_plane("z=0.5", 1.0), 97, 97);
+  const Segmentation s = segment_field(f);
+  const CellGeometry g = build_cell_geometry(f, s);
+  for (const CellMesh& m : g.cells) {
+    if (m.triangles.empty()) continue;  // reported as parameterization "none"
+    bool in = false;
+    for (const auto& t : m.triangles) {
+      const Vec2 a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]], p = m.barycentroid;
+      in |= cross(b - p, c - p) >= 0 && cross(c - p, a - p) >= 0 && cross(a - p, b - p) >= 0;
+    }
+    EXPECT_TRUE(in) << "cell " << m.cell;
+    if (m.parameterization == Parameterization::kQuad) {
+      for (const auto& t : m.triangles)
+        EXPECT_GE(cross(m.st[t[1]] - m.st[t[0]], m.st[t[2]] - m.st[t[0]]), 0);
+    }
+  }
+  EXPECT_LE(g.stats.none, 5);
+}
+
+}  // namespace
+}  // namespace tl
