@@ -237,9 +237,9 @@ CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& 
   g.stats.d_min = d_min, g.stats.d_max = d_max;
   const PointLocator locator(field.mesh);
 
-  // Each chain once, so that neighbouring cells share its vertices exactly. The spacing also
-  // follows the smaller of its two cells (at most a tenth of √area), so that thin or tiny cells
-  // keep their shape and area.
+  // Each chain once, so that neighbouring cells share its vertices exactly. A chain beside a
+  // cell too small for the spacing (d_max above a tenth of √area) keeps its own vertices, so
+  // that tiny and thin cells keep their shape and area.
   std::vector<double> chain_cell_area(seg.chains.size(), 1e300);
   for (const Cell& cell : seg.cells) {
     for (const ChainUse& u : cell.outer)
@@ -264,9 +264,12 @@ CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& 
         return true;
       };
     }
-    const double local = std::min(1.0, 0.1 * std::sqrt(chain_cell_area[c]) / d_max);
-    ResampleResult r = resample_polyline(seg.chains[c].points, local * d_min, local * d_max,
-                                         params.resample.max_angle_degrees, direction);
+    if (0.1 * std::sqrt(chain_cell_area[c]) < d_max) {
+      g.chains[c] = seg.chains[c].points;  // beside a tiny cell: the exact vertices, unchanged
+      return;
+    }
+    ResampleResult r =
+        resample_polyline(seg.chains[c].points, d_min, d_max, params.resample.max_angle_degrees, direction);
     g.chains[c] = std::move(r.points);
     kept[c] = r.kept_by_angle;
   });
