@@ -238,15 +238,22 @@ CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& 
   const PointLocator locator(field.mesh);
 
   // Each chain once, so that neighbouring cells share its vertices exactly. A chain beside a
-  // cell too small for the spacing (d_max above a tenth of √area) keeps its own vertices, so
-  // that tiny and thin cells keep their shape and area.
-  std::vector<double> chain_cell_area(seg.chains.size(), 1e300);
+  // cell narrower than two spacings (mean width 2·area/perimeter below 2·d_max) keeps its own
+  // vertices, so that thin and tiny cells keep their shape and area.
+  std::vector<double> chain_length(seg.chains.size(), 0.0),
+      chain_cell_width(seg.chains.size(), 1e300);
+  for (std::size_t c = 0; c < seg.chains.size(); ++c)
+    for (std::size_t i = 0; i + 1 < seg.chains[c].points.size(); ++i)
+      chain_length[c] += length(seg.chains[c].points[i + 1] - seg.chains[c].points[i]);
   for (const Cell& cell : seg.cells) {
-    for (const ChainUse& u : cell.outer)
-      chain_cell_area[u.chain] = std::min(chain_cell_area[u.chain], cell.area);
+    std::vector<uint32_t> used;
+    for (const ChainUse& u : cell.outer) used.push_back(u.chain);
     for (const auto& hole : cell.holes)
-      for (const ChainUse& u : hole)
-        chain_cell_area[u.chain] = std::min(chain_cell_area[u.chain], cell.area);
+      for (const ChainUse& u : hole) used.push_back(u.chain);
+    double perimeter = 0;
+    for (uint32_t c : used) perimeter += chain_length[c];
+    const double width = perimeter > 0 ? 2 * cell.area / perimeter : 0;
+    for (uint32_t c : used) chain_cell_width[c] = std::min(chain_cell_width[c], width);
   }
   g.chains.resize(seg.chains.size());
   std::vector<int> kept(seg.chains.size(), 0);
@@ -264,12 +271,12 @@ CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& 
         return true;
       };
     }
-    if (0.1 * std::sqrt(chain_cell_area[c]) < d_max) {
+    if (chain_cell_width[c] < 2 * d_max) {
       g.chains[c] = seg.chains[c].points;  // beside a tiny cell: the exact vertices, unchanged
       return;
     }
-    ResampleResult r =
-        resample_polyline(seg.chains[c].points, d_min, d_max, params.resample.max_angle_degrees, direction);
+    ResampleResult r = resample_polyline(seg.chains[c].points, d_min, d_max,
+                                         params.resample.max_angle_degrees, direction);
     g.chains[c] = std::move(r.points);
     kept[c] = r.kept_by_angle;
   });

@@ -9,6 +9,9 @@ struct Vec2 {
   double x = 0, y = 0;
 };
 
+inline bool operator==(Vec2 a, Vec2 b) {
+  return a.x == b.x && a.y == b.y;
+}
 inline Vec2 operator+(Vec2 a, Vec2 b) {
   return {a.x + b.x, a.y + b.y};
 }

@@ -23,6 +23,8 @@ SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::
   r.number("accuracy", p.refine.accuracy, 0, 1e300, true);
   r.number("max_area", p.refine.max_area, 0, 1e300);
   r.number("min_area", p.refine.min_area, 0, 1e300);
+  r.number("min_width", p.refine.min_width, 0, 1e300);
+  r.number("max_aspect", p.refine.max_aspect, 0, 1e300);
   r.integer("max_iterations", p.refine.max_iterations, 0, 64);
   r.integer("max_cells", p.refine.max_cells, 1, 1'000'000);
   r.boolean("merge", p.refine.merge);
@@ -64,6 +66,8 @@ nlohmann::json to_json(const SegmentationParams& p) {
         {"accuracy", p.refine.accuracy},
         {"max_area", p.refine.max_area},
         {"min_area", p.refine.min_area},
+        {"min_width", p.refine.min_width},
+        {"max_aspect", p.refine.max_aspect},
         {"max_iterations", p.refine.max_iterations},
         {"max_cells", p.refine.max_cells},
         {"merge", p.refine.merge},

@@ -3,7 +3,8 @@
 //
 // {
 //   "relative_shear_constant": 1.0,                 // A of Eq. 1
-//   "refine": {"scalars": ["tauR"], "accuracy": 0.25, "max_area": 0, "min_area": 0,
+//   "refine": {"scalars": ["tauR"], "accuracy": 0.25, "max_area": 0, "min_area": 0, "min_width": 0,
+//              "max_aspect": 0,
 //              "max_iterations": 8, "max_cells": 20000, "merge": true, "max_merge_rounds": 8},
 //   "topology": {"trace_parabolic_rays": false, "join_distance": 0,
 //                "tensorline": {"tolerance": 0, "initial_step": 0, "min_step": 0, "max_step": 0,

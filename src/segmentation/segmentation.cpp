@@ -187,6 +187,7 @@ FaceRegion region_of(const MapSnapshot& snap, const std::vector<SegLine>& lines,
 
 // What refinement needs to know of a face.
 struct FaceStats {
+  double width = 0;                // mean width, 2·area / perimeter
   std::vector<uint32_t> vertices;  // mesh vertices strictly inside
   std::vector<double> min, max;    // per scalar, over the vertices and boundary samples
   Vec2 centroid{0, 0};
@@ -220,6 +221,7 @@ class Refiner {
     }
     h_ = mean_edge_length(field.mesh);
     min_area_ = rp_.min_area > 0 ? rp_.min_area : 25 * 0.433 * h_ * h_;
+    min_width_ = rp_.min_width;  // 0: no limit
   }
 
   void split_until_stable() {
@@ -372,7 +374,12 @@ class Refiner {
       if (!s.vertices.empty())
         s.centroid = (1.0 / static_cast<double>(s.vertices.size())) * s.centroid;
       // Boundary samples: thin cells without interior vertices still get a variation.
-      for (const Vec2& p : loop_points(snap, snap.faces[fi].outer)) {
+      const std::vector<Vec2> outer = loop_points(snap, snap.faces[fi].outer);
+      double perimeter = 0;
+      for (std::size_t i = 0; i < outer.size(); ++i)
+        perimeter += length(outer[(i + 1) % outer.size()] - outer[i]);
+      s.width = perimeter > 0 ? 2 * snap.faces[fi].area / perimeter : 0;
+      for (const Vec2& p : outer) {
         const auto t = source_.sample(p);
         if (!t) continue;
         for (std::size_t j = 0; j < k; ++j) {
@@ -401,6 +408,7 @@ class Refiner {
 
   const std::set<uint32_t>& refused_seeds() const { return refused_seeds_; }
   double min_area() const { return min_area_; }
+  double min_width() const { return min_width_; }
 
  private:
   const TensorField2& field_;
@@ -414,7 +422,7 @@ class Refiner {
   TensorlineTracer tracer_;
   std::vector<std::vector<double>> values_;
   std::vector<double> range_;
-  double h_ = 0, min_area_ = 0;
+  double h_ = 0, min_area_ = 0, min_width_ = 0;
   std::set<uint32_t> failed_seeds_;   // seeds tried (successfully or not): never reused
   std::set<uint32_t> refused_seeds_;  // seeds whose split line was refused
   std::vector<int> vertex_face_;
@@ -422,11 +430,10 @@ class Refiner {
   std::set<uint32_t> relocate_;  // vertices of faces split since the last update
 
   bool plan_split(const MapFace& f, const FaceStats& s, uint32_t& seed, EigenField& field) const {
-    if (f.area < min_area_ || s.vertices.size() < 3) return false;
+    if (f.area < min_area_ || s.vertices.size() < 3 || s.width < min_width_) return false;
     int which = 0;
     const bool too_varied = variation(s.min, s.max, &which) > rp_.accuracy;
     const bool too_large = rp_.max_area > 0 && f.area > rp_.max_area;
-    if (!too_varied && !too_large) return false;
 
     // Least-squares gradient of the scalar over the interior vertices, and the long axis.
     double sxx = 0, sxy = 0, syy = 0, sxv = 0, syv = 0, mean_v = 0;
@@ -438,12 +445,16 @@ class Refiner {
       sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y, sxv += d.x * dv, syv += d.y * dv;
     }
     const double det = sxx * syy - sxy * sxy;
+    // Uniformity: the cell's elongation, √(λmax/λmin) of the vertices' second moments.
+    const Eigen2 moments = eigen_decompose({sxx, sxy, syy});
+    const bool too_elongated = rp_.max_aspect > 0 && moments.lambda2 > 0 &&
+                               std::sqrt(moments.lambda1 / moments.lambda2) > rp_.max_aspect;
+    if (!too_varied && !too_large && !too_elongated) return false;
     Vec2 across{1, 0};  // the split line should run perpendicular to this
     if (too_varied && det > 0) {
       across = {(syy * sxv - sxy * syv) / det, (sxx * syv - sxy * sxv) / det};  // the gradient
     } else {
-      const Eigen2 axes = eigen_decompose({sxx, sxy, syy});
-      across = axes.major;  // the long axis
+      across = moments.major;  // the long axis
     }
     // Seed: for variation, the vertex closest to the mid value (halving the range); for size,
     // the vertex closest to the centroid. Ties go to the lower vertex index.
@@ -561,6 +572,23 @@ class Refiner {
       lo[j] = std::min(lo[j], stats[b].min[j]), hi[j] = std::max(hi[j], stats[b].max[j]);
     if (variation(lo, hi) > rp_.accuracy) return false;
     if (rp_.max_area > 0 && snap.faces[a].area + snap.faces[b].area > rp_.max_area) return false;
+    if (rp_.max_aspect > 0) {
+      // The union must not be more elongated than a split would allow.
+      Vec2 c{0, 0};
+      std::size_t n = 0;
+      for (int f : {a, b})
+        for (uint32_t v : stats[f].vertices) c = c + field_.mesh.points[v], ++n;
+      if (n < 3) return false;
+      c = (1.0 / static_cast<double>(n)) * c;
+      double sxx = 0, sxy = 0, syy = 0;
+      for (int f : {a, b})
+        for (uint32_t v : stats[f].vertices) {
+          const Vec2 d = field_.mesh.points[v] - c;
+          sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
+        }
+      const Eigen2 m = eigen_decompose({sxx, sxy, syy});
+      if (!(m.lambda2 > 0) || std::sqrt(m.lambda1 / m.lambda2) > rp_.max_aspect) return false;
+    }
     return true;
   }
 };
@@ -676,6 +704,7 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   refiner.split_until_stable();
   refiner.merge_until_stable();
   seg.stats.min_area = refiner.min_area();
+  seg.stats.min_width = refiner.min_width();
   seg.stats.seconds_refine = since(t2);
 
   // The final cells.

@@ -9,7 +9,9 @@
 //   3. split: a cell whose scalar variation exceeds `accuracy` (a fraction of the scalar's
 //      range over the field), or whose area exceeds `max_area`, is split by a tensorline
 //      seeded inside it and traced both ways to its boundary — unless it is smaller than
-//      `min_area` or holds no mesh vertex; repeated until no cell splits (`max_iterations`);
+//      `min_area`, narrower than `min_width` (mean width 2·area/perimeter) or holds fewer than
+//      three mesh vertices; uniformity: a cell more elongated than `max_aspect`
+//      is split across its long axis; repeated until no cell splits (`max_iterations`);
 //   4. merge: two cells separated only by refinement edges are joined when their union
 //      still meets the criteria (separatrices are never deleted: topology is preserved);
 //   5. classify: quad (four sides alternating major/minor, no degenerate point, not on the
@@ -34,8 +36,10 @@ struct RefineParams {
   double accuracy = 0.25;  // max in-cell variation, as a fraction of each scalar's range
   double max_area = 0;     // 0: no limit; else cells larger than this are split
   double min_area = 0;     // 0: derived (25 mean mesh triangles); smaller cells never split
+  double min_width = 0;    // 0: no limit; else narrower cells (2·area/perimeter) never split
   int max_iterations = 8;  // split rounds (hard limit 64)
   int max_cells = 20000;   // splitting stops when this many cells exist (hard limit 10⁶)
+  double max_aspect = 0;   // uniformity: 0 no limit; else cells more elongated are split across
   bool merge = true;
   int max_merge_rounds = 8;
 };
@@ -98,7 +102,8 @@ struct SegmentationStats {
   double seconds_topology = 0, seconds_arrangement = 0, seconds_refine = 0, seconds_total = 0;
   int split_rounds = 0, splits = 0, failed_splits = 0, merges = 0;
   std::size_t arrangement_edges = 0;
-  double min_area = 0;  // the smallest area a cell may be split at (derived or given)
+  double min_area = 0;   // the smallest area a cell may be split at (derived or given)
+  double min_width = 0;  // the smallest mean width a cell may be split at
 };
 
 struct Segmentation {

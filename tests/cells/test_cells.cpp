@@ -225,6 +225,48 @@ TEST(CellGeometry, TwoPointLoadWholeChain) {
       EXPECT_TRUE(st.x >= -1e-12 && st.x <= 1 + 1e-12 && st.y >= -1e-12 && st.y <= 1 + 1e-12);
   }
   EXPECT_GT(quad_maps, 150);
+  // Spacing of the resampled chains: inside [d_min, d_max] (1 % slack: chords of arcs), except
+  // vertices kept by the angle criterion, chains shorter than d_min, and chains beside a cell
+  // too small to resample (they keep their exact vertices).
+  int outside = 0, resampled = 0, untouched = 0;
+  for (std::size_t c = 0; c < g.chains.size(); ++c) {
+    if (g.chains[c] == s.chains[c].points) {
+      ++untouched;
+      continue;
+    }
+    ++resampled;
+    double total = 0;
+    for (std::size_t i = 0; i + 1 < g.chains[c].size(); ++i)
+      total += length(g.chains[c][i + 1] - g.chains[c][i]);
+    if (total < g.stats.d_min) continue;
+    for (std::size_t i = 0; i + 1 < g.chains[c].size(); ++i) {
+      const double d = length(g.chains[c][i + 1] - g.chains[c][i]);
+      outside += d < 0.99 * g.stats.d_min || d > 1.01 * g.stats.d_max;
+    }
+  }
+  std::printf(
+      "chains: %d resampled, %d kept as they were; %d spacings outside [d_min, d_max], %d vertices "
+      "kept by angle\n",
+      resampled, untouched, outside, g.stats.kept_by_angle);
+  EXPECT_LE(outside, 2 * g.stats.kept_by_angle);
+  EXPECT_GT(resampled, 0);
+  // Exactly the chains beside a cell narrower than 2·d_max (2·area/perimeter) are kept as
+  // they were.
+  std::vector<double> chain_len(s.chains.size(), 0), narrowest(s.chains.size(), 1e300);
+  for (std::size_t c = 0; c < s.chains.size(); ++c)
+    for (std::size_t i = 0; i + 1 < s.chains[c].points.size(); ++i)
+      chain_len[c] += length(s.chains[c].points[i + 1] - s.chains[c].points[i]);
+  for (const Cell& cell : s.cells) {
+    double perimeter = 0;
+    for (const ChainUse& u : cell.outer) perimeter += chain_len[u.chain];
+    for (const ChainUse& u : cell.outer)
+      narrowest[u.chain] = std::min(narrowest[u.chain], 2 * cell.area / perimeter);
+  }
+  for (std::size_t c = 0; c < s.chains.size(); ++c) {
+    if (narrowest[c] < 2 * g.stats.d_max) {
+      EXPECT_EQ(g.chains[c], s.chains[c].points) << "chain " << c;
+    }
+  }
   // Shared chains: both neighbours hold exactly the resampled chain's points.
   for (std::size_t c = 0; c < g.chains.size(); ++c) {
     std::vector<uint32_t> users;

@@ -128,6 +128,43 @@ TEST(Segmentation, RefinementMeetsItsCriteria) {
   EXPECT_LT(raw.cells.size(), s.cells.size());
 }
 
+TEST(Segmentation, ResolutionAndUniformityCriteria) {
+  const TensorField2 field = two_point("z=0.5", 65);
+  SegmentationParams p;
+  p.refine.max_area = 0.05;
+  p.refine.max_iterations = 32;
+  const Segmentation sized = segment_field(field, p);
+  for (const Cell& c : sized.cells)
+    EXPECT_TRUE(c.area <= p.refine.max_area || c.split_refused || c.area < sized.stats.min_area)
+        << "cell " << c.id << " area " << c.area;
+  // Elongation of each cell from its polygon's second moments (a close stand-in for the
+  // vertices' moments the rule uses).
+  const auto aspect = [&](const Segmentation& s, const Cell& c) {
+    const auto poly = cell_polygon(s, c);
+    Vec2 m{0, 0};
+    for (const Vec2& q : poly) m = m + q;
+    m = (1.0 / static_cast<double>(poly.size())) * m;
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const Vec2& q : poly)
+      sxx += (q.x - m.x) * (q.x - m.x), sxy += (q.x - m.x) * (q.y - m.y),
+          syy += (q.y - m.y) * (q.y - m.y);
+    const Eigen2 e = eigen_decompose({sxx, sxy, syy});
+    return std::sqrt(e.lambda1 / std::max(e.lambda2, 1e-300));
+  };
+  SegmentationParams u;
+  u.refine.max_aspect = 4;
+  u.refine.max_iterations = 32;
+  const Segmentation uniform = segment_field(field, u);
+  const Segmentation plain = segment_field(field);
+  int elongated_uniform = 0, elongated_plain = 0;
+  for (const Cell& c : uniform.cells)
+    elongated_uniform +=
+        aspect(uniform, c) > 8 && !c.split_refused && c.area >= uniform.stats.min_area;
+  for (const Cell& c : plain.cells)
+    elongated_plain += aspect(plain, c) > 8 && c.area >= plain.stats.min_area;
+  EXPECT_LT(elongated_uniform, elongated_plain);
+}
+
 std::string report_without_timings(const Segmentation& s) {
   nlohmann::json j = segmentation_report(s, {});
   j.erase("timings");

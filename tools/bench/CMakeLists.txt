@@ -4,5 +4,5 @@ target_link_libraries(field_bench PRIVATE tl_sources)
 tensorloom_target_defaults(field_bench)
 
 add_executable(segment_bench segment_bench.cpp)
-target_link_libraries(segment_bench PRIVATE tl_segmentation tl_sources)
+target_link_libraries(segment_bench PRIVATE tl_cells tl_segmentation tl_sources)
 tensorloom_target_defaults(segment_bench)

@@ -3,8 +3,9 @@
 //   build/tools/bench/segment_bench [resolution ...]      (default: 129 257 513)
 //
 // Each resolution runs in a child process so that its peak resident memory is its own.
-// Prints the field generation time, the segmentation time split by stage, the cell counts,
-// and the peak RSS. A plain program: figures for reading, not asserting.
+// Prints the field generation time, the segmentation time split by stage, the cell-geometry
+// stage (resampling, triangulation, (s,t), barycentroids), the cell counts, and the peak RSS
+// of the segmentation alone and with the cell stage. A plain program: figures for reading.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,10 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "cells/cell_geometry.h"
 #include "segmentation/segmentation.h"
 #include "sources/plane_cut.h"
 
 namespace {
+
+double peak_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
 
 void run(int n) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -26,12 +34,15 @@ void run(int n) {
       tl::sample_plane_cut(tl::two_point_load(), tl::parse_axis_plane("z=0.5", 1.0), n, n);
   const double gen = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const tl::Segmentation s = tl::segment_field(f);
+  const double seg_peak = peak_mb();
+  const tl::CellGeometry g = tl::build_cell_geometry(f, s);
   int quads = 0;
   for (const auto& c : s.cells) quads += c.cls == tl::CellClass::kQuad;
-  std::printf("%-7s %10zu %8.3f %8.3f %8.3f %8.3f %8.3f %7zu %7d",
+  std::printf("%-7s %10zu %8.3f %8.3f %8.3f %8.3f %8.3f %7zu %7d %9.1f %8.3f %9zu",
               (std::to_string(n) + "^2").c_str(), f.mesh.triangles.size(), gen,
               s.stats.seconds_topology, s.stats.seconds_arrangement, s.stats.seconds_refine,
-              s.stats.seconds_total, s.cells.size(), quads);
+              s.stats.seconds_total, s.cells.size(), quads, seg_peak, g.stats.seconds,
+              g.stats.triangles);
   std::fflush(stdout);
 }
 
@@ -41,8 +52,9 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {129, 257, 513};
-  std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s\n", "grid", "triangles", "field s",
-              "topo s", "arr s", "refine s", "total s", "cells", "quads", "peak MB");
+  std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s %8s %9s %9s\n", "grid", "triangles",
+              "field s", "topo s", "arr s", "refine s", "seg s", "cells", "quads", "seg MB",
+              "cells s", "cell tris", "peak MB");
   for (int n : sizes) {
     std::fflush(stdout);
     const pid_t child = fork();
