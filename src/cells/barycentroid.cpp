@@ -1,22 +1,12 @@
 #include "cells/barycentroid.h"
 
+#include "field/polygon.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace tl {
-namespace {
-
-bool inside_polygon(const std::vector<Vec2>& poly, Vec2 p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-      inside = !inside;
-  return inside;
-}
-
-}  // namespace
 
 std::vector<double> mean_value_coordinates(const std::vector<Vec2>& poly, Vec2 x) {
   const std::size_t n = poly.size();
@@ -75,9 +65,9 @@ BarycentroidResult barycentroid(const std::vector<Vec2>& poly, const std::vector
       E[i * dims + 2 * k + 1] = weights[k] * norm * std::sin(phase);
     }
   const auto inside = [&](Vec2 p) {
-    if (!inside_polygon(poly, p)) return false;
+    if (!point_in_polygon(poly, p)) return false;
     for (const auto& h : holes)
-      if (inside_polygon(h, p)) return false;
+      if (point_in_polygon(h, p)) return false;
     return true;
   };
   std::vector<double> P(dims);

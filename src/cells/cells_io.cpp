@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/binary_io.h"
+#include "core/checked_file.h"
 #include "field/invariants.h"
 #include "sources/vtu_builder.h"
 
@@ -40,48 +41,15 @@ void save_cell_geometry(const CellGeometry& g, const std::string& path, const st
         w.pod(m.flipped);
   }
   w.pod(g.stats);
-  const uint64_t size = w.bytes.size(), sum = fnv1a(w.bytes.data(), w.bytes.size());
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.write(kMagic, sizeof(kMagic) - 1);
-    out.write(key.data(), static_cast<std::streamsize>(key.size()));
-    out.write(reinterpret_cast<const char*>(&size), 8);
-    out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
-    out.write(reinterpret_cast<const char*>(&sum), 8);
-  });
+  write_checked_file(path, kMagic, key, w.bytes);
 }
 
 std::optional<CellGeometry> load_cell_geometry(const std::string& path, const std::string& key,
                                                std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = "no cache file";
-    return std::nullopt;
-  }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string bytes = buf.str();
-  const std::size_t head = sizeof(kMagic) - 1 + 16 + 8;
-  if (bytes.size() < head + 8 || bytes.compare(0, sizeof(kMagic) - 1, kMagic) != 0) {
-    why = "not a tensorloom cell cache file, or truncated";
-    return std::nullopt;
-  }
-  if (bytes.compare(sizeof(kMagic) - 1, 16, key) != 0) {
-    why = "made for other inputs";
-    return std::nullopt;
-  }
-  uint64_t size = 0, sum = 0;
-  std::memcpy(&size, bytes.data() + head - 8, 8);
-  if (size != bytes.size() - head - 8) {
-    why = "truncated (size mismatch)";
-    return std::nullopt;
-  }
-  std::memcpy(&sum, bytes.data() + head + size, 8);
-  if (sum != fnv1a(bytes.data() + head, size)) {
-    why = "checksum mismatch (corrupt or tampered)";
-    return std::nullopt;
-  }
+  const std::optional<std::string> payload = read_checked_file(path, kMagic, key, why);
+  if (!payload) return std::nullopt;
   try {
-    BinaryReader r(bytes.data() + head, size);
+    BinaryReader r(payload->data(), payload->size());
     CellGeometry g;
     const uint64_t chains = r.pod<uint64_t>();
     for (uint64_t i = 0; i < chains; ++i) g.chains.push_back(r.pods<Vec2>());

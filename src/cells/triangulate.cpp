@@ -1,6 +1,8 @@
 // The only translation unit of src/cells/ that sees CGAL.
 #include "cells/triangulate.h"
 
+#include "field/polygon.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -29,23 +31,6 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 // get an intersection vertex instead of an exception.
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
 using Point = Kernel::Point_2;
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return length(p - (a + t * ab));
-}
-
-bool inside_loops(const std::vector<std::vector<Vec2>>& loops, Vec2 p) {
-  bool inside = false;
-  for (const auto& poly : loops)
-    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-      if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-          p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-        inside = !inside;
-  return inside;
-}
 
 }  // namespace
 
@@ -81,11 +66,11 @@ CellTriangulation triangulate_cell(const std::vector<std::vector<Vec2>>& loops, 
     for (long long j = j0; j <= j1; ++j)
       for (long long i = i0; i <= i1; ++i) {
         const Vec2 p{static_cast<double>(i) * spacing, static_cast<double>(j) * spacing};
-        if (!inside_loops(loops, p)) continue;
+        if (!point_in_loops(loops, p)) continue;
         bool clear = true;
         for (const auto& loop : loops) {
           for (std::size_t k = 0; k < loop.size() && clear; ++k)
-            clear = segment_distance(p, loop[k], loop[(k + 1) % loop.size()]) >= 0.5 * spacing;
+            clear = distance_to_segment(p, loop[k], loop[(k + 1) % loop.size()]) >= 0.5 * spacing;
           if (!clear) break;
         }
         if (!clear) continue;

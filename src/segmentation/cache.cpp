@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/binary_io.h"
+#include "core/checked_file.h"
 #include "segmentation/params_json.h"
 
 namespace tl {
@@ -122,49 +123,15 @@ std::string segmentation_cache_key(const TensorField2& field, const Segmentation
 }
 
 void save_segmentation(const Segmentation& s, const std::string& path, const std::string& key) {
-  const std::string payload = payload_of(s);
-  const uint64_t size = payload.size(), sum = fnv1a(payload.data(), payload.size());
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.write(kMagic, sizeof(kMagic) - 1);
-    out.write(key.data(), static_cast<std::streamsize>(key.size()));
-    out.write(reinterpret_cast<const char*>(&size), 8);
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.write(reinterpret_cast<const char*>(&sum), 8);
-  });
+  write_checked_file(path, kMagic, key, payload_of(s));
 }
 
 std::optional<Segmentation> load_segmentation(const std::string& path, const std::string& key,
                                               std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = "no cache file";
-    return std::nullopt;
-  }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string bytes = buf.str();
-  const std::size_t head = sizeof(kMagic) - 1 + 16 + 8;
-  if (bytes.size() < head + 8 || bytes.compare(0, sizeof(kMagic) - 1, kMagic) != 0) {
-    why = "not a tensorloom cache file, or truncated";
-    return std::nullopt;
-  }
-  if (bytes.compare(sizeof(kMagic) - 1, 16, key) != 0) {
-    why = "made for other inputs";
-    return std::nullopt;
-  }
-  uint64_t size = 0, sum = 0;
-  std::memcpy(&size, bytes.data() + head - 8, 8);
-  if (size != bytes.size() - head - 8) {
-    why = "truncated (size mismatch)";
-    return std::nullopt;
-  }
-  std::memcpy(&sum, bytes.data() + head + size, 8);
-  if (sum != fnv1a(bytes.data() + head, size)) {
-    why = "checksum mismatch (corrupt or tampered)";
-    return std::nullopt;
-  }
+  const std::optional<std::string> payload = read_checked_file(path, kMagic, key, why);
+  if (!payload) return std::nullopt;
   try {
-    BinaryReader r(bytes.data() + head, size);
+    BinaryReader r(payload->data(), payload->size());
     return segmentation_of(r);
   } catch (const std::exception& e) {
     why = std::string("unreadable: ") + e.what();

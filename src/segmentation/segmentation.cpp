@@ -13,6 +13,7 @@
 #include "field/eigen2.h"
 #include "field/field_summary.h"
 #include "field/invariants.h"
+#include "field/polygon.h"
 #include "segmentation/planar_map.h"
 
 namespace tl {
@@ -121,15 +122,7 @@ struct FaceRegion {
 
   bool contains(Vec2 p) const {
     if (p.x < xmin || p.x > xmax || p.y < ymin || p.y > ymax) return false;
-    bool inside = false;
-    for (const auto& poly : loops) {
-      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        const Vec2 a = poly[i], b = poly[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
-          inside = !inside;
-      }
-    }
-    return inside;
+    return point_in_loops(loops, p);
   }
 
   // Distance from p to the nearest boundary edge (of the given kind, or any), and its kind.
@@ -139,10 +132,7 @@ struct FaceRegion {
       const auto& poly = loops[l];
       for (std::size_t i = 0; i < poly.size(); ++i) {
         if (only && kinds[l][i] != *only) continue;
-        const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], ab = b - a;
-        const double len2 = dot(ab, ab);
-        const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-        const double d = length(p - (a + t * ab));
+        const double d = distance_to_segment(p, poly[i], poly[(i + 1) % poly.size()]);
         if (d < best) {
           best = d;
           if (kind) *kind = kinds[l][i];

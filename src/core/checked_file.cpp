@@ -1,0 +1,57 @@
+#include "core/checked_file.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/binary_io.h"
+
+namespace tl {
+
+void write_checked_file(const std::string& path, const std::string& magic, const std::string& key,
+                        const std::string& payload) {
+  const uint64_t size = payload.size(), sum = fnv1a(payload.data(), payload.size());
+  write_file_atomically(path, [&](std::ostream& out) {
+    out.write(magic.data(), static_cast<std::streamsize>(magic.size()));
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    out.write(reinterpret_cast<const char*>(&size), 8);
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    out.write(reinterpret_cast<const char*>(&sum), 8);
+  });
+}
+
+std::optional<std::string> read_checked_file(const std::string& path, const std::string& magic,
+                                             const std::string& key, std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = "no cache file";
+    return std::nullopt;
+  }
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string bytes = buf.str();
+  const std::size_t head = magic.size() + key.size() + 8;
+  if (bytes.size() < head + 8 || bytes.compare(0, magic.size(), magic) != 0) {
+    why = "not a tensorloom cache file, or truncated";
+    return std::nullopt;
+  }
+  if (bytes.compare(magic.size(), key.size(), key) != 0) {
+    why = "made for other inputs";
+    return std::nullopt;
+  }
+  uint64_t size = 0, sum = 0;
+  std::memcpy(&size, bytes.data() + head - 8, 8);
+  if (size != bytes.size() - head - 8) {
+    why = "truncated (size mismatch)";
+    return std::nullopt;
+  }
+  std::memcpy(&sum, bytes.data() + head + size, 8);
+  if (sum != fnv1a(bytes.data() + head, size)) {
+    why = "checksum mismatch (corrupt or tampered)";
+    return std::nullopt;
+  }
+  return bytes.substr(head, size);
+}
+
+}  // namespace tl

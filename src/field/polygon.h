@@ -1,0 +1,47 @@
+// polygon.h — small planar geometry shared by the stages: even-odd point-in-polygon over
+// several loops (an outer boundary and its holes), point-to-segment distance, signed area.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "field/vec.h"
+
+namespace tl {
+
+// Even-odd rule over all loops: inside the outer loop and outside every hole.
+inline bool point_in_loops(const std::vector<std::vector<Vec2>>& loops, Vec2 p) {
+  bool inside = false;
+  for (const auto& poly : loops)
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+      if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+          p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+        inside = !inside;
+  return inside;
+}
+
+inline bool point_in_polygon(const std::vector<Vec2>& polygon, Vec2 p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    if ((polygon[i].y > p.y) != (polygon[j].y > p.y) &&
+        p.x < (polygon[j].x - polygon[i].x) * (p.y - polygon[i].y) / (polygon[j].y - polygon[i].y) +
+                  polygon[i].x)
+      inside = !inside;
+  return inside;
+}
+
+inline double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return length(p - (a + t * ab));
+}
+
+// Signed area: positive for a counter-clockwise loop.
+inline double signed_area(const std::vector<Vec2>& loop) {
+  double a = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) a += cross(loop[i], loop[(i + 1) % loop.size()]);
+  return 0.5 * a;
+}
+
+}  // namespace tl
