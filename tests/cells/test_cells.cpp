@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 
 #include "cells/barycentroid.h"
 #include "cells/cell_geometry.h"
+#include "cells/cells_io.h"
 #include "cells/resample.h"
 #include "cells/triangulate.h"
 #include "sources/plane_cut.h"
@@ -283,6 +286,42 @@ TEST(CellGeometry, TwoPointLoadWholeChain) {
       }
     }
   }
+}
+
+TEST(CellGeometry, CacheRoundTripAndCorruption) {
+  const TensorField2 f = sample_plane_cut(two_point_load(), parse_axis_plane("z=0.5", 1.0), 33, 33);
+  const Segmentation s = segment_field(f);
+  const CellGeometry g = build_cell_geometry(f, s);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tl-cells-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "cells.bin").string(),
+                    key = cell_geometry_cache_key("0123456789abcdef", {});
+  save_cell_geometry(g, path, key);
+  std::string why;
+  const auto back = load_cell_geometry(path, key, why);
+  ASSERT_TRUE(back) << why;
+  ASSERT_EQ(back->cells.size(), g.cells.size());
+  for (std::size_t i = 0; i < g.cells.size(); ++i) {
+    EXPECT_EQ(back->cells[i].points, g.cells[i].points);
+    EXPECT_EQ(back->cells[i].st, g.cells[i].st);
+    EXPECT_EQ(back->cells[i].triangles, g.cells[i].triangles);
+    EXPECT_EQ(back->cells[i].barycentroid, g.cells[i].barycentroid);
+  }
+  CellParams other;
+  other.resample.max_angle_degrees = 5;
+  EXPECT_NE(cell_geometry_cache_key("0123456789abcdef", other), key);
+  {
+    std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekg(300);
+    char c = 0;
+    file.get(c);
+    file.seekp(300);
+    file.put(static_cast<char>(c ^ 0x55));  // flip bits of one payload byte
+  }
+  EXPECT_FALSE(load_cell_geometry(path, key, why));
+  EXPECT_NE(why.find("checksum"), std::string::npos) << why;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CellGeometry, IsoLinesOfTFollowStraightMajorLines) {
