@@ -25,9 +25,11 @@ target_link_libraries(test_sources PRIVATE tl_sources)
 # The command line: a field is written and read back; a bad file is a one-line error, exit 2.
 add_test(NAME cli.field_then_info
          COMMAND sh -c "$<TARGET_FILE:tensorloom> field --load two-point --plane z=0.5 --resolution 33 -q -o cli_field.vtu && $<TARGET_FILE:tensorloom> info --json cli_field.vtu")
+# (grep-free: the JSON is matched directly; the `&&` chain prints nothing if the first step fails.)
 set_tests_properties(cli.field_then_info PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices\": 1089")
 add_test(NAME cli.bad_file_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")
+# (No pass expression here: the exit status of the `test` decides.)
 add_test(NAME cli.bad_file_message
          COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 set_tests_properties(cli.bad_file_message PROPERTIES PASS_REGULAR_EXPRESSION "tensorloom: error: .*CMakeLists.txt:byte 0: neither a legacy VTK file")
@@ -47,3 +49,16 @@ target_compile_definitions(test_segmentation PRIVATE
 
 tensorloom_test(test_cells cells/test_cells.cpp)
 target_link_libraries(test_cells PRIVATE tl_cells tl_sources)
+
+# segment: report with cells and barycentroids; a wrong config key is a one-line error naming it.
+add_test(NAME cli.segment_report
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 33 --no-cache -q --json cli_seg.json --cells cli_cells.vtu --vtk cli_seg.vtu && test -s cli_cells.vtu && test -s cli_seg.vtu && grep -c barycentroid cli_seg.json")
+set_tests_properties(cli.segment_report PROPERTIES PASS_REGULAR_EXPRESSION "^[1-9][0-9]*")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_seg.json "{\"refine\": {\"acuracy\": 0.2}}")
+add_test(NAME cli.segment_bad_config
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 17 --no-cache --config ${CMAKE_CURRENT_BINARY_DIR}/bad_seg.json 2>&1; test $? -eq 2 && echo exit-status-2")
+# (A pass expression replaces the exit-status check, so the status is echoed and matched too.)
+set_tests_properties(cli.segment_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "bad_seg.json:refine.acuracy: unknown key. Fix: did you mean \"accuracy\".*exit-status-2")
+add_test(NAME cli.segment_cache_reuse
+         COMMAND sh -c "rm -rf cli_cache && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache -q && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache && echo both-runs-ok")
+set_tests_properties(cli.segment_cache_reuse PROPERTIES PASS_REGULAR_EXPRESSION "from cache.*both-runs-ok")
