@@ -9,17 +9,6 @@
 
 namespace tl {
 
-// Even-odd rule over all loops: inside the outer loop and outside every hole.
-inline bool point_in_loops(const std::vector<std::vector<Vec2>>& loops, Vec2 p) {
-  bool inside = false;
-  for (const auto& poly : loops)
-    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-      if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-          p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-        inside = !inside;
-  return inside;
-}
-
 inline bool point_in_polygon(const std::vector<Vec2>& polygon, Vec2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
@@ -27,6 +16,13 @@ inline bool point_in_polygon(const std::vector<Vec2>& polygon, Vec2 p) {
         p.x < (polygon[j].x - polygon[i].x) * (p.y - polygon[i].y) / (polygon[j].y - polygon[i].y) +
                   polygon[i].x)
       inside = !inside;
+  return inside;
+}
+
+// Even-odd rule over all loops: inside the outer loop and outside every hole.
+inline bool point_in_loops(const std::vector<std::vector<Vec2>>& loops, Vec2 p) {
+  bool inside = false;
+  for (const auto& loop : loops) inside ^= point_in_polygon(loop, p);
   return inside;
 }
 

@@ -13,24 +13,17 @@
 #include "cells/cells_io.h"
 #include "cells/resample.h"
 #include "cells/triangulate.h"
+#include "field/polygon.h"
 #include "sources/plane_cut.h"
 
 namespace tl {
 namespace {
 
 bool inside(const std::vector<Vec2>& poly, Vec2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-      in = !in;
-  return in;
+  return point_in_polygon(poly, p);
 }
-
 double area(const std::vector<Vec2>& p) {
-  double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * a;
+  return signed_area(p);
 }
 
 // Densely sampled polygons (counter-clockwise) from corner lists.

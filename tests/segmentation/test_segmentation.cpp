@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "field/eigen2.h"
 #include "field/point_locator.h"
+#include "field/polygon.h"
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
 #include "segmentation/params_json.h"
@@ -25,17 +26,10 @@ TensorField2 two_point(const char* plane, int n) {
   return sample_plane_cut(two_point_load(), parse_axis_plane(plane, 1.0), n, n);
 }
 
-// Even-odd test over a cell's outer boundary and holes.
 bool cell_contains(const Segmentation& s, const Cell& c, Vec2 p) {
   std::vector<std::vector<Vec2>> loops = {cell_polygon(s, c)};
   for (const auto& h : c.holes) loops.push_back(chain_loop_polygon(s, h));
-  bool inside = false;
-  for (const auto& poly : loops)
-    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-      if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-          p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-        inside = !inside;
-  return inside;
+  return point_in_loops(loops, p);
 }
 
 const Segmentation& two_point_z() {
