@@ -4,9 +4,11 @@
 //                      [--no-cache]
 // Without a file, the field comes from the `tensorloom field` options (built-in loads).
 #include <tbb/global_control.h>
+#include <unistd.h>
 
 #include <fmt/core.h>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -79,7 +81,17 @@ void register_segment_command(CLI::App& app) {
         fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", cache_file, why);
     }
     if (!seg) {
-      seg = segment_field(field, params);
+      // Progress on a terminal only: one line, rewritten in place, cleared when done.
+      const bool show = !st->quiet && ::isatty(2);
+      const auto progress = [&](const std::string& what) {
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        fmt::print(stderr, "\r\033[K[segment {:6.1f} s] {}", s, what);
+        std::fflush(stderr);
+      };
+      seg = segment_field(field, params,
+                          show ? SegmentationProgress(progress) : SegmentationProgress{});
+      if (show) fmt::print(stderr, "\r\033[K");
       if (!st->no_cache) {
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);

@@ -187,7 +187,7 @@ class Refiner {
  public:
   Refiner(const TensorField2& field, const MeshTensorSource& source,
           const SegmentationParams& params, const TopologyGraph& topo, std::vector<SegLine>& lines,
-          PlanarMap& map, SegmentationStats& stats)
+          PlanarMap& map, SegmentationStats& stats, std::function<void(const std::string&)> say)
       : field_(field),
         source_(source),
         params_(params),
@@ -196,6 +196,7 @@ class Refiner {
         lines_(lines),
         map_(map),
         stats_(stats),
+        say_(std::move(say)),
         tracer_(source, topo.degenerate.points, topo.tensorline) {
     const std::size_t n = field.mesh.points.size(), k = rp_.scalars.size();
     values_.assign(k, std::vector<double>(n));
@@ -223,6 +224,7 @@ class Refiner {
       int inside = 0;
       for (const MapFace& f : snap.faces) inside += f.inside_domain;
       if (inside >= max_cells) break;
+      say_("split round " + std::to_string(round + 1) + ": " + std::to_string(inside) + " cells");
 
       struct Plan {
         int face;
@@ -280,6 +282,7 @@ class Refiner {
 
   void merge_until_stable() {
     if (!rp_.merge) return;
+    say_("merging homogeneous neighbours");
     for (int round = 0; round < std::clamp(rp_.max_merge_rounds, 0, 64); ++round) {
       MapSnapshot snap = map_.snapshot();
       const auto stats = face_stats(snap);
@@ -409,6 +412,7 @@ class Refiner {
   std::vector<SegLine>& lines_;
   PlanarMap& map_;
   SegmentationStats& stats_;
+  std::function<void(const std::string&)> say_;
   TensorlineTracer tracer_;
   std::vector<std::vector<double>> values_;
   std::vector<double> range_;
@@ -635,13 +639,18 @@ void describe_cell(const Segmentation& seg, const MapSnapshot& snap, Cell& cell)
 
 }  // namespace
 
-Segmentation segment_field(const TensorField2& field, const SegmentationParams& params) {
+Segmentation segment_field(const TensorField2& field, const SegmentationParams& params,
+                           const SegmentationProgress& progress) {
+  const auto say = [&](const std::string& what) {
+    if (progress) progress(what);
+  };
   validate(params);
   const auto t0 = Clock::now();
   Segmentation seg;
   const MeshTensorSource source(field);
   SegmentationParams p = params;
   p.topology.tensorline.relative_shear_constant = params.relative_shear_constant;
+  say("degenerate points and separatrices");
   const TopologyGraph topology = compute_topology(field, source, p.topology);
   seg.degenerate = topology.degenerate;
   seg.tensorline = topology.tensorline;
@@ -684,13 +693,14 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
     polylines.push_back(seg.lines[i].points);
     ids.push_back(static_cast<int>(i));
   }
+  say("arrangement");
   PlanarMap map(origins);
   map.insert(polylines, ids);
   map.prune();
   seg.stats.seconds_arrangement = since(t1);
 
   const auto t2 = Clock::now();
-  Refiner refiner(field, source, p, topology, seg.lines, map, seg.stats);
+  Refiner refiner(field, source, p, topology, seg.lines, map, seg.stats, say);
   refiner.split_until_stable();
   refiner.merge_until_stable();
   seg.stats.min_area = refiner.min_area();

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -117,7 +118,11 @@ struct Segmentation {
 };
 
 // Throws InputError on impossible parameters.
-Segmentation segment_field(const TensorField2& field, const SegmentationParams& params = {});
+// `progress`, when given, is told what the stage is doing ("tracing separatrices", "split
+// round 3: 412 cells", ...), for a terminal display; it never changes the result.
+using SegmentationProgress = std::function<void(const std::string&)>;
+Segmentation segment_field(const TensorField2& field, const SegmentationParams& params = {},
+                           const SegmentationProgress& progress = {});
 
 // The cell's outer boundary as a closed polygon (counter-clockwise, last point ≠ first).
 std::vector<Vec2> cell_polygon(const Segmentation& s, const Cell& c);
