@@ -61,6 +61,11 @@ add_library(tl_cells
 target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE tl_sources CGAL::CGAL Eigen3::Eigen TBB::tbb)
 tensorloom_target_defaults(tl_cells)
 
+# The renderer's math so far (cameras, ray differentials, η); Embree, tiles and film follow.
+add_library(tl_render render/camera.cpp render/ray_differentials.cpp)
+target_link_libraries(tl_render PUBLIC tl_field)
+tensorloom_target_defaults(tl_render)
+
 add_executable(tensorloom
   app/main.cpp
   app/field_options.cpp

@@ -1,0 +1,58 @@
+// camera.h — cameras that generate rays with differentials (pbrt's formulation).
+//
+// A pixel (x, y) covers [x, x+1] × [y, y+1] of the image, y down. For a sample at film
+// position (fx, fy) the camera returns the ray and two offset rays one pixel to the right and
+// one pixel down; materials use them to measure the image-space derivatives of (s, t)
+// (Eq. 3). With several samples per pixel the offsets are scaled by max(1/8, 1/√spp), as in
+// pbrt, so a pattern is filtered over the area one sample stands for.
+//
+//   OrthographicCamera  looks along −w from `eye`; `width` world units span the image width.
+//   PerspectiveCamera   pinhole at `eye` looking at `target`, vertical field of view in degrees.
+#pragma once
+
+#include "field/vec.h"
+
+namespace tl {
+
+struct Ray {
+  Vec3 origin, direction;  // direction need not be unit
+};
+
+struct RayWithDifferentials {
+  Ray ray, dx, dy;  // the main ray and the rays one (scaled) pixel right and down
+};
+
+struct CameraFrame {
+  Vec3 eye, u, v, w;  // right, up, backwards (the camera looks along −w)
+
+  static CameraFrame look_at(Vec3 eye, Vec3 target, Vec3 up);
+};
+
+class OrthographicCamera {
+ public:
+  OrthographicCamera(const CameraFrame& frame, double width, int image_width, int image_height);
+  RayWithDifferentials generate(double fx, double fy, double differential_scale = 1.0) const;
+  double pixel_size() const { return pixel_; }
+
+ private:
+  CameraFrame f_;
+  double pixel_;  // world units per pixel
+  int w_, h_;
+};
+
+class PerspectiveCamera {
+ public:
+  PerspectiveCamera(const CameraFrame& frame, double vertical_fov_degrees, int image_width,
+                    int image_height);
+  RayWithDifferentials generate(double fx, double fy, double differential_scale = 1.0) const;
+
+ private:
+  CameraFrame f_;
+  double pixel_;  // image-plane units per pixel at distance 1
+  int w_, h_;
+};
+
+// max(1/8, 1/√spp): how far the offset rays go when a pixel holds spp samples.
+double differential_scale_for(int samples_per_pixel);
+
+}  // namespace tl
