@@ -62,7 +62,7 @@ target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE tl_sources CGAL::C
 tensorloom_target_defaults(tl_cells)
 
 # The renderer's math so far (cameras, ray differentials, η); Embree, tiles and film follow.
-add_library(tl_render render/camera.cpp render/ray_differentials.cpp)
+add_library(tl_render render/camera.cpp render/ray_differentials.cpp render/sampler.cpp)
 target_link_libraries(tl_render PUBLIC tl_field)
 tensorloom_target_defaults(tl_render)
 

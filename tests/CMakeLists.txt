@@ -63,5 +63,5 @@ add_test(NAME cli.segment_cache_reuse
          COMMAND sh -c "rm -rf cli_cache && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache -q && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache && echo both-runs-ok")
 set_tests_properties(cli.segment_cache_reuse PROPERTIES PASS_REGULAR_EXPRESSION "from cache.*both-runs-ok")
 
-tensorloom_test(test_render render/test_ray_differentials.cpp)
+tensorloom_test(test_render render/test_ray_differentials.cpp render/test_sampler.cpp)
 target_link_libraries(test_render PRIVATE tl_render)

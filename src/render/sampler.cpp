@@ -1,0 +1,35 @@
+#include "render/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace tl {
+
+double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint64_t seed) {
+  uint64_t h = mix64(seed ^ 0x9e3779b97f4a7c15ull);
+  h = mix64(h ^ static_cast<uint32_t>(x));
+  h = mix64(h ^ (static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32));
+  h = mix64(h ^ index);
+  h = mix64(h ^ (static_cast<uint64_t>(dimension) << 40));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;  // 53 random bits
+}
+
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed) {
+  if (spp <= 1)
+    return {x + 0.5, y + 0.5};  // one sample: the pixel centre (data channels rely on it)
+  const uint32_t n = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(spp))));
+  // With spp < n² the strata are visited in a scattered order (index·stride mod n², stride
+  // coprime with n² and near the golden ratio of it), so the samples still spread over the
+  // pixel instead of filling its first rows.
+  const uint64_t cells = static_cast<uint64_t>(n) * n;
+  uint64_t stride =
+      std::max<uint64_t>(1, static_cast<uint64_t>(0.618 * static_cast<double>(cells)));
+  while (std::gcd(stride, cells) != 1) ++stride;
+  const uint64_t stratum = (static_cast<uint64_t>(index) * stride) % cells;
+  const double sx = static_cast<double>(stratum % n), sy = static_cast<double>(stratum / n);
+  const double jx = sample_1d(x, y, index, 0, seed), jy = sample_1d(x, y, index, 1, seed);
+  return {x + (sx + jx) / n, y + (sy + jy) / n};
+}
+
+}  // namespace tl

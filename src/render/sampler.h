@@ -1,0 +1,29 @@
+// sampler.h — per-pixel deterministic sampling: every random number of a sample is a pure
+// function of (pixel x, pixel y, sample index, dimension, seed), so a pixel comes out the same
+// whoever renders it, in whatever order, with any thread count, tile size or crop window.
+//
+// Positions inside the pixel are stratified: spp = n² samples on an n × n grid (else the
+// next square's grid, visited in a hashed order and cut at spp), each jittered within its
+// stratum by hashed offsets.
+#pragma once
+
+#include <cstdint>
+
+#include "field/vec.h"
+
+namespace tl {
+
+// SplitMix64 finalizer: a bijective 64-bit mix with good avalanche.
+constexpr uint64_t mix64(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// A uniform number in [0, 1) from (x, y, index, dimension, seed).
+double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint64_t seed);
+
+// The film position of sample `index` (of `spp`) in pixel (x, y): in [x, x+1) × [y, y+1).
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed);
+
+}  // namespace tl
