@@ -5,6 +5,7 @@ function(tensorloom_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE TL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   tensorloom_target_defaults(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -25,7 +26,7 @@ target_link_libraries(test_sources PRIVATE tl_sources)
 # The command line: a field is written and read back; a bad file is a one-line error, exit 2.
 add_test(NAME cli.field_then_info
          COMMAND sh -c "$<TARGET_FILE:tensorloom> field --load two-point --plane z=0.5 --resolution 33 -q -o cli_field.vtu && $<TARGET_FILE:tensorloom> info --json cli_field.vtu")
-# (grep-free: the JSON is matched directly; the `&&` chain prints nothing if the first step fails.)
+# (The JSON is printed only when `field` succeeded, so the pass expression covers both steps.)
 set_tests_properties(cli.field_then_info PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices\": 1089")
 add_test(NAME cli.bad_file_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")

@@ -25,6 +25,36 @@
 #include "sources/read_field.h"
 
 namespace tl {
+namespace {
+
+// The cached result when the cache has a good one (a bad one is reported and ignored), else a
+// freshly built one, stored for next time; a cache that cannot be written is only a warning.
+template <typename T, typename Load, typename Build, typename Save>
+std::optional<T> load_or_build(bool use_cache, const std::string& dir, const std::string& file,
+                               bool& from_cache, Load load, Build build, Save save) {
+  std::optional<T> value;
+  if (use_cache) {
+    std::string why;
+    value = load(why);
+    if (!value && why != "no cache file")
+      fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", file, why);
+  }
+  from_cache = value.has_value();
+  if (value) return value;
+  value = build();
+  if (use_cache) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    try {
+      save(*value);
+    } catch (const InputError& e) {
+      fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
+    }
+  }
+  return value;
+}
+
+}  // namespace
 
 void register_segment_command(CLI::App& app) {
   struct State {
@@ -71,37 +101,25 @@ void register_segment_command(CLI::App& app) {
     const std::string key = segmentation_cache_key(field, params);
     const std::string dir = st->cache_dir.empty() ? default_cache_dir() : st->cache_dir;
     const std::string cache_file = dir + "/segmentation-" + key + ".bin";
-    std::optional<Segmentation> seg;
     bool from_cache = false;
-    if (!st->no_cache) {
-      std::string why;
-      seg = load_segmentation(cache_file, key, why);
-      from_cache = seg.has_value();
-      if (!seg && why != "no cache file")
-        fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", cache_file, why);
-    }
-    if (!seg) {
-      // Progress on a terminal only: one line, rewritten in place, cleared when done.
-      const bool show = !st->quiet && ::isatty(2);
-      const auto progress = [&](const std::string& what) {
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        fmt::print(stderr, "\r\033[K[segment {:6.1f} s] {}", s, what);
-        std::fflush(stderr);
-      };
-      seg = segment_field(field, params,
-                          show ? SegmentationProgress(progress) : SegmentationProgress{});
-      if (show) fmt::print(stderr, "\r\033[K");
-      if (!st->no_cache) {
-        std::error_code ec;
-        std::filesystem::create_directories(dir, ec);
-        try {
-          save_segmentation(*seg, cache_file, key);
-        } catch (const InputError& e) {
-          fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
-        }
-      }
-    }
+    const std::optional<Segmentation> seg = load_or_build<Segmentation>(
+        !st->no_cache, dir, cache_file, from_cache,
+        [&](std::string& why) { return load_segmentation(cache_file, key, why); },
+        [&] {
+          // Progress on a terminal only: one line, rewritten in place, cleared when done.
+          const bool show = !st->quiet && ::isatty(2);
+          const auto progress = [&](const std::string& what) {
+            const double s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            fmt::print(stderr, "\r\033[K[segment {:6.1f} s] {}", s, what);
+            std::fflush(stderr);
+          };
+          Segmentation result = segment_field(
+              field, params, show ? SegmentationProgress(progress) : SegmentationProgress{});
+          if (show) fmt::print(stderr, "\r\033[K");
+          return result;
+        },
+        [&](const Segmentation& s) { save_segmentation(s, cache_file, key); });
     // The cell geometry (resampling, triangulation, (s,t), barycentroids), cached as well.
     std::optional<CellGeometry> cells;
     bool cells_from_cache = false;
@@ -109,23 +127,11 @@ void register_segment_command(CLI::App& app) {
       const CellParams cell_params;
       const std::string cells_key = cell_geometry_cache_key(key, cell_params);
       const std::string cells_file = dir + "/cells-" + cells_key + ".bin";
-      if (!st->no_cache) {
-        std::string why;
-        cells = load_cell_geometry(cells_file, cells_key, why);
-        cells_from_cache = cells.has_value();
-        if (!cells && why != "no cache file")
-          fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", cells_file, why);
-      }
-      if (!cells) {
-        cells = build_cell_geometry(field, *seg, cell_params);
-        if (!st->no_cache) {
-          try {
-            save_cell_geometry(*cells, cells_file, cells_key);
-          } catch (const InputError& e) {
-            fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
-          }
-        }
-      }
+      cells = load_or_build<CellGeometry>(
+          !st->no_cache, dir, cells_file, cells_from_cache,
+          [&](std::string& why) { return load_cell_geometry(cells_file, cells_key, why); },
+          [&] { return build_cell_geometry(field, *seg, cell_params); },
+          [&](const CellGeometry& g) { save_cell_geometry(g, cells_file, cells_key); });
     }
     if (!st->json.empty()) {
       nlohmann::json report = segmentation_report(*seg, params);

@@ -192,7 +192,6 @@ class Refiner {
         source_(source),
         params_(params),
         rp_(params.refine),
-        topo_(topo),
         lines_(lines),
         map_(map),
         stats_(stats),
@@ -408,7 +407,6 @@ class Refiner {
   const MeshTensorSource& source_;
   const SegmentationParams& params_;
   const RefineParams& rp_;
-  const TopologyGraph& topo_;
   std::vector<SegLine>& lines_;
   PlanarMap& map_;
   SegmentationStats& stats_;

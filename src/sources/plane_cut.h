@@ -1,9 +1,9 @@
 // plane_cut.h — a planar cut through the loaded cube, sampled on a triangulated grid.
 //
-// A cut is a rectangle in space: a corner `origin` and two orthogonal edge vectors `u`, `v`.
-// Its 2D coordinates are lengths along the unit edges, so the field's domain is
-// [0, |u|] × [0, |v|] ... except for the axis-aligned shortcuts, which keep world units
-// centred on the cube's axis so that 2D coordinates read like the world ones:
+// A general cut is a rectangle in space: a corner `origin` and two orthogonal edge vectors
+// `u`, `v`; its 2D coordinates are lengths along them, so the domain is [0, |u|] × [0, |v|].
+// The axis-aligned shortcuts instead keep world units centred on the cube's axis, so that 2D
+// coordinates read like the world ones:
 //   z=c   the horizontal cut at height c:  2D (x, y),  domain [−h, h]²
 //   y=c   a vertical cut:                   2D (x, z)
 //   x=c   a vertical cut:                   2D (y, z)

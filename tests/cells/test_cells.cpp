@@ -13,6 +13,7 @@
 #include "cells/cells_io.h"
 #include "cells/resample.h"
 #include "cells/triangulate.h"
+#include "common/grid_field.h"
 #include "field/polygon.h"
 #include "sources/plane_cut.h"
 
@@ -153,10 +154,19 @@ TEST(Barycentroid, InsideAnyShape) {
     const Vec2 b = barycentroid_of(poly);
     EXPECT_TRUE(inside(poly, b)) << b.x << ", " << b.y;
   }
-  // An L's barycentroid sits in the bend's arms, unlike the area centroid of a U, which
-  // falls outside the U.
-  const Vec2 u = barycentroid_of(u_shape());
-  EXPECT_TRUE(inside(u_shape(), u));
+  // The U is a real test: its area centroid falls outside it, the barycentroid does not.
+  const std::vector<Vec2> u = u_shape();
+  const CellTriangulation t = triangulate_cell({u}, 0);
+  Vec2 centroid{0, 0};
+  double total = 0;
+  for (const auto& tri : t.triangles) {
+    const double a =
+        0.5 * cross(t.points[tri[1]] - t.points[tri[0]], t.points[tri[2]] - t.points[tri[0]]);
+    centroid = centroid + (a / 3) * (t.points[tri[0]] + t.points[tri[1]] + t.points[tri[2]]);
+    total += a;
+  }
+  EXPECT_FALSE(inside(u, (1 / total) * centroid));
+  EXPECT_TRUE(inside(u, barycentroid_of(u)));
 }
 
 TEST(Barycentroid, CentreOfSymmetricShapes) {
@@ -320,21 +330,9 @@ TEST(CellGeometry, CacheRoundTripAndCorruption) {
 TEST(CellGeometry, IsoLinesOfTFollowStraightMajorLines) {
   // T = diag(3 + x, 1 + y/2): the major eigenvector is x everywhere, the lines are straight;
   // τ_R varies, so refinement cuts the square into rectangles along both fields.
-  TensorField2 f;
-  const int n = 65;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Vec2 p{-1 + 2.0 * i / (n - 1), -1 + 2.0 * j / (n - 1)};
-      f.mesh.points.push_back(p);
-      f.tensors.push_back({3 + p.x, 0.0, 1 + 0.5 * p.y});
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1,
-                     c = a + static_cast<uint32_t>(n), d = c + 1;
-      f.mesh.triangles.push_back({a, b, d});
-      f.mesh.triangles.push_back({a, d, c});
-    }
+  const TensorField2 f = testing::grid_field(65, {-1, -1}, {1, 1}, [](Vec2 p) {
+    return SymTensor2{3 + p.x, 0.0, 1 + 0.5 * p.y};
+  });
   SegmentationParams p;
   p.refine.accuracy = 0.2;
   const Segmentation s = segment_field(f, p);

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "common/grid_field.h"
 #include "field/point_locator.h"
 #include "sources/plane_cut.h"
 
@@ -11,21 +12,9 @@ namespace {
 
 // A regular grid over [x0, x1] × [y0, y1] with a linear tensor field.
 TensorField2 linear_field(int n, double x0, double x1, double y0, double y1) {
-  TensorField2 f;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double x = x0 + (x1 - x0) * i / (n - 1), y = y0 + (y1 - y0) * j / (n - 1);
-      f.mesh.points.push_back({x, y});
-      f.tensors.push_back({1 + 2 * x - y, 0.5 * x + 3 * y, -x + 0.25 * y - 2});
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1,
-                     c = a + static_cast<uint32_t>(n), d = c + 1;
-      f.mesh.triangles.push_back({a, b, d});
-      f.mesh.triangles.push_back({a, d, c});
-    }
-  return f;
+  return testing::grid_field(n, {x0, y0}, {x1, y1}, [](Vec2 p) {
+    return SymTensor2{1 + 2 * p.x - p.y, 0.5 * p.x + 3 * p.y, -p.x + 0.25 * p.y - 2};
+  });
 }
 
 TEST(PointLocator, LinearFieldIsInterpolatedExactly) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "common/grid_field.h"
 #include "field/tensor_field.h"
 #include "topology/eigen_field.h"
 
@@ -22,24 +23,10 @@ inline SymTensor2 rotated_linear(Vec2 q, Vec2 centre, double phi, double s, doub
   return {mean + alpha, beta, mean - alpha};
 }
 
-// An n×n grid over [x0, x0 + size]² sampling f at its vertices.
+// An n×n grid over [x0, x0 + size] × [y0, y0 + size] sampling f at its vertices.
 inline TensorField2 grid_field(int n, double x0, double y0, double size,
                                const std::function<SymTensor2(Vec2)>& f) {
-  TensorField2 field;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Vec2 p{x0 + size * i / (n - 1), y0 + size * j / (n - 1)};
-      field.mesh.points.push_back(p);
-      field.tensors.push_back(f(p));
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const uint32_t a = static_cast<uint32_t>(j * n + i), b = a + 1,
-                     c = a + static_cast<uint32_t>(n), d = c + 1;
-      field.mesh.triangles.push_back({a, b, d});
-      field.mesh.triangles.push_back({a, d, c});
-    }
-  return field;
+  return grid_field(n, Vec2{x0, y0}, Vec2{x0 + size, y0 + size}, f);
 }
 
 // Any closed-form field on a domain given by an inside test.
