@@ -20,6 +20,7 @@ add_library(tl_sources
   sources/boussinesq.cpp
   sources/cube_load.cpp
   sources/plane_cut.cpp
+  sources/builtin_field.cpp
   sources/byte_reader.cpp
   sources/base64.cpp
   sources/xml_lite.cpp
@@ -61,10 +62,35 @@ add_library(tl_cells
 target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE tl_sources CGAL::CGAL Eigen3::Eigen TBB::tbb)
 tensorloom_target_defaults(tl_cells)
 
-# The renderer's math so far (cameras, ray differentials, η); Embree, tiles and film follow.
-add_library(tl_render render/camera.cpp render/ray_differentials.cpp render/sampler.cpp)
-target_link_libraries(tl_render PUBLIC tl_field)
+# Renderer: cameras, ray differentials, sampler, the Embree scene, tiles and film.
+add_library(tl_render
+  render/camera.cpp
+  render/ray_differentials.cpp
+  render/sampler.cpp
+  render/fp_mode.cpp
+  render/embree_scene.cpp
+  render/renderer.cpp
+  shading/color.cpp
+  shading/color_map.cpp
+  shading/debug_layer.cpp
+  shading/stripe_layer.cpp
+  shading/layer.cpp)
+target_link_libraries(tl_render PUBLIC tl_cells embree TBB::tbb)
 tensorloom_target_defaults(tl_render)
+
+# EXR through OpenEXR (per-channel types, streaming tiles); previews through OpenImageIO.
+add_library(tl_output output/exr_writer.cpp)
+target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
+tensorloom_target_defaults(tl_output)
+add_library(tl_preview output/preview_writer.cpp)
+target_link_libraries(tl_preview PUBLIC tl_render PRIVATE OpenImageIO::OpenImageIO)
+tensorloom_target_defaults(tl_preview)
+
+# Scene files: JSON → SceneDesc, material presets, camera framing.
+add_library(tl_scene scene/scene_file.cpp scene/camera_setup.cpp)
+target_link_libraries(tl_scene PUBLIC tl_render tl_sources tl_segmentation)
+target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
+tensorloom_target_defaults(tl_scene)
 
 add_executable(tensorloom
   app/main.cpp
@@ -72,8 +98,10 @@ add_executable(tensorloom
   app/cmd_field.cpp
   app/cmd_info.cpp
   app/cmd_segment.cpp
+  app/cmd_render.cpp
+  app/pipeline.cpp
   app/segmentation_png.cpp)
-target_link_libraries(tensorloom PRIVATE tl_sources tl_segmentation tl_cells CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(tensorloom PRIVATE tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
 tensorloom_target_defaults(tensorloom)

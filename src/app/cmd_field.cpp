@@ -13,7 +13,7 @@ namespace tl {
 
 void register_field_command(CLI::App& app) {
   struct State {
-    FieldOptions field;
+    BuiltinField field;
     std::string output;
     bool quiet = false;
   };
@@ -25,7 +25,7 @@ void register_field_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", state->quiet, "Print nothing on success");
   cmd->callback([state] {
     const auto start = std::chrono::steady_clock::now();
-    const TensorField2 field = make_field(state->field);
+    const TensorField2 field = make_builtin_field(state->field);
     write_vtu(field, state->output);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

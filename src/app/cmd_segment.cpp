@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/field_options.h"
+#include "app/pipeline.h"
 #include "app/segmentation_png.h"
 #include "cells/cells_io.h"
 #include "core/atomic_file.h"
@@ -25,41 +26,11 @@
 #include "sources/read_field.h"
 
 namespace tl {
-namespace {
-
-// The cached result when the cache has a good one (a bad one is reported and ignored), else a
-// freshly built one, stored for next time; a cache that cannot be written is only a warning.
-template <typename T, typename Load, typename Build, typename Save>
-std::optional<T> load_or_build(bool use_cache, const std::string& dir, const std::string& file,
-                               bool& from_cache, Load load, Build build, Save save) {
-  std::optional<T> value;
-  if (use_cache) {
-    std::string why;
-    value = load(why);
-    if (!value && why != "no cache file")
-      fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", file, why);
-  }
-  from_cache = value.has_value();
-  if (value) return value;
-  value = build();
-  if (use_cache) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    try {
-      save(*value);
-    } catch (const InputError& e) {
-      fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
-    }
-  }
-  return value;
-}
-
-}  // namespace
 
 void register_segment_command(CLI::App& app) {
   struct State {
     std::string input, config, json, vtk, cells, png, cache_dir;
-    FieldOptions field;
+    BuiltinField field;
     ReadOptions read;
     bool no_cache = false, quiet = false;
     int threads = 0;
@@ -93,46 +64,25 @@ void register_segment_command(CLI::App& app) {
                                                       st->threads);
     const auto t0 = std::chrono::steady_clock::now();
     const TensorField2 field =
-        st->input.empty() ? make_field(st->field) : read_tensor_field(st->input, st->read);
+        st->input.empty() ? make_builtin_field(st->field) : read_tensor_field(st->input, st->read);
     const SegmentationParams params =
         st->config.empty() ? SegmentationParams{}
                            : read_segmentation_params(parse_json_file(st->config), st->config);
 
-    const std::string key = segmentation_cache_key(field, params);
-    const std::string dir = st->cache_dir.empty() ? default_cache_dir() : st->cache_dir;
-    const std::string cache_file = dir + "/segmentation-" + key + ".bin";
-    bool from_cache = false;
-    const std::optional<Segmentation> seg = load_or_build<Segmentation>(
-        !st->no_cache, dir, cache_file, from_cache,
-        [&](std::string& why) { return load_segmentation(cache_file, key, why); },
-        [&] {
-          // Progress on a terminal only: one line, rewritten in place, cleared when done.
-          const bool show = !st->quiet && ::isatty(2);
-          const auto progress = [&](const std::string& what) {
-            const double s =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            fmt::print(stderr, "\r\033[K[segment {:6.1f} s] {}", s, what);
-            std::fflush(stderr);
-          };
-          Segmentation result = segment_field(
-              field, params, show ? SegmentationProgress(progress) : SegmentationProgress{});
-          if (show) fmt::print(stderr, "\r\033[K");
-          return result;
-        },
-        [&](const Segmentation& s) { save_segmentation(s, cache_file, key); });
+    PipelineOptions options;
+    options.cache_dir = st->cache_dir;
+    options.use_cache = !st->no_cache;
+    options.progress = !st->quiet && ::isatty(2);
+    options.start = t0;
+    Prepared prepared = prepare_segmentation(field, params, options);
+    const std::optional<Segmentation>& seg = prepared.segmentation;
+    const bool from_cache = prepared.segmentation_from_cache;
+    const std::string& cache_file = prepared.segmentation_cache_file;
     // The cell geometry (resampling, triangulation, (s,t), barycentroids), cached as well.
-    std::optional<CellGeometry> cells;
-    bool cells_from_cache = false;
-    if (!st->cells.empty() || !st->json.empty()) {
-      const CellParams cell_params;
-      const std::string cells_key = cell_geometry_cache_key(key, cell_params);
-      const std::string cells_file = dir + "/cells-" + cells_key + ".bin";
-      cells = load_or_build<CellGeometry>(
-          !st->no_cache, dir, cells_file, cells_from_cache,
-          [&](std::string& why) { return load_cell_geometry(cells_file, cells_key, why); },
-          [&] { return build_cell_geometry(field, *seg, cell_params); },
-          [&](const CellGeometry& g) { save_cell_geometry(g, cells_file, cells_key); });
-    }
+    if (!st->cells.empty() || !st->json.empty())
+      prepare_cells(prepared, field, CellParams{}, options);
+    const std::optional<CellGeometry>& cells = prepared.cells;
+    const bool cells_from_cache = prepared.cells_from_cache;
     if (!st->json.empty()) {
       nlohmann::json report = segmentation_report(*seg, params);
       add_cells_to_report(report, *cells);

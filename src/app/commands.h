@@ -8,5 +8,6 @@ namespace tl {
 void register_field_command(CLI::App& app);
 void register_info_command(CLI::App& app);
 void register_segment_command(CLI::App& app);
+void register_render_command(CLI::App& app);
 
 }  // namespace tl

@@ -2,6 +2,7 @@
 //   tensorloom field  …   make a built-in stress field and write it as .vtu
 //   tensorloom info FILE  print what a field file holds
 //   tensorloom segment …  topology and cells of a field (cached), with report and pictures
+//   tensorloom render SCENE.json  ray-trace a scene to EXR and PNG
 // Errors a user can fix are printed as one line on stderr with a non-zero exit (2).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   tl::register_field_command(app);
   tl::register_info_command(app);
   tl::register_segment_command(app);
+  tl::register_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

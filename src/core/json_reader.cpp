@@ -129,7 +129,7 @@ void JsonReader::string_list(const char* key, std::vector<std::string>& out,
   for (const auto& e : *v) {
     if (!e.is_string()) fail(key, "expected a list of strings, got " + describe(*v));
     const std::string s = e.get<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       const std::string hint = closest_word(s, allowed);

@@ -23,6 +23,7 @@ class JsonReader {
   void integer(const char* key, int& out, long long min, long long max);
   void boolean(const char* key, bool& out);
   void string(const char* key, std::string& out, const std::vector<std::string>& allowed = {});
+  // `allowed` empty: any strings.
   void string_list(const char* key, std::vector<std::string>& out,
                    const std::vector<std::string>& allowed);
   void number_list(const char* key, std::vector<double>& out, std::size_t count);

@@ -44,6 +44,14 @@ RayWithDifferentials PerspectiveCamera::generate(double fx, double fy, double sc
           {f_.eye, direction(fx, fy + scale)}};
 }
 
+std::array<double, 16> Camera::world_to_camera() const {
+  const CameraFrame& f = frame_;
+  return {f.u.x, f.u.y, f.u.z, -dot(f.u, f.eye),  //
+          f.v.x, f.v.y, f.v.z, -dot(f.v, f.eye),  //
+          f.w.x, f.w.y, f.w.z, -dot(f.w, f.eye),  //
+          0,     0,     0,     1};
+}
+
 double differential_scale_for(int spp) {
   return std::max(0.125, 1.0 / std::sqrt(static_cast<double>(std::max(1, spp))));
 }

@@ -10,6 +10,9 @@
 //   PerspectiveCamera   pinhole at `eye` looking at `target`, vertical field of view in degrees.
 #pragma once
 
+#include <array>
+#include <variant>
+
 #include "field/vec.h"
 
 namespace tl {
@@ -50,6 +53,27 @@ class PerspectiveCamera {
   CameraFrame f_;
   double pixel_;  // image-plane units per pixel at distance 1
   int w_, h_;
+};
+
+// Either camera behind one interface, plus what the film's metadata records.
+class Camera {
+ public:
+  explicit Camera(OrthographicCamera c, CameraFrame frame) : c_(c), frame_(frame) {}
+  explicit Camera(PerspectiveCamera c, CameraFrame frame) : c_(c), frame_(frame) {}
+
+  RayWithDifferentials generate(double fx, double fy, double differential_scale = 1.0) const {
+    return std::visit([&](const auto& c) { return c.generate(fx, fy, differential_scale); }, c_);
+  }
+  bool is_orthographic() const { return std::holds_alternative<OrthographicCamera>(c_); }
+  const CameraFrame& frame() const { return frame_; }
+  // Depth along the viewing axis of the point at ray parameter t (the EXR `Z` channel).
+  double depth(const Ray& ray, double t) const { return t * dot(ray.direction, -1.0 * frame_.w); }
+  // Row-major 4×4 matrix from world to camera space (x right, y up, looking along −z).
+  std::array<double, 16> world_to_camera() const;
+
+ private:
+  std::variant<OrthographicCamera, PerspectiveCamera> c_;
+  CameraFrame frame_;
 };
 
 // max(1/8, 1/√spp): how far the offset rays go when a pixel holds spp samples.

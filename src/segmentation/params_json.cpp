@@ -4,9 +4,10 @@
 
 namespace tl {
 
-SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::string& file) {
+SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::string& file,
+                                            const std::string& path) {
   SegmentationParams p;  // the defaults, overridden key by key
-  JsonReader top(j, "", file);
+  JsonReader top(j, path, file);
   top.number("relative_shear_constant", p.relative_shear_constant, 0, 1e300, true);
 
   JsonReader r = top.object("refine");

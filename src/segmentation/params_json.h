@@ -22,7 +22,9 @@
 
 namespace tl {
 
-SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::string& file);
+// `path` is where the object sits in its file (e.g. "segmentation" in a scene file), for errors.
+SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::string& file,
+                                            const std::string& path = "");
 nlohmann::json to_json(const SegmentationParams& p);
 
 }  // namespace tl

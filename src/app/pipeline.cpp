@@ -1,0 +1,92 @@
+#include "app/pipeline.h"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "cells/cells_io.h"
+#include "core/error.h"
+#include "segmentation/cache.h"
+
+namespace tl {
+namespace {
+
+// The cached result when the cache has a good one (a bad one is reported and ignored), else a
+// freshly built one, stored for next time.
+template <typename T, typename Load, typename Build, typename Save>
+std::optional<T> load_or_build(bool use_cache, const std::string& dir, const std::string& file,
+                               bool& from_cache, Load load, Build build, Save save) {
+  std::optional<T> value;
+  if (use_cache) {
+    std::string why;
+    value = load(why);
+    if (!value && why != "no cache file")
+      fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", file, why);
+  }
+  from_cache = value.has_value();
+  if (value) return value;
+  value = build();
+  if (use_cache) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    try {
+      save(*value);
+    } catch (const InputError& e) {
+      fmt::print(stderr, "tensorloom: warning: cannot write the cache: {}\n", e.what());
+    }
+  }
+  return value;
+}
+
+std::string cache_dir(const PipelineOptions& o) {
+  return o.cache_dir.empty() ? default_cache_dir() : o.cache_dir;
+}
+
+}  // namespace
+
+Prepared prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
+                              const PipelineOptions& options) {
+  Prepared p;
+  p.segmentation_key = segmentation_cache_key(field, params);
+  const std::string dir = cache_dir(options);
+  p.segmentation_cache_file = dir + "/segmentation-" + p.segmentation_key + ".bin";
+  p.segmentation = load_or_build<Segmentation>(
+      options.use_cache, dir, p.segmentation_cache_file, p.segmentation_from_cache,
+      [&](std::string& why) {
+        return load_segmentation(p.segmentation_cache_file, p.segmentation_key, why);
+      },
+      [&] {
+        // Progress on a terminal only: one line, rewritten in place, cleared when done.
+        const auto progress = [&](const std::string& what) {
+          const double s =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - options.start)
+                  .count();
+          fmt::print(stderr, "\r\033[K[segment {:6.1f} s] {}", s, what);
+          std::fflush(stderr);
+        };
+        Segmentation result = segment_field(
+            field, params,
+            options.progress ? SegmentationProgress(progress) : SegmentationProgress{});
+        if (options.progress) fmt::print(stderr, "\r\033[K");
+        return result;
+      },
+      [&](const Segmentation& s) {
+        save_segmentation(s, p.segmentation_cache_file, p.segmentation_key);
+      });
+  return p;
+}
+
+void prepare_cells(Prepared& p, const TensorField2& field, const CellParams& params,
+                   const PipelineOptions& options) {
+  const std::string dir = cache_dir(options);
+  const std::string key = cell_geometry_cache_key(p.segmentation_key, params);
+  const std::string file = dir + "/cells-" + key + ".bin";
+  p.cells = load_or_build<CellGeometry>(
+      options.use_cache, dir, file, p.cells_from_cache,
+      [&](std::string& why) { return load_cell_geometry(file, key, why); },
+      [&] { return build_cell_geometry(field, *p.segmentation, params); },
+      [&](const CellGeometry& g) { save_cell_geometry(g, file, key); });
+}
+
+}  // namespace tl

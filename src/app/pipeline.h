@@ -1,0 +1,34 @@
+// pipeline.h — the preprocessing every command that needs cells shares: segmentation, then
+// cell geometry, each taken from the cache when it holds a good copy and stored there when
+// computed (a cache that cannot be written is only a warning).
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "cells/cell_geometry.h"
+#include "segmentation/segmentation.h"
+
+namespace tl {
+
+struct PipelineOptions {
+  std::string cache_dir;  // empty: default_cache_dir()
+  bool use_cache = true;
+  bool progress = false;  // a progress line on stderr (callers pass isatty and not --quiet)
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
+
+struct Prepared {
+  std::optional<Segmentation> segmentation;
+  std::optional<CellGeometry> cells;
+  bool segmentation_from_cache = false, cells_from_cache = false;
+  std::string segmentation_key, segmentation_cache_file;
+};
+
+Prepared prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
+                              const PipelineOptions& options);
+void prepare_cells(Prepared& prepared, const TensorField2& field, const CellParams& params,
+                   const PipelineOptions& options);
+
+}  // namespace tl

@@ -1,0 +1,157 @@
+#include "output/exr_writer.h"
+
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace tl {
+namespace {
+
+const std::map<std::string, Imf::Compression>& compressions() {
+  static const std::map<std::string, Imf::Compression> m{{"none", Imf::NO_COMPRESSION},
+                                                         {"zip", Imf::ZIP_COMPRESSION},
+                                                         {"zips", Imf::ZIPS_COMPRESSION},
+                                                         {"piz", Imf::PIZ_COMPRESSION},
+                                                         {"rle", Imf::RLE_COMPRESSION}};
+  return m;
+}
+
+Imf::PixelType pixel_type(ChannelType t) {
+  return t == ChannelType::kHalf ? Imf::HALF : t == ChannelType::kFloat ? Imf::FLOAT : Imf::UINT;
+}
+
+}  // namespace
+
+bool is_exr_compression(const std::string& name) {
+  return compressions().count(name) > 0;
+}
+
+struct ExrWriter::Impl {
+  std::string path, temporary;
+  ExrHeader header;
+  std::unique_ptr<Imf::TiledOutputFile> file;
+  int next_tile_row = 0;
+  std::vector<Imath::half> rgba;  // the band's colour as half, interleaved
+  bool committed = false;
+};
+
+ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Impl) {
+  impl_->path = path;
+  impl_->temporary = temporary_name_keeping_extension(path);
+  impl_->header = h;
+  const PixelRect& w = h.window;
+  Imf::Header header(Imath::Box2i({0, 0}, {h.width - 1, h.height - 1}),
+                     Imath::Box2i({w.x0, w.y0}, {w.x1 - 1, w.y1 - 1}), 1.0f, {0, 0}, 1.0f,
+                     Imf::INCREASING_Y, compressions().at(h.compression));
+  header.setTileDescription(Imf::TileDescription(
+      static_cast<unsigned>(h.tile_size), static_cast<unsigned>(h.tile_size), Imf::ONE_LEVEL));
+  for (const char* c : {"R", "G", "B", "A"}) header.channels().insert(c, Imf::Channel(Imf::HALF));
+  if (h.data_channels)
+    for (const DataChannel& c : kDataChannels)
+      header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
+  header.insert("software", Imf::StringAttribute(h.software));
+  header.insert("tensorloom:sceneHash", Imf::StringAttribute(h.scene_hash));
+  header.insert("tensorloom:seed", Imf::StringAttribute(std::to_string(h.seed)));
+  header.insert("samplesPerPixel", Imf::IntAttribute(h.samples_per_pixel));
+  Imath::M44f m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      // Imath matrices act on row vectors (p·M), so the row-major column-vector matrix is
+      // stored transposed.
+      m[c][r] = static_cast<float>(h.world_to_camera[static_cast<std::size_t>(4 * r + c)]);
+  header.insert("worldToCamera", Imf::M44fAttribute(m));
+  try {
+    impl_->file = std::make_unique<Imf::TiledOutputFile>(impl_->temporary.c_str(), header,
+                                                         Imf::globalThreadCount());
+  } catch (const std::exception& e) {
+    throw InputError(path, "", std::string("cannot create the EXR file: ") + e.what(),
+                     "check that the folder exists and is writable");
+  }
+}
+
+ExrWriter::~ExrWriter() {
+  if (impl_ && !impl_->committed) {
+    impl_->file.reset();
+    std::error_code ec;
+    std::filesystem::remove(impl_->temporary, ec);
+  }
+}
+
+void ExrWriter::write_band(const FilmBand& band) {
+  Impl& s = *impl_;
+  // Slices address pixel (x, y) of the data window at base + x·xs + y·ys; the band holds rows
+  // band.rect.y0… of the window, so the base is moved back by the band's origin. The float
+  // colour is converted to half by OpenEXR.
+  const std::size_t xs = sizeof(FilmPixel);
+  const std::size_t ys = xs * static_cast<std::size_t>(band.rect.width());
+  const char* origin = reinterpret_cast<const char*>(band.pixels.data());
+  const std::ptrdiff_t shift =
+      static_cast<std::ptrdiff_t>(band.rect.x0) * static_cast<std::ptrdiff_t>(xs) +
+      static_cast<std::ptrdiff_t>(band.rect.y0) * static_cast<std::ptrdiff_t>(ys);
+  const auto base = [&](std::size_t offset) { return const_cast<char*>(origin) + offset - shift; };
+  Imf::FrameBuffer fb;
+  // Colour: converted to half here (OpenEXR converts types only when reading), interleaved.
+  s.rgba.resize(4 * band.pixels.size());
+  for (std::size_t i = 0; i < band.pixels.size(); ++i) {
+    const FilmPixel& p = band.pixels[i];
+    s.rgba[4 * i] = Imath::half(p.r), s.rgba[4 * i + 1] = Imath::half(p.g);
+    s.rgba[4 * i + 2] = Imath::half(p.b), s.rgba[4 * i + 3] = Imath::half(p.a);
+  }
+  const std::size_t hx = 4 * sizeof(Imath::half),
+                    hy = hx * static_cast<std::size_t>(band.rect.width());
+  char* half_base = reinterpret_cast<char*>(s.rgba.data()) -
+                    (static_cast<std::ptrdiff_t>(band.rect.x0) * static_cast<std::ptrdiff_t>(hx) +
+                     static_cast<std::ptrdiff_t>(band.rect.y0) * static_cast<std::ptrdiff_t>(hy));
+  const char* names[4] = {"R", "G", "B", "A"};
+  for (std::size_t c = 0; c < 4; ++c)
+    fb.insert(names[c], Imf::Slice(Imf::HALF, half_base + c * sizeof(Imath::half), hx, hy));
+  if (s.header.data_channels)
+    for (const DataChannel& c : kDataChannels)
+      fb.insert(c.name, Imf::Slice(c.type == ChannelType::kUint ? Imf::UINT : Imf::FLOAT,
+                                   base(c.offset), xs, ys));
+  try {
+    const int ts = s.header.tile_size;
+    const int row0 = (band.rect.y0 - s.header.window.y0) / ts;
+    const int row1 = (band.rect.y1 - 1 - s.header.window.y0) / ts;
+    if (row0 != s.next_tile_row || (band.rect.y0 - s.header.window.y0) % ts != 0 ||
+        band.rect.x0 != s.header.window.x0 || band.rect.x1 != s.header.window.x1)
+      throw std::logic_error("EXR bands must arrive in order, aligned to the tile rows");
+    s.file->setFrameBuffer(fb);
+    s.file->writeTiles(0, s.file->numXTiles() - 1, row0, row1);
+    s.next_tile_row = row1 + 1;
+  } catch (const std::logic_error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(s.path, "", std::string("cannot write the EXR file: ") + e.what(),
+                     "check the free disk space");
+  }
+}
+
+void ExrWriter::commit() {
+  Impl& s = *impl_;
+  try {
+    s.file.reset();  // writes the offset table and closes the file
+  } catch (const std::exception& e) {
+    throw InputError(s.path, "", std::string("cannot finish the EXR file: ") + e.what(),
+                     "check the free disk space");
+  }
+  commit_temporary(s.temporary, s.path);
+  s.committed = true;
+}
+
+}  // namespace tl

@@ -1,0 +1,54 @@
+// exr_writer.h — a tiled OpenEXR file written band by band, so a poster never sits in memory.
+//
+//   ExrWriter exr("poster.exr", header);     // opens "poster.tmp-<pid>.exr"
+//   render(..., [&](const FilmBand& b) { exr.write_band(b); });
+//   exr.commit();                            // renamed to poster.exr only now
+//
+// Channels: R, G, B, A as half; with `data_channels` the channels of film.h at their own type
+// (uint for cell.id, float for the rest). The display window is the full image and the data
+// window the rendered window, so crops rendered on several machines assemble (oiiotool
+// --paste, or any EXR tool that honours data windows) into the full image, bit for bit.
+// Bands must arrive in order and be `tile_size` rows high (the last may be lower); tiles go
+// out in increasing y, so OpenEXR never buffers them. The header has no time stamp: the same
+// pixels give the same file.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "render/film.h"
+
+namespace tl {
+
+struct ExrHeader {
+  int width = 0, height = 0;  // the display window
+  PixelRect window;           // the data window
+  bool data_channels = true;
+  int tile_size = 64;
+  std::string compression = "zip";  // none | zip | zips | piz | rle
+  std::string software, scene_hash;
+  std::array<double, 16> world_to_camera{};
+  int samples_per_pixel = 1;
+  unsigned long long seed = 0;
+};
+
+class ExrWriter {
+ public:
+  ExrWriter(const std::string& path, const ExrHeader& header);
+  ~ExrWriter();  // removes the temporary file unless committed
+  ExrWriter(const ExrWriter&) = delete;
+  ExrWriter& operator=(const ExrWriter&) = delete;
+
+  void write_band(const FilmBand& band);
+  void commit();  // closes the file and renames it to its final name
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The compression names ExrHeader accepts.
+bool is_exr_compression(const std::string& name);
+
+}  // namespace tl

@@ -1,0 +1,105 @@
+#include "output/preview_writer.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "shading/color.h"
+
+namespace tl {
+namespace {
+
+std::string extension_of(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
+struct PreviewWriter::Impl {
+  std::string path, temporary;
+  PixelRect window;
+  bool sixteen_bit = false;
+  std::unique_ptr<OIIO::ImageOutput> out;
+  bool committed = false;
+};
+
+bool PreviewWriter::handles(const std::string& path) {
+  const std::string e = extension_of(path);
+  return e == ".png" || e == ".tif" || e == ".tiff";
+}
+
+PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
+                             const std::string& software)
+    : impl_(new Impl) {
+  Impl& s = *impl_;
+  s.path = path;
+  s.temporary = temporary_name_keeping_extension(path);
+  s.window = window;
+  s.sixteen_bit = extension_of(path) != ".png";
+  OIIO::ImageSpec spec(window.width(), window.height(), 4,
+                       s.sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  spec.attribute("Software", software);
+  if (s.sixteen_bit) spec.attribute("compression", "zip");
+  s.out = OIIO::ImageOutput::create(s.temporary);
+  if (!s.out || !s.out->open(s.temporary, spec))
+    throw InputError(path, "", "cannot create the preview: " + OIIO::geterror(),
+                     "check that the folder exists and is writable");
+}
+
+PreviewWriter::~PreviewWriter() {
+  if (impl_ && !impl_->committed) {
+    if (impl_->out) impl_->out->close();
+    std::error_code ec;
+    std::filesystem::remove(impl_->temporary, ec);
+  }
+}
+
+void PreviewWriter::write_band(const FilmBand& band) {
+  Impl& s = *impl_;
+  const double levels = s.sixteen_bit ? 65535.0 : 255.0;
+  std::vector<uint16_t> wide;
+  std::vector<uint8_t> narrow;
+  const std::size_t n = band.pixels.size() * 4;
+  (s.sixteen_bit ? wide.resize(n) : narrow.resize(n));
+  for (std::size_t i = 0; i < band.pixels.size(); ++i) {
+    const FilmPixel& p = band.pixels[i];
+    const double a = clamp01(p.a);
+    const double inv = a > 0 ? 1.0 / a : 0.0;
+    const double v[4] = {linear_to_srgb(p.r * inv), linear_to_srgb(p.g * inv),
+                         linear_to_srgb(p.b * inv), a};
+    for (int c = 0; c < 4; ++c) {
+      const double q = std::round(v[c] * levels);
+      if (s.sixteen_bit)
+        wide[4 * i + static_cast<std::size_t>(c)] = static_cast<uint16_t>(q);
+      else
+        narrow[4 * i + static_cast<std::size_t>(c)] = static_cast<uint8_t>(q);
+    }
+  }
+  const int y0 = band.rect.y0 - s.window.y0, y1 = band.rect.y1 - s.window.y0;
+  const bool ok = s.sixteen_bit
+                      ? s.out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT16, wide.data())
+                      : s.out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT8, narrow.data());
+  if (!ok)
+    throw InputError(s.path, "", "cannot write the preview: " + s.out->geterror(),
+                     "check the free disk space");
+}
+
+void PreviewWriter::commit() {
+  Impl& s = *impl_;
+  if (!s.out->close())
+    throw InputError(s.path, "", "cannot finish the preview: " + s.out->geterror(),
+                     "check the free disk space");
+  s.out.reset();
+  commit_temporary(s.temporary, s.path);
+  s.committed = true;
+}
+
+}  // namespace tl

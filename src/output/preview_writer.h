@@ -1,0 +1,34 @@
+// preview_writer.h — an 8-bit PNG or 16-bit TIFF of the colour, sRGB-encoded, written band by
+// band (scanlines in order), so previews of posters stay in bounded memory.
+//
+// The film's premultiplied linear RGBA is un-premultiplied, then encoded with the sRGB
+// transfer function; alpha stays linear (PNG and TIFF store unassociated alpha). A crop
+// writes just the window. Like every output, it goes to a temporary name first.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "render/film.h"
+
+namespace tl {
+
+class PreviewWriter {
+ public:
+  // Chooses PNG (8 bit) or TIFF (16 bit) by the extension of `path`.
+  PreviewWriter(const std::string& path, const PixelRect& window, const std::string& software);
+  ~PreviewWriter();
+  PreviewWriter(const PreviewWriter&) = delete;
+  PreviewWriter& operator=(const PreviewWriter&) = delete;
+
+  void write_band(const FilmBand& band);
+  void commit();
+
+  static bool handles(const std::string& path);  // .png, .tif, .tiff
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tl

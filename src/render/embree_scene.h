@@ -1,0 +1,57 @@
+// embree_scene.h — the cells as one Embree 3 triangle scene (domain at z = 0), and the
+// attributes of a hit (cell, position, (s, t), the triangle for the Jacobian) from its
+// primID and barycentrics.
+//
+//   EmbreeScene scene(cells);          // builds the BVH (RTC_SCENE_FLAG_ROBUST, quality MEDIUM)
+//   rtcIntersect1(scene.handle(), &context, &rayhit);
+//   SurfaceHit h = scene.surface(rayhit.hit.primID, rayhit.hit.u, rayhit.hit.v);
+//
+// ROBUST keeps rays from slipping through shared edges; MEDIUM, not HIGH, because HIGH's
+// spatial-split builder is not deterministic across thread counts. The geometry ids of later
+// layers (glyphs, overlays) follow the cells' id 0. The CellGeometry must outlive the scene.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "cells/cell_geometry.h"
+#include "render/ray_differentials.h"
+
+namespace tl {
+
+struct SurfaceHit {
+  uint32_t cell_index = 0;  // into CellGeometry::cells
+  Vec2 position;            // in the domain plane
+  Vec2 st;
+  TriangleSt triangle;  // the hit triangle's corners and their (s, t)
+  SymTensor2 tensor;    // interpolated from the cell mesh's vertices (a fallback when the
+                        // field cannot be located at `position`)
+};
+
+class EmbreeScene {
+ public:
+  static constexpr unsigned kCellGeometryId = 0;
+
+  explicit EmbreeScene(const CellGeometry& cells);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  RTCScene handle() const { return scene_; }
+  SurfaceHit surface(uint32_t prim_id, double u, double v) const;
+  std::size_t triangle_count() const { return triangles_.size(); }
+  const CellGeometry& cells() const { return cells_; }
+
+ private:
+  struct TriangleRef {
+    uint32_t cell_index, triangle;  // CellGeometry::cells[cell_index].triangles[triangle]
+  };
+  const CellGeometry& cells_;
+  std::vector<TriangleRef> triangles_;
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+}  // namespace tl

@@ -1,0 +1,272 @@
+#include "render/renderer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "render/fp_mode.h"
+#include "render/sampler.h"
+
+namespace tl {
+namespace {
+
+constexpr int kBlock = 4;  // packets are 4 × 4 pixels
+constexpr int kLanes = kBlock * kBlock;
+
+struct Hit {
+  bool valid = false;
+  uint32_t prim = 0;
+  float u = 0, v = 0, t = 0;
+};
+
+// Traces up to 16 rays; `active[i]` false leaves lane i missed.
+void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, const bool* active,
+           Hit* hits) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  if (tracer == Tracer::kSingle) {
+    for (int i = 0; i < kLanes; ++i) {
+      hits[i] = {};
+      if (!active[i]) continue;
+      RTCRayHit rh{};
+      const Ray& r = rays[i].ray;
+      rh.ray.org_x = static_cast<float>(r.origin.x);
+      rh.ray.org_y = static_cast<float>(r.origin.y);
+      rh.ray.org_z = static_cast<float>(r.origin.z);
+      rh.ray.dir_x = static_cast<float>(r.direction.x);
+      rh.ray.dir_y = static_cast<float>(r.direction.y);
+      rh.ray.dir_z = static_cast<float>(r.direction.z);
+      rh.ray.tnear = 0;
+      rh.ray.tfar = std::numeric_limits<float>::infinity();
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(scene, &context, &rh);
+      if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
+        hits[i] = {true, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
+    }
+    return;
+  }
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    const Ray& r = rays[i].ray;
+    valid[i] = active[i] ? -1 : 0;
+    rh.ray.org_x[i] = static_cast<float>(r.origin.x);
+    rh.ray.org_y[i] = static_cast<float>(r.origin.y);
+    rh.ray.org_z[i] = static_cast<float>(r.origin.z);
+    rh.ray.dir_x[i] = static_cast<float>(r.direction.x);
+    rh.ray.dir_y[i] = static_cast<float>(r.direction.y);
+    rh.ray.dir_z[i] = static_cast<float>(r.direction.z);
+    rh.ray.tnear[i] = 0;
+    rh.ray.tfar[i] = std::numeric_limits<float>::infinity();
+    rh.ray.time[i] = 0;
+    rh.ray.mask[i] = 0xFFFFFFFFu;
+    rh.ray.id[i] = static_cast<unsigned>(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, scene, &context, &rh);
+  for (int i = 0; i < kLanes; ++i) {
+    hits[i] = {};
+    if (active[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
+      hits[i] = {true, rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]};
+  }
+}
+
+// The shading point of a hit; the derivatives are rescaled from the sample's footprint
+// (`scale` of a pixel) to a whole pixel.
+ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
+                           double scale) {
+  const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
+  const CellMesh& cell = in.scene.cells().cells[s.cell_index];
+  ShadingPoint p;
+  p.position = s.position;
+  p.cell = cell.cell;
+  p.cls = cell.cls;
+  p.parameterization = cell.parameterization;
+  p.st = s.st;
+  const auto exact = interpolate(in.field, in.locator, s.position);
+  p.tensor = exact ? *exact : s.tensor;
+  p.eigen = eigen_decompose(p.tensor);
+  p.invariants = compute_invariants(p.eigen, in.relative_shear_constant);
+  Vec3 dpdx, dpdy;
+  const Vec3 hit_point{s.position.x, s.position.y, 0};
+  if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
+    const SurfaceDerivatives d = st_derivatives(s.triangle, dpdx, dpdy);
+    p.per_pixel = {d.ds_dx / scale, d.ds_dy / scale, d.dt_dx / scale, d.dt_dy / scale};
+  }
+  p.footprint = scale;
+  return p;
+}
+
+void fill_data(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
+               double scale, FilmPixel& px) {
+  const ShadingPoint p = shading_point(in, rays, hit, scale);
+  px.cell_id = p.cell;
+  px.tau_r = static_cast<float>(p.invariants.tau_r);
+  px.tau = static_cast<float>(p.invariants.tau);
+  px.lambda1 = static_cast<float>(p.eigen.lambda1);
+  px.lambda2 = static_cast<float>(p.eigen.lambda2);
+  px.s = static_cast<float>(p.st.x);
+  px.t = static_cast<float>(p.st.y);
+  const Eta eta = pattern_frequency(p.per_pixel);
+  px.eta_s = static_cast<float>(eta.s);
+  px.eta_t = static_cast<float>(eta.t);
+  px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
+}
+
+// Renders the pixels of `tile` (inside band.rect) block by block.
+void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRect& tile,
+                 FilmBand& band) {
+  set_render_fp_mode();
+  const double scale = differential_scale_for(rs.spp);
+  const auto spp = static_cast<uint32_t>(rs.spp);
+  const int bx0 = tile.x0 - tile.x0 % kBlock, by0 = tile.y0 - tile.y0 % kBlock;
+  RayWithDifferentials rays[kLanes];
+  bool active[kLanes];
+  Hit hits[kLanes];
+  for (int by = by0; by < tile.y1; by += kBlock)
+    for (int bx = bx0; bx < tile.x1; bx += kBlock) {
+      Rgba sum[kLanes] = {};
+      const auto lane_pixel = [&](int lane, int& x, int& y) {
+        x = bx + lane % kBlock, y = by + lane / kBlock;
+      };
+      for (int i = 0; i < kLanes; ++i) {
+        int x, y;
+        lane_pixel(i, x, y);
+        active[i] = x < rs.width && y < rs.height;
+      }
+      for (uint32_t k = 0; k < spp; ++k) {
+        for (int i = 0; i < kLanes; ++i) {
+          int x, y;
+          lane_pixel(i, x, y);
+          const Vec2 f = pixel_sample(x, y, k, spp, rs.seed);
+          rays[i] = in.camera.generate(f.x, f.y, scale);
+        }
+        trace(in.scene.handle(), rs.tracer, rays, active, hits);
+        for (int i = 0; i < kLanes; ++i) {
+          int x, y;
+          lane_pixel(i, x, y);
+          if (!tile.contains(x, y)) continue;
+          const Rgba c = hits[i].valid
+                             ? shade_layers(in.layers, shading_point(in, rays[i], hits[i], scale))
+                             : rs.background;
+          sum[i].r += c.r, sum[i].g += c.g, sum[i].b += c.b, sum[i].a += c.a;
+          // With one sample per pixel that sample is the pixel centre: it gives the data.
+          if (spp == 1 && hits[i].valid) fill_data(in, rays[i], hits[i], 1.0, band.at(x, y));
+        }
+      }
+      if (spp > 1) {  // the data channels come from one ray through the pixel centre
+        for (int i = 0; i < kLanes; ++i) {
+          int x, y;
+          lane_pixel(i, x, y);
+          rays[i] = in.camera.generate(x + 0.5, y + 0.5, 1.0);
+        }
+        trace(in.scene.handle(), rs.tracer, rays, active, hits);
+        for (int i = 0; i < kLanes; ++i) {
+          int x, y;
+          lane_pixel(i, x, y);
+          if (tile.contains(x, y) && hits[i].valid)
+            fill_data(in, rays[i], hits[i], 1.0, band.at(x, y));
+        }
+      }
+      for (int i = 0; i < kLanes; ++i) {
+        int x, y;
+        lane_pixel(i, x, y);
+        if (!tile.contains(x, y)) continue;
+        FilmPixel& px = band.at(x, y);
+        const double inv = 1.0 / rs.spp;
+        px.r = static_cast<float>(sum[i].r * inv);
+        px.g = static_cast<float>(sum[i].g * inv);
+        px.b = static_cast<float>(sum[i].b * inv);
+        px.a = static_cast<float>(sum[i].a * inv);
+      }
+    }
+}
+
+void check(const RenderSettings& rs, const PixelRect& w) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (rs.width <= 0 || rs.height <= 0) fail("the image size must be positive");
+  if (w.x0 < 0 || w.y0 < 0 || w.x1 > rs.width || w.y1 > rs.height || w.width() <= 0 ||
+      w.height() <= 0)
+    fail("the crop window must be a non-empty part of the image");
+  if (rs.spp < 1) fail("samples per pixel must be at least 1");
+  if (rs.tile < 1) fail("the tile size must be at least 1");
+  if (rs.band_rows < 1) fail("bands must have at least one row");
+}
+
+}  // namespace
+
+PixelRect effective_window(const RenderSettings& rs) {
+  if (rs.window.width() == 0 && rs.window.height() == 0) return {0, 0, rs.width, rs.height};
+  return rs.window;
+}
+
+void render(const RenderInputs& in, const RenderSettings& rs, const BandSink& sink,
+            const TileProgress& progress) {
+  const PixelRect window = effective_window(rs);
+  check(rs, window);
+  ScopedFpMode fp_mode;
+  const int bands = (window.height() + rs.band_rows - 1) / rs.band_rows;
+  const int tile_cols = (window.width() + rs.tile - 1) / rs.tile;
+  int tiles_total = 0;
+  for (int b = 0; b < bands; ++b) {
+    const int rows = std::min(rs.band_rows, window.height() - b * rs.band_rows);
+    tiles_total += tile_cols * ((rows + rs.tile - 1) / rs.tile);
+  }
+  std::atomic<int> tiles_done{0};
+  int next_band = 0;
+  tbb::parallel_pipeline(
+      2, tbb::make_filter<void, int>(tbb::filter_mode::serial_in_order,
+                                     [&](tbb::flow_control& fc) {
+                                       if (next_band >= bands) fc.stop();
+                                       return next_band++;
+                                     }) &
+             tbb::make_filter<int, std::shared_ptr<FilmBand>>(
+                 tbb::filter_mode::parallel,
+                 [&](int b) {
+                   auto band = std::make_shared<FilmBand>();
+                   band->rect = {window.x0, window.y0 + b * rs.band_rows, window.x1,
+                                 std::min(window.y1, window.y0 + (b + 1) * rs.band_rows)};
+                   band->pixels.assign(static_cast<std::size_t>(band->rect.width()) *
+                                           static_cast<std::size_t>(band->rect.height()),
+                                       FilmPixel{});
+                   const int tile_rows = (band->rect.height() + rs.tile - 1) / rs.tile;
+                   tbb::parallel_for(0, tile_cols * tile_rows, [&](int k) {
+                     const int tx = k % tile_cols, ty = k / tile_cols;
+                     const PixelRect tile{
+                         band->rect.x0 + tx * rs.tile, band->rect.y0 + ty * rs.tile,
+                         std::min(band->rect.x1, band->rect.x0 + (tx + 1) * rs.tile),
+                         std::min(band->rect.y1, band->rect.y0 + (ty + 1) * rs.tile)};
+                     render_tile(in, rs, tile, *band);
+                     tiles_done.fetch_add(1, std::memory_order_relaxed);
+                   });
+                   return band;
+                 }) &
+             tbb::make_filter<std::shared_ptr<FilmBand>, void>(
+                 tbb::filter_mode::serial_in_order, [&](const std::shared_ptr<FilmBand>& band) {
+                   sink(*band);
+                   if (progress) progress(tiles_done.load(), tiles_total);
+                 }));
+}
+
+FilmBand render_window(const RenderInputs& in, const RenderSettings& rs) {
+  FilmBand all;
+  all.rect = effective_window(rs);
+  all.pixels.resize(static_cast<std::size_t>(std::max(0, all.rect.width())) *
+                    static_cast<std::size_t>(std::max(0, all.rect.height())));
+  render(in, rs, [&](const FilmBand& band) {
+    for (int y = band.rect.y0; y < band.rect.y1; ++y)
+      std::copy_n(&band.at(band.rect.x0, y), band.rect.width(), &all.at(all.rect.x0, y));
+  });
+  return all;
+}
+
+}  // namespace tl

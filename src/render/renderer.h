@@ -1,0 +1,67 @@
+// renderer.h — tile rendering: samples → shading → film, in bands of rows handed to a sink.
+//
+//   RenderInputs in{scene, field, locator, camera, layers, A};
+//   render(in, settings, [&](const FilmBand& band) { exr.write_band(band); });
+//
+// Every pixel is a pure function of (x, y, spp, seed) and the inputs: its samples come from
+// pixel_sample(), its data channels from one ray through the pixel centre, and rays are traced
+// in 4 × 4 packets of pixels aligned to the full image (not to the tile or crop), all sixteen
+// lanes always traced, so a pixel meets Embree in the same packet whatever the tile size,
+// thread count or crop window. Tiles never share pixels and colour sums run in sample order.
+//
+// Bands (`band_rows` rows of the window, all its columns) go through a TBB pipeline: while
+// one band is handed to the sink (encoded, written) the next is rendered, and bands reach the
+// sink in order, so memory is bounded by two bands whatever the image size.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "field/point_locator.h"
+#include "render/camera.h"
+#include "render/embree_scene.h"
+#include "render/film.h"
+#include "shading/layer.h"
+
+namespace tl {
+
+enum class Tracer {
+  kPackets,  // rtcIntersect16 over 4 × 4 pixel blocks (the fast path)
+  kSingle,   // rtcIntersect1 per ray (the reference path)
+};
+
+struct RenderSettings {
+  int width = 0, height = 0;  // the full image
+  PixelRect window;           // the pixels to render (a crop); empty: the full image
+  int spp = 1;
+  uint64_t seed = 0;
+  int tile = 32;       // tile edge in pixels: work granularity only, never changes a pixel
+  int band_rows = 64;  // rows per band handed to the sink
+  Tracer tracer = Tracer::kPackets;
+  Rgba background;  // premultiplied; shows where a sample misses the domain
+};
+
+struct RenderInputs {
+  const EmbreeScene& scene;
+  const TensorField2& field;
+  const PointLocator& locator;
+  const Camera& camera;
+  const std::vector<Layer>& layers;
+  double relative_shear_constant = 1.0;  // A of Eq. 1
+};
+
+using BandSink = std::function<void(const FilmBand&)>;
+using TileProgress = std::function<void(int tiles_done, int tiles_total)>;
+
+// Throws std::invalid_argument for impossible settings (checked before any work).
+void render(const RenderInputs& inputs, const RenderSettings& settings, const BandSink& sink,
+            const TileProgress& progress = {});
+
+// The whole window in one buffer (tests, small images).
+FilmBand render_window(const RenderInputs& inputs, const RenderSettings& settings);
+
+// The window of `settings`, or the full image when it is empty.
+PixelRect effective_window(const RenderSettings& settings);
+
+}  // namespace tl

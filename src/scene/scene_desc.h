@@ -1,0 +1,83 @@
+// scene_desc.h — a scene file, validated: what to render and how (plain data; the JSON side is
+// scene_file.h).
+//
+// {
+//   "field":        {"builtin": {"load": "two-point", "plane": "z=0.5", "resolution": "257", …}}
+//                   or {"file": "stress.vtu", "array": "stress"} (relative to the scene file)
+//   "segmentation": the parameters of params_json.h
+//   "cells":        {"d_min": 0, "d_max": 0, "max_angle_degrees": 10, "steiner_spacing": 0,
+//                    "corner_angle_degrees": 30}
+//   "camera":       {"type": "orthographic", "margin": 0.05}  frames the domain, or
+//                   {"type": "orthographic", "eye": [x,y,z], "target": [..], "up": [..],
+//                    "width": w}  or
+//                   {"type": "perspective", "eye": [..], "target": [..], "up": [..],
+//                    "fov_degrees": 30}
+//   "film":         {"width": 1024, "height": 0 (from the camera's aspect), "spp": 4, "seed": 0,
+//                    "crop": [x0, y0, x1, y1] (half-open pixels), "tile": 32,
+//                    "background": [r, g, b, a], "data_channels": true, "tracer": "packets"}
+//   "layers":       [{"type": "debug", "view": "cell-id"}, {"preset": "stripes-major"}, …]
+//                   bottom to top; a "preset" loads materials/<name>.json and the other keys
+//                   of the entry override it; "opacity" in [0, 1] on every layer
+//   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
+//                    "cache_dir": ""}  (relative to the working directory)
+// }
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cells/cell_geometry.h"
+#include "render/renderer.h"
+#include "segmentation/segmentation.h"
+#include "shading/layer.h"
+#include "sources/builtin_field.h"
+
+namespace tl {
+
+struct FieldDesc {
+  std::string file;  // empty: the built-in field
+  std::string array;
+  BuiltinField builtin;
+};
+
+struct CameraDesc {
+  bool perspective = false;
+  double margin = 0.05;  // framing: this fraction of the domain's extent on every side
+  std::optional<Vec3> eye, target;
+  Vec3 up{0, 1, 0};
+  double width = 0;  // orthographic: world units across the image (0: frame the domain)
+  double fov_degrees = 30;
+};
+
+struct FilmDesc {
+  int width = 1024, height = 0;  // height 0: from the framing's aspect ratio
+  int spp = 4;
+  uint64_t seed = 0;
+  std::optional<PixelRect> crop;
+  int tile = 32;
+  Rgba background;  // premultiplied (the file gives straight RGBA)
+  bool data_channels = true;
+  Tracer tracer = Tracer::kPackets;
+};
+
+struct OutputDesc {
+  std::vector<std::string> files;
+  std::string compression = "zip";
+  std::string cache_dir;  // empty: the default cache folder
+};
+
+struct SceneDesc {
+  std::string path;  // the scene file
+  std::string hash;  // of the validated scene, hex
+  FieldDesc field;
+  SegmentationParams segmentation;
+  CellParams cells;
+  CameraDesc camera;
+  FilmDesc film;
+  std::vector<Layer> layers;
+  OutputDesc output;
+};
+
+}  // namespace tl

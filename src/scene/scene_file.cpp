@@ -1,0 +1,315 @@
+#include "scene/scene_file.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/binary_io.h"
+#include "core/error.h"
+#include "core/json_reader.h"
+#include "segmentation/params_json.h"
+
+namespace tl {
+namespace {
+
+namespace fs = std::filesystem;
+
+void read_builtin_field(JsonReader r, BuiltinField& b) {
+  r.string("load", b.load, {"one-point", "two-point"});
+  r.string("plane", b.plane);
+  r.number_list("plane_origin", b.plane_origin, 3);
+  r.number_list("plane_u", b.plane_u, 3);
+  r.number_list("plane_v", b.plane_v, 3);
+  r.string("resolution", b.resolution);
+  r.number("magnitude", b.magnitude, -1e300, 1e300);
+  r.number("poisson", b.poisson, -1, 0.5, true);
+  r.number("half_separation", b.half_separation, 0, 1, true);
+  r.number("min_depth", b.min_depth, 0, 1, true);
+  r.string_list("load_at", b.load_at, {});  // "x,y,P" strings, checked when the field is built
+  r.finish();
+}
+
+void read_field(JsonReader r, const std::string& scene_path, FieldDesc& f) {
+  if (r.has("file") && r.has("builtin"))
+    throw InputError(scene_path, r.path(), "give either \"file\" or \"builtin\", not both", "");
+  r.string("file", f.file);
+  r.string("array", f.array);
+  read_builtin_field(r.object("builtin"), f.builtin);
+  r.finish();
+  if (!f.file.empty() && fs::path(f.file).is_relative())
+    f.file = (fs::path(scene_path).parent_path() / f.file).lexically_normal().string();
+}
+
+void read_cells(JsonReader r, CellParams& c) {
+  r.number("d_min", c.resample.d_min, 0, 1e300);
+  r.number("d_max", c.resample.d_max, 0, 1e300);
+  r.number("max_angle_degrees", c.resample.max_angle_degrees, 0, 90, true);
+  r.number("steiner_spacing", c.steiner_spacing, 0, 1e300);
+  r.number("corner_angle_degrees", c.corner_angle_degrees, 0, 180, true);
+  r.finish();
+}
+
+std::optional<Vec3> read_vec3(JsonReader& r, const char* key) {
+  std::vector<double> v;
+  r.number_list(key, v, 3);
+  if (v.empty()) return std::nullopt;
+  return Vec3{v[0], v[1], v[2]};
+}
+
+void read_camera(JsonReader r, const std::string& scene_path, CameraDesc& c) {
+  std::string type = "orthographic";
+  r.string("type", type, {"orthographic", "perspective"});
+  c.perspective = type == "perspective";
+  r.number("margin", c.margin, 0, 10);
+  c.eye = read_vec3(r, "eye");
+  c.target = read_vec3(r, "target");
+  if (auto up = read_vec3(r, "up")) c.up = *up;
+  r.number("width", c.width, 0, 1e300);
+  r.number("fov_degrees", c.fov_degrees, 0, 179, true);
+  r.finish();
+  if (length(c.up) == 0)
+    throw InputError(scene_path, r.path() + ".up", "the up vector is zero", "e.g. [0, 1, 0]");
+  if (c.eye && c.target && length(*c.eye - *c.target) == 0)
+    throw InputError(scene_path, r.path() + ".eye", "the eye sits on the target",
+                     "move the eye away from the target");
+  if (c.eye && c.target && length(cross(c.up, *c.eye - *c.target)) == 0)
+    throw InputError(scene_path, r.path() + ".up", "the up vector is parallel to the view",
+                     "choose an up vector across the viewing direction");
+}
+
+Rgba read_rgba(JsonReader& r, const char* key, Rgba value) {
+  std::vector<double> v;
+  r.number_list(key, v, 4);
+  if (v.empty()) return value;
+  if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[3] < 0 || v[3] > 1)
+    throw InputError("", r.path() + "." + key,
+                     "expected linear RGBA, colour at least 0 and alpha in [0, 1]",
+                     "e.g. [1, 1, 1, 1]");
+  return opaque({v[0], v[1], v[2]}, v[3]);
+}
+
+void read_film(JsonReader r, FilmDesc& f) {
+  r.integer("width", f.width, 1, 1 << 20);
+  r.integer("height", f.height, 0, 1 << 20);
+  r.integer("spp", f.spp, 1, 65536);
+  int seed = 0;
+  r.integer("seed", seed, 0, 2147483647);
+  f.seed = static_cast<uint64_t>(seed);
+  std::vector<double> crop;
+  r.number_list("crop", crop, 4);
+  if (!crop.empty()) {
+    for (double v : crop)
+      if (v != std::floor(v) || v < 0 || v > (1 << 20))
+        throw InputError("", r.path() + ".crop", "expected four whole pixel numbers x0,y0,x1,y1",
+                         "e.g. [0, 0, 256, 256]");
+    f.crop = PixelRect{static_cast<int>(crop[0]), static_cast<int>(crop[1]),
+                       static_cast<int>(crop[2]), static_cast<int>(crop[3])};
+  }
+  r.integer("tile", f.tile, 1, 4096);
+  f.background = read_rgba(r, "background", f.background);
+  r.boolean("data_channels", f.data_channels);
+  std::string tracer = "packets";
+  r.string("tracer", tracer, {"packets", "single"});
+  f.tracer = tracer == "single" ? Tracer::kSingle : Tracer::kPackets;
+  r.finish();
+}
+
+void read_layer(JsonReader r, Layer& layer) {
+  std::string type;
+  r.string("type", type, {"debug", "stripes"});
+  if (type.empty())
+    throw InputError("", r.path() + ".type", "every layer needs a type (or a preset)",
+                     "\"type\": \"stripes\" or \"debug\"");
+  layer.kind = type == "debug" ? LayerKind::kDebug : LayerKind::kStripes;
+  r.number("opacity", layer.opacity, 0, 1);
+  if (layer.kind == LayerKind::kDebug) {
+    DebugLayer& d = layer.debug;
+    std::string view = "cell-id", map = "viridis";
+    r.string("view", view, {"cell-id", "class", "st", "eta", "tauR"});
+    d.view = view == "cell-id" ? DebugView::kCellId
+             : view == "class" ? DebugView::kClass
+             : view == "st"    ? DebugView::kSt
+             : view == "eta"   ? DebugView::kEta
+                               : DebugView::kTauR;
+    r.string("map", map, {"viridis", "blue-red", "gray"});
+    parse_color_map(map, d.map);
+    r.number("eta_scale", d.eta_scale, 0, 1e300, true);
+  } else {
+    StripeLayer& s = layer.stripes;
+    std::string direction = "major", frequency = "even";
+    r.string("direction", direction, {"major", "minor"});
+    s.direction = direction == "major" ? StripeDirection::kMajor : StripeDirection::kMinor;
+    r.number("period_px", s.period_px, 0.5, 1e6);
+    r.number("line_width", s.line_width, 0, 1, true);
+    if (s.line_width >= 1)
+      throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
+    r.string("frequency", frequency, {"even", "eigenvalue"});
+    s.frequency = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
+    JsonReader m = r.object("mapping");
+    m.number("a", s.mapping.a, -1e300, 1e300);
+    m.number("sigma", s.mapping.sigma, -1e300, 1e300);
+    m.finish();
+    s.mapping.validate((r.path() + ".mapping").c_str());
+    std::vector<double> c;
+    r.number_list("color", c, 3);
+    if (!c.empty()) s.color = {c[0], c[1], c[2]};
+    s.background = read_rgba(r, "background", s.background);
+  }
+  r.finish();
+}
+
+nlohmann::json load_preset(const std::string& name, const std::string& scene_path,
+                           const std::string& where, std::string& preset_file) {
+  std::vector<std::string> known;
+  for (const std::string& dir : material_search_path(scene_path)) {
+    const fs::path candidate = fs::path(dir) / (name + ".json");
+    if (fs::is_regular_file(candidate)) {
+      preset_file = candidate.string();
+      return parse_json_file(preset_file);
+    }
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".json") known.push_back(e.path().stem().string());
+  }
+  const std::string hint = closest_word(name, known);
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  throw InputError(scene_path, where, "no material preset \"" + name + "\"",
+                   hint.empty() ? (list.empty() ? "no materials/ folder found" : "presets: " + list)
+                                : "did you mean \"" + hint + "\"?");
+}
+
+// Replaces every {"preset": name, …} layer by the preset's object with the entry's other keys
+// on top. The preset alone is validated first, so its own mistakes name its file.
+void expand_presets(nlohmann::json& scene, const std::string& path) {
+  if (!scene.is_object() || !scene.contains("layers") || !scene["layers"].is_array()) return;
+  auto& layers = scene["layers"];
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    auto& entry = layers[i];
+    if (!entry.is_object() || !entry.contains("preset")) continue;
+    const std::string where = "layers." + std::to_string(i) + ".preset";
+    if (!entry["preset"].is_string())
+      throw InputError(path, where, "expected a preset name (a string)", "e.g. \"stripes-major\"");
+    std::string file;
+    nlohmann::json merged = load_preset(entry["preset"].get<std::string>(), path, where, file);
+    if (!merged.is_object())
+      throw InputError(file, "top level", "a material preset must be a JSON object", "");
+    Layer check;
+    read_layer(JsonReader(merged, "", file), check);
+    for (const auto& [key, value] : entry.items())
+      if (key != "preset") merged[key] = value;
+    entry = merged;
+  }
+}
+
+std::string hex64(uint64_t h) {
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) s[static_cast<std::size_t>(i)] = digits[h & 15];
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> material_search_path(const std::string& scene_path) {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("TENSORLOOM_MATERIALS")) dirs.emplace_back(env);
+  const fs::path scene_dir = fs::path(scene_path).parent_path();
+  dirs.push_back((scene_dir / "materials").string());
+  dirs.push_back((scene_dir / ".." / "materials").lexically_normal().string());
+#ifdef TL_SOURCE_MATERIALS_DIR
+  dirs.emplace_back(TL_SOURCE_MATERIALS_DIR);
+#endif
+  return dirs;
+}
+
+void apply_override(nlohmann::json& scene, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("", "--set '" + assignment + "'", "expected key.path=value",
+                     "e.g. --set film.spp=16");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;  // not JSON: a string
+  nlohmann::json* node = &scene;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (part.empty())
+      throw InputError("", "--set '" + assignment + "'", "empty key in the path", "");
+    if (node->is_array()) {
+      char* end = nullptr;
+      const unsigned long index = std::strtoul(part.c_str(), &end, 10);
+      if (*end != '\0' || index >= node->size())
+        throw InputError("", "--set '" + assignment + "'",
+                         "'" + part + "' is not an index of the list (size " +
+                             std::to_string(node->size()) + ")",
+                         "");
+      node = &(*node)[index];
+    } else {
+      if (node->is_null()) *node = nlohmann::json::object();
+      if (!node->is_object())
+        throw InputError("", "--set '" + assignment + "'", "'" + part + "' is inside a value", "");
+      node = &(*node)[part];
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  *node = value;
+}
+
+SceneDesc read_scene(nlohmann::json j, const std::string& path,
+                     const std::vector<std::string>& overrides) {
+  if (!j.is_object())
+    throw InputError(path, "top level", "a scene must be a JSON object", "see scenes/default.json");
+  for (const std::string& o : overrides) apply_override(j, o);
+  expand_presets(j, path);
+  SceneDesc s;
+  s.path = path;
+  const std::string canonical = j.dump();
+  s.hash = hex64(fnv1a(canonical.data(), canonical.size()));
+  JsonReader top(j, "", path);
+  try {
+    read_field(top.object("field"), path, s.field);
+    if (top.has("segmentation"))
+      s.segmentation = read_segmentation_params(j["segmentation"], path, "segmentation");
+    top.object("segmentation");  // (marks the key as known)
+    read_cells(top.object("cells"), s.cells);
+    read_camera(top.object("camera"), path, s.camera);
+    read_film(top.object("film"), s.film);
+    if (top.has("layers")) {
+      const auto& layers = j["layers"];
+      if (!layers.is_array())
+        throw InputError(path, "layers", "expected a list of layers",
+                         "e.g. [{\"type\": \"debug\"}]");
+      for (std::size_t i = 0; i < layers.size(); ++i) {
+        const std::string where = "layers." + std::to_string(i);
+        if (!layers[i].is_object())
+          throw InputError(path, where, "expected a layer object", "e.g. {\"type\": \"debug\"}");
+        Layer layer;
+        read_layer(JsonReader(layers[i], where, path), layer);
+        s.layers.push_back(layer);
+      }
+    } else {
+      s.layers.push_back(Layer{});  // the cell-id debug view
+    }
+    top.has("layers");
+    JsonReader out = top.object("output");
+    out.string_list("files", s.output.files, {});
+    out.string("compression", s.output.compression, {"none", "zip", "zips", "piz", "rle"});
+    out.string("cache_dir", s.output.cache_dir);
+    out.finish();
+    top.finish();
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(path, e.place(), e.message(), e.fix());
+  }
+  return s;
+}
+
+SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  return read_scene(parse_json_file(path), path, overrides);
+}
+
+}  // namespace tl

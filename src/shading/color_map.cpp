@@ -1,0 +1,59 @@
+#include "shading/color_map.h"
+
+#include <array>
+#include <cmath>
+
+namespace tl {
+namespace {
+
+// Piecewise-linear maps through evenly spaced control colours (linear RGB). The viridis stops
+// are the published sRGB values at 0, 1/8, …, 1 converted to linear.
+constexpr std::array<Rgb, 9> kViridisStops{{{0.0622, 0.0000, 0.0763},
+                                            {0.0814, 0.0253, 0.2384},
+                                            {0.0545, 0.0971, 0.3032},
+                                            {0.0324, 0.1824, 0.3064},
+                                            {0.0230, 0.2807, 0.2937},
+                                            {0.0319, 0.3923, 0.2480},
+                                            {0.1600, 0.5073, 0.1430},
+                                            {0.4793, 0.6111, 0.0386},
+                                            {0.9560, 0.7817, 0.0152}}};
+constexpr std::array<Rgb, 3> kBlueRedStops{
+    {{0.45, 0.70, 0.95}, {0.85, 0.85, 0.85}, {0.80, 0.05, 0.03}}};
+constexpr std::array<Rgb, 2> kGrayStops{{{0, 0, 0}, {1, 1, 1}}};
+
+template <std::size_t N>
+Rgb piecewise(const std::array<Rgb, N>& stops, double x) {
+  if (!(x > 0)) return stops.front();
+  if (x >= 1) return stops.back();
+  const double f = x * (N - 1);
+  const std::size_t i = static_cast<std::size_t>(f);
+  return mix(stops[i], stops[i + 1], f - static_cast<double>(i));
+}
+
+}  // namespace
+
+Rgb evaluate(ColorMap map, double x) {
+  switch (map) {
+    case ColorMap::kViridis:
+      return piecewise(kViridisStops, x);
+    case ColorMap::kBlueRed:
+      return piecewise(kBlueRedStops, x);
+    case ColorMap::kGray:
+      return piecewise(kGrayStops, x);
+  }
+  return {};
+}
+
+bool parse_color_map(const std::string& name, ColorMap& out) {
+  if (name == "viridis")
+    out = ColorMap::kViridis;
+  else if (name == "blue-red")
+    out = ColorMap::kBlueRed;
+  else if (name == "gray")
+    out = ColorMap::kGray;
+  else
+    return false;
+  return true;
+}
+
+}  // namespace tl

@@ -1,0 +1,36 @@
+#include "shading/debug_layer.h"
+
+#include "render/sampler.h"
+
+namespace tl {
+
+Rgb cell_id_color(uint32_t cell) {
+  const uint64_t h = mix64(0x5eed5eedull + cell);
+  const auto channel = [&](int shift) {
+    return 0.15 + 0.8 * static_cast<double>((h >> shift) & 0xffff) / 65535.0;
+  };
+  return {channel(0), channel(16), channel(32)};
+}
+
+Rgba shade_debug(const DebugLayer& layer, const ShadingPoint& p) {
+  switch (layer.view) {
+    case DebugView::kCellId:
+      return opaque(cell_id_color(p.cell));
+    case DebugView::kClass: {
+      static constexpr Rgb kClassColors[4] = {
+          {0.35, 0.45, 0.60}, {0.20, 0.60, 0.25}, {0.90, 0.45, 0.10}, {0.55, 0.25, 0.65}};
+      return opaque(kClassColors[static_cast<int>(p.cls)]);
+    }
+    case DebugView::kSt:
+      return opaque({clamp01(p.st.x), clamp01(p.st.y), 0});
+    case DebugView::kEta: {
+      const Eta eta = pattern_frequency(p.per_pixel);
+      return opaque({clamp01(eta.s * layer.eta_scale), clamp01(eta.t * layer.eta_scale), 0});
+    }
+    case DebugView::kTauR:
+      return opaque(evaluate(layer.map, p.invariants.tau_r));
+  }
+  return {};
+}
+
+}  // namespace tl

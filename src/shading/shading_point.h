@@ -1,0 +1,30 @@
+// shading_point.h — what a layer knows about the surface at one sample: the cell it lies in,
+// its texture coordinates, the field's tensor there and the image-space derivatives of (s, t).
+#pragma once
+
+#include <cstdint>
+
+#include "cells/cell_geometry.h"
+#include "field/eigen2.h"
+#include "field/invariants.h"
+#include "field/tensor2.h"
+#include "render/ray_differentials.h"
+
+namespace tl {
+
+struct ShadingPoint {
+  Vec2 position;  // in the domain plane (world z = 0)
+  uint32_t cell = 0;
+  CellClass cls = CellClass::kOther;
+  Parameterization parameterization = Parameterization::kNone;
+  Vec2 st;
+  SymTensor2 tensor;
+  Eigen2 eigen;
+  Invariants invariants;
+  // d(s,t)/d(pixel) for one whole pixel (the frequency of patterns follows these), and the
+  // fraction of a pixel one sample stands for (patterns are filtered over that footprint).
+  SurfaceDerivatives per_pixel;
+  double footprint = 1.0;
+};
+
+}  // namespace tl

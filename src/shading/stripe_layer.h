@@ -1,0 +1,57 @@
+// stripe_layer.h — stripes along one eigenvector field whose width on screen stays constant
+// (Eq. 3, 4) or encodes compression and expansion (Eq. 5).
+//
+//   parameter   JSON key      default        meaning
+//   direction   "direction"   "major"        major: lines of constant t, which follow the major
+//                                            field; minor: lines of constant s
+//   period_px   "period_px"   8              target period of the stripes on screen, in pixels
+//   line_width  "line_width"  0.5            fraction of a period covered by the line, (0, 1)
+//   frequency   "frequency"   "even"         even: η of Eq. 3; eigenvalue: η of Eq. 5, scaled
+//                                            by the mapped eigenvalue λ̃2 (major) or λ̃1 (minor)
+//   mapping     "mapping"     {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
+//                                            "eigenvalue" only)
+//   color       "color"       [0.02,0.02,0.03]  the lines (linear RGB)
+//   background  "background"  [0.9,0.9,0.88,1]  between the lines (linear RGBA; alpha 0 lets
+//                                            lower layers show through)
+//
+// Levels (Eq. 4): with u the stripe coordinate (t or s) and η its per-pixel derivative, the
+// number of stripes per unit of u that gives `period_px` on screen is 2^m, m = −log2(η·period).
+// m is split into m0 = ⌊m⌋ and f = m − m0; stripes with 2^m0 and 2^(m0+1) per unit are blended
+// by f. Both sets start at u = 0 and end at u = 1, so stripes meet the cell's sides, and the
+// finer set contains the coarser one, so zooming fades every other stripe in or out instead of
+// popping. Each set is box-filtered over the sample's footprint (exact integral of the square
+// wave), so edges are antialiased even at one sample per pixel.
+//
+// Example: a cell 200 px tall in t (η_t = 1/200) with period 8 → m = log2(25) = 4.64: 16 and 32
+// stripes blended 36 : 64, periods 12.5 and 6.25 px.
+#pragma once
+
+#include "field/invariants.h"
+#include "shading/color.h"
+#include "shading/shading_point.h"
+
+namespace tl {
+
+enum class StripeDirection { kMajor, kMinor };
+enum class FrequencyMode { kEven, kEigenvalue };
+
+struct StripeLayer {
+  StripeDirection direction = StripeDirection::kMajor;
+  double period_px = 8;
+  double line_width = 0.5;
+  FrequencyMode frequency = FrequencyMode::kEven;
+  EigenvalueMapping mapping;
+  Rgb color{0.02, 0.02, 0.03};
+  Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied
+};
+
+Rgba shade_stripes(const StripeLayer& layer, const ShadingPoint& p);
+
+// Line coverage in [0, 1] of stripe coordinate u with per-pixel derivative eta (> 0), with
+// the level blending above; `footprint` is the filter width in pixels.
+double stripe_coverage(double u, double eta, double period_px, double line_width, double footprint);
+
+// The mean over [u − w/2, u + w/2] of the square wave that is 1 where fract(u) < duty.
+double box_filtered_square_wave(double u, double w, double duty);
+
+}  // namespace tl

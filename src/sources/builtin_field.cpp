@@ -1,0 +1,84 @@
+#include "sources/builtin_field.h"
+
+#include <charconv>
+
+#include "core/error.h"
+#include "sources/cube_load.h"
+#include "sources/plane_cut.h"
+
+namespace tl {
+namespace {
+
+std::vector<double> parse_numbers(const std::string& text, char sep, const std::string& option) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(sep, start), text.size());
+    double v = 0;
+    const char* b = text.data() + start;
+    const char* e = text.data() + end;
+    const auto [p, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || p != e)
+      throw InputError(
+          "", option,
+          "'" + text + "' is not a list of numbers separated by '" + std::string(1, sep) + "'", "");
+    out.push_back(v);
+    start = end + 1;
+  }
+  return out;
+}
+
+Vec3 to_vec3(const std::vector<double>& v, const char* option) {
+  if (v.size() != 3)
+    throw InputError("", option, "expected three numbers x,y,z",
+                     "e.g. " + std::string(option) + " 0,0,0.5");
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+TensorField2 make_builtin_field(const BuiltinField& o) {
+  CubeLoadCase loads = o.load == "one-point"
+                           ? one_point_load(o.magnitude, o.poisson)
+                           : two_point_load(o.magnitude, o.poisson, o.half_separation);
+  loads.min_depth = o.min_depth;
+  if (!o.load_at.empty()) {
+    loads.loads.clear();
+    for (const std::string& spec : o.load_at) {
+      const auto v = parse_numbers(spec, ',', "--load-at");
+      if (v.size() != 3)
+        throw InputError("", "--load-at '" + spec + "'", "expected x,y,P",
+                         "e.g. --load-at -0.5,0,1");
+      loads.loads.push_back({v[0], v[1], v[2]});
+    }
+  }
+  PlaneCut cut;
+  const bool general = !o.plane_origin.empty() || !o.plane_u.empty() || !o.plane_v.empty();
+  if (general) {
+    cut = make_plane_cut(to_vec3(o.plane_origin, "--plane-origin"), to_vec3(o.plane_u, "--plane-u"),
+                         to_vec3(o.plane_v, "--plane-v"));
+  } else {
+    cut = parse_axis_plane(o.plane, loads.half_size);
+  }
+  int nx = 0, ny = 0;
+  const std::size_t x = o.resolution.find('x');
+  try {
+    if (x == std::string::npos) {
+      const auto v = parse_numbers(o.resolution, ',', "--resolution");
+      nx = ny = static_cast<int>(v.at(0));
+      if (v.size() != 1 || v[0] != nx) throw std::invalid_argument("");
+    } else {
+      const auto a = parse_numbers(o.resolution.substr(0, x), ',', "--resolution");
+      const auto b = parse_numbers(o.resolution.substr(x + 1), ',', "--resolution");
+      nx = static_cast<int>(a.at(0)), ny = static_cast<int>(b.at(0));
+      if (a.size() != 1 || b.size() != 1 || a[0] != nx || b[0] != ny)
+        throw std::invalid_argument("");
+    }
+  } catch (const std::exception&) {
+    throw InputError("", "--resolution '" + o.resolution + "'", "expected N or NxM (whole numbers)",
+                     "e.g. --resolution 257");
+  }
+  return sample_plane_cut(loads, cut, nx, ny);
+}
+
+}  // namespace tl
