@@ -64,5 +64,29 @@ add_test(NAME cli.segment_cache_reuse
          COMMAND sh -c "rm -rf cli_cache && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache -q && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache && echo both-runs-ok")
 set_tests_properties(cli.segment_cache_reuse PROPERTIES PASS_REGULAR_EXPRESSION "from cache.*both-runs-ok")
 
-tensorloom_test(test_render render/test_ray_differentials.cpp render/test_sampler.cpp)
-target_link_libraries(test_render PRIVATE tl_render)
+tensorloom_test(test_render
+  render/test_ray_differentials.cpp
+  render/test_sampler.cpp
+  render/test_renderer.cpp
+  render/test_stripes.cpp)
+target_link_libraries(test_render PRIVATE tl_render tl_cells tl_segmentation tl_sources TBB::tbb)
+
+tensorloom_test(test_scene scene/test_scene_file.cpp)
+target_link_libraries(test_scene PRIVATE tl_scene)
+target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Output files read back with OpenImageIO (the one test binary that links it).
+tensorloom_test(test_output output/test_output.cpp output/test_regression.cpp)
+target_link_libraries(test_output PRIVATE tl_output tl_preview tl_cells tl_segmentation tl_sources OpenImageIO::OpenImageIO)
+
+# render: the default scene, small, to EXR and PNG; exrheader shows the data channels at their
+# types. A bad key is a one-line error naming it, exit 2, and leaves no output behind.
+add_test(NAME cli.render_default
+         COMMAND sh -c "rm -f cli_render.exr cli_render.png && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 1 --cache-dir cli_cache -q -o cli_render.exr -o cli_render.png && test -s cli_render.png && exrheader cli_render.exr")
+set_tests_properties(cli.render_default PROPERTIES PASS_REGULAR_EXPRESSION "R, 16-bit floating-point.*cell.id, 32-bit unsigned integer.*tauR, 32-bit floating-point.*dataWindow \\(type box2i\\): \\(0 0\\) - \\(63 47\\)")
+add_test(NAME cli.render_bad_key
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
+set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")
+add_test(NAME cli.render_bad_crop_leaves_nothing
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x32 --crop 0,0,40,8 --cache-dir cli_cache -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && ! ls never* .never* 2>/dev/null && echo exit-status-2")
+set_tests_properties(cli.render_bad_crop_leaves_nothing PROPERTIES PASS_REGULAR_EXPRESSION "film.crop: the crop .*exit-status-2")

@@ -105,6 +105,7 @@ void register_render_command(CLI::App& app) {
     const TensorField2 field = scene.field.file.empty()
                                    ? make_builtin_field(scene.field.builtin)
                                    : read_tensor_field(scene.field.file, {scene.field.array});
+    const Framing framing = frame_scene(scene, field);  // checks the crop before any long work
     const bool terminal = !st->quiet && ::isatty(2);
     PipelineOptions options;
     options.cache_dir = st->cache_dir.empty() ? scene.output.cache_dir : st->cache_dir;
@@ -115,7 +116,6 @@ void register_render_command(CLI::App& app) {
     prepare_cells(prepared, field, scene.cells, options);
     const double seconds_prepare = elapsed();
 
-    const Framing framing = frame_scene(scene, field);
     const EmbreeScene embree(*prepared.cells);
     const PointLocator locator(field.mesh);
     const RenderInputs inputs{embree,       field,

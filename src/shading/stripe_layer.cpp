@@ -25,7 +25,9 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
                        double footprint) {
   // m = −log2(η·period): 2^m stripes per unit of u make `period_px` on screen. It is clamped
   // so that a vanishing or huge η (a degenerate Jacobian) still gives a finite pattern.
-  double m = eta > 0 && std::isfinite(eta) ? -std::log2(eta * period_px) : 0.0;
+  if (std::isinf(eta)) return line_width;  // infinitely dense: the mean
+  if (!(eta > 0)) eta = 0;                  // NaN, negative or zero: unfiltered, one level
+  double m = eta > 0 ? -std::log2(eta * period_px) : 0.0;
   m = std::clamp(m, -8.0, 40.0);
   const double m0 = std::floor(m), f = m - m0;
   const auto level = [&](double lvl) {

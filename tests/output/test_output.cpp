@@ -1,0 +1,231 @@
+// Outputs read back with OpenImageIO: EXR channel names, types and values (equal to the field
+// at pixel centres), crops with the full display window, metadata, identical bytes for
+// identical pixels, no file under the final name unless complete; PNG previews in sRGB.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "field/invariants.h"
+#include "output/exr_writer.h"
+#include "output/preview_writer.h"
+#include "render/render_fixture.h"
+#include "shading/color.h"
+
+namespace tl {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::small_scene;
+using testing::SmallScene;
+
+std::string temp_path(const std::string& name) {
+  return (fs::temp_directory_path() / ("tl_output_test_" + name)).string();
+}
+
+ExrHeader header_for(const RenderSettings& s) {
+  ExrHeader h;
+  h.width = s.width, h.height = s.height, h.window = effective_window(s);
+  h.tile_size = s.band_rows;
+  h.software = "tensorloom test";
+  h.scene_hash = "0123456789abcdef";
+  h.world_to_camera = small_scene().camera->world_to_camera();
+  h.samples_per_pixel = s.spp;
+  return h;
+}
+
+// Renders the fixture straight into an EXR file, band by band, and returns the pixels too.
+FilmBand render_exr(const std::string& path, const RenderSettings& s) {
+  FilmBand all;
+  all.rect = effective_window(s);
+  all.pixels.resize(static_cast<std::size_t>(all.rect.width() * all.rect.height()));
+  ExrWriter exr(path, header_for(s));
+  render(small_scene().inputs(), s, [&](const FilmBand& band) {
+    exr.write_band(band);
+    for (int y = band.rect.y0; y < band.rect.y1; ++y)
+      std::copy_n(&band.at(band.rect.x0, y), band.rect.width(), &all.at(all.rect.x0, y));
+  });
+  exr.commit();
+  return all;
+}
+
+int channel(const OIIO::ImageSpec& spec, const char* name) {
+  for (int c = 0; c < spec.nchannels; ++c)
+    if (spec.channelnames[static_cast<std::size_t>(c)] == name) return c;
+  return -1;
+}
+
+TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
+  RenderSettings s = small_scene().settings(4);
+  s.band_rows = 32;
+  const std::string path = temp_path("full.exr");
+  const FilmBand film = render_exr(path, s);
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.width, s.width);
+  EXPECT_EQ(spec.height, s.height);
+  EXPECT_EQ(spec.tile_width, 32);
+  const std::vector<std::pair<const char*, OIIO::TypeDesc>> expected = {
+      {"R", OIIO::TypeDesc::HALF},        {"G", OIIO::TypeDesc::HALF},
+      {"B", OIIO::TypeDesc::HALF},        {"A", OIIO::TypeDesc::HALF},
+      {"cell.id", OIIO::TypeDesc::UINT},  {"tauR", OIIO::TypeDesc::FLOAT},
+      {"tau", OIIO::TypeDesc::FLOAT},     {"lambda1", OIIO::TypeDesc::FLOAT},
+      {"lambda2", OIIO::TypeDesc::FLOAT}, {"s", OIIO::TypeDesc::FLOAT},
+      {"t", OIIO::TypeDesc::FLOAT},       {"etaS", OIIO::TypeDesc::FLOAT},
+      {"etaT", OIIO::TypeDesc::FLOAT},    {"Z", OIIO::TypeDesc::FLOAT}};
+  EXPECT_EQ(spec.nchannels, static_cast<int>(expected.size()));
+  for (const auto& [name, type] : expected) {
+    const int c = channel(spec, name);
+    ASSERT_GE(c, 0) << name;
+    EXPECT_EQ(spec.channelformat(c), type) << name;
+  }
+  EXPECT_EQ(spec.get_string_attribute("software"), "tensorloom test");
+  EXPECT_EQ(spec.get_string_attribute("tensorloom:sceneHash"), "0123456789abcdef");
+  EXPECT_EQ(spec.get_int_attribute("samplesPerPixel"), 4);
+  EXPECT_NE(spec.find_attribute("worldToCamera"), nullptr);
+
+  // Read as float (ids read exactly as uint separately) and compare with the film and field.
+  const int r = channel(spec, "R"), a = channel(spec, "A"), tr = channel(spec, "tauR"),
+            l1 = channel(spec, "lambda1"), l2 = channel(spec, "lambda2"),
+            id = channel(spec, "cell.id");
+  std::vector<float> px(static_cast<std::size_t>(s.width * s.height * spec.nchannels));
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+  std::vector<uint32_t> ids(static_cast<std::size_t>(s.width * s.height));
+  ASSERT_TRUE(in->read_image(0, 0, id, id + 1, OIIO::TypeDesc::UINT, ids.data()));
+  int compared = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y * s.width + x);
+      const float* p = &px[i * static_cast<std::size_t>(spec.nchannels)];
+      const FilmPixel& f = film.at(x, y);
+      EXPECT_NEAR(p[r], f.r, 1e-3 * std::max(1.0f, f.r));  // half precision
+      EXPECT_NEAR(p[a], f.a, 1e-3);
+      EXPECT_EQ(ids[i], f.cell_id);
+      if (f.cell_id == kNoCell) continue;
+      const RayWithDifferentials ray = small_scene().camera->generate(x + 0.5, y + 0.5);
+      const double t = -ray.ray.origin.z / ray.ray.direction.z;
+      const Vec2 q{ray.ray.origin.x + t * ray.ray.direction.x,
+                   ray.ray.origin.y + t * ray.ray.direction.y};
+      const auto tensor = interpolate(small_scene().field, *small_scene().locator, q);
+      if (!tensor) continue;
+      const Eigen2 e = eigen_decompose(*tensor);
+      const double scale = std::max(1.0, std::abs(e.lambda1) + std::abs(e.lambda2));
+      EXPECT_NEAR(p[tr], compute_invariants(e, 1.0).tau_r, 2e-5);
+      EXPECT_NEAR(p[l1], e.lambda1, 2e-5 * scale);
+      EXPECT_NEAR(p[l2], e.lambda2, 2e-5 * scale);
+      ++compared;
+    }
+  EXPECT_GT(compared, 5000);
+  fs::remove(path);
+}
+
+TEST(ExrOutput, CropKeepsTheFullDisplayWindowAndAssembles) {
+  RenderSettings s = small_scene().settings(1);
+  const std::string full_path = temp_path("whole.exr"), crop_path = temp_path("crop.exr");
+  render_exr(full_path, s);
+  s.window = {10, 20, 70, 50};
+  render_exr(crop_path, s);
+  auto crop = OIIO::ImageInput::open(crop_path);
+  auto full = OIIO::ImageInput::open(full_path);
+  ASSERT_TRUE(crop && full);
+  const OIIO::ImageSpec& c = crop->spec();
+  EXPECT_EQ(c.x, 10);
+  EXPECT_EQ(c.y, 20);
+  EXPECT_EQ(c.width, 60);
+  EXPECT_EQ(c.height, 30);
+  EXPECT_EQ(c.full_x, 0);
+  EXPECT_EQ(c.full_width, SmallScene::kWidth);
+  EXPECT_EQ(c.full_height, SmallScene::kHeight);
+  const int n = c.nchannels;
+  std::vector<float> a(static_cast<std::size_t>(60 * 30 * n)), b(a.size());
+  ASSERT_TRUE(crop->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, a.data()));
+  std::vector<float> whole(static_cast<std::size_t>(SmallScene::kWidth * SmallScene::kHeight * n));
+  ASSERT_TRUE(full->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, whole.data()));
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 60; ++x)
+      for (int k = 0; k < n; ++k) {
+        const float u = a[static_cast<std::size_t>((y * 60 + x) * n + k)];
+        const float v =
+            whole[static_cast<std::size_t>(((y + 20) * SmallScene::kWidth + x + 10) * n + k)];
+        ASSERT_TRUE(u == v || (std::isinf(u) && std::isinf(v))) << x << "," << y << " ch " << k;
+      }
+  fs::remove(full_path);
+  fs::remove(crop_path);
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(ExrOutput, SamePixelsGiveTheSameFile) {
+  const RenderSettings s = small_scene().settings(1);
+  const std::string a = temp_path("a.exr"), b = temp_path("b.exr");
+  render_exr(a, s);
+  render_exr(b, s);
+  EXPECT_EQ(file_bytes(a), file_bytes(b));
+  fs::remove(a);
+  fs::remove(b);
+}
+
+TEST(ExrOutput, NothingUnderTheFinalNameUnlessCommitted) {
+  const RenderSettings s = small_scene().settings(1);
+  const std::string path = temp_path("abandoned.exr");
+  fs::remove(path);
+  {
+    ExrWriter exr(path, header_for(s));
+    EXPECT_TRUE(fs::exists(temporary_name_keeping_extension(path)));
+    EXPECT_FALSE(fs::exists(path));
+  }  // destroyed without commit, as when rendering throws
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(temporary_name_keeping_extension(path)));
+  ExrHeader h = header_for(s);
+  EXPECT_THROW(ExrWriter("/nonexistent-folder/x.exr", h), InputError);
+}
+
+TEST(PreviewOutput, PngIsUnpremultipliedSrgb) {
+  RenderSettings s = small_scene().settings(1);
+  s.background = {0, 0, 0, 0};
+  const std::string path = temp_path("preview.png");
+  FilmBand film;
+  {
+    PreviewWriter png(path, {0, 0, s.width, s.height}, "tensorloom test");
+    film = render_window(small_scene().inputs(), s);
+    for (int y0 = 0; y0 < s.height; y0 += 16) {  // bands, as the renderer hands them out
+      FilmBand band;
+      band.rect = {0, y0, s.width, std::min(s.height, y0 + 16)};
+      for (int y = band.rect.y0; y < band.rect.y1; ++y)
+        for (int x = 0; x < s.width; ++x) band.pixels.push_back(film.at(x, y));
+      png.write_band(band);
+    }
+    png.commit();
+  }
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
+  EXPECT_EQ(in->spec().nchannels, 4);
+  std::vector<uint8_t> px(static_cast<std::size_t>(s.width * s.height * 4));
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, px.data()));
+  int opaque_checked = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const FilmPixel& f = film.at(x, y);
+      const uint8_t* p = &px[static_cast<std::size_t>((y * s.width + x) * 4)];
+      EXPECT_EQ(p[3], static_cast<uint8_t>(std::lround(clamp01(f.a) * 255))) << x << "," << y;
+      if (f.a < 1) continue;
+      EXPECT_EQ(p[0], static_cast<uint8_t>(std::lround(linear_to_srgb(f.r) * 255)));
+      ++opaque_checked;
+    }
+  EXPECT_GT(opaque_checked, 4000);
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace tl
