@@ -19,6 +19,7 @@
 #include "app/commands.h"
 #include "app/pipeline.h"
 #include "core/error.h"
+#include "core/file_names.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
 #include "render/renderer.h"
@@ -28,12 +29,6 @@
 
 namespace tl {
 namespace {
-
-std::string extension_of(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 // "W x H" → film.width / film.height overrides.
 std::vector<std::string> size_overrides(const std::string& size) {
@@ -98,7 +93,7 @@ void register_render_command(CLI::App& app) {
       throw InputError(st->scene, "output.files", "nothing to write",
                        "give -o out.exr (or out.png), or list files in output.files");
     for (const std::string& o : outputs)
-      if (extension_of(o) != ".exr" && !PreviewWriter::handles(o))
+      if (lowercase_extension(o) != ".exr" && !PreviewWriter::handles(o))
         throw InputError("", "-o " + o, "unknown output format",
                          "use .exr (colour and data), .png or .tif (preview)");
 
@@ -138,7 +133,7 @@ void register_render_command(CLI::App& app) {
     std::vector<std::unique_ptr<ExrWriter>> exrs;
     std::vector<std::unique_ptr<PreviewWriter>> previews;
     for (const std::string& o : outputs) {
-      if (extension_of(o) == ".exr") {
+      if (lowercase_extension(o) == ".exr") {
         ExrHeader h;
         h.width = framing.width, h.height = framing.height, h.window = framing.window;
         h.data_channels = scene.film.data_channels;
@@ -147,6 +142,7 @@ void register_render_command(CLI::App& app) {
         h.software = software;
         h.scene_hash = scene.hash;
         h.world_to_camera = framing.camera.world_to_camera();
+        h.world_to_ndc = framing.camera.world_to_ndc();
         h.samples_per_pixel = scene.film.spp;
         h.seed = scene.film.seed;
         exrs.push_back(std::make_unique<ExrWriter>(o, h));

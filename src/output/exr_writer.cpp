@@ -68,13 +68,17 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   header.insert("tensorloom:sceneHash", Imf::StringAttribute(h.scene_hash));
   header.insert("tensorloom:seed", Imf::StringAttribute(std::to_string(h.seed)));
   header.insert("samplesPerPixel", Imf::IntAttribute(h.samples_per_pixel));
-  Imath::M44f m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      // Imath matrices act on row vectors (p·M), so the row-major column-vector matrix is
-      // stored transposed.
-      m[c][r] = static_cast<float>(h.world_to_camera[static_cast<std::size_t>(4 * r + c)]);
-  header.insert("worldToCamera", Imf::M44fAttribute(m));
+  // Imath matrices act on row vectors (p·M), so the row-major column-vector matrices are
+  // stored transposed (pbrt's convention for these attributes).
+  const auto matrix = [](const std::array<double, 16>& a) {
+    Imath::M44f m;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        m[c][r] = static_cast<float>(a[static_cast<std::size_t>(4 * r + c)]);
+    return Imf::M44fAttribute(m);
+  };
+  header.insert("worldToCamera", matrix(h.world_to_camera));
+  header.insert("worldToNDC", matrix(h.world_to_ndc));
   try {
     impl_->file = std::make_unique<Imf::TiledOutputFile>(impl_->temporary.c_str(), header,
                                                          Imf::globalThreadCount());

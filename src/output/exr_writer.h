@@ -28,7 +28,7 @@ struct ExrHeader {
   int tile_size = 64;
   std::string compression = "zip";  // none | zip | zips | piz | rle
   std::string software, scene_hash;
-  std::array<double, 16> world_to_camera{};
+  std::array<double, 16> world_to_camera{}, world_to_ndc{};  // row-major, column vectors
   int samples_per_pixel = 1;
   unsigned long long seed = 0;
 };

@@ -8,18 +8,10 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_names.h"
 #include "shading/color.h"
 
 namespace tl {
-namespace {
-
-std::string extension_of(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
-}  // namespace
 
 struct PreviewWriter::Impl {
   std::string path, temporary;
@@ -30,7 +22,7 @@ struct PreviewWriter::Impl {
 };
 
 bool PreviewWriter::handles(const std::string& path) {
-  const std::string e = extension_of(path);
+  const std::string e = lowercase_extension(path);
   return e == ".png" || e == ".tif" || e == ".tiff";
 }
 
@@ -41,7 +33,7 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   s.path = path;
   s.temporary = temporary_name_keeping_extension(path);
   s.window = window;
-  s.sixteen_bit = extension_of(path) != ".png";
+  s.sixteen_bit = lowercase_extension(path) != ".png";
   OIIO::ImageSpec spec(window.width(), window.height(), 4,
                        s.sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);

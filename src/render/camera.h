@@ -36,6 +36,8 @@ class OrthographicCamera {
   OrthographicCamera(const CameraFrame& frame, double width, int image_width, int image_height);
   RayWithDifferentials generate(double fx, double fy, double differential_scale = 1.0) const;
   double pixel_size() const { return pixel_; }
+  int width() const { return w_; }
+  int height() const { return h_; }
 
  private:
   CameraFrame f_;
@@ -48,6 +50,9 @@ class PerspectiveCamera {
   PerspectiveCamera(const CameraFrame& frame, double vertical_fov_degrees, int image_width,
                     int image_height);
   RayWithDifferentials generate(double fx, double fy, double differential_scale = 1.0) const;
+  double pixel_size() const { return pixel_; }  // at distance 1
+  int width() const { return w_; }
+  int height() const { return h_; }
 
  private:
   CameraFrame f_;
@@ -70,6 +75,9 @@ class Camera {
   double depth(const Ray& ray, double t) const { return t * dot(ray.direction, -1.0 * frame_.w); }
   // Row-major 4×4 matrix from world to camera space (x right, y up, looking along −z).
   std::array<double, 16> world_to_camera() const;
+  // Row-major 4×4 matrix from world to NDC: x, y in [0, 1] across the image (y down), after the
+  // division by w (the depth, for the perspective camera; 1 for the orthographic one).
+  std::array<double, 16> world_to_ndc() const;
 
  private:
   std::variant<OrthographicCamera, PerspectiveCamera> c_;

@@ -106,9 +106,8 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
   return p;
 }
 
-void fill_data(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-               double scale, FilmPixel& px) {
-  const ShadingPoint p = shading_point(in, rays, hit, scale);
+void fill_data(const RenderInputs& in, const ShadingPoint& p, const RayWithDifferentials& rays,
+               const Hit& hit, FilmPixel& px) {
   px.cell_id = p.cell;
   px.tau_r = static_cast<float>(p.invariants.tau_r);
   px.tau = static_cast<float>(p.invariants.tau);
@@ -155,12 +154,14 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRe
           int x, y;
           lane_pixel(i, x, y);
           if (!tile.contains(x, y)) continue;
-          const Rgba c = hits[i].valid
-                             ? shade_layers(in.layers, shading_point(in, rays[i], hits[i], scale))
-                             : rs.background;
+          Rgba c = rs.background;
+          if (hits[i].valid) {
+            const ShadingPoint p = shading_point(in, rays[i], hits[i], scale);
+            c = shade_layers(in.layers, p);
+            // With one sample per pixel that sample is the pixel centre: it gives the data.
+            if (spp == 1) fill_data(in, p, rays[i], hits[i], band.at(x, y));
+          }
           sum[i].r += c.r, sum[i].g += c.g, sum[i].b += c.b, sum[i].a += c.a;
-          // With one sample per pixel that sample is the pixel centre: it gives the data.
-          if (spp == 1 && hits[i].valid) fill_data(in, rays[i], hits[i], 1.0, band.at(x, y));
         }
       }
       if (spp > 1) {  // the data channels come from one ray through the pixel centre
@@ -174,7 +175,8 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRe
           int x, y;
           lane_pixel(i, x, y);
           if (tile.contains(x, y) && hits[i].valid)
-            fill_data(in, rays[i], hits[i], 1.0, band.at(x, y));
+            fill_data(in, shading_point(in, rays[i], hits[i], 1.0), rays[i], hits[i],
+                      band.at(x, y));
         }
       }
       for (int i = 0; i < kLanes; ++i) {

@@ -6,3 +6,7 @@ tensorloom_target_defaults(field_bench)
 add_executable(segment_bench segment_bench.cpp)
 target_link_libraries(segment_bench PRIVATE tl_cells tl_segmentation tl_sources)
 tensorloom_target_defaults(segment_bench)
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE tl_render tl_cells tl_segmentation tl_sources TBB::tbb fmt::fmt)
+tensorloom_target_defaults(render_bench)
