@@ -74,7 +74,13 @@ add_library(tl_render
   shading/color.cpp
   shading/color_map.cpp
   shading/debug_layer.cpp
+  shading/frequency.cpp
   shading/stripe_layer.cpp
+  shading/weave_layer.cpp
+  shading/knit_layer.cpp
+  shading/shear_layer.cpp
+  shading/noise_layer.cpp
+  shading/scalar_color_layer.cpp
   shading/layer.cpp)
 target_link_libraries(tl_render PUBLIC tl_cells embree TBB::tbb)
 tensorloom_target_defaults(tl_render)
@@ -88,7 +94,7 @@ target_link_libraries(tl_preview PUBLIC tl_render PRIVATE OpenImageIO::OpenImage
 tensorloom_target_defaults(tl_preview)
 
 # Scene files: JSON → SceneDesc, material presets, camera framing.
-add_library(tl_scene scene/scene_file.cpp scene/camera_setup.cpp)
+add_library(tl_scene scene/scene_file.cpp scene/camera_setup.cpp scene/color_ranges.cpp)
 target_link_libraries(tl_scene PUBLIC tl_render tl_sources tl_segmentation)
 target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 tensorloom_target_defaults(tl_scene)

@@ -24,6 +24,7 @@
 #include "output/preview_writer.h"
 #include "render/renderer.h"
 #include "scene/camera_setup.h"
+#include "scene/color_ranges.h"
 #include "scene/scene_file.h"
 #include "sources/read_field.h"
 
@@ -86,7 +87,7 @@ void register_render_command(CLI::App& app) {
     if (!st->size.empty())
       for (const auto& o : size_overrides(st->size)) overrides.push_back(o);
     if (!st->crop.empty()) overrides.push_back("film.crop=[" + st->crop + "]");
-    const SceneDesc scene = load_scene_file(st->scene, overrides);
+    SceneDesc scene = load_scene_file(st->scene, overrides);
 
     const std::vector<std::string> outputs = st->outputs.empty() ? scene.output.files : st->outputs;
     if (outputs.empty())
@@ -101,6 +102,7 @@ void register_render_command(CLI::App& app) {
                                    ? make_builtin_field(scene.field.builtin)
                                    : read_tensor_field(scene.field.file, {scene.field.array});
     const Framing framing = frame_scene(scene, field);  // checks the crop before any long work
+    resolve_color_ranges(scene.layers, field, scene.segmentation.relative_shear_constant);
     const bool terminal = !st->quiet && ::isatty(2);
     PipelineOptions options;
     options.cache_dir = st->cache_dir.empty() ? scene.output.cache_dir : st->cache_dir;

@@ -14,10 +14,12 @@
 //                    "fov_degrees": 30}
 //   "film":         {"width": 1024, "height": 0 (from the camera's aspect), "spp": 4, "seed": 0,
 //                    "crop": [x0, y0, x1, y1] (half-open pixels), "tile": 32,
-//                    "background": [r, g, b, a], "data_channels": true, "tracer": "packets"}
+//                    "background": [r, g, b, a], "data_channels": true, "tracer": "packets",
+//                    "dpi": 300 (for "period_mm")}
 //   "layers":       [{"type": "debug", "view": "cell-id"}, {"preset": "stripes-major"}, …]
-//                   bottom to top; a "preset" loads materials/<name>.json and the other keys
-//                   of the entry override it; "opacity" in [0, 1] on every layer
+//                   bottom to top (kinds and keys: src/shading/layer.h and the file of each
+//                   kind); a "preset" loads materials/<name>.json and the other keys of the
+//                   entry override it
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
 //                    "cache_dir": ""}  (relative to the working directory)
 // }
@@ -59,6 +61,7 @@ struct FilmDesc {
   int tile = 32;
   Rgba background;  // premultiplied (the file gives straight RGBA)
   bool data_channels = true;
+  double dpi = 300;  // for lengths in millimetres (period_mm of a layer)
   Tracer tracer = Tracer::kPackets;
 };
 

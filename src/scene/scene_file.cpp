@@ -1,8 +1,10 @@
 #include "scene/scene_file.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "core/binary_io.h"
 #include "core/error.h"
@@ -108,52 +110,169 @@ void read_film(JsonReader r, FilmDesc& f) {
   r.integer("tile", f.tile, 1, 4096);
   f.background = read_rgba(r, "background", f.background);
   r.boolean("data_channels", f.data_channels);
+  r.number("dpi", f.dpi, 1, 1e5);
   std::string tracer = "packets";
   r.string("tracer", tracer, {"packets", "single"});
   f.tracer = tracer == "single" ? Tracer::kSingle : Tracer::kPackets;
   r.finish();
 }
 
-void read_layer(JsonReader r, Layer& layer) {
+void read_frequency(JsonReader& r, FrequencyMode& mode, EigenvalueMapping& mapping) {
+  std::string frequency = mode == FrequencyMode::kEven ? "even" : "eigenvalue";
+  r.string("frequency", frequency, {"even", "eigenvalue"});
+  mode = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
+  JsonReader m = r.object("mapping");
+  m.number("a", mapping.a, -1e300, 1e300);
+  m.number("sigma", mapping.sigma, -1e300, 1e300);
+  m.finish();
+  mapping.validate((r.path() + ".mapping").c_str());
+}
+
+// A period on screen: "period_px", or "period_mm" at the film's dpi (posters).
+void read_period(JsonReader& r, double& period_px, double dpi) {
+  r.number("period_px", period_px, 0.5, 1e6);
+  double mm = 0;
+  r.number("period_mm", mm, 0, 1e4, true);
+  if (mm > 0) {
+    if (r.has("period_px"))
+      throw InputError("", r.path() + ".period_mm", "give period_px or period_mm, not both", "");
+    period_px = std::max(0.5, mm / 25.4 * dpi);
+  }
+}
+
+Rgb read_rgb(JsonReader& r, const char* key, Rgb value) {
+  std::vector<double> c;
+  r.number_list(key, c, 3);
+  if (c.empty()) return value;
+  if (c[0] < 0 || c[1] < 0 || c[2] < 0)
+    throw InputError("", r.path() + "." + key, "expected linear RGB, each at least 0",
+                     "e.g. [0.8, 0.1, 0.1]");
+  return {c[0], c[1], c[2]};
+}
+
+ColorMap read_color_map(JsonReader& r, ColorMap value) {
+  std::string name;
+  r.string("map", name,
+           std::vector<std::string>(std::begin(kColorMapNames), std::end(kColorMapNames)));
+  if (!name.empty()) parse_color_map(name, value);
+  return value;
+}
+
+void read_layer(JsonReader r, Layer& layer, double dpi) {
+  static const std::vector<std::string> kinds = {"debug", "color", "stripes", "weave",
+                                                 "knit",  "shear", "noise"};
   std::string type;
-  r.string("type", type, {"debug", "stripes"});
+  r.string("type", type, kinds);
   if (type.empty())
     throw InputError("", r.path() + ".type", "every layer needs a type (or a preset)",
                      "\"type\": \"stripes\" or \"debug\"");
-  layer.kind = type == "debug" ? LayerKind::kDebug : LayerKind::kStripes;
+  layer.kind = static_cast<LayerKind>(std::find(kinds.begin(), kinds.end(), type) - kinds.begin());
   r.number("opacity", layer.opacity, 0, 1);
-  if (layer.kind == LayerKind::kDebug) {
-    DebugLayer& d = layer.debug;
-    std::string view = "cell-id", map = "viridis";
-    r.string("view", view, {"cell-id", "class", "st", "eta", "tauR"});
-    d.view = view == "cell-id" ? DebugView::kCellId
-             : view == "class" ? DebugView::kClass
-             : view == "st"    ? DebugView::kSt
-             : view == "eta"   ? DebugView::kEta
-                               : DebugView::kTauR;
-    r.string("map", map, {"viridis", "blue-red", "gray"});
-    parse_color_map(map, d.map);
-    r.number("eta_scale", d.eta_scale, 0, 1e300, true);
-  } else {
-    StripeLayer& s = layer.stripes;
-    std::string direction = "major", frequency = "even";
-    r.string("direction", direction, {"major", "minor"});
-    s.direction = direction == "major" ? StripeDirection::kMajor : StripeDirection::kMinor;
-    r.number("period_px", s.period_px, 0.5, 1e6);
-    r.number("line_width", s.line_width, 0, 1, true);
-    if (s.line_width >= 1)
-      throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
-    r.string("frequency", frequency, {"even", "eigenvalue"});
-    s.frequency = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
-    JsonReader m = r.object("mapping");
-    m.number("a", s.mapping.a, -1e300, 1e300);
-    m.number("sigma", s.mapping.sigma, -1e300, 1e300);
-    m.finish();
-    s.mapping.validate((r.path() + ".mapping").c_str());
-    std::vector<double> c;
-    r.number_list("color", c, 3);
-    if (!c.empty()) s.color = {c[0], c[1], c[2]};
-    s.background = read_rgba(r, "background", s.background);
+  std::string blend = "over", degenerate = "pattern";
+  r.string("blend", blend, {"over", "multiply"});
+  layer.blend = blend == "over" ? BlendMode::kOver : BlendMode::kMultiply;
+  r.string("degenerate", degenerate, {"pattern", "skip", "noise"});
+  layer.degenerate = degenerate == "pattern" ? DegenerateCells::kPattern
+                     : degenerate == "skip"  ? DegenerateCells::kSkip
+                                             : DegenerateCells::kNoise;
+  switch (layer.kind) {
+    case LayerKind::kDebug: {
+      DebugLayer& d = layer.debug;
+      std::string view = "cell-id";
+      r.string("view", view, {"cell-id", "class", "st", "eta", "tauR"});
+      d.view = view == "cell-id" ? DebugView::kCellId
+               : view == "class" ? DebugView::kClass
+               : view == "st"    ? DebugView::kSt
+               : view == "eta"   ? DebugView::kEta
+                                 : DebugView::kTauR;
+      d.map = read_color_map(r, d.map);
+      r.number("eta_scale", d.eta_scale, 0, 1e300, true);
+      break;
+    }
+    case LayerKind::kColor: {
+      ScalarColorLayer& c = layer.color;
+      static const std::vector<std::string> scalars = {"lambda1", "lambda2", "tau",
+                                                       "tauR",    "det",     "trace"};
+      std::string scalar = "tauR";
+      r.string("scalar", scalar, scalars);
+      c.scalar =
+          static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
+      c.map = read_color_map(r, c.map);
+      if (r.has("range")) {
+        std::string text;
+        std::vector<double> range;
+        try {
+          r.string("range", text, {"auto"});
+        } catch (const InputError&) {
+          r.number_list("range", range, 2);
+          if (range[0] >= range[1])
+            throw InputError("", r.path() + ".range", "expected [lo, hi] with lo < hi, or \"auto\"",
+                             "");
+          c.auto_range = false, c.lo = range[0], c.hi = range[1];
+        }
+      }
+      break;
+    }
+    case LayerKind::kStripes: {
+      StripeLayer& s = layer.stripes;
+      std::string direction = "major";
+      r.string("direction", direction, {"major", "minor"});
+      s.direction = direction == "major" ? StripeDirection::kMajor : StripeDirection::kMinor;
+      if (s.direction == StripeDirection::kMinor) s.color = WeaveLayer{}.minor_color;
+      read_period(r, s.period_px, dpi);
+      r.number("line_width", s.line_width, 0, 1, true);
+      if (s.line_width >= 1)
+        throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
+      read_frequency(r, s.frequency, s.mapping);
+      s.color = read_rgb(r, "color", s.color);
+      s.background = read_rgba(r, "background", s.background);
+      break;
+    }
+    case LayerKind::kWeave: {
+      WeaveLayer& w = layer.weave;
+      read_period(r, w.period_px, dpi);
+      r.number("thread_width", w.thread_width, 0, 1, true);
+      r.integer("twill", w.twill, 0, 16);
+      if (w.twill == 1)
+        throw InputError("", r.path() + ".twill", "expected 0 (plain) or a twill of 2 or more", "");
+      read_frequency(r, w.frequency, w.mapping);
+      w.major_color = read_rgb(r, "major_color", w.major_color);
+      w.minor_color = read_rgb(r, "minor_color", w.minor_color);
+      w.background = read_rgba(r, "background", w.background);
+      break;
+    }
+    case LayerKind::kKnit: {
+      KnitLayer& k = layer.knit;
+      read_period(r, k.period_px, dpi);
+      r.number("leg_angle", k.leg_angle_degrees, 0, 60);
+      read_frequency(r, k.frequency, k.mapping);
+      k.color = read_rgb(r, "color", k.color);
+      k.background = read_rgba(r, "background", k.background);
+      break;
+    }
+    case LayerKind::kShear: {
+      ShearLayer& s = layer.shear;
+      read_period(r, s.period_px, dpi);
+      r.number("line_width", s.line_width, 0, 1, true);
+      std::string lines = "both";
+      r.string("lines", lines, {"both", "plus", "minus"});
+      s.lines = lines == "both"   ? ShearLines::kBoth
+                : lines == "plus" ? ShearLines::kPlus
+                                  : ShearLines::kMinus;
+      read_frequency(r, s.frequency, s.mapping);
+      s.color = read_rgb(r, "color", s.color);
+      s.background = read_rgba(r, "background", s.background);
+      break;
+    }
+    case LayerKind::kNoise: {
+      NoiseLayer& n = layer.noise;
+      read_period(r, n.period_px, dpi);
+      read_frequency(r, n.frequency, n.mapping);
+      n.color = read_rgb(r, "color", n.color);
+      n.dark = read_rgb(r, "dark", n.dark);
+      r.number("contrast", n.contrast, 0, 1);
+      break;
+    }
   }
   r.finish();
 }
@@ -195,7 +314,7 @@ void expand_presets(nlohmann::json& scene, const std::string& path) {
     if (!merged.is_object())
       throw InputError(file, "top level", "a material preset must be a JSON object", "");
     Layer check;
-    read_layer(JsonReader(merged, "", file), check);
+    read_layer(JsonReader(merged, "", file), check, 300);
     for (const auto& [key, value] : entry.items())
       if (key != "preset") merged[key] = value;
     entry = merged;
@@ -288,7 +407,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
         if (!layers[i].is_object())
           throw InputError(path, where, "expected a layer object", "e.g. {\"type\": \"debug\"}");
         Layer layer;
-        read_layer(JsonReader(layers[i], where, path), layer);
+        read_layer(JsonReader(layers[i], where, path), layer, s.film.dpi);
         s.layers.push_back(layer);
       }
     } else {

@@ -19,6 +19,10 @@ constexpr std::array<Rgb, 9> kViridisStops{{{0.0622, 0.0000, 0.0763},
                                             {0.9560, 0.7817, 0.0152}}};
 constexpr std::array<Rgb, 3> kBlueRedStops{
     {{0.45, 0.70, 0.95}, {0.85, 0.85, 0.85}, {0.80, 0.05, 0.03}}};
+// Moreland's cool-warm stops (sRGB (59,76,192), (221,221,221), (180,4,38)) in linear RGB.
+constexpr std::array<Rgb, 3> kCoolWarmStops{
+    {{0.0441, 0.0722, 0.5271}, {0.7230, 0.7230, 0.7230}, {0.4564, 0.0012, 0.0194}}};
+constexpr std::array<Rgb, 2> kLightDarkBlueStops{{{0.55, 0.78, 0.95}, {0.01, 0.05, 0.32}}};
 constexpr std::array<Rgb, 2> kGrayStops{{{0, 0, 0}, {1, 1, 1}}};
 
 template <std::size_t N>
@@ -38,6 +42,10 @@ Rgb evaluate(ColorMap map, double x) {
       return piecewise(kViridisStops, x);
     case ColorMap::kBlueRed:
       return piecewise(kBlueRedStops, x);
+    case ColorMap::kCoolWarm:
+      return piecewise(kCoolWarmStops, x);
+    case ColorMap::kLightDarkBlue:
+      return piecewise(kLightDarkBlueStops, x);
     case ColorMap::kGray:
       return piecewise(kGrayStops, x);
   }
@@ -45,15 +53,18 @@ Rgb evaluate(ColorMap map, double x) {
 }
 
 bool parse_color_map(const std::string& name, ColorMap& out) {
-  if (name == "viridis")
-    out = ColorMap::kViridis;
-  else if (name == "blue-red")
-    out = ColorMap::kBlueRed;
-  else if (name == "gray")
-    out = ColorMap::kGray;
-  else
-    return false;
-  return true;
+  static const ColorMap maps[] = {ColorMap::kViridis, ColorMap::kBlueRed, ColorMap::kCoolWarm,
+                                  ColorMap::kLightDarkBlue, ColorMap::kGray};
+  for (std::size_t i = 0; i < std::size(maps); ++i)
+    if (name == kColorMapNames[i]) {
+      out = maps[i];
+      return true;
+    }
+  return false;
+}
+
+bool is_diverging(ColorMap map) {
+  return map == ColorMap::kCoolWarm || map == ColorMap::kBlueRed;
 }
 
 }  // namespace tl

@@ -2,6 +2,8 @@
 //
 //   kViridis   perceptually uniform, dark blue → green → yellow (the default for scalars)
 //   kBlueRed   the paper's relative-shear colouring: light blue (isotropic) → red (anisotropic)
+//   kCoolWarm  Moreland's diverging map: blue → light grey → red (signed scalars: λ, det)
+//   kLightDarkBlue  the paper's glyph colouring: light blue (isotropic) → dark blue
 //   kGray      black → white
 // Values outside [0, 1] are clamped; NaN maps to the lowest colour.
 #pragma once
@@ -12,11 +14,15 @@
 
 namespace tl {
 
-enum class ColorMap { kViridis, kBlueRed, kGray };
+enum class ColorMap { kViridis, kBlueRed, kCoolWarm, kLightDarkBlue, kGray };
 
 Rgb evaluate(ColorMap map, double x);
 
-// "viridis", "blue-red", "gray"; false for an unknown name.
+// "viridis", "blue-red", "cool-warm", "light-dark-blue", "gray"; false for an unknown name.
+// Diverging maps (cool-warm, blue-red) put 0 in the middle of an automatic range.
 bool parse_color_map(const std::string& name, ColorMap& out);
+bool is_diverging(ColorMap map);
+inline const char* kColorMapNames[] = {"viridis", "blue-red", "cool-warm", "light-dark-blue",
+                                       "gray"};
 
 }  // namespace tl

@@ -10,17 +10,16 @@
 //                                            by the mapped eigenvalue λ̃2 (major) or λ̃1 (minor)
 //   mapping     "mapping"     {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
 //                                            "eigenvalue" only)
-//   color       "color"       [0.02,0.02,0.03]  the lines (linear RGB)
+//   color       "color"       red (major) or blue (minor), the paper's field colours (linear RGB)
 //   background  "background"  [0.9,0.9,0.88,1]  between the lines (linear RGBA; alpha 0 lets
 //                                            lower layers show through)
 //
-// Levels (Eq. 4): with u the stripe coordinate (t or s) and η its per-pixel derivative, the
-// number of stripes per unit of u that gives `period_px` on screen is 2^m, m = −log2(η·period).
-// m is split into m0 = ⌊m⌋ and f = m − m0; stripes with 2^m0 and 2^(m0+1) per unit are blended
-// by f. Both sets start at u = 0 and end at u = 1, so stripes meet the cell's sides, and the
-// finer set contains the coarser one, so zooming fades every other stripe in or out instead of
-// popping. Each set is box-filtered over the sample's footprint (exact integral of the square
-// wave), so edges are antialiased even at one sample per pixel.
+// Levels (Eq. 4, frequency.h): with u the stripe coordinate (t or s) and η its per-pixel
+// derivative, stripes with 2^m0 and 2^(m0+1) per unit of u are blended, m = −log2(η·period).
+// Both sets start at u = 0 and end at u = 1, so stripes meet the cell's sides, and the finer set
+// contains the coarser one, so zooming fades every other stripe in or out instead of popping.
+// Each set is box-filtered over the sample's footprint (exact integral of the square wave), so
+// edges are antialiased even at one sample per pixel.
 //
 // Example: a cell 200 px tall in t (η_t = 1/200) with period 8 → m = log2(25) = 4.64: 16 and 32
 // stripes blended 36 : 64, periods 12.5 and 6.25 px.
@@ -28,12 +27,12 @@
 
 #include "field/invariants.h"
 #include "shading/color.h"
+#include "shading/frequency.h"
 #include "shading/shading_point.h"
 
 namespace tl {
 
 enum class StripeDirection { kMajor, kMinor };
-enum class FrequencyMode { kEven, kEigenvalue };
 
 struct StripeLayer {
   StripeDirection direction = StripeDirection::kMajor;
@@ -41,7 +40,7 @@ struct StripeLayer {
   double line_width = 0.5;
   FrequencyMode frequency = FrequencyMode::kEven;
   EigenvalueMapping mapping;
-  Rgb color{0.02, 0.02, 0.03};
+  Rgb color{0.75, 0.08, 0.06};           // the scene reader gives minor stripes blue unless told
   Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied
 };
 

@@ -103,7 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"layer kind",
                  {"layers.0={\"type\":\"plaid\"}"},
                  "layers.0.type",
-                 "expected one of debug, stripes"},
+                 "expected one of debug, color, stripes, weave"},
         BadScene{"layer without type", {"layers.0={}"}, "layers.0.type", "needs a type"},
         BadScene{"layer key of another kind",
                  {"layers.0.period_px=3"},

@@ -1,0 +1,28 @@
+#include "scene/color_ranges.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tl {
+
+void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field, double A) {
+  for (Layer& layer : layers) {
+    ScalarColorLayer& c = layer.color;
+    if (layer.kind != LayerKind::kColor || !c.auto_range) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const SymTensor2& t : field.tensors) {
+      const Eigen2 e = eigen_decompose(t);
+      const double v = scalar_value(c.scalar, e, compute_invariants(e, A));
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (!(lo <= hi)) lo = 0, hi = 1;  // an empty field
+    if (is_diverging(c.map) && lo < 0 && hi > 0) {
+      const double m = std::max(-lo, hi);
+      lo = -m, hi = m;
+    }
+    if (hi == lo) hi = lo + 1;
+    c.lo = lo, c.hi = hi;
+  }
+}
+
+}  // namespace tl

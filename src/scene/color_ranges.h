@@ -1,0 +1,19 @@
+// color_ranges.h — the "auto" ranges of colour layers, from the field being rendered.
+//
+// An automatic range is the scalar's minimum and maximum over the field's vertices (the field
+// is linear in each triangle, so for λ, τ and the trace these bound the values inside too);
+// with a diverging map and a scalar of both signs it is made symmetric about 0, so zero keeps
+// the middle colour.
+#pragma once
+
+#include <vector>
+
+#include "field/tensor_field.h"
+#include "shading/layer.h"
+
+namespace tl {
+
+void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field,
+                          double relative_shear_constant);
+
+}  // namespace tl

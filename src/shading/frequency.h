@@ -1,0 +1,42 @@
+// frequency.h — how many pattern periods a cell gets, from the pixel footprint of (s, t).
+//
+// With η the per-pixel derivative of a texture coordinate u (Eq. 3, or Eq. 5 scaled by a
+// mapped eigenvalue) and a target period P in pixels, 2^m periods per unit of u give P on
+// screen, m = −log2(η·P). Eq. 4 evaluates the pattern at the two neighbouring whole levels
+// m0 = ⌊m⌋ and m0 + 1 and blends them by f = m − m0, so periods stay within [P/2, 2P] and
+// change without popping when η changes (zoom, poster size, cell size). Both levels have a
+// whole number of periods per unit of u, so patterns meet the cell's sides in phase.
+//
+// Example: η = 1/200 (a cell 200 px across), P = 8 → m = 4.64: 16 and 32 periods, f = 0.64.
+#pragma once
+
+#include "field/invariants.h"
+#include "shading/shading_point.h"
+
+namespace tl {
+
+enum class FrequencyMode { kEven, kEigenvalue };  // Eq. 3 | Eq. 5
+
+struct FrequencyLevels {
+  double n0 = 1, n1 = 2;  // periods per unit of u at levels m0 and m0 + 1
+  double f = 0;           // weight of n1
+  double eta = 0;         // the per-pixel derivative the levels were chosen for (≥ 0, finite)
+};
+
+// `eta` NaN, negative, zero or infinite gives one period per unit (a degenerate Jacobian).
+FrequencyLevels frequency_levels(double eta, double period_px);
+
+// η_s and η_t of a shading point for a pattern: Eq. 3, or Eq. 5 with F(λ1) on s and F(λ2) on
+// t (the mapped eigenvalues of the mapping).
+Eta pattern_eta(const ShadingPoint& p, FrequencyMode mode, const EigenvalueMapping& mapping);
+
+// Evaluates `pattern(ns, nt)` (periods per unit of s and t) at the four level combinations and
+// blends them bilinearly (Eq. 4 in both directions). R is a value type with + and scalar *.
+template <typename R, typename Pattern>
+R blend_levels(const FrequencyLevels& ls, const FrequencyLevels& lt, Pattern pattern) {
+  const R a = pattern(ls.n0, lt.n0), b = pattern(ls.n1, lt.n0);
+  const R c = pattern(ls.n0, lt.n1), d = pattern(ls.n1, lt.n1);
+  return (1 - lt.f) * ((1 - ls.f) * a + ls.f * b) + lt.f * ((1 - ls.f) * c + ls.f * d);
+}
+
+}  // namespace tl

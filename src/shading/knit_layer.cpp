@@ -1,0 +1,50 @@
+#include "shading/knit_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tl {
+namespace {
+
+// One stitch in its own coordinates: x across in [−½, ½], y along in [0, 1) and beyond (the
+// legs reach into the next stitch).
+double stitch_height(double x, double y, double leg_angle) {
+  double h = 0;
+  for (double side : {-1.0, 1.0}) {
+    const double cx = 0.22 * side, cy = 0.55;
+    const double a = side * leg_angle;  // the V opens along +y
+    const double dx = x - cx, dy = y - cy;
+    const double u = std::cos(a) * dx - std::sin(a) * dy;  // across the leg
+    const double v = std::sin(a) * dx + std::cos(a) * dy;  // along the leg
+    const double r2 = (u / 0.2) * (u / 0.2) + (v / 0.62) * (v / 0.62);
+    if (r2 < 1) {
+      const double fibre = 0.85 + 0.15 * std::sin(v * 60 + side);
+      h = std::max(h, std::sqrt(1 - r2) * fibre);
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+double knit_height(const KnitLayer& layer, double along, double across) {
+  const double leg = layer.leg_angle_degrees * std::numbers::pi / 180;
+  const double x = across - std::floor(across) - 0.5;
+  const double y = along - std::floor(along);
+  // This stitch, and the legs of the one below reaching up into this one.
+  return std::max(stitch_height(x, y, leg), stitch_height(x, y + 1, leg));
+}
+
+Rgba shade_knit(const KnitLayer& layer, const ShadingPoint& p) {
+  const Eta eta = pattern_eta(p, layer.frequency, layer.mapping);
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.period_px);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.period_px);
+  return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {
+    const double h = knit_height(layer, p.st.x * ns, p.st.y * nt);
+    if (h <= 0) return layer.background;
+    return opaque((0.2 + 0.8 * h) * layer.color);
+  });
+}
+
+}  // namespace tl

@@ -1,0 +1,37 @@
+// knit_layer.h — a stockinette knit (paper Fig. 7c): columns of V-shaped stitches whose wales
+// follow the major field, so from afar it reads as major lines, and whose slanted legs show
+// the directions of maximal shear up close.
+//
+//   parameter    JSON key       default           meaning
+//   period_px    "period_px"    12                stitch width on screen, pixels (Eq. 3–4)
+//   leg_angle    "leg_angle"    25                slant of each leg from the wale, degrees
+//   frequency    "frequency"    "even"            even (Eq. 3) | eigenvalue (Eq. 5)
+//   mapping      "mapping"      {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
+//   color        "color"        [0.6,0.45,0.3]    the yarn
+//   background   "background"   [0.03,0.03,0.03,1]  between the stitches
+//
+// Geometry: along a wale (the s axis, which the major field follows) stitches repeat every
+// unit of s·ns; across (t·nt) wales sit side by side. A stitch is two elliptical legs leaning
+// ±leg_angle that reach into the stitch above, so each point takes the higher of its own
+// stitch and the one below. The yarn is shaded by its height with fine fibre striations.
+#pragma once
+
+#include "shading/color.h"
+#include "shading/frequency.h"
+
+namespace tl {
+
+struct KnitLayer {
+  double period_px = 12;
+  double leg_angle_degrees = 25;
+  FrequencyMode frequency = FrequencyMode::kEven;
+  EigenvalueMapping mapping;
+  Rgb color{0.6, 0.45, 0.3};
+  Rgba background{0.03, 0.03, 0.03, 1};  // premultiplied
+};
+
+// Yarn height in [0, 1] (0: a gap) at knit coordinates (along, across) = (s·ns, t·nt).
+double knit_height(const KnitLayer& layer, double along, double across);
+Rgba shade_knit(const KnitLayer& layer, const ShadingPoint& p);
+
+}  // namespace tl

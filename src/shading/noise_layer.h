@@ -1,0 +1,38 @@
+// noise_layer.h — isotropic noise for cells without a direction (degenerate cells, §5.2): its
+// grain has the same size on screen in every direction, and its density and colour can follow
+// the isotropic eigenvalue (λ1 + λ2)/2.
+//
+//   parameter   JSON key      default           meaning
+//   period_px   "period_px"   6                 grain size on screen, pixels (Eq. 3–4)
+//   frequency   "frequency"   "even"            even (Eq. 3) | eigenvalue: η scaled by
+//                                               F((λ1 + λ2)/2) on both axes (Eq. 5)
+//   mapping     "mapping"     {a:1, sigma:0.5}  F of Eq. 2
+//   color       "color"       [0.85,0.85,0.8]   bright grains
+//   dark        "dark"        [0.25,0.25,0.3]   dark grains
+//   contrast    "contrast"    1                 0: flat colour, 1: full range
+//
+// Value noise on the (s·ns, t·nt) lattice with smooth (quintic) interpolation and two octaves;
+// lattice values are a 64-bit hash of the lattice point and the cell, so the same point gives
+// the same grain on every run and thread.
+#pragma once
+
+#include <cstdint>
+
+#include "shading/color.h"
+#include "shading/frequency.h"
+
+namespace tl {
+
+struct NoiseLayer {
+  double period_px = 6;
+  FrequencyMode frequency = FrequencyMode::kEven;
+  EigenvalueMapping mapping;
+  Rgb color{0.85, 0.85, 0.8}, dark{0.25, 0.25, 0.3};
+  double contrast = 1;
+};
+
+// In [0, 1]; `salt` separates cells.
+double value_noise(double x, double y, uint64_t salt);
+Rgba shade_noise(const NoiseLayer& layer, const ShadingPoint& p);
+
+}  // namespace tl

@@ -1,0 +1,31 @@
+// scalar_color_layer.h — colour by a scalar of the tensor (§5.2.2 "Color Mapping").
+//
+//   parameter  JSON key   default     meaning
+//   scalar     "scalar"   "tauR"      lambda1 | lambda2 | tau | tauR | det | trace (Eq. 1)
+//   map        "map"      "viridis"   viridis | cool-warm | blue-red | light-dark-blue | gray
+//   range      "range"    "auto"      [lo, hi], or "auto": the scalar's range over the field's
+//                                     vertices (symmetric about 0 for signed scalars with a
+//                                     diverging map, so 0 stays the middle colour)
+//
+// As a base layer it colours the domain; with "blend": "multiply" on a layer above patterns it
+// tints them (the paper blends colour over its textures).
+#pragma once
+
+#include "shading/color_map.h"
+#include "shading/shading_point.h"
+
+namespace tl {
+
+enum class Scalar2 { kLambda1, kLambda2, kTau, kTauR, kDet, kTrace };
+
+struct ScalarColorLayer {
+  Scalar2 scalar = Scalar2::kTauR;
+  ColorMap map = ColorMap::kViridis;
+  bool auto_range = true;
+  double lo = 0, hi = 1;  // resolved before rendering when auto_range
+};
+
+double scalar_value(Scalar2 s, const Eigen2& e, const Invariants& inv);
+Rgba shade_scalar_color(const ScalarColorLayer& layer, const ShadingPoint& p);
+
+}  // namespace tl

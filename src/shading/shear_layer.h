@@ -1,0 +1,38 @@
+// shear_layer.h — lines along the directions of maximal shear (paper Fig. 7b): the bisectors
+// of the two eigenvector directions, i.e. the diagonals of the cell's (s, t) lattice measured
+// in pixels.
+//
+//   parameter   JSON key      default        meaning
+//   period_px   "period_px"   8              lattice period on screen, pixels (Eq. 3–4); the
+//                                            diagonal lines are period/√2 apart
+//   line_width  "line_width"  0.3            fraction of a period the line covers, (0, 1)
+//   lines       "lines"       "both"         both | plus (s + t) | minus (s − t) diagonals
+//   frequency   "frequency"   "even"         even (Eq. 3) | eigenvalue (Eq. 5)
+//   mapping     "mapping"     {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
+//   color       "color"       [0.05,0.05,0.05]  the lines
+//   background  "background"  [0.9,0.9,0.88,1]  between them (alpha 0: lower layers show)
+//
+// With (a, b) = (s·ns, t·nt), both scaled so one unit is one period on screen, the lines are
+// a + b = k and a − b = k: 45° in screen space whatever the cell's proportions.
+#pragma once
+
+#include "shading/color.h"
+#include "shading/frequency.h"
+
+namespace tl {
+
+enum class ShearLines { kBoth, kPlus, kMinus };
+
+struct ShearLayer {
+  double period_px = 8;
+  double line_width = 0.3;
+  ShearLines lines = ShearLines::kBoth;
+  FrequencyMode frequency = FrequencyMode::kEven;
+  EigenvalueMapping mapping;
+  Rgb color{0.05, 0.05, 0.05};
+  Rgba background{0.9, 0.9, 0.88, 1};  // premultiplied
+};
+
+Rgba shade_shear(const ShearLayer& layer, const ShadingPoint& p);
+
+}  // namespace tl

@@ -1,0 +1,38 @@
+#include "shading/weave_layer.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace tl {
+
+Rgba weave_pattern(const WeaveLayer& layer, double a, double b) {
+  const double i = std::floor(a), j = std::floor(b);
+  const double fa = a - i, fb = b - j;  // position inside the lattice cell
+  const double half = 0.5 * layer.thread_width;
+  // Across-thread offsets in [−1, 1] (0 on the thread's axis); > 1 means off the thread.
+  const double across_major = std::abs(fb - 0.5) / half;  // the major thread: a band of t
+  const double across_minor = std::abs(fa - 0.5) / half;  // the minor thread: a band of s
+  const bool on_major = across_major <= 1, on_minor = across_minor <= 1;
+  if (!on_major && !on_minor) return layer.background;
+  const long long k = static_cast<long long>(i + j);
+  const bool major_on_top =
+      layer.twill >= 2 ? ((k % layer.twill) + layer.twill) % layer.twill != 0 : (k & 1) == 0;
+  const bool major = on_major && (!on_minor || major_on_top);
+  const double across = major ? across_major : across_minor;
+  // Along the thread it rises over the crossing it covers and dips towards the next one.
+  const double along = major ? fa : fb;
+  const double bulge = std::sqrt(std::max(0.0, 1 - across * across));
+  const double undulation = 0.75 + 0.25 * std::sin(std::numbers::pi * along);
+  const double light = (0.25 + 0.75 * bulge) * undulation;
+  return opaque(light * (major ? layer.major_color : layer.minor_color));
+}
+
+Rgba shade_weave(const WeaveLayer& layer, const ShadingPoint& p) {
+  const Eta eta = pattern_eta(p, layer.frequency, layer.mapping);
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.period_px);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.period_px);
+  return blend_levels<Rgba>(
+      ls, lt, [&](double ns, double nt) { return weave_pattern(layer, p.st.x * ns, p.st.y * nt); });
+}
+
+}  // namespace tl

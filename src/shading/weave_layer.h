@@ -1,0 +1,41 @@
+// weave_layer.h — a bidirectional weave (paper Fig. 7a): threads along the major field (bands of
+// constant t) and along the minor field (bands of constant s) pass over and under each other,
+// so both eigenvector fields show at once.
+//
+//   parameter     JSON key        default          meaning
+//   period_px     "period_px"     10               thread spacing on screen, pixels (Eq. 3–4)
+//   thread_width  "thread_width"  0.8              fraction of a period a thread covers, (0, 1]
+//   twill         "twill"         0                0: plain weave (over one, under one); n ≥ 2:
+//                                                  an n/1 twill (over n − 1, under one), diagonal
+//                                                  ribs
+//   frequency     "frequency"     "even"           even (Eq. 3) | eigenvalue (Eq. 5)
+//   mapping       "mapping"       {a:1, sigma:0.5} F of Eq. 2 for frequency "eigenvalue"
+//   major_color   "major_color"   [0.75,0.08,0.06] threads following the major field
+//   minor_color   "minor_color"   [0.08,0.2,0.75]  threads following the minor field
+//   background    "background"    [0.05,0.05,0.05,1]  the gaps between threads
+//
+// In lattice cell (i, j) = (⌊s·ns⌋, ⌊t·nt⌋) the major thread is on top when (i + j) is even
+// (plain) or (i + j) mod n ≠ 0 (twill). Threads are shaded as cylinders (brightest along their
+// middle) and dip where they pass under. Levels blend bilinearly in s and t (Eq. 4).
+#pragma once
+
+#include "shading/color.h"
+#include "shading/frequency.h"
+
+namespace tl {
+
+struct WeaveLayer {
+  double period_px = 10;
+  double thread_width = 0.8;
+  int twill = 0;
+  FrequencyMode frequency = FrequencyMode::kEven;
+  EigenvalueMapping mapping;
+  Rgb major_color{0.75, 0.08, 0.06}, minor_color{0.08, 0.2, 0.75};
+  Rgba background{0.05, 0.05, 0.05, 1};  // premultiplied
+};
+
+// The weave at lattice coordinates (a, b) = (s·ns, t·nt).
+Rgba weave_pattern(const WeaveLayer& layer, double a, double b);
+Rgba shade_weave(const WeaveLayer& layer, const ShadingPoint& p);
+
+}  // namespace tl
