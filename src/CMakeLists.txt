@@ -63,6 +63,11 @@ add_library(tl_cells
 target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE tl_sources CGAL::CGAL Eigen3::Eigen TBB::tbb)
 tensorloom_target_defaults(tl_cells)
 
+# Glyphs: analytic ellipsoids (exact intersection), placement, shading — pure math.
+add_library(tl_glyphs glyphs/ellipsoid.cpp glyphs/glyph_placement.cpp glyphs/glyph_style.cpp)
+target_link_libraries(tl_glyphs PUBLIC tl_cells)
+tensorloom_target_defaults(tl_glyphs)
+
 # Renderer: cameras, ray differentials, sampler, the Embree scene, tiles and film.
 add_library(tl_render
   render/camera.cpp
@@ -70,6 +75,7 @@ add_library(tl_render
   render/sampler.cpp
   render/fp_mode.cpp
   render/embree_scene.cpp
+  render/embree_glyphs.cpp
   render/renderer.cpp
   shading/color.cpp
   shading/color_map.cpp
@@ -82,7 +88,7 @@ add_library(tl_render
   shading/noise_layer.cpp
   shading/scalar_color_layer.cpp
   shading/layer.cpp)
-target_link_libraries(tl_render PUBLIC tl_cells embree TBB::tbb)
+target_link_libraries(tl_render PUBLIC tl_cells tl_glyphs embree TBB::tbb)
 tensorloom_target_defaults(tl_render)
 
 # EXR through OpenEXR (per-channel types, streaming tiles); previews through OpenImageIO.

@@ -113,11 +113,19 @@ void register_render_command(CLI::App& app) {
     prepare_cells(prepared, field, scene.cells, options);
     const double seconds_prepare = elapsed();
 
-    const EmbreeScene embree(*prepared.cells);
     const PointLocator locator(field.mesh);
+    std::vector<Ellipsoid> glyphs;
+    GlyphStyle glyph_style;
+    if (scene.glyphs) {
+      glyphs = place_glyphs(field, locator, *prepared.cells, scene.glyphs->placement);
+      glyph_style = scene.glyphs->style;
+      resolve_color_range(glyph_style.color, field, scene.segmentation.relative_shear_constant);
+    }
+    const EmbreeScene embree(*prepared.cells, &glyphs);
     const RenderInputs inputs{embree,       field,
                               locator,      framing.camera,
-                              scene.layers, scene.segmentation.relative_shear_constant};
+                              scene.layers, scene.segmentation.relative_shear_constant,
+                              glyph_style};
     RenderSettings settings;
     settings.width = framing.width;
     settings.height = framing.height;
@@ -172,8 +180,8 @@ void register_render_command(CLI::App& app) {
     for (auto& w : previews) w->commit();
     if (st->quiet) return;
     const PixelRect& w = framing.window;
-    fmt::print("{}: {} cells, {} triangles{}\n", field.origin, prepared.cells->cells.size(),
-               embree.triangle_count(),
+    fmt::print("{}: {} cells, {} triangles, {} glyphs{}\n", field.origin,
+               prepared.cells->cells.size(), embree.triangle_count(), glyphs.size(),
                prepared.cells_from_cache ? " (from cache)"
                                          : fmt::format(" (prepared in {:.2f} s)", seconds_prepare));
     fmt::print("  image     {}x{}{}, {} spp, seed {}\n", framing.width, framing.height,

@@ -1,5 +1,7 @@
 #include "render/embree_scene.h"
 
+#include "render/embree_glyphs.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -15,7 +17,10 @@ void throw_on_error(RTCDevice device, const char* what) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const CellGeometry& cells) : cells_(cells) {
+EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs)
+    : cells_(cells), glyphs_(glyphs) {
+  static const std::vector<Ellipsoid> kNone;
+  if (!glyphs_) glyphs_ = &kNone;
   std::size_t vertex_count = 0;
   for (uint32_t c = 0; c < cells.cells.size(); ++c) {
     const CellMesh& m = cells.cells[c];
@@ -51,10 +56,12 @@ EmbreeScene::EmbreeScene(const CellGeometry& cells) : cells_(cells) {
         }
         base += static_cast<uint32_t>(m.points.size());
       }
+      rtcSetGeometryMask(g, kPlaneMask);
       rtcCommitGeometry(g);
       rtcAttachGeometryByID(scene_, g, kCellGeometryId);
       rtcReleaseGeometry(g);
     }
+    if (!glyphs_->empty()) attach_glyphs(device_, scene_, *glyphs_, kGlyphGeometryId, kGlyphMask);
     rtcCommitScene(scene_);
     throw_on_error(device_, "building the scene");
   } catch (...) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cells/cell_geometry.h"
+#include "glyphs/ellipsoid.h"
 #include "render/ray_differentials.h"
 
 namespace tl {
@@ -32,9 +33,11 @@ struct SurfaceHit {
 
 class EmbreeScene {
  public:
-  static constexpr unsigned kCellGeometryId = 0;
+  static constexpr unsigned kCellGeometryId = 0, kGlyphGeometryId = 1;
+  static constexpr unsigned kPlaneMask = 1, kGlyphMask = 2;  // shadow rays see glyphs only
 
-  explicit EmbreeScene(const CellGeometry& cells);
+  // `glyphs` (optional) must outlive the scene, like `cells`.
+  explicit EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs = nullptr);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -43,12 +46,14 @@ class EmbreeScene {
   SurfaceHit surface(uint32_t prim_id, double u, double v) const;
   std::size_t triangle_count() const { return triangles_.size(); }
   const CellGeometry& cells() const { return cells_; }
+  const std::vector<Ellipsoid>& glyphs() const { return *glyphs_; }
 
  private:
   struct TriangleRef {
     uint32_t cell_index, triangle;  // CellGeometry::cells[cell_index].triangles[triangle]
   };
   const CellGeometry& cells_;
+  const std::vector<Ellipsoid>* glyphs_;
   std::vector<TriangleRef> triangles_;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;

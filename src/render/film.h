@@ -5,6 +5,9 @@
 //                      "none" values)
 //   R, G, B, A  half   linear colour, premultiplied by alpha (coverage × layer opacity)
 //   cell.id     uint   the cell (Segmentation::cells id); none: 0xFFFFFFFF
+//   glyph.id    uint   the glyph hit at the centre (index into the scene's glyphs); none:
+//                      0xFFFFFFFF. Where a glyph is hit the tensor channels are the glyph's
+//                      tensor, s, t, etaS, etaT are 0 and Z is the glyph's depth
 //   tauR, tau   float  relative and maximum shear (Eq. 1); none: 0
 //   lambda1/2   float  major and minor eigenvalue; none: 0
 //   s, t        float  the cell's texture coordinates; none: 0
@@ -23,6 +26,7 @@ inline constexpr uint32_t kNoCell = 0xFFFFFFFFu;
 struct FilmPixel {
   float r = 0, g = 0, b = 0, a = 0;
   uint32_t cell_id = kNoCell;
+  uint32_t glyph_id = kNoCell;
   float tau_r = 0, tau = 0, lambda1 = 0, lambda2 = 0, s = 0, t = 0, eta_s = 0, eta_t = 0;
   float z = std::numeric_limits<float>::infinity();
 };
@@ -58,6 +62,7 @@ struct DataChannel {
 };
 inline constexpr DataChannel kDataChannels[] = {
     {"cell.id", ChannelType::kUint, offsetof(FilmPixel, cell_id)},
+    {"glyph.id", ChannelType::kUint, offsetof(FilmPixel, glyph_id)},
     {"tauR", ChannelType::kFloat, offsetof(FilmPixel, tau_r)},
     {"tau", ChannelType::kFloat, offsetof(FilmPixel, tau)},
     {"lambda1", ChannelType::kFloat, offsetof(FilmPixel, lambda1)},

@@ -21,8 +21,10 @@ constexpr int kLanes = kBlock * kBlock;
 
 struct Hit {
   bool valid = false;
+  unsigned geom = 0;
   uint32_t prim = 0;
   float u = 0, v = 0, t = 0;
+  float nx = 0, ny = 0, nz = 0;  // Embree's geometric normal (glyphs set it unit length)
 };
 
 // Traces up to 16 rays; `active[i]` false leaves lane i missed.
@@ -49,7 +51,8 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rtcIntersect1(scene, &context, &rh);
       if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
-        hits[i] = {true, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar};
+        hits[i] = {true,        rh.hit.geomID, rh.hit.primID, rh.hit.u,   rh.hit.v,
+                   rh.ray.tfar, rh.hit.Ng_x,   rh.hit.Ng_y,   rh.hit.Ng_z};
     }
     return;
   }
@@ -76,7 +79,8 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
   for (int i = 0; i < kLanes; ++i) {
     hits[i] = {};
     if (active[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
-      hits[i] = {true, rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]};
+      hits[i] = {true,           rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i],   rh.hit.v[i],
+                 rh.ray.tfar[i], rh.hit.Ng_x[i],   rh.hit.Ng_y[i],   rh.hit.Ng_z[i]};
   }
 }
 
@@ -121,12 +125,55 @@ void fill_data(const RenderInputs& in, const ShadingPoint& p, const RayWithDiffe
   px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
 }
 
+bool is_glyph(const Hit& h) {
+  return h.geom == EmbreeScene::kGlyphGeometryId;
+}
+
+// The colour of a glyph hit: shaded by its normal, lit by the key light and the headlight.
+Rgba glyph_color(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit) {
+  const Vec3 view = -1.0 * normalized(rays.ray.direction);
+  return shade_glyph(in.glyph_style, in.scene.glyphs()[hit.prim], {hit.nx, hit.ny, hit.nz}, view,
+                     in.relative_shear_constant);
+}
+
+// Whether a glyph blocks the key light at a point of the plane (one shadow ray).
+bool in_shadow(const RenderInputs& in, Vec2 at) {
+  const Vec3 l = normalized(in.glyph_style.light);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r{};
+  r.org_x = static_cast<float>(at.x), r.org_y = static_cast<float>(at.y), r.org_z = 0;
+  r.dir_x = static_cast<float>(l.x), r.dir_y = static_cast<float>(l.y);
+  r.dir_z = static_cast<float>(l.z);
+  r.tnear = 1e-5f;
+  r.tfar = std::numeric_limits<float>::infinity();
+  r.mask = EmbreeScene::kGlyphMask;
+  rtcOccluded1(in.scene.handle(), &context, &r);
+  return r.tfar < 0;
+}
+
+// A glyph's data channels: its id and tensor, its cell, its depth.
+void fill_glyph_data(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
+                     FilmPixel& px) {
+  const Ellipsoid& g = in.scene.glyphs()[hit.prim];
+  const Eigen2 e = eigen_decompose(g.tensor);
+  const Invariants inv = compute_invariants(e, in.relative_shear_constant);
+  px.glyph_id = hit.prim;
+  px.cell_id = g.cell;
+  px.tau_r = static_cast<float>(inv.tau_r);
+  px.tau = static_cast<float>(inv.tau);
+  px.lambda1 = static_cast<float>(e.lambda1);
+  px.lambda2 = static_cast<float>(e.lambda2);
+  px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
+}
+
 // Renders the pixels of `tile` (inside band.rect) block by block.
 void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRect& tile,
                  FilmBand& band) {
   set_render_fp_mode();
   const double scale = differential_scale_for(rs.spp);
   const auto spp = static_cast<uint32_t>(rs.spp);
+  const bool shadows = in.glyph_style.shadows && !in.scene.glyphs().empty();
   const int bx0 = tile.x0 - tile.x0 % kBlock, by0 = tile.y0 - tile.y0 % kBlock;
   RayWithDifferentials rays[kLanes];
   bool active[kLanes];
@@ -155,10 +202,17 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRe
           lane_pixel(i, x, y);
           if (!tile.contains(x, y)) continue;
           Rgba c = rs.background;
-          if (hits[i].valid) {
+          // With one sample per pixel that sample is the pixel centre: it gives the data.
+          if (hits[i].valid && is_glyph(hits[i])) {
+            c = glyph_color(in, rays[i], hits[i]);
+            if (spp == 1) fill_glyph_data(in, rays[i], hits[i], band.at(x, y));
+          } else if (hits[i].valid) {
             const ShadingPoint p = shading_point(in, rays[i], hits[i], scale);
             c = shade_layers(in.layers, p);
-            // With one sample per pixel that sample is the pixel centre: it gives the data.
+            if (shadows && in_shadow(in, p.position)) {
+              const double lit = 1 - in.glyph_style.shadow_strength;
+              c.r *= lit, c.g *= lit, c.b *= lit;
+            }
             if (spp == 1) fill_data(in, p, rays[i], hits[i], band.at(x, y));
           }
           sum[i].r += c.r, sum[i].g += c.g, sum[i].b += c.b, sum[i].a += c.a;
@@ -174,7 +228,10 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRe
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
-          if (tile.contains(x, y) && hits[i].valid)
+          if (!tile.contains(x, y) || !hits[i].valid) continue;
+          if (is_glyph(hits[i]))
+            fill_glyph_data(in, rays[i], hits[i], band.at(x, y));
+          else
             fill_data(in, shading_point(in, rays[i], hits[i], 1.0), rays[i], hits[i],
                       band.at(x, y));
         }

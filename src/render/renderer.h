@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "field/point_locator.h"
+#include "glyphs/glyph_style.h"
 #include "render/camera.h"
 #include "render/embree_scene.h"
 #include "render/film.h"
@@ -49,6 +50,7 @@ struct RenderInputs {
   const Camera& camera;
   const std::vector<Layer>& layers;
   double relative_shear_constant = 1.0;  // A of Eq. 1
+  GlyphStyle glyph_style = {};           // for the scene's glyphs, if it has any
 };
 
 using BandSink = std::function<void(const FilmBand&)>;

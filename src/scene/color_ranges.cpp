@@ -6,9 +6,13 @@
 namespace tl {
 
 void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field, double A) {
-  for (Layer& layer : layers) {
-    ScalarColorLayer& c = layer.color;
-    if (layer.kind != LayerKind::kColor || !c.auto_range) continue;
+  for (Layer& layer : layers)
+    if (layer.kind == LayerKind::kColor) resolve_color_range(layer.color, field, A);
+}
+
+void resolve_color_range(ScalarColorLayer& c, const TensorField2& field, double A) {
+  {
+    if (!c.auto_range) return;
     double lo = INFINITY, hi = -INFINITY;
     for (const SymTensor2& t : field.tensors) {
       const Eigen2 e = eigen_decompose(t);

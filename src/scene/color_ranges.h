@@ -13,6 +13,8 @@
 
 namespace tl {
 
+void resolve_color_range(ScalarColorLayer& color, const TensorField2& field,
+                         double relative_shear_constant);
 void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field,
                           double relative_shear_constant);
 

@@ -20,6 +20,10 @@
 //                   bottom to top (kinds and keys: src/shading/layer.h and the file of each
 //                   kind); a "preset" loads materials/<name>.json and the other keys of the
 //                   entry override it
+//   "glyphs":       {"placement": "barycentroids", "scale": 0, "thickness": 0.4, "mapping": {…},
+//                    "color": {"scalar": "tauR", "map": "light-dark-blue", "range": [0, 1]},
+//                    "shadows": false, …}  (src/glyphs/glyph_placement.h, glyph_style.h);
+//                   absent: no glyphs
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
 //                    "cache_dir": ""}  (relative to the working directory)
 // }
@@ -31,6 +35,8 @@
 #include <vector>
 
 #include "cells/cell_geometry.h"
+#include "glyphs/glyph_placement.h"
+#include "glyphs/glyph_style.h"
 #include "render/renderer.h"
 #include "segmentation/segmentation.h"
 #include "shading/layer.h"
@@ -65,6 +71,11 @@ struct FilmDesc {
   Tracer tracer = Tracer::kPackets;
 };
 
+struct GlyphsDesc {
+  GlyphPlacementParams placement;
+  GlyphStyle style;
+};
+
 struct OutputDesc {
   std::vector<std::string> files;
   std::string compression = "zip";
@@ -80,6 +91,7 @@ struct SceneDesc {
   CameraDesc camera;
   FilmDesc film;
   std::vector<Layer> layers;
+  std::optional<GlyphsDesc> glyphs;  // none: no glyphs
   OutputDesc output;
 };
 

@@ -158,6 +158,73 @@ ColorMap read_color_map(JsonReader& r, ColorMap value) {
   return value;
 }
 
+// {scalar, map, range} of a colour by a scalar (scalar_color_layer.h).
+void read_scalar_color(JsonReader& r, ScalarColorLayer& c) {
+  static const std::vector<std::string> scalars = {"lambda1", "lambda2", "tau",
+                                                   "tauR",    "det",     "trace"};
+  std::string scalar;
+  r.string("scalar", scalar, scalars);
+  if (!scalar.empty())
+    c.scalar =
+        static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
+  c.map = read_color_map(r, c.map);
+  if (!r.has("range")) return;
+  std::string text;
+  try {
+    r.string("range", text, {"auto"});
+    c.auto_range = true;
+  } catch (const InputError&) {  // not the string "auto": it must be [lo, hi]
+    std::vector<double> range;
+    r.number_list("range", range, 2);
+    if (range[0] >= range[1])
+      throw InputError("", r.path() + ".range", "expected [lo, hi] with lo < hi, or \"auto\"", "");
+    c.auto_range = false, c.lo = range[0], c.hi = range[1];
+  }
+}
+
+void read_glyphs(JsonReader r, GlyphsDesc& g) {
+  GlyphPlacementParams& p = g.placement;
+  std::string placement = "barycentroids";
+  r.string("placement", placement, {"barycentroids", "vertices", "grid"});
+  p.placement = placement == "barycentroids" ? GlyphPlacement::kBarycentroids
+                : placement == "vertices"    ? GlyphPlacement::kVertices
+                                             : GlyphPlacement::kGrid;
+  std::vector<double> grid;
+  r.number_list("grid", grid, 2);
+  if (!grid.empty()) {
+    if (grid[0] < 1 || grid[1] < 1 || grid[0] > 4096 || grid[1] > 4096 ||
+        grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1]))
+      throw InputError("", r.path() + ".grid", "expected two whole numbers in [1, 4096]",
+                       "e.g. [64, 64]");
+    p.grid_x = static_cast<int>(grid[0]), p.grid_y = static_cast<int>(grid[1]);
+  }
+  r.number("scale", p.scale, 0, 1e300);
+  std::string fit = "overall";
+  r.string("fit", fit, {"overall", "cell"});
+  p.fit_each_cell = fit == "cell";
+  r.number("thickness", p.thickness, 0, 10, true);
+  JsonReader m = r.object("mapping");
+  m.number("a", p.mapping.a, -1e300, 1e300);
+  m.number("sigma", p.mapping.sigma, -1e300, 1e300);
+  m.finish();
+  p.mapping.validate((r.path() + ".mapping").c_str());
+  GlyphStyle& s = g.style;
+  JsonReader c = r.object("color");
+  read_scalar_color(c, s.color);
+  c.finish();
+  r.number("ambient", s.ambient, 0, 1);
+  r.number("diffuse", s.diffuse, 0, 1);
+  if (auto light = read_vec3(r, "light")) {
+    if (length(*light) == 0)
+      throw InputError("", r.path() + ".light", "the light direction is zero", "e.g. [-1, 1, 2]");
+    s.light = *light;
+  }
+  r.boolean("shadows", s.shadows);
+  r.number("shadow_strength", s.shadow_strength, 0, 1);
+  r.number("outline", s.outline, 0, 1);
+  r.finish();
+}
+
 void read_layer(JsonReader r, Layer& layer, double dpi) {
   static const std::vector<std::string> kinds = {"debug", "color", "stripes", "weave",
                                                  "knit",  "shear", "noise"};
@@ -189,30 +256,9 @@ void read_layer(JsonReader r, Layer& layer, double dpi) {
       r.number("eta_scale", d.eta_scale, 0, 1e300, true);
       break;
     }
-    case LayerKind::kColor: {
-      ScalarColorLayer& c = layer.color;
-      static const std::vector<std::string> scalars = {"lambda1", "lambda2", "tau",
-                                                       "tauR",    "det",     "trace"};
-      std::string scalar = "tauR";
-      r.string("scalar", scalar, scalars);
-      c.scalar =
-          static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
-      c.map = read_color_map(r, c.map);
-      if (r.has("range")) {
-        std::string text;
-        std::vector<double> range;
-        try {
-          r.string("range", text, {"auto"});
-        } catch (const InputError&) {
-          r.number_list("range", range, 2);
-          if (range[0] >= range[1])
-            throw InputError("", r.path() + ".range", "expected [lo, hi] with lo < hi, or \"auto\"",
-                             "");
-          c.auto_range = false, c.lo = range[0], c.hi = range[1];
-        }
-      }
+    case LayerKind::kColor:
+      read_scalar_color(r, layer.color);
       break;
-    }
     case LayerKind::kStripes: {
       StripeLayer& s = layer.stripes;
       std::string direction = "major";
@@ -414,6 +460,10 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
       s.layers.push_back(Layer{});  // the cell-id debug view
     }
     top.has("layers");
+    if (top.has("glyphs")) {
+      s.glyphs.emplace();
+      read_glyphs(top.object("glyphs"), *s.glyphs);
+    }
     JsonReader out = top.object("output");
     out.string_list("files", s.output.files, {});
     out.string("compression", s.output.compression, {"none", "zip", "zips", "piz", "rle"});

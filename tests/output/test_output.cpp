@@ -75,7 +75,8 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
   const std::vector<std::pair<const char*, OIIO::TypeDesc>> expected = {
       {"R", OIIO::TypeDesc::HALF},        {"G", OIIO::TypeDesc::HALF},
       {"B", OIIO::TypeDesc::HALF},        {"A", OIIO::TypeDesc::HALF},
-      {"cell.id", OIIO::TypeDesc::UINT},  {"tauR", OIIO::TypeDesc::FLOAT},
+      {"cell.id", OIIO::TypeDesc::UINT},  {"glyph.id", OIIO::TypeDesc::UINT},
+      {"tauR", OIIO::TypeDesc::FLOAT},
       {"tau", OIIO::TypeDesc::FLOAT},     {"lambda1", OIIO::TypeDesc::FLOAT},
       {"lambda2", OIIO::TypeDesc::FLOAT}, {"s", OIIO::TypeDesc::FLOAT},
       {"t", OIIO::TypeDesc::FLOAT},       {"etaS", OIIO::TypeDesc::FLOAT},

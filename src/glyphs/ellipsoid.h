@@ -1,0 +1,43 @@
+// ellipsoid.h — an analytic ellipsoid glyph and its exact ray intersection (§5.1, Fig. 5).
+//
+// An ellipsoid is a centre, three orthonormal axes and a radius along each. A ray is
+// intersected in the ellipsoid's unit-sphere space, o′ = D⁻¹Rᵀ(o − c), d′ = D⁻¹Rᵀd, without
+// renormalizing d′, so the root t is the world ray parameter; the quadratic is solved in the
+// cancellation-free form (q = −½(b + sign(b)√Δ), t = q/a, c/q). The normal is
+// R·D⁻²·Rᵀ·(p − c), normalized. Bounds: the half-extent along world axis i is
+// ‖(row i of R)·D‖ = √Σ_k (R_ik r_k)².
+//
+// Example: radii (2, 1, 0.5) at the origin, axes = world axes, a ray from (0, 0, 5) along −z
+// meets it at t = 4.5 with normal (0, 0, 1).
+#pragma once
+
+#include <cstdint>
+
+#include "field/tensor2.h"
+#include "field/vec.h"
+
+namespace tl {
+
+inline constexpr uint32_t kNoGlyphCell = 0xFFFFFFFFu;
+
+struct Ellipsoid {
+  Vec3 centre;
+  Vec3 axis[3];       // orthonormal
+  double radius[3];   // > 0
+  uint32_t cell = 0;  // the cell it stands for (barycentroid glyphs), else kNoGlyphCell
+  SymTensor2 tensor;  // the tensor it shows
+};
+
+struct EllipsoidHit {
+  double t = 0;
+  Vec3 normal;  // unit, facing the outside
+};
+
+// The nearest intersection with t in (t_min, t_max), if any.
+bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, double t_max,
+               EllipsoidHit& hit);
+
+// Axis-aligned bounds: centre ± half_extent.
+Vec3 half_extent(const Ellipsoid& e);
+
+}  // namespace tl

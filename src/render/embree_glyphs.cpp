@@ -1,0 +1,78 @@
+#include "render/embree_glyphs.h"
+
+#include <embree3/rtcore_ray.h>
+
+namespace tl {
+namespace {
+
+const Ellipsoid& glyph_of(void* user, unsigned prim) {
+  return (*static_cast<const std::vector<Ellipsoid>*>(user))[prim];
+}
+
+void bounds(const RTCBoundsFunctionArguments* args) {
+  const Ellipsoid& e = glyph_of(args->geometryUserPtr, args->primID);
+  const Vec3 h = half_extent(e);
+  RTCBounds* b = args->bounds_o;
+  // Widened by a float ulp or so, so that rounding to float never cuts the surface.
+  const auto lo = [](double v) { return static_cast<float>(v - 1e-6 * (1 + std::abs(v))); };
+  const auto hi = [](double v) { return static_cast<float>(v + 1e-6 * (1 + std::abs(v))); };
+  b->lower_x = lo(e.centre.x - h.x), b->lower_y = lo(e.centre.y - h.y);
+  b->lower_z = lo(e.centre.z - h.z);
+  b->upper_x = hi(e.centre.x + h.x), b->upper_y = hi(e.centre.y + h.y);
+  b->upper_z = hi(e.centre.z + h.z);
+}
+
+void intersect_n(const RTCIntersectFunctionNArguments* args) {
+  const Ellipsoid& e = glyph_of(args->geometryUserPtr, args->primID);
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const Vec3 o{RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)};
+    const Vec3 d{RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i)};
+    EllipsoidHit h;
+    if (!intersect(e, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i), h)) continue;
+    RTCRayN_tfar(ray, n, i) = static_cast<float>(h.t);
+    RTCHitN_Ng_x(hit, n, i) = static_cast<float>(h.normal.x);
+    RTCHitN_Ng_y(hit, n, i) = static_cast<float>(h.normal.y);
+    RTCHitN_Ng_z(hit, n, i) = static_cast<float>(h.normal.z);
+    RTCHitN_u(hit, n, i) = 0;
+    RTCHitN_v(hit, n, i) = 0;
+    RTCHitN_primID(hit, n, i) = args->primID;
+    RTCHitN_geomID(hit, n, i) = args->geomID;
+    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  }
+}
+
+void occluded_n(const RTCOccludedFunctionNArguments* args) {
+  const Ellipsoid& e = glyph_of(args->geometryUserPtr, args->primID);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    RTCRayN* ray = args->ray;
+    const Vec3 o{RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)};
+    const Vec3 d{RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i)};
+    EllipsoidHit h;
+    if (intersect(e, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i), h))
+      RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // occluded
+  }
+}
+
+}  // namespace
+
+void attach_glyphs(RTCDevice device, RTCScene scene, const std::vector<Ellipsoid>& glyphs,
+                   unsigned geometry_id, unsigned mask) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(glyphs.size()));
+  rtcSetGeometryUserData(g, const_cast<std::vector<Ellipsoid>*>(&glyphs));
+  rtcSetGeometryBoundsFunction(g, bounds, nullptr);
+  rtcSetGeometryIntersectFunction(g, intersect_n);
+  rtcSetGeometryOccludedFunction(g, occluded_n);
+  rtcSetGeometryMask(g, mask);
+  rtcCommitGeometry(g);
+  rtcAttachGeometryByID(scene, g, geometry_id);
+  rtcReleaseGeometry(g);
+}
+
+}  // namespace tl
