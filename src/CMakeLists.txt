@@ -87,6 +87,7 @@ add_library(tl_render
   shading/shear_layer.cpp
   shading/noise_layer.cpp
   shading/scalar_color_layer.cpp
+  shading/topology_layer.cpp
   shading/layer.cpp)
 target_link_libraries(tl_render PUBLIC tl_cells tl_glyphs embree TBB::tbb)
 tensorloom_target_defaults(tl_render)

@@ -121,6 +121,9 @@ void register_render_command(CLI::App& app) {
       glyph_style = scene.glyphs->style;
       resolve_color_range(glyph_style.color, field, scene.segmentation.relative_shear_constant);
     }
+    for (Layer& layer : scene.layers)
+      if (layer.kind == LayerKind::kTopology)
+        prepare_topology(layer.topology, *prepared.segmentation, *prepared.cells);
     const EmbreeScene embree(*prepared.cells, &glyphs);
     const RenderInputs inputs{embree,       field,
                               locator,      framing.camera,

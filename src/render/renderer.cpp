@@ -105,6 +105,7 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
   if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
     const SurfaceDerivatives d = st_derivatives(s.triangle, dpdx, dpdy);
     p.per_pixel = {d.ds_dx / scale, d.ds_dy / scale, d.dt_dx / scale, d.dt_dy / scale};
+    p.pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
   }
   p.footprint = scale;
   return p;

@@ -227,7 +227,7 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
 
 void read_layer(JsonReader r, Layer& layer, double dpi) {
   static const std::vector<std::string> kinds = {"debug", "color", "stripes", "weave",
-                                                 "knit",  "shear", "noise"};
+                                                 "knit",  "shear", "noise",   "topology"};
   std::string type;
   r.string("type", type, kinds);
   if (type.empty())
@@ -317,6 +317,24 @@ void read_layer(JsonReader r, Layer& layer, double dpi) {
       n.color = read_rgb(r, "color", n.color);
       n.dark = read_rgb(r, "dark", n.dark);
       r.number("contrast", n.contrast, 0, 1);
+      break;
+    }
+    case LayerKind::kTopology: {
+      TopologyLayer& t = layer.topology;
+      r.boolean("separatrices", t.separatrices);
+      r.boolean("refinement_lines", t.refinement_lines);
+      r.boolean("domain_boundary", t.domain_boundary);
+      r.number("line_width_px", t.line_width_px, 0, 1000);
+      t.major_color = read_rgb(r, "major_color", t.major_color);
+      t.minor_color = read_rgb(r, "minor_color", t.minor_color);
+      t.refinement_color = read_rgb(r, "refinement_color", t.refinement_color);
+      r.boolean("degenerate_points", t.degenerate_points);
+      r.number("point_radius_px", t.point_radius_px, 0, 1000);
+      t.wedge_color = read_rgb(r, "wedge_color", t.wedge_color);
+      t.trisector_color = read_rgb(r, "trisector_color", t.trisector_color);
+      r.boolean("boundary_points", t.boundary_points);
+      r.number("boundary_point_radius_px", t.boundary_point_radius_px, 0, 1000);
+      t.boundary_point_color = read_rgb(r, "boundary_point_color", t.boundary_point_color);
       break;
     }
   }

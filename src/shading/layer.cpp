@@ -19,6 +19,8 @@ Rgba shade_kind(const Layer& layer, LayerKind kind, const ShadingPoint& p) {
       return shade_shear(layer.shear, p);
     case LayerKind::kNoise:
       return shade_noise(layer.noise, p);
+    case LayerKind::kTopology:
+      return shade_topology(layer.topology, p);
   }
   return {};
 }

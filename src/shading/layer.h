@@ -10,6 +10,7 @@
 //   kKnit     knit_layer.h          stockinette stitches along the major field
 //   kShear    shear_layer.h         lines along the directions of maximal shear
 //   kNoise    noise_layer.h         isotropic grain (degenerate cells)
+//   kTopology topology_layer.h      separatrices, degenerate points, boundary points on top
 //
 // Common parameters of every layer:
 //   opacity     "opacity"     1         scales the layer's colour and coverage
@@ -30,11 +31,12 @@
 #include "shading/shading_point.h"
 #include "shading/shear_layer.h"
 #include "shading/stripe_layer.h"
+#include "shading/topology_layer.h"
 #include "shading/weave_layer.h"
 
 namespace tl {
 
-enum class LayerKind { kDebug, kColor, kStripes, kWeave, kKnit, kShear, kNoise };
+enum class LayerKind { kDebug, kColor, kStripes, kWeave, kKnit, kShear, kNoise, kTopology };
 enum class BlendMode { kOver, kMultiply };
 enum class DegenerateCells { kPattern, kSkip, kNoise };
 
@@ -50,6 +52,7 @@ struct Layer {
   KnitLayer knit;
   ShearLayer shear;
   NoiseLayer noise;
+  TopologyLayer topology;
 };
 
 Rgba shade(const Layer& layer, const ShadingPoint& p);

@@ -25,6 +25,7 @@ struct ShadingPoint {
   // fraction of a pixel one sample stands for (patterns are filtered over that footprint).
   SurfaceDerivatives per_pixel;
   double footprint = 1.0;
+  double pixel_world = 0;  // world length of one pixel at the hit (|dp/dx| for a whole pixel)
 };
 
 }  // namespace tl
