@@ -92,6 +92,11 @@ add_library(tl_render
 target_link_libraries(tl_render PUBLIC tl_cells tl_glyphs embree TBB::tbb)
 tensorloom_target_defaults(tl_render)
 
+# Post-processing on the rendered film: blur and opacity steered by a scalar.
+add_library(tl_post post/scalar_blur.cpp post/post_render.cpp)
+target_link_libraries(tl_post PUBLIC tl_render PRIVATE TBB::tbb)
+tensorloom_target_defaults(tl_post)
+
 # EXR through OpenEXR (per-channel types, streaming tiles); previews through OpenImageIO.
 add_library(tl_output output/exr_writer.cpp)
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
@@ -102,7 +107,7 @@ tensorloom_target_defaults(tl_preview)
 
 # Scene files: JSON → SceneDesc, material presets, camera framing.
 add_library(tl_scene scene/scene_file.cpp scene/camera_setup.cpp scene/color_ranges.cpp)
-target_link_libraries(tl_scene PUBLIC tl_render tl_sources tl_segmentation)
+target_link_libraries(tl_scene PUBLIC tl_render tl_post tl_sources tl_segmentation)
 target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 tensorloom_target_defaults(tl_scene)
 

@@ -22,6 +22,7 @@
 #include "core/file_names.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
+#include "post/post_render.h"
 #include "render/renderer.h"
 #include "scene/camera_setup.h"
 #include "scene/color_ranges.h"
@@ -164,20 +165,37 @@ void register_render_command(CLI::App& app) {
       }
     }
     const double render_start = elapsed();
-    render(
-        inputs, settings,
-        [&](const FilmBand& band) {
-          for (auto& w : exrs) w->write_band(band);
-          for (auto& w : previews) w->write_band(band);
-        },
-        [&](int done, int total) {
-          if (!terminal) return;
-          const double s = elapsed() - render_start;
-          const double eta = done > 0 ? s * (total - done) / done : 0;
-          fmt::print(stderr, "\r\033[K[render] tiles {}/{}  {}  ETA {}", done, total,
-                     seconds_text(s), seconds_text(eta));
-          std::fflush(stderr);
-        });
+    const BandSink write = [&](const FilmBand& band) {
+      for (auto& w : exrs) w->write_band(band);
+      for (auto& w : previews) w->write_band(band);
+    };
+    const TileProgress progress = [&](int done, int total) {
+      if (!terminal) return;
+      const double s = elapsed() - render_start;
+      const double eta = done > 0 ? s * (total - done) / done : 0;
+      fmt::print(stderr, "\r\033[K[render] tiles {}/{}  {}  ETA {}", done, total, seconds_text(s),
+                 seconds_text(eta));
+      std::fflush(stderr);
+    };
+    if (!scene.post.blur && !scene.post.opacity) {
+      render(inputs, settings, write, progress);  // streaming: bands go straight to the files
+    } else {
+      const double A = scene.segmentation.relative_shear_constant;
+      std::optional<BlurParams> blur = scene.post.blur;
+      std::optional<OpacityParams> opacity = scene.post.opacity;
+      if (blur) resolve_weight_range(blur->weight, field, A);
+      if (opacity) resolve_weight_range(opacity->weight, field, A);
+      const PixelRect needed = post_render_window(settings, blur ? &*blur : nullptr);
+      const double bytes =
+          static_cast<double>(needed.width()) * needed.height() * sizeof(FilmPixel);
+      if (bytes > 6e9)
+        throw InputError(
+            scene.path, "post",
+            fmt::format("blur and opacity hold the window in memory ({:.1f} GB here)", bytes / 1e9),
+            "render the image in crops (--crop); blurred crops assemble exactly");
+      render_with_post(inputs, settings, blur ? &*blur : nullptr, opacity ? &*opacity : nullptr,
+                       write, progress);
+    }
     if (terminal) fmt::print(stderr, "\r\033[K");
     for (auto& w : exrs) w->commit();
     for (auto& w : previews) w->commit();

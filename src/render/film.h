@@ -15,6 +15,7 @@
 //   Z           float  depth along the camera axis; none: +infinity
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>

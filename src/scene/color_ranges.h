@@ -9,13 +9,22 @@
 #include <vector>
 
 #include "field/tensor_field.h"
+#include "post/scalar_blur.h"
 #include "shading/layer.h"
 
 namespace tl {
 
+struct ScalarRange {
+  double lo = 0, hi = 1;
+};
+ScalarRange scalar_range(Scalar2 scalar, const TensorField2& field, double relative_shear_constant,
+                         bool symmetric);
+
 void resolve_color_range(ScalarColorLayer& color, const TensorField2& field,
                          double relative_shear_constant);
 void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field,
+                          double relative_shear_constant);
+void resolve_weight_range(ScalarWeight& weight, const TensorField2& field,
                           double relative_shear_constant);
 
 }  // namespace tl

@@ -24,6 +24,9 @@
 //                    "color": {"scalar": "tauR", "map": "light-dark-blue", "range": [0, 1]},
 //                    "shadows": false, …}  (src/glyphs/glyph_placement.h, glyph_style.h);
 //                   absent: no glyphs
+//   "post":         {"opacity": {"scalar": "tauR", "invert": true, "strength": 1, "range": …},
+//                    "blur": {"scalar": "tauR", "invert": true, "radius_px": 6, "range": …}}
+//                   (src/post/scalar_blur.h); a blurred render holds its window in memory
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
 //                    "cache_dir": ""}  (relative to the working directory)
 // }
@@ -37,6 +40,7 @@
 #include "cells/cell_geometry.h"
 #include "glyphs/glyph_placement.h"
 #include "glyphs/glyph_style.h"
+#include "post/scalar_blur.h"
 #include "render/renderer.h"
 #include "segmentation/segmentation.h"
 #include "shading/layer.h"
@@ -76,6 +80,11 @@ struct GlyphsDesc {
   GlyphStyle style;
 };
 
+struct PostDesc {
+  std::optional<OpacityParams> opacity;  // applied first
+  std::optional<BlurParams> blur;
+};
+
 struct OutputDesc {
   std::vector<std::string> files;
   std::string compression = "zip";
@@ -92,6 +101,7 @@ struct SceneDesc {
   FilmDesc film;
   std::vector<Layer> layers;
   std::optional<GlyphsDesc> glyphs;  // none: no glyphs
+  PostDesc post;
   OutputDesc output;
 };
 

@@ -117,15 +117,20 @@ void read_film(JsonReader r, FilmDesc& f) {
   r.finish();
 }
 
-void read_frequency(JsonReader& r, FrequencyMode& mode, EigenvalueMapping& mapping) {
-  std::string frequency = mode == FrequencyMode::kEven ? "even" : "eigenvalue";
-  r.string("frequency", frequency, {"even", "eigenvalue"});
-  mode = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
+// "mapping": {a, sigma} of Eq. 2, with a > |σ|.
+void read_mapping(JsonReader& r, EigenvalueMapping& mapping) {
   JsonReader m = r.object("mapping");
   m.number("a", mapping.a, -1e300, 1e300);
   m.number("sigma", mapping.sigma, -1e300, 1e300);
   m.finish();
   mapping.validate((r.path() + ".mapping").c_str());
+}
+
+void read_frequency(JsonReader& r, FrequencyMode& mode, EigenvalueMapping& mapping) {
+  std::string frequency = mode == FrequencyMode::kEven ? "even" : "eigenvalue";
+  r.string("frequency", frequency, {"even", "eigenvalue"});
+  mode = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
+  read_mapping(r, mapping);
 }
 
 // A period on screen: "period_px", or "period_mm" at the film's dpi (posters).
@@ -158,28 +163,63 @@ ColorMap read_color_map(JsonReader& r, ColorMap value) {
   return value;
 }
 
-// {scalar, map, range} of a colour by a scalar (scalar_color_layer.h).
-void read_scalar_color(JsonReader& r, ScalarColorLayer& c) {
+// "scalar": one of the tensor scalars (left unchanged when absent).
+void read_scalar_name(JsonReader& r, Scalar2& out) {
   static const std::vector<std::string> scalars = {"lambda1", "lambda2", "tau",
                                                    "tauR",    "det",     "trace"};
   std::string scalar;
   r.string("scalar", scalar, scalars);
   if (!scalar.empty())
-    c.scalar =
-        static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
-  c.map = read_color_map(r, c.map);
+    out = static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
+}
+
+// "range": "auto" or [lo, hi] with lo < hi (left unchanged when absent).
+void read_range(JsonReader& r, bool& auto_range, double& lo, double& hi) {
   if (!r.has("range")) return;
   std::string text;
   try {
     r.string("range", text, {"auto"});
-    c.auto_range = true;
+    auto_range = true;
   } catch (const InputError&) {  // not the string "auto": it must be [lo, hi]
     std::vector<double> range;
     r.number_list("range", range, 2);
     if (range[0] >= range[1])
       throw InputError("", r.path() + ".range", "expected [lo, hi] with lo < hi, or \"auto\"", "");
-    c.auto_range = false, c.lo = range[0], c.hi = range[1];
+    auto_range = false, lo = range[0], hi = range[1];
   }
+}
+
+// {scalar, map, range} of a colour by a scalar (scalar_color_layer.h).
+void read_scalar_color(JsonReader& r, ScalarColorLayer& c) {
+  read_scalar_name(r, c.scalar);
+  c.map = read_color_map(r, c.map);
+  read_range(r, c.auto_range, c.lo, c.hi);
+}
+
+void read_weight(JsonReader& r, ScalarWeight& w) {
+  read_scalar_name(r, w.scalar);
+  read_range(r, w.auto_range, w.lo, w.hi);
+  r.boolean("invert", w.invert);
+}
+
+void read_post(JsonReader r, PostDesc& post) {
+  if (r.has("blur")) {
+    JsonReader b = r.object("blur");
+    post.blur.emplace();
+    read_weight(b, post.blur->weight);
+    b.number("radius_px", post.blur->radius_px, 0, 256);
+    b.finish();
+  }
+  if (r.has("opacity")) {
+    JsonReader o = r.object("opacity");
+    post.opacity.emplace();
+    read_weight(o, post.opacity->weight);
+    o.number("strength", post.opacity->strength, 0, 1);
+    o.finish();
+  }
+  r.object("blur");
+  r.object("opacity");
+  r.finish();
 }
 
 void read_glyphs(JsonReader r, GlyphsDesc& g) {
@@ -203,11 +243,7 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
   r.string("fit", fit, {"overall", "cell"});
   p.fit_each_cell = fit == "cell";
   r.number("thickness", p.thickness, 0, 10, true);
-  JsonReader m = r.object("mapping");
-  m.number("a", p.mapping.a, -1e300, 1e300);
-  m.number("sigma", p.mapping.sigma, -1e300, 1e300);
-  m.finish();
-  p.mapping.validate((r.path() + ".mapping").c_str());
+  read_mapping(r, p.mapping);
   GlyphStyle& s = g.style;
   JsonReader c = r.object("color");
   read_scalar_color(c, s.color);
@@ -482,6 +518,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
       s.glyphs.emplace();
       read_glyphs(top.object("glyphs"), *s.glyphs);
     }
+    read_post(top.object("post"), s.post);
     JsonReader out = top.object("output");
     out.string_list("files", s.output.files, {});
     out.string("compression", s.output.compression, {"none", "zip", "zips", "piz", "rle"});
