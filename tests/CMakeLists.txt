@@ -72,6 +72,9 @@ tensorloom_test(test_render
   render/test_camera_matrices.cpp)
 target_link_libraries(test_render PRIVATE tl_render tl_cells tl_segmentation tl_sources TBB::tbb)
 
+tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp)
+target_link_libraries(test_shading PRIVATE tl_render tl_post tl_cells tl_segmentation tl_sources)
+
 tensorloom_test(test_scene scene/test_scene_file.cpp)
 target_link_libraries(test_scene PRIVATE tl_scene)
 target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,79 @@
+// rect_cells_scene.h — scenes whose answer is known: axis-aligned rectangular quad cells, each
+// with (s, t) = its unit square ((x − x0)/w, (y − y0)/h) and a constant tensor, seen from above
+// by an orthographic camera; the field is the cells' own triangles, so a pixel's tensor is its
+// cell's.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "render/renderer.h"
+
+namespace tl::testing {
+
+struct RectCell {
+  double x0, y0, x1, y1;
+  SymTensor2 tensor;
+};
+
+struct RectCellsScene {
+  TensorField2 field;
+  CellGeometry cells;
+  std::unique_ptr<EmbreeScene> embree;
+  std::unique_ptr<PointLocator> locator;
+  std::unique_ptr<Camera> camera;
+  int width, height;
+  std::vector<Ellipsoid> glyphs;
+
+  // `view` = the world rectangle the image shows; `pixels_per_unit` fixes the image size.
+  RectCellsScene(const std::vector<RectCell>& rects, double vx0, double vy0, double vx1, double vy1,
+                 double pixels_per_unit, std::vector<Ellipsoid> glyph_list = {})
+      : glyphs(std::move(glyph_list)) {
+    uint32_t id = 0;
+    for (const RectCell& r : rects) {
+      CellMesh m;
+      m.cell = id++;
+      m.cls = CellClass::kQuad;
+      m.parameterization = Parameterization::kQuad;
+      m.points = {{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}};
+      m.st = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      m.tensors.assign(4, r.tensor);
+      m.triangles = {{0, 1, 2}, {0, 2, 3}};
+      m.area = (r.x1 - r.x0) * (r.y1 - r.y0);
+      m.barycentroid = {0.5 * (r.x0 + r.x1), 0.5 * (r.y0 + r.y1)};
+      m.barycentroid_tensor = r.tensor;
+      const auto base = static_cast<uint32_t>(field.mesh.points.size());
+      for (const Vec2& p : m.points) {
+        field.mesh.points.push_back(p);
+        field.tensors.push_back(r.tensor);
+      }
+      field.mesh.triangles.push_back({base, base + 1, base + 2});
+      field.mesh.triangles.push_back({base, base + 2, base + 3});
+      cells.cells.push_back(m);
+    }
+    embree = std::make_unique<EmbreeScene>(cells, &glyphs);
+    locator = std::make_unique<PointLocator>(field.mesh);
+    width = static_cast<int>(std::lround((vx1 - vx0) * pixels_per_unit));
+    height = static_cast<int>(std::lround((vy1 - vy0) * pixels_per_unit));
+    const Vec3 centre{0.5 * (vx0 + vx1), 0.5 * (vy0 + vy1), 0};
+    const CameraFrame f = CameraFrame::look_at(centre + Vec3{0, 0, 4}, centre, {0, 1, 0});
+    camera = std::make_unique<Camera>(OrthographicCamera(f, vx1 - vx0, width, height), f);
+  }
+
+  FilmBand render(const std::vector<Layer>& layers, int spp = 1, GlyphStyle style = {},
+                  PixelRect window = {}) const {
+    RenderSettings s;
+    s.width = width, s.height = height, s.spp = spp, s.window = window;
+    return render_window({*embree, field, *locator, *camera, layers, 1.0, style}, s);
+  }
+
+  // The pixel whose centre sees world point (x, y).
+  void pixel_of(double x, double y, int& px, int& py) const {
+    const RayWithDifferentials r = camera->generate(0.5, 0.5);
+    const double pixel = r.dx.origin.x - r.ray.origin.x;
+    px = static_cast<int>(std::floor((x - r.ray.origin.x) / pixel + 0.5));
+    py = static_cast<int>(std::floor((r.ray.origin.y - y) / pixel + 0.5));
+  }
+};
+
+}  // namespace tl::testing

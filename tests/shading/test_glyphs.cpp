@@ -1,0 +1,186 @@
+// Ellipsoid glyphs: the exact intersection against a brute-force root search, normals and
+// bounds, placement inside cells, and the glyph.id channel naming the glyph that was hit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "field/polygon.h"
+#include "glyphs/glyph_placement.h"
+#include "render/rect_cells_scene.h"
+#include "render/render_fixture.h"
+
+namespace tl {
+namespace {
+
+Ellipsoid random_ellipsoid(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1), r(0.2, 2);
+  Ellipsoid e;
+  e.centre = {u(rng), u(rng), u(rng)};
+  const Vec3 a = normalized({u(rng), u(rng), u(rng)});
+  Vec3 b = normalized(cross(a, {u(rng), u(rng), u(rng)}));
+  e.axis[0] = a, e.axis[1] = b, e.axis[2] = cross(a, b);
+  for (double& radius : e.radius) radius = r(rng);
+  return e;
+}
+
+double implicit(const Ellipsoid& e, Vec3 p) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += std::pow(dot(e.axis[k], p - e.centre) / e.radius[k], 2);
+  return s - 1;
+}
+
+TEST(Ellipsoid, IntersectionMatchesABruteForceRootSearch) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int hits = 0, compared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Ellipsoid e = random_ellipsoid(rng);
+    const Vec3 o = e.centre + Vec3{6 * u(rng), 6 * u(rng), 6 + 2 * u(rng)};
+    const Vec3 aim = e.centre + Vec3{1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};
+    const Vec3 d = 0.7 * (aim - o);  // not unit length: t stays the world parameter
+    // Brute force: the first sign change of the implicit function along the ray, bisected.
+    const int steps = 20000;
+    const double t_end = 3.0;
+    double prev = implicit(e, o), min_f = prev, root = -1;
+    for (int i = 1; i <= steps && root < 0; ++i) {
+      const double t = t_end * i / steps, f = implicit(e, o + t * d);
+      min_f = std::min(min_f, f);
+      if (prev > 0 && f <= 0) {
+        double lo = t_end * (i - 1) / steps, hi = t;
+        for (int k = 0; k < 60; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          (implicit(e, o + mid * d) > 0 ? lo : hi) = mid;
+        }
+        root = 0.5 * (lo + hi);
+      }
+      prev = f;
+    }
+    if (std::abs(min_f) < 1e-3 && root < 0) continue;  // grazing: either answer is right
+    EllipsoidHit h;
+    const bool hit = intersect(e, o, d, 0, 1e30, h);
+    ++compared;
+    ASSERT_EQ(hit, root >= 0) << trial;
+    if (!hit) continue;
+    ++hits;
+    EXPECT_NEAR(h.t, root, 1e-9 * (1 + root)) << trial;
+    // The normal is the implicit function's gradient direction.
+    const Vec3 p = o + h.t * d;
+    const double eps = 1e-6;
+    const Vec3 g{implicit(e, p + Vec3{eps, 0, 0}) - implicit(e, p - Vec3{eps, 0, 0}),
+                 implicit(e, p + Vec3{0, eps, 0}) - implicit(e, p - Vec3{0, eps, 0}),
+                 implicit(e, p + Vec3{0, 0, eps}) - implicit(e, p - Vec3{0, 0, eps})};
+    EXPECT_NEAR(dot(h.normal, normalized(g)), 1.0, 1e-6);
+  }
+  EXPECT_GT(compared, 1900);
+  EXPECT_GT(hits, 300);
+}
+
+TEST(Ellipsoid, TheExampleOfTheHeader) {
+  Ellipsoid e;
+  e.centre = {0, 0, 0};
+  e.axis[0] = {1, 0, 0}, e.axis[1] = {0, 1, 0}, e.axis[2] = {0, 0, 1};
+  e.radius[0] = 2, e.radius[1] = 1, e.radius[2] = 0.5;
+  EllipsoidHit h;
+  ASSERT_TRUE(intersect(e, {0, 0, 5}, {0, 0, -1}, 0, 100, h));
+  EXPECT_DOUBLE_EQ(h.t, 4.5);
+  EXPECT_DOUBLE_EQ(h.normal.z, 1.0);
+  EXPECT_FALSE(intersect(e, {0, 0, 5}, {0, 0, -1}, 0, 4.4, h));   // beyond t_max
+  ASSERT_TRUE(intersect(e, {0, 0, 5}, {0, 0, -1}, 4.6, 100, h));  // the far side
+  EXPECT_DOUBLE_EQ(h.t, 5.5);
+}
+
+TEST(Ellipsoid, BoundsAreTight) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Ellipsoid e = random_ellipsoid(rng);
+    const Vec3 h = half_extent(e);
+    Vec3 reach{0, 0, 0};
+    for (int i = 0; i < 20000; ++i) {
+      const Vec3 n = normalized({u(rng), u(rng), u(rng)});
+      Vec3 p = e.centre;
+      for (int k = 0; k < 3; ++k) p = p + (e.radius[k] * dot(n, e.axis[k])) * e.axis[k];
+      const Vec3 d = p - e.centre;
+      ASSERT_LE(std::abs(d.x), h.x * (1 + 1e-12));
+      ASSERT_LE(std::abs(d.y), h.y * (1 + 1e-12));
+      ASSERT_LE(std::abs(d.z), h.z * (1 + 1e-12));
+      reach = {std::max(reach.x, std::abs(d.x)), std::max(reach.y, std::abs(d.y)),
+               std::max(reach.z, std::abs(d.z))};
+    }
+    EXPECT_GT(reach.x, 0.97 * h.x);
+    EXPECT_GT(reach.y, 0.97 * h.y);
+    EXPECT_GT(reach.z, 0.97 * h.z);
+  }
+}
+
+TEST(GlyphPlacement, EveryBarycentroidGlyphSitsInsideItsCell) {
+  const auto& sc = testing::small_scene();
+  const std::vector<Ellipsoid> glyphs =
+      place_glyphs(sc.field, *sc.locator, sc.cells, GlyphPlacementParams{});
+  ASSERT_GT(glyphs.size(), 50u);
+  std::vector<const CellMesh*> by_id(sc.segmentation.cells.size(), nullptr);
+  for (const CellMesh& c : sc.cells.cells) by_id[c.cell] = &c;
+  for (const Ellipsoid& g : glyphs) {
+    const CellMesh& c = *by_id.at(g.cell);
+    const std::vector<Vec2> outer(c.points.begin(),
+                                  c.points.begin() + static_cast<std::ptrdiff_t>(c.outer_points));
+    EXPECT_TRUE(point_in_polygon(outer, Vec2{g.centre.x, g.centre.y})) << "cell " << g.cell;
+    // Axes along the eigenvectors, radii F(λ) times one scale: the ratio is F(λ1)/F(λ2).
+    const Eigen2 e = eigen_decompose(g.tensor);
+    const EigenvalueMapping f;
+    EXPECT_NEAR(g.radius[0] / g.radius[1], f(e.lambda1) / f(e.lambda2), 1e-12);
+    EXPECT_NEAR(std::abs(g.axis[0].x * e.major.x + g.axis[0].y * e.major.y), 1.0, 1e-12);
+  }
+}
+
+TEST(GlyphPlacement, GridPlacementCoversTheDomain) {
+  const auto& sc = testing::small_scene();
+  GlyphPlacementParams p;
+  p.placement = GlyphPlacement::kGrid;
+  p.grid_x = 8, p.grid_y = 5;
+  EXPECT_EQ(place_glyphs(sc.field, *sc.locator, sc.cells, p).size(), 40u);
+}
+
+TEST(GlyphRender, GlyphIdNamesTheGlyphHitAndShadowsDarkenThePlane) {
+  // A 3 × 3 grid of round glyphs over one flat cell.
+  std::vector<Ellipsoid> glyphs;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      Ellipsoid e;
+      e.centre = {0.5 + i, 0.5 + j, 0};
+      e.axis[0] = {1, 0, 0}, e.axis[1] = {0, 1, 0}, e.axis[2] = {0, 0, 1};
+      e.radius[0] = e.radius[1] = 0.25, e.radius[2] = 0.2;
+      e.cell = 0;
+      e.tensor = {1, 0, 1};
+      glyphs.push_back(e);
+    }
+  const testing::RectCellsScene scene({{0, 0, 3, 3, {1, 0, 1}}}, 0, 0, 3, 3, 40, glyphs);
+  Layer plain;
+  plain.kind = LayerKind::kColor;
+  plain.color.auto_range = false;  // τ_R = 0 at the middle of a grey map: mid grey
+  plain.color.map = ColorMap::kGray;
+  plain.color.lo = -1, plain.color.hi = 1;
+  GlyphStyle style;
+  style.light = {1, 0, 0.5};  // low, from +x: shadows fall towards −x
+  const FilmBand lit = scene.render({plain}, 1, style);
+  for (std::size_t k = 0; k < glyphs.size(); ++k) {
+    int x, y;
+    scene.pixel_of(glyphs[k].centre.x, glyphs[k].centre.y, x, y);
+    EXPECT_EQ(lit.at(x, y).glyph_id, k);
+    EXPECT_EQ(lit.at(x, y).cell_id, 0u);
+    EXPECT_NEAR(lit.at(x, y).z, 4 - 0.2, 2e-3);  // the top of the glyph, seen from z = 4
+    scene.pixel_of(glyphs[k].centre.x + 0.4, glyphs[k].centre.y + 0.4, x, y);
+    EXPECT_EQ(lit.at(x, y).glyph_id, kNoCell);  // the plane between glyphs
+  }
+  style.shadows = true;
+  const FilmBand shadowed = scene.render({plain}, 1, style);
+  int x, y;
+  scene.pixel_of(1.5 - 0.3, 1.5, x, y);  // just beside the middle glyph, away from the light
+  EXPECT_LT(shadowed.at(x, y).g, 0.9 * lit.at(x, y).g);
+  scene.pixel_of(1.5 + 0.3, 1.5, x, y);  // on the lit side
+  EXPECT_EQ(shadowed.at(x, y).g, lit.at(x, y).g);
+}
+
+}  // namespace
+}  // namespace tl
