@@ -98,3 +98,14 @@ set_tests_properties(cli.render_bad_crop_leaves_nothing PROPERTIES PASS_REGULAR_
 add_test(NAME cli.render_crops_assemble
          COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 2 --cache-dir cli_cache -q' && $R -o crop_full.exr && $R --crop 0,0,64,21 -o crop_top.exr && $R --crop 0,21,64,48 -o crop_bottom.exr && oiiotool crop_top.exr crop_bottom.exr --add -d float -d R=half -d G=half -d B=half -d A=half -d cell.id=uint -o crop_sum.exr && idiff -fail 0 -warn 0 crop_full.exr crop_sum.exr")
 set_tests_properties(cli.render_crops_assemble PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# Every scene in scenes/ renders (small, 1 spp) without error.
+add_test(NAME cli.render_every_scene
+         COMMAND sh -c "for f in ${PROJECT_SOURCE_DIR}/scenes/*.json; do $<TARGET_FILE:tensorloom> render $f -q --size 128x128 --spp 1 --cache-dir cli_cache -o scene_$(basename $f .json).png || exit 1; done; echo all-scenes-rendered")
+set_tests_properties(cli.render_every_scene PROPERTIES PASS_REGULAR_EXPRESSION "all-scenes-rendered")
+# Two figure scenes against committed references, with idiff's tolerances (README, "Tests").
+foreach(scene fig4c-both-relative-shear fig5a-glyphs)
+  add_test(NAME cli.regression.${scene}
+           COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/${scene}.json -q --size 128x128 --spp 2 --cache-dir cli_cache -o regression_${scene}.png && idiff -fail 0.016 -failpercent 1 -hardfail 0.25 ${CMAKE_CURRENT_SOURCE_DIR}/data/render/${scene}-128.png regression_${scene}.png")
+  set_tests_properties(cli.regression.${scene} PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+endforeach()

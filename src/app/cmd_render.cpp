@@ -8,6 +8,7 @@
 #include <OpenEXR/ImfThreading.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fmt/core.h>
@@ -210,7 +211,10 @@ void register_render_command(CLI::App& app) {
                    ? std::string()
                    : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
                settings.spp, settings.seed);
-    fmt::print("  rendered  in {:.2f} s\n", elapsed() - render_start);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", elapsed() - render_start,
+               static_cast<double>(usage.ru_maxrss) / 1024.0);
     for (const std::string& o : outputs) fmt::print("  wrote     {}\n", o);
   });
 }

@@ -50,7 +50,7 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
     case GlyphPlacement::kBarycentroids:
       for (const CellMesh& c : cells.cells) {
         if (c.parameterization == Parameterization::kNone) continue;
-        const double own = 0.4 * std::sqrt(c.area) / (p.mapping.a + std::abs(p.mapping.sigma));
+        const double own = 0.3 * std::sqrt(c.area) / (p.mapping.a + std::abs(p.mapping.sigma));
         glyphs.push_back(tensor_ellipsoid(c.barycentroid, c.barycentroid_tensor, p,
                                           p.fit_each_cell ? own : scale, c.cell));
       }

@@ -14,7 +14,7 @@
 //   fit        "fit"         "overall"        overall: one scale for all glyphs (sizes compare
 //                                             across the image); cell: barycentroid glyphs are
 //                                             scaled each to fit its own cell (largest radius
-//                                             0.4·√area), shapes still compare
+//                                             0.3·√area), shapes still compare
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
 //   mapping    "mapping"     {a:1, sigma:0.5} F of Eq. 2
 //

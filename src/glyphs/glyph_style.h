@@ -30,8 +30,17 @@ struct GlyphStyle {
   double outline = 0;
 };
 
+// What does not change over a glyph's surface, computed once per glyph: its tensor's eigen
+// analysis and invariants, and its base colour.
+struct GlyphLook {
+  Eigen2 eigen;
+  Invariants invariants;
+  Rgb base;
+};
+GlyphLook glyph_look(const GlyphStyle& style, const Ellipsoid& glyph,
+                     double relative_shear_constant);
+
 // `view` is the direction from the surface towards the camera.
-Rgba shade_glyph(const GlyphStyle& style, const Ellipsoid& glyph, Vec3 normal, Vec3 view,
-                 double relative_shear_constant);
+Rgba shade_glyph(const GlyphStyle& style, const GlyphLook& look, Vec3 normal, Vec3 view);
 
 }  // namespace tl

@@ -131,10 +131,10 @@ bool is_glyph(const Hit& h) {
 }
 
 // The colour of a glyph hit: shaded by its normal, lit by the key light and the headlight.
-Rgba glyph_color(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit) {
+Rgba glyph_color(const RenderInputs& in, const std::vector<GlyphLook>& looks,
+                 const RayWithDifferentials& rays, const Hit& hit) {
   const Vec3 view = -1.0 * normalized(rays.ray.direction);
-  return shade_glyph(in.glyph_style, in.scene.glyphs()[hit.prim], {hit.nx, hit.ny, hit.nz}, view,
-                     in.relative_shear_constant);
+  return shade_glyph(in.glyph_style, looks[hit.prim], {hit.nx, hit.ny, hit.nz}, view);
 }
 
 // Whether a glyph blocks the key light at a point of the plane (one shadow ray).
@@ -154,23 +154,21 @@ bool in_shadow(const RenderInputs& in, Vec2 at) {
 }
 
 // A glyph's data channels: its id and tensor, its cell, its depth.
-void fill_glyph_data(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                     FilmPixel& px) {
-  const Ellipsoid& g = in.scene.glyphs()[hit.prim];
-  const Eigen2 e = eigen_decompose(g.tensor);
-  const Invariants inv = compute_invariants(e, in.relative_shear_constant);
+void fill_glyph_data(const RenderInputs& in, const std::vector<GlyphLook>& looks,
+                     const RayWithDifferentials& rays, const Hit& hit, FilmPixel& px) {
+  const GlyphLook& look = looks[hit.prim];
   px.glyph_id = hit.prim;
-  px.cell_id = g.cell;
-  px.tau_r = static_cast<float>(inv.tau_r);
-  px.tau = static_cast<float>(inv.tau);
-  px.lambda1 = static_cast<float>(e.lambda1);
-  px.lambda2 = static_cast<float>(e.lambda2);
+  px.cell_id = in.scene.glyphs()[hit.prim].cell;
+  px.tau_r = static_cast<float>(look.invariants.tau_r);
+  px.tau = static_cast<float>(look.invariants.tau);
+  px.lambda1 = static_cast<float>(look.eigen.lambda1);
+  px.lambda2 = static_cast<float>(look.eigen.lambda2);
   px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
 }
 
 // Renders the pixels of `tile` (inside band.rect) block by block.
-void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRect& tile,
-                 FilmBand& band) {
+void render_tile(const RenderInputs& in, const RenderSettings& rs,
+                 const std::vector<GlyphLook>& looks, const PixelRect& tile, FilmBand& band) {
   set_render_fp_mode();
   const double scale = differential_scale_for(rs.spp);
   const auto spp = static_cast<uint32_t>(rs.spp);
@@ -205,8 +203,8 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRe
           Rgba c = rs.background;
           // With one sample per pixel that sample is the pixel centre: it gives the data.
           if (hits[i].valid && is_glyph(hits[i])) {
-            c = glyph_color(in, rays[i], hits[i]);
-            if (spp == 1) fill_glyph_data(in, rays[i], hits[i], band.at(x, y));
+            c = glyph_color(in, looks, rays[i], hits[i]);
+            if (spp == 1) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           } else if (hits[i].valid) {
             const ShadingPoint p = shading_point(in, rays[i], hits[i], scale);
             c = shade_layers(in.layers, p);
@@ -231,7 +229,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs, const PixelRe
           lane_pixel(i, x, y);
           if (!tile.contains(x, y) || !hits[i].valid) continue;
           if (is_glyph(hits[i]))
-            fill_glyph_data(in, rays[i], hits[i], band.at(x, y));
+            fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           else
             fill_data(in, shading_point(in, rays[i], hits[i], 1.0), rays[i], hits[i],
                       band.at(x, y));
@@ -274,6 +272,10 @@ void render(const RenderInputs& in, const RenderSettings& rs, const BandSink& si
   const PixelRect window = effective_window(rs);
   check(rs, window);
   ScopedFpMode fp_mode;
+  std::vector<GlyphLook> looks;  // per glyph, once
+  looks.reserve(in.scene.glyphs().size());
+  for (const Ellipsoid& g : in.scene.glyphs())
+    looks.push_back(glyph_look(in.glyph_style, g, in.relative_shear_constant));
   const int bands = (window.height() + rs.band_rows - 1) / rs.band_rows;
   const int tile_cols = (window.width() + rs.tile - 1) / rs.tile;
   int tiles_total = 0;
@@ -305,7 +307,7 @@ void render(const RenderInputs& in, const RenderSettings& rs, const BandSink& si
                          band->rect.x0 + tx * rs.tile, band->rect.y0 + ty * rs.tile,
                          std::min(band->rect.x1, band->rect.x0 + (tx + 1) * rs.tile),
                          std::min(band->rect.y1, band->rect.y0 + (ty + 1) * rs.tile)};
-                     render_tile(in, rs, tile, *band);
+                     render_tile(in, rs, looks, tile, *band);
                      tiles_done.fetch_add(1, std::memory_order_relaxed);
                    });
                    return band;

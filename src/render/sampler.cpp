@@ -6,13 +6,25 @@
 
 namespace tl {
 
-double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint64_t seed) {
+namespace {
+
+// The hash of (seed, x, y, index) that every dimension of a sample starts from.
+uint64_t sample_key(int32_t x, int32_t y, uint32_t index, uint64_t seed) {
   uint64_t h = mix64(seed ^ 0x9e3779b97f4a7c15ull);
   h = mix64(h ^ static_cast<uint32_t>(x));
   h = mix64(h ^ (static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32));
-  h = mix64(h ^ index);
-  h = mix64(h ^ (static_cast<uint64_t>(dimension) << 40));
+  return mix64(h ^ index);
+}
+
+double dimension_of(uint64_t key, uint32_t dimension) {
+  const uint64_t h = mix64(key ^ (static_cast<uint64_t>(dimension) << 40));
   return static_cast<double>(h >> 11) * 0x1.0p-53;  // 53 random bits
+}
+
+}  // namespace
+
+double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint64_t seed) {
+  return dimension_of(sample_key(x, y, index, seed), dimension);
 }
 
 Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed) {
@@ -28,7 +40,8 @@ Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t s
   while (std::gcd(stride, cells) != 1) ++stride;
   const uint64_t stratum = (static_cast<uint64_t>(index) * stride) % cells;
   const double sx = static_cast<double>(stratum % n), sy = static_cast<double>(stratum / n);
-  const double jx = sample_1d(x, y, index, 0, seed), jy = sample_1d(x, y, index, 1, seed);
+  const uint64_t key = sample_key(x, y, index, seed);
+  const double jx = dimension_of(key, 0), jy = dimension_of(key, 1);
   return {x + (sx + jx) / n, y + (sy + jy) / n};
 }
 

@@ -2,6 +2,7 @@
 // scene_file.h).
 //
 // {
+//   "title", "description": free text (the gallery shows them)
 //   "field":        {"builtin": {"load": "two-point", "plane": "z=0.5", "resolution": "257", …}}
 //                   or {"file": "stress.vtu", "array": "stress"} (relative to the scene file)
 //   "segmentation": the parameters of params_json.h
@@ -94,6 +95,7 @@ struct OutputDesc {
 struct SceneDesc {
   std::string path;  // the scene file
   std::string hash;  // of the validated scene, hex
+  std::string title, description;
   FieldDesc field;
   SegmentationParams segmentation;
   CellParams cells;

@@ -400,24 +400,57 @@ nlohmann::json load_preset(const std::string& name, const std::string& scene_pat
 
 // Replaces every {"preset": name, …} layer by the preset's object with the entry's other keys
 // on top. The preset alone is validated first, so its own mistakes name its file.
+// The preset named by `entry` with the entry's other keys on top.
+nlohmann::json merged_preset(const nlohmann::json& preset, const nlohmann::json& entry) {
+  nlohmann::json merged = preset;
+  for (const auto& [key, value] : entry.items())
+    if (key != "preset") merged[key] = value;
+  return merged;
+}
+
+// Replaces every {"preset": name, …} layer by the preset's layer (or layers, for a preset that
+// is a list) with the entry's other keys on top, and a "glyphs" preset likewise. A preset is
+// validated alone first, so its own mistakes name its file.
 void expand_presets(nlohmann::json& scene, const std::string& path) {
-  if (!scene.is_object() || !scene.contains("layers") || !scene["layers"].is_array()) return;
-  auto& layers = scene["layers"];
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    auto& entry = layers[i];
-    if (!entry.is_object() || !entry.contains("preset")) continue;
-    const std::string where = "layers." + std::to_string(i) + ".preset";
+  if (!scene.is_object()) return;
+  const auto load = [&](const nlohmann::json& entry, const std::string& where, std::string& file) {
     if (!entry["preset"].is_string())
-      throw InputError(path, where, "expected a preset name (a string)", "e.g. \"stripes-major\"");
+      throw InputError(path, where, "expected a preset name (a string)", "e.g. \"stripe-major\"");
+    return load_preset(entry["preset"].get<std::string>(), path, where, file);
+  };
+  if (scene.contains("layers") && scene["layers"].is_array()) {
+    nlohmann::json expanded = nlohmann::json::array();
+    const auto& layers = scene["layers"];
+    for (std::size_t i = 0; i < layers.size(); ++i) {
+      const auto& entry = layers[i];
+      if (!entry.is_object() || !entry.contains("preset")) {
+        expanded.push_back(entry);
+        continue;
+      }
+      std::string file;
+      const nlohmann::json preset = load(entry, "layers." + std::to_string(i) + ".preset", file);
+      const nlohmann::json parts = preset.is_array() ? preset : nlohmann::json::array({preset});
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (!parts[k].is_object())
+          throw InputError(file, preset.is_array() ? std::to_string(k) : "top level",
+                           "a layer preset must be a JSON object or a list of them", "");
+        Layer check;
+        read_layer(JsonReader(parts[k], preset.is_array() ? std::to_string(k) : "", file), check,
+                   300);
+        expanded.push_back(merged_preset(parts[k], entry));
+      }
+    }
+    scene["layers"] = expanded;
+  }
+  if (scene.contains("glyphs") && scene["glyphs"].is_object() &&
+      scene["glyphs"].contains("preset")) {
     std::string file;
-    nlohmann::json merged = load_preset(entry["preset"].get<std::string>(), path, where, file);
-    if (!merged.is_object())
-      throw InputError(file, "top level", "a material preset must be a JSON object", "");
-    Layer check;
-    read_layer(JsonReader(merged, "", file), check, 300);
-    for (const auto& [key, value] : entry.items())
-      if (key != "preset") merged[key] = value;
-    entry = merged;
+    const nlohmann::json preset = load(scene["glyphs"], "glyphs.preset", file);
+    if (!preset.is_object())
+      throw InputError(file, "top level", "a glyph preset must be a JSON object", "");
+    GlyphsDesc check;
+    read_glyphs(JsonReader(preset, "", file), check);
+    scene["glyphs"] = merged_preset(preset, scene["glyphs"]);
   }
 }
 
@@ -490,6 +523,8 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
   s.hash = hex64(fnv1a(canonical.data(), canonical.size()));
   JsonReader top(j, "", path);
   try {
+    top.string("title", s.title);  // free text for people and the gallery
+    top.string("description", s.description);
     read_field(top.object("field"), path, s.field);
     if (top.has("segmentation"))
       s.segmentation = read_segmentation_params(j["segmentation"], path, "segmentation");
