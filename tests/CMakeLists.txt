@@ -109,3 +109,15 @@ foreach(scene fig4c-both-relative-shear fig5a-glyphs)
            COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/${scene}.json -q --size 128x128 --spp 2 --cache-dir cli_cache -o regression_${scene}.png && idiff -fail 0.016 -failpercent 1 -hardfail 0.25 ${CMAKE_CURRENT_SOURCE_DIR}/data/render/${scene}-128.png regression_${scene}.png")
   set_tests_properties(cli.regression.${scene} PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 endforeach()
+
+# No partial outputs: SIGINT mid-render exits 130, leaves the previous file and no temporary;
+# a file size limit (as a full disk) fails with exit 2 the same way.
+add_test(NAME cli.render_interrupt_leaves_previous_output
+         COMMAND sh -c "rm -rf intr && mkdir intr && cd intr && echo previous > out.exr && ($<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 6000x6000 --cache-dir ../cli_cache -q -o out.exr -o out.png & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo exit-status-$?) && grep -q previous out.exr && test ! -e out.png && test -z \"$(ls | grep tmp)\" && echo clean")
+set_tests_properties(cli.render_interrupt_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "exit-status-130.*clean")
+add_test(NAME cli.render_full_disk_leaves_previous_output
+         COMMAND sh -c "rm -rf fsz && mkdir fsz && cd fsz && echo previous > big.exr && prlimit --fsize=300000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 1200x1200 --cache-dir ../cli_cache -o big.exr 2>&1; echo exit-status-$? && grep -q previous big.exr && test -z \"$(ls | grep tmp)\" && echo clean")
+set_tests_properties(cli.render_full_disk_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "File too large.*exit-status-2.*clean")
+add_test(NAME cli.render_limits
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 100000x100000 -o never.exr 2>&1; echo exit-status-$?")
+set_tests_properties(cli.render_limits PROPERTIES PASS_REGULAR_EXPRESSION "more than the limit.*--max-pixels.*exit-status-2")

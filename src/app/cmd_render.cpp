@@ -6,9 +6,9 @@
 // top of the file, so they are validated like it. Outputs appear under their names only when
 // complete.
 #include <OpenEXR/ImfThreading.h>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fmt/core.h>
@@ -21,6 +21,7 @@
 #include "app/pipeline.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/interrupt.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
 #include "post/post_render.h"
@@ -57,6 +58,7 @@ void register_render_command(CLI::App& app) {
     std::string scene, size, crop, cache_dir;
     std::vector<std::string> outputs, sets;
     int threads = 0, spp = 0;
+    double max_pixels = 2.2e9, max_samples = 1e11;
     bool quiet = false, no_cache = false;
   };
   auto st = std::make_shared<State>();
@@ -75,6 +77,12 @@ void register_render_command(CLI::App& app) {
   cmd->add_option("--cache-dir", st->cache_dir, "Where segmentations are cached");
   cmd->add_flag("--no-cache", st->no_cache, "Neither read nor write the cache");
   cmd->add_flag("-q,--quiet", st->quiet, "Print nothing on success");
+  cmd->add_option("--max-pixels", st->max_pixels,
+                  "Refuse images with more pixels than this (the full image, not the crop)")
+      ->capture_default_str();
+  cmd->add_option("--max-samples", st->max_samples,
+                  "Refuse renders of more samples than this (window pixels x spp)")
+      ->capture_default_str();
   cmd->callback([st] {
     const auto t0 = std::chrono::steady_clock::now();
     const auto elapsed = [&] {
@@ -104,6 +112,22 @@ void register_render_command(CLI::App& app) {
                                    ? make_builtin_field(scene.field.builtin)
                                    : read_tensor_field(scene.field.file, {scene.field.array});
     const Framing framing = frame_scene(scene, field);  // checks the crop before any long work
+    // Limits checked before any long work (bands keep memory bounded whatever the size, but
+    // time grows with it).
+    const double pixels = static_cast<double>(framing.width) * framing.height;
+    const double samples = static_cast<double>(framing.window.width()) * framing.window.height() *
+                           (scene.film.spp + (scene.film.spp > 1));
+    if (pixels > st->max_pixels)
+      throw InputError(st->scene, "film",
+                       fmt::format("the image has {}x{} = {:.3g} pixels, more than the limit "
+                                   "{:.3g}",
+                                   framing.width, framing.height, pixels, st->max_pixels),
+                       "raise it with --max-pixels, or make the image smaller");
+    if (samples > st->max_samples)
+      throw InputError(st->scene, "film.spp",
+                       fmt::format("{:.3g} samples to trace, more than the limit {:.3g}", samples,
+                                   st->max_samples),
+                       "raise it with --max-samples, or lower spp or the size");
     resolve_color_ranges(scene.layers, field, scene.segmentation.relative_shear_constant);
     const bool terminal = !st->quiet && ::isatty(2);
     PipelineOptions options;
@@ -141,6 +165,7 @@ void register_render_command(CLI::App& app) {
     settings.tracer = scene.film.tracer;
     settings.background = scene.film.background;
     settings.band_rows = 64;  // = the EXR tile size
+    settings.cancel = &interrupt_flag();
 
     const std::string software = std::string("tensorloom ") + TENSORLOOM_VERSION;
     Imf::setGlobalThreadCount(

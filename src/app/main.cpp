@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"tensorloom: ray-traced illustrations of segmented 2D tensor fields"};
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   tl::register_info_command(app);
   tl::register_segment_command(app);
   tl::register_render_command(app);
+  tl::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,6 +28,9 @@ int main(int argc, char** argv) {
   } catch (const tl::InputError& e) {
     std::cerr << "tensorloom: error: " << e.what() << "\n";
     return 2;
+  } catch (const tl::Interrupted&) {
+    std::cerr << "tensorloom: interrupted; no output was written (earlier files are unchanged)\n";
+    return 130;
   } catch (const std::bad_alloc&) {
     std::cerr << "tensorloom: error: out of memory\n";
     return 3;

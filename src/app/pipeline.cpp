@@ -7,6 +7,7 @@
 
 #include "cells/cells_io.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "segmentation/cache.h"
 
 namespace tl {
@@ -59,15 +60,16 @@ Prepared prepare_segmentation(const TensorField2& field, const SegmentationParam
       [&] {
         // Progress on a terminal only: one line, rewritten in place, cleared when done.
         const auto progress = [&](const std::string& what) {
+          throw_if_interrupted();
+          if (!options.progress) return;
           const double s =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - options.start)
                   .count();
           fmt::print(stderr, "\r\033[K[segment {:6.1f} s] {}", s, what);
           std::fflush(stderr);
         };
-        Segmentation result = segment_field(
-            field, params,
-            options.progress ? SegmentationProgress(progress) : SegmentationProgress{});
+        // The callback also polls for an interrupt, so it is installed even when silent.
+        Segmentation result = segment_field(field, params, SegmentationProgress(progress));
         if (options.progress) fmt::print(stderr, "\r\033[K");
         return result;
       },

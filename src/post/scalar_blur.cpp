@@ -9,22 +9,16 @@
 namespace tl {
 namespace {
 
+// The scalar of a pixel's data channels (its centre sample), through the same function the
+// colour layers use.
 double film_scalar(Scalar2 s, const FilmPixel& p) {
-  switch (s) {
-    case Scalar2::kLambda1:
-      return p.lambda1;
-    case Scalar2::kLambda2:
-      return p.lambda2;
-    case Scalar2::kTau:
-      return p.tau;
-    case Scalar2::kTauR:
-      return p.tau_r;
-    case Scalar2::kDet:
-      return static_cast<double>(p.lambda1) * p.lambda2;
-    case Scalar2::kTrace:
-      return static_cast<double>(p.lambda1) + p.lambda2;
-  }
-  return 0;
+  Eigen2 e;
+  e.lambda1 = p.lambda1, e.lambda2 = p.lambda2;
+  Invariants inv;
+  inv.tau = p.tau, inv.tau_r = p.tau_r;
+  inv.det = static_cast<double>(p.lambda1) * p.lambda2;
+  inv.trace = static_cast<double>(p.lambda1) + p.lambda2;
+  return scalar_value(s, e, inv);
 }
 
 // One separable pass along x (dx = 1) or y (dy = 1): out = Gaussian gather of `in` with each

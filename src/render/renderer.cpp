@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/interrupt.h"
 #include "render/fp_mode.h"
 #include "render/sampler.h"
 
@@ -169,6 +170,7 @@ void fill_glyph_data(const RenderInputs& in, const std::vector<GlyphLook>& looks
 // Renders the pixels of `tile` (inside band.rect) block by block.
 void render_tile(const RenderInputs& in, const RenderSettings& rs,
                  const std::vector<GlyphLook>& looks, const PixelRect& tile, FilmBand& band) {
+  if (rs.cancel && rs.cancel->load(std::memory_order_relaxed)) throw Interrupted();
   set_render_fp_mode();
   const double scale = differential_scale_for(rs.spp);
   const auto spp = static_cast<uint32_t>(rs.spp);

@@ -14,6 +14,7 @@
 // sink in order, so memory is bounded by two bands whatever the image size.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -41,6 +42,9 @@ struct RenderSettings {
   int band_rows = 64;  // rows per band handed to the sink
   Tracer tracer = Tracer::kPackets;
   Rgba background;  // premultiplied; shows where a sample misses the domain
+  // Polled before every tile; when it reads true the render stops by throwing Interrupted
+  // (core/interrupt.h). Null: never.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RenderInputs {
@@ -56,7 +60,8 @@ struct RenderInputs {
 using BandSink = std::function<void(const FilmBand&)>;
 using TileProgress = std::function<void(int tiles_done, int tiles_total)>;
 
-// Throws std::invalid_argument for impossible settings (checked before any work).
+// Throws std::invalid_argument for impossible settings (checked before any work), Interrupted
+// when `settings.cancel` is raised; the sink has then seen only complete bands.
 void render(const RenderInputs& inputs, const RenderSettings& settings, const BandSink& sink,
             const TileProgress& progress = {});
 
