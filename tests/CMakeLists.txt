@@ -121,3 +121,8 @@ set_tests_properties(cli.render_full_disk_leaves_previous_output PROPERTIES PASS
 add_test(NAME cli.render_limits
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 100000x100000 -o never.exr 2>&1; echo exit-status-$?")
 set_tests_properties(cli.render_limits PROPERTIES PASS_REGULAR_EXPRESSION "more than the limit.*--max-pixels.*exit-status-2")
+
+# The fuzz targets' bodies over tests/data/fuzz/ (findings and hand-made hard cases).
+tensorloom_test(test_fuzz_inputs fuzz/test_fuzz_inputs.cpp)
+target_include_directories(test_fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+target_link_libraries(test_fuzz_inputs PRIVATE tl_sources tl_scene tl_cells tl_segmentation)

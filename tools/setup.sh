@@ -5,6 +5,7 @@
 #
 #   tools/setup.sh            build + test dependencies
 #   tools/setup.sh --fixtures also python3-vtk9, needed only to regenerate tests/data/
+#   tools/setup.sh --fuzz     also clang and its libFuzzer runtime, for tools/fuzz.sh
 set -euo pipefail
 
 packages=(
@@ -14,9 +15,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
 )
-if [[ "${1:-}" == "--fixtures" ]]; then
-  packages+=(python3-vtk9 python3-numpy)
-fi
+for option in "$@"; do
+  case "$option" in
+    --fixtures) packages+=(python3-vtk9 python3-numpy) ;;
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "tools/setup.sh: unknown option $option (use --fixtures or --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 if [[ $(id -u) -eq 0 ]]; then
   as_root=()

@@ -48,23 +48,28 @@ std::optional<CellGeometry> load_cell_geometry(const std::string& path, const st
                                                std::string& why) {
   const std::optional<std::string> payload = read_checked_file(path, kMagic, key, why);
   if (!payload) return std::nullopt;
+  return decode_cell_geometry(*payload, why);
+}
+
+std::optional<CellGeometry> decode_cell_geometry(const std::string& payload, std::string& why) {
   try {
-    BinaryReader r(payload->data(), payload->size());
+    BinaryReader r(payload.data(), payload.size());
     CellGeometry g;
     const uint64_t chains = r.pod<uint64_t>();
     for (uint64_t i = 0; i < chains; ++i) g.chains.push_back(r.pods<Vec2>());
     const uint64_t cells = r.pod<uint64_t>();
     for (uint64_t i = 0; i < cells; ++i) {
       CellMesh m;
-      m.cell = r.pod<uint32_t>(), m.cls = r.pod<CellClass>(),
-      m.parameterization = r.pod<Parameterization>();
+      m.cell = r.pod<uint32_t>(), m.cls = r.enumerator(CellClass::kOther),
+      m.parameterization = r.enumerator(Parameterization::kNone);
       m.points = r.pods<Vec2>(), m.st = r.pods<Vec2>(), m.tensors = r.pods<SymTensor2>();
       m.triangles = r.pods<std::array<uint32_t, 3>>();
       m.outer_points = r.pod<uint64_t>(), m.boundary_points = r.pod<uint64_t>();
       m.barycentroid = r.pod<Vec2>(), m.barycentroid_tensor = r.pod<SymTensor2>(),
       m.frame = r.pod<Eigen2>();
       m.area = r.pod<double>(), m.flipped = r.pod<int>();
-      if (m.st.size() != m.points.size() || m.tensors.size() != m.points.size())
+      if (m.st.size() != m.points.size() || m.tensors.size() != m.points.size() ||
+          m.outer_points > m.boundary_points || m.boundary_points > m.points.size())
         throw std::runtime_error("inconsistent cell");
       for (const auto& t : m.triangles)
         for (uint32_t v : t)

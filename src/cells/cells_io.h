@@ -18,6 +18,9 @@ void save_cell_geometry(const CellGeometry& g, const std::string& path, const st
 std::optional<CellGeometry> load_cell_geometry(const std::string& path, const std::string& key,
                                                std::string& why);
 
+// The decoding step of load_cell_geometry, after the checksum (exposed for the fuzzer).
+std::optional<CellGeometry> decode_cell_geometry(const std::string& payload, std::string& why);
+
 void write_cells_vtu(const CellGeometry& g, const std::string& path,
                      double relative_shear_constant = 1.0);
 

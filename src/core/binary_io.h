@@ -54,6 +54,16 @@ class BinaryReader {
     for (auto& x : v) x = pod<T>();
     return v;
   }
+  // An enumerator stored as its underlying integer; anything above `last` is refused (a value
+  // outside the enumeration would index tables out of bounds later).
+  template <typename E>
+  E enumerator(E last) {
+    static_assert(std::is_enum_v<E>);
+    using U = std::underlying_type_t<E>;
+    const U v = pod<U>();
+    if (v < 0 || v > static_cast<U>(last)) throw std::runtime_error("bad enumerator");
+    return static_cast<E>(v);
+  }
   bool done() const { return at_ == n_; }
 
  private:

@@ -51,7 +51,8 @@ Segmentation segmentation_of(BinaryReader& r) {
   const uint64_t points = r.pod<uint64_t>();
   for (uint64_t i = 0; i < points; ++i) {
     DegeneratePoint p;
-    p.position = r.pod<Vec2>(), p.triangle = r.pod<uint32_t>(), p.type = r.pod<DegenerateType>();
+    p.position = r.pod<Vec2>(), p.triangle = r.pod<uint32_t>(),
+    p.type = r.enumerator(DegenerateType::kUnstable);
     p.delta = r.pod<double>(), p.a = r.pod<double>(), p.b = r.pod<double>(), p.c = r.pod<double>(),
     p.d = r.pod<double>();
     p.rays = r.pods<DegenerateRay>();
@@ -63,8 +64,8 @@ Segmentation segmentation_of(BinaryReader& r) {
   const uint64_t lines = r.pod<uint64_t>();
   for (uint64_t i = 0; i < lines; ++i) {
     SegLine l;
-    l.points = r.pods<Vec2>(), l.origin = r.pod<LineOrigin>(), l.field = r.pod<EigenField>(),
-    l.stop = r.pod<StopReason>();
+    l.points = r.pods<Vec2>(), l.origin = r.enumerator(LineOrigin::kRefinement),
+    l.field = r.enumerator(EigenField::kMinor), l.stop = r.enumerator(StopReason::kJoinedLine);
     l.from = r.pod<int>(), l.ray = r.pod<int>();
     s.lines.push_back(std::move(l));
   }
@@ -77,13 +78,13 @@ Segmentation segmentation_of(BinaryReader& r) {
   const uint64_t cells = r.pod<uint64_t>();
   for (uint64_t i = 0; i < cells; ++i) {
     Cell c;
-    c.id = r.pod<uint32_t>(), c.cls = r.pod<CellClass>(), c.outer = r.pods<ChainUse>();
+    c.id = r.pod<uint32_t>(), c.cls = r.enumerator(CellClass::kOther), c.outer = r.pods<ChainUse>();
     const uint64_t holes = r.pod<uint64_t>();
     for (uint64_t h = 0; h < holes; ++h) c.holes.push_back(r.pods<ChainUse>());
     const uint64_t sides = r.pod<uint64_t>();
     for (uint64_t k = 0; k < sides; ++k) {
       CellSide side;
-      side.kind = r.pod<SideKind>(), side.points = r.pods<Vec2>();
+      side.kind = r.enumerator(SideKind::kMinor), side.points = r.pods<Vec2>();
       c.sides.push_back(std::move(side));
     }
     c.area = r.pod<double>(), c.hanging_nodes = r.pods<Vec2>(), c.degenerate_points = r.pods<int>();
@@ -130,9 +131,40 @@ std::optional<Segmentation> load_segmentation(const std::string& path, const std
                                               std::string& why) {
   const std::optional<std::string> payload = read_checked_file(path, kMagic, key, why);
   if (!payload) return std::nullopt;
+  return decode_segmentation(*payload, why);
+}
+
+// Every index in a decoded segmentation refers to something that exists (a tampered file
+// with a valid checksum must not send later stages out of bounds).
+static void check_references(const Segmentation& s) {
+  const auto in = [](long long i, std::size_t n, bool none_allowed) {
+    return (none_allowed && i == -1) || (i >= 0 && static_cast<std::size_t>(i) < n);
+  };
+  const std::size_t points = s.degenerate.points.size();
+  for (const SegLine& l : s.lines)
+    if (!in(l.from, points, true)) throw std::runtime_error("bad degenerate point index");
+  for (const Chain& c : s.chains) {
+    if (!in(c.line, s.lines.size(), true)) throw std::runtime_error("bad line index");
+    for (int l : c.lines)
+      if (!in(l, s.lines.size(), false)) throw std::runtime_error("bad line index");
+  }
+  for (const Cell& c : s.cells) {
+    for (const ChainUse& u : c.outer)
+      if (u.chain >= s.chains.size()) throw std::runtime_error("bad chain index");
+    for (const auto& hole : c.holes)
+      for (const ChainUse& u : hole)
+        if (u.chain >= s.chains.size()) throw std::runtime_error("bad chain index");
+    for (int d : c.degenerate_points)
+      if (!in(d, points, false)) throw std::runtime_error("bad degenerate point index");
+  }
+}
+
+std::optional<Segmentation> decode_segmentation(const std::string& payload, std::string& why) {
   try {
-    BinaryReader r(payload->data(), payload->size());
-    return segmentation_of(r);
+    BinaryReader r(payload.data(), payload.size());
+    Segmentation s = segmentation_of(r);
+    check_references(s);
+    return s;
   } catch (const std::exception& e) {
     why = std::string("unreadable: ") + e.what();
     return std::nullopt;

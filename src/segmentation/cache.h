@@ -25,6 +25,9 @@ std::optional<Segmentation> load_segmentation(const std::string& path, const std
 
 // The default cache folder: $TENSORLOOM_CACHE, else $XDG_CACHE_HOME/tensorloom, else
 // ~/.cache/tensorloom, else ./.tensorloom-cache.
+// The decoding step of load_segmentation, after the checksum (exposed for the fuzzer).
+std::optional<Segmentation> decode_segmentation(const std::string& payload, std::string& why);
+
 std::string default_cache_dir();
 
 }  // namespace tl

@@ -1,0 +1,72 @@
+#!/bin/bash
+# tools/fuzz.sh — builds the libFuzzer targets (clang, ASan + UBSan; the `fuzz` preset) and
+# runs each for a set time on a corpus seeded from tests/data/, scenes/ and materials/.
+#
+#   tools/fuzz.sh [SECONDS_PER_TARGET=1800] [TARGET ...]   targets: vtk_legacy vtu scene cache
+#   FUZZ_PARALLEL=2 tools/fuzz.sh 1800                      two targets at a time
+#
+# Corpora grow in build-fuzz/corpus/<target>/ across runs; findings (crash-*, timeout-*,
+# leak-*, oom-*) land in build-fuzz/findings/<target>/ and are copied to tests/data/fuzz/<target>/,
+# where the normal test suite replays them once the bug is fixed. Each run's statistics
+# (executions, coverage, corpus size) are printed at the end and kept in build-fuzz/logs/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-1800}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(vtk_legacy vtu scene cache)
+parallel=${FUZZ_PARALLEL:-1}
+
+cmake --preset fuzz > /dev/null
+cmake --build --preset fuzz --target $(printf 'fuzz_%s ' "${targets[@]}")
+
+seed() {  # target → seed files
+  case "$1" in
+    vtk_legacy) ls tests/data/vtk/*.vtk ;;
+    vtu) ls tests/data/vtk/*.vtu ;;
+    scene) ls scenes/*.json materials/*.json ;;
+    cache) ;;  # made below from real cache files
+  esac
+}
+
+# Cache seeds: payloads of real cache files (magic line, 16-character key and 8-byte size
+# stripped at the front, the 8-byte checksum at the end), prefixed by the decoder byte.
+make_cache_seeds() {
+  local dir=build-fuzz/corpus/cache tmp
+  tmp=$(mktemp -d)
+  build/src/tensorloom segment --resolution 17 --cache-dir "$tmp" --cells "$tmp/c.vtu" -q \
+    || { echo "fuzz.sh: build the release preset first for cache seeds" >&2; return 0; }
+  for f in "$tmp"/*.bin; do
+    local name prefix header
+    name=$(basename "$f")
+    case "$name" in segmentation-*) prefix='\x00' ;; *) prefix='\x01' ;; esac
+    header=$(( $(head -n 1 "$f" | wc -c) + 16 + 8 ))
+    { printf "$prefix"; tail -c +$((header + 1)) "$f" | head -c -8; } > "$dir/seed-$name"
+  done
+  rm -rf "$tmp"
+}
+
+run_one() {
+  local t=$1 corpus=build-fuzz/corpus/$1 findings=build-fuzz/findings/$1
+  mkdir -p "$corpus" "$findings" build-fuzz/logs "tests/data/fuzz/$t"
+  for f in $(seed "$t"); do cp -n "$f" "$corpus/" 2>/dev/null || true; done
+  [ "$t" = cache ] && make_cache_seeds
+  build-fuzz/tools/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    "$corpus" "tests/data/fuzz/$t" > "build-fuzz/logs/$t.log" 2>&1 || true
+  for f in "$findings"/*; do [ -e "$f" ] && cp -n "$f" "tests/data/fuzz/$t/"; done
+  local execs cov units found
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/logs/$t.log" | grep -o '[0-9]*$' || echo '?')
+  cov=$(grep -o 'cov: [0-9]*' "build-fuzz/logs/$t.log" | tail -1 | grep -o '[0-9]*' || echo '?')
+  units=$(ls "$corpus" | wc -l)
+  found=$(ls "$findings" | wc -l)
+  echo "fuzz.sh: $t: ${seconds} s, $execs executions, coverage $cov edges, corpus $units, findings $found"
+}
+
+running=0
+for t in "${targets[@]}"; do
+  run_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$parallel" ]; then wait -n; running=$((running - 1)); fi
+done
+wait

@@ -1,0 +1,79 @@
+// fuzz_targets.h — the bodies of the libFuzzer targets, shared with the test that replays
+// tests/data/fuzz/ (so every finding stays fixed in the normal suite, built with any compiler).
+//
+// Each takes arbitrary bytes and must return normally: a parsed result, or an InputError
+// caught here. Anything else — a crash, a hang, a leak, a sanitizer report, another exception
+// escaping — is a bug.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cells/cells_io.h"
+#include "core/error.h"
+#include "scene/scene_file.h"
+#include "segmentation/cache.h"
+#include "sources/vtk_dataset.h"
+#include "sources/vtk_legacy_reader.h"
+#include "sources/vtu_reader.h"
+
+namespace tl::fuzz {
+
+// Legacy VTK bytes → dataset → tensor field.
+inline int vtk_legacy(const uint8_t* data, std::size_t size) {
+  const std::vector<char> bytes(reinterpret_cast<const char*>(data),
+                                reinterpret_cast<const char*>(data) + size);
+  try {
+    to_tensor_field(read_vtk_legacy(bytes, "fuzz.vtk"), "fuzz.vtk", "");
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+// VTK XML (.vtu: ascii, base64, appended, zlib) bytes → dataset → tensor field.
+inline int vtu(const uint8_t* data, std::size_t size) {
+  const std::vector<char> bytes(reinterpret_cast<const char*>(data),
+                                reinterpret_cast<const char*>(data) + size);
+  try {
+    to_tensor_field(read_vtu(bytes, "fuzz.vtu"), "fuzz.vtu", "");
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+// Scene JSON → SceneDesc, with material presets from the source tree. A first line holding
+// '=' is a --set override ("key.path=value") applied before validation.
+inline int scene(const uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  std::string body = text;
+  std::vector<std::string> overrides;
+  const std::size_t nl = text.find('\n');
+  if (nl != std::string::npos && text.substr(0, nl).find('=') != std::string::npos) {
+    overrides.push_back(text.substr(0, nl));
+    body = text.substr(nl + 1);
+  }
+  const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+  if (j.is_discarded()) return 0;
+  try {
+    read_scene(j, "/nonexistent/fuzz.json", overrides);
+  } catch (const InputError&) {
+  }
+  return 0;
+}
+
+// The cache decoders after the checksum (segmentation, or cell geometry when the first byte
+// is odd), so the fuzzer reaches the decoding itself.
+inline int cache(const uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::string payload(reinterpret_cast<const char*>(data) + 1, size - 1);
+  std::string why;
+  if (data[0] & 1)
+    decode_cell_geometry(payload, why);
+  else
+    decode_segmentation(payload, why);
+  return 0;
+}
+
+}  // namespace tl::fuzz
