@@ -51,16 +51,27 @@ run_one() {
   mkdir -p "$corpus" "$findings" build-fuzz/logs "tests/data/fuzz/$t"
   for f in $(seed "$t"); do cp -n "$f" "$corpus/" 2>/dev/null || true; done
   [ "$t" = cache ] && make_cache_seeds
-  build-fuzz/tools/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
-    "$corpus" "tests/data/fuzz/$t" > "build-fuzz/logs/$t.log" 2>&1 || true
+  # libFuzzer stops at its first finding: restart it until the time is used up, so every run
+  # gets its full time and every finding is kept.
+  local start=$SECONDS left=$seconds round=0 execs=0 n
+  : > "build-fuzz/logs/$t.log"
+  while [ "$left" -gt 0 ]; do
+    round=$((round + 1))
+    build-fuzz/tools/fuzz/fuzz_$t -max_total_time="$left" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+      "$corpus" "tests/data/fuzz/$t" > "build-fuzz/logs/$t.$round.log" 2>&1 || true
+    cat "build-fuzz/logs/$t.$round.log" >> "build-fuzz/logs/$t.log"
+    # Executions: the last "#N" progress line (printed with or without a finding).
+    n=$(grep -o '^#[0-9]*' "build-fuzz/logs/$t.$round.log" | tail -1 | tr -d '#' || true)
+    execs=$((execs + ${n:-0}))
+    left=$((seconds - (SECONDS - start)))
+  done
   for f in "$findings"/*; do [ -e "$f" ] && cp -n "$f" "tests/data/fuzz/$t/"; done
-  local execs cov units found
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/logs/$t.log" | grep -o '[0-9]*$' || echo '?')
+  local cov units found
   cov=$(grep -o 'cov: [0-9]*' "build-fuzz/logs/$t.log" | tail -1 | grep -o '[0-9]*' || echo '?')
   units=$(ls "$corpus" | wc -l)
   found=$(ls "$findings" | wc -l)
-  echo "fuzz.sh: $t: ${seconds} s, $execs executions, coverage $cov edges, corpus $units, findings $found"
+  echo "fuzz.sh: $t: ${seconds} s in $round run(s), $execs executions, coverage $cov edges, corpus $units, findings $found"
 }
 
 running=0

@@ -476,6 +476,11 @@ std::vector<std::string> material_search_path(const std::string& scene_path) {
 }
 
 void apply_override(nlohmann::json& scene, const std::string& assignment) {
+  try {
+    (void)nlohmann::json(assignment).dump();  // throws for bytes that are not UTF-8
+  } catch (const nlohmann::json::exception&) {
+    throw InputError("", "--set", "the override is not valid UTF-8 text", "");
+  }
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("", "--set '" + assignment + "'", "expected key.path=value",
@@ -519,7 +524,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
   expand_presets(j, path);
   SceneDesc s;
   s.path = path;
-  const std::string canonical = j.dump();
+  const std::string canonical = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   s.hash = hex64(fnv1a(canonical.data(), canonical.size()));
   JsonReader top(j, "", path);
   try {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -59,11 +60,15 @@ class LegacyParser {
   VtkDataset ds_;
   bool have_cells_ = false;
   std::vector<int64_t> cell_offsets_, cell_ids_;  // cells of an UNSTRUCTURED_GRID
-  std::vector<int> cell_types_;
+  std::vector<int64_t> cell_types_;
 
   void parse_header();
   std::size_t read_count(const char* what);
   std::vector<double> read_values(std::size_t n, std::string_view type, const std::string& what);
+  // Values that must be whole numbers (offsets, point ids, cell types), checked before any
+  // conversion: a float such as 7e22 or NaN does not fit an integer.
+  std::vector<int64_t> read_whole_numbers(std::size_t n, std::string_view type,
+                                          const std::string& what);
   void read_cell_block(const std::string& section, std::vector<int64_t>& offsets,
                        std::vector<int64_t>& ids);
   void read_polygons(const std::string& section);
@@ -149,6 +154,21 @@ std::vector<double> LegacyParser::read_values(std::size_t n, std::string_view ty
   return out;
 }
 
+std::vector<int64_t> LegacyParser::read_whole_numbers(std::size_t n, std::string_view type,
+                                                      const std::string& what) {
+  const std::vector<double> values = read_values(n, type, what);
+  std::vector<int64_t> out(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = values[i];
+    if (!(std::abs(v) <= 9.0e15) || v != std::floor(v))
+      in_.fail(what + " entry " + std::to_string(i) + " is " + std::to_string(v) +
+                   ", not a whole number of reasonable size",
+               "the file is corrupt");
+    out[i] = static_cast<int64_t>(v);
+  }
+  return out;
+}
+
 // Reads a cell section in either layout into CSR form (offsets has cells + 1 entries).
 void LegacyParser::read_cell_block(const std::string& section, std::vector<int64_t>& offsets,
                                    std::vector<int64_t>& ids) {
@@ -161,12 +181,12 @@ void LegacyParser::read_cell_block(const std::string& section, std::vector<int64
   if (next == "OFFSETS") {
     in_.token();
     const std::string type(in_.expect_token("OFFSETS type"));
-    const auto off = read_values(a, type, section + " OFFSETS");
+    const auto off = read_whole_numbers(a, type, section + " OFFSETS");
     const std::string_view conn = in_.expect_token("CONNECTIVITY");
     if (conn != "CONNECTIVITY")
       in_.fail("expected CONNECTIVITY, found '" + std::string(conn) + "'");
     const std::string ctype(in_.expect_token("CONNECTIVITY type"));
-    const auto con = read_values(b, ctype, section + " CONNECTIVITY");
+    const auto con = read_whole_numbers(b, ctype, section + " CONNECTIVITY");
     offsets.assign(off.begin(), off.end());
     ids.assign(con.begin(), con.end());
     if (offsets.empty()) offsets.push_back(0);
@@ -178,7 +198,7 @@ void LegacyParser::read_cell_block(const std::string& section, std::vector<int64
         in_.fail(section + " OFFSETS decrease at entry " + std::to_string(i));
     return;
   }
-  const auto raw = read_values(b, "int", section);
+  const auto raw = read_whole_numbers(b, "int", section);
   offsets.reserve(a + 1);
   offsets.push_back(0);
   std::size_t k = 0;
@@ -186,11 +206,11 @@ void LegacyParser::read_cell_block(const std::string& section, std::vector<int64
     if (k >= raw.size())
       in_.fail(section + ": cell " + std::to_string(c) + " lies beyond the declared size " +
                std::to_string(b));
-    const int64_t count = static_cast<int64_t>(raw[k++]);
+    const int64_t count = raw[k++];
     if (count < 0 || static_cast<std::size_t>(count) > raw.size() - k)
       in_.fail(section + ": cell " + std::to_string(c) + " claims " + std::to_string(count) +
                " vertices, more than the declared size " + std::to_string(b) + " holds");
-    for (int64_t j = 0; j < count; ++j) ids.push_back(static_cast<int64_t>(raw[k++]));
+    for (int64_t j = 0; j < count; ++j) ids.push_back(raw[k++]);
     offsets.push_back(static_cast<int64_t>(ids.size()));
   }
   if (k != raw.size())
@@ -340,10 +360,12 @@ void LegacyParser::build_triangles() {
     const int64_t n = cell_offsets_[c + 1] - cell_offsets_[c];
     const bool triangle = cell_types_[c] == 5 || (cell_types_[c] == 7 && n == 3);
     if (!triangle)
-      throw InputError(in_.file(), "cell " + std::to_string(c),
-                       "unsupported cell " + vtk_cell_type_name(cell_types_[c]) +
-                           "; tensorloom reads triangle meshes",
-                       "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
+      throw InputError(
+          in_.file(), "cell " + std::to_string(c),
+          "unsupported cell " +
+              vtk_cell_type_name(static_cast<int>(std::clamp<int64_t>(cell_types_[c], -1, 1000))) +
+              "; tensorloom reads triangle meshes",
+          "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
     if (n != 3)
       throw InputError(in_.file(), "cell " + std::to_string(c),
                        "triangle cell with " + std::to_string(n) + " vertices", "repair the cells");
@@ -385,7 +407,7 @@ VtkDataset LegacyParser::parse() {
       have_cells_ = true;
     } else if (k == "CELL_TYPES") {
       const std::size_t n = read_count("CELL_TYPES count");
-      const auto types = read_values(n, "int", "CELL_TYPES");
+      const auto types = read_whole_numbers(n, "int", "CELL_TYPES");
       cell_types_.assign(types.begin(), types.end());
     } else if (k == "POINT_DATA") {
       const std::size_t n = read_count("POINT_DATA count");

@@ -354,6 +354,10 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
   double prev = 0;
   for (std::size_t c = 0; c < n_cells; ++c) {
     const double size = offsets[c] - prev;
+    if (!(type_ids[c] >= 0 && type_ids[c] <= 255))  // VTK cell types are bytes
+      throw InputError(ctx.file, "cell " + std::to_string(c),
+                       "cell type " + std::to_string(type_ids[c]) + " is not a VTK cell type",
+                       "the file is corrupt");
     const int type = static_cast<int>(type_ids[c]);
     const std::string cell = "cell " + std::to_string(c);
     if (size < 0) throw InputError(ctx.file, cell, "offsets decrease", "the file is corrupt");
