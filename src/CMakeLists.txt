@@ -107,7 +107,8 @@ target_link_libraries(tl_preview PUBLIC tl_render PRIVATE OpenImageIO::OpenImage
 tensorloom_target_defaults(tl_preview)
 
 # Scene files: JSON → SceneDesc, material presets, camera framing.
-add_library(tl_scene scene/scene_file.cpp scene/camera_setup.cpp scene/color_ranges.cpp)
+add_library(tl_scene scene/scene_file.cpp scene/json_values.cpp scene/layer_json.cpp
+                     scene/camera_setup.cpp scene/color_ranges.cpp)
 target_link_libraries(tl_scene PUBLIC tl_render tl_post tl_sources tl_segmentation)
 target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 tensorloom_target_defaults(tl_scene)

@@ -9,6 +9,8 @@
 #include "core/binary_io.h"
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "scene/json_values.h"
+#include "scene/layer_json.h"
 #include "segmentation/params_json.h"
 
 namespace tl {
@@ -51,13 +53,6 @@ void read_cells(JsonReader r, CellParams& c) {
   r.finish();
 }
 
-std::optional<Vec3> read_vec3(JsonReader& r, const char* key) {
-  std::vector<double> v;
-  r.number_list(key, v, 3);
-  if (v.empty()) return std::nullopt;
-  return Vec3{v[0], v[1], v[2]};
-}
-
 void read_camera(JsonReader r, const std::string& scene_path, CameraDesc& c) {
   std::string type = "orthographic";
   r.string("type", type, {"orthographic", "perspective"});
@@ -77,17 +72,6 @@ void read_camera(JsonReader r, const std::string& scene_path, CameraDesc& c) {
   if (c.eye && c.target && length(cross(c.up, *c.eye - *c.target)) == 0)
     throw InputError(scene_path, r.path() + ".up", "the up vector is parallel to the view",
                      "choose an up vector across the viewing direction");
-}
-
-Rgba read_rgba(JsonReader& r, const char* key, Rgba value) {
-  std::vector<double> v;
-  r.number_list(key, v, 4);
-  if (v.empty()) return value;
-  if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[3] < 0 || v[3] > 1)
-    throw InputError("", r.path() + "." + key,
-                     "expected linear RGBA, colour at least 0 and alpha in [0, 1]",
-                     "e.g. [1, 1, 1, 1]");
-  return opaque({v[0], v[1], v[2]}, v[3]);
 }
 
 void read_film(JsonReader r, FilmDesc& f) {
@@ -117,266 +101,6 @@ void read_film(JsonReader r, FilmDesc& f) {
   r.finish();
 }
 
-// "mapping": {a, sigma} of Eq. 2, with a > |σ|.
-void read_mapping(JsonReader& r, EigenvalueMapping& mapping) {
-  JsonReader m = r.object("mapping");
-  m.number("a", mapping.a, -1e300, 1e300);
-  m.number("sigma", mapping.sigma, -1e300, 1e300);
-  m.finish();
-  mapping.validate((r.path() + ".mapping").c_str());
-}
-
-void read_frequency(JsonReader& r, FrequencyMode& mode, EigenvalueMapping& mapping) {
-  std::string frequency = mode == FrequencyMode::kEven ? "even" : "eigenvalue";
-  r.string("frequency", frequency, {"even", "eigenvalue"});
-  mode = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
-  read_mapping(r, mapping);
-}
-
-// A period on screen: "period_px", or "period_mm" at the film's dpi (posters).
-void read_period(JsonReader& r, double& period_px, double dpi) {
-  r.number("period_px", period_px, 0.5, 1e6);
-  double mm = 0;
-  r.number("period_mm", mm, 0, 1e4, true);
-  if (mm > 0) {
-    if (r.has("period_px"))
-      throw InputError("", r.path() + ".period_mm", "give period_px or period_mm, not both", "");
-    period_px = std::max(0.5, mm / 25.4 * dpi);
-  }
-}
-
-Rgb read_rgb(JsonReader& r, const char* key, Rgb value) {
-  std::vector<double> c;
-  r.number_list(key, c, 3);
-  if (c.empty()) return value;
-  if (c[0] < 0 || c[1] < 0 || c[2] < 0)
-    throw InputError("", r.path() + "." + key, "expected linear RGB, each at least 0",
-                     "e.g. [0.8, 0.1, 0.1]");
-  return {c[0], c[1], c[2]};
-}
-
-ColorMap read_color_map(JsonReader& r, ColorMap value) {
-  std::string name;
-  r.string("map", name,
-           std::vector<std::string>(std::begin(kColorMapNames), std::end(kColorMapNames)));
-  if (!name.empty()) parse_color_map(name, value);
-  return value;
-}
-
-// "scalar": one of the tensor scalars (left unchanged when absent).
-void read_scalar_name(JsonReader& r, Scalar2& out) {
-  static const std::vector<std::string> scalars = {"lambda1", "lambda2", "tau",
-                                                   "tauR",    "det",     "trace"};
-  std::string scalar;
-  r.string("scalar", scalar, scalars);
-  if (!scalar.empty())
-    out = static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
-}
-
-// "range": "auto" or [lo, hi] with lo < hi (left unchanged when absent).
-void read_range(JsonReader& r, bool& auto_range, double& lo, double& hi) {
-  if (!r.has("range")) return;
-  std::string text;
-  try {
-    r.string("range", text, {"auto"});
-    auto_range = true;
-  } catch (const InputError&) {  // not the string "auto": it must be [lo, hi]
-    std::vector<double> range;
-    r.number_list("range", range, 2);
-    if (range[0] >= range[1])
-      throw InputError("", r.path() + ".range", "expected [lo, hi] with lo < hi, or \"auto\"", "");
-    auto_range = false, lo = range[0], hi = range[1];
-  }
-}
-
-// {scalar, map, range} of a colour by a scalar (scalar_color_layer.h).
-void read_scalar_color(JsonReader& r, ScalarColorLayer& c) {
-  read_scalar_name(r, c.scalar);
-  c.map = read_color_map(r, c.map);
-  read_range(r, c.auto_range, c.lo, c.hi);
-}
-
-void read_weight(JsonReader& r, ScalarWeight& w) {
-  read_scalar_name(r, w.scalar);
-  read_range(r, w.auto_range, w.lo, w.hi);
-  r.boolean("invert", w.invert);
-}
-
-void read_post(JsonReader r, PostDesc& post) {
-  if (r.has("blur")) {
-    JsonReader b = r.object("blur");
-    post.blur.emplace();
-    read_weight(b, post.blur->weight);
-    b.number("radius_px", post.blur->radius_px, 0, 256);
-    b.finish();
-  }
-  if (r.has("opacity")) {
-    JsonReader o = r.object("opacity");
-    post.opacity.emplace();
-    read_weight(o, post.opacity->weight);
-    o.number("strength", post.opacity->strength, 0, 1);
-    o.finish();
-  }
-  r.object("blur");
-  r.object("opacity");
-  r.finish();
-}
-
-void read_glyphs(JsonReader r, GlyphsDesc& g) {
-  GlyphPlacementParams& p = g.placement;
-  std::string placement = "barycentroids";
-  r.string("placement", placement, {"barycentroids", "vertices", "grid"});
-  p.placement = placement == "barycentroids" ? GlyphPlacement::kBarycentroids
-                : placement == "vertices"    ? GlyphPlacement::kVertices
-                                             : GlyphPlacement::kGrid;
-  std::vector<double> grid;
-  r.number_list("grid", grid, 2);
-  if (!grid.empty()) {
-    if (grid[0] < 1 || grid[1] < 1 || grid[0] > 4096 || grid[1] > 4096 ||
-        grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1]))
-      throw InputError("", r.path() + ".grid", "expected two whole numbers in [1, 4096]",
-                       "e.g. [64, 64]");
-    p.grid_x = static_cast<int>(grid[0]), p.grid_y = static_cast<int>(grid[1]);
-  }
-  r.number("scale", p.scale, 0, 1e300);
-  std::string fit = "overall";
-  r.string("fit", fit, {"overall", "cell"});
-  p.fit_each_cell = fit == "cell";
-  r.number("thickness", p.thickness, 0, 10, true);
-  read_mapping(r, p.mapping);
-  GlyphStyle& s = g.style;
-  JsonReader c = r.object("color");
-  read_scalar_color(c, s.color);
-  c.finish();
-  r.number("ambient", s.ambient, 0, 1);
-  r.number("diffuse", s.diffuse, 0, 1);
-  if (auto light = read_vec3(r, "light")) {
-    if (length(*light) == 0)
-      throw InputError("", r.path() + ".light", "the light direction is zero", "e.g. [-1, 1, 2]");
-    s.light = *light;
-  }
-  r.boolean("shadows", s.shadows);
-  r.number("shadow_strength", s.shadow_strength, 0, 1);
-  r.number("outline", s.outline, 0, 1);
-  r.finish();
-}
-
-void read_layer(JsonReader r, Layer& layer, double dpi) {
-  static const std::vector<std::string> kinds = {"debug", "color", "stripes", "weave",
-                                                 "knit",  "shear", "noise",   "topology"};
-  std::string type;
-  r.string("type", type, kinds);
-  if (type.empty())
-    throw InputError("", r.path() + ".type", "every layer needs a type (or a preset)",
-                     "\"type\": \"stripes\" or \"debug\"");
-  layer.kind = static_cast<LayerKind>(std::find(kinds.begin(), kinds.end(), type) - kinds.begin());
-  r.number("opacity", layer.opacity, 0, 1);
-  std::string blend = "over", degenerate = "pattern";
-  r.string("blend", blend, {"over", "multiply"});
-  layer.blend = blend == "over" ? BlendMode::kOver : BlendMode::kMultiply;
-  r.string("degenerate", degenerate, {"pattern", "skip", "noise"});
-  layer.degenerate = degenerate == "pattern" ? DegenerateCells::kPattern
-                     : degenerate == "skip"  ? DegenerateCells::kSkip
-                                             : DegenerateCells::kNoise;
-  switch (layer.kind) {
-    case LayerKind::kDebug: {
-      DebugLayer& d = layer.debug;
-      std::string view = "cell-id";
-      r.string("view", view, {"cell-id", "class", "st", "eta", "tauR"});
-      d.view = view == "cell-id" ? DebugView::kCellId
-               : view == "class" ? DebugView::kClass
-               : view == "st"    ? DebugView::kSt
-               : view == "eta"   ? DebugView::kEta
-                                 : DebugView::kTauR;
-      d.map = read_color_map(r, d.map);
-      r.number("eta_scale", d.eta_scale, 0, 1e300, true);
-      break;
-    }
-    case LayerKind::kColor:
-      read_scalar_color(r, layer.color);
-      break;
-    case LayerKind::kStripes: {
-      StripeLayer& s = layer.stripes;
-      std::string direction = "major";
-      r.string("direction", direction, {"major", "minor"});
-      s.direction = direction == "major" ? StripeDirection::kMajor : StripeDirection::kMinor;
-      if (s.direction == StripeDirection::kMinor) s.color = WeaveLayer{}.minor_color;
-      read_period(r, s.period_px, dpi);
-      r.number("line_width", s.line_width, 0, 1, true);
-      if (s.line_width >= 1)
-        throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
-      read_frequency(r, s.frequency, s.mapping);
-      s.color = read_rgb(r, "color", s.color);
-      s.background = read_rgba(r, "background", s.background);
-      break;
-    }
-    case LayerKind::kWeave: {
-      WeaveLayer& w = layer.weave;
-      read_period(r, w.period_px, dpi);
-      r.number("thread_width", w.thread_width, 0, 1, true);
-      r.integer("twill", w.twill, 0, 16);
-      if (w.twill == 1)
-        throw InputError("", r.path() + ".twill", "expected 0 (plain) or a twill of 2 or more", "");
-      read_frequency(r, w.frequency, w.mapping);
-      w.major_color = read_rgb(r, "major_color", w.major_color);
-      w.minor_color = read_rgb(r, "minor_color", w.minor_color);
-      w.background = read_rgba(r, "background", w.background);
-      break;
-    }
-    case LayerKind::kKnit: {
-      KnitLayer& k = layer.knit;
-      read_period(r, k.period_px, dpi);
-      r.number("leg_angle", k.leg_angle_degrees, 0, 60);
-      read_frequency(r, k.frequency, k.mapping);
-      k.color = read_rgb(r, "color", k.color);
-      k.background = read_rgba(r, "background", k.background);
-      break;
-    }
-    case LayerKind::kShear: {
-      ShearLayer& s = layer.shear;
-      read_period(r, s.period_px, dpi);
-      r.number("line_width", s.line_width, 0, 1, true);
-      std::string lines = "both";
-      r.string("lines", lines, {"both", "plus", "minus"});
-      s.lines = lines == "both"   ? ShearLines::kBoth
-                : lines == "plus" ? ShearLines::kPlus
-                                  : ShearLines::kMinus;
-      read_frequency(r, s.frequency, s.mapping);
-      s.color = read_rgb(r, "color", s.color);
-      s.background = read_rgba(r, "background", s.background);
-      break;
-    }
-    case LayerKind::kNoise: {
-      NoiseLayer& n = layer.noise;
-      read_period(r, n.period_px, dpi);
-      read_frequency(r, n.frequency, n.mapping);
-      n.color = read_rgb(r, "color", n.color);
-      n.dark = read_rgb(r, "dark", n.dark);
-      r.number("contrast", n.contrast, 0, 1);
-      break;
-    }
-    case LayerKind::kTopology: {
-      TopologyLayer& t = layer.topology;
-      r.boolean("separatrices", t.separatrices);
-      r.boolean("refinement_lines", t.refinement_lines);
-      r.boolean("domain_boundary", t.domain_boundary);
-      r.number("line_width_px", t.line_width_px, 0, 1000);
-      t.major_color = read_rgb(r, "major_color", t.major_color);
-      t.minor_color = read_rgb(r, "minor_color", t.minor_color);
-      t.refinement_color = read_rgb(r, "refinement_color", t.refinement_color);
-      r.boolean("degenerate_points", t.degenerate_points);
-      r.number("point_radius_px", t.point_radius_px, 0, 1000);
-      t.wedge_color = read_rgb(r, "wedge_color", t.wedge_color);
-      t.trisector_color = read_rgb(r, "trisector_color", t.trisector_color);
-      r.boolean("boundary_points", t.boundary_points);
-      r.number("boundary_point_radius_px", t.boundary_point_radius_px, 0, 1000);
-      t.boundary_point_color = read_rgb(r, "boundary_point_color", t.boundary_point_color);
-      break;
-    }
-  }
-  r.finish();
-}
-
 nlohmann::json load_preset(const std::string& name, const std::string& scene_path,
                            const std::string& where, std::string& preset_file) {
   std::vector<std::string> known;
@@ -398,9 +122,6 @@ nlohmann::json load_preset(const std::string& name, const std::string& scene_pat
                                 : "did you mean \"" + hint + "\"?");
 }
 
-// Replaces every {"preset": name, …} layer by the preset's object with the entry's other keys
-// on top. The preset alone is validated first, so its own mistakes name its file.
-// The preset named by `entry` with the entry's other keys on top.
 nlohmann::json merged_preset(const nlohmann::json& preset, const nlohmann::json& entry) {
   nlohmann::json merged = preset;
   for (const auto& [key, value] : entry.items())
