@@ -126,3 +126,7 @@ set_tests_properties(cli.render_limits PROPERTIES PASS_REGULAR_EXPRESSION "more 
 tensorloom_test(test_fuzz_inputs fuzz/test_fuzz_inputs.cpp)
 target_include_directories(test_fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(test_fuzz_inputs PRIVATE tl_sources tl_scene tl_cells tl_segmentation)
+# A scene whose field is a file (written by `tensorloom field`) renders like a built-in one.
+add_test(NAME cli.render_field_file
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" --size 48x48 --spp 1 --cache-dir cli_cache -o render_field.exr && exrheader render_field.exr")
+set_tests_properties(cli.render_field_file PROPERTIES PASS_REGULAR_EXPRESSION "render_field.vtu: [0-9]+ cells.*cell.id, 32-bit unsigned integer")
