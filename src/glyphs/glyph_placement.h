@@ -4,13 +4,15 @@
 //   placement  "placement"   "barycentroids"  barycentroids (the paper: one per cell, at its
 //                                             interior-distance centre) | vertices (every mesh
 //                                             vertex) | grid (a regular grid, as VTK and teem
-//                                             place them)
+//                                             place them) | boundary-points (a small sphere at
+//                                             every resampled cell boundary point, Fig. 3)
 //   grid       "grid"        [16, 16]         columns and rows of the grid placement
 //   scale      "scale"       0 (auto)         world units per unit of F(λ): radius_i = scale ·
 //                                             F(λ_i) (Eq. 2). Auto: the largest possible glyph
 //                                             (radius (a + |σ|)·scale) is 0.4 × the spacing
 //                                             (√ of the median cell area, the mean mesh edge, or
-//                                             the grid step)
+//                                             the grid step); boundary points: the sphere
+//                                             radius (auto: ¼ of the median point spacing)
 //   fit        "fit"         "overall"        overall: one scale for all glyphs (sizes compare
 //                                             across the image); cell: barycentroid glyphs are
 //                                             scaled each to fit its own cell (largest radius
@@ -31,7 +33,7 @@
 
 namespace tl {
 
-enum class GlyphPlacement { kBarycentroids, kVertices, kGrid };
+enum class GlyphPlacement { kBarycentroids, kVertices, kGrid, kBoundaryPoints };
 
 struct GlyphPlacementParams {
   GlyphPlacement placement = GlyphPlacement::kBarycentroids;

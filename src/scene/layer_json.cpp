@@ -42,10 +42,11 @@ void read_post(JsonReader r, PostDesc& post) {
 void read_glyphs(JsonReader r, GlyphsDesc& g) {
   GlyphPlacementParams& p = g.placement;
   std::string placement = "barycentroids";
-  r.string("placement", placement, {"barycentroids", "vertices", "grid"});
+  r.string("placement", placement, {"barycentroids", "vertices", "grid", "boundary-points"});
   p.placement = placement == "barycentroids" ? GlyphPlacement::kBarycentroids
                 : placement == "vertices"    ? GlyphPlacement::kVertices
-                                             : GlyphPlacement::kGrid;
+                : placement == "grid"        ? GlyphPlacement::kGrid
+                                             : GlyphPlacement::kBoundaryPoints;
   std::vector<double> grid;
   r.number_list("grid", grid, 2);
   if (!grid.empty()) {

@@ -142,6 +142,23 @@ TEST(GlyphPlacement, GridPlacementCoversTheDomain) {
   EXPECT_EQ(place_glyphs(sc.field, *sc.locator, sc.cells, p).size(), 40u);
 }
 
+TEST(GlyphPlacement, BoundaryPointsAreSpheresAtEveryResampledPoint) {
+  const auto& sc = testing::small_scene();
+  GlyphPlacementParams p;
+  p.placement = GlyphPlacement::kBoundaryPoints;
+  const std::vector<Ellipsoid> spheres = place_glyphs(sc.field, *sc.locator, sc.cells, p);
+  std::size_t points = 0;
+  for (const auto& chain : sc.cells.chains) points += chain.size();
+  ASSERT_EQ(spheres.size(), points);
+  ASSERT_GT(points, 100u);
+  for (const Ellipsoid& e : spheres) {
+    EXPECT_GT(e.radius[0], 0);
+    EXPECT_EQ(e.radius[0], e.radius[1]);
+    EXPECT_EQ(e.radius[0], e.radius[2]);
+  }
+  EXPECT_EQ(spheres.front().centre.x, sc.cells.chains.front().front().x);
+}
+
 TEST(GlyphRender, GlyphIdNamesTheGlyphHitAndShadowsDarkenThePlane) {
   // A 3 × 3 grid of round glyphs over one flat cell.
   std::vector<Ellipsoid> glyphs;
