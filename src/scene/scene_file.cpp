@@ -1,6 +1,7 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -103,10 +104,20 @@ void read_film(JsonReader r, FilmDesc& f) {
 
 nlohmann::json load_preset(const std::string& name, const std::string& scene_path,
                            const std::string& where, std::string& preset_file) {
+  // A name, not a path: no folders, no "..", nothing a file system could refuse.
+  const bool plain =
+      !name.empty() && name.size() <= 100 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+      });
+  if (!plain)
+    throw InputError(scene_path, where,
+                     "a preset name is letters, digits, '-' and '_' (at most 100)",
+                     "e.g. \"stripe-major\"");
   std::vector<std::string> known;
   for (const std::string& dir : material_search_path(scene_path)) {
     const fs::path candidate = fs::path(dir) / (name + ".json");
-    if (fs::is_regular_file(candidate)) {
+    std::error_code exists_error;
+    if (fs::is_regular_file(candidate, exists_error)) {
       preset_file = candidate.string();
       return parse_json_file(preset_file);
     }
