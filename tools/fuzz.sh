@@ -61,8 +61,9 @@ run_one() {
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
       "$corpus" "tests/data/fuzz/$t" > "build-fuzz/logs/$t.$round.log" 2>&1 || true
     cat "build-fuzz/logs/$t.$round.log" >> "build-fuzz/logs/$t.log"
-    # Executions: the last "#N" progress line (printed with or without a finding).
-    n=$(grep -o '^#[0-9]*' "build-fuzz/logs/$t.$round.log" | tail -1 | tr -d '#' || true)
+    # Executions: the final statistics, or after a finding the last "#N" progress line.
+    n=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "build-fuzz/logs/$t.$round.log" | grep -o '[0-9]*$' || true)
+    [ -z "$n" ] && n=$(grep -o '^#[0-9][0-9]*' "build-fuzz/logs/$t.$round.log" | tail -1 | tr -d '#' || true)
     execs=$((execs + ${n:-0}))
     left=$((seconds - (SECONDS - start)))
   done
