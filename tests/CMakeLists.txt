@@ -48,7 +48,7 @@ target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::
 target_compile_definitions(test_segmentation PRIVATE
   TL_EXPECT_TWO_POINT_Z_CELLS=262 TL_EXPECT_TWO_POINT_Z_QUADS=172 TL_EXPECT_TWO_POINT_Y_CELLS=97 TL_EXPECT_ONE_POINT_CELLS=153)
 
-tensorloom_test(test_cells cells/test_cells.cpp)
+tensorloom_test(test_cells cells/test_cells.cpp cells/test_cache_round_trip.cpp)
 target_link_libraries(test_cells PRIVATE tl_cells tl_sources)
 
 # segment: report with cells and barycentroids; a wrong config key is a one-line error naming it.
@@ -98,6 +98,13 @@ set_tests_properties(cli.render_bad_crop_leaves_nothing PROPERTIES PASS_REGULAR_
 add_test(NAME cli.render_crops_assemble
          COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 2 --cache-dir cli_cache -q' && $R -o crop_full.exr && $R --crop 0,0,64,21 -o crop_top.exr && $R --crop 0,21,64,48 -o crop_bottom.exr && oiiotool crop_top.exr crop_bottom.exr --add -d float -d R=half -d G=half -d B=half -d A=half -d cell.id=uint -o crop_sum.exr && idiff -fail 0 -warn 0 crop_full.exr crop_sum.exr")
 set_tests_properties(cli.render_crops_assemble PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# The one-point load's cell geometry (cells whose loops visit a point twice) is read back from
+# the cache on the second render, with no warning (issue 17).
+add_test(NAME cli.render_one_point_cache_reused
+         COMMAND sh -c "rm -rf cache_one_point && R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/fig5a-glyphs.json --size 48x48 --spp 1 --cache-dir cache_one_point -o one_point.png' && $R -q && $R 2>&1 && echo second-run-ok")
+set_tests_properties(cli.render_one_point_cache_reused PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\\(from cache\\).*second-run-ok" FAIL_REGULAR_EXPRESSION "warning")
 
 # Every scene in scenes/ renders (small, 1 spp) without error.
 add_test(NAME cli.render_every_scene

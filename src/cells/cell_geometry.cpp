@@ -127,7 +127,10 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
   }
   m.points = tri.points;
   m.triangles = tri.triangles;
-  m.outer_points = outer.points.size();
+  // The outer loop's distinct points come first in `points` (a pinched loop, or a hole that
+  // touches it, visits a point twice, and the triangulation stores it once).
+  for (std::size_t i = 0; i < outer.points.size(); ++i)
+    m.outer_points = std::max<std::size_t>(m.outer_points, tri.loop_index[i] + 1);
   m.boundary_points = tri.boundary_points;
   for (const auto& t : m.triangles)
     m.area += 0.5 * cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
@@ -169,8 +172,7 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
       quad_like ? corners_of(outer, ctx.params.corner_angle_degrees * std::numbers::pi / 180)
                 : std::vector<std::size_t>{};
   // A loop that visits a point twice (pinched) cannot map onto the square's boundary.
-  bool simple = true;
-  for (std::size_t i = 0; i < m.outer_points && simple; ++i) simple = tri.loop_index[i] == i;
+  const bool simple = m.outer_points == outer.points.size();
   if (corners.size() == 4 && cell.holes.empty() && simple) {
     // Which pair of opposite sides runs along the major field: by the sides' kinds, and for
     // boundary sides by how well they follow the major eigenvector.

@@ -28,7 +28,7 @@ std::string cell_geometry_cache_key(const std::string& segmentation_key, const C
   return hex;
 }
 
-void save_cell_geometry(const CellGeometry& g, const std::string& path, const std::string& key) {
+std::string encode_cell_geometry(const CellGeometry& g) {
   BinaryWriter w;
   w.pod<uint64_t>(g.chains.size());
   for (const auto& c : g.chains) w.pods(c);
@@ -41,7 +41,11 @@ void save_cell_geometry(const CellGeometry& g, const std::string& path, const st
         w.pod(m.flipped);
   }
   w.pod(g.stats);
-  write_checked_file(path, kMagic, key, w.bytes);
+  return w.bytes;
+}
+
+void save_cell_geometry(const CellGeometry& g, const std::string& path, const std::string& key) {
+  write_checked_file(path, kMagic, key, encode_cell_geometry(g));
 }
 
 std::optional<CellGeometry> load_cell_geometry(const std::string& path, const std::string& key,
@@ -68,9 +72,17 @@ std::optional<CellGeometry> decode_cell_geometry(const std::string& payload, std
       m.barycentroid = r.pod<Vec2>(), m.barycentroid_tensor = r.pod<SymTensor2>(),
       m.frame = r.pod<Eigen2>();
       m.area = r.pod<double>(), m.flipped = r.pod<int>();
-      if (m.st.size() != m.points.size() || m.tensors.size() != m.points.size() ||
-          m.outer_points > m.boundary_points || m.boundary_points > m.points.size())
-        throw std::runtime_error("inconsistent cell");
+      // The invariants cell_geometry.h states for every state the builder produces.
+      const auto bad = [&](const std::string& what) {
+        throw std::runtime_error("inconsistent cell " + std::to_string(i) + ": " + what);
+      };
+      if (m.st.size() != m.points.size() || m.tensors.size() != m.points.size())
+        bad("(s, t) or tensors not one per point");
+      if (m.outer_points > m.boundary_points || m.boundary_points > m.points.size())
+        bad("loop point counts out of order");
+      if (m.parameterization == Parameterization::kNone &&
+          !(m.points.empty() && m.triangles.empty()))
+        bad("an untriangulated cell with geometry");
       for (const auto& t : m.triangles)
         for (uint32_t v : t)
           if (v >= m.points.size()) throw std::runtime_error("bad vertex index");

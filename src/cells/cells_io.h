@@ -14,6 +14,8 @@
 namespace tl {
 
 std::string cell_geometry_cache_key(const std::string& segmentation_key, const CellParams& params);
+// The payload save_cell_geometry checksums and writes (exposed for round-trip tests).
+std::string encode_cell_geometry(const CellGeometry& g);
 void save_cell_geometry(const CellGeometry& g, const std::string& path, const std::string& key);
 std::optional<CellGeometry> load_cell_geometry(const std::string& path, const std::string& key,
                                                std::string& why);

@@ -20,6 +20,8 @@ struct Eigen2 {
   Vec2 major;              // unit eigenvector of λ1 (sign arbitrary: eigenvectors are lines)
   Vec2 minor;              // unit eigenvector of λ2, major rotated by +90°
   bool isotropic = false;  // λ1 == λ2 exactly: the eigenvectors are arbitrary
+
+  bool operator==(const Eigen2&) const = default;
 };
 
 Eigen2 eigen_decompose(const SymTensor2& t);

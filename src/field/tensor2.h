@@ -13,6 +13,8 @@ struct SymTensor2 {
   double beta() const { return xy; }
   double trace() const { return xx + yy; }
   double det() const { return xx * yy - xy * xy; }
+
+  bool operator==(const SymTensor2&) const = default;
 };
 
 inline SymTensor2 operator+(const SymTensor2& a, const SymTensor2& b) {

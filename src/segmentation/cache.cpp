@@ -16,36 +16,6 @@ namespace {
 
 constexpr char kMagic[] = "TLSEGv1\n";
 
-std::string payload_of(const Segmentation& s) {
-  BinaryWriter w;
-  w.pod<uint64_t>(s.degenerate.points.size());
-  for (const DegeneratePoint& p : s.degenerate.points) {
-    w.pod(p.position), w.pod(p.triangle), w.pod(p.type), w.pod(p.delta), w.pod(p.a), w.pod(p.b),
-        w.pod(p.c), w.pod(p.d);
-    w.pods(p.rays);
-  }
-  w.pods(s.degenerate.elements);
-  w.pod(s.tensorline);
-  w.pod(s.duplicate_separatrices), w.pod(s.joined_separatrices);
-  w.pod<uint64_t>(s.lines.size());
-  for (const SegLine& l : s.lines)
-    w.pods(l.points), w.pod(l.origin), w.pod(l.field), w.pod(l.stop), w.pod(l.from), w.pod(l.ray);
-  w.pod<uint64_t>(s.chains.size());
-  for (const Chain& c : s.chains) w.pods(c.points), w.pod(c.line), w.pods(c.lines);
-  w.pod<uint64_t>(s.cells.size());
-  for (const Cell& c : s.cells) {
-    w.pod(c.id), w.pod(c.cls), w.pods(c.outer);
-    w.pod<uint64_t>(c.holes.size());
-    for (const auto& h : c.holes) w.pods(h);
-    w.pod<uint64_t>(c.sides.size());
-    for (const CellSide& side : c.sides) w.pod(side.kind), w.pods(side.points);
-    w.pod(c.area), w.pods(c.hanging_nodes), w.pods(c.degenerate_points), w.pods(c.scalar_min),
-        w.pods(c.scalar_max), w.pod<uint8_t>(c.split_refused);
-  }
-  w.pod(s.stats);
-  return w.bytes;
-}
-
 Segmentation segmentation_of(BinaryReader& r) {
   Segmentation s;
   const uint64_t points = r.pod<uint64_t>();
@@ -110,6 +80,36 @@ Segmentation segmentation_of(BinaryReader& r) {
 
 }  // namespace
 
+std::string encode_segmentation(const Segmentation& s) {
+  BinaryWriter w;
+  w.pod<uint64_t>(s.degenerate.points.size());
+  for (const DegeneratePoint& p : s.degenerate.points) {
+    w.pod(p.position), w.pod(p.triangle), w.pod(p.type), w.pod(p.delta), w.pod(p.a), w.pod(p.b),
+        w.pod(p.c), w.pod(p.d);
+    w.pods(p.rays);
+  }
+  w.pods(s.degenerate.elements);
+  w.pod(s.tensorline);
+  w.pod(s.duplicate_separatrices), w.pod(s.joined_separatrices);
+  w.pod<uint64_t>(s.lines.size());
+  for (const SegLine& l : s.lines)
+    w.pods(l.points), w.pod(l.origin), w.pod(l.field), w.pod(l.stop), w.pod(l.from), w.pod(l.ray);
+  w.pod<uint64_t>(s.chains.size());
+  for (const Chain& c : s.chains) w.pods(c.points), w.pod(c.line), w.pods(c.lines);
+  w.pod<uint64_t>(s.cells.size());
+  for (const Cell& c : s.cells) {
+    w.pod(c.id), w.pod(c.cls), w.pods(c.outer);
+    w.pod<uint64_t>(c.holes.size());
+    for (const auto& h : c.holes) w.pods(h);
+    w.pod<uint64_t>(c.sides.size());
+    for (const CellSide& side : c.sides) w.pod(side.kind), w.pods(side.points);
+    w.pod(c.area), w.pods(c.hanging_nodes), w.pods(c.degenerate_points), w.pods(c.scalar_min),
+        w.pods(c.scalar_max), w.pod<uint8_t>(c.split_refused);
+  }
+  w.pod(s.stats);
+  return w.bytes;
+}
+
 std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params) {
   uint64_t h = fnv1a(kMagic, sizeof(kMagic));
   h = fnv1a(field.mesh.points.data(), field.mesh.points.size() * sizeof(Vec2), h);
@@ -124,7 +124,7 @@ std::string segmentation_cache_key(const TensorField2& field, const Segmentation
 }
 
 void save_segmentation(const Segmentation& s, const std::string& path, const std::string& key) {
-  write_checked_file(path, kMagic, key, payload_of(s));
+  write_checked_file(path, kMagic, key, encode_segmentation(s));
 }
 
 std::optional<Segmentation> load_segmentation(const std::string& path, const std::string& key,

@@ -16,6 +16,9 @@ namespace tl {
 // Hash of the field (points, triangles, tensors) and of the parameters' JSON.
 std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params);
 
+// The payload save_segmentation checksums and writes (exposed for round-trip tests).
+std::string encode_segmentation(const Segmentation& s);
+
 // Atomic write (temporary name, then rename).
 void save_segmentation(const Segmentation& s, const std::string& path, const std::string& key);
 

@@ -61,6 +61,8 @@ struct SegLine {
   StopReason stop = StopReason::kBoundary;  // for a refinement line: the forward half's stop
   int from = -1;                            // separatrix: its degenerate point
   int ray = -1;                             // separatrix: the index of its ray at that point
+
+  bool operator==(const SegLine&) const = default;
 };
 
 // A maximal path of the arrangement between two nodes, along one set of lines.
@@ -68,11 +70,15 @@ struct Chain {
   std::vector<Vec2> points;
   int line = -1;           // the line that decides its kind (boundary > separatrix > refinement)
   std::vector<int> lines;  // all lines running along it (overlaps)
+
+  bool operator==(const Chain&) const = default;
 };
 
 struct ChainUse {
   uint32_t chain = 0;
   bool reversed = false;
+
+  bool operator==(const ChainUse&) const = default;
 };
 
 enum class SideKind { kBoundary, kMajor, kMinor };
@@ -81,6 +87,8 @@ const char* to_string(SideKind k);
 struct CellSide {
   SideKind kind = SideKind::kMajor;
   std::vector<Vec2> points;  // in the cell's counter-clockwise order
+
+  bool operator==(const CellSide&) const = default;
 };
 
 enum class CellClass { kQuad, kBoundary, kDegenerate, kOther };
@@ -97,6 +105,8 @@ struct Cell {
   std::vector<int> degenerate_points;          // touching or inside
   std::vector<double> scalar_min, scalar_max;  // per RefineParams::scalars
   bool split_refused = false;  // a split was tried from a vertex of this cell and refused
+
+  bool operator==(const Cell&) const = default;
 };
 
 struct SegmentationStats {
@@ -105,6 +115,8 @@ struct SegmentationStats {
   std::size_t arrangement_edges = 0;
   double min_area = 0;   // the smallest area a cell may be split at (derived or given)
   double min_width = 0;  // the smallest mean width a cell may be split at
+
+  bool operator==(const SegmentationStats&) const = default;
 };
 
 struct Segmentation {
@@ -115,6 +127,8 @@ struct Segmentation {
   std::vector<Chain> chains;
   std::vector<Cell> cells;
   SegmentationStats stats;
+
+  bool operator==(const Segmentation&) const = default;
 };
 
 // Throws InputError on impossible parameters.

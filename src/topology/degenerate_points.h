@@ -41,6 +41,8 @@ struct DegenerateRay {
   double angle = 0;  // radians in [0, 2π)
   EigenField field = EigenField::kMajor;
   bool separatrix = true;  // false: the ray lies inside a parabolic sector
+
+  bool operator==(const DegenerateRay&) const = default;
 };
 
 struct DegeneratePoint {
@@ -50,6 +52,8 @@ struct DegeneratePoint {
   double delta = 0;  // ad − bc
   double a = 0, b = 0, c = 0, d = 0;
   std::vector<DegenerateRay> rays;  // sorted by angle
+
+  bool operator==(const DegeneratePoint&) const = default;
 };
 
 // A triangle or an edge on which the tensor is isotropic everywhere.
@@ -57,11 +61,15 @@ struct DegenerateElement {
   enum class Kind { kEdge, kTriangle } kind = Kind::kTriangle;
   uint32_t triangle = 0;             // the triangle (for an edge: one triangle holding it)
   uint32_t vertices[3] = {0, 0, 0};  // two or three mesh vertices
+
+  bool operator==(const DegenerateElement&) const = default;
 };
 
 struct DegenerateSearch {
   std::vector<DegeneratePoint> points;
   std::vector<DegenerateElement> elements;
+
+  bool operator==(const DegenerateSearch&) const = default;
 };
 
 struct DegenerateParams {

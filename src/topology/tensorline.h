@@ -57,6 +57,8 @@ struct TensorlineParams {
   double min_relative_shear = 1e-4;
   double relative_shear_constant = 1.0;  // A of Eq. 1 for the τ_R test
   static constexpr int kHardMaxSteps = 2'000'000;
+
+  bool operator==(const TensorlineParams&) const = default;
 };
 
 struct Tensorline {

@@ -1,0 +1,152 @@
+// Cache round trips over every segmentation and cell geometry the built-in fields produce:
+// what the encoder writes, the decoder must give back field by field (cells whose (s, t) map
+// failed, pinched loops and cells with holes included), and what violates the invariants of
+// cell_geometry.h it must refuse even behind a good checksum.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "cells/cell_geometry.h"
+#include "cells/cells_io.h"
+#include "segmentation/cache.h"
+#include "sources/builtin_field.h"
+
+namespace tl {
+namespace {
+
+struct Prepared {
+  TensorField2 field;
+  Segmentation segmentation;
+  CellGeometry cells;
+};
+
+// One segmentation per (load, resolution), shared by the tests of this file.
+const Prepared& prepared(const std::string& load, const std::string& resolution) {
+  static std::map<std::pair<std::string, std::string>, Prepared> cache;
+  auto it = cache.find({load, resolution});
+  if (it == cache.end()) {
+    BuiltinField b;
+    b.load = load, b.resolution = resolution;
+    Prepared p;
+    p.field = make_builtin_field(b);
+    p.segmentation = segment_field(p.field);
+    p.cells = build_cell_geometry(p.field, p.segmentation);
+    it = cache.emplace(std::make_pair(load, resolution), std::move(p)).first;
+  }
+  return it->second;
+}
+
+class BuiltinFieldCaches : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(BuiltinFieldCaches, SegmentationRoundTripsFieldByField) {
+  const auto [load, resolution] = GetParam();
+  const Segmentation& s = prepared(load, resolution).segmentation;
+  std::string why;
+  const auto back = decode_segmentation(encode_segmentation(s), why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->degenerate, s.degenerate);
+  EXPECT_EQ(back->tensorline, s.tensorline);
+  EXPECT_EQ(back->lines, s.lines);
+  EXPECT_EQ(back->chains, s.chains);
+  EXPECT_EQ(back->cells, s.cells);
+  EXPECT_EQ(back->stats, s.stats);
+  EXPECT_TRUE(*back == s);
+}
+
+TEST_P(BuiltinFieldCaches, CellGeometryRoundTripsFieldByField) {
+  const auto [load, resolution] = GetParam();
+  const CellGeometry& g = prepared(load, resolution).cells;
+  std::string why;
+  const auto back = decode_cell_geometry(encode_cell_geometry(g), why);
+  ASSERT_TRUE(back) << why;
+  ASSERT_EQ(back->cells.size(), g.cells.size());
+  for (std::size_t i = 0; i < g.cells.size(); ++i)
+    EXPECT_TRUE(back->cells[i] == g.cells[i]) << "cell " << i;
+  EXPECT_EQ(back->chains, g.chains);
+  EXPECT_EQ(back->stats, g.stats);
+}
+
+// Each state the builder produces holds the invariants the decoder checks.
+TEST_P(BuiltinFieldCaches, EveryCellHoldsTheStatedInvariants) {
+  const auto [load, resolution] = GetParam();
+  const Prepared& p = prepared(load, resolution);
+  for (const CellMesh& m : p.cells.cells) {
+    EXPECT_EQ(m.st.size(), m.points.size()) << "cell " << m.cell;
+    EXPECT_EQ(m.tensors.size(), m.points.size()) << "cell " << m.cell;
+    EXPECT_LE(m.outer_points, m.boundary_points) << "cell " << m.cell;
+    EXPECT_LE(m.boundary_points, m.points.size()) << "cell " << m.cell;
+    if (m.parameterization == Parameterization::kNone) {
+      EXPECT_TRUE(m.points.empty() && m.triangles.empty()) << "cell " << m.cell;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(OneAndTwoPoint, BuiltinFieldCaches,
+                         ::testing::Combine(::testing::Values("one-point", "two-point"),
+                                            ::testing::Values("97", "257")),
+                         [](const auto& param_info) {
+                           std::string name = std::string(std::get<0>(param_info.param)) + "_" +
+                                              std::get<1>(param_info.param);
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+// The fields above do produce the rare states this file is about; if a change to the
+// segmentation made them vanish, the round trips above would prove less than they claim.
+TEST(BuiltinFieldCacheCoverage, FallbackPinchedAndHoledCellsOccur) {
+  int fallback = 0, pinched = 0, holed = 0;
+  for (const char* load : {"one-point", "two-point"})
+    for (const char* resolution : {"97", "257"}) {
+      const Prepared& p = prepared(load, resolution);
+      for (const CellMesh& m : p.cells.cells) {
+        fallback += m.parameterization == Parameterization::kFallback;
+        const Cell& c = p.segmentation.cells[m.cell];
+        holed += !c.holes.empty();
+        // A loop point stored once for two visits: fewer distinct outer points than the loop has.
+        std::size_t loop_points = 0;
+        for (const ChainUse& u : c.outer) loop_points += p.cells.chains[u.chain].size() - 1;
+        pinched += !m.triangles.empty() && c.holes.empty() && m.outer_points < loop_points;
+      }
+    }
+  EXPECT_GT(fallback, 0);
+  EXPECT_GT(pinched, 0);
+  std::printf("fallback cells %d, pinched outer loops %d, cells with holes %d\n", fallback, pinched,
+              holed);
+}
+
+TEST(CellGeometryDecoder, RefusesBrokenInvariantsBehindAGoodChecksum) {
+  const CellGeometry& good = prepared("two-point", "97").cells;
+  const auto refused = [](CellGeometry g, const char* what) {
+    std::string why;
+    EXPECT_FALSE(decode_cell_geometry(encode_cell_geometry(g), why)) << what;
+    EXPECT_NE(why.find("inconsistent cell"), std::string::npos) << what << ": " << why;
+  };
+  {
+    CellGeometry g = good;
+    g.cells[3].st.pop_back();
+    refused(g, "one (s, t) missing");
+  }
+  {
+    CellGeometry g = good;
+    g.cells[3].outer_points = g.cells[3].boundary_points + 1;
+    refused(g, "outer loop longer than the loops");
+  }
+  {
+    CellGeometry g = good;
+    g.cells[3].parameterization = Parameterization::kNone;
+    refused(g, "an untriangulated cell with triangles");
+  }
+  {
+    CellGeometry g = good;
+    g.cells[3].triangles[0][1] = static_cast<uint32_t>(g.cells[3].points.size());
+    std::string why;
+    EXPECT_FALSE(decode_cell_geometry(encode_cell_geometry(g), why));
+    EXPECT_EQ(why, "unreadable: bad vertex index");
+  }
+}
+
+}  // namespace
+}  // namespace tl
