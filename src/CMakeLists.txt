@@ -10,6 +10,8 @@ tensorloom_target_defaults(tl_core)
 
 add_library(tl_field
   field/eigen2.cpp
+  field/mesh_metrics.cpp
+  field/scalar.cpp
   field/invariants.cpp
   field/mesh_validation.cpp
   field/point_locator.cpp
@@ -64,20 +66,11 @@ add_library(tl_cells
 target_link_libraries(tl_cells PUBLIC tl_segmentation PRIVATE tl_sources CGAL::CGAL Eigen3::Eigen TBB::tbb)
 tensorloom_target_defaults(tl_cells)
 
-# Glyphs: analytic ellipsoids (exact intersection), placement, shading — pure math.
-add_library(tl_glyphs glyphs/ellipsoid.cpp glyphs/glyph_placement.cpp glyphs/glyph_style.cpp)
-target_link_libraries(tl_glyphs PUBLIC tl_cells)
-tensorloom_target_defaults(tl_glyphs)
-
-# Renderer: cameras, ray differentials, sampler, the Embree scene, tiles and film.
-add_library(tl_render
-  render/camera.cpp
-  render/ray_differentials.cpp
-  render/sampler.cpp
-  render/fp_mode.cpp
-  render/embree_scene.cpp
-  render/embree_glyphs.cpp
-  render/renderer.cpp
+# Shading: what a surface point looks like — patterns, η levels (Eq. 3–5), colour maps, layer
+# blending. Pure math below the renderer: render turns rays into surface points, shading turns
+# surface points into colour.
+add_library(tl_shading
+  shading/surface_derivatives.cpp
   shading/color.cpp
   shading/color_map.cpp
   shading/debug_layer.cpp
@@ -90,7 +83,24 @@ add_library(tl_render
   shading/scalar_color_layer.cpp
   shading/topology_layer.cpp
   shading/layer.cpp)
-target_link_libraries(tl_render PUBLIC tl_cells tl_glyphs embree TBB::tbb)
+target_link_libraries(tl_shading PUBLIC tl_cells)
+tensorloom_target_defaults(tl_shading)
+
+# Glyphs: analytic ellipsoids (exact intersection), placement, shading — pure math.
+add_library(tl_glyphs glyphs/ellipsoid.cpp glyphs/glyph_placement.cpp glyphs/glyph_style.cpp)
+target_link_libraries(tl_glyphs PUBLIC tl_shading)
+tensorloom_target_defaults(tl_glyphs)
+
+# Renderer: cameras, ray differentials, sampler, the Embree scene, tiles and film.
+add_library(tl_render
+  render/camera.cpp
+  render/ray_differentials.cpp
+  render/sampler.cpp
+  render/fp_mode.cpp
+  render/embree_scene.cpp
+  render/embree_glyphs.cpp
+  render/renderer.cpp)
+target_link_libraries(tl_render PUBLIC tl_shading tl_glyphs embree PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_render)
 
 # Post-processing on the rendered film: blur and opacity steered by a scalar.

@@ -8,21 +8,27 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "shading/color.h"
+#include "shading/debug_layer.h"
 
 namespace tl {
 namespace {
 
-using Rgb = std::array<float, 3>;
+using CanvasRgb = std::array<float, 3>;  // linear, as shading's colours
 
 class Canvas {
  public:
   Canvas(int w, int h, Vec2 lo, double scale)
-      : w_(w), h_(h), lo_(lo), scale_(scale), px_(static_cast<std::size_t>(w) * h, Rgb{1, 1, 1}) {}
+      : w_(w),
+        h_(h),
+        lo_(lo),
+        scale_(scale),
+        px_(static_cast<std::size_t>(w) * h, CanvasRgb{1, 1, 1}) {}
 
   Vec2 to_pixel(Vec2 p) const { return {(p.x - lo_.x) * scale_, h_ - (p.y - lo_.y) * scale_}; }
 
   // Even-odd scanline fill of several loops (outer boundary and holes).
-  void fill(const std::vector<std::vector<Vec2>>& loops, Rgb c) {
+  void fill(const std::vector<std::vector<Vec2>>& loops, CanvasRgb c) {
     std::vector<std::vector<Vec2>> px;
     double ymin = 1e300, ymax = -1e300;
     for (const auto& l : loops) {
@@ -49,7 +55,7 @@ class Canvas {
     }
   }
 
-  void disc(Vec2 centre, double radius, Rgb c) {
+  void disc(Vec2 centre, double radius, CanvasRgb c) {
     const Vec2 q = to_pixel(centre);
     for (int y = static_cast<int>(q.y - radius - 1); y <= static_cast<int>(q.y + radius + 1); ++y)
       for (int x = static_cast<int>(q.x - radius - 1); x <= static_cast<int>(q.x + radius + 1); ++x)
@@ -58,7 +64,7 @@ class Canvas {
           at(x, y) = c;
   }
 
-  void polyline(const std::vector<Vec2>& pts, double width, Rgb c) {
+  void polyline(const std::vector<Vec2>& pts, double width, CanvasRgb c) {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const Vec2 a = to_pixel(pts[i]), b = to_pixel(pts[i + 1]);
       const int steps = std::max(1, static_cast<int>(length(b - a) * 2));
@@ -73,29 +79,23 @@ class Canvas {
     }
   }
 
-  const std::vector<Rgb>& pixels() const { return px_; }
+  const std::vector<CanvasRgb>& pixels() const { return px_; }
 
  private:
   int w_, h_;
   Vec2 lo_;
   double scale_;
-  std::vector<Rgb> px_;
-  Rgb& at(int x, int y) { return px_[static_cast<std::size_t>(y) * w_ + x]; }
+  std::vector<CanvasRgb> px_;
+  CanvasRgb& at(int x, int y) { return px_[static_cast<std::size_t>(y) * w_ + x]; }
 };
 
-Rgb class_colour(CellClass c, uint32_t id) {
-  // A light tint per class, varied per cell so that neighbours differ.
+// A light tint of the class colour (shading's palette), varied per cell so that neighbours
+// differ.
+CanvasRgb class_colour(CellClass c, uint32_t id) {
   const float v = 0.06f * static_cast<float>((id * 2654435761u >> 28) & 3);
-  switch (c) {
-    case CellClass::kQuad:
-      return {0.82f + v, 0.90f, 0.82f + v};
-    case CellClass::kBoundary:
-      return {0.95f, 0.92f - v, 0.75f};
-    case CellClass::kDegenerate:
-      return {0.86f - v, 0.80f, 0.95f};
-    default:
-      return {0.98f, 0.72f + v, 0.72f};
-  }
+  const tl::Rgb base = cell_class_color(c);
+  const auto tint = [&](double channel) { return static_cast<float>(0.7 + 0.3 * channel) - v; };
+  return {tint(base.r), tint(base.g), tint(base.b)};
 }
 
 }  // namespace
@@ -123,16 +123,16 @@ void write_segmentation_png(const Segmentation& s, const std::string& path, int 
   for (const Chain& ch : s.chains) {
     const SegLine& l = s.lines[ch.line];
     if (l.origin == LineOrigin::kRefinement)
-      canvas.polyline(
-          ch.points, 1.0 * px,
-          l.field == EigenField::kMajor ? Rgb{0.95f, 0.45f, 0.45f} : Rgb{0.45f, 0.55f, 0.95f});
+      canvas.polyline(ch.points, 1.0 * px,
+                      l.field == EigenField::kMajor ? CanvasRgb{0.95f, 0.45f, 0.45f}
+                                                    : CanvasRgb{0.45f, 0.55f, 0.95f});
   }
   for (const Chain& ch : s.chains) {
     const SegLine& l = s.lines[ch.line];
     if (l.origin == LineOrigin::kSeparatrix)
-      canvas.polyline(
-          ch.points, 2.5 * px,
-          l.field == EigenField::kMajor ? Rgb{0.8f, 0.0f, 0.0f} : Rgb{0.0f, 0.15f, 0.8f});
+      canvas.polyline(ch.points, 2.5 * px,
+                      l.field == EigenField::kMajor ? CanvasRgb{0.8f, 0.0f, 0.0f}
+                                                    : CanvasRgb{0.0f, 0.15f, 0.8f});
     else if (l.origin == LineOrigin::kBoundary)
       canvas.polyline(ch.points, 2.0 * px, {0, 0, 0});
   }
@@ -148,10 +148,8 @@ void write_segmentation_png(const Segmentation& s, const std::string& path, int 
   std::vector<unsigned char> bytes(static_cast<std::size_t>(w) * h * 3);
   for (std::size_t i = 0; i < canvas.pixels().size(); ++i)
     for (int k = 0; k < 3; ++k) {
-      // sRGB transfer of the linear colour.
-      const float v = std::clamp(canvas.pixels()[i][k], 0.0f, 1.0f);
-      const float e = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-      bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * e));
+      const double v = std::clamp(canvas.pixels()[i][k], 0.0f, 1.0f);
+      bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * linear_to_srgb(v)));
     }
   if (!out->open(temporary, spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
       !out->close()) {

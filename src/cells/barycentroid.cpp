@@ -1,6 +1,6 @@
 #include "cells/barycentroid.h"
 
-#include "field/polygon.h"
+#include "field/geometry2.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,8 +11,8 @@
 #include "cells/parameterize.h"
 #include "cells/triangulate.h"
 #include "core/error.h"
-#include "field/field_summary.h"
 #include "field/invariants.h"
+#include "field/mesh_metrics.h"
 #include "field/point_locator.h"
 
 namespace tl {

@@ -1,7 +1,7 @@
 // The only translation unit of src/cells/ that sees CGAL.
 #include "cells/triangulate.h"
 
-#include "field/polygon.h"
+#include "field/geometry2.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -3,6 +3,8 @@
 // std::runtime_error, never reads past the end).
 #pragma once
 
+#include "core/hash.h"  // fnv1a, used with these readers for checksums
+
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -70,13 +72,5 @@ class BinaryReader {
   const char* p_;
   std::size_t n_, at_ = 0;
 };
-
-// FNV-1a, 64 bits: checksums and cache keys (not cryptographic: detects accidents, not
-// attacks — a cache file is a local convenience, not a trust boundary).
-inline uint64_t fnv1a(const void* data, std::size_t n, uint64_t h = 1469598103934665603ull) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
 
 }  // namespace tl

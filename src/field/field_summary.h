@@ -20,10 +20,6 @@ struct FieldSummary {
   std::size_t isotropic_vertices = 0;  // vertices with λ1 == λ2 exactly
 };
 
-// Mean length of the triangles' edges (interior edges counted twice): the mesh's resolution,
-// which topology uses to scale steps and radii.
-double mean_edge_length(const TriMesh2& mesh);
-
 FieldSummary summarize(const TensorField2& field, double relative_shear_constant = 1.0);
 
 }  // namespace tl

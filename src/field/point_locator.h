@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "field/bin_grid.h"
 #include "field/tensor_field.h"
 
 namespace tl {
@@ -34,13 +35,9 @@ class PointLocator {
 
  private:
   const TriMesh2& mesh_;
-  double x0_ = 0, y0_ = 0, inv_bin_w_ = 0, inv_bin_h_ = 0;
-  int nx_ = 1, ny_ = 1;
+  BinGrid grid_;
   std::vector<uint32_t> bin_start_;  // nx*ny + 1 offsets into bin_items_
   std::vector<uint32_t> bin_items_;  // triangle indices
-
-  int bin_x(double x) const;
-  int bin_y(double y) const;
 };
 
 // The field's tensor at p, linearly interpolated; nothing outside the domain.

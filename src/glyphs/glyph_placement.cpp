@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "field/field_summary.h"
+#include "field/mesh_metrics.h"
 
 namespace tl {
 

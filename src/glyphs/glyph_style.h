@@ -22,7 +22,7 @@
 namespace tl {
 
 struct GlyphStyle {
-  ScalarColorLayer color{Scalar2::kTauR, ColorMap::kLightDarkBlue, true, 0, 1};
+  ScalarColorLayer color{Scalar::kTauR, ColorMap::kLightDarkBlue, true, 0, 1};
   double ambient = 0.3, diffuse = 0.7;
   Vec3 light{-1, 1, 2};
   bool shadows = false;

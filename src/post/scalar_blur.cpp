@@ -11,7 +11,7 @@ namespace {
 
 // The scalar of a pixel's data channels (its centre sample), through the same function the
 // colour layers use.
-double film_scalar(Scalar2 s, const FilmPixel& p) {
+double film_scalar(Scalar s, const FilmPixel& p) {
   Eigen2 e;
   e.lambda1 = p.lambda1, e.lambda2 = p.lambda2;
   Invariants inv;

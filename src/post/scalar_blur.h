@@ -23,7 +23,7 @@
 namespace tl {
 
 struct ScalarWeight {
-  Scalar2 scalar = Scalar2::kTauR;
+  Scalar scalar = Scalar::kTauR;
   bool auto_range = true;
   double lo = 0, hi = 1;
   bool invert = true;

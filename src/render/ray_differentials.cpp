@@ -44,8 +44,4 @@ SurfaceDerivatives st_derivatives(const TriangleSt& tri, Vec3 dpdx, Vec3 dpdy) {
   return out;
 }
 
-Eta pattern_frequency(const SurfaceDerivatives& d, double l1, double l2) {
-  return {std::hypot(d.ds_dx * l1, d.ds_dy * l1), std::hypot(d.dt_dx * l2, d.dt_dy * l2)};
-}
-
 }  // namespace tl

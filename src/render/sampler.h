@@ -9,16 +9,10 @@
 
 #include <cstdint>
 
+#include "core/hash.h"
 #include "field/vec.h"
 
 namespace tl {
-
-// SplitMix64 finalizer: a bijective 64-bit mix with good avalanche.
-constexpr uint64_t mix64(uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 // A uniform number in [0, 1) from (x, y, index, dimension, seed).
 double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint64_t seed);

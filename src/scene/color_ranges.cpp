@@ -5,7 +5,7 @@
 
 namespace tl {
 
-ScalarRange scalar_range(Scalar2 scalar, const TensorField2& field, double A, bool symmetric) {
+ScalarRange scalar_range(Scalar scalar, const TensorField2& field, double A, bool symmetric) {
   double lo = INFINITY, hi = -INFINITY;
   for (const SymTensor2& t : field.tensors) {
     const Eigen2 e = eigen_decompose(t);

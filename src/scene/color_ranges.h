@@ -17,7 +17,7 @@ namespace tl {
 struct ScalarRange {
   double lo = 0, hi = 1;
 };
-ScalarRange scalar_range(Scalar2 scalar, const TensorField2& field, double relative_shear_constant,
+ScalarRange scalar_range(Scalar scalar, const TensorField2& field, double relative_shear_constant,
                          bool symmetric);
 
 void resolve_color_range(ScalarColorLayer& color, const TensorField2& field,

@@ -75,13 +75,10 @@ ColorMap read_color_map(JsonReader& r, ColorMap value) {
 }
 
 // "scalar": one of the tensor scalars (left unchanged when absent).
-void read_scalar_name(JsonReader& r, Scalar2& out) {
-  static const std::vector<std::string> scalars = {"lambda1", "lambda2", "tau",
-                                                   "tauR",    "det",     "trace"};
+void read_scalar_name(JsonReader& r, Scalar& out) {
   std::string scalar;
-  r.string("scalar", scalar, scalars);
-  if (!scalar.empty())
-    out = static_cast<Scalar2>(std::find(scalars.begin(), scalars.end(), scalar) - scalars.begin());
+  r.string("scalar", scalar, scalar_names());
+  if (!scalar.empty()) parse_scalar(scalar, out);
 }
 
 // "range": "auto" or [lo, hi] with lo < hi (left unchanged when absent).

@@ -23,7 +23,7 @@ ColorMap read_color_map(JsonReader& r, ColorMap value);
 void read_mapping(JsonReader& r, EigenvalueMapping& mapping);
 void read_frequency(JsonReader& r, FrequencyMode& mode, EigenvalueMapping& mapping);
 void read_period(JsonReader& r, double& period_px, double dpi);
-void read_scalar_name(JsonReader& r, Scalar2& out);
+void read_scalar_name(JsonReader& r, Scalar& out);
 void read_range(JsonReader& r, bool& auto_range, double& lo, double& hi);
 void read_scalar_color(JsonReader& r, ScalarColorLayer& c);
 

@@ -12,7 +12,7 @@ SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::
 
   JsonReader r = top.object("refine");
   std::vector<std::string> scalars;
-  r.string_list("scalars", scalars, {"lambda1", "lambda2", "tau", "tauR", "det"});
+  r.string_list("scalars", scalars, scalar_names());
   if (!scalars.empty()) {
     p.refine.scalars.clear();
     for (const auto& s : scalars) {

@@ -11,51 +11,12 @@
 
 #include "core/error.h"
 #include "field/eigen2.h"
-#include "field/field_summary.h"
+#include "field/geometry2.h"
 #include "field/invariants.h"
-#include "field/polygon.h"
+#include "field/mesh_metrics.h"
 #include "segmentation/planar_map.h"
 
 namespace tl {
-
-const char* to_string(Scalar s) {
-  switch (s) {
-    case Scalar::kLambda1:
-      return "lambda1";
-    case Scalar::kLambda2:
-      return "lambda2";
-    case Scalar::kTau:
-      return "tau";
-    case Scalar::kTauR:
-      return "tauR";
-    case Scalar::kDet:
-      return "det";
-  }
-  return "?";
-}
-
-bool parse_scalar(const std::string& text, Scalar& out) {
-  for (Scalar s : {Scalar::kLambda1, Scalar::kLambda2, Scalar::kTau, Scalar::kTauR, Scalar::kDet})
-    if (text == to_string(s)) return out = s, true;
-  return false;
-}
-
-double scalar_value(Scalar s, const SymTensor2& t, double A) {
-  const Eigen2 e = eigen_decompose(t);
-  switch (s) {
-    case Scalar::kLambda1:
-      return e.lambda1;
-    case Scalar::kLambda2:
-      return e.lambda2;
-    case Scalar::kTau:
-      return e.lambda1 - e.lambda2;
-    case Scalar::kTauR:
-      return compute_invariants(e, A).tau_r;
-    case Scalar::kDet:
-      return e.lambda1 * e.lambda2;
-  }
-  return 0;
-}
 
 const char* to_string(LineOrigin o) {
   return o == LineOrigin::kBoundary     ? "boundary"

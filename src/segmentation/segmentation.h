@@ -23,14 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "field/scalar.h"
 #include "topology/topology_graph.h"
 
 namespace tl {
-
-enum class Scalar { kLambda1, kLambda2, kTau, kTauR, kDet };
-const char* to_string(Scalar s);
-bool parse_scalar(const std::string& text, Scalar& out);
-double scalar_value(Scalar s, const SymTensor2& t, double relative_shear_constant);
 
 struct RefineParams {
   std::vector<Scalar> scalars = {Scalar::kTauR};

@@ -1,6 +1,6 @@
 #include "shading/debug_layer.h"
 
-#include "render/sampler.h"
+#include "core/hash.h"
 
 namespace tl {
 
@@ -12,15 +12,18 @@ Rgb cell_id_color(uint32_t cell) {
   return {channel(0), channel(16), channel(32)};
 }
 
+Rgb cell_class_color(CellClass c) {
+  static constexpr Rgb kClassColors[4] = {
+      {0.35, 0.45, 0.60}, {0.20, 0.60, 0.25}, {0.90, 0.45, 0.10}, {0.55, 0.25, 0.65}};
+  return kClassColors[static_cast<int>(c)];
+}
+
 Rgba shade_debug(const DebugLayer& layer, const ShadingPoint& p) {
   switch (layer.view) {
     case DebugView::kCellId:
       return opaque(cell_id_color(p.cell));
-    case DebugView::kClass: {
-      static constexpr Rgb kClassColors[4] = {
-          {0.35, 0.45, 0.60}, {0.20, 0.60, 0.25}, {0.90, 0.45, 0.10}, {0.55, 0.25, 0.65}};
-      return opaque(kClassColors[static_cast<int>(p.cls)]);
-    }
+    case DebugView::kClass:
+      return opaque(cell_class_color(p.cls));
     case DebugView::kSt:
       return opaque({clamp01(p.st.x), clamp01(p.st.y), 0});
     case DebugView::kEta: {

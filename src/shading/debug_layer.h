@@ -32,4 +32,8 @@ Rgba shade_debug(const DebugLayer& layer, const ShadingPoint& p);
 // The colour of a cell id in the cell-id view.
 Rgb cell_id_color(uint32_t cell);
 
+// The one cell-class palette (class view, and the tints of `segment --png`): quad grey-blue,
+// boundary green, degenerate orange, other purple.
+Rgb cell_class_color(CellClass c);
+
 }  // namespace tl

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "render/sampler.h"
+#include "core/hash.h"
 
 namespace tl {
 namespace {

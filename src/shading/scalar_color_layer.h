@@ -11,21 +11,19 @@
 // tints them (the paper blends colour over its textures).
 #pragma once
 
+#include "field/scalar.h"
 #include "shading/color_map.h"
 #include "shading/shading_point.h"
 
 namespace tl {
 
-enum class Scalar2 { kLambda1, kLambda2, kTau, kTauR, kDet, kTrace };
-
 struct ScalarColorLayer {
-  Scalar2 scalar = Scalar2::kTauR;
+  Scalar scalar = Scalar::kTauR;
   ColorMap map = ColorMap::kViridis;
   bool auto_range = true;
   double lo = 0, hi = 1;  // resolved before rendering when auto_range
 };
 
-double scalar_value(Scalar2 s, const Eigen2& e, const Invariants& inv);
 Rgba shade_scalar_color(const ScalarColorLayer& layer, const ShadingPoint& p);
 
 }  // namespace tl

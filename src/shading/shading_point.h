@@ -8,7 +8,7 @@
 #include "field/eigen2.h"
 #include "field/invariants.h"
 #include "field/tensor2.h"
-#include "render/ray_differentials.h"
+#include "shading/surface_derivatives.h"
 
 namespace tl {
 

@@ -1,6 +1,6 @@
 #include "topology/degenerate_points.h"
 
-#include "field/field_summary.h"
+#include "field/mesh_metrics.h"
 
 #include <algorithm>
 #include <cmath>

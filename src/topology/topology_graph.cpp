@@ -2,7 +2,9 @@
 
 #include <tbb/parallel_for.h>
 
-#include "field/field_summary.h"
+#include "field/bin_grid.h"
+#include "field/geometry2.h"
+#include "field/mesh_metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,17 +31,6 @@ TensorlineParams derive_tensorline_params(const TensorField2& field, TensorlineP
 
 namespace {
 
-double distance_to_polyline(Vec2 q, const std::vector<Vec2>& line) {
-  double best = 1e300;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vec2 ab = line[i + 1] - line[i];
-    const double len2 = dot(ab, ab);
-    const double s = len2 > 0 ? std::clamp(dot(q - line[i], ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, length(q - (line[i] + s * ab)));
-  }
-  return best;
-}
-
 // The same separatrix traced from both of its end points.
 bool duplicates(const Separatrix& a, const Separatrix& b, double tol) {
   if (a.line.field != b.line.field || a.line.stop != StopReason::kDegeneratePoint ||
@@ -57,39 +48,30 @@ bool duplicates(const Separatrix& a, const Separatrix& b, double tol) {
 // Segments of accepted lines in a uniform grid, for "is any segment within d of p" queries.
 class SegmentGrid {
  public:
-  SegmentGrid(double cell, Vec2 lo, Vec2 hi) : cell_(cell), lo_(lo) {
-    nx_ = std::clamp(static_cast<int>((hi.x - lo.x) / cell) + 1, 1, 4096);
-    ny_ = std::clamp(static_cast<int>((hi.y - lo.y) / cell) + 1, 1, 4096);
-    bins_.resize(static_cast<std::size_t>(nx_) * ny_);
-  }
+  SegmentGrid(double cell, Vec2 lo, Vec2 hi)
+      : grid_(BinGrid::with_bin_size(lo, hi, cell)), bins_(grid_.size()) {}
   void add(const std::vector<Vec2>* line, int tag) {
     for (std::size_t i = 0; i + 1 < line->size(); ++i) add_segment(line, i, tag);
   }
   void add_segment(const std::vector<Vec2>* line, std::size_t i, int tag) {
-    {
-      const Vec2 a = (*line)[i], b = (*line)[i + 1];
-      const int x0 = bx(std::min(a.x, b.x)), x1 = bx(std::max(a.x, b.x));
-      const int y0 = by(std::min(a.y, b.y)), y1 = by(std::max(a.y, b.y));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-          bins_[static_cast<std::size_t>(y) * nx_ + x].push_back({line, i, tag});
-    }
+    const Vec2 a = (*line)[i], b = (*line)[i + 1];
+    grid_.for_each_bin({std::min(a.x, b.x), std::min(a.y, b.y)},
+                       {std::max(a.x, b.x), std::max(a.y, b.y)}, [&](std::size_t bin) {
+                         bins_[bin].push_back({line, i, tag});
+                       });
   }
   // The closest point within d on a segment with the given tag, if any.
   bool near(Vec2 p, double d, int tag, Vec2& closest) const {
     double best = d;
     bool found = false;
-    for (int y = by(p.y - d); y <= by(p.y + d); ++y)
-      for (int x = bx(p.x - d); x <= bx(p.x + d); ++x)
-        for (const Item& it : bins_[static_cast<std::size_t>(y) * nx_ + x]) {
-          if (it.tag != tag) continue;
-          const Vec2 a = (*it.line)[it.index], b = (*it.line)[it.index + 1], ab = b - a;
-          const double len2 = dot(ab, ab);
-          const double s = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-          const Vec2 q = a + s * ab;
-          const double dist = length(p - q);
-          if (dist <= best) best = dist, closest = q, found = true;
-        }
+    grid_.for_each_bin({p.x - d, p.y - d}, {p.x + d, p.y + d}, [&](std::size_t bin) {
+      for (const Item& it : bins_[bin]) {
+        if (it.tag != tag) continue;
+        const Vec2 q = closest_point_on_segment(p, (*it.line)[it.index], (*it.line)[it.index + 1]);
+        const double dist = length(p - q);
+        if (dist <= best) best = dist, closest = q, found = true;
+      }
+    });
     return found;
   }
 
@@ -99,12 +81,8 @@ class SegmentGrid {
     std::size_t index;
     int tag;
   };
-  double cell_;
-  Vec2 lo_;
-  int nx_ = 1, ny_ = 1;
+  BinGrid grid_;
   std::vector<std::vector<Item>> bins_;
-  int bx(double x) const { return std::clamp(static_cast<int>((x - lo_.x) / cell_), 0, nx_ - 1); }
-  int by(double y) const { return std::clamp(static_cast<int>((y - lo_.y) / cell_), 0, ny_ - 1); }
 };
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include "cells/resample.h"
 #include "cells/triangulate.h"
 #include "common/grid_field.h"
-#include "field/polygon.h"
+#include "field/geometry2.h"
 #include "sources/plane_cut.h"
 
 namespace tl {

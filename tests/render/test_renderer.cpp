@@ -8,8 +8,8 @@
 #include <cstring>
 
 #include "core/binary_io.h"
+#include "field/geometry2.h"
 #include "field/invariants.h"
-#include "field/polygon.h"
 #include "render/render_fixture.h"
 
 namespace tl {

@@ -12,8 +12,8 @@
 
 #include "core/error.h"
 #include "field/eigen2.h"
+#include "field/geometry2.h"
 #include "field/point_locator.h"
-#include "field/polygon.h"
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
 #include "segmentation/params_json.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "field/polygon.h"
+#include "field/geometry2.h"
 #include "glyphs/glyph_placement.h"
 #include "render/rect_cells_scene.h"
 #include "render/render_fixture.h"

@@ -1,0 +1,37 @@
+// scalar.h — the one vocabulary of tensor scalars (Eq. 1), used by every stage that reads a
+// scalar: refinement criteria (segmentation), colour layers, glyph colour, blur and opacity,
+// colour ranges, and the JSON readers of scene and segmentation parameters.
+//
+//   name       value
+//   lambda1    λ1, the major eigenvalue
+//   lambda2    λ2, the minor eigenvalue
+//   tau        τ = |λ1 − λ2|
+//   tauR       τ_R = |λ1 − λ2| / √(λ1² + λ2² + A²)
+//   det        λ1·λ2
+//   trace      λ1 + λ2
+//
+//   Scalar s;
+//   if (parse_scalar("tauR", s)) v = scalar_value(s, tensor, A);
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "field/eigen2.h"
+#include "field/invariants.h"
+#include "field/tensor2.h"
+
+namespace tl {
+
+enum class Scalar { kLambda1, kLambda2, kTau, kTauR, kDet, kTrace };
+
+const char* to_string(Scalar s);
+bool parse_scalar(const std::string& text, Scalar& out);
+// Every name of the table above, in enum order (for "expected one of …" messages).
+const std::vector<std::string>& scalar_names();
+
+double scalar_value(Scalar s, const Eigen2& e, const Invariants& inv);
+// The same from a tensor, with A of Eq. 1.
+double scalar_value(Scalar s, const SymTensor2& t, double relative_shear_constant);
+
+}  // namespace tl
