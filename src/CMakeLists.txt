@@ -69,21 +69,18 @@ tensorloom_target_defaults(tl_cells)
 # Shading: what a surface point looks like — patterns, η levels (Eq. 3–5), colour maps, layer
 # blending. Pure math below the renderer: render turns rays into surface points, shading turns
 # surface points into colour.
+# One file per layer kind (shading/*_layer.cpp, picked up by name so that a new kind is its own
+# file plus its line in shading/layer.h's LayerKind), and what the kinds share.
+file(GLOB tl_layer_kinds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shading/*_layer.cpp)
 add_library(tl_shading
   shading/surface_derivatives.cpp
   shading/color.cpp
   shading/color_map.cpp
-  shading/debug_layer.cpp
   shading/frequency.cpp
-  shading/stripe_layer.cpp
-  shading/weave_layer.cpp
-  shading/knit_layer.cpp
-  shading/shear_layer.cpp
-  shading/noise_layer.cpp
-  shading/scalar_color_layer.cpp
-  shading/topology_layer.cpp
-  shading/layer.cpp)
-target_link_libraries(tl_shading PUBLIC tl_cells)
+  shading/layer_params.cpp
+  shading/layer.cpp
+  ${tl_layer_kinds})
+target_link_libraries(tl_shading PUBLIC tl_cells tl_core)
 tensorloom_target_defaults(tl_shading)
 
 # Glyphs: analytic ellipsoids (exact intersection), placement, shading — pure math.
@@ -116,12 +113,23 @@ add_library(tl_preview output/preview_writer.cpp)
 target_link_libraries(tl_preview PUBLIC tl_render PRIVATE OpenImageIO::OpenImageIO)
 tensorloom_target_defaults(tl_preview)
 
-# Scene files: JSON → SceneDesc, material presets, camera framing.
-add_library(tl_scene scene/scene_file.cpp scene/json_values.cpp scene/layer_json.cpp
-                     scene/camera_setup.cpp scene/color_ranges.cpp)
-target_link_libraries(tl_scene PUBLIC tl_render tl_post tl_sources tl_segmentation)
+# Scene files: JSON → SceneDesc (plain data), material presets.
+add_library(tl_scene scene/scene_file.cpp scene/json_values.cpp scene/layer_json.cpp)
+target_link_libraries(tl_scene PUBLIC tl_shading tl_glyphs tl_post tl_sources tl_segmentation tl_cells)
 target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 tensorloom_target_defaults(tl_scene)
+
+# The pipeline stage: a scene description to a prepared scene (field, cached segmentation and
+# cells, ranges, glyphs, overlays, Embree scene, camera) — and, in a library of its own so that
+# test binaries that render to memory do not load OpenImageIO, on to the output files.
+add_library(tl_pipeline pipeline/stage_cache.cpp pipeline/camera_setup.cpp
+                        pipeline/color_ranges.cpp pipeline/prepared_scene.cpp)
+target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_segmentation
+                                         tl_sources PRIVATE fmt::fmt)
+tensorloom_target_defaults(tl_pipeline)
+add_library(tl_pipeline_output pipeline/write_outputs.cpp)
+target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview PRIVATE fmt::fmt)
+tensorloom_target_defaults(tl_pipeline_output)
 
 add_executable(tensorloom
   app/main.cpp
@@ -130,9 +138,8 @@ add_executable(tensorloom
   app/cmd_info.cpp
   app/cmd_segment.cpp
   app/cmd_render.cpp
-  app/pipeline.cpp
   app/segmentation_png.cpp)
-target_link_libraries(tensorloom PRIVATE tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
 tensorloom_target_defaults(tensorloom)

@@ -70,18 +70,18 @@ tensorloom_test(test_render
   render/test_renderer.cpp
   render/test_stripes.cpp
   render/test_camera_matrices.cpp)
-target_link_libraries(test_render PRIVATE tl_render tl_cells tl_segmentation tl_sources TBB::tbb)
+target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
 
 tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp)
-target_link_libraries(test_shading PRIVATE tl_render tl_post tl_cells tl_segmentation tl_sources)
+target_link_libraries(test_shading PRIVATE tl_pipeline)
 
 tensorloom_test(test_scene scene/test_scene_file.cpp)
-target_link_libraries(test_scene PRIVATE tl_scene)
+target_link_libraries(test_scene PRIVATE tl_pipeline)
 target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Output files read back with OpenImageIO (the one test binary that links it).
 tensorloom_test(test_output output/test_output.cpp output/test_regression.cpp)
-target_link_libraries(test_output PRIVATE tl_output tl_preview tl_cells tl_segmentation tl_sources OpenImageIO::OpenImageIO)
+target_link_libraries(test_output PRIVATE tl_pipeline tl_output tl_preview OpenImageIO::OpenImageIO)
 
 # render: the default scene, small, to EXR and PNG; exrheader shows the data channels at their
 # types. A bad key is a one-line error naming it, exit 2, and leaves no output behind.

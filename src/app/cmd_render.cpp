@@ -18,18 +18,10 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/pipeline.h"
 #include "core/error.h"
-#include "core/file_names.h"
-#include "core/interrupt.h"
-#include "output/exr_writer.h"
-#include "output/preview_writer.h"
-#include "post/post_render.h"
-#include "render/renderer.h"
-#include "scene/camera_setup.h"
-#include "scene/color_ranges.h"
+#include "pipeline/prepared_scene.h"
+#include "pipeline/write_outputs.h"
 #include "scene/scene_file.h"
-#include "sources/read_field.h"
 
 namespace tl {
 namespace {
@@ -97,105 +89,25 @@ void register_render_command(CLI::App& app) {
     if (!st->size.empty())
       for (const auto& o : size_overrides(st->size)) overrides.push_back(o);
     if (!st->crop.empty()) overrides.push_back("film.crop=[" + st->crop + "]");
-    SceneDesc scene = load_scene_file(st->scene, overrides);
-
+    const SceneDesc scene = load_scene_file(st->scene, overrides);
     const std::vector<std::string> outputs = st->outputs.empty() ? scene.output.files : st->outputs;
-    if (outputs.empty())
-      throw InputError(st->scene, "output.files", "nothing to write",
-                       "give -o out.exr (or out.png), or list files in output.files");
-    for (const std::string& o : outputs)
-      if (lowercase_extension(o) != ".exr" && !PreviewWriter::handles(o))
-        throw InputError("", "-o " + o, "unknown output format",
-                         "use .exr (colour and data), .png or .tif (preview)");
+    check_output_names(outputs, st->scene);
 
-    const TensorField2 field = scene.field.file.empty()
-                                   ? make_builtin_field(scene.field.builtin)
-                                   : read_tensor_field(scene.field.file, {scene.field.array});
-    const Framing framing = frame_scene(scene, field);  // checks the crop before any long work
-    // Limits checked before any long work (bands keep memory bounded whatever the size, but
-    // time grows with it).
-    const double pixels = static_cast<double>(framing.width) * framing.height;
-    const double samples = static_cast<double>(framing.window.width()) * framing.window.height() *
-                           (scene.film.spp + (scene.film.spp > 1));
-    if (pixels > st->max_pixels)
-      throw InputError(st->scene, "film",
-                       fmt::format("the image has {}x{} = {:.3g} pixels, more than the limit "
-                                   "{:.3g}",
-                                   framing.width, framing.height, pixels, st->max_pixels),
-                       "raise it with --max-pixels, or make the image smaller");
-    if (samples > st->max_samples)
-      throw InputError(st->scene, "film.spp",
-                       fmt::format("{:.3g} samples to trace, more than the limit {:.3g}", samples,
-                                   st->max_samples),
-                       "raise it with --max-samples, or lower spp or the size");
-    resolve_color_ranges(scene.layers, field, scene.segmentation.relative_shear_constant);
     const bool terminal = !st->quiet && ::isatty(2);
     PipelineOptions options;
     options.cache_dir = st->cache_dir.empty() ? scene.output.cache_dir : st->cache_dir;
     options.use_cache = !st->no_cache;
     options.progress = terminal;
     options.start = t0;
-    Prepared prepared = prepare_segmentation(field, scene.segmentation, options);
-    prepare_cells(prepared, field, scene.cells, options);
-    const double seconds_prepare = elapsed();
+    const std::unique_ptr<PreparedScene> prepared =
+        prepare_scene(scene, options, RenderLimits{st->max_pixels, st->max_samples});
 
-    const PointLocator locator(field.mesh);
-    std::vector<Ellipsoid> glyphs;
-    GlyphStyle glyph_style;
-    if (scene.glyphs) {
-      glyphs = place_glyphs(field, locator, *prepared.cells, scene.glyphs->placement);
-      glyph_style = scene.glyphs->style;
-      resolve_color_range(glyph_style.color, field, scene.segmentation.relative_shear_constant);
-    }
-    for (Layer& layer : scene.layers)
-      if (layer.kind == LayerKind::kTopology)
-        prepare_topology(layer.topology, *prepared.segmentation, *prepared.cells);
-    const EmbreeScene embree(*prepared.cells, &glyphs);
-    const RenderInputs inputs{embree,       field,
-                              locator,      framing.camera,
-                              scene.layers, scene.segmentation.relative_shear_constant,
-                              glyph_style};
-    RenderSettings settings;
-    settings.width = framing.width;
-    settings.height = framing.height;
-    settings.window = framing.window;
-    settings.spp = scene.film.spp;
-    settings.seed = scene.film.seed;
-    settings.tile = scene.film.tile;
-    settings.tracer = scene.film.tracer;
-    settings.background = scene.film.background;
-    settings.band_rows = 64;  // = the EXR tile size
-    settings.cancel = &interrupt_flag();
-
-    const std::string software = std::string("tensorloom ") + TENSORLOOM_VERSION;
     Imf::setGlobalThreadCount(
         static_cast<int>(st->threads > 0 ? st->threads : tbb::info::default_concurrency()));
-    std::vector<std::unique_ptr<ExrWriter>> exrs;
-    std::vector<std::unique_ptr<PreviewWriter>> previews;
-    for (const std::string& o : outputs) {
-      if (lowercase_extension(o) == ".exr") {
-        ExrHeader h;
-        h.width = framing.width, h.height = framing.height, h.window = framing.window;
-        h.data_channels = scene.film.data_channels;
-        h.tile_size = settings.band_rows;
-        h.compression = scene.output.compression;
-        h.software = software;
-        h.scene_hash = scene.hash;
-        h.world_to_camera = framing.camera.world_to_camera();
-        h.world_to_ndc = framing.camera.world_to_ndc();
-        h.samples_per_pixel = scene.film.spp;
-        h.seed = scene.film.seed;
-        exrs.push_back(std::make_unique<ExrWriter>(o, h));
-      } else {
-        previews.push_back(std::make_unique<PreviewWriter>(o, framing.window, software));
-      }
-    }
     const double render_start = elapsed();
-    const BandSink write = [&](const FilmBand& band) {
-      for (auto& w : exrs) w->write_band(band);
-      for (auto& w : previews) w->write_band(band);
-    };
-    const TileProgress progress = [&](int done, int total) {
+    OutputRun run;
+    run.software = std::string("tensorloom ") + TENSORLOOM_VERSION;
+    run.progress = [&](int done, int total) {
       if (!terminal) return;
       const double s = elapsed() - render_start;
       const double eta = done > 0 ? s * (total - done) / done : 0;
@@ -203,36 +115,19 @@ void register_render_command(CLI::App& app) {
                  seconds_text(eta));
       std::fflush(stderr);
     };
-    if (!scene.post.blur && !scene.post.opacity) {
-      render(inputs, settings, write, progress);  // streaming: bands go straight to the files
-    } else {
-      const double A = scene.segmentation.relative_shear_constant;
-      std::optional<BlurParams> blur = scene.post.blur;
-      std::optional<OpacityParams> opacity = scene.post.opacity;
-      if (blur) resolve_weight_range(blur->weight, field, A);
-      if (opacity) resolve_weight_range(opacity->weight, field, A);
-      const PixelRect needed = post_render_window(settings, blur ? &*blur : nullptr);
-      const double bytes =
-          static_cast<double>(needed.width()) * needed.height() * sizeof(FilmPixel);
-      if (bytes > 6e9)
-        throw InputError(
-            scene.path, "post",
-            fmt::format("blur and opacity hold the window in memory ({:.1f} GB here)", bytes / 1e9),
-            "render the image in crops (--crop); blurred crops assemble exactly");
-      render_with_post(inputs, settings, blur ? &*blur : nullptr, opacity ? &*opacity : nullptr,
-                       write, progress);
-    }
+    write_outputs(*prepared, outputs, run);
     if (terminal) fmt::print(stderr, "\r\033[K");
-    for (auto& w : exrs) w->commit();
-    for (auto& w : previews) w->commit();
     if (st->quiet) return;
-    const PixelRect& w = framing.window;
-    fmt::print("{}: {} cells, {} triangles, {} glyphs{}\n", field.origin,
-               prepared.cells->cells.size(), embree.triangle_count(), glyphs.size(),
-               prepared.cells_from_cache ? " (from cache)"
-                                         : fmt::format(" (prepared in {:.2f} s)", seconds_prepare));
-    fmt::print("  image     {}x{}{}, {} spp, seed {}\n", framing.width, framing.height,
-               w == PixelRect{0, 0, framing.width, framing.height}
+    const RenderSettings& settings = prepared->settings;
+    const PixelRect& w = settings.window;
+    fmt::print("{}: {} cells, {} triangles, {} glyphs{}\n", prepared->stages.field.origin,
+               prepared->stages.cells.cells.size(), prepared->embree->triangle_count(),
+               prepared->glyphs.size(),
+               prepared->stages.cells_from_cache
+                   ? " (from cache)"
+                   : fmt::format(" (prepared in {:.2f} s)", prepared->seconds_prepare));
+    fmt::print("  image     {}x{}{}, {} spp, seed {}\n", settings.width, settings.height,
+               w == PixelRect{0, 0, settings.width, settings.height}
                    ? std::string()
                    : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
                settings.spp, settings.seed);

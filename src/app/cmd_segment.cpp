@@ -14,12 +14,12 @@
 
 #include "app/commands.h"
 #include "app/field_options.h"
-#include "app/pipeline.h"
 #include "app/segmentation_png.h"
 #include "cells/cells_io.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "pipeline/stage_cache.h"
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
 #include "segmentation/params_json.h"
@@ -74,7 +74,7 @@ void register_segment_command(CLI::App& app) {
     options.use_cache = !st->no_cache;
     options.progress = !st->quiet && ::isatty(2);
     options.start = t0;
-    Prepared prepared = prepare_segmentation(field, params, options);
+    CachedStages prepared = prepare_segmentation(field, params, options);
     const std::optional<Segmentation>& seg = prepared.segmentation;
     const bool from_cache = prepared.segmentation_from_cache;
     const std::string& cache_file = prepared.segmentation_cache_file;

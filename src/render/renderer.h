@@ -24,35 +24,17 @@
 #include "render/camera.h"
 #include "render/embree_scene.h"
 #include "render/film.h"
+#include "render/render_settings.h"
 #include "shading/layer.h"
 
 namespace tl {
-
-enum class Tracer {
-  kPackets,  // rtcIntersect16 over 4 × 4 pixel blocks (the fast path)
-  kSingle,   // rtcIntersect1 per ray (the reference path)
-};
-
-struct RenderSettings {
-  int width = 0, height = 0;  // the full image
-  PixelRect window;           // the pixels to render (a crop); empty: the full image
-  int spp = 1;
-  uint64_t seed = 0;
-  int tile = 32;       // tile edge in pixels: work granularity only, never changes a pixel
-  int band_rows = 64;  // rows per band handed to the sink
-  Tracer tracer = Tracer::kPackets;
-  Rgba background;  // premultiplied; shows where a sample misses the domain
-  // Polled before every tile; when it reads true the render stops by throwing Interrupted
-  // (core/interrupt.h). Null: never.
-  const std::atomic<bool>* cancel = nullptr;
-};
 
 struct RenderInputs {
   const EmbreeScene& scene;
   const TensorField2& field;
   const PointLocator& locator;
   const Camera& camera;
-  const std::vector<Layer>& layers;
+  const std::vector<PreparedLayer>& layers;
   double relative_shear_constant = 1.0;  // A of Eq. 1
   GlyphStyle glyph_style = {};           // for the scene's glyphs, if it has any
 };

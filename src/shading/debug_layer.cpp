@@ -1,5 +1,7 @@
 #include "shading/debug_layer.h"
 
+#include <string>
+
 #include "core/hash.h"
 
 namespace tl {
@@ -18,7 +20,7 @@ Rgb cell_class_color(CellClass c) {
   return kClassColors[static_cast<int>(c)];
 }
 
-Rgba shade_debug(const DebugLayer& layer, const ShadingPoint& p) {
+Rgba shade(const DebugLayer& layer, const ShadingPoint& p) {
   switch (layer.view) {
     case DebugView::kCellId:
       return opaque(cell_id_color(p.cell));
@@ -34,6 +36,18 @@ Rgba shade_debug(const DebugLayer& layer, const ShadingPoint& p) {
       return opaque(evaluate(layer.map, p.invariants.tau_r));
   }
   return {};
+}
+
+void read_params(JsonReader& r, DebugLayer& d, const LayerReadContext&) {
+  std::string view = "cell-id";
+  r.string("view", view, {"cell-id", "class", "st", "eta", "tauR"});
+  d.view = view == "cell-id" ? DebugView::kCellId
+           : view == "class" ? DebugView::kClass
+           : view == "st"    ? DebugView::kSt
+           : view == "eta"   ? DebugView::kEta
+                             : DebugView::kTauR;
+  d.map = read_color_map(r, d.map);
+  r.number("eta_scale", d.eta_scale, 0, 1e300, true);
 }
 
 }  // namespace tl

@@ -15,6 +15,7 @@
 
 #include "shading/color.h"
 #include "shading/color_map.h"
+#include "shading/layer_params.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -22,12 +23,13 @@ namespace tl {
 enum class DebugView { kCellId, kClass, kSt, kEta, kTauR };
 
 struct DebugLayer {
+  static constexpr const char* kType = "debug";
   DebugView view = DebugView::kCellId;
   ColorMap map = ColorMap::kViridis;
   double eta_scale = 64;
 };
 
-Rgba shade_debug(const DebugLayer& layer, const ShadingPoint& p);
+Rgba shade(const DebugLayer& layer, const ShadingPoint& p);
 
 // The colour of a cell id in the cell-id view.
 Rgb cell_id_color(uint32_t cell);
@@ -35,5 +37,8 @@ Rgb cell_id_color(uint32_t cell);
 // The one cell-class palette (class view, and the tints of `segment --png`): quad grey-blue,
 // boundary green, degenerate orange, other purple.
 Rgb cell_class_color(CellClass c);
+
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, DebugLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

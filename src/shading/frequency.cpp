@@ -18,7 +18,9 @@ FrequencyLevels frequency_levels(double eta, double period_px) {
   return l;
 }
 
-Eta pattern_eta(const ShadingPoint& p, FrequencyMode mode, const EigenvalueMapping& mapping) {
+Eta pattern_eta(const ShadingPoint& p, const PatternScale& scale) {
+  const FrequencyMode mode = scale.frequency;
+  const EigenvalueMapping& mapping = scale.mapping;
   if (mode == FrequencyMode::kEven) return pattern_frequency(p.per_pixel);
   return pattern_frequency(p.per_pixel, mapping(p.eigen.lambda1), mapping(p.eigen.lambda2));
 }

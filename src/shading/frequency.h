@@ -17,6 +17,17 @@ namespace tl {
 
 enum class FrequencyMode { kEven, kEigenvalue };  // Eq. 3 | Eq. 5
 
+// How big a pattern is on screen, shared by every pattern kind:
+//   period_px  "period_px"  (per kind)        target period on screen, pixels ("period_mm" at
+//                                            the film's dpi instead)
+//   frequency  "frequency"  "even"            even: η of Eq. 3; eigenvalue: η of Eq. 5
+//   mapping    "mapping"    {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (eigenvalue only)
+struct PatternScale {
+  double period_px = 8;
+  FrequencyMode frequency = FrequencyMode::kEven;
+  EigenvalueMapping mapping;
+};
+
 struct FrequencyLevels {
   double n0 = 1, n1 = 2;  // periods per unit of u at levels m0 and m0 + 1
   double f = 0;           // weight of n1
@@ -28,7 +39,7 @@ FrequencyLevels frequency_levels(double eta, double period_px);
 
 // η_s and η_t of a shading point for a pattern: Eq. 3, or Eq. 5 with F(λ1) on s and F(λ2) on
 // t (the mapped eigenvalues of the mapping).
-Eta pattern_eta(const ShadingPoint& p, FrequencyMode mode, const EigenvalueMapping& mapping);
+Eta pattern_eta(const ShadingPoint& p, const PatternScale& scale);
 
 // Evaluates `pattern(ns, nt)` (periods per unit of s and t) at the four level combinations and
 // blends them bilinearly (Eq. 4 in both directions). R is a value type with + and scalar *.

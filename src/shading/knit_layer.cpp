@@ -36,15 +36,22 @@ double knit_height(const KnitLayer& layer, double along, double across) {
   return std::max(stitch_height(x, y, leg), stitch_height(x, y + 1, leg));
 }
 
-Rgba shade_knit(const KnitLayer& layer, const ShadingPoint& p) {
-  const Eta eta = pattern_eta(p, layer.frequency, layer.mapping);
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.period_px);
+Rgba shade(const KnitLayer& layer, const ShadingPoint& p) {
+  const Eta eta = pattern_eta(p, layer.scale);
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
   return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {
     const double h = knit_height(layer, p.st.x * ns, p.st.y * nt);
     if (h <= 0) return layer.background;
     return opaque((0.2 + 0.8 * h) * layer.color);
   });
+}
+
+void read_params(JsonReader& r, KnitLayer& k, const LayerReadContext& context) {
+  read_pattern_scale(r, k.scale, context);
+  r.number("leg_angle", k.leg_angle_degrees, 0, 60);
+  k.color = read_rgb(r, "color", k.color);
+  k.background = read_rgba(r, "background", k.background);
 }
 
 }  // namespace tl

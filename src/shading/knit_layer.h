@@ -18,20 +18,22 @@
 
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/layer_params.h"
 
 namespace tl {
 
 struct KnitLayer {
-  double period_px = 12;
+  static constexpr const char* kType = "knit";
   double leg_angle_degrees = 25;
-  FrequencyMode frequency = FrequencyMode::kEven;
-  EigenvalueMapping mapping;
+  PatternScale scale{12, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb color{0.6, 0.45, 0.3};
   Rgba background{0.03, 0.03, 0.03, 1};  // premultiplied
 };
 
 // Yarn height in [0, 1] (0: a gap) at knit coordinates (along, across) = (s·ns, t·nt).
 double knit_height(const KnitLayer& layer, double along, double across);
-Rgba shade_knit(const KnitLayer& layer, const ShadingPoint& p);
+Rgba shade(const KnitLayer& layer, const ShadingPoint& p);
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, KnitLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

@@ -2,7 +2,8 @@
 // premultiplied colour. Layers are composited bottom to top with `over`, each scaled by its
 // opacity; a sample that misses the domain shows the film's background instead.
 //
-// Kinds (one file each, parameters documented at the top of the file):
+// Kinds (one file each: the parameter table at the top, the struct with its "type" name kType,
+// read_params for its keys and shade for its colour; registered by one line in LayerKind):
 //   kDebug    debug_layer.h         cell id, cell class, (s, t), η or τ_R as colours
 //   kColor    scalar_color_layer.h  a scalar (λ1, λ2, τ, τ_R, det) through a colour map
 //   kStripes  stripe_layer.h        stripes along one eigenvector field (Eq. 3–5)
@@ -20,12 +21,15 @@
 //                                       (transparent there) | noise (the noise layer instead)
 #pragma once
 
+#include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "shading/color.h"
 #include "shading/debug_layer.h"
 #include "shading/knit_layer.h"
+#include "shading/layer_params.h"
 #include "shading/noise_layer.h"
 #include "shading/scalar_color_layer.h"
 #include "shading/shading_point.h"
@@ -36,26 +40,37 @@
 
 namespace tl {
 
-enum class LayerKind { kDebug, kColor, kStripes, kWeave, kKnit, kShear, kNoise, kTopology };
+// The registry of layer kinds: a new kind is its own file plus one entry here.
+using LayerKind = std::variant<DebugLayer, ScalarColorLayer, StripeLayer, WeaveLayer, KnitLayer,
+                               ShearLayer, NoiseLayer, TopologyLayer>;
+
 enum class BlendMode { kOver, kMultiply };
 enum class DegenerateCells { kPattern, kSkip, kNoise };
 
 struct Layer {
-  LayerKind kind = LayerKind::kDebug;
+  LayerKind kind;  // which pattern, with its own parameters
   double opacity = 1.0;
   BlendMode blend = BlendMode::kOver;
   DegenerateCells degenerate = DegenerateCells::kPattern;
-  DebugLayer debug;
-  ScalarColorLayer color;
-  StripeLayer stripes;
-  WeaveLayer weave;
-  KnitLayer knit;
-  ShearLayer shear;
-  NoiseLayer noise;
-  TopologyLayer topology;
 };
 
-Rgba shade(const Layer& layer, const ShadingPoint& p);
-Rgba shade_layers(const std::vector<Layer>& layers, const ShadingPoint& p);
+// A layer as the renderer uses it: a copy of the description (colour ranges resolved) and what
+// the pipeline computed for it (the topology overlay's indexed marks; null for other kinds).
+struct PreparedLayer {
+  Layer layer;
+  std::shared_ptr<const TopologyGeometry> overlay;
+};
+
+// The "type" names of every kind, in LayerKind order.
+const std::vector<std::string>& layer_type_names();
+// Sets `kind` to the kind named `type` (one of layer_type_names()) and reads its keys.
+void read_layer_kind(const std::string& type, JsonReader& r, LayerKind& kind,
+                     const LayerReadContext& context);
+
+Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay = nullptr);
+Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& p);
+
+// Layers without computed state (tests and benchmarks that need no overlay).
+std::vector<PreparedLayer> prepared_without_overlays(const std::vector<Layer>& layers);
 
 }  // namespace tl

@@ -28,14 +28,14 @@ double value_noise(double x, double y, uint64_t salt) {
   return (1 - v) * ((1 - u) * a + u * b) + v * ((1 - u) * c + u * d);
 }
 
-Rgba shade_noise(const NoiseLayer& layer, const ShadingPoint& p) {
+Rgba shade(const NoiseLayer& layer, const ShadingPoint& p) {
   Eta eta = pattern_frequency(p.per_pixel);
-  if (layer.frequency == FrequencyMode::kEigenvalue) {
-    const double k = layer.mapping(0.5 * (p.eigen.lambda1 + p.eigen.lambda2));
+  if (layer.scale.frequency == FrequencyMode::kEigenvalue) {
+    const double k = layer.scale.mapping(0.5 * (p.eigen.lambda1 + p.eigen.lambda2));
     eta.s *= k, eta.t *= k;
   }
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.period_px);
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
   const uint64_t salt = mix64(p.cell + 0x1234567ull);
   const double n = blend_levels<double>(ls, lt, [&](double ns, double nt) {
     const double x = p.st.x * ns, y = p.st.y * nt;
@@ -43,6 +43,13 @@ Rgba shade_noise(const NoiseLayer& layer, const ShadingPoint& p) {
   });
   const double k = 0.5 + layer.contrast * (n - 0.5);
   return opaque(mix(layer.dark, layer.color, clamp01(k)));
+}
+
+void read_params(JsonReader& r, NoiseLayer& n, const LayerReadContext& context) {
+  read_pattern_scale(r, n.scale, context);
+  n.color = read_rgb(r, "color", n.color);
+  n.dark = read_rgb(r, "dark", n.dark);
+  r.number("contrast", n.contrast, 0, 1);
 }
 
 }  // namespace tl

@@ -20,19 +20,21 @@
 
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/layer_params.h"
 
 namespace tl {
 
 struct NoiseLayer {
-  double period_px = 6;
-  FrequencyMode frequency = FrequencyMode::kEven;
-  EigenvalueMapping mapping;
+  static constexpr const char* kType = "noise";
+  PatternScale scale{6, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb color{0.85, 0.85, 0.8}, dark{0.25, 0.25, 0.3};
   double contrast = 1;
 };
 
 // In [0, 1]; `salt` separates cells.
 double value_noise(double x, double y, uint64_t salt);
-Rgba shade_noise(const NoiseLayer& layer, const ShadingPoint& p);
+Rgba shade(const NoiseLayer& layer, const ShadingPoint& p);
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, NoiseLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

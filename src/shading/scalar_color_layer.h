@@ -13,17 +13,22 @@
 
 #include "field/scalar.h"
 #include "shading/color_map.h"
+#include "shading/layer_params.h"
 #include "shading/shading_point.h"
 
 namespace tl {
 
 struct ScalarColorLayer {
+  static constexpr const char* kType = "color";
   Scalar scalar = Scalar::kTauR;
   ColorMap map = ColorMap::kViridis;
   bool auto_range = true;
   double lo = 0, hi = 1;  // resolved before rendering when auto_range
 };
 
-Rgba shade_scalar_color(const ScalarColorLayer& layer, const ShadingPoint& p);
+Rgba shade(const ScalarColorLayer& layer, const ShadingPoint& p);
+
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, ScalarColorLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

@@ -1,5 +1,7 @@
 #include "shading/shear_layer.h"
 
+#include <string>
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,10 +9,10 @@
 
 namespace tl {
 
-Rgba shade_shear(const ShearLayer& layer, const ShadingPoint& p) {
-  const Eta eta = pattern_eta(p, layer.frequency, layer.mapping);
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.period_px);
+Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
+  const Eta eta = pattern_eta(p, layer.scale);
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
   const double coverage = blend_levels<double>(ls, lt, [&](double ns, double nt) {
     const double a = p.st.x * ns, b = p.st.y * nt;
     // The sample's footprint in lattice units: about one pixel's worth along each diagonal.
@@ -23,6 +25,18 @@ Rgba shade_shear(const ShearLayer& layer, const ShadingPoint& p) {
     return c;
   });
   return over(opaque(layer.color, coverage), layer.background);
+}
+
+void read_params(JsonReader& r, ShearLayer& s, const LayerReadContext& context) {
+  read_pattern_scale(r, s.scale, context);
+  r.number("line_width", s.line_width, 0, 1, true);
+  std::string lines = "both";
+  r.string("lines", lines, {"both", "plus", "minus"});
+  s.lines = lines == "both"   ? ShearLines::kBoth
+            : lines == "plus" ? ShearLines::kPlus
+                              : ShearLines::kMinus;
+  s.color = read_rgb(r, "color", s.color);
+  s.background = read_rgba(r, "background", s.background);
 }
 
 }  // namespace tl

@@ -18,21 +18,23 @@
 
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/layer_params.h"
 
 namespace tl {
 
 enum class ShearLines { kBoth, kPlus, kMinus };
 
 struct ShearLayer {
-  double period_px = 8;
+  static constexpr const char* kType = "shear";
   double line_width = 0.3;
   ShearLines lines = ShearLines::kBoth;
-  FrequencyMode frequency = FrequencyMode::kEven;
-  EigenvalueMapping mapping;
+  PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb color{0.05, 0.05, 0.05};
   Rgba background{0.9, 0.9, 0.88, 1};  // premultiplied
 };
 
-Rgba shade_shear(const ShearLayer& layer, const ShadingPoint& p);
+Rgba shade(const ShearLayer& layer, const ShadingPoint& p);
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, ShearLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

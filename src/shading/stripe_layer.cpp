@@ -1,5 +1,10 @@
 #include "shading/stripe_layer.h"
 
+#include <string>
+
+#include "core/error.h"
+#include "shading/weave_layer.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,13 +36,26 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
   return (1 - l.f) * level(l.n0) + l.f * level(l.n1);
 }
 
-Rgba shade_stripes(const StripeLayer& layer, const ShadingPoint& p) {
+Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
   const bool major = layer.direction == StripeDirection::kMajor;
-  const Eta eta = pattern_eta(p, layer.frequency, layer.mapping);
+  const Eta eta = pattern_eta(p, layer.scale);
   const double u = major ? p.st.y : p.st.x;
-  const double coverage =
-      stripe_coverage(u, major ? eta.t : eta.s, layer.period_px, layer.line_width, p.footprint);
+  const double coverage = stripe_coverage(u, major ? eta.t : eta.s, layer.scale.period_px,
+                                          layer.line_width, p.footprint);
   return over(opaque(layer.color, coverage), layer.background);
+}
+
+void read_params(JsonReader& r, StripeLayer& s, const LayerReadContext& context) {
+  std::string direction = "major";
+  r.string("direction", direction, {"major", "minor"});
+  s.direction = direction == "major" ? StripeDirection::kMajor : StripeDirection::kMinor;
+  if (s.direction == StripeDirection::kMinor) s.color = WeaveLayer{}.minor_color;
+  read_pattern_scale(r, s.scale, context);
+  r.number("line_width", s.line_width, 0, 1, true);
+  if (s.line_width >= 1)
+    throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
+  s.color = read_rgb(r, "color", s.color);
+  s.background = read_rgba(r, "background", s.background);
 }
 
 }  // namespace tl

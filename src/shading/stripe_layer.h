@@ -28,6 +28,7 @@
 #include "field/invariants.h"
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/layer_params.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -35,16 +36,17 @@ namespace tl {
 enum class StripeDirection { kMajor, kMinor };
 
 struct StripeLayer {
+  static constexpr const char* kType = "stripes";
   StripeDirection direction = StripeDirection::kMajor;
-  double period_px = 8;
   double line_width = 0.5;
-  FrequencyMode frequency = FrequencyMode::kEven;
-  EigenvalueMapping mapping;
+  PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb color{0.75, 0.08, 0.06};           // the scene reader gives minor stripes blue unless told
   Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied
 };
 
-Rgba shade_stripes(const StripeLayer& layer, const ShadingPoint& p);
+Rgba shade(const StripeLayer& layer, const ShadingPoint& p);
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, StripeLayer& layer, const LayerReadContext& context);
 
 // Line coverage in [0, 1] of stripe coordinate u with per-pixel derivative eta (> 0), with
 // the level blending above; `footprint` is the filter width in pixels.

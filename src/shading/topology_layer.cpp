@@ -36,7 +36,9 @@ double coverage(double d, double half, double pixel) {
 
 }  // namespace
 
-void prepare_topology(TopologyLayer& layer, const Segmentation& seg, const CellGeometry& cells) {
+std::shared_ptr<const TopologyGeometry> prepare_topology(const TopologyLayer& layer,
+                                                         const Segmentation& seg,
+                                                         const CellGeometry& cells) {
   auto g = std::make_shared<TopologyGeometry>();
   for (const SegLine& line : seg.lines) {
     MarkKind kind;
@@ -82,12 +84,12 @@ void prepare_topology(TopologyLayer& layer, const Segmentation& seg, const CellG
   }
   for (uint32_t i = 0; i < g->points.size(); ++i)
     g->point_bins[g->grid.bin_of(g->points[i].p)].push_back(i);
-  layer.geometry = g;
+  return g;
 }
 
-Rgba shade_topology(const TopologyLayer& layer, const ShadingPoint& p) {
-  if (!layer.geometry || !(p.pixel_world > 0)) return {};
-  const TopologyGeometry& g = *layer.geometry;
+Rgba shade(const TopologyLayer& layer, const TopologyGeometry* marks, const ShadingPoint& p) {
+  if (!marks || !(p.pixel_world > 0)) return {};
+  const TopologyGeometry& g = *marks;
   const double pixel = p.pixel_world;
   const double line_half = 0.5 * layer.line_width_px * pixel;
   const double reach =
@@ -127,6 +129,23 @@ Rgba shade_topology(const TopologyLayer& layer, const ShadingPoint& p) {
   result = over(opaque(layer.wedge_color, wedge), result);
   result = over(opaque(layer.trisector_color, trisector), result);
   return result;
+}
+
+void read_params(JsonReader& r, TopologyLayer& t, const LayerReadContext&) {
+  r.boolean("separatrices", t.separatrices);
+  r.boolean("refinement_lines", t.refinement_lines);
+  r.boolean("domain_boundary", t.domain_boundary);
+  r.number("line_width_px", t.line_width_px, 0, 1000);
+  t.major_color = read_rgb(r, "major_color", t.major_color);
+  t.minor_color = read_rgb(r, "minor_color", t.minor_color);
+  t.refinement_color = read_rgb(r, "refinement_color", t.refinement_color);
+  r.boolean("degenerate_points", t.degenerate_points);
+  r.number("point_radius_px", t.point_radius_px, 0, 1000);
+  t.wedge_color = read_rgb(r, "wedge_color", t.wedge_color);
+  t.trisector_color = read_rgb(r, "trisector_color", t.trisector_color);
+  r.boolean("boundary_points", t.boundary_points);
+  r.number("boundary_point_radius_px", t.boundary_point_radius_px, 0, 1000);
+  t.boundary_point_color = read_rgb(r, "boundary_point_color", t.boundary_point_color);
 }
 
 }  // namespace tl

@@ -31,6 +31,7 @@
 #include "cells/cell_geometry.h"
 #include "segmentation/segmentation.h"
 #include "shading/color.h"
+#include "shading/layer_params.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -38,6 +39,7 @@ namespace tl {
 struct TopologyGeometry;  // the indexed marks (topology_layer.cpp)
 
 struct TopologyLayer {
+  static constexpr const char* kType = "topology";
   bool separatrices = true, refinement_lines = false, domain_boundary = false;
   double line_width_px = 2;
   Rgb major_color{0.8, 0.05, 0.05}, minor_color{0.05, 0.15, 0.8},
@@ -48,12 +50,18 @@ struct TopologyLayer {
   bool boundary_points = false;
   double boundary_point_radius_px = 1.5;
   Rgb boundary_point_color{0.1, 0.1, 0.1};
-  std::shared_ptr<const TopologyGeometry> geometry;  // set by prepare_topology()
 };
 
-// Builds the indexed marks of a segmentation and its cells for `layer`.
-void prepare_topology(TopologyLayer& layer, const Segmentation& seg, const CellGeometry& cells);
+// The indexed marks of a segmentation and its cells for `layer`: computed state, which the
+// pipeline's prepared scene holds (layer.h's PreparedLayer), never the scene description.
+std::shared_ptr<const TopologyGeometry> prepare_topology(const TopologyLayer& layer,
+                                                         const Segmentation& seg,
+                                                         const CellGeometry& cells);
 
-Rgba shade_topology(const TopologyLayer& layer, const ShadingPoint& p);
+// Transparent without marks (no geometry, or none near p).
+Rgba shade(const TopologyLayer& layer, const TopologyGeometry* marks, const ShadingPoint& p);
+
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, TopologyLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

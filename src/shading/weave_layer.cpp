@@ -1,5 +1,7 @@
 #include "shading/weave_layer.h"
 
+#include "core/error.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -27,12 +29,23 @@ Rgba weave_pattern(const WeaveLayer& layer, double a, double b) {
   return opaque(light * (major ? layer.major_color : layer.minor_color));
 }
 
-Rgba shade_weave(const WeaveLayer& layer, const ShadingPoint& p) {
-  const Eta eta = pattern_eta(p, layer.frequency, layer.mapping);
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.period_px);
+Rgba shade(const WeaveLayer& layer, const ShadingPoint& p) {
+  const Eta eta = pattern_eta(p, layer.scale);
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
   return blend_levels<Rgba>(
       ls, lt, [&](double ns, double nt) { return weave_pattern(layer, p.st.x * ns, p.st.y * nt); });
+}
+
+void read_params(JsonReader& r, WeaveLayer& w, const LayerReadContext& context) {
+  read_pattern_scale(r, w.scale, context);
+  r.number("thread_width", w.thread_width, 0, 1, true);
+  r.integer("twill", w.twill, 0, 16);
+  if (w.twill == 1)
+    throw InputError("", r.path() + ".twill", "expected 0 (plain) or a twill of 2 or more", "");
+  w.major_color = read_rgb(r, "major_color", w.major_color);
+  w.minor_color = read_rgb(r, "minor_color", w.minor_color);
+  w.background = read_rgba(r, "background", w.background);
 }
 
 }  // namespace tl

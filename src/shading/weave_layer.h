@@ -21,21 +21,23 @@
 
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/layer_params.h"
 
 namespace tl {
 
 struct WeaveLayer {
-  double period_px = 10;
+  static constexpr const char* kType = "weave";
   double thread_width = 0.8;
   int twill = 0;
-  FrequencyMode frequency = FrequencyMode::kEven;
-  EigenvalueMapping mapping;
+  PatternScale scale{10, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb major_color{0.75, 0.08, 0.06}, minor_color{0.08, 0.2, 0.75};
   Rgba background{0.05, 0.05, 0.05, 1};  // premultiplied
 };
 
 // The weave at lattice coordinates (a, b) = (s·ns, t·nt).
 Rgba weave_pattern(const WeaveLayer& layer, double a, double b);
-Rgba shade_weave(const WeaveLayer& layer, const ShadingPoint& p);
+Rgba shade(const WeaveLayer& layer, const ShadingPoint& p);
+// Reads the keys of the table above (\"type\" and the common keys are layer.h's).
+void read_params(JsonReader& r, WeaveLayer& layer, const LayerReadContext& context);
 
 }  // namespace tl

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "render/renderer.h"
+#include "pipeline/prepared_scene.h"
 
 namespace tl::testing {
 
@@ -17,18 +17,16 @@ struct RectCell {
 };
 
 struct RectCellsScene {
-  TensorField2 field;
-  CellGeometry cells;
-  std::unique_ptr<EmbreeScene> embree;
-  std::unique_ptr<PointLocator> locator;
-  std::unique_ptr<Camera> camera;
+  std::unique_ptr<PreparedScene> prepared;  // through the pipeline stage (assemble_scene)
+  const TensorField2* field = nullptr;
+  const CellGeometry* cells = nullptr;
+  const Camera* camera = nullptr;
   int width, height;
-  std::vector<Ellipsoid> glyphs;
 
   // `view` = the world rectangle the image shows; `pixels_per_unit` fixes the image size.
   RectCellsScene(const std::vector<RectCell>& rects, double vx0, double vy0, double vx1, double vy1,
-                 double pixels_per_unit, std::vector<Ellipsoid> glyph_list = {})
-      : glyphs(std::move(glyph_list)) {
+                 double pixels_per_unit, std::vector<Ellipsoid> glyph_list = {}) {
+    StageResults stages;
     uint32_t id = 0;
     for (const RectCell& r : rects) {
       CellMesh m;
@@ -42,29 +40,38 @@ struct RectCellsScene {
       m.area = (r.x1 - r.x0) * (r.y1 - r.y0);
       m.barycentroid = {0.5 * (r.x0 + r.x1), 0.5 * (r.y0 + r.y1)};
       m.barycentroid_tensor = r.tensor;
-      const auto base = static_cast<uint32_t>(field.mesh.points.size());
+      const auto base = static_cast<uint32_t>(stages.field.mesh.points.size());
       for (const Vec2& p : m.points) {
-        field.mesh.points.push_back(p);
-        field.tensors.push_back(r.tensor);
+        stages.field.mesh.points.push_back(p);
+        stages.field.tensors.push_back(r.tensor);
       }
-      field.mesh.triangles.push_back({base, base + 1, base + 2});
-      field.mesh.triangles.push_back({base, base + 2, base + 3});
-      cells.cells.push_back(m);
+      stages.field.mesh.triangles.push_back({base, base + 1, base + 2});
+      stages.field.mesh.triangles.push_back({base, base + 2, base + 3});
+      stages.cells.cells.push_back(m);
     }
-    embree = std::make_unique<EmbreeScene>(cells, &glyphs);
-    locator = std::make_unique<PointLocator>(field.mesh);
+    stages.glyphs = std::move(glyph_list);
     width = static_cast<int>(std::lround((vx1 - vx0) * pixels_per_unit));
     height = static_cast<int>(std::lround((vy1 - vy0) * pixels_per_unit));
+    SceneDesc d;
     const Vec3 centre{0.5 * (vx0 + vx1), 0.5 * (vy0 + vy1), 0};
-    const CameraFrame f = CameraFrame::look_at(centre + Vec3{0, 0, 4}, centre, {0, 1, 0});
-    camera = std::make_unique<Camera>(OrthographicCamera(f, vx1 - vx0, width, height), f);
+    d.camera.eye = centre + Vec3{0, 0, 4};
+    d.camera.target = centre;
+    d.camera.width = vx1 - vx0;
+    d.film.width = width, d.film.height = height;
+    prepared = assemble_scene(d, std::move(stages));
+    field = &prepared->stages.field;
+    cells = &prepared->stages.cells;
+    camera = &prepared->camera;
   }
 
   FilmBand render(const std::vector<Layer>& layers, int spp = 1, GlyphStyle style = {},
                   PixelRect window = {}) const {
     RenderSettings s;
     s.width = width, s.height = height, s.spp = spp, s.window = window;
-    return render_window({*embree, field, *locator, *camera, layers, 1.0, style}, s);
+    const std::vector<PreparedLayer> prepared_layers = prepared_without_overlays(layers);
+    RenderInputs in = prepared->inputs();
+    return render_window({in.scene, in.field, in.locator, in.camera, prepared_layers, 1.0, style},
+                         s);
   }
 
   // The pixel whose centre sees world point (x, y).

@@ -3,51 +3,58 @@
 // pixels is 2^5 = 32 stripes per unit of t (Eq. 4).
 #include <gtest/gtest.h>
 
+#include "common/layers.h"
+
 #include <cmath>
 
 #include "common/grid_field.h"
-#include "render/renderer.h"
+#include "pipeline/prepared_scene.h"
 #include "shading/stripe_layer.h"
 
 namespace tl {
 namespace {
 
+using testing::as;
+
+// Assembled by the pipeline stage (assemble_scene) from one synthetic quad cell.
 struct SquareScene {
-  TensorField2 field = testing::grid_field(2, {0, 0}, {1, 1}, [](Vec2) {
-    return SymTensor2{2, 0, 1};
-  });
-  CellGeometry cells;
-  std::unique_ptr<EmbreeScene> embree;
-  PointLocator locator{field.mesh};
-  CameraFrame frame = CameraFrame::look_at({0.5, 0.5, 3}, {0.5, 0.5, 0}, {0, 1, 0});
-  Camera camera{OrthographicCamera(frame, 1.0, 256, 256), frame};
+  std::unique_ptr<PreparedScene> prepared;
 
   SquareScene() {
+    StageResults stages;
+    stages.field = testing::grid_field(2, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{2, 0, 1}; });
     CellMesh m;
     m.parameterization = Parameterization::kQuad;
     m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     m.st = m.points;
     m.tensors.assign(4, SymTensor2{2, 0, 1});
     m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    cells.cells.push_back(m);
-    embree = std::make_unique<EmbreeScene>(cells);
+    stages.cells.cells.push_back(m);
+    SceneDesc d;
+    d.camera.eye = Vec3{0.5, 0.5, 3};
+    d.camera.target = Vec3{0.5, 0.5, 0};
+    d.camera.width = 1.0;
+    d.film.width = d.film.height = 256;
+    prepared = assemble_scene(d, std::move(stages));
   }
 
   FilmBand render(const std::vector<Layer>& layers, int spp = 1) const {
     RenderSettings s;
     s.width = s.height = 256;
     s.spp = spp;
-    return render_window({*embree, field, locator, camera, layers, 1.0}, s);
+    const std::vector<PreparedLayer> prepared_layers = prepared_without_overlays(layers);
+    const RenderInputs in = prepared->inputs();
+    return render_window({in.scene, in.field, in.locator, in.camera, prepared_layers, 1.0}, s);
   }
 };
 
 Layer black_on_white(double period, FrequencyMode mode = FrequencyMode::kEven) {
   Layer l;
-  l.kind = LayerKind::kStripes;
-  l.stripes.period_px = period;
-  l.stripes.frequency = mode;
-  l.stripes.color = {0, 0, 0};
-  l.stripes.background = {1, 1, 1, 1};
+  l.kind = StripeLayer{};
+  as<StripeLayer>(l).scale.period_px = period;
+  as<StripeLayer>(l).scale.frequency = mode;
+  as<StripeLayer>(l).color = {0, 0, 0};
+  as<StripeLayer>(l).background = {1, 1, 1, 1};
   return l;
 }
 
@@ -83,7 +90,7 @@ TEST(StripeLayer, EigenvalueEncodingScalesEtaByTheMappedEigenvalue) {
   const SquareScene scene;
   const Layer layer = black_on_white(8, FrequencyMode::kEigenvalue);
   const FilmBand film = scene.render({layer});
-  const double mapped = layer.stripes.mapping(1.0);  // λ2 = 1 everywhere
+  const double mapped = as<StripeLayer>(layer).scale.mapping(1.0);  // λ2 = 1 everywhere
   for (int y = 0; y < 256; y += 5) {
     const double t = 1 - (y + 0.5) / 256;  // film y grows downwards
     const double coverage = stripe_coverage(t, mapped / 256, 8, 0.5, 1.0);

@@ -2,15 +2,19 @@
 // gives its own message naming the key path (a table of cases).
 #include <gtest/gtest.h>
 
+#include "common/layers.h"
+
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
-#include "scene/camera_setup.h"
+#include "pipeline/camera_setup.h"
 #include "scene/scene_file.h"
 
 namespace tl {
 namespace {
+
+using testing::as;
 
 const std::string kScenes = std::string(TL_SOURCE_DIR) + "/scenes";
 
@@ -19,11 +23,11 @@ TEST(SceneFile, DefaultSceneLoadsWithItsPresets) {
   EXPECT_TRUE(s.field.file.empty());
   EXPECT_EQ(s.field.builtin.load, "two-point");
   ASSERT_EQ(s.layers.size(), 2u);
-  EXPECT_EQ(s.layers[0].kind, LayerKind::kDebug);
-  EXPECT_EQ(s.layers[0].debug.view, DebugView::kTauR);
-  EXPECT_EQ(s.layers[1].kind, LayerKind::kStripes);
-  EXPECT_EQ(s.layers[1].stripes.period_px, 8);       // from the preset
-  EXPECT_EQ(s.layers[1].stripes.background.a, 0.0);  // the scene's entry overrides it
+  EXPECT_TRUE(std::holds_alternative<DebugLayer>(s.layers[0].kind));
+  EXPECT_EQ(as<DebugLayer>(s.layers[0]).view, DebugView::kTauR);
+  EXPECT_TRUE(std::holds_alternative<StripeLayer>(s.layers[1].kind));
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.period_px, 8);  // from the preset
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).background.a, 0.0);   // the scene's entry overrides it
   EXPECT_EQ(s.output.files, (std::vector<std::string>{"default.exr", "default.png"}));
   EXPECT_EQ(s.hash.size(), 16u);
 }
@@ -36,7 +40,7 @@ TEST(SceneFile, OverridesApplyBeforeValidation) {
   EXPECT_EQ(s.film.spp, 16);
   ASSERT_TRUE(s.film.crop);
   EXPECT_EQ(s.film.crop->x1, 8);
-  EXPECT_EQ(s.layers[1].stripes.period_px, 12);
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.period_px, 12);
   EXPECT_TRUE(s.camera.perspective);
   EXPECT_NE(s.hash, a.hash);  // the hash covers what was rendered
 }

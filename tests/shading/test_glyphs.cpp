@@ -2,6 +2,8 @@
 // bounds, placement inside cells, and the glyph.id channel naming the glyph that was hit.
 #include <gtest/gtest.h>
 
+#include "common/layers.h"
+
 #include <cmath>
 #include <random>
 
@@ -12,6 +14,8 @@
 
 namespace tl {
 namespace {
+
+using testing::as;
 
 Ellipsoid random_ellipsoid(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1, 1), r(0.2, 2);
@@ -174,10 +178,10 @@ TEST(GlyphRender, GlyphIdNamesTheGlyphHitAndShadowsDarkenThePlane) {
     }
   const testing::RectCellsScene scene({{0, 0, 3, 3, {1, 0, 1}}}, 0, 0, 3, 3, 40, glyphs);
   Layer plain;
-  plain.kind = LayerKind::kColor;
-  plain.color.auto_range = false;  // τ_R = 0 at the middle of a grey map: mid grey
-  plain.color.map = ColorMap::kGray;
-  plain.color.lo = -1, plain.color.hi = 1;
+  plain.kind = ScalarColorLayer{};
+  as<ScalarColorLayer>(plain).auto_range = false;  // τ_R = 0 at the middle of a grey map: mid grey
+  as<ScalarColorLayer>(plain).map = ColorMap::kGray;
+  as<ScalarColorLayer>(plain).lo = -1, as<ScalarColorLayer>(plain).hi = 1;
   GlyphStyle style;
   style.light = {1, 0, 0.5};  // low, from +x: shadows fall towards −x
   const FilmBand lit = scene.render({plain}, 1, style);

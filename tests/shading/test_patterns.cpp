@@ -4,6 +4,8 @@
 // (Eq. 3–4), eigenvalue encoding (Eq. 5), antialiasing at 1 spp against 64 spp.
 #include <gtest/gtest.h>
 
+#include "common/layers.h"
+
 #include <cmath>
 
 #include "render/rect_cells_scene.h"
@@ -11,6 +13,7 @@
 namespace tl {
 namespace {
 
+using testing::as;
 using testing::RectCell;
 using testing::RectCellsScene;
 
@@ -20,11 +23,11 @@ RectCellsScene unit_square() {
   return RectCellsScene({{0, 0, 1, 1, kTensor}}, 0, 0, 1, 1, 256);
 }
 
-Layer layer_of(LayerKind kind) {
-  Layer l;
-  l.kind = kind;
-  l.stripes.period_px = l.weave.period_px = l.knit.period_px = l.shear.period_px = 8;
-  l.noise.period_px = 8;
+// A layer of one pattern kind with an 8 px period.
+template <typename Kind>
+Layer layer_of() {
+  Layer l = testing::layer_of<Kind>();
+  as<Kind>(l).scale.period_px = 8;
   return l;
 }
 
@@ -41,8 +44,8 @@ bool periodic(const FilmBand& f, int dx, int dy) {
 }
 
 TEST(Patterns, MinorStripesAreVerticalWithTheirPeriod) {
-  Layer l = layer_of(LayerKind::kStripes);
-  l.stripes.direction = StripeDirection::kMinor;
+  Layer l = layer_of<StripeLayer>();
+  as<StripeLayer>(l).direction = StripeDirection::kMinor;
   const FilmBand f = unit_square().render({l});
   EXPECT_TRUE(periodic(f, 0, 1));  // lines of constant s: vertical on screen
   EXPECT_TRUE(periodic(f, 8, 0));  // 8 px period
@@ -50,7 +53,7 @@ TEST(Patterns, MinorStripesAreVerticalWithTheirPeriod) {
 }
 
 TEST(Patterns, WeaveRepeatsEveryTwoThreadsBothWays) {
-  const FilmBand f = unit_square().render({layer_of(LayerKind::kWeave)});
+  const FilmBand f = unit_square().render({layer_of<WeaveLayer>()});
   // Plain weave: over/under alternates every lattice cell (8 px), so it repeats after 16 px
   // along either axis, and also after one cell diagonally.
   EXPECT_TRUE(periodic(f, 16, 0));
@@ -65,8 +68,8 @@ TEST(Patterns, WeaveRepeatsEveryTwoThreadsBothWays) {
 }
 
 TEST(Patterns, TwillRibsRunDiagonally) {
-  Layer l = layer_of(LayerKind::kWeave);
-  l.weave.twill = 3;
+  Layer l = layer_of<WeaveLayer>();
+  as<WeaveLayer>(l).twill = 3;
   const FilmBand f = unit_square().render({l});
   EXPECT_TRUE(periodic(f, 24, 0));
   EXPECT_TRUE(periodic(f, 8, 8));  // (i + j) mod 3 is constant along a diagonal step
@@ -74,7 +77,7 @@ TEST(Patterns, TwillRibsRunDiagonally) {
 }
 
 TEST(Patterns, KnitStitchesRepeatAlongAndAcrossTheWales) {
-  const FilmBand f = unit_square().render({layer_of(LayerKind::kKnit)});
+  const FilmBand f = unit_square().render({layer_of<KnitLayer>()});
   EXPECT_TRUE(periodic(f, 8, 0));  // along s (the wale, following the major field)
   EXPECT_TRUE(periodic(f, 0, 8));  // across
   EXPECT_FALSE(periodic(f, 4, 0));
@@ -82,20 +85,20 @@ TEST(Patterns, KnitStitchesRepeatAlongAndAcrossTheWales) {
 }
 
 TEST(Patterns, ShearLinesRunAtFortyFiveDegrees) {
-  Layer l = layer_of(LayerKind::kShear);
-  l.shear.lines = ShearLines::kPlus;  // s + t = const: x − y = const on screen (y down)
+  Layer l = layer_of<ShearLayer>();
+  as<ShearLayer>(l).lines = ShearLines::kPlus;  // s + t = const: x − y = const on screen (y down)
   const FilmBand plus = unit_square().render({l});
   EXPECT_TRUE(periodic(plus, 1, 1));
   EXPECT_FALSE(periodic(plus, 1, -1));
   EXPECT_TRUE(periodic(plus, 8, 0));
-  l.shear.lines = ShearLines::kMinus;
+  as<ShearLayer>(l).lines = ShearLines::kMinus;
   const FilmBand minus = unit_square().render({l});
   EXPECT_TRUE(periodic(minus, 1, -1));
   EXPECT_FALSE(periodic(minus, 1, 1));
 }
 
 TEST(Patterns, NoiseIsIsotropic) {
-  const FilmBand f = unit_square().render({layer_of(LayerKind::kNoise)});
+  const FilmBand f = unit_square().render({layer_of<NoiseLayer>()});
   // Mean squared difference at a lag of 3 px along x and along y agree within 25 %.
   double along_x = 0, along_y = 0;
   int n = 0;
@@ -120,11 +123,11 @@ double stripe_period(const FilmBand& f, int x, int y0, int y1) {
 }
 
 Layer black_stripes(FrequencyMode mode) {
-  Layer l = layer_of(LayerKind::kStripes);
-  l.stripes.period_px = 10;
-  l.stripes.frequency = mode;
-  l.stripes.color = {0, 0, 0};
-  l.stripes.background = {1, 1, 1, 1};
+  Layer l = layer_of<StripeLayer>();
+  as<StripeLayer>(l).scale.period_px = 10;
+  as<StripeLayer>(l).scale.frequency = mode;
+  as<StripeLayer>(l).color = {0, 0, 0};
+  as<StripeLayer>(l).background = {1, 1, 1, 1};
   return l;
 }
 
@@ -155,7 +158,8 @@ TEST(Frequency, EigenvalueEncodingMakesCompressionDenser) {
   const double dense = stripe_period(f, 200, 0, 400), sparse = stripe_period(f, 600, 0, 400);
   ASSERT_GT(dense, 0);
   // F(λ) = 1 + 0.5 tanh(λ): η scales by F(λ2), so the period by 1/F, up to the level blend.
-  const double predicted = l.stripes.mapping(2.0) / l.stripes.mapping(-2.0);  // 2.86
+  const double predicted =
+      as<StripeLayer>(l).scale.mapping(2.0) / as<StripeLayer>(l).scale.mapping(-2.0);  // 2.86
   EXPECT_GT(sparse / dense, predicted / 1.5);
   EXPECT_LT(sparse / dense, predicted * 1.5);
 }
@@ -164,7 +168,7 @@ TEST(AntiAliasing, OneFilteredSampleMatchesSixtyFourSamples) {
   // Stripes 3 px apart, close to Nyquist: the analytic box filter at 1 spp against the mean of
   // 64 stratified samples.
   Layer l = black_stripes(FrequencyMode::kEven);
-  l.stripes.period_px = 3;
+  as<StripeLayer>(l).scale.period_px = 3;
   const RectCellsScene scene = unit_square();
   const FilmBand one = scene.render({l}, 1), many = scene.render({l}, 64);
   double sum = 0, worst = 0;

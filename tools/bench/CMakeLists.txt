@@ -8,9 +8,11 @@ target_link_libraries(segment_bench PRIVATE tl_cells tl_segmentation tl_sources)
 tensorloom_target_defaults(segment_bench)
 
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE tl_render tl_cells tl_segmentation tl_sources TBB::tbb fmt::fmt)
+target_link_libraries(render_bench PRIVATE tl_pipeline TBB::tbb fmt::fmt embree)
+target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(render_bench)
 
 add_executable(glyph_bench glyph_bench.cpp)
-target_link_libraries(glyph_bench PRIVATE tl_render TBB::tbb fmt::fmt)
+target_link_libraries(glyph_bench PRIVATE tl_pipeline TBB::tbb fmt::fmt)
+target_include_directories(glyph_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(glyph_bench)

@@ -11,30 +11,34 @@
 #include <tbb/task_arena.h>
 
 #include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
 #include <string>
+#include "common/bench_args.h"
 
-#include "render/renderer.h"
+#include "pipeline/prepared_scene.h"
 
 int main(int argc, char** argv) {
   using namespace tl;
-  const int size = argc > 1 ? std::stoi(argv[1]) : 2048;
-  const int grid = argc > 2 ? std::stoi(argv[2]) : 64;
-  const int spp = argc > 3 ? std::stoi(argv[3]) : 4;
+  const BenchArgs args(argc, argv, "glyph_bench [size=2048] [grid=64] [spp=4]",
+                       "grid x grid shaded ellipsoids on a plane, size^2 pixels, 1 and 2 threads");
+  const int size = args.integer(1, 2048, 16, 65536);
+  const int grid = args.integer(2, 64, 1, 1024);
+  const int spp = args.integer(3, 4, 1, 4096);
   // The plain background: one square cell [0, 1]² with an isotropic tensor.
-  TensorField2 field;
+  StageResults stages;
+  TensorField2& field = stages.field;
   field.mesh.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   field.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
   field.tensors.assign(4, SymTensor2{1, 0, 1});
-  CellGeometry cells;
   CellMesh m;
   m.parameterization = Parameterization::kQuad;
   m.points = field.mesh.points;
   m.st = m.points;
   m.tensors = field.tensors;
   m.triangles = field.mesh.triangles;
-  cells.cells.push_back(m);
+  stages.cells.cells.push_back(m);
   // Glyphs of varying shape and orientation, one per grid cell.
   std::vector<Ellipsoid> glyphs;
   const double step = 1.0 / grid;
@@ -51,22 +55,27 @@ int main(int argc, char** argv) {
       e.tensor = {1 + aniso, 0, 1 - aniso};
       glyphs.push_back(e);
     }
-  const EmbreeScene scene(cells, &glyphs);
-  const PointLocator locator(field.mesh);
-  const CameraFrame frame = CameraFrame::look_at({0.5, 0.5, 3}, {0.5, 0.5, 0}, {0, 1, 0});
-  const Camera camera(OrthographicCamera(frame, 1.0, size, size), frame);
-  Layer plain;
-  plain.kind = LayerKind::kColor;
-  plain.color.map = ColorMap::kGray;
-  plain.color.auto_range = false;
-  plain.color.lo = -2, plain.color.hi = 1;
-  const std::vector<Layer> layers{plain};
-  GlyphStyle style;
-  style.color.auto_range = false;
-  const RenderInputs inputs{scene, field, locator, camera, layers, 1.0, style};
-  RenderSettings settings;
-  settings.width = settings.height = size;
-  settings.spp = spp;
+  stages.glyphs = glyphs;
+  // The scene around them, assembled by the pipeline stage as the command line does.
+  SceneDesc desc;
+  desc.camera.eye = Vec3{0.5, 0.5, 3};
+  desc.camera.target = Vec3{0.5, 0.5, 0};
+  desc.camera.width = 1.0;
+  desc.film.width = desc.film.height = size;
+  desc.film.spp = spp;
+  ScalarColorLayer plain;
+  plain.map = ColorMap::kGray;
+  plain.auto_range = false;
+  plain.lo = -2, plain.hi = 1;
+  Layer background;
+  background.kind = plain;
+  desc.layers = {background};
+  desc.glyphs.emplace();
+  desc.glyphs->style.color.auto_range = false;
+  const std::unique_ptr<PreparedScene> prepared = assemble_scene(desc, std::move(stages));
+  const RenderInputs inputs = prepared->inputs();
+  RenderSettings settings = prepared->settings;
+  settings.cancel = nullptr;
   fmt::print("glyph_bench: {} glyphs, {}x{} pixels, {} spp, shaded, no shadows\n", glyphs.size(),
              size, size, spp);
   double first = 0;

@@ -2,7 +2,9 @@
 //
 //   build/tools/bench/render_bench [size=2048] [resolution=257]
 //
-// On the default scene's cells (two-point load), at size² pixels, orthographic from above:
+// The scene is prepared by the pipeline stage exactly as `tensorloom render` prepares it
+// (prepare_scene, no cache), from a description like the default scene's: the two-point load,
+// framed from above by the orthographic camera, at size² pixels:
 //   (a) raw Embree: rtcIntersect16 over 4 × 4 pixel packets, no shading (the best the hardware
 //       does), and rtcIntersect1 per ray for reference;
 //   (b) tensorloom's render at 1 spp with all data channels and the default layers (τ_R colour
@@ -17,10 +19,9 @@
 #include <chrono>
 #include <string>
 
+#include "common/bench_args.h"
+#include "pipeline/prepared_scene.h"
 #include "render/fp_mode.h"
-#include "render/renderer.h"
-#include "segmentation/segmentation.h"
-#include "sources/builtin_field.h"
 
 namespace {
 
@@ -89,28 +90,31 @@ long long raw_embree(RTCScene scene, const Camera& cam, int size, bool packets) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int size = argc > 1 ? std::stoi(argv[1]) : 2048;
-  BuiltinField b;
-  b.resolution = argc > 2 ? argv[2] : "257";
-  const TensorField2 field = make_builtin_field(b);
-  const Segmentation seg = segment_field(field, SegmentationParams{});
-  const CellGeometry cells = build_cell_geometry(field, seg);
-  const EmbreeScene scene(cells);
-  const PointLocator locator(field.mesh);
-  const CameraFrame frame = CameraFrame::look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
-  const Camera camera(OrthographicCamera(frame, 2.1, size, size), frame);
+  const BenchArgs args(argc, argv, "render_bench [size=2048] [resolution=257]",
+                       "raw Embree primary rays against the full render of the default layers");
+  const int size = args.integer(1, 2048, 16, 65536);
+  SceneDesc desc;
+  desc.field.builtin.resolution = args.text(2, "257");
+  desc.film.width = desc.film.height = size;
+  desc.film.spp = 1;
   Layer tau_r;
-  tau_r.debug.view = DebugView::kTauR;
-  Layer stripes;
-  stripes.kind = LayerKind::kStripes;
-  stripes.stripes.background = {0, 0, 0, 0};
-  const std::vector<Layer> layers{tau_r, stripes};
-  const RenderInputs inputs{scene, field, locator, camera, layers, 1.0};
-  RenderSettings settings;
-  settings.width = settings.height = size;
-  settings.spp = 1;
+  DebugLayer debug;
+  debug.view = DebugView::kTauR;
+  tau_r.kind = debug;
+  StripeLayer stripes;
+  stripes.background = {0, 0, 0, 0};
+  Layer striped;
+  striped.kind = stripes;
+  desc.layers = {tau_r, striped};
+  PipelineOptions options;
+  options.use_cache = false;
+  const std::unique_ptr<PreparedScene> prepared = prepare_scene(desc, options);
+  const EmbreeScene& scene = *prepared->embree;
+  const Camera& camera = prepared->camera;
+  const RenderInputs inputs = prepared->inputs();
+  const RenderSettings settings = prepared->settings;
   fmt::print("render_bench: {} cells, {} triangles, {}x{} pixels, orthographic, 1 spp\n",
-             cells.cells.size(), scene.triangle_count(), size, size);
+             prepared->stages.cells.cells.size(), scene.triangle_count(), size, size);
   const double rays = double(size) * size;
   double first[3] = {0, 0, 0};
   for (int threads : {1, 2}) {

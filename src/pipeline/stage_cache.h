@@ -1,4 +1,4 @@
-// pipeline.h — the preprocessing every command that needs cells shares: segmentation, then
+// stage_cache.h — the preprocessing every command that needs cells shares: segmentation, then
 // cell geometry, each taken from the cache when it holds a good copy and stored there when
 // computed (a cache that cannot be written is only a warning).
 #pragma once
@@ -19,16 +19,16 @@ struct PipelineOptions {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 
-struct Prepared {
+struct CachedStages {
   std::optional<Segmentation> segmentation;
   std::optional<CellGeometry> cells;
   bool segmentation_from_cache = false, cells_from_cache = false;
   std::string segmentation_key, segmentation_cache_file;
 };
 
-Prepared prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
-                              const PipelineOptions& options);
-void prepare_cells(Prepared& prepared, const TensorField2& field, const CellParams& params,
+CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
+                                  const PipelineOptions& options);
+void prepare_cells(CachedStages& prepared, const TensorField2& field, const CellParams& params,
                    const PipelineOptions& options);
 
 }  // namespace tl

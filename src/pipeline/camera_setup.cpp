@@ -1,4 +1,4 @@
-#include "scene/camera_setup.h"
+#include "pipeline/camera_setup.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/pipeline.h"
+#include "pipeline/stage_cache.h"
 
 #include <fmt/core.h>
 
@@ -46,9 +46,9 @@ std::string cache_dir(const PipelineOptions& o) {
 
 }  // namespace
 
-Prepared prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
-                              const PipelineOptions& options) {
-  Prepared p;
+CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
+                                  const PipelineOptions& options) {
+  CachedStages p;
   p.segmentation_key = segmentation_cache_key(field, params);
   const std::string dir = cache_dir(options);
   p.segmentation_cache_file = dir + "/segmentation-" + p.segmentation_key + ".bin";
@@ -79,7 +79,7 @@ Prepared prepare_segmentation(const TensorField2& field, const SegmentationParam
   return p;
 }
 
-void prepare_cells(Prepared& p, const TensorField2& field, const CellParams& params,
+void prepare_cells(CachedStages& p, const TensorField2& field, const CellParams& params,
                    const PipelineOptions& options) {
   const std::string dir = cache_dir(options);
   const std::string key = cell_geometry_cache_key(p.segmentation_key, params);

@@ -1,4 +1,4 @@
-#include "scene/color_ranges.h"
+#include "pipeline/color_ranges.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +29,8 @@ void resolve_color_range(ScalarColorLayer& c, const TensorField2& field, double 
 
 void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field, double A) {
   for (Layer& layer : layers)
-    if (layer.kind == LayerKind::kColor) resolve_color_range(layer.color, field, A);
+    if (auto* color = std::get_if<ScalarColorLayer>(&layer.kind))
+      resolve_color_range(*color, field, A);
 }
 
 void resolve_weight_range(ScalarWeight& w, const TensorField2& field, double A) {

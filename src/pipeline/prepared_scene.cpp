@@ -1,0 +1,107 @@
+#include "pipeline/prepared_scene.h"
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "core/interrupt.h"
+#include "glyphs/glyph_placement.h"
+#include "pipeline/camera_setup.h"
+#include "pipeline/color_ranges.h"
+#include "sources/read_field.h"
+
+namespace tl {
+namespace {
+
+void check_limits(const SceneDesc& scene, const Framing& framing, const RenderLimits& limits) {
+  const double pixels = static_cast<double>(framing.width) * framing.height;
+  const double samples = static_cast<double>(framing.window.width()) * framing.window.height() *
+                         (scene.film.spp + (scene.film.spp > 1));
+  if (pixels > limits.max_pixels)
+    throw InputError(scene.path, "film",
+                     fmt::format("the image has {}x{} = {:.3g} pixels, more than the limit {:.3g}",
+                                 framing.width, framing.height, pixels, limits.max_pixels),
+                     "raise it with --max-pixels, or make the image smaller");
+  if (samples > limits.max_samples)
+    throw InputError(scene.path, "film.spp",
+                     fmt::format("{:.3g} samples to trace, more than the limit {:.3g}", samples,
+                                 limits.max_samples),
+                     "raise it with --max-samples, or lower spp or the size");
+}
+
+}  // namespace
+
+RenderInputs PreparedScene::inputs() const {
+  return {*embree,    stages.field, *locator,
+          camera,     layers,       scene.segmentation.relative_shear_constant,
+          glyph_style};
+}
+
+std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
+                                             const RenderLimits& limits) {
+  StageResults stages;
+  stages.field = scene.field.file.empty()
+                     ? make_builtin_field(scene.field.builtin)
+                     : read_tensor_field(scene.field.file, {scene.field.array});
+  // The crop and the limits are checked before any long work (bands keep memory bounded
+  // whatever the size, but time grows with it).
+  check_limits(scene, frame_scene(scene, stages.field), limits);
+  CachedStages cached = prepare_segmentation(stages.field, scene.segmentation, options);
+  prepare_cells(cached, stages.field, scene.cells, options);
+  stages.segmentation = std::move(*cached.segmentation);
+  stages.cells = std::move(*cached.cells);
+  stages.segmentation_from_cache = cached.segmentation_from_cache;
+  stages.cells_from_cache = cached.cells_from_cache;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - options.start).count();
+  std::unique_ptr<PreparedScene> prepared = assemble_scene(scene, std::move(stages));
+  prepared->seconds_prepare = seconds;
+  return prepared;
+}
+
+std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages) {
+  const Framing framing = frame_scene(scene, stages.field);
+  auto p = std::make_unique<PreparedScene>(scene, std::move(stages), framing.camera);
+  const TensorField2& field = p->stages.field;
+  const double A = scene.segmentation.relative_shear_constant;
+  p->locator = std::make_unique<PointLocator>(field.mesh);
+
+  std::vector<Layer> layers = scene.layers;
+  resolve_color_ranges(layers, field, A);
+  for (const Layer& layer : layers) {
+    PreparedLayer prepared{layer, nullptr};
+    if (const auto* topology = std::get_if<TopologyLayer>(&layer.kind))
+      prepared.overlay = prepare_topology(*topology, p->stages.segmentation, p->stages.cells);
+    p->layers.push_back(std::move(prepared));
+  }
+
+  if (p->stages.glyphs) {
+    p->glyphs = *p->stages.glyphs;
+  } else if (scene.glyphs) {
+    p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, scene.glyphs->placement);
+  }
+  if (scene.glyphs) {
+    p->glyph_style = scene.glyphs->style;
+    resolve_color_range(p->glyph_style.color, field, A);
+  }
+  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs);
+
+  RenderSettings& s = p->settings;
+  s.width = framing.width;
+  s.height = framing.height;
+  s.window = framing.window;
+  s.spp = scene.film.spp;
+  s.seed = scene.film.seed;
+  s.tile = scene.film.tile;
+  s.tracer = scene.film.tracer;
+  s.background = scene.film.background;
+  s.band_rows = 64;  // = the EXR tile size
+  s.cancel = &interrupt_flag();
+
+  p->blur = scene.post.blur;
+  p->opacity = scene.post.opacity;
+  if (p->blur) resolve_weight_range(p->blur->weight, field, A);
+  if (p->opacity) resolve_weight_range(p->opacity->weight, field, A);
+  return p;
+}
+
+}  // namespace tl

@@ -1,0 +1,76 @@
+// prepared_scene.h — the pipeline stage: a scene description in, everything the renderer needs
+// out. The command line, the render tests and the benchmarks all go through these calls, so
+// what is tested and measured is what users run.
+//
+//   SceneDesc scene = load_scene_file("scenes/default.json");
+//   std::unique_ptr<PreparedScene> prepared = prepare_scene(scene, PipelineOptions{});
+//   write_outputs(*prepared, {"default.exr", "default.png"}, OutputRun{});   // output.h
+//   FilmBand film = render_window(prepared->inputs(), prepared->settings);   // or in memory
+//
+// prepare_scene: the field (built in or read), the limits (checked before any long work), the
+// segmentation and cell geometry (from the cache when it holds them), and then assemble_scene.
+// assemble_scene: from stages already made (tests with synthetic cells use it directly) —
+// colour ranges resolved in a copy of the layers, glyphs placed, the topology overlays
+// indexed, the Embree scene built, the camera framed and the render settings filled in.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cells/cell_geometry.h"
+#include "field/point_locator.h"
+#include "glyphs/ellipsoid.h"
+#include "glyphs/glyph_style.h"
+#include "pipeline/stage_cache.h"
+#include "post/scalar_blur.h"
+#include "render/embree_scene.h"
+#include "render/renderer.h"
+#include "scene/scene_desc.h"
+#include "segmentation/segmentation.h"
+
+namespace tl {
+
+// Refusals before any long work (the command line's --max-pixels and --max-samples).
+struct RenderLimits {
+  double max_pixels = 2.2e9;  // of the full image
+  double max_samples = 1e11;  // window pixels × (spp + 1)
+};
+
+// What the stages before rendering produced, for assemble_scene.
+struct StageResults {
+  TensorField2 field;
+  Segmentation segmentation;  // may be empty (synthetic cells: no overlay marks)
+  CellGeometry cells;
+  std::optional<std::vector<Ellipsoid>> glyphs;  // given: used instead of the scene's placement
+  bool segmentation_from_cache = false, cells_from_cache = false;
+};
+
+// Holds the field, the cells and what refers into them: built once, never moved.
+struct PreparedScene {
+  const SceneDesc scene;  // as given (its layers unresolved)
+  StageResults stages;
+  std::unique_ptr<PointLocator> locator;
+  std::vector<Ellipsoid> glyphs;
+  GlyphStyle glyph_style;
+  std::vector<PreparedLayer> layers;
+  std::unique_ptr<EmbreeScene> embree;
+  Camera camera;
+  RenderSettings settings;
+  std::optional<BlurParams> blur;  // weight ranges resolved
+  std::optional<OpacityParams> opacity;
+  double seconds_prepare = 0;  // field, segmentation and cells (not the assembly)
+
+  PreparedScene(SceneDesc description, StageResults results, Camera cam)
+      : scene(std::move(description)), stages(std::move(results)), camera(std::move(cam)) {}
+  PreparedScene(const PreparedScene&) = delete;
+  PreparedScene& operator=(const PreparedScene&) = delete;
+
+  RenderInputs inputs() const;
+};
+
+std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
+                                             const RenderLimits& limits = {});
+std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages);
+
+}  // namespace tl
