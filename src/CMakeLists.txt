@@ -49,6 +49,7 @@ tensorloom_target_defaults(tl_topology)
 add_library(tl_segmentation
   segmentation/planar_map.cpp
   segmentation/segmentation.cpp
+  segmentation/refiner.cpp
   segmentation/params_json.cpp
   segmentation/cache.cpp
   segmentation/export.cpp)

@@ -1,0 +1,448 @@
+#include "segmentation/refiner.h"
+
+#include <tbb/parallel_for.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include "core/error.h"
+#include "field/eigen2.h"
+#include "field/geometry2.h"
+#include "field/invariants.h"
+#include "field/mesh_metrics.h"
+#include "segmentation/map_faces.h"
+#include "segmentation/planar_map.h"
+
+namespace tl {
+
+class Refiner::Impl {
+ public:
+  Impl(const TensorField2& field, const MeshTensorSource& source, const SegmentationParams& params,
+       const TopologyGraph& topo, std::vector<SegLine>& lines, PlanarMap& map,
+       SegmentationStats& stats, std::function<void(const std::string&)> say)
+      : field_(field),
+        source_(source),
+        params_(params),
+        rp_(params.refine),
+        lines_(lines),
+        map_(map),
+        stats_(stats),
+        say_(std::move(say)),
+        tracer_(source, topo.degenerate.points, topo.tensorline) {
+    const std::size_t n = field.mesh.points.size(), k = rp_.scalars.size();
+    values_.assign(k, std::vector<double>(n));
+    range_.assign(k, 0.0);
+    for (std::size_t s = 0; s < k; ++s) {
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v =
+            scalar_value(rp_.scalars[s], field.tensors[i], params.relative_shear_constant);
+        values_[s][i] = v, lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      range_[s] = hi - lo;
+    }
+    h_ = mean_edge_length(field.mesh);
+    min_area_ = rp_.min_area > 0 ? rp_.min_area : 25 * 0.433 * h_ * h_;
+    min_width_ = rp_.min_width;  // 0: no limit
+  }
+
+  void split_until_stable() {
+    const int rounds = std::clamp(rp_.max_iterations, 0, 64);
+    const int max_cells = std::clamp(rp_.max_cells, 1, 1'000'000);
+    for (int round = 0; round < rounds; ++round) {
+      MapSnapshot snap = map_.snapshot();
+      const auto stats = face_stats(snap);
+      int inside = 0;
+      for (const MapFace& f : snap.faces) inside += f.inside_domain;
+      if (inside >= max_cells) break;
+      say_("split round " + std::to_string(round + 1) + ": " + std::to_string(inside) + " cells");
+
+      struct Plan {
+        int face;
+        uint32_t seed;
+        EigenField field;
+      };
+      std::vector<Plan> plans;
+      for (std::size_t fi = 0; fi < snap.faces.size(); ++fi) {
+        if (!snap.faces[fi].inside_domain) continue;
+        if (inside + static_cast<int>(plans.size()) >= max_cells) break;
+        Plan p{static_cast<int>(fi), 0, EigenField::kMajor};
+        if (plan_split(snap.faces[fi], stats[fi], p.seed, p.field)) plans.push_back(p);
+      }
+      if (plans.empty()) break;
+      std::vector<std::vector<Vec2>> traced(plans.size());
+      // Each split line is traced by one task into its own slot: thread-count independent.
+      tbb::parallel_for(std::size_t{0}, plans.size(), [&](std::size_t i) {
+        const FaceRegion region = region_of(snap, lines_, snap.faces[plans[i].face]);
+        traced[i] = trace_split(region, plans[i].seed, plans[i].field);
+        if (traced[i].empty()) {
+          // The preferred field ran into a side of its own field: try the other one.
+          plans[i].field = other(plans[i].field);
+          traced[i] = trace_split(region, plans[i].seed, plans[i].field);
+        }
+      });
+      std::vector<std::vector<Vec2>> new_lines;
+      std::vector<int> ids;
+      for (std::size_t i = 0; i < plans.size(); ++i) {
+        failed_seeds_.insert(plans[i].seed);  // a seed is tried once, whatever happens
+        if (traced[i].size() < 2) {
+          ++stats_.failed_splits;
+          refused_seeds_.insert(plans[i].seed);
+          continue;
+        }
+        SegLine line;
+        line.points = traced[i];
+        line.origin = LineOrigin::kRefinement;
+        line.field = plans[i].field;
+        line.stop = StopReason::kLeftRegion;
+        lines_.push_back(line);
+        const int id = map_.add_origin(LineOrigin::kRefinement);
+        new_lines.push_back(traced[i]);
+        ids.push_back(id);
+      }
+      for (const Plan& p : plans)
+        relocate_.insert(stats[p.face].vertices.begin(), stats[p.face].vertices.end());
+      const std::size_t before = map_.edge_count();
+      map_.insert(new_lines, ids);
+      map_.prune();
+      stats_.split_rounds = round + 1;
+      stats_.splits += static_cast<int>(new_lines.size());
+      if (map_.edge_count() == before) break;
+    }
+  }
+
+  void merge_until_stable() {
+    if (!rp_.merge) return;
+    say_("merging homogeneous neighbours");
+    for (int round = 0; round < std::clamp(rp_.max_merge_rounds, 0, 64); ++round) {
+      MapSnapshot snap = map_.snapshot();
+      const auto stats = face_stats(snap);
+      // Pairs of inside faces separated only by refinement chains.
+      std::map<std::pair<int, int>, std::vector<int>> between;
+      std::set<std::pair<int, int>> blocked;
+      for (std::size_t c = 0; c < snap.chains.size(); ++c) {
+        const auto [l, r] = snap.chain_faces[c];
+        if (l < 0 || r < 0 || l == r || !snap.faces[l].inside_domain ||
+            !snap.faces[r].inside_domain)
+          continue;
+        const std::pair<int, int> key{std::min(l, r), std::max(l, r)};
+        bool refinement_only = true;
+        for (int id : snap.chains[c].lines)
+          refinement_only &= lines_[id].origin == LineOrigin::kRefinement;
+        if (refinement_only)
+          between[key].push_back(static_cast<int>(c));
+        else
+          blocked.insert(key);
+      }
+      std::vector<bool> used(snap.faces.size(), false);
+      std::vector<int> doomed;
+      for (const auto& [key, chains] : between) {
+        if (blocked.count(key) || used[key.first] || used[key.second]) continue;
+        if (!union_is_homogeneous(snap, stats, key.first, key.second)) continue;
+        if (!union_keeps_shape(snap, key.first, key.second)) continue;
+        used[key.first] = used[key.second] = true;
+        doomed.insert(doomed.end(), chains.begin(), chains.end());
+        ++stats_.merges;
+      }
+      if (doomed.empty()) break;
+      std::sort(doomed.begin(), doomed.end());
+      map_.remove_chains(doomed);
+      map_.prune();
+    }
+  }
+
+  // Keeps `vertex_face_` (mesh vertex → snapshot face) up to date without locating every
+  // vertex after every change: a face that was not split is still the same region, so one
+  // representative vertex tells where all of its vertices went; only the vertices of faces
+  // that were split are located one by one.
+  void update_location() {
+    const auto& pts = field_.mesh.points;
+    if (!located_) {
+      vertex_face_ = map_.locate(pts);
+      located_ = true;
+      return;
+    }
+    std::map<int, uint32_t> rep;  // old face → its first vertex
+    for (uint32_t v = 0; v < vertex_face_.size(); ++v)
+      if (vertex_face_[v] >= 0 && !rep.count(vertex_face_[v]) && !relocate_.count(v))
+        rep[vertex_face_[v]] = v;
+    std::vector<Vec2> queries;
+    std::vector<uint32_t> which;
+    for (const auto& [f, v] : rep) queries.push_back(pts[v]), which.push_back(v);
+    for (uint32_t v : relocate_) queries.push_back(pts[v]), which.push_back(v);
+    const std::vector<int> found = map_.locate(queries);
+    std::map<int, int> moved;  // old face → new face
+    for (std::size_t i = 0; i < rep.size(); ++i) moved[vertex_face_[which[i]]] = found[i];
+    for (uint32_t v = 0; v < vertex_face_.size(); ++v)
+      if (vertex_face_[v] >= 0 && !relocate_.count(v)) vertex_face_[v] = moved[vertex_face_[v]];
+    for (std::size_t i = rep.size(); i < which.size(); ++i) vertex_face_[which[i]] = found[i];
+    relocate_.clear();
+  }
+
+  std::vector<FaceStats> face_stats(const MapSnapshot& snap) {
+    update_location();
+    std::vector<FaceStats> out(snap.faces.size());
+    const std::size_t k = rp_.scalars.size();
+    for (auto& s : out) s.min.assign(k, 1e300), s.max.assign(k, -1e300);
+    const std::vector<int>& where = vertex_face_;
+    for (uint32_t v = 0; v < where.size(); ++v) {
+      if (where[v] < 0) continue;
+      FaceStats& s = out[where[v]];
+      s.vertices.push_back(v);
+      s.centroid = s.centroid + field_.mesh.points[v];
+      for (std::size_t j = 0; j < k; ++j)
+        s.min[j] = std::min(s.min[j], values_[j][v]), s.max[j] = std::max(s.max[j], values_[j][v]);
+    }
+    for (std::size_t fi = 0; fi < out.size(); ++fi) {
+      FaceStats& s = out[fi];
+      if (!s.vertices.empty())
+        s.centroid = (1.0 / static_cast<double>(s.vertices.size())) * s.centroid;
+      // Boundary samples: thin cells without interior vertices still get a variation.
+      const std::vector<Vec2> outer = loop_points(snap, snap.faces[fi].outer);
+      double perimeter = 0;
+      for (std::size_t i = 0; i < outer.size(); ++i)
+        perimeter += length(outer[(i + 1) % outer.size()] - outer[i]);
+      s.width = perimeter > 0 ? 2 * snap.faces[fi].area / perimeter : 0;
+      for (const Vec2& p : outer) {
+        const auto t = source_.sample(p);
+        if (!t) continue;
+        for (std::size_t j = 0; j < k; ++j) {
+          const double v = scalar_value(rp_.scalars[j], *t, params_.relative_shear_constant);
+          s.min[j] = std::min(s.min[j], v), s.max[j] = std::max(s.max[j], v);
+        }
+      }
+    }
+    return out;
+  }
+
+  // The largest variation over the scalars, as a fraction of each one's range.
+  double variation(const std::vector<double>& lo, const std::vector<double>& hi,
+                   int* which = nullptr) const {
+    double worst = 0;
+    for (std::size_t j = 0; j < lo.size(); ++j) {
+      if (range_[j] <= 0 || hi[j] < lo[j]) continue;
+      const double v = (hi[j] - lo[j]) / range_[j];
+      if (v > worst) {
+        worst = v;
+        if (which) *which = static_cast<int>(j);
+      }
+    }
+    return worst;
+  }
+
+  const std::set<uint32_t>& refused_seeds() const { return refused_seeds_; }
+  double min_area() const { return min_area_; }
+  double min_width() const { return min_width_; }
+
+ private:
+  const TensorField2& field_;
+  const MeshTensorSource& source_;
+  const SegmentationParams& params_;
+  const RefineParams& rp_;
+  std::vector<SegLine>& lines_;
+  PlanarMap& map_;
+  SegmentationStats& stats_;
+  std::function<void(const std::string&)> say_;
+  TensorlineTracer tracer_;
+  std::vector<std::vector<double>> values_;
+  std::vector<double> range_;
+  double h_ = 0, min_area_ = 0, min_width_ = 0;
+  std::set<uint32_t> failed_seeds_;   // seeds tried (successfully or not): never reused
+  std::set<uint32_t> refused_seeds_;  // seeds whose split line was refused
+  std::vector<int> vertex_face_;
+  bool located_ = false;
+  std::set<uint32_t> relocate_;  // vertices of faces split since the last update
+
+  bool plan_split(const MapFace& f, const FaceStats& s, uint32_t& seed, EigenField& field) const {
+    if (f.area < min_area_ || s.vertices.size() < 3 || s.width < min_width_) return false;
+    int which = 0;
+    const bool too_varied = variation(s.min, s.max, &which) > rp_.accuracy;
+    const bool too_large = rp_.max_area > 0 && f.area > rp_.max_area;
+
+    // Least-squares gradient of the scalar over the interior vertices, and the long axis.
+    double sxx = 0, sxy = 0, syy = 0, sxv = 0, syv = 0, mean_v = 0;
+    for (uint32_t v : s.vertices) mean_v += values_[which][v];
+    mean_v /= static_cast<double>(s.vertices.size());
+    for (uint32_t v : s.vertices) {
+      const Vec2 d = field_.mesh.points[v] - s.centroid;
+      const double dv = values_[which][v] - mean_v;
+      sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y, sxv += d.x * dv, syv += d.y * dv;
+    }
+    const double det = sxx * syy - sxy * sxy;
+    // Uniformity: the cell's elongation, √(λmax/λmin) of the vertices' second moments.
+    const Eigen2 moments = eigen_decompose({sxx, sxy, syy});
+    const bool too_elongated = rp_.max_aspect > 0 && moments.lambda2 > 0 &&
+                               std::sqrt(moments.lambda1 / moments.lambda2) > rp_.max_aspect;
+    if (!too_varied && !too_large && !too_elongated) return false;
+    Vec2 across{1, 0};  // the split line should run perpendicular to this
+    if (too_varied && det > 0) {
+      across = {(syy * sxv - sxy * syv) / det, (sxx * syv - sxy * sxv) / det};  // the gradient
+    } else {
+      across = moments.major;  // the long axis
+    }
+    // Seed: for variation, the vertex closest to the mid value (halving the range); for size,
+    // the vertex closest to the centroid. Ties go to the lower vertex index.
+    const double mid = 0.5 * (s.min[which] + s.max[which]);
+    double best = 1e300;
+    bool found = false;
+    for (uint32_t v : s.vertices) {
+      if (failed_seeds_.count(v)) continue;
+      const double dist = length(field_.mesh.points[v] - s.centroid);
+      const double score = too_varied ? std::abs(values_[which][v] - mid) + 1e-9 * dist : dist;
+      if (score < best) best = score, seed = v, found = true;
+    }
+    if (!found) return false;
+    const Eigen2 e = eigen_decompose(field_.tensors[seed]);
+    const double lc = length(across);
+    if (lc == 0) return false;
+    field = std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor
+                                                                             : EigenField::kMinor;
+    return true;
+  }
+
+  // Traces both ways from the seed until the line leaves the face; the ends are clipped at the
+  // face boundary and pushed a hair beyond it, so that the exact arrangement sees a crossing.
+  // A split must run from sides of the other field (or the boundary) to such sides: a line
+  // that leaves through a side of its own field has converged onto it and would cut a lens,
+  // not a quad, so the split is refused (empty result). A line that stops inside the face
+  // for another reason is refused too.
+  std::vector<Vec2> trace_split(const FaceRegion& region, uint32_t seed, EigenField field) const {
+    const Vec2 p = field_.mesh.points[seed];
+    const Eigen2 e = eigen_decompose(field_.tensors[seed]);
+    const Vec2 dir = field == EigenField::kMajor ? e.major : e.minor;
+    const auto inside = [&](Vec2 q) { return region.contains(q); };
+    auto half = [&](Vec2 d) {
+      Tensorline l = tracer_.trace(p, d, field, -1, inside);
+      if (l.stop == StopReason::kBoundary && l.points.size() >= 2) {
+        // Clipped at the domain boundary, a hair inside: push it across.
+        const Vec2 a = l.points[l.points.size() - 2], b = l.points.back();
+        const double len = length(b - a);
+        if (len > 0) l.points.back() = b + (1e-6 * h_ / len) * (b - a);
+        l.stop = StopReason::kLeftRegion;
+      } else if (l.stop == StopReason::kLeftRegion && l.points.size() >= 2) {
+        const Vec2 a = l.points[l.points.size() - 2], b = l.points.back();
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 60; ++k) {
+          const double m = 0.5 * (lo + hi);
+          (inside(a + m * (b - a)) ? lo : hi) = m;
+        }
+        const Vec2 ab = b - a;
+        const double len = length(ab);
+        l.points.back() = a + hi * ab + (len > 0 ? (1e-6 * h_ / len) : 0.0) * ab;
+      }
+      return l;
+    };
+    const Tensorline fwd = half(dir), back = half(-1.0 * dir);
+    const SideKind own = field == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
+    for (const Tensorline* l : {&fwd, &back}) {
+      if (l->stop == StopReason::kDegeneratePoint) {
+        // Fine when the point is a corner of this face; otherwise the line ends inside it.
+        if (region.distance_to_boundary(l->points.back()) > 1e-9 * h_) return {};
+        continue;
+      }
+      if (l->stop != StopReason::kLeftRegion || region.nearest_kind(l->points.back()) == own)
+        return {};
+      // A line squeezed against a side of its own field would cut a sliver: refuse it.
+      for (std::size_t i = 1; i + 1 < l->points.size(); ++i)
+        if (region.distance_to_kind(l->points[i], own) < 0.25 * h_) return {};
+    }
+    std::vector<Vec2> line(back.points.rbegin(), back.points.rend());
+    line.insert(line.end(), fwd.points.begin() + 1, fwd.points.end());
+    return line;
+  }
+
+  int count_sides(const MapSnapshot& snap, const std::vector<ChainUse>& loop) const {
+    const std::size_t n = loop.size();
+    int sides = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      sides += side_kind(lines_, snap.chains[loop[i].chain]) !=
+               side_kind(lines_, snap.chains[loop[(i + n - 1) % n].chain]);
+    return std::max(sides, 1);
+  }
+
+  // Merging must not make a worse shape: the union may have no more sides than the larger of
+  // the two cells (two quads merge only into a quad), and the shared chains must form one
+  // run (else the union would enclose a hole).
+  bool union_keeps_shape(const MapSnapshot& snap, int a, int b) const {
+    const auto& la = snap.faces[a].outer;
+    const auto& lb = snap.faces[b].outer;
+    if (!snap.faces[a].holes.empty() || !snap.faces[b].holes.empty()) return false;
+    const auto shared = [&](const ChainUse& u) {
+      const auto [l, r] = snap.chain_faces[u.chain];
+      return (l == a && r == b) || (l == b && r == a);
+    };
+    // The run of shared uses in a loop: where it starts and how long it is (−1: not one run).
+    const auto run = [&](const std::vector<ChainUse>& loop, std::size_t& after) {
+      const std::size_t n = loop.size();
+      int starts = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!shared(loop[i]) && shared(loop[(i + n - 1) % n])) ++starts, after = i;
+      return starts == 1;
+    };
+    std::size_t after_a = 0, after_b = 0;
+    if (!run(la, after_a) || !run(lb, after_b)) return false;
+    std::vector<ChainUse> joined;
+    for (std::size_t k = 0; k < la.size() && !shared(la[(after_a + k) % la.size()]); ++k)
+      joined.push_back(la[(after_a + k) % la.size()]);
+    for (std::size_t k = 0; k < lb.size() && !shared(lb[(after_b + k) % lb.size()]); ++k)
+      joined.push_back(lb[(after_b + k) % lb.size()]);
+    return count_sides(snap, joined) <= std::max(count_sides(snap, la), count_sides(snap, lb));
+  }
+
+  bool union_is_homogeneous(const MapSnapshot& snap, const std::vector<FaceStats>& stats, int a,
+                            int b) const {
+    std::vector<double> lo = stats[a].min, hi = stats[a].max;
+    for (std::size_t j = 0; j < lo.size(); ++j)
+      lo[j] = std::min(lo[j], stats[b].min[j]), hi[j] = std::max(hi[j], stats[b].max[j]);
+    if (variation(lo, hi) > rp_.accuracy) return false;
+    if (rp_.max_area > 0 && snap.faces[a].area + snap.faces[b].area > rp_.max_area) return false;
+    if (rp_.max_aspect > 0) {
+      // The union must not be more elongated than a split would allow.
+      Vec2 c{0, 0};
+      std::size_t n = 0;
+      for (int f : {a, b})
+        for (uint32_t v : stats[f].vertices) c = c + field_.mesh.points[v], ++n;
+      if (n < 3) return false;
+      c = (1.0 / static_cast<double>(n)) * c;
+      double sxx = 0, sxy = 0, syy = 0;
+      for (int f : {a, b})
+        for (uint32_t v : stats[f].vertices) {
+          const Vec2 d = field_.mesh.points[v] - c;
+          sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
+        }
+      const Eigen2 m = eigen_decompose({sxx, sxy, syy});
+      if (!(m.lambda2 > 0) || std::sqrt(m.lambda1 / m.lambda2) > rp_.max_aspect) return false;
+    }
+    return true;
+  }
+};
+
+Refiner::Refiner(const TensorField2& field, const MeshTensorSource& source,
+                 const SegmentationParams& params, const TopologyGraph& topo,
+                 std::vector<SegLine>& lines, PlanarMap& map, SegmentationStats& stats,
+                 std::function<void(const std::string&)> say)
+    : impl_(
+          std::make_unique<Impl>(field, source, params, topo, lines, map, stats, std::move(say))) {}
+Refiner::~Refiner() = default;
+void Refiner::split_until_stable() {
+  impl_->split_until_stable();
+}
+void Refiner::merge_until_stable() {
+  impl_->merge_until_stable();
+}
+std::vector<FaceStats> Refiner::face_stats(const MapSnapshot& snap) {
+  return impl_->face_stats(snap);
+}
+const std::set<uint32_t>& Refiner::refused_seeds() const {
+  return impl_->refused_seeds();
+}
+double Refiner::min_area() const {
+  return impl_->min_area();
+}
+double Refiner::min_width() const {
+  return impl_->min_width();
+}
+
+}  // namespace tl
