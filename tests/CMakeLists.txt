@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# The include rule of docs/architecture.md: no stage includes a stage above it.
+add_test(NAME architecture.include_layers
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(architecture.include_layers PROPERTIES PASS_REGULAR_EXPRESSION "check_layers: 0 upward")
+
 # One test binary per stage keeps link times short and failures easy to place.
 function(tensorloom_test name)
   add_executable(${name} ${ARGN})
@@ -61,7 +66,7 @@ add_test(NAME cli.segment_bad_config
 # (A pass expression replaces the exit-status check, so the status is echoed and matched too.)
 set_tests_properties(cli.segment_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "bad_seg.json:refine.acuracy: unknown key. Fix: did you mean \"accuracy\".*exit-status-2")
 add_test(NAME cli.segment_cache_reuse
-         COMMAND sh -c "rm -rf cli_cache && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache -q && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cli_cache && echo both-runs-ok")
+         COMMAND sh -c "rm -rf cache_cli_segment_cache_reuse && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cache_cli_segment_cache_reuse -q && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cache_cli_segment_cache_reuse && echo both-runs-ok")
 set_tests_properties(cli.segment_cache_reuse PROPERTIES PASS_REGULAR_EXPRESSION "from cache.*both-runs-ok")
 
 tensorloom_test(test_render
@@ -86,17 +91,17 @@ target_link_libraries(test_output PRIVATE tl_pipeline tl_output tl_preview OpenI
 # render: the default scene, small, to EXR and PNG; exrheader shows the data channels at their
 # types. A bad key is a one-line error naming it, exit 2, and leaves no output behind.
 add_test(NAME cli.render_default
-         COMMAND sh -c "rm -f cli_render.exr cli_render.png && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 1 --cache-dir cli_cache -q -o cli_render.exr -o cli_render.png && test -s cli_render.png && exrheader cli_render.exr")
+         COMMAND sh -c "rm -f cli_render.exr cli_render.png && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 1 --cache-dir cache_cli_render_default -q -o cli_render.exr -o cli_render.png && test -s cli_render.png && exrheader cli_render.exr")
 set_tests_properties(cli.render_default PROPERTIES PASS_REGULAR_EXPRESSION "R, 16-bit floating-point.*cell.id, 32-bit unsigned integer.*tauR, 32-bit floating-point.*dataWindow \\(type box2i\\): \\(0 0\\) - \\(63 47\\)")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
 set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")
 add_test(NAME cli.render_bad_crop_leaves_nothing
-         COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x32 --crop 0,0,40,8 --cache-dir cli_cache -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && ! ls never* .never* 2>/dev/null && echo exit-status-2")
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x32 --crop 0,0,40,8 --cache-dir cache_cli_render_bad_crop_leaves_nothing -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && ! ls never* .never* 2>/dev/null && echo exit-status-2")
 set_tests_properties(cli.render_bad_crop_leaves_nothing PROPERTIES PASS_REGULAR_EXPRESSION "film.crop: the crop .*exit-status-2")
 # Two crops, rendered apart and summed with oiiotool, are the full render bit for bit.
 add_test(NAME cli.render_crops_assemble
-         COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 2 --cache-dir cli_cache -q' && $R -o crop_full.exr && $R --crop 0,0,64,21 -o crop_top.exr && $R --crop 0,21,64,48 -o crop_bottom.exr && oiiotool crop_top.exr crop_bottom.exr --add -d float -d R=half -d G=half -d B=half -d A=half -d cell.id=uint -o crop_sum.exr && idiff -fail 0 -warn 0 crop_full.exr crop_sum.exr")
+         COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 2 --cache-dir cache_cli_render_crops_assemble -q' && $R -o crop_full.exr && $R --crop 0,0,64,21 -o crop_top.exr && $R --crop 0,21,64,48 -o crop_bottom.exr && oiiotool crop_top.exr crop_bottom.exr --add -d float -d R=half -d G=half -d B=half -d A=half -d cell.id=uint -o crop_sum.exr && idiff -fail 0 -warn 0 crop_full.exr crop_sum.exr")
 set_tests_properties(cli.render_crops_assemble PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # The one-point load's cell geometry (cells whose loops visit a point twice) is read back from
@@ -108,22 +113,22 @@ set_tests_properties(cli.render_one_point_cache_reused PROPERTIES
 
 # Every scene in scenes/ renders (small, 1 spp) without error.
 add_test(NAME cli.render_every_scene
-         COMMAND sh -c "for f in ${PROJECT_SOURCE_DIR}/scenes/*.json; do $<TARGET_FILE:tensorloom> render $f -q --size 128x128 --spp 1 --cache-dir cli_cache -o scene_$(basename $f .json).png || exit 1; done; echo all-scenes-rendered")
+         COMMAND sh -c "for f in ${PROJECT_SOURCE_DIR}/scenes/*.json; do $<TARGET_FILE:tensorloom> render $f -q --size 128x128 --spp 1 --cache-dir cache_cli_render_every_scene -o scene_$(basename $f .json).png || exit 1; done; echo all-scenes-rendered")
 set_tests_properties(cli.render_every_scene PROPERTIES PASS_REGULAR_EXPRESSION "all-scenes-rendered")
 # Two figure scenes against committed references, with idiff's tolerances (README, "Tests").
 foreach(scene fig4c-both-relative-shear fig5a-glyphs)
   add_test(NAME cli.regression.${scene}
-           COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/${scene}.json -q --size 128x128 --spp 2 --cache-dir cli_cache -o regression_${scene}.png && idiff -fail 0.016 -failpercent 1 -hardfail 0.25 ${CMAKE_CURRENT_SOURCE_DIR}/data/render/${scene}-128.png regression_${scene}.png")
+           COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/${scene}.json -q --size 128x128 --spp 2 --cache-dir cache_regression_${scene} -o regression_${scene}.png && idiff -fail 0.016 -failpercent 1 -hardfail 0.25 ${CMAKE_CURRENT_SOURCE_DIR}/data/render/${scene}-128.png regression_${scene}.png")
   set_tests_properties(cli.regression.${scene} PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 endforeach()
 
 # No partial outputs: SIGINT mid-render exits 130, leaves the previous file and no temporary;
 # a file size limit (as a full disk) fails with exit 2 the same way.
 add_test(NAME cli.render_interrupt_leaves_previous_output
-         COMMAND sh -c "rm -rf intr && mkdir intr && cd intr && echo previous > out.exr && ($<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 6000x6000 --cache-dir ../cli_cache -q -o out.exr -o out.png & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo exit-status-$?) && grep -q previous out.exr && test ! -e out.png && test -z \"$(ls | grep tmp)\" && echo clean")
+         COMMAND sh -c "rm -rf intr && mkdir intr && cd intr && echo previous > out.exr && ($<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 6000x6000 --cache-dir ../cache_cli_render_interrupt_leaves_previous_output -q -o out.exr -o out.png & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo exit-status-$?) && grep -q previous out.exr && test ! -e out.png && test -z \"$(ls | grep tmp)\" && echo clean")
 set_tests_properties(cli.render_interrupt_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "exit-status-130.*clean")
 add_test(NAME cli.render_full_disk_leaves_previous_output
-         COMMAND sh -c "rm -rf fsz && mkdir fsz && cd fsz && echo previous > big.exr && prlimit --fsize=300000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 1200x1200 --cache-dir ../cli_cache -o big.exr 2>&1; echo exit-status-$? && grep -q previous big.exr && test -z \"$(ls | grep tmp)\" && echo clean")
+         COMMAND sh -c "rm -rf fsz && mkdir fsz && cd fsz && echo previous > big.exr && prlimit --fsize=300000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 1200x1200 --cache-dir ../cache_cli_render_full_disk_leaves_previous_output -o big.exr 2>&1; echo exit-status-$? && grep -q previous big.exr && test -z \"$(ls | grep tmp)\" && echo clean")
 set_tests_properties(cli.render_full_disk_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "File too large.*exit-status-2.*clean")
 add_test(NAME cli.render_limits
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 100000x100000 -o never.exr 2>&1; echo exit-status-$?")
@@ -135,5 +140,5 @@ target_include_directories(test_fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(test_fuzz_inputs PRIVATE tl_sources tl_scene tl_cells tl_segmentation)
 # A scene whose field is a file (written by `tensorloom field`) renders like a built-in one.
 add_test(NAME cli.render_field_file
-         COMMAND sh -c "$<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" --size 48x48 --spp 1 --cache-dir cli_cache -o render_field.exr && exrheader render_field.exr")
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" --size 48x48 --spp 1 --cache-dir cache_cli_render_field_file -o render_field.exr && exrheader render_field.exr")
 set_tests_properties(cli.render_field_file PROPERTIES PASS_REGULAR_EXPRESSION "render_field.vtu: [0-9]+ cells.*cell.id, 32-bit unsigned integer")

@@ -76,11 +76,11 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
       {"R", OIIO::TypeDesc::HALF},        {"G", OIIO::TypeDesc::HALF},
       {"B", OIIO::TypeDesc::HALF},        {"A", OIIO::TypeDesc::HALF},
       {"cell.id", OIIO::TypeDesc::UINT},  {"glyph.id", OIIO::TypeDesc::UINT},
-      {"tauR", OIIO::TypeDesc::FLOAT},
-      {"tau", OIIO::TypeDesc::FLOAT},     {"lambda1", OIIO::TypeDesc::FLOAT},
-      {"lambda2", OIIO::TypeDesc::FLOAT}, {"s", OIIO::TypeDesc::FLOAT},
-      {"t", OIIO::TypeDesc::FLOAT},       {"etaS", OIIO::TypeDesc::FLOAT},
-      {"etaT", OIIO::TypeDesc::FLOAT},    {"Z", OIIO::TypeDesc::FLOAT}};
+      {"tauR", OIIO::TypeDesc::FLOAT},    {"tau", OIIO::TypeDesc::FLOAT},
+      {"lambda1", OIIO::TypeDesc::FLOAT}, {"lambda2", OIIO::TypeDesc::FLOAT},
+      {"s", OIIO::TypeDesc::FLOAT},       {"t", OIIO::TypeDesc::FLOAT},
+      {"etaS", OIIO::TypeDesc::FLOAT},    {"etaT", OIIO::TypeDesc::FLOAT},
+      {"Z", OIIO::TypeDesc::FLOAT}};
   EXPECT_EQ(spec.nchannels, static_cast<int>(expected.size()));
   for (const auto& [name, type] : expected) {
     const int c = channel(spec, name);

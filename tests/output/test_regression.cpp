@@ -30,9 +30,25 @@ TEST(RegressionRender, MatchesTheCommittedReference) {
   const FilmBand film =
       render_window(testing::small_scene().inputs(), testing::small_scene().settings(4));
   if (const char* update = std::getenv("TL_UPDATE_REFERENCES"); update && *update == '1') {
+    // Never in CI: a run that rewrites its own reference proves nothing.
+    const char* ci = std::getenv("CI");
+    ASSERT_FALSE(ci && *ci) << "TL_UPDATE_REFERENCES is refused under CI";
     std::filesystem::create_directories(std::filesystem::path(kReference).parent_path());
-    write_png(kReference, film);
-    std::printf("updated %s\n", kReference.c_str());
+    const bool existed = std::filesystem::exists(kReference);
+    OIIO::ImageBuf before(kReference);
+    const std::string new_path = "regression-two-point-new.png";
+    write_png(new_path, film);
+    if (existed && before.read()) {
+      OIIO::ImageBuf after(new_path);
+      after.read();
+      const auto cmp = OIIO::ImageBufAlgo::compare(after, before, 0.016f, 0.25f);
+      std::printf("changed: %lld pixels beyond 0.016, max difference %.4f at %d,%d\n",
+                  static_cast<long long>(cmp.nfail), cmp.maxerror, cmp.maxx, cmp.maxy);
+    }
+    std::filesystem::copy_file(new_path, kReference,
+                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::remove(new_path);
+    std::printf("updated %s (look at it before committing)\n", kReference.c_str());
     return;
   }
   ASSERT_TRUE(std::filesystem::exists(kReference))

@@ -54,6 +54,24 @@ TEST(RayDifferentials, OrthographicCameraOnThePlaneIsExact) {
   }
 }
 
+// Eq. 3 with every derivative non-zero (a rotated parameterization), against the norms written
+// out by hand: a formula that dropped or swapped any of the four terms would differ.
+TEST(RayDifferentials, EtaUsesAllFourDerivatives) {
+  const SurfaceDerivatives d{0.3, -0.4, 0.12, 0.05};
+  const Eta eta = pattern_frequency(d);
+  EXPECT_NEAR(eta.s, 0.5, 1e-15);   // √(0.3² + 0.4²)
+  EXPECT_NEAR(eta.t, 0.13, 1e-15);  // √(0.12² + 0.05²)
+  const Eta enc = pattern_frequency(d, 2.0, 3.0);
+  EXPECT_NEAR(enc.s, 1.0, 1e-15);
+  EXPECT_NEAR(enc.t, 0.39, 1e-15);
+  // A rotation of the image axes leaves η unchanged.
+  const double c = std::cos(0.7), sn = std::sin(0.7);
+  const SurfaceDerivatives r{c * d.ds_dx - sn * d.ds_dy, sn * d.ds_dx + c * d.ds_dy,
+                             c * d.dt_dx - sn * d.dt_dy, sn * d.dt_dx + c * d.dt_dy};
+  EXPECT_NEAR(pattern_frequency(r).s, 0.5, 1e-15);
+  EXPECT_NEAR(pattern_frequency(r).t, 0.13, 1e-15);
+}
+
 TEST(RayDifferentials, TiltedPerspectiveMatchesFiniteDifferences) {
   const int w = 320, h = 240;
   const PerspectiveCamera cam(CameraFrame::look_at({1.0, -3.0, 2.5}, {0.3, 0.6, 0}, {0, 0, 1}), 40,

@@ -6,6 +6,7 @@
 #include "common/layers.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "common/grid_field.h"
 #include "pipeline/prepared_scene.h"
@@ -86,20 +87,61 @@ TEST(StripeLayer, EightPixelPeriodGivesThirtyTwoStripesOfFourPixels) {
   for (int y = 0; y < 256; ++y) EXPECT_EQ(film.at(0, y).r, film.at(200, y).r);
 }
 
+// The mean of the square wave (1 where fract(v) < duty) over [v − w/2, v + w/2], by brute-force
+// midpoint sampling: an oracle independent of the closed form in stripe_layer.cpp.
+double numeric_box(double v, double w, double duty) {
+  const int n = 20000;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = v - 0.5 * w + (i + 0.5) * w / n;
+    sum += x - std::floor(x) < duty ? 1.0 : 0.0;
+  }
+  return sum / n;
+}
+
+// Amplitude of the k-cycles-per-256-px component of column x (a one-bin DFT).
+double amplitude(const FilmBand& film, int x, int k) {
+  double re = 0, im = 0;
+  for (int y = 0; y < 256; ++y) {
+    const double a = 2 * std::numbers::pi * k * (y + 0.5) / 256;
+    re += film.at(x, y).r * std::cos(a), im += film.at(x, y).r * std::sin(a);
+  }
+  return std::hypot(re, im) / 256;
+}
+
 TEST(StripeLayer, EigenvalueEncodingScalesEtaByTheMappedEigenvalue) {
   const SquareScene scene;
   const Layer layer = black_on_white(8, FrequencyMode::kEigenvalue);
   const FilmBand film = scene.render({layer});
-  const double mapped = as<StripeLayer>(layer).scale.mapping(1.0);  // λ2 = 1 everywhere
-  for (int y = 0; y < 256; y += 5) {
+  // By hand: λ2 = 1 everywhere, F(1) = 1 + 0.5·tanh(1); η_t = F/256 (Eq. 5), so
+  // m = −log2(η·8) = 4.53: 16 and 32 stripes per unit of t, blended by f = m − 4 (Eq. 4), each
+  // box-filtered over one pixel (n·η of a period).
+  const double mapped = 1 + 0.5 * std::tanh(1.0);
+  const double eta = mapped / 256, m = -std::log2(eta * 8), f = m - 4;
+  ASSERT_GT(f, 0.5);
+  ASSERT_LT(f, 0.55);
+  for (int y = 0; y < 256; y += 3) {
     const double t = 1 - (y + 0.5) / 256;  // film y grows downwards
-    const double coverage = stripe_coverage(t, mapped / 256, 8, 0.5, 1.0);
-    EXPECT_NEAR(film.at(17, y).r, 1 - coverage, 1e-6) << y;
+    const double coverage =
+        (1 - f) * numeric_box(16 * t, 16 * eta, 0.5) + f * numeric_box(32 * t, 32 * eta, 0.5);
+    EXPECT_NEAR(film.at(17, y).r, 1 - coverage, 2e-4) << y;
   }
-  // Fewer stripes than the even frequency: λ̃2 = 1.38 > 1 means expansion.
-  int edges = 0;
-  for (int y = 1; y < 256; ++y) edges += (film.at(3, y).r < 0.5f) != (film.at(3, y - 1).r < 0.5f);
-  EXPECT_LT(edges, 64);
+  // Fewer stripes than the even frequency: the even render is 32 stripes alone; here the
+  // 32-stripe component keeps about f of its amplitude and a 16-stripe component appears.
+  const FilmBand even = scene.render({black_on_white(8, FrequencyMode::kEven)});
+  EXPECT_LT(amplitude(even, 3, 16), 1e-3);
+  EXPECT_GT(amplitude(film, 3, 16), 0.5 * (1 - f) * amplitude(even, 3, 32));
+  EXPECT_NEAR(amplitude(film, 3, 32) / amplitude(even, 3, 32), f, 0.1);
+}
+
+// The exact box filter against brute-force integration of the square wave, at filter widths
+// from a hundredth of a period to several periods (a filter of the wrong width fails here).
+TEST(StripePattern, BoxFilterIsThePixelBoxIntegral) {
+  for (double w : {0.01, 0.1, 0.37, 0.5, 1.3, 2.75})
+    for (double duty : {0.3, 0.5, 0.8})
+      for (double v : {0.0, 0.05, 0.26, 0.5, 0.71, 3.95})
+        EXPECT_NEAR(box_filtered_square_wave(v, w, duty), numeric_box(v, w, duty), 1e-4)
+            << "w " << w << " duty " << duty << " v " << v;
 }
 
 TEST(StripePattern, BoxFilterAveragesToTheDutyCycle) {

@@ -2,7 +2,9 @@
 // translated: location, type, and separatrix angles against the closed form.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "analytic_fields.h"
 #include "topology/degenerate_points.h"
@@ -74,22 +76,48 @@ TEST(DegeneratePoints, TrisectorRotatedAndTranslated) {
 }
 
 TEST(DegeneratePoints, WedgeWithThreeRootsHasParabolicRays) {
-  // α = x, β = 0.2·y + 0.5·x: δ = 0.2 > 0; three roots of g — per field two separatrices and
-  // one parabolic ray, as the k(θ) rule predicts.
-  const DegeneratePoint p = classify_degenerate_point({0, 0}, 1.0, 0.0, 0.5, 0.2);
-  EXPECT_EQ(p.type, DegenerateType::kWedge);
-  int separatrices = 0, parabolic = 0;
-  for (const DegenerateRay& r : p.rays) (r.separatrix ? separatrices : parabolic) += 1;
-  if (p.rays.size() == 6) {
-    EXPECT_EQ(separatrices, 4);
-    EXPECT_EQ(parabolic, 2);
-  } else {
-    EXPECT_EQ(p.rays.size(), 2u);
+  // α = 0.5x − y, β = −0.1x + 0.4y: δ = 0.2 − 0.1 = 0.1 > 0, a wedge whose g(θ) has three roots
+  // in [0, π) (0.407, 1.371, 3.025), so six rays. The oracle below finds them by bisection on a
+  // fine grid and applies the rules of degenerate_points.h written out here: field by the sign
+  // of α cos 2θ + β sin 2θ, separatrix where k(θ) = δ / (2(α² + β²)) − 1 < 0.
+  const double a = 0.5, b = -1.0, c = -0.1, d = 0.4, delta = a * d - b * c;
+  const auto alpha = [&](double t) { return a * std::cos(t) + b * std::sin(t); };
+  const auto beta = [&](double t) { return c * std::cos(t) + d * std::sin(t); };
+  const auto g = [&](double t) { return beta(t) * std::cos(2 * t) - alpha(t) * std::sin(2 * t); };
+  struct Ray {
+    double angle;
+    EigenField field;
+    bool separatrix;
+  };
+  std::vector<Ray> expected;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    double lo = 2 * kPi * i / n, hi = 2 * kPi * (i + 1) / n;
+    if ((g(lo) < 0) == (g(hi) < 0)) continue;
+    for (int k = 0; k < 80; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      ((g(lo) < 0) == (g(mid) < 0) ? lo : hi) = mid;
+    }
+    const double t = 0.5 * (lo + hi);
+    const bool major = alpha(t) * std::cos(2 * t) + beta(t) * std::sin(2 * t) > 0;
+    const double k = delta / (2 * (alpha(t) * alpha(t) + beta(t) * beta(t))) - 1;
+    expected.push_back({t, major ? EigenField::kMajor : EigenField::kMinor, k < 0});
   }
-  // Each ray satisfies g(θ) = 0 to machine precision.
-  for (const DegenerateRay& r : p.rays) {
-    const double al = std::cos(r.angle), be = 0.5 * std::cos(r.angle) + 0.2 * std::sin(r.angle);
-    EXPECT_NEAR(be * std::cos(2 * r.angle) - al * std::sin(2 * r.angle), 0, 1e-14);
+  ASSERT_EQ(expected.size(), 6u);
+  int parabolic[2] = {0, 0}, separatrices[2] = {0, 0};
+  for (const Ray& r : expected) (r.separatrix ? separatrices : parabolic)[int(r.field)] += 1;
+  ASSERT_EQ(separatrices[0], 2);  // the rule of the header: per field two separatrices
+  ASSERT_EQ(separatrices[1], 2);
+  ASSERT_EQ(parabolic[0], 1);  // and one parabolic ray
+  ASSERT_EQ(parabolic[1], 1);
+
+  const DegeneratePoint p = classify_degenerate_point({0, 0}, a, b, c, d);
+  EXPECT_EQ(p.type, DegenerateType::kWedge);
+  ASSERT_EQ(p.rays.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_NEAR(p.rays[i].angle, expected[i].angle, 1e-9) << i;
+    EXPECT_EQ(p.rays[i].field, expected[i].field) << i;
+    EXPECT_EQ(p.rays[i].separatrix, expected[i].separatrix) << i;
   }
 }
 
