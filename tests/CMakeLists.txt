@@ -57,9 +57,10 @@ tensorloom_test(test_cells cells/test_cells.cpp cells/test_cache_round_trip.cpp)
 target_link_libraries(test_cells PRIVATE tl_cells tl_sources)
 
 # segment: report with cells and barycentroids; a wrong config key is a one-line error naming it.
+# The report's counts against the .vtu read back (tests/cli/check_segment_report.py).
 add_test(NAME cli.segment_report
-         COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 33 --no-cache -q --json cli_seg.json --cells cli_cells.vtu --vtk cli_seg.vtu && test -s cli_cells.vtu && test -s cli_seg.vtu && grep -c barycentroid cli_seg.json")
-set_tests_properties(cli.segment_report PROPERTIES PASS_REGULAR_EXPRESSION "^[1-9][0-9]*")
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 33 --no-cache -q --json cli_seg.json --cells cli_cells.vtu --vtk cli_seg.vtu && test -s cli_seg.vtu && python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_segment_report.py cli_seg.json cli_cells.vtu")
+set_tests_properties(cli.segment_report PROPERTIES PASS_REGULAR_EXPRESSION "segment-report-consistent")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_seg.json "{\"refine\": {\"acuracy\": 0.2}}")
 add_test(NAME cli.segment_bad_config
          COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 17 --no-cache --config ${CMAKE_CURRENT_BINARY_DIR}/bad_seg.json 2>&1; test $? -eq 2 && echo exit-status-2")
@@ -111,9 +112,9 @@ add_test(NAME cli.render_one_point_cache_reused
 set_tests_properties(cli.render_one_point_cache_reused PROPERTIES
                      PASS_REGULAR_EXPRESSION "\\(from cache\\).*second-run-ok" FAIL_REGULAR_EXPRESSION "warning")
 
-# Every scene in scenes/ renders (small, 1 spp) without error.
+# Every scene in scenes/ renders (128², 1 spp) to a 128 × 128 image that is not constant.
 add_test(NAME cli.render_every_scene
-         COMMAND sh -c "for f in ${PROJECT_SOURCE_DIR}/scenes/*.json; do $<TARGET_FILE:tensorloom> render $f -q --size 128x128 --spp 1 --cache-dir cache_cli_render_every_scene -o scene_$(basename $f .json).png || exit 1; done; echo all-scenes-rendered")
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_every_scene.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_render_every_scene)
 set_tests_properties(cli.render_every_scene PROPERTIES PASS_REGULAR_EXPRESSION "all-scenes-rendered")
 # Two figure scenes against committed references, with idiff's tolerances (README, "Tests").
 foreach(scene fig4c-both-relative-shear fig5a-glyphs)
@@ -138,7 +139,8 @@ set_tests_properties(cli.render_limits PROPERTIES PASS_REGULAR_EXPRESSION "more 
 tensorloom_test(test_fuzz_inputs fuzz/test_fuzz_inputs.cpp)
 target_include_directories(test_fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(test_fuzz_inputs PRIVATE tl_sources tl_scene tl_cells tl_segmentation)
-# A scene whose field is a file (written by `tensorloom field`) renders like a built-in one.
+# A scene whose field is a file (written by `tensorloom field`) renders exactly like the same
+# built-in field: the .vtu keeps every bit of the tensors, so the two PNGs are identical.
 add_test(NAME cli.render_field_file
-         COMMAND sh -c "$<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" --size 48x48 --spp 1 --cache-dir cache_cli_render_field_file -o render_field.exr && exrheader render_field.exr")
-set_tests_properties(cli.render_field_file PROPERTIES PASS_REGULAR_EXPRESSION "render_field.vtu: [0-9]+ cells.*cell.id, 32-bit unsigned integer")
+         COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 48x48 --spp 1 --cache-dir cache_cli_render_field_file' && $<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $R --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" -o render_field.exr -o render_field.png && $R -q --set 'field.builtin.resolution=\"33\"' -o render_builtin.png && exrheader render_field.exr && idiff -fail 0 -warn 0 render_builtin.png render_field.png")
+set_tests_properties(cli.render_field_file PROPERTIES PASS_REGULAR_EXPRESSION "render_field.vtu: [0-9]+ cells.*cell.id, 32-bit unsigned integer.*PASS")

@@ -9,7 +9,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format python3
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev openexr
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev

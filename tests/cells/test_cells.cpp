@@ -194,7 +194,7 @@ TEST(Barycentroid, InvariantUnderRotationAndTranslation) {
   std::vector<Vec2> moved;
   for (const Vec2& p : poly) moved.push_back(move(p));
   const Vec2 bm = barycentroid_of(moved);
-  EXPECT_NEAR(length(bm - move(b)), 0, 2e-3);
+  EXPECT_NEAR(length(bm - move(b)), 0, 1e-7);  // measured 8.7e-9: rounding of the rotation
 }
 
 TEST(CellGeometry, TwoPointLoadWholeChain) {

@@ -3,6 +3,9 @@
 // identical pixels, no file under the final name unless complete; PNG previews in sRGB.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
@@ -20,6 +23,22 @@
 
 namespace tl {
 namespace {
+
+// The sRGB transfer (IEC 61966-2-1) written out here, not the code's linear_to_srgb; the table
+// below pins it to published values.
+double srgb_reference(double linear) {
+  const double c = std::clamp(linear, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+
+TEST(Srgb, PublishedValues) {
+  // Linear 0.18 (18 % grey) is sRGB 0.4614; 0.5 is 0.7354; the knee 0.0031308 maps to 0.04045.
+  EXPECT_NEAR(srgb_reference(0.18), 0.4614, 1e-4);
+  EXPECT_NEAR(srgb_reference(0.5), 0.7354, 1e-4);
+  EXPECT_NEAR(srgb_reference(0.0031308), 0.04045, 1e-5);
+  for (double v : {0.0, 0.001, 0.0031308, 0.05, 0.18, 0.5, 0.9, 1.0})
+    EXPECT_NEAR(linear_to_srgb(v), srgb_reference(v), 1e-15) << v;
+}
 
 namespace fs = std::filesystem;
 using testing::small_scene;
@@ -221,7 +240,7 @@ TEST(PreviewOutput, PngIsUnpremultipliedSrgb) {
       const uint8_t* p = &px[static_cast<std::size_t>((y * s.width + x) * 4)];
       EXPECT_EQ(p[3], static_cast<uint8_t>(std::lround(clamp01(f.a) * 255))) << x << "," << y;
       if (f.a < 1) continue;
-      EXPECT_EQ(p[0], static_cast<uint8_t>(std::lround(linear_to_srgb(f.r) * 255)));
+      EXPECT_EQ(p[0], static_cast<uint8_t>(std::lround(srgb_reference(f.r) * 255)));
       ++opaque_checked;
     }
   EXPECT_GT(opaque_checked, 4000);

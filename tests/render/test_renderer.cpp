@@ -163,8 +163,9 @@ TEST(Renderer, PacketsAgreeWithSingleRays) {
   int differ = 0;
   for (std::size_t i = 0; i < packets.pixels.size(); ++i)
     differ += std::memcmp(&packets.pixels[i], &single.pixels[i], sizeof(FilmPixel)) != 0;
-  // A ray through a shared edge may report either triangle; nothing else may differ.
-  EXPECT_LE(differ, static_cast<int>(packets.pixels.size() / 500));
+  // Both paths run Embree's same watertight triangle test on the same float rays, so even a
+  // ray through a shared edge reports the same triangle: no pixel may differ.
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(Renderer, ImpossibleSettingsAreRefused) {

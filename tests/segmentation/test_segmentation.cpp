@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include "core/error.h"
@@ -56,13 +57,23 @@ TEST(Segmentation, CellsTileTheDomain) {
   }
 }
 
+// The angle in degrees between a segment and the eigenvector of its own field at its midpoint.
+double angle_to_field(const TensorField2& field, const PointLocator& locator, Vec2 a, Vec2 b,
+                      SideKind kind) {
+  const auto t = interpolate(field, locator, 0.5 * (a + b));
+  if (!t) return -1;
+  const Eigen2 e = eigen_decompose(*t);
+  const Vec2 v = kind == SideKind::kMajor ? e.major : e.minor, d = b - a;
+  return std::acos(std::min(1.0, std::abs(dot(v, d)) / length(d))) * 180 / std::numbers::pi;
+}
+
 TEST(Segmentation, QuadCellsAlternateAndFollowTheEigenvectors) {
   const TensorField2 field = two_point("z=0.5", 97);
   const Segmentation s = segment_field(field);
   const PointLocator locator(field.mesh);
   int quads = 0;
-  double mean_cos = 0;
-  int segments = 0;
+  std::vector<std::pair<double, double>> angles;  // (degrees, segment length)
+  double total = 0;
   for (const Cell& c : s.cells) {
     if (c.cls != CellClass::kQuad) continue;
     ++quads;
@@ -72,23 +83,93 @@ TEST(Segmentation, QuadCellsAlternateAndFollowTheEigenvectors) {
     for (int i = 0; i < 4; ++i) {
       EXPECT_NE(c.sides[i].kind, SideKind::kBoundary);
       EXPECT_NE(c.sides[i].kind, c.sides[(i + 1) % 4].kind);
-      // Each segment of a side runs along its field's eigenvector.
+      // Each segment of a side runs along its own field's eigenvector: every one is checked
+      // (a mean would hide a line that crosses its field).
       const auto& pts = c.sides[i].points;
       for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
-        const Vec2 d = pts[k + 1] - pts[k];
-        if (length(d) < 1e-6) continue;
-        const auto t = interpolate(field, locator, 0.5 * (pts[k] + pts[k + 1]));
-        if (!t) continue;
-        const Eigen2 e = eigen_decompose(*t);
-        const Vec2 v = c.sides[i].kind == SideKind::kMajor ? e.major : e.minor;
-        mean_cos += std::abs(dot(v, d)) / length(d);
-        ++segments;
+        const double len = length(pts[k + 1] - pts[k]);
+        if (len < 1e-6) continue;
+        const double deg = angle_to_field(field, locator, pts[k], pts[k + 1], c.sides[i].kind);
+        if (deg < 0) continue;
+        angles.push_back({deg, len});
+        total += len;
+        // A line crossing its field (the one-point failure of issue 18 is 90°) fails here.
+        EXPECT_LT(deg, 30.0) << "cell " << c.id << " side " << i << " segment " << k;
       }
     }
   }
   EXPECT_GT(quads, 50);
-  ASSERT_GT(segments, 0);
-  EXPECT_GT(mean_cos / segments, 0.99);  // within about 8° on average
+  ASSERT_GT(angles.size(), 100u);
+  std::sort(angles.begin(), angles.end());
+  double below = 0, p99 = 0;
+  for (const auto& [deg, len] : angles)
+    if ((below += len) >= 0.99 * total) {
+      p99 = deg;
+      break;
+    }
+  std::printf("quad sides: %zu segments, length-weighted p99 %.3f deg, max %.3f deg\n",
+              angles.size(), p99, angles.back().first);
+  // Measured at 97²: p99 5.1°, max 22° — short segments near the x axis between the loads,
+  // where the field turns fast. Issue 18 asks for p99 ≤ 2°; until then this bound guards the
+  // present quality.
+  EXPECT_LT(p99, 6.0);
+}
+
+// The degenerate points of the two-point load at z = 0.5, found on the mesh, against an
+// independent solution of α = β = 0 on the closed-form field (Newton's method on the analytic
+// Boussinesq stress from a grid of seeds, no mesh): the same number, each within a grid step,
+// of the type the analytic Jacobian gives (δ > 0 wedge, δ < 0 trisector).
+TEST(Segmentation, DegeneratePointsMatchTheClosedFormField) {
+  const CubeLoadCase loads = two_point_load();
+  const PlaneCut cut = parse_axis_plane("z=0.5", 1.0);
+  const auto alpha_beta = [&](Vec2 p) {
+    const SymTensor2 t = in_plane_part(loads.stress_at(cut.frame.to_world(p)), cut.frame);
+    return Vec2{t.alpha(), t.beta()};
+  };
+  struct Analytic {
+    Vec2 p;
+    double delta;
+  };
+  std::vector<Analytic> analytic;
+  const double h = 1e-6;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i) {
+      Vec2 p{-0.975 + 0.05 * i, -0.975 + 0.05 * j};
+      bool converged = false;
+      double a = 0, b = 0, c = 0, d = 0;
+      for (int it = 0; it < 50 && std::abs(p.x) < 1 && std::abs(p.y) < 1; ++it) {
+        const Vec2 f = alpha_beta(p);
+        const Vec2 fx = alpha_beta({p.x + h, p.y}), fy = alpha_beta({p.x, p.y + h});
+        a = (fx.x - f.x) / h, b = (fy.x - f.x) / h, c = (fx.y - f.y) / h, d = (fy.y - f.y) / h;
+        const double det = a * d - b * c;
+        if (det == 0) break;
+        const Vec2 step{(d * f.x - b * f.y) / det, (a * f.y - c * f.x) / det};
+        p = p - step;
+        if (length(step) < 1e-12) {
+          converged = true;
+          break;
+        }
+      }
+      if (!converged || std::abs(p.x) >= 0.999 || std::abs(p.y) >= 0.999) continue;
+      bool known = false;
+      for (const Analytic& q : analytic) known |= length(q.p - p) < 1e-6;
+      if (!known) analytic.push_back({p, a * d - b * c});
+    }
+  const Segmentation& s = two_point_z();
+  ASSERT_EQ(s.degenerate.points.size(), analytic.size());
+  const double grid_step = 2.0 / 96;
+  for (const Analytic& q : analytic) {
+    const DegeneratePoint* nearest = nullptr;
+    for (const DegeneratePoint& m : s.degenerate.points)
+      if (!nearest || length(m.position - q.p) < length(nearest->position - q.p)) nearest = &m;
+    ASSERT_TRUE(nearest);
+    EXPECT_LT(length(nearest->position - q.p), grid_step)
+        << "analytic point (" << q.p.x << ", " << q.p.y << ")";
+    EXPECT_EQ(nearest->type, q.delta > 0 ? DegenerateType::kWedge : DegenerateType::kTrisector);
+  }
+  int wedges = 0;
+  for (const Analytic& q : analytic) wedges += q.delta > 0;
+  std::printf("closed form: %zu degenerate points, %d wedges\n", analytic.size(), wedges);
 }
 
 TEST(Segmentation, RefinementMeetsItsCriteria) {
@@ -109,8 +190,8 @@ TEST(Segmentation, RefinementMeetsItsCriteria) {
     if (c.area < s.stats.min_area || c.split_refused) continue;
     ++unresolved;
   }
-  // Cells too thin to hold three mesh vertices cannot be split either.
-  EXPECT_LE(unresolved, static_cast<int>(s.cells.size()) / 20) << "of " << s.cells.size();
+  // Every cell meets the accuracy, or is below the size limit, or had its split refused.
+  EXPECT_EQ(unresolved, 0) << "of " << s.cells.size();
   // Without refinement the variation is far larger.
   SegmentationParams none = p;
   none.refine.max_iterations = 0;

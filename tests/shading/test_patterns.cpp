@@ -157,11 +157,17 @@ TEST(Frequency, EigenvalueEncodingMakesCompressionDenser) {
   const FilmBand f = scene.render({l});
   const double dense = stripe_period(f, 200, 0, 400), sparse = stripe_period(f, 600, 0, 400);
   ASSERT_GT(dense, 0);
-  // F(λ) = 1 + 0.5 tanh(λ): η scales by F(λ2), so the period by 1/F, up to the level blend.
-  const double predicted =
-      as<StripeLayer>(l).scale.mapping(2.0) / as<StripeLayer>(l).scale.mapping(-2.0);  // 2.86
-  EXPECT_GT(sparse / dense, predicted / 1.5);
-  EXPECT_LT(sparse / dense, predicted * 1.5);
+  // By hand: F(λ) = 1 + 0.5 tanh(λ) scales η_t = F(λ2)/400 (Eq. 5); m = −log2(η·10) picks the
+  // levels 2^⌊m⌋ and 2^(⌊m⌋+1) (Eq. 4), and the stripes a threshold at half coverage sees are
+  // those of the heavier level, 2^round(m) per unit. Compressed: m = 6.27 → 64; expanded:
+  // m = 4.75 → 32; so the period ratio is 2 exactly (F alone would say 2.86).
+  const auto level = [](double lambda2) {
+    const double eta = (1 + 0.5 * std::tanh(lambda2)) / 400;
+    return std::round(-std::log2(eta * 10));
+  };
+  const double predicted = std::exp2(level(-2.0) - level(2.0));
+  EXPECT_EQ(predicted, 2.0);
+  EXPECT_NEAR(sparse / dense, predicted, 0.02 * predicted);
 }
 
 TEST(AntiAliasing, OneFilteredSampleMatchesSixtyFourSamples) {

@@ -184,12 +184,29 @@ TEST(PlaneCut, SampledFieldMatchesTheClosedForm) {
   const TensorField2 f = sample_plane_cut(c, cut, 33, 17);
   ASSERT_EQ(f.mesh.points.size(), 33u * 17u);
   ASSERT_EQ(f.mesh.triangles.size(), 32u * 16u * 2u);
+  // The oracle, written out here from the closed form (Timoshenko & Goodier §138, as in
+  // boussinesq.h) rather than through the code's stress_at and in_plane_part: on the cut y = 0
+  // the 2D point (x, z) is world (x, 0, z), its depth below the top face is 1 − z (clamped at
+  // 1e-3), the loads superpose, and the 2D tensor is [[σxx, τxz], [τxz, σzz]] with τxz's sign
+  // flipped because depth grows downwards.
+  const double nu = c.poisson;
   for (std::size_t i = 0; i < f.mesh.points.size(); i += 37) {
-    const SymTensor2 expected =
-        in_plane_part(c.stress_at(cut.frame.to_world(f.mesh.points[i])), cut.frame);
-    EXPECT_EQ(f.tensors[i].xx, expected.xx);
-    EXPECT_EQ(f.tensors[i].xy, expected.xy);
-    EXPECT_EQ(f.tensors[i].yy, expected.yy);
+    const Vec2 q = f.mesh.points[i];
+    double sxx = 0, szz = 0, sxz = 0;
+    for (const PointLoad& load : c.loads) {
+      const double P = load.magnitude, x = q.x - load.x, y = -load.y;
+      const double z = std::max(1.0 - q.y, 1e-3), rho = std::sqrt(x * x + y * y + z * z);
+      const double k = P / (2 * std::numbers::pi * rho * rho);
+      sxx += -k * (3 * z * x * x / std::pow(rho, 3) -
+                   (1 - 2 * nu) * (z / rho - rho / (rho + z) +
+                                   x * x * (2 * rho + z) / (rho * std::pow(rho + z, 2))));
+      szz += -3 * P * std::pow(z, 3) / (2 * std::numbers::pi * std::pow(rho, 5));
+      sxz += 3 * P * x * z * z / (2 * std::numbers::pi * std::pow(rho, 5));  // sign flipped
+    }
+    const double scale = std::abs(sxx) + std::abs(szz) + std::abs(sxz) + 1e-300;
+    EXPECT_NEAR(f.tensors[i].xx, sxx, 1e-12 * scale) << i;
+    EXPECT_NEAR(f.tensors[i].xy, sxz, 1e-12 * scale) << i;
+    EXPECT_NEAR(f.tensors[i].yy, szz, 1e-12 * scale) << i;
   }
   // The top edge touches the load points: the depth clamp keeps everything finite.
   for (const SymTensor2& t : f.tensors)

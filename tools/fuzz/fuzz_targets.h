@@ -3,7 +3,9 @@
 //
 // Each takes arbitrary bytes and must return normally: a parsed result, or an InputError
 // caught here. Anything else — a crash, a hang, a leak, a sanitizer report, another exception
-// escaping — is a bug.
+// escaping — is a bug. The *_outcome functions say what became of the input ("ok", or
+// "error: " and the message), so the replay test can hold every kept input to the outcome it
+// must have (tests/data/fuzz/<target>/<input>.expected).
 #pragma once
 
 #include <cstddef>
@@ -22,30 +24,40 @@
 namespace tl::fuzz {
 
 // Legacy VTK bytes → dataset → tensor field.
-inline int vtk_legacy(const uint8_t* data, std::size_t size) {
+inline std::string vtk_legacy_outcome(const uint8_t* data, std::size_t size) {
   const std::vector<char> bytes(reinterpret_cast<const char*>(data),
                                 reinterpret_cast<const char*>(data) + size);
   try {
     to_tensor_field(read_vtk_legacy(bytes, "fuzz.vtk"), "fuzz.vtk", "");
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    return std::string("error: ") + e.what();
   }
+  return "ok";
+}
+inline int vtk_legacy(const uint8_t* data, std::size_t size) {
+  vtk_legacy_outcome(data, size);
   return 0;
 }
 
 // VTK XML (.vtu: ascii, base64, appended, zlib) bytes → dataset → tensor field.
-inline int vtu(const uint8_t* data, std::size_t size) {
+inline std::string vtu_outcome(const uint8_t* data, std::size_t size) {
   const std::vector<char> bytes(reinterpret_cast<const char*>(data),
                                 reinterpret_cast<const char*>(data) + size);
   try {
     to_tensor_field(read_vtu(bytes, "fuzz.vtu"), "fuzz.vtu", "");
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    return std::string("error: ") + e.what();
   }
+  return "ok";
+}
+inline int vtu(const uint8_t* data, std::size_t size) {
+  vtu_outcome(data, size);
   return 0;
 }
 
 // Scene JSON → SceneDesc, with material presets from the source tree. A first line holding
 // '=' is a --set override ("key.path=value") applied before validation.
-inline int scene(const uint8_t* data, std::size_t size) {
+inline std::string scene_outcome(const uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   std::string body = text;
   std::vector<std::string> overrides;
@@ -55,24 +67,31 @@ inline int scene(const uint8_t* data, std::size_t size) {
     body = text.substr(nl + 1);
   }
   const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
-  if (j.is_discarded()) return 0;
+  if (j.is_discarded()) return "not JSON";
   try {
     read_scene(j, "/nonexistent/fuzz.json", overrides);
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    return std::string("error: ") + e.what();
   }
+  return "ok";
+}
+inline int scene(const uint8_t* data, std::size_t size) {
+  scene_outcome(data, size);
   return 0;
 }
 
 // The cache decoders after the checksum (segmentation, or cell geometry when the first byte
 // is odd), so the fuzzer reaches the decoding itself.
-inline int cache(const uint8_t* data, std::size_t size) {
-  if (size == 0) return 0;
+inline std::string cache_outcome(const uint8_t* data, std::size_t size) {
+  if (size == 0) return "empty";
   const std::string payload(reinterpret_cast<const char*>(data) + 1, size - 1);
   std::string why;
-  if (data[0] & 1)
-    decode_cell_geometry(payload, why);
-  else
-    decode_segmentation(payload, why);
+  const bool ok = data[0] & 1 ? decode_cell_geometry(payload, why).has_value()
+                              : decode_segmentation(payload, why).has_value();
+  return ok ? "ok" : "error: " + why;
+}
+inline int cache(const uint8_t* data, std::size_t size) {
+  cache_outcome(data, size);
   return 0;
 }
 
