@@ -23,32 +23,31 @@
 
 namespace tl::fuzz {
 
-// Legacy VTK bytes → dataset → tensor field.
-inline std::string vtk_legacy_outcome(const uint8_t* data, std::size_t size) {
+// VTK bytes → dataset (by `read`) → tensor field.
+template <typename Read>
+std::string field_outcome(const uint8_t* data, std::size_t size, Read read, const char* name) {
   const std::vector<char> bytes(reinterpret_cast<const char*>(data),
                                 reinterpret_cast<const char*>(data) + size);
   try {
-    to_tensor_field(read_vtk_legacy(bytes, "fuzz.vtk"), "fuzz.vtk", "");
+    to_tensor_field(read(bytes, name), name, "");
   } catch (const InputError& e) {
     return std::string("error: ") + e.what();
   }
   return "ok";
+}
+
+// Legacy VTK.
+inline std::string vtk_legacy_outcome(const uint8_t* data, std::size_t size) {
+  return field_outcome(data, size, read_vtk_legacy, "fuzz.vtk");
 }
 inline int vtk_legacy(const uint8_t* data, std::size_t size) {
   vtk_legacy_outcome(data, size);
   return 0;
 }
 
-// VTK XML (.vtu: ascii, base64, appended, zlib) bytes → dataset → tensor field.
+// VTK XML (.vtu: ascii, base64, appended, zlib).
 inline std::string vtu_outcome(const uint8_t* data, std::size_t size) {
-  const std::vector<char> bytes(reinterpret_cast<const char*>(data),
-                                reinterpret_cast<const char*>(data) + size);
-  try {
-    to_tensor_field(read_vtu(bytes, "fuzz.vtu"), "fuzz.vtu", "");
-  } catch (const InputError& e) {
-    return std::string("error: ") + e.what();
-  }
-  return "ok";
+  return field_outcome(data, size, read_vtu, "fuzz.vtu");
 }
 inline int vtu(const uint8_t* data, std::size_t size) {
   vtu_outcome(data, size);
