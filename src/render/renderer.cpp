@@ -4,6 +4,7 @@
 #include <tbb/parallel_pipeline.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -287,38 +288,43 @@ void render(const RenderInputs& in, const RenderSettings& rs, const BandSink& si
   }
   std::atomic<int> tiles_done{0};
   int next_band = 0;
+  // At most kLiveBands bands are in the pipeline at once, and they leave it in order, so band b
+  // can use slot b % kLiveBands. The slots are owned here, not by the pipeline's tokens: when
+  // the sink throws (a full disk, an interrupt), TBB drops the tokens in flight without
+  // destroying them, and a band owned by a token would leak.
+  constexpr int kLiveBands = 2;
+  std::array<FilmBand, kLiveBands> slots;
   tbb::parallel_pipeline(
-      2, tbb::make_filter<void, int>(tbb::filter_mode::serial_in_order,
-                                     [&](tbb::flow_control& fc) {
-                                       if (next_band >= bands) fc.stop();
-                                       return next_band++;
-                                     }) &
-             tbb::make_filter<int, std::shared_ptr<FilmBand>>(
-                 tbb::filter_mode::parallel,
-                 [&](int b) {
-                   auto band = std::make_shared<FilmBand>();
-                   band->rect = {window.x0, window.y0 + b * rs.band_rows, window.x1,
-                                 std::min(window.y1, window.y0 + (b + 1) * rs.band_rows)};
-                   band->pixels.assign(static_cast<std::size_t>(band->rect.width()) *
-                                           static_cast<std::size_t>(band->rect.height()),
-                                       FilmPixel{});
-                   const int tile_rows = (band->rect.height() + rs.tile - 1) / rs.tile;
-                   tbb::parallel_for(0, tile_cols * tile_rows, [&](int k) {
-                     const int tx = k % tile_cols, ty = k / tile_cols;
-                     const PixelRect tile{
-                         band->rect.x0 + tx * rs.tile, band->rect.y0 + ty * rs.tile,
-                         std::min(band->rect.x1, band->rect.x0 + (tx + 1) * rs.tile),
-                         std::min(band->rect.y1, band->rect.y0 + (ty + 1) * rs.tile)};
-                     render_tile(in, rs, looks, tile, *band);
-                     tiles_done.fetch_add(1, std::memory_order_relaxed);
-                   });
-                   return band;
-                 }) &
-             tbb::make_filter<std::shared_ptr<FilmBand>, void>(
-                 tbb::filter_mode::serial_in_order, [&](const std::shared_ptr<FilmBand>& band) {
-                   sink(*band);
-                   if (progress) progress(tiles_done.load(), tiles_total);
-                 }));
+      kLiveBands,
+      tbb::make_filter<void, int>(tbb::filter_mode::serial_in_order,
+                                  [&](tbb::flow_control& fc) {
+                                    if (next_band >= bands) fc.stop();
+                                    return next_band++;
+                                  }) &
+          tbb::make_filter<int, FilmBand*>(
+              tbb::filter_mode::parallel,
+              [&](int b) {
+                FilmBand* band = &slots[static_cast<std::size_t>(b % kLiveBands)];
+                band->rect = {window.x0, window.y0 + b * rs.band_rows, window.x1,
+                              std::min(window.y1, window.y0 + (b + 1) * rs.band_rows)};
+                band->pixels.assign(static_cast<std::size_t>(band->rect.width()) *
+                                        static_cast<std::size_t>(band->rect.height()),
+                                    FilmPixel{});
+                const int tile_rows = (band->rect.height() + rs.tile - 1) / rs.tile;
+                tbb::parallel_for(0, tile_cols * tile_rows, [&](int k) {
+                  const int tx = k % tile_cols, ty = k / tile_cols;
+                  const PixelRect tile{band->rect.x0 + tx * rs.tile, band->rect.y0 + ty * rs.tile,
+                                       std::min(band->rect.x1, band->rect.x0 + (tx + 1) * rs.tile),
+                                       std::min(band->rect.y1, band->rect.y0 + (ty + 1) * rs.tile)};
+                  render_tile(in, rs, looks, tile, *band);
+                  tiles_done.fetch_add(1, std::memory_order_relaxed);
+                });
+                return band;
+              }) &
+          tbb::make_filter<FilmBand*, void>(tbb::filter_mode::serial_in_order, [&](FilmBand* band) {
+            sink(*band);
+            if (progress) progress(tiles_done.load(), tiles_total);
+          }));
 }
 
 FilmBand render_window(const RenderInputs& in, const RenderSettings& rs) {

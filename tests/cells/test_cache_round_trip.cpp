@@ -6,7 +6,6 @@
 
 #include <map>
 #include <string>
-#include <tuple>
 
 #include "cells/cell_geometry.h"
 #include "cells/cells_io.h"
@@ -38,70 +37,39 @@ const Prepared& prepared(const std::string& load, const std::string& resolution)
   return it->second;
 }
 
-class BuiltinFieldCaches : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
-
-TEST_P(BuiltinFieldCaches, SegmentationRoundTripsFieldByField) {
-  const auto [load, resolution] = GetParam();
-  const Segmentation& s = prepared(load, resolution).segmentation;
-  std::string why;
-  const auto back = decode_segmentation(encode_segmentation(s), why);
-  ASSERT_TRUE(back) << why;
-  EXPECT_EQ(back->degenerate, s.degenerate);
-  EXPECT_EQ(back->tensorline, s.tensorline);
-  EXPECT_EQ(back->lines, s.lines);
-  EXPECT_EQ(back->chains, s.chains);
-  EXPECT_EQ(back->cells, s.cells);
-  EXPECT_EQ(back->stats, s.stats);
-  EXPECT_TRUE(*back == s);
-}
-
-TEST_P(BuiltinFieldCaches, CellGeometryRoundTripsFieldByField) {
-  const auto [load, resolution] = GetParam();
-  const CellGeometry& g = prepared(load, resolution).cells;
-  std::string why;
-  const auto back = decode_cell_geometry(encode_cell_geometry(g), why);
-  ASSERT_TRUE(back) << why;
-  ASSERT_EQ(back->cells.size(), g.cells.size());
-  for (std::size_t i = 0; i < g.cells.size(); ++i)
-    EXPECT_TRUE(back->cells[i] == g.cells[i]) << "cell " << i;
-  EXPECT_EQ(back->chains, g.chains);
-  EXPECT_EQ(back->stats, g.stats);
-}
-
-// Each state the builder produces holds the invariants the decoder checks.
-TEST_P(BuiltinFieldCaches, EveryCellHoldsTheStatedInvariants) {
-  const auto [load, resolution] = GetParam();
-  const Prepared& p = prepared(load, resolution);
-  for (const CellMesh& m : p.cells.cells) {
-    EXPECT_EQ(m.st.size(), m.points.size()) << "cell " << m.cell;
-    EXPECT_EQ(m.tensors.size(), m.points.size()) << "cell " << m.cell;
-    EXPECT_LE(m.outer_points, m.boundary_points) << "cell " << m.cell;
-    EXPECT_LE(m.boundary_points, m.points.size()) << "cell " << m.cell;
-    if (m.parameterization == Parameterization::kNone) {
-      EXPECT_TRUE(m.points.empty() && m.triangles.empty()) << "cell " << m.cell;
-    }
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(OneAndTwoPoint, BuiltinFieldCaches,
-                         ::testing::Combine(::testing::Values("one-point", "two-point"),
-                                            ::testing::Values("97", "257")),
-                         [](const auto& param_info) {
-                           std::string name = std::string(std::get<0>(param_info.param)) + "_" +
-                                              std::get<1>(param_info.param);
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
-
-// The fields above do produce the rare states this file is about; if a change to the
-// segmentation made them vanish, the round trips above would prove less than they claim.
-TEST(BuiltinFieldCacheCoverage, FallbackPinchedAndHoledCellsOccur) {
+// One test over the four fields, so each is segmented once (ctest runs every test in a process
+// of its own): segmentation and cell geometry round trip field by field, every cell holds the
+// invariants of cell_geometry.h, and the rare states this file is about do occur — if a change
+// to the segmentation made them vanish, the round trips would prove less than they claim.
+TEST(BuiltinFieldCaches, RoundTripFieldByFieldIncludingRareCells) {
   int fallback = 0, pinched = 0, holed = 0;
   for (const char* load : {"one-point", "two-point"})
     for (const char* resolution : {"97", "257"}) {
+      SCOPED_TRACE(std::string(load) + " " + resolution);
       const Prepared& p = prepared(load, resolution);
+      std::string why;
+      const auto seg = decode_segmentation(encode_segmentation(p.segmentation), why);
+      ASSERT_TRUE(seg) << why;
+      EXPECT_EQ(seg->degenerate, p.segmentation.degenerate);
+      EXPECT_EQ(seg->lines, p.segmentation.lines);
+      EXPECT_EQ(seg->chains, p.segmentation.chains);
+      EXPECT_EQ(seg->cells, p.segmentation.cells);
+      EXPECT_TRUE(*seg == p.segmentation);
+      const auto cells = decode_cell_geometry(encode_cell_geometry(p.cells), why);
+      ASSERT_TRUE(cells) << why;
+      ASSERT_EQ(cells->cells.size(), p.cells.cells.size());
+      for (std::size_t i = 0; i < p.cells.cells.size(); ++i)
+        EXPECT_TRUE(cells->cells[i] == p.cells.cells[i]) << "cell " << i;
+      EXPECT_EQ(cells->chains, p.cells.chains);
+      EXPECT_EQ(cells->stats, p.cells.stats);
       for (const CellMesh& m : p.cells.cells) {
+        EXPECT_EQ(m.st.size(), m.points.size()) << "cell " << m.cell;
+        EXPECT_EQ(m.tensors.size(), m.points.size()) << "cell " << m.cell;
+        EXPECT_LE(m.outer_points, m.boundary_points) << "cell " << m.cell;
+        EXPECT_LE(m.boundary_points, m.points.size()) << "cell " << m.cell;
+        if (m.parameterization == Parameterization::kNone) {
+          EXPECT_TRUE(m.points.empty() && m.triangles.empty()) << "cell " << m.cell;
+        }
         fallback += m.parameterization == Parameterization::kFallback;
         const Cell& c = p.segmentation.cells[m.cell];
         holed += !c.holes.empty();

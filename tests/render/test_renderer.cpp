@@ -1,8 +1,10 @@
 // The renderer on a real scene: the same bits for any thread count, tile size, crop window and
 // band height; data channels equal the field at pixel centres; packets agree with single rays.
 #include <gtest/gtest.h>
+
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
+#include <stdexcept>
 
 #include <cmath>
 #include <cstring>
@@ -166,6 +168,21 @@ TEST(Renderer, PacketsAgreeWithSingleRays) {
   // Both paths run Embree's same watertight triangle test on the same float rays, so even a
   // ray through a shared edge reports the same triangle: no pixel may differ.
   EXPECT_EQ(differ, 0);
+}
+
+// A sink that fails (a full disk) stops the render with its exception, after the bands before
+// it, and leaves nothing behind: under the asan preset LeakSanitizer checks that the bands in
+// flight are freed (they once leaked with the pipeline's tokens).
+TEST(Renderer, AFailingSinkStopsTheRenderCleanly) {
+  RenderSettings s = small_scene().settings(1);
+  s.band_rows = 8;
+  int bands = 0;
+  EXPECT_THROW(render(small_scene().inputs(), s,
+                      [&](const FilmBand&) {
+                        if (++bands == 3) throw std::runtime_error("disk full");
+                      }),
+               std::runtime_error);
+  EXPECT_EQ(bands, 3);
 }
 
 TEST(Renderer, ImpossibleSettingsAreRefused) {
