@@ -45,6 +45,11 @@ add_library(tl_topology
 target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_topology)
 
+# The global stripe phase per eigenvector field (Knöppel et al. 2015) on the field's own mesh.
+add_library(tl_phase phase/stripe_phase.cpp)
+target_link_libraries(tl_phase PUBLIC tl_topology PRIVATE Eigen3::Eigen)
+tensorloom_target_defaults(tl_phase)
+
 # CGAL lives here only, linked PRIVATE so that -frounding-math stays in this library.
 add_library(tl_segmentation
   segmentation/planar_map.cpp

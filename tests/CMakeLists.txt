@@ -47,6 +47,9 @@ tensorloom_test(test_topology
   topology/test_tensorline.cpp)
 target_link_libraries(test_topology PRIVATE tl_topology)
 
+tensorloom_test(test_phase phase/test_stripe_phase.cpp)
+target_link_libraries(test_phase PRIVATE tl_phase tl_sources)
+
 tensorloom_test(test_segmentation segmentation/test_segmentation.cpp)
 target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::tbb)
 # Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).

@@ -1,0 +1,156 @@
+// The global stripe phase against fields whose answer is known: a constant direction gives
+// straight parallel stripes of exactly the target period; concentric major trajectories give
+// circular stripes; an isolated wedge and an isolated trisector give one branch triangle at the
+// point and a pattern continuous everywhere else.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "common/grid_field.h"
+#include "core/error.h"
+#include "field/eigen2.h"
+#include "phase/stripe_phase.h"
+
+namespace tl {
+namespace {
+
+// The gradient of the phase in triangle t (constant: the phase is linear there).
+Vec2 gradient(const TensorField2& f, const StripePhase& s, std::size_t t) {
+  const auto& tri = f.mesh.triangles[t];
+  const Vec2 e1 = f.mesh.points[tri[1]] - f.mesh.points[tri[0]];
+  const Vec2 e2 = f.mesh.points[tri[2]] - f.mesh.points[tri[0]];
+  const double d1 = s.corner_phase[t][1] - s.corner_phase[t][0];
+  const double d2 = s.corner_phase[t][2] - s.corner_phase[t][0];
+  const double det = cross(e1, e2);
+  return {(d1 * e2.y - d2 * e1.y) / det, (d2 * e1.x - d1 * e2.x) / det};
+}
+
+// The largest jump of cos(phase) — an even stripe profile — at the two ends of every edge
+// shared by two triangles that are not branch or fork triangles.
+double worst_seam(const TensorField2& f, const StripePhase& s) {
+  std::map<std::pair<uint32_t, uint32_t>, std::pair<std::size_t, int>> first;
+  double worst = 0;
+  for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) {
+    if (s.kind[t] != PhaseTriangle::kRegular) continue;
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = f.mesh.triangles[t][c], b = f.mesh.triangles[t][(c + 1) % 3];
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto it = first.find(key);
+      if (it == first.end()) {
+        first[key] = {t, c};
+        continue;
+      }
+      const auto [u, cu] = it->second;
+      for (uint32_t v : {a, b}) {
+        double pu = 0, pt = 0;
+        for (int k = 0; k < 3; ++k) {
+          if (f.mesh.triangles[u][k] == v) pu = s.corner_phase[u][k];
+          if (f.mesh.triangles[t][k] == v) pt = s.corner_phase[t][k];
+        }
+        worst = std::max(worst, std::abs(std::cos(pu) - std::cos(pt)));
+      }
+    }
+  }
+  return worst;
+}
+
+TEST(StripePhase, ConstantDirectionGivesStraightStripesOfTheTargetPeriod) {
+  // Major eigenvector at 0.4 rad everywhere: the phase grows along the minor one, n = (−sin, cos).
+  const double angle = 0.4, c = std::cos(angle), s = std::sin(angle);
+  const TensorField2 f = testing::grid_field(41, {0, 0}, {1, 1}, [&](Vec2) {
+    // R·diag(2, 1)·Rᵀ
+    return SymTensor2{2 * c * c + s * s, c * s, 2 * s * s + c * c};
+  });
+  const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.1});
+  const double nu = 2 * std::numbers::pi / 0.1;
+  EXPECT_NEAR(phase.frequency, nu, 1e-12);
+  EXPECT_LT(phase.eigenvalue, 1e-6 * nu * nu);
+  for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) {
+    ASSERT_EQ(phase.kind[t], PhaseTriangle::kRegular) << t;
+    const Vec2 g = gradient(f, phase, t);
+    // ±ν·n: stripes along the major direction, exactly the target period.
+    EXPECT_NEAR(std::abs(dot(g, Vec2{-s, c})), nu, 1e-6 * nu) << t;
+    EXPECT_NEAR(dot(g, Vec2{c, s}), 0, 1e-6 * nu) << t;
+  }
+  EXPECT_LT(worst_seam(f, phase), 1e-9);
+}
+
+TEST(StripePhase, ConcentricTrajectoriesGiveCircularStripes) {
+  // T = t tᵀ·r² + 0.01·I with t the tangent: major trajectories are circles about the origin,
+  // the minor eigenvector is radial, so the phase grows with r.
+  const TensorField2 f = testing::grid_field(81, {-1, -1}, {1, 1}, [](Vec2 p) {
+    return SymTensor2{p.y * p.y + 0.01, -p.x * p.y, p.x * p.x + 0.01};
+  });
+  const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.1});
+  const double nu = phase.frequency;
+  int checked = 0;
+  double worst_angle = 0, worst_rate = 0;
+  for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) {
+    const auto& tri = f.mesh.triangles[t];
+    const Vec2 centre =
+        (1.0 / 3) * (f.mesh.points[tri[0]] + f.mesh.points[tri[1]] + f.mesh.points[tri[2]]);
+    const double r = length(centre);
+    if (r < 0.4 || r > 0.9 || phase.kind[t] != PhaseTriangle::kRegular) continue;
+    const Vec2 g = gradient(f, phase, t);
+    const double cosine = std::abs(dot(g, (1 / r) * centre)) / length(g);
+    worst_angle = std::max(worst_angle, std::acos(std::min(1.0, cosine)) * 180 / std::numbers::pi);
+    worst_rate = std::max(worst_rate, std::abs(length(g) / nu - 1));
+    ++checked;
+  }
+  ASSERT_GT(checked, 3000);
+  std::printf("circles: %d triangles, worst angle %.3f deg, worst |∇φ|/ν − 1 = %.4f\n", checked,
+              worst_angle, worst_rate);
+  // Measured on this 81² grid: 0.75° and 2.2 % (the discrete minimiser's amplitude varies with
+  // r, and the square's boundary is free), against 0 for the exact φ = ν·r.
+  EXPECT_LT(worst_angle, 1.5);
+  EXPECT_LT(worst_rate, 0.03);
+  EXPECT_LT(worst_seam(f, phase), 1e-9);
+}
+
+// α = a·x' + b·y', β = c·x' + d·y' about an off-grid point (so it lies inside one triangle).
+void expect_one_branch_triangle_at(double a, double b, double c, double d) {
+  const Vec2 p0{0.013, -0.007};
+  const TensorField2 f = testing::grid_field(41, {-1, -1}, {1, 1}, [&](Vec2 p) {
+    const double x = p.x - p0.x, y = p.y - p0.y;
+    const double alpha = a * x + b * y, beta = c * x + d * y;
+    return SymTensor2{3 + alpha, beta, 3 - alpha};
+  });
+  for (EigenField which : {EigenField::kMajor, EigenField::kMinor}) {
+    const StripePhase phase = solve_stripe_phase(f, {which, 0.15});
+    int branches = 0;
+    for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) {
+      if (phase.kind[t] != PhaseTriangle::kBranch) continue;
+      ++branches;
+      const auto& tri = f.mesh.triangles[t];
+      const Vec2 q[3] = {f.mesh.points[tri[0]], f.mesh.points[tri[1]], f.mesh.points[tri[2]]};
+      const bool inside = cross(q[1] - q[0], p0 - q[0]) >= 0 &&
+                          cross(q[2] - q[1], p0 - q[1]) >= 0 && cross(q[0] - q[2], p0 - q[2]) >= 0;
+      EXPECT_TRUE(inside) << "branch triangle " << t << " does not hold the degenerate point";
+    }
+    EXPECT_EQ(branches, 1);
+    // Around the point, and everywhere else, the stripes are continuous.
+    EXPECT_LT(worst_seam(f, phase), 1e-9);
+  }
+}
+
+TEST(StripePhase, IsolatedWedgeIsOneBranchTriangle) {
+  expect_one_branch_triangle_at(1, 0, 0, 1);  // α = x, β = y: δ = 1 > 0
+}
+
+TEST(StripePhase, IsolatedTrisectorIsOneBranchTriangle) {
+  expect_one_branch_triangle_at(1, 0, 0, -1);  // α = x, β = −y: δ = −1 < 0
+}
+
+TEST(StripePhase, ImpossibleParametersAreRefused) {
+  const TensorField2 f = testing::grid_field(3, {0, 0}, {1, 1}, [](Vec2) {
+    return SymTensor2{2, 0, 1};
+  });
+  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.0}), InputError);
+  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, -1.0}), InputError);
+  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.1, 0}), InputError);
+}
+
+}  // namespace
+}  // namespace tl
