@@ -46,7 +46,7 @@ target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_topology)
 
 # The global stripe phase per eigenvector field (Knöppel et al. 2015) on the field's own mesh.
-add_library(tl_phase phase/stripe_phase.cpp)
+add_library(tl_phase phase/stripe_phase.cpp phase/stripe_phase_io.cpp)
 target_link_libraries(tl_phase PUBLIC tl_topology PRIVATE Eigen3::Eigen)
 tensorloom_target_defaults(tl_phase)
 
@@ -103,7 +103,7 @@ add_library(tl_render
   render/embree_scene.cpp
   render/embree_glyphs.cpp
   render/renderer.cpp)
-target_link_libraries(tl_render PUBLIC tl_shading tl_glyphs embree PRIVATE TBB::tbb)
+target_link_libraries(tl_render PUBLIC tl_shading tl_glyphs tl_phase embree PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_render)
 
 # Post-processing on the rendered film: blur and opacity steered by a scalar.

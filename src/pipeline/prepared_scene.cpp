@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "glyphs/glyph_placement.h"
@@ -31,9 +33,15 @@ void check_limits(const SceneDesc& scene, const Framing& framing, const RenderLi
 }  // namespace
 
 RenderInputs PreparedScene::inputs() const {
-  return {*embree,    stages.field, *locator,
-          camera,     layers,       scene.segmentation.relative_shear_constant,
-          glyph_style};
+  return {*embree,
+          stages.field,
+          *locator,
+          camera,
+          layers,
+          scene.segmentation.relative_shear_constant,
+          glyph_style,
+          phase_major ? &*phase_major : nullptr,
+          phase_minor ? &*phase_minor : nullptr};
 }
 
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
@@ -53,12 +61,13 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
   stages.cells_from_cache = cached.cells_from_cache;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - options.start).count();
-  std::unique_ptr<PreparedScene> prepared = assemble_scene(scene, std::move(stages));
+  std::unique_ptr<PreparedScene> prepared = assemble_scene(scene, std::move(stages), &options);
   prepared->seconds_prepare = seconds;
   return prepared;
 }
 
-std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages) {
+std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages,
+                                              const PipelineOptions* cache) {
   const Framing framing = frame_scene(scene, stages.field);
   auto p = std::make_unique<PreparedScene>(scene, std::move(stages), framing.camera);
   const TensorField2& field = p->stages.field;
@@ -72,6 +81,23 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
     if (const auto* topology = std::get_if<TopologyLayer>(&layer.kind))
       prepared.overlay = prepare_topology(*topology, p->stages.segmentation, p->stages.cells);
     p->layers.push_back(std::move(prepared));
+  }
+
+  // The global phases the layers use (solved once per field; the base period is 1/8 of the
+  // domain's longer side).
+  bool global[2] = {false, false};  // minor, major
+  for (const Layer& l : layers)
+    if (const auto* stripes = std::get_if<StripeLayer>(&l.kind);
+        stripes && stripes->coordinates == PatternCoordinates::kGlobal)
+      global[stripes->direction == StripeDirection::kMajor ? 1 : 0] = true;
+  if ((global[0] || global[1]) && !field.mesh.points.empty()) {
+    Vec2 lo = field.mesh.points[0], hi = lo;
+    for (const Vec2& q : field.mesh.points)
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    const double base = std::max(hi.x - lo.x, hi.y - lo.y) / 8;
+    if (global[1]) p->phase_major = prepare_stripe_phase(field, {EigenField::kMajor, base}, cache);
+    if (global[0]) p->phase_minor = prepare_stripe_phase(field, {EigenField::kMinor, base}, cache);
   }
 
   if (p->stages.glyphs) {

@@ -22,6 +22,7 @@
 #include "field/point_locator.h"
 #include "glyphs/ellipsoid.h"
 #include "glyphs/glyph_style.h"
+#include "phase/stripe_phase.h"
 #include "pipeline/stage_cache.h"
 #include "post/scalar_blur.h"
 #include "render/embree_scene.h"
@@ -57,6 +58,10 @@ struct PreparedScene {
   std::unique_ptr<EmbreeScene> embree;
   Camera camera;
   RenderSettings settings;
+  // The global stripe phases of both fields, solved when a layer uses global coordinates, with
+  // the base period of 1/8 of the domain's longer side: the coarsest stripes a layer can ask
+  // for (its Eq. 4 levels are whole multiples of the base).
+  std::optional<StripePhase> phase_major, phase_minor;
   std::optional<BlurParams> blur;  // weight ranges resolved
   std::optional<OpacityParams> opacity;
   double seconds_prepare = 0;  // field, segmentation and cells (not the assembly)
@@ -71,6 +76,8 @@ struct PreparedScene {
 
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
                                              const RenderLimits& limits = {});
-std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages);
+// `cache`: where solved stripe phases are kept (null: solved every time).
+std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages,
+                                              const PipelineOptions* cache = nullptr);
 
 }  // namespace tl

@@ -8,6 +8,7 @@
 #include "cells/cells_io.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "phase/stripe_phase_io.h"
 #include "segmentation/cache.h"
 
 namespace tl {
@@ -89,6 +90,21 @@ void prepare_cells(CachedStages& p, const TensorField2& field, const CellParams&
       [&](std::string& why) { return load_cell_geometry(file, key, why); },
       [&] { return build_cell_geometry(field, *p.segmentation, params); },
       [&](const CellGeometry& g) { save_cell_geometry(g, file, key); });
+}
+
+StripePhase prepare_stripe_phase(const TensorField2& field, const StripePhaseParams& params,
+                                 const PipelineOptions* options) {
+  if (!options || !options->use_cache) return solve_stripe_phase(field, params);
+  const std::string dir = cache_dir(*options);
+  const std::string key =
+      stripe_phase_cache_key(segmentation_cache_key(field, SegmentationParams{}), params);
+  const std::string file = dir + "/phase-" + key + ".bin";
+  bool from_cache = false;
+  return *load_or_build<StripePhase>(
+      true, dir, file, from_cache,
+      [&](std::string& why) { return load_stripe_phase(file, key, why); },
+      [&] { return solve_stripe_phase(field, params); },
+      [&](const StripePhase& s) { save_stripe_phase(s, file, key); });
 }
 
 }  // namespace tl

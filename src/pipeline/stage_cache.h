@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cells/cell_geometry.h"
+#include "phase/stripe_phase.h"
 #include "segmentation/segmentation.h"
 
 namespace tl {
@@ -28,6 +29,9 @@ struct CachedStages {
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options);
+// The stripe phase from the cache when it holds it, else solved and stored (no cache: solved).
+StripePhase prepare_stripe_phase(const TensorField2& field, const StripePhaseParams& params,
+                                 const PipelineOptions* options);
 void prepare_cells(CachedStages& prepared, const TensorField2& field, const CellParams& params,
                    const PipelineOptions& options);
 

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -86,6 +87,36 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
   }
 }
 
+// The global phases at the hit, in periods, and their derivatives per pixel: the phase is linear
+// in each field triangle, so its gradient there times dp/dx, dp/dy.
+void add_phases(const RenderInputs& in, ShadingPoint& p, Vec3 dpdx, Vec3 dpdy, double scale) {
+  const auto at = in.locator.locate(p.position);
+  if (!at) return;
+  const auto& tri = in.field.mesh.triangles[at->triangle];
+  const Vec2 e1 = in.field.mesh.points[tri[1]] - in.field.mesh.points[tri[0]];
+  const Vec2 e2 = in.field.mesh.points[tri[2]] - in.field.mesh.points[tri[0]];
+  const double det = cross(e1, e2);
+  if (det == 0) return;
+  const auto gradient = [&](const StripePhase& s) {
+    const auto& c = s.corner_phase[at->triangle];
+    const double d1 = c[1] - c[0], d2 = c[2] - c[0];
+    return (1 / (2 * std::numbers::pi * det)) * Vec2{d1 * e2.y - d2 * e1.y, d2 * e1.x - d1 * e2.x};
+  };
+  const Vec2 px{dpdx.x / scale, dpdx.y / scale}, py{dpdy.x / scale, dpdy.y / scale};
+  if (in.phase_minor) {
+    const Vec2 g = gradient(*in.phase_minor);
+    p.has_phase[0] = true;
+    p.phase.x = phase_at(*in.phase_minor, at->triangle, at->bary) / (2 * std::numbers::pi);
+    p.phase_per_pixel.ds_dx = dot(g, px), p.phase_per_pixel.ds_dy = dot(g, py);
+  }
+  if (in.phase_major) {
+    const Vec2 g = gradient(*in.phase_major);
+    p.has_phase[1] = true;
+    p.phase.y = phase_at(*in.phase_major, at->triangle, at->bary) / (2 * std::numbers::pi);
+    p.phase_per_pixel.dt_dx = dot(g, px), p.phase_per_pixel.dt_dy = dot(g, py);
+  }
+}
+
 // The shading point of a hit; the derivatives are rescaled from the sample's footprint
 // (`scale` of a pixel) to a whole pixel.
 ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
@@ -110,6 +141,7 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
     p.pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
   }
   p.footprint = scale;
+  if (in.phase_major || in.phase_minor) add_phases(in, p, dpdx, dpdy, scale);
   return p;
 }
 

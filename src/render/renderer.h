@@ -21,6 +21,7 @@
 
 #include "field/point_locator.h"
 #include "glyphs/glyph_style.h"
+#include "phase/stripe_phase.h"
 #include "render/camera.h"
 #include "render/embree_scene.h"
 #include "render/film.h"
@@ -37,6 +38,9 @@ struct RenderInputs {
   const std::vector<PreparedLayer>& layers;
   double relative_shear_constant = 1.0;  // A of Eq. 1
   GlyphStyle glyph_style = {};           // for the scene's glyphs, if it has any
+  // The global stripe phases of both fields, when a layer uses them (null: none solved).
+  const StripePhase* phase_major = nullptr;
+  const StripePhase* phase_minor = nullptr;
 };
 
 using BandSink = std::function<void(const FilmBand&)>;

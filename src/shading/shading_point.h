@@ -26,6 +26,13 @@ struct ShadingPoint {
   SurfaceDerivatives per_pixel;
   double footprint = 1.0;
   double pixel_world = 0;  // world length of one pixel at the hit (|dp/dx| for a whole pixel)
+  // The global stripe phases of the scene (phase/stripe_phase.h) in periods of their base
+  // frequency — x of the minor field's stripes, y of the major field's, so that they stand where
+  // (s, t) stand — and their derivatives per pixel (ds_* of x, dt_* of y). has_phase says which
+  // the scene solved (x, y).
+  bool has_phase[2] = {false, false};
+  Vec2 phase;
+  SurfaceDerivatives phase_per_pixel;
 };
 
 }  // namespace tl

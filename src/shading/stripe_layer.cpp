@@ -36,8 +36,28 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
   return (1 - l.f) * level(l.n0) + l.f * level(l.n1);
 }
 
+double global_stripe_coverage(double u, double eta, double period_px, double line_width,
+                              double footprint) {
+  if (std::isinf(eta)) return line_width;
+  FrequencyLevels l = frequency_levels(eta, period_px);
+  if (l.n0 < 1) l.n0 = 1, l.n1 = 2, l.f = 0;  // the base is the coarsest the phase allows
+  const auto level = [&](double n) {
+    return box_filtered_square_wave(u * n + 0.5 * line_width, l.eta * n * footprint, line_width);
+  };
+  return (1 - l.f) * level(l.n0) + l.f * level(l.n1);
+}
+
 Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
   const bool major = layer.direction == StripeDirection::kMajor;
+  if (layer.coordinates == PatternCoordinates::kGlobal && p.has_phase[major ? 1 : 0]) {
+    ShadingPoint q = p;
+    q.per_pixel = p.phase_per_pixel;
+    const Eta eta = pattern_eta(q, layer.scale);
+    const double coverage =
+        global_stripe_coverage(major ? p.phase.y : p.phase.x, major ? eta.t : eta.s,
+                               layer.scale.period_px, layer.line_width, p.footprint);
+    return over(opaque(layer.color, coverage), layer.background);
+  }
   const Eta eta = pattern_eta(p, layer.scale);
   const double u = major ? p.st.y : p.st.x;
   const double coverage = stripe_coverage(u, major ? eta.t : eta.s, layer.scale.period_px,
@@ -54,6 +74,9 @@ void read_params(JsonReader& r, StripeLayer& s, const LayerReadContext& context)
   r.number("line_width", s.line_width, 0, 1, true);
   if (s.line_width >= 1)
     throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
+  std::string coordinates = s.coordinates == PatternCoordinates::kCell ? "cell" : "global";
+  r.string("coordinates", coordinates, {"cell", "global"});
+  s.coordinates = coordinates == "cell" ? PatternCoordinates::kCell : PatternCoordinates::kGlobal;
   s.color = read_rgb(r, "color", s.color);
   s.background = read_rgba(r, "background", s.background);
 }

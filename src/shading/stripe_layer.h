@@ -10,6 +10,10 @@
 //                                            by the mapped eigenvalue λ̃2 (major) or λ̃1 (minor)
 //   mapping     "mapping"     {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
 //                                            "eigenvalue" only)
+//   coordinates "coordinates" "cell"         cell: the cell's (s, t), as the paper does (seams at
+//                                            hanging nodes); global: the scene's global phase of
+//                                            the field (phase/stripe_phase.h), continuous across
+//                                            cells, stripes centred on whole periods
 //   color       "color"       red (major) or blue (minor), the paper's field colours (linear RGB)
 //   background  "background"  [0.9,0.9,0.88,1]  between the lines (linear RGBA; alpha 0 lets
 //                                            lower layers show through)
@@ -34,11 +38,13 @@
 namespace tl {
 
 enum class StripeDirection { kMajor, kMinor };
+enum class PatternCoordinates { kCell, kGlobal };
 
 struct StripeLayer {
   static constexpr const char* kType = "stripes";
   StripeDirection direction = StripeDirection::kMajor;
   double line_width = 0.5;
+  PatternCoordinates coordinates = PatternCoordinates::kCell;
   PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb color{0.75, 0.08, 0.06};           // the scene reader gives minor stripes blue unless told
   Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied
@@ -51,6 +57,13 @@ void read_params(JsonReader& r, StripeLayer& layer, const LayerReadContext& cont
 // Line coverage in [0, 1] of stripe coordinate u with per-pixel derivative eta (> 0), with
 // the level blending above; `footprint` is the filter width in pixels.
 double stripe_coverage(double u, double eta, double period_px, double line_width, double footprint);
+
+// The same over a global phase u (periods of its base frequency): the levels are whole multiples
+// of the base (n ≥ 1: the base is the coarsest the phase allows) and each stripe is centred on a
+// whole period, so the pattern is even in u and continuous where the line field's orientation
+// flips (u → −u) or the phase wraps (u → u + k).
+double global_stripe_coverage(double u, double eta, double period_px, double line_width,
+                              double footprint);
 
 // The mean over [u − w/2, u + w/2] of the square wave that is 1 where fract(u) < duty.
 double box_filtered_square_wave(double u, double w, double duty);

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "field/eigen2.h"
 #include "phase/stripe_phase.h"
+#include "phase/stripe_phase_io.h"
 
 namespace tl {
 namespace {
@@ -150,6 +151,36 @@ TEST(StripePhase, ImpossibleParametersAreRefused) {
   EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.0}), InputError);
   EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, -1.0}), InputError);
   EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.1, 0}), InputError);
+}
+
+// The cache gives back every field of the phase, and refuses payloads that disagree in count or
+// carry an unknown triangle kind; the key follows every parameter.
+TEST(StripePhaseCache, RoundTripAndRefusals) {
+  const TensorField2 f = testing::grid_field(21, {-1, -1}, {1, 1}, [](Vec2 p) {
+    return SymTensor2{3 + p.x, p.y, 3 - p.x};  // a wedge at the origin: a branch triangle
+  });
+  const StripePhase s = solve_stripe_phase(f, {EigenField::kMajor, 0.2});
+  std::string why;
+  const auto back = decode_stripe_phase(encode_stripe_phase(s), why);
+  ASSERT_TRUE(back) << why;
+  EXPECT_EQ(back->field, s.field);
+  EXPECT_EQ(back->frequency, s.frequency);
+  EXPECT_EQ(back->eigenvalue, s.eigenvalue);
+  EXPECT_EQ(back->corner_phase, s.corner_phase);
+  EXPECT_EQ(back->kind, s.kind);
+  StripePhase bad = s;
+  bad.kind.pop_back();
+  EXPECT_FALSE(decode_stripe_phase(encode_stripe_phase(bad), why));
+  EXPECT_NE(why.find("disagree"), std::string::npos) << why;
+  bad = s;
+  bad.kind[0] = static_cast<PhaseTriangle>(7);
+  EXPECT_FALSE(decode_stripe_phase(encode_stripe_phase(bad), why));
+  EXPECT_NE(why.find("bad enumerator"), std::string::npos) << why;
+  const std::string k = stripe_phase_cache_key("0123", {EigenField::kMajor, 0.2});
+  EXPECT_NE(k, stripe_phase_cache_key("0124", {EigenField::kMajor, 0.2}));
+  EXPECT_NE(k, stripe_phase_cache_key("0123", {EigenField::kMinor, 0.2}));
+  EXPECT_NE(k, stripe_phase_cache_key("0123", {EigenField::kMajor, 0.21}));
+  EXPECT_EQ(k, stripe_phase_cache_key("0123", {EigenField::kMajor, 0.2}));
 }
 
 }  // namespace

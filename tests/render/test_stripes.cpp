@@ -179,5 +179,69 @@ TEST(StripePattern, DegenerateEtaStillGivesAFinitePattern) {
   }
 }
 
+// Global coordinates: three quad cells of different heights tile the unit square, over a field
+// mesh of its own (a 33² grid, constant tensor: major along x). With the cells' (s, t) each cell
+// starts its stripes afresh; with the global phase the horizontal stripes run straight through
+// every cell side, so each image row is uniform across the whole image.
+struct ThreeCellScene {
+  std::unique_ptr<PreparedScene> prepared;
+  ThreeCellScene(PatternCoordinates coordinates) {
+    StageResults stages;
+    stages.field = testing::grid_field(33, {0, 0}, {1, 1}, [](Vec2) {
+      return SymTensor2{2, 0, 1};
+    });
+    const double y_sides[4] = {0, 0.23, 0.61, 1};
+    for (int c = 0; c < 3; ++c) {
+      CellMesh m;
+      m.cell = static_cast<uint32_t>(c);
+      m.parameterization = Parameterization::kQuad;
+      m.points = {{0, y_sides[c]}, {1, y_sides[c]}, {1, y_sides[c + 1]}, {0, y_sides[c + 1]}};
+      m.st = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      m.tensors.assign(4, SymTensor2{2, 0, 1});
+      m.triangles = {{0, 1, 2}, {0, 2, 3}};
+      stages.cells.cells.push_back(m);
+    }
+    SceneDesc d;
+    d.camera.eye = Vec3{0.5, 0.5, 3};
+    d.camera.target = Vec3{0.5, 0.5, 0};
+    d.camera.width = 1.0;
+    d.film.width = d.film.height = 256;
+    d.film.spp = 1;
+    Layer l = black_on_white(8);
+    as<StripeLayer>(l).coordinates = coordinates;
+    d.layers = {l};
+    prepared = assemble_scene(d, std::move(stages));
+  }
+  FilmBand render() const { return render_window(prepared->inputs(), prepared->settings); }
+};
+
+double worst_row_variation(const FilmBand& film) {
+  double worst = 0;
+  for (int y = 0; y < 256; ++y)
+    for (int x = 1; x < 256; ++x)
+      worst = std::max(worst, std::abs(double(film.at(x, y).r) - film.at(0, y).r));
+  return worst;
+}
+
+TEST(StripeLayer, GlobalCoordinatesRunStraightThroughCellSides) {
+  const ThreeCellScene global(PatternCoordinates::kGlobal);
+  ASSERT_TRUE(global.prepared->phase_major);
+  EXPECT_FALSE(global.prepared->phase_minor);  // only what a layer uses is solved
+  const FilmBand g = global.render();
+  EXPECT_LT(worst_row_variation(g), 1e-4);  // measured 2e-5: hit points are float in Embree
+  // The period: base 1/8 of the side (32 px), Eq. 4 picks 2² of it for 8 px, so 32 stripes:
+  // the 32-cycle component of a column dominates.
+  const double a32 = amplitude(g, 100, 32);
+  EXPECT_GT(a32, 0.25);
+  for (int k : {16, 31, 33, 64}) EXPECT_LT(amplitude(g, 100, k), 0.2 * a32) << k;
+  // The cells' own (s, t) break the rows at the cell sides (0.23 and 0.61 are not whole
+  // multiples of the stripe period in either cell).
+  const ThreeCellScene cell(PatternCoordinates::kCell);
+  const FilmBand c = cell.render();
+  int broken = 0;
+  for (int y = 0; y < 256; ++y) broken += std::abs(c.at(0, y).r - g.at(0, y).r) > 0.5f;
+  EXPECT_GT(broken, 10);
+}
+
 }  // namespace
 }  // namespace tl

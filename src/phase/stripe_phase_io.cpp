@@ -1,0 +1,68 @@
+#include "phase/stripe_phase_io.h"
+
+#include <cstdio>
+
+#include "core/binary_io.h"
+#include "core/checked_file.h"
+
+namespace tl {
+namespace {
+
+constexpr char kMagic[] = "TLPHSv1\n";
+
+}  // namespace
+
+std::string stripe_phase_cache_key(const std::string& field_key, const StripePhaseParams& p) {
+  uint64_t h = fnv1a(kMagic, sizeof(kMagic));
+  h = fnv1a(field_key.data(), field_key.size(), h);
+  const int field = static_cast<int>(p.field);
+  h = fnv1a(&field, sizeof field, h);
+  h = fnv1a(&p.period, sizeof p.period, h);
+  h = fnv1a(&p.iterations, sizeof p.iterations, h);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::string encode_stripe_phase(const StripePhase& s) {
+  BinaryWriter w;
+  w.pod(s.field), w.pod(s.frequency), w.pod(s.eigenvalue);
+  w.pods(s.corner_phase), w.pods(s.kind);
+  return w.bytes;
+}
+
+std::optional<StripePhase> decode_stripe_phase(const std::string& payload, std::string& why) {
+  try {
+    BinaryReader r(payload.data(), payload.size());
+    StripePhase s;
+    s.field = r.enumerator(EigenField::kMinor);
+    s.frequency = r.pod<double>(), s.eigenvalue = r.pod<double>();
+    s.corner_phase = r.pods<std::array<double, 3>>();
+    const auto kinds = r.pods<uint8_t>();
+    if (kinds.size() != s.corner_phase.size())
+      throw std::runtime_error("phase and triangle kinds disagree in count");
+    for (uint8_t k : kinds) {
+      if (k > static_cast<uint8_t>(PhaseTriangle::kFork))
+        throw std::runtime_error("bad enumerator");
+      s.kind.push_back(static_cast<PhaseTriangle>(k));
+    }
+    if (!r.done()) throw std::runtime_error("trailing bytes");
+    return s;
+  } catch (const std::exception& e) {
+    why = std::string("unreadable: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+void save_stripe_phase(const StripePhase& phase, const std::string& path, const std::string& key) {
+  write_checked_file(path, kMagic, key, encode_stripe_phase(phase));
+}
+
+std::optional<StripePhase> load_stripe_phase(const std::string& path, const std::string& key,
+                                             std::string& why) {
+  const std::optional<std::string> payload = read_checked_file(path, kMagic, key, why);
+  if (!payload) return std::nullopt;
+  return decode_stripe_phase(*payload, why);
+}
+
+}  // namespace tl
