@@ -30,16 +30,20 @@ seed() {  # target → seed files
 }
 
 # Cache seeds: payloads of real cache files (magic line, 16-character key and 8-byte size
-# stripped at the front, the 8-byte checksum at the end), prefixed by the decoder byte.
+# stripped at the front, the 8-byte checksum at the end), prefixed by the decoder byte
+# (0 segmentation, 1 cell geometry, 2 stripe phase: fuzz_targets.h reads it modulo 3).
 make_cache_seeds() {
   local dir=build-fuzz/corpus/cache tmp
   tmp=$(mktemp -d)
   build/src/tensorloom segment --resolution 17 --cache-dir "$tmp" --cells "$tmp/c.vtu" -q \
     || { echo "fuzz.sh: build the release preset first for cache seeds" >&2; return 0; }
+  # A stripe-phase cache file too (the default scene's stripes use the global phase).
+  build/src/tensorloom render scenes/default.json --set 'field.builtin.resolution="17"' \
+    --size 16x16 --spp 1 --cache-dir "$tmp" -q -o "$tmp/seed.png" || true
   for f in "$tmp"/*.bin; do
     local name prefix header
     name=$(basename "$f")
-    case "$name" in segmentation-*) prefix='\x00' ;; *) prefix='\x01' ;; esac
+    case "$name" in segmentation-*) prefix='\x00' ;; cells-*) prefix='\x01' ;; *) prefix='\x02' ;; esac
     header=$(( $(head -n 1 "$f" | wc -c) + 16 + 8 ))
     { printf "$prefix"; tail -c +$((header + 1)) "$f" | head -c -8; } > "$dir/seed-$name"
   done

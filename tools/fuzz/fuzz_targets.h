@@ -15,6 +15,7 @@
 
 #include "cells/cells_io.h"
 #include "core/error.h"
+#include "phase/stripe_phase_io.h"
 #include "scene/scene_file.h"
 #include "segmentation/cache.h"
 #include "sources/vtk_dataset.h"
@@ -79,14 +80,16 @@ inline int scene(const uint8_t* data, std::size_t size) {
   return 0;
 }
 
-// The cache decoders after the checksum (segmentation, or cell geometry when the first byte
-// is odd), so the fuzzer reaches the decoding itself.
+// The cache decoders after the checksum — the first byte modulo 3 picks segmentation, cell
+// geometry or stripe phase — so the fuzzer reaches the decoding itself.
 inline std::string cache_outcome(const uint8_t* data, std::size_t size) {
   if (size == 0) return "empty";
   const std::string payload(reinterpret_cast<const char*>(data) + 1, size - 1);
   std::string why;
-  const bool ok = data[0] & 1 ? decode_cell_geometry(payload, why).has_value()
-                              : decode_segmentation(payload, why).has_value();
+  const int which = data[0] % 3;
+  const bool ok = which == 0   ? decode_segmentation(payload, why).has_value()
+                  : which == 1 ? decode_cell_geometry(payload, why).has_value()
+                               : decode_stripe_phase(payload, why).has_value();
   return ok ? "ok" : "error: " + why;
 }
 inline int cache(const uint8_t* data, std::size_t size) {
