@@ -57,13 +57,17 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   return std::nullopt;
 }
 
+SymTensor2 interpolate_at(const TensorField2& field, const PointLocation& at) {
+  const auto& tri = field.mesh.triangles[at.triangle];
+  return at.bary[0] * field.tensors[tri[0]] + at.bary[1] * field.tensors[tri[1]] +
+         at.bary[2] * field.tensors[tri[2]];
+}
+
 std::optional<SymTensor2> interpolate(const TensorField2& field, const PointLocator& locator,
                                       Vec2 p) {
   const auto hit = locator.locate(p);
   if (!hit) return std::nullopt;
-  const auto& tri = field.mesh.triangles[hit->triangle];
-  return hit->bary[0] * field.tensors[tri[0]] + hit->bary[1] * field.tensors[tri[1]] +
-         hit->bary[2] * field.tensors[tri[2]];
+  return interpolate_at(field, *hit);
 }
 
 }  // namespace tl

@@ -40,6 +40,10 @@ class PointLocator {
   std::vector<uint32_t> bin_items_;  // triangle indices
 };
 
+// The field's tensor at a location found by the locator (its triangle's vertices weighted by
+// the barycentric coordinates).
+SymTensor2 interpolate_at(const TensorField2& field, const PointLocation& at);
+
 // The field's tensor at p, linearly interpolated; nothing outside the domain.
 std::optional<SymTensor2> interpolate(const TensorField2& field, const PointLocator& locator,
                                       Vec2 p);

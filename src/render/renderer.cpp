@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -89,16 +90,15 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
 
 // The global phases at the hit, in periods, and their derivatives per pixel: the phase is linear
 // in each field triangle, so its gradient there times dp/dx, dp/dy.
-void add_phases(const RenderInputs& in, ShadingPoint& p, Vec3 dpdx, Vec3 dpdy, double scale) {
-  const auto at = in.locator.locate(p.position);
-  if (!at) return;
-  const auto& tri = in.field.mesh.triangles[at->triangle];
+void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p, Vec3 dpdx,
+                Vec3 dpdy, double scale) {
+  const auto& tri = in.field.mesh.triangles[at.triangle];
   const Vec2 e1 = in.field.mesh.points[tri[1]] - in.field.mesh.points[tri[0]];
   const Vec2 e2 = in.field.mesh.points[tri[2]] - in.field.mesh.points[tri[0]];
   const double det = cross(e1, e2);
   if (det == 0) return;
   const auto gradient = [&](const StripePhase& s) {
-    const auto& c = s.corner_phase[at->triangle];
+    const auto& c = s.corner_phase[at.triangle];
     const double d1 = c[1] - c[0], d2 = c[2] - c[0];
     return (1 / (2 * std::numbers::pi * det)) * Vec2{d1 * e2.y - d2 * e1.y, d2 * e1.x - d1 * e2.x};
   };
@@ -106,13 +106,13 @@ void add_phases(const RenderInputs& in, ShadingPoint& p, Vec3 dpdx, Vec3 dpdy, d
   if (in.phase_minor) {
     const Vec2 g = gradient(*in.phase_minor);
     p.has_phase[0] = true;
-    p.phase.x = phase_at(*in.phase_minor, at->triangle, at->bary) / (2 * std::numbers::pi);
+    p.phase.x = phase_at(*in.phase_minor, at.triangle, at.bary) / (2 * std::numbers::pi);
     p.phase_per_pixel.ds_dx = dot(g, px), p.phase_per_pixel.ds_dy = dot(g, py);
   }
   if (in.phase_major) {
     const Vec2 g = gradient(*in.phase_major);
     p.has_phase[1] = true;
-    p.phase.y = phase_at(*in.phase_major, at->triangle, at->bary) / (2 * std::numbers::pi);
+    p.phase.y = phase_at(*in.phase_major, at.triangle, at.bary) / (2 * std::numbers::pi);
     p.phase_per_pixel.dt_dx = dot(g, px), p.phase_per_pixel.dt_dy = dot(g, py);
   }
 }
@@ -129,8 +129,9 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
   p.cls = cell.cls;
   p.parameterization = cell.parameterization;
   p.st = s.st;
-  const auto exact = interpolate(in.field, in.locator, s.position);
-  p.tensor = exact ? *exact : s.tensor;
+  // One point location serves the tensor and the global phases.
+  const std::optional<PointLocation> at = in.locator.locate(s.position);
+  p.tensor = at ? interpolate_at(in.field, *at) : s.tensor;
   p.eigen = eigen_decompose(p.tensor);
   p.invariants = compute_invariants(p.eigen, in.relative_shear_constant);
   Vec3 dpdx, dpdy;
@@ -141,7 +142,7 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
     p.pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
   }
   p.footprint = scale;
-  if (in.phase_major || in.phase_minor) add_phases(in, p, dpdx, dpdy, scale);
+  if (at && (in.phase_major || in.phase_minor)) add_phases(in, *at, p, dpdx, dpdy, scale);
   return p;
 }
 

@@ -18,11 +18,13 @@ FrequencyLevels frequency_levels(double eta, double period_px) {
   return l;
 }
 
+Eta pattern_eta(const SurfaceDerivatives& d, const Eigen2& eigen, const PatternScale& scale) {
+  if (scale.frequency == FrequencyMode::kEven) return pattern_frequency(d);
+  return pattern_frequency(d, scale.mapping(eigen.lambda1), scale.mapping(eigen.lambda2));
+}
+
 Eta pattern_eta(const ShadingPoint& p, const PatternScale& scale) {
-  const FrequencyMode mode = scale.frequency;
-  const EigenvalueMapping& mapping = scale.mapping;
-  if (mode == FrequencyMode::kEven) return pattern_frequency(p.per_pixel);
-  return pattern_frequency(p.per_pixel, mapping(p.eigen.lambda1), mapping(p.eigen.lambda2));
+  return pattern_eta(p.per_pixel, p.eigen, scale);
 }
 
 }  // namespace tl

@@ -40,6 +40,9 @@ FrequencyLevels frequency_levels(double eta, double period_px);
 // η_s and η_t of a shading point for a pattern: Eq. 3, or Eq. 5 with F(λ1) on s and F(λ2) on
 // t (the mapped eigenvalues of the mapping).
 Eta pattern_eta(const ShadingPoint& p, const PatternScale& scale);
+// The same for other per-pixel derivatives at p (the global phases').
+Eta pattern_eta(const SurfaceDerivatives& per_pixel, const Eigen2& eigen,
+                const PatternScale& scale);
 
 // Evaluates `pattern(ns, nt)` (periods per unit of s and t) at the four level combinations and
 // blends them bilinearly (Eq. 4 in both directions). R is a value type with + and scalar *.

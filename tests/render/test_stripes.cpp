@@ -17,6 +17,16 @@ namespace {
 
 using testing::as;
 
+// The unit square seen from above, 256 px across.
+SceneDesc unit_square_view() {
+  SceneDesc d;
+  d.camera.eye = Vec3{0.5, 0.5, 3};
+  d.camera.target = Vec3{0.5, 0.5, 0};
+  d.camera.width = 1.0;
+  d.film.width = d.film.height = 256;
+  return d;
+}
+
 // Assembled by the pipeline stage (assemble_scene) from one synthetic quad cell.
 struct SquareScene {
   std::unique_ptr<PreparedScene> prepared;
@@ -31,12 +41,7 @@ struct SquareScene {
     m.tensors.assign(4, SymTensor2{2, 0, 1});
     m.triangles = {{0, 1, 2}, {0, 2, 3}};
     stages.cells.cells.push_back(m);
-    SceneDesc d;
-    d.camera.eye = Vec3{0.5, 0.5, 3};
-    d.camera.target = Vec3{0.5, 0.5, 0};
-    d.camera.width = 1.0;
-    d.film.width = d.film.height = 256;
-    prepared = assemble_scene(d, std::move(stages));
+    prepared = assemble_scene(unit_square_view(), std::move(stages));
   }
 
   FilmBand render(const std::vector<Layer>& layers, int spp = 1) const {
@@ -201,11 +206,7 @@ struct ThreeCellScene {
       m.triangles = {{0, 1, 2}, {0, 2, 3}};
       stages.cells.cells.push_back(m);
     }
-    SceneDesc d;
-    d.camera.eye = Vec3{0.5, 0.5, 3};
-    d.camera.target = Vec3{0.5, 0.5, 0};
-    d.camera.width = 1.0;
-    d.film.width = d.film.height = 256;
+    SceneDesc d = unit_square_view();
     d.film.spp = 1;
     Layer l = black_on_white(8);
     as<StripeLayer>(l).coordinates = coordinates;
