@@ -1,29 +1,45 @@
 // stripe_phase.h — one stripe phase on the whole triangulated domain per eigenvector field
 // (Knöppel, Crane, Pinkall, Schröder, "Stripe patterns on surfaces", ACM TOG 34(4), 2015),
 // so that textures are continuous across every cell side and follow the field everywhere.
-// Not yet used by the renderer: the shading of issue 12 will read it in place of the cells' (s, t).
 //
 // The lines of constant phase of the major field's stripes follow the major eigenvector, so the
 // phase grows along the minor one: X = e_minor (X = e_major for the minor field's stripes). X is
-// a line field (X and −X are the same), stored per vertex as the eigen analysis gives it.
-//   1. Per edge ij: s_ij = sign⟨X_i, X_j⟩ (−1: the edge crosses the sheet of the line field) and
+// a line field (X and −X are the same).
+//   0. X is oriented along a breadth-first tree of the mesh's edges (each vertex agrees with the
+//      vertex it was reached from), so that it flips sign only across a cut from each degenerate
+//      point, never at random.
+//   1. Per edge ij: s_ij = sign⟨X_i, X_j⟩ (−1: the edge crosses the cut) and
 //      ω_ij = ν/2·(⟨e_ij, X_i⟩ + s_ij⟨e_ij, X_j⟩), e_ij = p_j − p_i, ν = 2π / period.
 //   2. ψ_i ∈ ℂ per vertex minimises Σ w_ij |M_ij ψ_j − e^{iω_ij} ψ_i|² with M_ij the identity
 //      (s = +1) or complex conjugation (s = −1), w_ij the cotangent weights of the triangles
 //      that are not branch triangles, under Σ A_i |ψ_i|² = 1 (lumped vertex areas): the smallest
 //      eigenvector of A ψ = λ B ψ as a 2n × 2n real problem, by inverse iteration on a sparse
-//      Cholesky factor of A + εB.
+//      Cholesky factor of A + σB; then relaxed towards |ψ_i| = 1 (the eigenvector fades where
+//      the field is hard to follow, and its phase drifts there; see the .cpp).
 //   3. Per edge the phase difference that agrees with ψ at both ends, ω̃_ij = ω_ij +
-//      wrap(arg M_ij ψ_j − arg ψ_i − ω_ij); per triangle corner phases from its first vertex
-//      along those edges, so the phase is linear in each triangle and agrees along a shared edge
-//      with the neighbour's up to a whole number of periods and a sign (the line field has no
-//      orientation) — an even stripe profile is continuous there.
-// Branch triangles (the line field turns by π around them: a degenerate point inside) and
-// triangles around a zero of ψ (where stripes fork as the frequency changes) are marked; the
-// paper's per-sample correction inside them is not implemented yet.
+//      wrap(arg M_ij ψ_j − arg ψ_i − ω_ij); per vertex one real phase Φ_i (arg ψ_i plus whole
+//      periods) lifted along the same tree, Φ_j = Φ_i + ω̃_ij.
+//   4. Per triangle, corner phases, so the phase is linear there (plus the corrections below):
+//      kRegular — the vertex phases themselves where they agree with the edges (then both
+//        triangles beside an edge interpolate the same two numbers: the phase is continuous);
+//        along the cut of a fork the edges and the tree disagree by whole periods, and the
+//        triangle takes the phases of its first corner plus the edge differences instead (the
+//        phase jumps by whole periods across one of its sides: invisible to a periodic pattern);
+//      kFork — ψ has a zero inside (the differences add up to ±2π around it: a stripe ends, as
+//        it must where the spacing changes): the paper's per-sample correction, a whole turn
+//        n·θ(b) of a piecewise-linear angle θ about the centroid added to corner phases shifted
+//        by −2πn/3 per corner, so the phase agrees with all three neighbours (up to whole
+//        periods) and the stripe fork is drawn inside the triangle;
+//      kBranch — a degenerate point inside (X turns by π around it; no weight in the energy).
+//        No single phase fits all three sides; each third of the triangle nearest a corner takes
+//        the phase continued from that corner along its two sides, so the pattern meets every
+//        neighbour (an even profile is continuous) and changes only on the three short segments
+//        from the centroid to the sides' midpoints.
+//   Across the cut of step 0 the phase changes sign (Φ → −Φ): patterns even in the phase do not
+//   see it.
 //
 //   StripePhase major = solve_stripe_phase(field, {EigenField::kMajor, 0.05});
-//   double phi = phase_at(major, triangle, bary);   // radians; stripe centres at 2πk
+//   PhaseSample s = sample_phase(major, field.mesh, triangle, bary);  // radians, rad per unit
 #pragma once
 
 #include <array>
@@ -39,9 +55,18 @@ struct StripePhaseParams {
   EigenField field = EigenField::kMajor;  // whose stripes: iso-phase lines follow this field
   double period = 0.05;                   // stripe period in world units (> 0)
   int iterations = 40;                    // inverse iterations (hard limit 1000)
+  int relaxation = 30;                    // steps towards |ψ| = 1 after them (0 to 1000)
 };
 
-enum class PhaseTriangle : uint8_t { kRegular, kBranch, kFork };
+enum class PhaseTriangle : uint8_t { kRegular, kBranch, kForkPositive, kForkNegative };
+
+// The phases of a branch triangle continued from each of its corners (phase[c][k]: at corner k,
+// continued from corner c).
+struct BranchPhases {
+  uint32_t triangle = 0;
+  std::array<std::array<double, 3>, 3> phase{};
+  bool operator==(const BranchPhases&) const = default;
+};
 
 struct StripePhase {
   EigenField field = EigenField::kMajor;
@@ -49,16 +74,31 @@ struct StripePhase {
   double eigenvalue = 0;  // λ of the solve (0 for a field the phase can follow exactly)
   std::vector<std::array<double, 3>> corner_phase;  // per field triangle, radians
   std::vector<PhaseTriangle> kind;                  // per field triangle
+  std::vector<BranchPhases> branches;               // per branch triangle, by triangle index
+  bool operator==(const StripePhase&) const = default;
 };
+
+// The period to solve for when `wanted` (world units) is asked on `mesh`: no shorter than four
+// mean edge lengths, below which the phase turns by about π/2 per edge and the solve aliases.
+// A 257² grid on [−1, 1]² (mean edge 0.0092): 0.037, 1/54 of the side.
+double stripe_phase_period(const TriMesh2& mesh, double wanted);
 
 // Throws InputError for an impossible period or iteration count.
 StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params);
 
-// The phase (radians) at barycentric coordinates `bary` of field triangle `triangle`.
-inline double phase_at(const StripePhase& phase, uint32_t triangle,
-                       const std::array<double, 3>& bary) {
-  const auto& c = phase.corner_phase[triangle];
-  return bary[0] * c[0] + bary[1] * c[1] + bary[2] * c[2];
-}
+struct PhaseSample {
+  double phase = 0;  // radians; stripe centres at whole multiples of 2π
+  Vec2 gradient;     // radians per world unit (of the linear part in a fork triangle)
+};
+
+// The phase at barycentric coordinates `bary` of field triangle `triangle` of `mesh` (the mesh
+// it was solved on), with the corrections of the header in fork and branch triangles.
+PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_t triangle,
+                         const std::array<double, 3>& bary);
+
+// θ(b) of a fork triangle: 0 at corner 0, 2π/3 at corner 1, 4π/3 at corner 2, linear along the
+// sides and constant along rays from the centroid; it jumps by 2π on the segment from the
+// centroid to corner 0.
+double fork_angle(const std::array<double, 3>& bary);
 
 }  // namespace tl

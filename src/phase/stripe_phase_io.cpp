@@ -1,5 +1,6 @@
 #include "phase/stripe_phase_io.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/binary_io.h"
@@ -8,7 +9,7 @@
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLPHSv1\n";
+constexpr char kMagic[] = "TLPHSv2\n";
 
 }  // namespace
 
@@ -19,6 +20,7 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
   h = fnv1a(&field, sizeof field, h);
   h = fnv1a(&p.period, sizeof p.period, h);
   h = fnv1a(&p.iterations, sizeof p.iterations, h);
+  h = fnv1a(&p.relaxation, sizeof p.relaxation, h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
@@ -28,6 +30,8 @@ std::string encode_stripe_phase(const StripePhase& s) {
   BinaryWriter w;
   w.pod(s.field), w.pod(s.frequency), w.pod(s.eigenvalue);
   w.pods(s.corner_phase), w.pods(s.kind);
+  w.pod(static_cast<uint64_t>(s.branches.size()));
+  for (const BranchPhases& b : s.branches) w.pod(b.triangle), w.pod(b.phase);
   return w.bytes;
 }
 
@@ -42,10 +46,25 @@ std::optional<StripePhase> decode_stripe_phase(const std::string& payload, std::
     if (kinds.size() != s.corner_phase.size())
       throw std::runtime_error("phase and triangle kinds disagree in count");
     for (uint8_t k : kinds) {
-      if (k > static_cast<uint8_t>(PhaseTriangle::kFork))
+      if (k > static_cast<uint8_t>(PhaseTriangle::kForkNegative))
         throw std::runtime_error("bad enumerator");
       s.kind.push_back(static_cast<PhaseTriangle>(k));
     }
+    // One entry per branch triangle, in increasing order (sample_phase searches them).
+    const auto branches = r.pod<uint64_t>();
+    if (branches > s.kind.size()) throw std::runtime_error("more branch entries than triangles");
+    for (uint64_t k = 0; k < branches; ++k) {
+      BranchPhases b;
+      b.triangle = r.pod<uint32_t>();
+      b.phase = r.pod<std::array<std::array<double, 3>, 3>>();
+      if (b.triangle >= s.kind.size() || s.kind[b.triangle] != PhaseTriangle::kBranch ||
+          (!s.branches.empty() && b.triangle <= s.branches.back().triangle))
+        throw std::runtime_error("branch entry for a triangle that is not a branch triangle");
+      s.branches.push_back(b);
+    }
+    if (static_cast<std::size_t>(
+            std::count(s.kind.begin(), s.kind.end(), PhaseTriangle::kBranch)) != s.branches.size())
+      throw std::runtime_error("a branch triangle without its phases");
     if (!r.done()) throw std::runtime_error("trailing bytes");
     return s;
   } catch (const std::exception& e) {

@@ -83,21 +83,30 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
     p->layers.push_back(std::move(prepared));
   }
 
-  // The global phases the layers use (solved once per field; the base period is 1/8 of the
-  // domain's longer side).
-  bool global[2] = {false, false};  // minor, major
+  // The global phases the layers use, solved once per field for the finest stripes any layer
+  // asks for at the default framing (the whole domain across the film), no finer than the mesh
+  // carries (stripe_phase_period); Eq. 4 levels are whole multiples of it.
+  double wanted_px[2] = {0, 0};  // minor, major: the finest period_px asked; 0: none
   for (const Layer& l : layers)
     if (const auto* stripes = std::get_if<StripeLayer>(&l.kind);
-        stripes && stripes->coordinates == PatternCoordinates::kGlobal)
-      global[stripes->direction == StripeDirection::kMajor ? 1 : 0] = true;
-  if ((global[0] || global[1]) && !field.mesh.points.empty()) {
+        stripes && stripes->coordinates == PatternCoordinates::kGlobal) {
+      double& w = wanted_px[stripes->direction == StripeDirection::kMajor ? 1 : 0];
+      w = w == 0 ? stripes->scale.period_px : std::min(w, stripes->scale.period_px);
+    }
+  if ((wanted_px[0] > 0 || wanted_px[1] > 0) && !field.mesh.points.empty()) {
     Vec2 lo = field.mesh.points[0], hi = lo;
     for (const Vec2& q : field.mesh.points)
       lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
       hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-    const double base = std::max(hi.x - lo.x, hi.y - lo.y) / 8;
-    if (global[1]) p->phase_major = prepare_stripe_phase(field, {EigenField::kMajor, base}, cache);
-    if (global[0]) p->phase_minor = prepare_stripe_phase(field, {EigenField::kMinor, base}, cache);
+    const double pixel =
+        std::max(hi.x - lo.x, hi.y - lo.y) / std::max(framing.width, framing.height);
+    const auto period = [&](double px) { return stripe_phase_period(field.mesh, px * pixel); };
+    if (wanted_px[1] > 0)
+      p->phase_major =
+          prepare_stripe_phase(field, {EigenField::kMajor, period(wanted_px[1])}, cache);
+    if (wanted_px[0] > 0)
+      p->phase_minor =
+          prepare_stripe_phase(field, {EigenField::kMinor, period(wanted_px[0])}, cache);
   }
 
   if (p->stages.glyphs) {

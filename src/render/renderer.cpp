@@ -88,32 +88,25 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
   }
 }
 
-// The global phases at the hit, in periods, and their derivatives per pixel: the phase is linear
-// in each field triangle, so its gradient there times dp/dx, dp/dy.
+// The global phases at the hit, in periods, and their derivatives per pixel (the phase's
+// gradient at the hit times dp/dx, dp/dy).
 void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p, Vec3 dpdx,
                 Vec3 dpdy, double scale) {
-  const auto& tri = in.field.mesh.triangles[at.triangle];
-  const Vec2 e1 = in.field.mesh.points[tri[1]] - in.field.mesh.points[tri[0]];
-  const Vec2 e2 = in.field.mesh.points[tri[2]] - in.field.mesh.points[tri[0]];
-  const double det = cross(e1, e2);
-  if (det == 0) return;
-  const auto gradient = [&](const StripePhase& s) {
-    const auto& c = s.corner_phase[at.triangle];
-    const double d1 = c[1] - c[0], d2 = c[2] - c[0];
-    return (1 / (2 * std::numbers::pi * det)) * Vec2{d1 * e2.y - d2 * e1.y, d2 * e1.x - d1 * e2.x};
-  };
   const Vec2 px{dpdx.x / scale, dpdx.y / scale}, py{dpdy.x / scale, dpdy.y / scale};
+  constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
   if (in.phase_minor) {
-    const Vec2 g = gradient(*in.phase_minor);
+    const PhaseSample s = sample_phase(*in.phase_minor, in.field.mesh, at.triangle, at.bary);
     p.has_phase[0] = true;
-    p.phase.x = phase_at(*in.phase_minor, at.triangle, at.bary) / (2 * std::numbers::pi);
-    p.phase_per_pixel.ds_dx = dot(g, px), p.phase_per_pixel.ds_dy = dot(g, py);
+    p.phase.x = kPerPeriod * s.phase;
+    p.phase_per_pixel.ds_dx = kPerPeriod * dot(s.gradient, px);
+    p.phase_per_pixel.ds_dy = kPerPeriod * dot(s.gradient, py);
   }
   if (in.phase_major) {
-    const Vec2 g = gradient(*in.phase_major);
+    const PhaseSample s = sample_phase(*in.phase_major, in.field.mesh, at.triangle, at.bary);
     p.has_phase[1] = true;
-    p.phase.y = phase_at(*in.phase_major, at.triangle, at.bary) / (2 * std::numbers::pi);
-    p.phase_per_pixel.dt_dx = dot(g, px), p.phase_per_pixel.dt_dy = dot(g, py);
+    p.phase.y = kPerPeriod * s.phase;
+    p.phase_per_pixel.dt_dx = kPerPeriod * dot(s.gradient, px);
+    p.phase_per_pixel.dt_dy = kPerPeriod * dot(s.gradient, py);
   }
 }
 

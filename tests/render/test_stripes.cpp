@@ -185,14 +185,14 @@ TEST(StripePattern, DegenerateEtaStillGivesAFinitePattern) {
 }
 
 // Global coordinates: three quad cells of different heights tile the unit square, over a field
-// mesh of its own (a 33² grid, constant tensor: major along x). With the cells' (s, t) each cell
+// mesh of its own (an 81² grid, constant tensor: major along x). With the cells' (s, t) each cell
 // starts its stripes afresh; with the global phase the horizontal stripes run straight through
 // every cell side, so each image row is uniform across the whole image.
 struct ThreeCellScene {
   std::unique_ptr<PreparedScene> prepared;
   ThreeCellScene(PatternCoordinates coordinates) {
     StageResults stages;
-    stages.field = testing::grid_field(33, {0, 0}, {1, 1}, [](Vec2) {
+    stages.field = testing::grid_field(81, {0, 0}, {1, 1}, [](Vec2) {
       return SymTensor2{2, 0, 1};
     });
     const double y_sides[4] = {0, 0.23, 0.61, 1};
@@ -208,7 +208,7 @@ struct ThreeCellScene {
     }
     SceneDesc d = unit_square_view();
     d.film.spp = 1;
-    Layer l = black_on_white(8);
+    Layer l = black_on_white(16);
     as<StripeLayer>(l).coordinates = coordinates;
     d.layers = {l};
     prepared = assemble_scene(d, std::move(stages));
@@ -230,11 +230,13 @@ TEST(StripeLayer, GlobalCoordinatesRunStraightThroughCellSides) {
   EXPECT_FALSE(global.prepared->phase_minor);  // only what a layer uses is solved
   const FilmBand g = global.render();
   EXPECT_LT(worst_row_variation(g), 1e-4);  // measured 2e-5: hit points are float in Embree
-  // The period: base 1/8 of the side (32 px), Eq. 4 picks 2² of it for 8 px, so 32 stripes:
-  // the 32-cycle component of a column dominates.
-  const double a32 = amplitude(g, 100, 32);
-  EXPECT_GT(a32, 0.25);
-  for (int k : {16, 31, 33, 64}) EXPECT_LT(amplitude(g, 100, k), 0.2 * a32) << k;
+  // The period: the phase is solved for the layer's 16 px at this framing (1/16 of the side;
+  // the mesh carries down to 4 mean edges, 1/18), so 16 stripes: the 16-cycle component of a
+  // column dominates.
+  EXPECT_NEAR(2 * std::numbers::pi / global.prepared->phase_major->frequency, 1.0 / 16, 1e-12);
+  const double a16 = amplitude(g, 100, 16);
+  EXPECT_GT(a16, 0.25);
+  for (int k : {8, 15, 17, 32}) EXPECT_LT(amplitude(g, 100, k), 0.2 * a16) << k;
   // The cells' own (s, t) break the rows at the cell sides (0.23 and 0.61 are not whole
   // multiples of the stripe period in either cell).
   const ThreeCellScene cell(PatternCoordinates::kCell);

@@ -16,3 +16,8 @@ add_executable(glyph_bench glyph_bench.cpp)
 target_link_libraries(glyph_bench PRIVATE tl_pipeline TBB::tbb fmt::fmt)
 target_include_directories(glyph_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(glyph_bench)
+
+add_executable(phase_bench phase_bench.cpp)
+target_link_libraries(phase_bench PRIVATE tl_phase tl_sources)
+target_include_directories(phase_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(phase_bench)
