@@ -87,12 +87,12 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   // asks for at the default framing (the whole domain across the film), no finer than the mesh
   // carries (stripe_phase_period); Eq. 4 levels are whole multiples of it.
   double wanted_px[2] = {0, 0};  // minor, major: the finest period_px asked; 0: none
-  for (const Layer& l : layers)
-    if (const auto* stripes = std::get_if<StripeLayer>(&l.kind);
-        stripes && stripes->coordinates == PatternCoordinates::kGlobal) {
-      double& w = wanted_px[stripes->direction == StripeDirection::kMajor ? 1 : 0];
-      w = w == 0 ? stripes->scale.period_px : std::min(w, stripes->scale.period_px);
-    }
+  for (const Layer& l : layers) {
+    const std::array<double, 2> asked = global_phase_periods(l);
+    for (int k = 0; k < 2; ++k)
+      if (asked[k] > 0)
+        wanted_px[k] = wanted_px[k] == 0 ? asked[k] : std::min(wanted_px[k], asked[k]);
+  }
   if ((wanted_px[0] > 0 || wanted_px[1] > 0) && !field.mesh.points.empty()) {
     Vec2 lo = field.mesh.points[0], hi = lo;
     for (const Vec2& q : field.mesh.points)

@@ -12,6 +12,10 @@
 //   lambda1/2   float  major and minor eigenvalue; none: 0
 //   s, t        float  the cell's texture coordinates; none: 0
 //   etaS, etaT  float  Eq. 3 per pixel (|∇s|, |∇t| in units per pixel); none: 0
+//   phase.major float  the global stripe phase of the major / minor field (phase/stripe_phase.h)
+//   phase.minor        in periods of its base frequency: whole numbers are stripe centres; it
+//                      flips sign and jumps by whole periods only along the cut from a
+//                      degenerate point or fork. none (or not solved: no layer uses it): 0
 //   Z           float  depth along the camera axis; none: +infinity
 #pragma once
 
@@ -29,6 +33,7 @@ struct FilmPixel {
   uint32_t cell_id = kNoCell;
   uint32_t glyph_id = kNoCell;
   float tau_r = 0, tau = 0, lambda1 = 0, lambda2 = 0, s = 0, t = 0, eta_s = 0, eta_t = 0;
+  float phase_major = 0, phase_minor = 0;
   float z = std::numeric_limits<float>::infinity();
 };
 
@@ -72,6 +77,8 @@ inline constexpr DataChannel kDataChannels[] = {
     {"t", ChannelType::kFloat, offsetof(FilmPixel, t)},
     {"etaS", ChannelType::kFloat, offsetof(FilmPixel, eta_s)},
     {"etaT", ChannelType::kFloat, offsetof(FilmPixel, eta_t)},
+    {"phase.major", ChannelType::kFloat, offsetof(FilmPixel, phase_major)},
+    {"phase.minor", ChannelType::kFloat, offsetof(FilmPixel, phase_minor)},
     {"Z", ChannelType::kFloat, offsetof(FilmPixel, z)},
 };
 

@@ -151,6 +151,8 @@ void fill_data(const RenderInputs& in, const ShadingPoint& p, const RayWithDiffe
   const Eta eta = pattern_frequency(p.per_pixel);
   px.eta_s = static_cast<float>(eta.s);
   px.eta_t = static_cast<float>(eta.t);
+  if (p.has_phase[1]) px.phase_major = static_cast<float>(p.phase.y);
+  if (p.has_phase[0]) px.phase_minor = static_cast<float>(p.phase.x);
   px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
 }
 

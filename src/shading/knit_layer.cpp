@@ -37,11 +37,11 @@ double knit_height(const KnitLayer& layer, double along, double across) {
 }
 
 Rgba shade(const KnitLayer& layer, const ShadingPoint& p) {
-  const Eta eta = pattern_eta(p, layer.scale);
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
+  const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
+  const FrequencyLevels ls = pattern_levels(f.eta.s, layer.scale.period_px, f.global);
+  const FrequencyLevels lt = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
   return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {
-    const double h = knit_height(layer, p.st.x * ns, p.st.y * nt);
+    const double h = knit_height(layer, f.uv.x * ns, f.uv.y * nt + f.centre);
     if (h <= 0) return layer.background;
     return opaque((0.2 + 0.8 * h) * layer.color);
   });
@@ -49,6 +49,7 @@ Rgba shade(const KnitLayer& layer, const ShadingPoint& p) {
 
 void read_params(JsonReader& r, KnitLayer& k, const LayerReadContext& context) {
   read_pattern_scale(r, k.scale, context);
+  read_pattern_coordinates(r, k.coordinates);
   r.number("leg_angle", k.leg_angle_degrees, 0, 60);
   k.color = read_rgb(r, "color", k.color);
   k.background = read_rgba(r, "background", k.background);

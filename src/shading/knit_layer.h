@@ -5,6 +5,9 @@
 //   parameter    JSON key       default           meaning
 //   period_px    "period_px"    12                stitch width on screen, pixels (Eq. 3–4)
 //   leg_angle    "leg_angle"    25                slant of each leg from the wale, degrees
+//   coordinates  "coordinates"  "global"          global: the fields' global phases (wales along
+//                                                 the major phase) | cell: the cell's (s, t)
+//                                                 (pattern_frame.h)
 //   frequency    "frequency"    "even"            even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping      "mapping"      {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
 //   color        "color"        [0.6,0.45,0.3]    the yarn
@@ -13,12 +16,15 @@
 // Geometry: along a wale (the s axis, which the major field follows) stitches repeat every
 // unit of s·ns; across (t·nt) wales sit side by side. A stitch is two elliptical legs leaning
 // ±leg_angle that reach into the stitch above, so each point takes the higher of its own
-// stitch and the one below. The yarn is shaded by its height with fine fibre striations.
+// stitch and the one below. The yarn is shaded by its height with fine fibre striations. Over
+// global phases wales are centred on whole periods; the V's point turns round where the phase
+// along the wale flips sign (the cut from a degenerate point).
 #pragma once
 
 #include "shading/color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
+#include "shading/pattern_frame.h"
 
 namespace tl {
 
@@ -26,6 +32,7 @@ struct KnitLayer {
   static constexpr const char* kType = "knit";
   double leg_angle_degrees = 25;
   PatternScale scale{12, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
+  PatternCoordinates coordinates = PatternCoordinates::kGlobal;  // pattern_frame.h
   Rgb color{0.6, 0.45, 0.3};
   Rgba background{0.03, 0.03, 0.03, 1};  // premultiplied
 };

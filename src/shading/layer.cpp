@@ -1,5 +1,7 @@
 #include "shading/layer.h"
 
+#include <type_traits>
+
 #include <utility>
 
 namespace tl {
@@ -44,6 +46,25 @@ void read_layer_kind(const std::string& type, JsonReader& r, LayerKind& kind,
     read_params(r, k, context);
     kind = std::move(k);
   });
+}
+
+std::array<double, 2> global_phase_periods(const Layer& layer) {
+  return std::visit(
+      [](const auto& k) -> std::array<double, 2> {
+        using K = std::decay_t<decltype(k)>;
+        if constexpr (std::is_same_v<K, StripeLayer>) {
+          if (k.coordinates != PatternCoordinates::kGlobal) return {0, 0};
+          const bool major = k.direction == StripeDirection::kMajor;
+          return {major ? 0 : k.scale.period_px, major ? k.scale.period_px : 0};
+        } else if constexpr (std::is_same_v<K, WeaveLayer> || std::is_same_v<K, KnitLayer> ||
+                             std::is_same_v<K, ShearLayer>) {
+          if (k.coordinates != PatternCoordinates::kGlobal) return {0, 0};
+          return {k.scale.period_px, k.scale.period_px};
+        } else {
+          return {0, 0};
+        }
+      },
+      layer.kind);
 }
 
 Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay) {

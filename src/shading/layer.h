@@ -21,6 +21,7 @@
 //                                       (transparent there) | noise (the noise layer instead)
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <variant>
@@ -60,6 +61,10 @@ struct PreparedLayer {
   Layer layer;
   std::shared_ptr<const TopologyGeometry> overlay;
 };
+
+// The stripe periods (pixels) a layer asks of the scene's global phases: [0] the minor field's,
+// [1] the major field's; 0 where it uses none (cell coordinates, or a kind without a pattern).
+std::array<double, 2> global_phase_periods(const Layer& layer);
 
 // The "type" names of every kind, in LayerKind order.
 const std::vector<std::string>& layer_type_names();

@@ -10,11 +10,14 @@
 namespace tl {
 
 Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
-  const Eta eta = pattern_eta(p, layer.scale);
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
+  const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
+  const FrequencyLevels ls = pattern_levels(f.eta.s, layer.scale.period_px, f.global);
+  const FrequencyLevels lt = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+  // Over global phases the lines are centred on whole numbers of a ± b, so a sign flip of one
+  // phase swaps the two families (seamless for "both").
+  const double centre = f.global ? 0.5 * layer.line_width : 0.0;
   const double coverage = blend_levels<double>(ls, lt, [&](double ns, double nt) {
-    const double a = p.st.x * ns, b = p.st.y * nt;
+    const double a = f.uv.x * ns + centre, b = f.uv.y * nt;
     // The sample's footprint in lattice units: about one pixel's worth along each diagonal.
     const double w = p.footprint * std::hypot(ls.eta * ns, lt.eta * nt);
     double c = 0;
@@ -29,6 +32,7 @@ Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
 
 void read_params(JsonReader& r, ShearLayer& s, const LayerReadContext& context) {
   read_pattern_scale(r, s.scale, context);
+  read_pattern_coordinates(r, s.coordinates);
   r.number("line_width", s.line_width, 0, 1, true);
   std::string lines = "both";
   r.string("lines", lines, {"both", "plus", "minus"});

@@ -7,18 +7,23 @@
 //                                            diagonal lines are period/√2 apart
 //   line_width  "line_width"  0.3            fraction of a period the line covers, (0, 1)
 //   lines       "lines"       "both"         both | plus (s + t) | minus (s − t) diagonals
+//   coordinates "coordinates" "global"       global: the diagonals of the two fields' global
+//                                            phases | cell: of the cell's (s, t)
+//                                            (pattern_frame.h)
 //   frequency   "frequency"   "even"         even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping     "mapping"     {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
 //   color       "color"       [0.05,0.05,0.05]  the lines
 //   background  "background"  [0.9,0.9,0.88,1]  between them (alpha 0: lower layers show)
 //
 // With (a, b) = (s·ns, t·nt), both scaled so one unit is one period on screen, the lines are
-// a + b = k and a − b = k: 45° in screen space whatever the cell's proportions.
+// a + b = k and a − b = k: 45° in screen space whatever the cell's proportions (over global
+// phases: when both fields' levels give the same period on screen).
 #pragma once
 
 #include "shading/color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
+#include "shading/pattern_frame.h"
 
 namespace tl {
 
@@ -29,6 +34,7 @@ struct ShearLayer {
   double line_width = 0.3;
   ShearLines lines = ShearLines::kBoth;
   PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
+  PatternCoordinates coordinates = PatternCoordinates::kGlobal;  // pattern_frame.h
   Rgb color{0.05, 0.05, 0.05};
   Rgba background{0.9, 0.9, 0.88, 1};  // premultiplied
 };

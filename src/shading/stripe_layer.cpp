@@ -39,8 +39,7 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
 double global_stripe_coverage(double u, double eta, double period_px, double line_width,
                               double footprint) {
   if (std::isinf(eta)) return line_width;
-  FrequencyLevels l = frequency_levels(eta, period_px);
-  if (l.n0 < 1) l.n0 = 1, l.n1 = 2, l.f = 0;  // the base is the coarsest the phase allows
+  const FrequencyLevels l = pattern_levels(eta, period_px, true);
   const auto level = [&](double n) {
     return box_filtered_square_wave(u * n + 0.5 * line_width, l.eta * n * footprint, line_width);
   };
@@ -72,9 +71,7 @@ void read_params(JsonReader& r, StripeLayer& s, const LayerReadContext& context)
   r.number("line_width", s.line_width, 0, 1, true);
   if (s.line_width >= 1)
     throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
-  std::string coordinates = s.coordinates == PatternCoordinates::kCell ? "cell" : "global";
-  r.string("coordinates", coordinates, {"cell", "global"});
-  s.coordinates = coordinates == "cell" ? PatternCoordinates::kCell : PatternCoordinates::kGlobal;
+  read_pattern_coordinates(r, s.coordinates);
   s.color = read_rgb(r, "color", s.color);
   s.background = read_rgba(r, "background", s.background);
 }

@@ -10,10 +10,10 @@
 //                                            by the mapped eigenvalue λ̃2 (major) or λ̃1 (minor)
 //   mapping     "mapping"     {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
 //                                            "eigenvalue" only)
-//   coordinates "coordinates" "cell"         cell: the cell's (s, t), as the paper does (seams at
-//                                            hanging nodes); global: the scene's global phase of
-//                                            the field (phase/stripe_phase.h), continuous across
-//                                            cells, stripes centred on whole periods
+//   coordinates "coordinates" "global"       global: the scene's global phase of the field
+//                                            (pattern_frame.h), continuous across cells, stripes
+//                                            centred on whole periods; cell: the cell's (s, t),
+//                                            as the paper does (seams at hanging nodes)
 //   color       "color"       red (major) or blue (minor), the paper's field colours (linear RGB)
 //   background  "background"  [0.9,0.9,0.88,1]  between the lines (linear RGBA; alpha 0 lets
 //                                            lower layers show through)
@@ -33,18 +33,18 @@
 #include "shading/color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
+#include "shading/pattern_frame.h"
 #include "shading/shading_point.h"
 
 namespace tl {
 
 enum class StripeDirection { kMajor, kMinor };
-enum class PatternCoordinates { kCell, kGlobal };
 
 struct StripeLayer {
   static constexpr const char* kType = "stripes";
   StripeDirection direction = StripeDirection::kMajor;
   double line_width = 0.5;
-  PatternCoordinates coordinates = PatternCoordinates::kCell;
+  PatternCoordinates coordinates = PatternCoordinates::kGlobal;
   PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   Rgb color{0.75, 0.08, 0.06};           // the scene reader gives minor stripes blue unless told
   Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied

@@ -30,15 +30,17 @@ Rgba weave_pattern(const WeaveLayer& layer, double a, double b) {
 }
 
 Rgba shade(const WeaveLayer& layer, const ShadingPoint& p) {
-  const Eta eta = pattern_eta(p, layer.scale);
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
-  return blend_levels<Rgba>(
-      ls, lt, [&](double ns, double nt) { return weave_pattern(layer, p.st.x * ns, p.st.y * nt); });
+  const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
+  const FrequencyLevels ls = pattern_levels(f.eta.s, layer.scale.period_px, f.global);
+  const FrequencyLevels lt = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+  return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {
+    return weave_pattern(layer, f.uv.x * ns + f.centre, f.uv.y * nt + f.centre);
+  });
 }
 
 void read_params(JsonReader& r, WeaveLayer& w, const LayerReadContext& context) {
   read_pattern_scale(r, w.scale, context);
+  read_pattern_coordinates(r, w.coordinates);
   r.number("thread_width", w.thread_width, 0, 1, true);
   r.integer("twill", w.twill, 0, 16);
   if (w.twill == 1)

@@ -99,6 +99,7 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
       {"lambda1", OIIO::TypeDesc::FLOAT}, {"lambda2", OIIO::TypeDesc::FLOAT},
       {"s", OIIO::TypeDesc::FLOAT},       {"t", OIIO::TypeDesc::FLOAT},
       {"etaS", OIIO::TypeDesc::FLOAT},    {"etaT", OIIO::TypeDesc::FLOAT},
+      {"phase.major", OIIO::TypeDesc::FLOAT}, {"phase.minor", OIIO::TypeDesc::FLOAT},
       {"Z", OIIO::TypeDesc::FLOAT}};
   EXPECT_EQ(spec.nchannels, static_cast<int>(expected.size()));
   for (const auto& [name, type] : expected) {

@@ -11,8 +11,10 @@
 #include "common/grid_field.h"
 #include "core/error.h"
 #include "field/eigen2.h"
+#include "phase/phase_alignment.h"
 #include "phase/stripe_phase.h"
 #include "phase/stripe_phase_io.h"
+#include "sources/plane_cut.h"
 
 namespace tl {
 namespace {
@@ -144,6 +146,104 @@ TEST(StripePhase, IsolatedTrisectorIsOneBranchTriangle) {
   expect_one_branch_triangle_at(1, 0, 0, -1);  // α = x, β = −y: δ = −1 < 0
 }
 
+// θ of a fork triangle: the corners' values, linear along each side, one whole turn around.
+TEST(StripePhase, ForkAngleTurnsOnceAroundTheCentroid) {
+  const double third = 2 * std::numbers::pi / 3;
+  // At corner 0 the jump ends: 0 or 2π.
+  EXPECT_NEAR(std::remainder(fork_angle({1, 0, 0}), 2 * std::numbers::pi), 0, 1e-12);
+  EXPECT_NEAR(fork_angle({0, 1, 0}), third, 1e-12);
+  EXPECT_NEAR(fork_angle({0, 0, 1}), 2 * third, 1e-12);
+  for (double u : {0.1, 0.5, 0.9}) {
+    EXPECT_NEAR(fork_angle({1 - u, u, 0}), u * third, 1e-12);        // side 0 → 1
+    EXPECT_NEAR(fork_angle({0, 1 - u, u}), (1 + u) * third, 1e-12);  // side 1 → 2
+    EXPECT_NEAR(fork_angle({u, 0, 1 - u}), (2 + u) * third, 1e-12);  // side 2 → 0 (to 2π)
+  }
+  // Constant along a ray from the centroid.
+  const std::array<double, 3> side{0.6, 0.4, 0}, centre{1.0 / 3, 1.0 / 3, 1.0 / 3};
+  const std::array<double, 3> half{0.5 * (side[0] + centre[0]), 0.5 * (side[1] + centre[1]),
+                                   0.5 * (side[2] + centre[2])};
+  EXPECT_NEAR(fork_angle(half), fork_angle(side), 1e-12);
+}
+
+// The phase of the two triangles beside every edge of the two-point load's mesh, compared at
+// five points along the edge (so hanging nodes and cell sides, which lie on or across these
+// edges, are covered wherever they fall): outside branch triangles the two agree up to a sign
+// and whole periods to 1e-6 periods (the stripe pattern is the same), and exactly — no jump at
+// all — except along the cuts from forks and degenerate points, which are few edges.
+TEST(StripePhase, BothSidesOfEveryEdgeAgree) {
+  const CubeLoadCase loads = two_point_load();
+  const TensorField2 f =
+      sample_plane_cut(loads, parse_axis_plane("z=0.5", loads.half_size), 65, 65);
+  const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.15});
+  std::map<std::pair<uint32_t, uint32_t>, std::pair<uint32_t, int>> first;
+  double worst = 0;
+  int edges = 0, jumps = 0, forks = 0;
+  const auto bary_of = [&](uint32_t t, uint32_t vertex, double w, uint32_t other) {
+    std::array<double, 3> b{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      if (f.mesh.triangles[t][k] == vertex) b[k] = w;
+      if (f.mesh.triangles[t][k] == other) b[k] = 1 - w;
+    }
+    return b;
+  };
+  for (uint32_t t = 0; t < f.mesh.triangles.size(); ++t) {
+    forks += phase.kind[t] == PhaseTriangle::kForkPositive ||
+             phase.kind[t] == PhaseTriangle::kForkNegative;
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = f.mesh.triangles[t][c], b = f.mesh.triangles[t][(c + 1) % 3];
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto it = first.find(key);
+      if (it == first.end()) {
+        first[key] = {t, c};
+        continue;
+      }
+      const uint32_t u = it->second.first;
+      if (phase.kind[u] == PhaseTriangle::kBranch || phase.kind[t] == PhaseTriangle::kBranch)
+        continue;
+      ++edges;
+      bool jumped = false;
+      for (double w : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const double pu =
+            sample_phase(phase, f.mesh, u, bary_of(u, a, w, b)).phase / (2 * std::numbers::pi);
+        const double pt =
+            sample_phase(phase, f.mesh, t, bary_of(t, a, w, b)).phase / (2 * std::numbers::pi);
+        // Up to whole periods and a sign.
+        const double same = std::abs(pu - pt - std::round(pu - pt));
+        const double flipped = std::abs(pu + pt - std::round(pu + pt));
+        worst = std::max(worst, std::min(same, flipped));
+        jumped |= std::abs(pu - pt) > 1e-9;
+      }
+      jumps += jumped;
+    }
+  }
+  std::printf("%d edges, %d with a jump (cuts), %d fork triangles, worst %.2e periods\n", edges,
+              jumps, forks, worst);
+  EXPECT_GT(edges, 10000);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(forks, 0);           // the two-point load at this period has forks
+  // Cuts are lines, not areas: measured 932 of 12145 edges (7.7 %) for 25 forks and the
+  // degenerate points, each cut running from its point along the orientation tree.
+  EXPECT_LT(jumps, edges / 10);
+}
+
+// The alignment measure on a field whose answer is known: concentric major trajectories, the
+// phase's iso-lines circles, so nearly every point is within 10° (and the measure sees a
+// deliberately rotated phase as off).
+TEST(StripePhase, AlignmentMeasureOnConcentricCircles) {
+  const TensorField2 f = testing::grid_field(81, {-1, -1}, {1, 1}, [](Vec2 p) {
+    return SymTensor2{p.y * p.y + 0.01, -p.x * p.y, p.x * p.x + 0.01};
+  });
+  const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.1});
+  const AlignmentStats a = measure_phase_alignment(f, phase, 200);
+  EXPECT_GT(a.samples, 30000u);
+  EXPECT_GT(a.within_10deg, 0.99);
+  EXPECT_LT(a.median_deg, 1.0);
+  // The minor field's phase measured against the major field's stripes: 90° off everywhere.
+  StripePhase wrong = solve_stripe_phase(f, {EigenField::kMinor, 0.1});
+  wrong.field = EigenField::kMajor;
+  EXPECT_LT(measure_phase_alignment(f, wrong, 200).within_10deg, 0.05);
+}
+
 TEST(StripePhase, ImpossibleParametersAreRefused) {
   const TensorField2 f = testing::grid_field(3, {0, 0}, {1, 1}, [](Vec2) {
     return SymTensor2{2, 0, 1};
@@ -168,7 +268,13 @@ TEST(StripePhaseCache, RoundTripAndRefusals) {
   EXPECT_EQ(back->eigenvalue, s.eigenvalue);
   EXPECT_EQ(back->corner_phase, s.corner_phase);
   EXPECT_EQ(back->kind, s.kind);
+  ASSERT_EQ(s.branches.size(), 1u);
+  EXPECT_EQ(*back, s);
   StripePhase bad = s;
+  bad.branches.clear();  // a branch triangle whose phases are missing
+  EXPECT_FALSE(decode_stripe_phase(encode_stripe_phase(bad), why));
+  EXPECT_NE(why.find("without its phases"), std::string::npos) << why;
+  bad = s;
   bad.kind.pop_back();
   EXPECT_FALSE(decode_stripe_phase(encode_stripe_phase(bad), why));
   EXPECT_NE(why.find("disagree"), std::string::npos) << why;

@@ -234,6 +234,15 @@ TEST(StripeLayer, GlobalCoordinatesRunStraightThroughCellSides) {
   // the mesh carries down to 4 mean edges, 1/18), so 16 stripes: the 16-cycle component of a
   // column dominates.
   EXPECT_NEAR(2 * std::numbers::pi / global.prepared->phase_major->frequency, 1.0 / 16, 1e-12);
+  // The phase.major data channel: the phase in periods at the pixel centre, 1/16 of a period per
+  // pixel down the image (the sign is the line field's orientation), the same along each row;
+  // phase.minor was not solved.
+  for (int y = 0; y + 1 < 256; ++y) {
+    EXPECT_NEAR(std::abs(g.at(128, y + 1).phase_major - g.at(128, y).phase_major), 1.0 / 16, 1e-4)
+        << y;
+    EXPECT_NEAR(g.at(255, y).phase_major, g.at(0, y).phase_major, 1e-4) << y;
+    EXPECT_EQ(g.at(128, y).phase_minor, 0.0f);
+  }
   const double a16 = amplitude(g, 100, 16);
   EXPECT_GT(a16, 0.25);
   for (int k : {8, 15, 17, 32}) EXPECT_LT(amplitude(g, 100, k), 0.2 * a16) << k;

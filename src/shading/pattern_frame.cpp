@@ -1,0 +1,43 @@
+#include "shading/pattern_frame.h"
+
+#include <string>
+
+namespace tl {
+
+PatternFrame pattern_frame(const ShadingPoint& p, PatternCoordinates coordinates,
+                           const PatternScale& scale) {
+  PatternFrame f;
+  if (coordinates == PatternCoordinates::kGlobal && p.has_phase[0] && p.has_phase[1]) {
+    f.uv = p.phase;
+    f.eta = pattern_eta(p.phase_per_pixel, p.eigen, scale);
+    f.global = true;
+    f.centre = 0.5;
+    return f;
+  }
+  // One phase only (a stripe layer solves just its field's): that one is global, the other is
+  // the cell's (a stripe layer reads only its own).
+  f.uv = p.st;
+  f.eta = pattern_eta(p, scale);
+  if (coordinates == PatternCoordinates::kGlobal && (p.has_phase[0] || p.has_phase[1])) {
+    const Eta g = pattern_eta(p.phase_per_pixel, p.eigen, scale);
+    if (p.has_phase[0]) f.uv.x = p.phase.x, f.eta.s = g.s;
+    if (p.has_phase[1]) f.uv.y = p.phase.y, f.eta.t = g.t;
+    f.global = true;
+    f.centre = 0.5;
+  }
+  return f;
+}
+
+FrequencyLevels pattern_levels(double eta, double period_px, bool global) {
+  FrequencyLevels l = frequency_levels(eta, period_px);
+  if (global && l.n0 < 1) l.n0 = 1, l.n1 = 2, l.f = 0;  // the base is the coarsest there is
+  return l;
+}
+
+void read_pattern_coordinates(JsonReader& r, PatternCoordinates& c) {
+  std::string name = c == PatternCoordinates::kCell ? "cell" : "global";
+  r.string("coordinates", name, {"global", "cell"});
+  c = name == "cell" ? PatternCoordinates::kCell : PatternCoordinates::kGlobal;
+}
+
+}  // namespace tl

@@ -1,0 +1,46 @@
+// pattern_frame.h — the two coordinates a pattern runs over at a shading point, and their
+// per-pixel derivatives, shared by the stripe, weave, knit and shear layers.
+//
+//   parameter    JSON key       default   meaning
+//   coordinates  "coordinates"  "global"  global: the scene's global stripe phases
+//                                         (phase/stripe_phase.h), u the minor field's stripes,
+//                                         v the major field's, continuous across every cell
+//                                         side; cell: the cell's own (s, t), as the paper does
+//                                         (seams at hanging nodes, kept for its look)
+//
+// Global phases are centred: a pattern puts the middle of a line or thread on whole numbers of
+// u and v, so it is even in each (the phase flips sign along the cut from a degenerate point)
+// and periodic (it jumps by whole periods along the cut from a fork); its levels are whole
+// multiples n ≥ 1 of the phase's base frequency. A point the scene has no phase for (a layer
+// alone asks for it, or the hit lies off the field's mesh) falls back to the cell's (s, t).
+//
+//   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
+//   const FrequencyLevels lv = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+//   coverage(f.uv.y * lv.n0 + f.centre, ...);
+#pragma once
+
+#include "core/json_reader.h"
+#include "shading/frequency.h"
+#include "shading/shading_point.h"
+
+namespace tl {
+
+enum class PatternCoordinates { kCell, kGlobal };
+
+struct PatternFrame {
+  Vec2 uv;  // (s, t) or (minor phase, major phase) in periods
+  Eta eta;  // their per-pixel derivatives (Eq. 3, or Eq. 5 with the scale's mapping)
+  bool global = false;
+  double centre = 0;  // what to add to u·n so that fract = ½ lies on whole numbers: ½ if global
+};
+
+PatternFrame pattern_frame(const ShadingPoint& p, PatternCoordinates coordinates,
+                           const PatternScale& scale);
+
+// Eq. 4's levels for a frame's η; over global phases no coarser than the base (n0 ≥ 1).
+FrequencyLevels pattern_levels(double eta, double period_px, bool global);
+
+// "coordinates": "global" | "cell".
+void read_pattern_coordinates(JsonReader& r, PatternCoordinates& coordinates);
+
+}  // namespace tl
