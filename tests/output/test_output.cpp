@@ -92,14 +92,22 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
   EXPECT_EQ(spec.height, s.height);
   EXPECT_EQ(spec.tile_width, 32);
   const std::vector<std::pair<const char*, OIIO::TypeDesc>> expected = {
-      {"R", OIIO::TypeDesc::HALF},        {"G", OIIO::TypeDesc::HALF},
-      {"B", OIIO::TypeDesc::HALF},        {"A", OIIO::TypeDesc::HALF},
-      {"cell.id", OIIO::TypeDesc::UINT},  {"glyph.id", OIIO::TypeDesc::UINT},
-      {"tauR", OIIO::TypeDesc::FLOAT},    {"tau", OIIO::TypeDesc::FLOAT},
-      {"lambda1", OIIO::TypeDesc::FLOAT}, {"lambda2", OIIO::TypeDesc::FLOAT},
-      {"s", OIIO::TypeDesc::FLOAT},       {"t", OIIO::TypeDesc::FLOAT},
-      {"etaS", OIIO::TypeDesc::FLOAT},    {"etaT", OIIO::TypeDesc::FLOAT},
-      {"phase.major", OIIO::TypeDesc::FLOAT}, {"phase.minor", OIIO::TypeDesc::FLOAT},
+      {"R", OIIO::TypeDesc::HALF},
+      {"G", OIIO::TypeDesc::HALF},
+      {"B", OIIO::TypeDesc::HALF},
+      {"A", OIIO::TypeDesc::HALF},
+      {"cell.id", OIIO::TypeDesc::UINT},
+      {"glyph.id", OIIO::TypeDesc::UINT},
+      {"tauR", OIIO::TypeDesc::FLOAT},
+      {"tau", OIIO::TypeDesc::FLOAT},
+      {"lambda1", OIIO::TypeDesc::FLOAT},
+      {"lambda2", OIIO::TypeDesc::FLOAT},
+      {"s", OIIO::TypeDesc::FLOAT},
+      {"t", OIIO::TypeDesc::FLOAT},
+      {"etaS", OIIO::TypeDesc::FLOAT},
+      {"etaT", OIIO::TypeDesc::FLOAT},
+      {"phase.major", OIIO::TypeDesc::FLOAT},
+      {"phase.minor", OIIO::TypeDesc::FLOAT},
       {"Z", OIIO::TypeDesc::FLOAT}};
   EXPECT_EQ(spec.nchannels, static_cast<int>(expected.size()));
   for (const auto& [name, type] : expected) {

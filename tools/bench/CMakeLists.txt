@@ -21,3 +21,8 @@ add_executable(phase_bench phase_bench.cpp)
 target_link_libraries(phase_bench PRIVATE tl_phase tl_sources)
 target_include_directories(phase_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(phase_bench)
+
+add_executable(seam_bench seam_bench.cpp)
+target_link_libraries(seam_bench PRIVATE tl_pipeline fmt::fmt)
+target_include_directories(seam_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(seam_bench)
