@@ -132,7 +132,7 @@ tensorloom_target_defaults(tl_scene)
 add_library(tl_pipeline pipeline/stage_cache.cpp pipeline/camera_setup.cpp
                         pipeline/color_ranges.cpp pipeline/prepared_scene.cpp)
 target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_segmentation
-                                         tl_sources PRIVATE fmt::fmt)
+                                         tl_sources PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_pipeline)
 add_library(tl_pipeline_output pipeline/write_outputs.cpp)
 target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview PRIVATE fmt::fmt)

@@ -115,6 +115,14 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
         "give the period in the field's units, e.g. a fiftieth of the domain");
   if (params.iterations < 1 || params.iterations > 1000)
     throw InputError("", "phase.iterations", "expected 1 to 1000 inverse iterations", "e.g. 40");
+  if (!params.frequency_scale.empty() && params.frequency_scale.size() != field.mesh.points.size())
+    throw InputError("", "phase.frequency_scale", "expected one scale per vertex of the field",
+                     "leave it empty for an even frequency");
+  for (double f : params.frequency_scale)
+    if (!(f > 0) || !std::isfinite(f))
+      throw InputError("", "phase.frequency_scale",
+                       "expected positive finite frequency scales, got " + std::to_string(f),
+                       "check the eigenvalue mapping (a > |sigma|)");
   if (params.relaxation < 0 || params.relaxation > 1000)
     throw InputError("", "phase.relaxation", "expected 0 to 1000 relaxation steps", "e.g. 30");
   const TriMesh2& mesh = field.mesh;
@@ -122,6 +130,7 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
   StripePhase out;
   out.field = params.field;
   out.frequency = kTwoPi / params.period;
+  out.frequency_scaled = !params.frequency_scale.empty();
   const double nu = out.frequency;
 
   // The line field the phase grows along: across the stripes' own field.
@@ -138,7 +147,10 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
   for (Edge& e : edges) {
     e.sign = dot(x[e.i], x[e.j]) < 0 ? -1 : 1;
     const Vec2 d = mesh.points[e.j] - mesh.points[e.i];
-    e.omega = 0.5 * nu * (dot(d, x[e.i]) + e.sign * dot(d, x[e.j]));
+    const auto scale = [&](uint32_t v) {
+      return params.frequency_scale.empty() ? 1.0 : params.frequency_scale[v];
+    };
+    e.omega = 0.5 * nu * (scale(e.i) * dot(d, x[e.i]) + e.sign * scale(e.j) * dot(d, x[e.j]));
   }
   out.kind.assign(mesh.triangles.size(), PhaseTriangle::kRegular);
   std::vector<double> area(n, 0.0);

@@ -9,7 +9,8 @@
 //      vertex it was reached from), so that it flips sign only across a cut from each degenerate
 //      point, never at random.
 //   1. Per edge ij: s_ij = sign⟨X_i, X_j⟩ (−1: the edge crosses the cut) and
-//      ω_ij = ν/2·(⟨e_ij, X_i⟩ + s_ij⟨e_ij, X_j⟩), e_ij = p_j − p_i, ν = 2π / period.
+//      ω_ij = ½(ν_i⟨e_ij, X_i⟩ + s_ij ν_j⟨e_ij, X_j⟩), e_ij = p_j − p_i, ν_i = 2π / period times
+//      the vertex's frequency scale (Eq. 5; 1 without it).
 //   2. ψ_i ∈ ℂ per vertex minimises Σ w_ij |M_ij ψ_j − e^{iω_ij} ψ_i|² with M_ij the identity
 //      (s = +1) or complex conjugation (s = −1), w_ij the cotangent weights of the triangles
 //      that are not branch triangles, under Σ A_i |ψ_i|² = 1 (lumped vertex areas): the smallest
@@ -56,6 +57,9 @@ struct StripePhaseParams {
   double period = 0.05;                   // stripe period in world units (> 0)
   int iterations = 40;                    // inverse iterations (hard limit 1000)
   int relaxation = 30;                    // steps towards |ψ| = 1 after them (0 to 1000)
+  // Eq. 5 through the solve: the target frequency at vertex i is ν·frequency_scale[i] (the
+  // mapped eigenvalue), so the stripes' spacing itself follows it; empty: ν everywhere.
+  std::vector<double> frequency_scale = {};
 };
 
 enum class PhaseTriangle : uint8_t { kRegular, kBranch, kForkPositive, kForkNegative };
@@ -70,8 +74,9 @@ struct BranchPhases {
 
 struct StripePhase {
   EigenField field = EigenField::kMajor;
-  double frequency = 0;   // ν, radians per world unit
-  double eigenvalue = 0;  // λ of the solve (0 for a field the phase can follow exactly)
+  double frequency = 0;           // ν, radians per world unit
+  double eigenvalue = 0;          // λ of the solve (0 for a field the phase can follow exactly)
+  bool frequency_scaled = false;  // solved with a frequency scale (Eq. 5 is in the phase)
   std::vector<std::array<double, 3>> corner_phase;  // per field triangle, radians
   std::vector<PhaseTriangle> kind;                  // per field triangle
   std::vector<BranchPhases> branches;               // per branch triangle, by triangle index

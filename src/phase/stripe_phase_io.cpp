@@ -9,7 +9,7 @@
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLPHSv2\n";
+constexpr char kMagic[] = "TLPHSv3\n";
 
 }  // namespace
 
@@ -21,6 +21,7 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
   h = fnv1a(&p.period, sizeof p.period, h);
   h = fnv1a(&p.iterations, sizeof p.iterations, h);
   h = fnv1a(&p.relaxation, sizeof p.relaxation, h);
+  h = fnv1a(p.frequency_scale.data(), p.frequency_scale.size() * sizeof(double), h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
@@ -28,7 +29,7 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
 
 std::string encode_stripe_phase(const StripePhase& s) {
   BinaryWriter w;
-  w.pod(s.field), w.pod(s.frequency), w.pod(s.eigenvalue);
+  w.pod(s.field), w.pod(s.frequency), w.pod(s.eigenvalue), w.pod(uint8_t{s.frequency_scaled});
   w.pods(s.corner_phase), w.pods(s.kind);
   w.pod(static_cast<uint64_t>(s.branches.size()));
   for (const BranchPhases& b : s.branches) w.pod(b.triangle), w.pod(b.phase);
@@ -41,6 +42,9 @@ std::optional<StripePhase> decode_stripe_phase(const std::string& payload, std::
     StripePhase s;
     s.field = r.enumerator(EigenField::kMinor);
     s.frequency = r.pod<double>(), s.eigenvalue = r.pod<double>();
+    const auto scaled = r.pod<uint8_t>();
+    if (scaled > 1) throw std::runtime_error("bad flag");
+    s.frequency_scaled = scaled == 1;
     s.corner_phase = r.pods<std::array<double, 3>>();
     const auto kinds = r.pods<uint8_t>();
     if (kinds.size() != s.corner_phase.size())

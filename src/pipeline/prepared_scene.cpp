@@ -1,11 +1,14 @@
 #include "pipeline/prepared_scene.h"
 
 #include <fmt/core.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "field/eigen2.h"
 #include "glyphs/glyph_placement.h"
 #include "pipeline/camera_setup.h"
 #include "pipeline/color_ranges.h"
@@ -86,12 +89,23 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   // The global phases the layers use, solved once per field for the finest stripes any layer
   // asks for at the default framing (the whole domain across the film), no finer than the mesh
   // carries (stripe_phase_period); Eq. 4 levels are whole multiples of it.
+  // Eq. 5 goes into the solve (the frequency scaled by the mapped eigenvalue per vertex) when
+  // every layer using that phase asks for it with the same mapping; otherwise the phase is
+  // even and eigenvalue layers scale their levels instead (frequency.h).
   double wanted_px[2] = {0, 0};  // minor, major: the finest period_px asked; 0: none
+  bool eq5[2] = {true, true};
+  std::optional<EigenvalueMapping> mapping[2];
   for (const Layer& l : layers) {
-    const std::array<double, 2> asked = global_phase_periods(l);
-    for (int k = 0; k < 2; ++k)
-      if (asked[k] > 0)
-        wanted_px[k] = wanted_px[k] == 0 ? asked[k] : std::min(wanted_px[k], asked[k]);
+    const GlobalPhaseUse use = global_phase_use(l);
+    for (int k = 0; k < 2; ++k) {
+      if (use.period_px[k] <= 0) continue;
+      wanted_px[k] =
+          wanted_px[k] == 0 ? use.period_px[k] : std::min(wanted_px[k], use.period_px[k]);
+      const bool same = !mapping[k] || (mapping[k]->a == use.scale.mapping.a &&
+                                        mapping[k]->sigma == use.scale.mapping.sigma);
+      eq5[k] = eq5[k] && use.scale.frequency == FrequencyMode::kEigenvalue && same;
+      mapping[k] = use.scale.mapping;
+    }
   }
   if ((wanted_px[0] > 0 || wanted_px[1] > 0) && !field.mesh.points.empty()) {
     Vec2 lo = field.mesh.points[0], hi = lo;
@@ -100,13 +114,27 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
       hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
     const double pixel =
         std::max(hi.x - lo.x, hi.y - lo.y) / std::max(framing.width, framing.height);
-    const auto period = [&](double px) { return stripe_phase_period(field.mesh, px * pixel); };
-    if (wanted_px[1] > 0)
-      p->phase_major =
-          prepare_stripe_phase(field, {EigenField::kMajor, period(wanted_px[1])}, cache);
-    if (wanted_px[0] > 0)
-      p->phase_minor =
-          prepare_stripe_phase(field, {EigenField::kMinor, period(wanted_px[0])}, cache);
+    const auto params = [&](int k) {
+      StripePhaseParams q;
+      q.field = k == 1 ? EigenField::kMajor : EigenField::kMinor;
+      q.period = stripe_phase_period(field.mesh, wanted_px[k] * pixel);
+      if (eq5[k]) {  // the major field's stripes by λ2, the minor's by λ1 (as Eq. 5's η_t, η_s)
+        q.frequency_scale.resize(field.tensors.size());
+        for (std::size_t v = 0; v < field.tensors.size(); ++v) {
+          const Eigen2 e = eigen_decompose(field.tensors[v]);
+          q.frequency_scale[v] = (*mapping[k])(k == 1 ? e.lambda2 : e.lambda1);
+        }
+      }
+      return q;
+    };
+    // The two solves are independent (same bits whichever runs first): one per core.
+    tbb::parallel_invoke(
+        [&] {
+          if (wanted_px[1] > 0) p->phase_major = prepare_stripe_phase(field, params(1), cache);
+        },
+        [&] {
+          if (wanted_px[0] > 0) p->phase_minor = prepare_stripe_phase(field, params(0), cache);
+        });
   }
 
   if (p->stages.glyphs) {

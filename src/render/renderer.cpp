@@ -97,6 +97,7 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
   if (in.phase_minor) {
     const PhaseSample s = sample_phase(*in.phase_minor, in.field.mesh, at.triangle, at.bary);
     p.has_phase[0] = true;
+    p.phase_scaled[0] = in.phase_minor->frequency_scaled;
     p.phase.x = kPerPeriod * s.phase;
     p.phase_per_pixel.ds_dx = kPerPeriod * dot(s.gradient, px);
     p.phase_per_pixel.ds_dy = kPerPeriod * dot(s.gradient, py);
@@ -104,6 +105,7 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
   if (in.phase_major) {
     const PhaseSample s = sample_phase(*in.phase_major, in.field.mesh, at.triangle, at.bary);
     p.has_phase[1] = true;
+    p.phase_scaled[1] = in.phase_major->frequency_scaled;
     p.phase.y = kPerPeriod * s.phase;
     p.phase_per_pixel.dt_dx = kPerPeriod * dot(s.gradient, px);
     p.phase_per_pixel.dt_dy = kPerPeriod * dot(s.gradient, py);

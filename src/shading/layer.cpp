@@ -48,20 +48,20 @@ void read_layer_kind(const std::string& type, JsonReader& r, LayerKind& kind,
   });
 }
 
-std::array<double, 2> global_phase_periods(const Layer& layer) {
+GlobalPhaseUse global_phase_use(const Layer& layer) {
   return std::visit(
-      [](const auto& k) -> std::array<double, 2> {
+      [](const auto& k) -> GlobalPhaseUse {
         using K = std::decay_t<decltype(k)>;
         if constexpr (std::is_same_v<K, StripeLayer>) {
-          if (k.coordinates != PatternCoordinates::kGlobal) return {0, 0};
+          if (k.coordinates != PatternCoordinates::kGlobal) return {};
           const bool major = k.direction == StripeDirection::kMajor;
-          return {major ? 0 : k.scale.period_px, major ? k.scale.period_px : 0};
+          return {{major ? 0 : k.scale.period_px, major ? k.scale.period_px : 0}, k.scale};
         } else if constexpr (std::is_same_v<K, WeaveLayer> || std::is_same_v<K, KnitLayer> ||
                              std::is_same_v<K, ShearLayer>) {
-          if (k.coordinates != PatternCoordinates::kGlobal) return {0, 0};
-          return {k.scale.period_px, k.scale.period_px};
+          if (k.coordinates != PatternCoordinates::kGlobal) return {};
+          return {{k.scale.period_px, k.scale.period_px}, k.scale};
         } else {
-          return {0, 0};
+          return {};
         }
       },
       layer.kind);

@@ -62,9 +62,14 @@ struct PreparedLayer {
   std::shared_ptr<const TopologyGeometry> overlay;
 };
 
-// The stripe periods (pixels) a layer asks of the scene's global phases: [0] the minor field's,
-// [1] the major field's; 0 where it uses none (cell coordinates, or a kind without a pattern).
-std::array<double, 2> global_phase_periods(const Layer& layer);
+// What a layer asks of the scene's global phases: the stripe period (pixels) of the minor [0]
+// and the major [1] field's, 0 where it uses none (cell coordinates, or a kind without a
+// pattern), and its pattern scale (Eq. 3 or Eq. 5 with its mapping).
+struct GlobalPhaseUse {
+  std::array<double, 2> period_px{0, 0};
+  PatternScale scale;
+};
+GlobalPhaseUse global_phase_use(const Layer& layer);
 
 // The "type" names of every kind, in LayerKind order.
 const std::vector<std::string>& layer_type_names();

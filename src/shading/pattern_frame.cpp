@@ -4,12 +4,23 @@
 
 namespace tl {
 
+Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale) {
+  Eta eta = pattern_eta(p.phase_per_pixel, p.eigen, scale);
+  if (scale.frequency == FrequencyMode::kEigenvalue) {
+    // pattern_eta multiplied by the mapped eigenvalue; a scaled phase carries it already.
+    const Eta even = pattern_frequency(p.phase_per_pixel);
+    if (p.phase_scaled[0]) eta.s = even.s / scale.mapping(p.eigen.lambda1);
+    if (p.phase_scaled[1]) eta.t = even.t / scale.mapping(p.eigen.lambda2);
+  }
+  return eta;
+}
+
 PatternFrame pattern_frame(const ShadingPoint& p, PatternCoordinates coordinates,
                            const PatternScale& scale) {
   PatternFrame f;
   if (coordinates == PatternCoordinates::kGlobal && p.has_phase[0] && p.has_phase[1]) {
     f.uv = p.phase;
-    f.eta = pattern_eta(p.phase_per_pixel, p.eigen, scale);
+    f.eta = global_phase_eta(p, scale);
     f.global = true;
     f.centre = 0.5;
     return f;
@@ -19,7 +30,7 @@ PatternFrame pattern_frame(const ShadingPoint& p, PatternCoordinates coordinates
   f.uv = p.st;
   f.eta = pattern_eta(p, scale);
   if (coordinates == PatternCoordinates::kGlobal && (p.has_phase[0] || p.has_phase[1])) {
-    const Eta g = pattern_eta(p.phase_per_pixel, p.eigen, scale);
+    const Eta g = global_phase_eta(p, scale);
     if (p.has_phase[0]) f.uv.x = p.phase.x, f.eta.s = g.s;
     if (p.has_phase[1]) f.uv.y = p.phase.y, f.eta.t = g.t;
     f.global = true;

@@ -31,6 +31,7 @@ struct ShadingPoint {
   // (s, t) stand — and their derivatives per pixel (ds_* of x, dt_* of y). has_phase says which
   // the scene solved (x, y).
   bool has_phase[2] = {false, false};
+  bool phase_scaled[2] = {false, false};  // solved with Eq. 5's frequency scale (x, y)
   Vec2 phase;
   SurfaceDerivatives phase_per_pixel;
 };

@@ -49,7 +49,7 @@ double global_stripe_coverage(double u, double eta, double period_px, double lin
 Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
   const bool major = layer.direction == StripeDirection::kMajor;
   if (layer.coordinates == PatternCoordinates::kGlobal && p.has_phase[major ? 1 : 0]) {
-    const Eta eta = pattern_eta(p.phase_per_pixel, p.eigen, layer.scale);
+    const Eta eta = global_phase_eta(p, layer.scale);
     const double coverage =
         global_stripe_coverage(major ? p.phase.y : p.phase.x, major ? eta.t : eta.s,
                                layer.scale.period_px, layer.line_width, p.footprint);

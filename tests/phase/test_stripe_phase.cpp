@@ -11,6 +11,7 @@
 #include "common/grid_field.h"
 #include "core/error.h"
 #include "field/eigen2.h"
+#include "field/invariants.h"
 #include "phase/phase_alignment.h"
 #include "phase/stripe_phase.h"
 #include "phase/stripe_phase_io.h"
@@ -146,6 +147,43 @@ TEST(StripePhase, IsolatedTrisectorIsOneBranchTriangle) {
   expect_one_branch_triangle_at(1, 0, 0, -1);  // α = x, β = −y: δ = −1 < 0
 }
 
+// Eq. 5 through the solve: a constant direction (major along x) whose minor eigenvalue rises
+// across the stripes; with the frequency scaled per vertex by F(λ2) the stripes' spacing
+// follows 1/F exactly (the target is integrable: F depends on y only), with no fork.
+TEST(StripePhase, FrequencyScaleSetsTheSpacing) {
+  const auto lambda2 = [](double y) { return -1.5 + 3 * y; };
+  const TensorField2 f = testing::grid_field(61, {0, 0}, {1, 1}, [&](Vec2 p) {
+    return SymTensor2{2, 0, lambda2(p.y)};
+  });
+  const EigenvalueMapping F{1, 0.5};
+  StripePhaseParams params{EigenField::kMajor, 0.1};
+  for (const SymTensor2& t : f.tensors) params.frequency_scale.push_back(F(t.yy));
+  const StripePhase phase = solve_stripe_phase(f, params);
+  EXPECT_TRUE(phase.frequency_scaled);
+  double worst = 0;
+  for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) {
+    ASSERT_EQ(phase.kind[t], PhaseTriangle::kRegular) << t;
+    const auto& tri = f.mesh.triangles[t];
+    const Vec2 centre =
+        (1.0 / 3) * (f.mesh.points[tri[0]] + f.mesh.points[tri[1]] + f.mesh.points[tri[2]]);
+    const Vec2 g =
+        sample_phase(phase, f.mesh, static_cast<uint32_t>(t), {1.0 / 3, 1.0 / 3, 1.0 / 3}).gradient;
+    // The phase is linear per triangle while F is not: compare with F's mean over the triangle
+    // (its value at the centroid, to second order).
+    worst = std::max(worst, std::abs(std::abs(g.y) / (phase.frequency * F(lambda2(centre.y))) - 1));
+    EXPECT_LT(std::abs(g.x), 1e-6 * phase.frequency) << t;
+  }
+  std::printf("Eq. 5 in the solve: worst |dphi/dy| / (nu F) - 1 = %.2e\n", worst);
+  // Measured 4.6e-3 (ω averages F of an edge's two ends: second order in the edge length);
+  // without the scale the spacing would be off by up to 38 %.
+  EXPECT_LT(worst, 1e-2);
+  // Refused: a scale per vertex or none, positive and finite.
+  params.frequency_scale.pop_back();
+  EXPECT_THROW(solve_stripe_phase(f, params), InputError);
+  params.frequency_scale.push_back(0.0);
+  EXPECT_THROW(solve_stripe_phase(f, params), InputError);
+}
+
 // θ of a fork triangle: the corners' values, linear along each side, one whole turn around.
 TEST(StripePhase, ForkAngleTurnsOnceAroundTheCentroid) {
   const double third = 2 * std::numbers::pi / 3;
@@ -220,7 +258,7 @@ TEST(StripePhase, BothSidesOfEveryEdgeAgree) {
               jumps, forks, worst);
   EXPECT_GT(edges, 10000);
   EXPECT_LT(worst, 1e-6);
-  EXPECT_GT(forks, 0);           // the two-point load at this period has forks
+  EXPECT_GT(forks, 0);  // the two-point load at this period has forks
   // Cuts are lines, not areas: measured 932 of 12145 edges (7.7 %) for 25 forks and the
   // degenerate points, each cut running from its point along the orientation tree.
   EXPECT_LT(jumps, edges / 10);
