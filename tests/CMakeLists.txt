@@ -103,9 +103,10 @@ set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "defa
 add_test(NAME cli.render_bad_crop_leaves_nothing
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x32 --crop 0,0,40,8 --cache-dir cache_cli_render_bad_crop_leaves_nothing -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && ! ls never* .never* 2>/dev/null && echo exit-status-2")
 set_tests_properties(cli.render_bad_crop_leaves_nothing PROPERTIES PASS_REGULAR_EXPRESSION "film.crop: the crop .*exit-status-2")
-# Two crops, rendered apart and summed with oiiotool, are the full render bit for bit.
+# Two crops, rendered apart (two threads) and summed with oiiotool, are the full render (one
+# thread, which also solved the global phase the crops read from the cache) bit for bit.
 add_test(NAME cli.render_crops_assemble
-         COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 2 --cache-dir cache_cli_render_crops_assemble -q' && $R -o crop_full.exr && $R --crop 0,0,64,21 -o crop_top.exr && $R --crop 0,21,64,48 -o crop_bottom.exr && oiiotool crop_top.exr crop_bottom.exr --add -d float -d R=half -d G=half -d B=half -d A=half -d cell.id=uint -o crop_sum.exr && idiff -fail 0 -warn 0 crop_full.exr crop_sum.exr")
+         COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 2 --cache-dir cache_cli_render_crops_assemble -q' && $R --threads 1 -o crop_full.exr && $R --threads 2 --crop 0,0,64,21 -o crop_top.exr && $R --threads 2 --crop 0,21,64,48 -o crop_bottom.exr && oiiotool crop_top.exr crop_bottom.exr --add -d float -d R=half -d G=half -d B=half -d A=half -d cell.id=uint -o crop_sum.exr && idiff -fail 0 -warn 0 crop_full.exr crop_sum.exr")
 set_tests_properties(cli.render_crops_assemble PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # The one-point load's cell geometry (cells whose loops visit a point twice) is read back from
