@@ -10,6 +10,7 @@
 
 #include "common/grid_field.h"
 #include "pipeline/prepared_scene.h"
+#include "shading/shear_layer.h"
 #include "shading/stripe_layer.h"
 
 namespace tl {
@@ -253,6 +254,52 @@ TEST(StripeLayer, GlobalCoordinatesRunStraightThroughCellSides) {
   int broken = 0;
   for (int y = 0; y < 256; ++y) broken += std::abs(c.at(0, y).r - g.at(0, y).r) > 0.5f;
   EXPECT_GT(broken, 10);
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// Shear lines over the global phases (issue 12): on a constant field both phases advance by the
+// same 1/16 period per pixel, one along x and one along y, so the "plus" family of diagonals
+// a + b = k runs at 45° on screen — the image is invariant along one diagonal (to the pixel
+// grid's antialiasing) and not along the other.
+TEST(ShearLayer, GlobalPhasesGiveDiagonalsAtFortyFiveDegrees) {
+  StageResults stages;
+  stages.field = testing::grid_field(81, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{2, 0, 1}; });
+  CellMesh m;
+  m.parameterization = Parameterization::kQuad;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  m.st = m.points;
+  m.tensors.assign(4, SymTensor2{2, 0, 1});
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  stages.cells.cells.push_back(m);
+  SceneDesc d = unit_square_view();
+  d.film.spp = 1;
+  Layer l;
+  ShearLayer shear;
+  shear.scale.period_px = 16;
+  shear.lines = ShearLines::kPlus;
+  shear.color = {0, 0, 0};
+  shear.background = {1, 1, 1, 1};
+  l.kind = shear;
+  d.layers = {l};
+  const std::unique_ptr<PreparedScene> prepared = assemble_scene(d, std::move(stages));
+  ASSERT_TRUE(prepared->phase_major && prepared->phase_minor);  // both solved for the shear
+  const FilmBand film = render_window(prepared->inputs(), prepared->settings);
+  double along[2] = {0, 0};  // mean |difference| along the two diagonals
+  int n = 0;
+  for (int y = 20; y < 236; ++y)
+    for (int x = 20; x < 236; ++x, ++n) {
+      along[0] += std::abs(film.at(x + 1, y + 1).r - film.at(x, y).r);
+      along[1] += std::abs(film.at(x + 1, y - 1).r - film.at(x, y).r);
+    }
+  const double lo = std::min(along[0], along[1]) / n, hi = std::max(along[0], along[1]) / n;
+  std::printf("shear diagonals: %.4g along, %.4g across\n", lo, hi);
+  EXPECT_LT(lo, 0.02) << lo;  // measured 6e-16
+  EXPECT_GT(hi, 0.2) << hi;   // across the lines
 }
 
 }  // namespace
