@@ -56,8 +56,10 @@ GlobalPhaseUse global_phase_use(const Layer& layer) {
           if (k.coordinates != PatternCoordinates::kGlobal) return {};
           const bool major = k.direction == StripeDirection::kMajor;
           return {{major ? 0 : k.scale.period_px, major ? k.scale.period_px : 0}, k.scale};
-        } else if constexpr (std::is_same_v<K, WeaveLayer> || std::is_same_v<K, KnitLayer> ||
-                             std::is_same_v<K, ShearLayer>) {
+        } else if constexpr (requires {
+                               k.coordinates;
+                               k.scale;
+                             }) {  // both, as pattern_frame
           if (k.coordinates != PatternCoordinates::kGlobal) return {};
           return {{k.scale.period_px, k.scale.period_px}, k.scale};
         } else {
