@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <string>
 
@@ -26,7 +28,8 @@ struct Edge {
   double weight = 0;      // cotangent weight from the non-branch triangles beside it
   int sign = 1;           // s_ij = sign⟨X_i, X_j⟩
   double omega = 0;       // ω_ij, in X_i's orientation
-  double delta = 0;       // ω̃_ij: the phase difference i → j in X_i's orientation
+  double cos_omega = 1, sin_omega = 0;
+  double delta = 0;  // ω̃_ij: the phase difference i → j in X_i's orientation
 };
 
 // The edges of the mesh, sorted by (i, j), and per triangle the index of the edge opposite
@@ -96,6 +99,27 @@ OrientationTree orient_along_tree(std::size_t n, const std::vector<Edge>& edges,
   return tree;
 }
 
+// The 2 × 2 real map that carries ψ at `from` to ψ at the other end of `e` with no energy on
+// the edge: the term |M ψ_j − R(ω) ψ_i|² vanishes for ψ_j = M R(ω) ψ_i (M = diag(1, s) is its
+// own inverse), and ψ_i = (M R(ω))ᵀ ψ_j.
+struct Map2 {
+  double m[2][2];
+  Map2 operator*(const Map2& o) const {
+    Map2 r{};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) r.m[a][b] = m[a][0] * o.m[0][b] + m[a][1] * o.m[1][b];
+    return r;
+  }
+};
+constexpr Map2 kIdentity2{{{1, 0}, {0, 1}}};
+
+Map2 transport(const Edge& e, uint32_t from) {
+  const double c = e.cos_omega, s = e.sin_omega;
+  const Map2 mr{{{c, -s}, {e.sign * s, e.sign * c}}};
+  if (from == e.i) return mr;
+  return {{{mr.m[0][0], mr.m[1][0]}, {mr.m[0][1], mr.m[1][1]}}};
+}
+
 // The phase difference a → b along `e` in the orientation of X_a.
 double difference(const Edge& e, uint32_t a) {
   return a == e.i ? e.delta : -e.sign * e.delta;
@@ -105,6 +129,269 @@ double difference(const Edge& e, uint32_t a) {
 
 double stripe_phase_period(const TriMesh2& mesh, double wanted) {
   return std::max(wanted, 4 * mean_edge_length(mesh));
+}
+
+// The energy and the mass of step 2 on one level of unknowns (the mesh's vertices, or
+// aggregates of them), kept as links rather than matrices so that coarser levels are cheap:
+//   E(ψ) = Σ_links [W (|ψ_i|² + |ψ_j|²) − 2 ψ_jᵀ G ψ_i] + Σ_v ψ_vᵀ S_v ψ_v,  M(ψ) = Σ_v m_v |ψ_v|²
+// On the mesh a link is an edge: W = w_ij, G = w_ij·M R(ω_ij) (so the term is w|ψ_j − MRψ_i|²)
+// and S = 0.
+struct Link {
+  uint32_t i = 0, j = 0;  // i < j
+  double weight = 0;      // W
+  Map2 map{};             // G, carrying ψ_i towards ψ_j
+};
+
+struct Level {
+  std::size_t n = 0;
+  std::vector<Link> links;  // sorted by (i, j)
+  std::vector<double> mass;
+  std::vector<std::array<double, 3>> self;  // S_v as (xx, xy, yy)
+  std::vector<uint32_t> start, link;        // the links at v: link[start[v] .. start[v + 1])
+};
+
+void index_links(Level& level) {
+  level.start.assign(level.n + 1, 0);
+  level.link.resize(2 * level.links.size());
+  for (const Link& l : level.links) ++level.start[l.i + 1], ++level.start[l.j + 1];
+  for (std::size_t v = 0; v < level.n; ++v) level.start[v + 1] += level.start[v];
+  std::vector<uint32_t> fill(level.start.begin(), level.start.end() - 1);
+  for (uint32_t k = 0; k < level.links.size(); ++k)
+    level.link[fill[level.links[k].i]++] = k, level.link[fill[level.links[k].j]++] = k;
+}
+
+Map2 transposed(const Map2& t) {
+  return {{{t.m[0][0], t.m[1][0]}, {t.m[0][1], t.m[1][1]}}};
+}
+
+// G of link l as seen from `from`: what it carries ψ_from with towards the other end.
+Map2 map_from(const Link& l, uint32_t from) {
+  return from == l.i ? l.map : transposed(l.map);
+}
+
+// The nearest rotation or reflection to t (its polar factor).
+Map2 nearest_orthogonal(const Map2& t) {
+  const double a = t.m[0][0], b = t.m[0][1], c = t.m[1][0], d = t.m[1][1];
+  if (a * d - b * c >= 0) {
+    const double p = a + d, q = c - b, r = std::sqrt(p * p + q * q);
+    return r > 0 ? Map2{{{p / r, -q / r}, {q / r, p / r}}} : kIdentity2;
+  }
+  const double p = a - d, q = b + c, r = std::sqrt(p * p + q * q);
+  return r > 0 ? Map2{{{p / r, q / r}, {q / r, -p / r}}} : kIdentity2;
+}
+
+// The level's matrices, for the direct solve (A is 2n × 2n, B its lumped mass).
+void assemble(const Level& level, Eigen::SparseMatrix<double>& A, Eigen::SparseMatrix<double>& B) {
+  std::vector<Eigen::Triplet<double>> a, b;
+  a.reserve(8 * level.links.size() + 4 * level.n);
+  std::vector<double> diagonal(level.n, 0.0);
+  for (const Link& l : level.links) {
+    diagonal[l.i] += l.weight, diagonal[l.j] += l.weight;
+    const int i2 = static_cast<int>(2 * l.i), j2 = static_cast<int>(2 * l.j);
+    for (int k = 0; k < 2; ++k)
+      for (int c = 0; c < 2; ++c) {
+        a.emplace_back(j2 + k, i2 + c, -l.map.m[k][c]);
+        a.emplace_back(i2 + c, j2 + k, -l.map.m[k][c]);
+      }
+  }
+  for (std::size_t v = 0; v < level.n; ++v) {
+    const int d = static_cast<int>(2 * v);
+    const auto& s = level.self[v];
+    a.emplace_back(d, d, diagonal[v] + s[0]);
+    a.emplace_back(d + 1, d + 1, diagonal[v] + s[2]);
+    if (s[1] != 0) a.emplace_back(d, d + 1, s[1]), a.emplace_back(d + 1, d, s[1]);
+    b.emplace_back(d, d, level.mass[v]);
+    b.emplace_back(d + 1, d + 1, level.mass[v]);
+  }
+  const auto size = static_cast<Eigen::Index>(2 * level.n);
+  A.resize(size, size), B.resize(size, size);
+  A.setFromTriplets(a.begin(), a.end());
+  B.setFromTriplets(b.begin(), b.end());
+}
+
+// Steps 2a and 2b of the header on one level: one sparse factor of K = A + σB.
+Eigen::VectorXd direct_minimiser(const Level& level, double sigma,
+                                 const StripePhaseParams& params) {
+  Eigen::SparseMatrix<double> A, B;
+  assemble(level, A, B);
+  // One factor of K = A + σB serves both steps (σ = ν²/1000: small against the energy of a
+  // phase off by a radian per period, large enough that K is well conditioned).
+  const std::size_t n = level.n;
+  const auto size = A.rows();
+  const Eigen::SparseMatrix<double> K = A + sigma * B;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
+  if (solver.info() != Eigen::Success)
+    throw InputError("", "phase", "the stripe phase system could not be factored",
+                     "check the mesh for degenerate triangles");
+  // 2a. Inverse iteration towards the smallest eigenvector (from a fixed start: same bits).
+  Eigen::VectorXd psi(size);
+  for (Eigen::Index k = 0; k < size; ++k) psi[k] = std::cos(0.7 * static_cast<double>(k) + 0.3);
+  for (int it = 0; it < params.iterations; ++it) {
+    psi = solver.solve(B * psi);
+    psi /= std::sqrt(psi.dot(B * psi));
+  }
+  // 2b. The eigenvector's magnitude gathers where the field is easy to follow and fades where it
+  // is not, and there its phase drifts off the field. Relax towards |ψ_i| = 1 instead: scale
+  // every vertex to magnitude 1, then one implicit smoothing step (K ψ' = σBψ, a step of
+  // ∂ψ/∂τ = −(A/σB)ψ), repeated. Measured on the two-point load, 257², period 1/50 of the
+  // domain, solved directly: 84 % of the anisotropic points within 10° of the field before,
+  // 96 % after 30 steps.
+  for (int it = 0; it < params.relaxation; ++it) {
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto re = static_cast<Eigen::Index>(2 * v), im = re + 1;
+      const double r = std::hypot(psi[re], psi[im]);
+      if (r > 0) psi[re] /= r, psi[im] /= r;
+    }
+    psi = solver.solve(sigma * (B * psi));
+  }
+  return psi;
+}
+
+// The next coarser level and the prolongation (per fine unknown its aggregate and the map C_v
+// from the aggregate's value to its own). Aggregates: in index order, an unknown not yet taken
+// and its free neighbours along links of positive weight, each member's map the link's nearest
+// rotation or reflection from the root — so a wave of the target frequency is represented
+// exactly. The coarse terms follow by substituting ψ_v = C_v z_a into E and M (a Galerkin
+// restriction, term by term).
+struct Prolongation {
+  std::vector<uint32_t> aggregate;
+  std::vector<Map2> map;
+};
+
+Level coarsen(const Level& fine, Prolongation& p) {
+  const std::size_t n = fine.n;
+  constexpr uint32_t kFree = UINT32_MAX;
+  p.aggregate.assign(n, kFree);
+  p.map.assign(n, kIdentity2);
+  uint32_t m = 0;
+  for (uint32_t v = 0; v < n; ++v) {
+    if (p.aggregate[v] != kFree) continue;
+    p.aggregate[v] = m;
+    for (uint32_t k = fine.start[v]; k < fine.start[v + 1]; ++k) {
+      const Link& l = fine.links[fine.link[k]];
+      const uint32_t w = l.i == v ? l.j : l.i;
+      if (p.aggregate[w] != kFree || l.weight <= 0) continue;
+      p.aggregate[w] = m;
+      p.map[w] = nearest_orthogonal(map_from(l, v));
+    }
+    ++m;
+  }
+  Level coarse;
+  coarse.n = m;
+  coarse.mass.assign(m, 0.0);
+  coarse.self.assign(m, {0, 0, 0});
+  for (std::size_t v = 0; v < n; ++v) {
+    const uint32_t a = p.aggregate[v];
+    coarse.mass[a] += fine.mass[v];
+    const auto& s = fine.self[v];
+    if (s[0] != 0 || s[1] != 0 || s[2] != 0) {  // CᵀSC
+      const Map2 c = p.map[v],
+                 sc{{{s[0] * c.m[0][0] + s[1] * c.m[1][0], s[0] * c.m[0][1] + s[1] * c.m[1][1]},
+                     {s[1] * c.m[0][0] + s[2] * c.m[1][0], s[1] * c.m[0][1] + s[2] * c.m[1][1]}}};
+      const Map2 r = transposed(c) * sc;
+      coarse.self[a][0] += r.m[0][0], coarse.self[a][1] += r.m[0][1],
+          coarse.self[a][2] += r.m[1][1];
+    }
+  }
+  std::vector<Link> terms;
+  terms.reserve(fine.links.size());
+  for (const Link& l : fine.links) {
+    const uint32_t a = p.aggregate[l.i], b = p.aggregate[l.j];
+    const Map2 g = transposed(p.map[l.j]) * l.map * p.map[l.i];  // z_a → z_b
+    if (a == b) {
+      // W(|z|² + |z|²) − 2 zᵀ g z = zᵀ (2W·I − g − gᵀ) z
+      coarse.self[a][0] += 2 * l.weight - 2 * g.m[0][0];
+      coarse.self[a][1] += -(g.m[0][1] + g.m[1][0]);
+      coarse.self[a][2] += 2 * l.weight - 2 * g.m[1][1];
+    } else if (a < b) {
+      terms.push_back({a, b, l.weight, g});
+    } else {
+      terms.push_back({b, a, l.weight, transposed(g)});
+    }
+  }
+  std::stable_sort(terms.begin(), terms.end(),
+                   [](const Link& x, const Link& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
+  for (const Link& t : terms) {
+    if (!coarse.links.empty() && coarse.links.back().i == t.i && coarse.links.back().j == t.j) {
+      Link& l = coarse.links.back();
+      l.weight += t.weight;
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) l.map.m[r][c] += t.map.m[r][c];
+    } else {
+      coarse.links.push_back(t);
+    }
+  }
+  index_links(coarse);
+  return coarse;
+}
+
+// Damped Jacobi sweeps of the local minimiser under |ψ| = 1: each unknown takes the mean of its
+// own value and its neighbours' carried to it (weighted by the links), scaled to magnitude 1.
+void smooth(const Level& level, Eigen::VectorXd& psi, int sweeps) {
+  Eigen::VectorXd next(psi.size());
+  for (int it = 0; it < sweeps; ++it) {
+    for (std::size_t v = 0; v < level.n; ++v) {
+      const auto re = static_cast<Eigen::Index>(2 * v);
+      double acc[2] = {0, 0}, total = 0;
+      for (uint32_t k = level.start[v]; k < level.start[v + 1]; ++k) {
+        const Link& l = level.links[level.link[k]];
+        if (l.weight <= 0) continue;
+        const uint32_t u = l.i == v ? l.j : l.i;
+        const Map2 t = map_from(l, u);
+        const auto ur = static_cast<Eigen::Index>(2 * u);
+        acc[0] += t.m[0][0] * psi[ur] + t.m[0][1] * psi[ur + 1];
+        acc[1] += t.m[1][0] * psi[ur] + t.m[1][1] * psi[ur + 1];
+        total += l.weight;
+      }
+      const double r0 = std::sqrt(psi[re] * psi[re] + psi[re + 1] * psi[re + 1]);
+      if (r0 > 0) acc[0] += total * psi[re] / r0, acc[1] += total * psi[re + 1] / r0;
+      const double r = std::sqrt(acc[0] * acc[0] + acc[1] * acc[1]);
+      next[re] = r > 0 ? acc[0] / r : psi[re];
+      next[re + 1] = r > 0 ? acc[1] / r : psi[re + 1];
+    }
+    psi.swap(next);
+  }
+}
+
+// Steps 2a and 2b on a level too large to factor quickly: solved on the next coarser level
+// (recursively, until at most `direct_below` unknowns are left), prolonged, and smoothed here.
+// The factor's cost grows faster than the mesh (19 s for the 513² grid, 313 s for 1025²); this
+// path is linear but for the small direct solve at the bottom and gives the same alignment with
+// the field (97.8 % against 97.7 % at 513²; tools/bench/phase_bench).
+Eigen::VectorXd multilevel_minimiser(const Level& level, double sigma,
+                                     const StripePhaseParams& params) {
+  if (level.n <= params.direct_below) return direct_minimiser(level, sigma, params);
+  Prolongation p;
+  const Level coarse = coarsen(level, p);
+  if (coarse.n * 10 > level.n * 9)  // aggregation stalled: solve here
+    return direct_minimiser(level, sigma, params);
+  const Eigen::VectorXd z = multilevel_minimiser(coarse, sigma, params);
+  Eigen::VectorXd psi(static_cast<Eigen::Index>(2 * level.n));
+  for (std::size_t v = 0; v < level.n; ++v) {
+    const Map2& c = p.map[v];
+    const auto a = static_cast<Eigen::Index>(2 * p.aggregate[v]);
+    const auto r = static_cast<Eigen::Index>(2 * v);
+    psi[r] = c.m[0][0] * z[a] + c.m[0][1] * z[a + 1];
+    psi[r + 1] = c.m[1][0] * z[a] + c.m[1][1] * z[a + 1];
+  }
+  smooth(level, psi, params.sweeps);
+  return psi;
+}
+
+// E(ψ) / M(ψ) on a level.
+double rayleigh_quotient(const Level& level, const Eigen::VectorXd& psi) {
+  double energy = 0, mass = 0;
+  const auto at = [&](uint32_t v, int k) { return psi[static_cast<Eigen::Index>(2 * v + k)]; };
+  for (const Link& l : level.links) {
+    const double gi0 = l.map.m[0][0] * at(l.i, 0) + l.map.m[0][1] * at(l.i, 1);
+    const double gi1 = l.map.m[1][0] * at(l.i, 0) + l.map.m[1][1] * at(l.i, 1);
+    energy += l.weight * (at(l.i, 0) * at(l.i, 0) + at(l.i, 1) * at(l.i, 1) +
+                          at(l.j, 0) * at(l.j, 0) + at(l.j, 1) * at(l.j, 1)) -
+              2 * (at(l.j, 0) * gi0 + at(l.j, 1) * gi1);
+  }
+  for (uint32_t v = 0; v < level.n; ++v)
+    mass += level.mass[v] * (at(v, 0) * at(v, 0) + at(v, 1) * at(v, 1));
+  return mass > 0 ? energy / mass : 0;
 }
 
 StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params) {
@@ -123,6 +410,8 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
       throw InputError("", "phase.frequency_scale",
                        "expected positive finite frequency scales, got " + std::to_string(f),
                        "check the eigenvalue mapping (a > |sigma|)");
+  if (params.sweeps < 0 || params.sweeps > 1000)
+    throw InputError("", "phase.sweeps", "expected 0 to 1000 smoothing sweeps", "e.g. 30");
   if (params.relaxation < 0 || params.relaxation > 1000)
     throw InputError("", "phase.relaxation", "expected 0 to 1000 relaxation steps", "e.g. 30");
   const TriMesh2& mesh = field.mesh;
@@ -151,6 +440,7 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
       return params.frequency_scale.empty() ? 1.0 : params.frequency_scale[v];
     };
     e.omega = 0.5 * nu * (scale(e.i) * dot(d, x[e.i]) + e.sign * scale(e.j) * dot(d, x[e.j]));
+    e.cos_omega = std::cos(e.omega), e.sin_omega = std::sin(e.omega);
   }
   out.kind.assign(mesh.triangles.size(), PhaseTriangle::kRegular);
   std::vector<double> area(n, 0.0);
@@ -170,65 +460,25 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
     }
   }
 
-  // A and B as 2n × 2n real matrices: ψ_v = x[2v] + i·x[2v + 1].
-  std::vector<Eigen::Triplet<double>> a_entries, b_entries;
-  a_entries.reserve(16 * edges.size());
+  // The energy on the mesh (step 2): one link per edge of non-zero weight; ψ_v = x[2v] + i·x[2v +
+  // 1].
+  Level fine;
+  fine.n = n;
+  fine.mass = area;
+  fine.self.assign(n, {0, 0, 0});
   for (const Edge& e : edges) {
     if (e.weight == 0) continue;
-    const double w = e.weight, c = std::cos(e.omega), s = std::sin(e.omega);
-    // −w·MᵀR (rows j, columns i) with R the rotation by ω and M = diag(1, sign).
-    const double m[2][2] = {{c, -s}, {e.sign * s, e.sign * c}};
-    const int i2 = static_cast<int>(2 * e.i), j2 = static_cast<int>(2 * e.j);
-    for (int k = 0; k < 2; ++k) {
-      a_entries.emplace_back(i2 + k, i2 + k, w);
-      a_entries.emplace_back(j2 + k, j2 + k, w);
-      for (int l = 0; l < 2; ++l) {
-        a_entries.emplace_back(j2 + k, i2 + l, -w * m[k][l]);
-        a_entries.emplace_back(i2 + l, j2 + k, -w * m[k][l]);
-      }
-    }
+    const Map2 t = transport(e, e.i);
+    fine.links.push_back({e.i,
+                          e.j,
+                          e.weight,
+                          {{{e.weight * t.m[0][0], e.weight * t.m[0][1]},
+                            {e.weight * t.m[1][0], e.weight * t.m[1][1]}}}});
   }
-  double trace_a = 0, trace_b = 0;
-  for (const auto& t : a_entries)
-    if (t.row() == t.col()) trace_a += t.value();
-  for (std::size_t v = 0; v < n; ++v)
-    for (int k = 0; k < 2; ++k) {
-      b_entries.emplace_back(static_cast<int>(2 * v) + k, static_cast<int>(2 * v) + k, area[v]);
-      trace_b += area[v];
-    }
-  const auto size = static_cast<Eigen::Index>(2 * n);
-  Eigen::SparseMatrix<double> A(size, size), B(size, size);
-  A.setFromTriplets(a_entries.begin(), a_entries.end());
-  B.setFromTriplets(b_entries.begin(), b_entries.end());
-  // One factor of K = A + σB serves both steps (σ = ν²/1000: small against the energy of a
-  // phase off by a radian per period, large enough that K is well conditioned).
+  index_links(fine);
   const double sigma = 1e-3 * nu * nu;
-  const Eigen::SparseMatrix<double> K = A + sigma * B;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
-  if (solver.info() != Eigen::Success)
-    throw InputError("", "phase", "the stripe phase system could not be factored",
-                     "check the mesh for degenerate triangles");
-  // 2a. Inverse iteration towards the smallest eigenvector (from a fixed start: same bits).
-  Eigen::VectorXd psi(size);
-  for (Eigen::Index k = 0; k < size; ++k) psi[k] = std::cos(0.7 * static_cast<double>(k) + 0.3);
-  for (int it = 0; it < params.iterations; ++it) {
-    psi = solver.solve(B * psi);
-    psi /= std::sqrt(psi.dot(B * psi));
-  }
-  // 2b. The eigenvector's magnitude gathers where the field is easy to follow and fades where it
-  // is not, and there its phase drifts off the field. Relax towards |ψ_i| = 1 instead: scale
-  // every vertex to magnitude 1, then one implicit smoothing step (K ψ' = σBψ, a step of
-  // ∂ψ/∂τ = −(A/σB)ψ), repeated. Measured on the two-point load, 257², period 1/50 of the
-  // domain: 84 % of the anisotropic points within 10° of the field before, 96 % after 30 steps.
-  for (int it = 0; it < params.relaxation; ++it) {
-    for (std::size_t v = 0; v < n; ++v) {
-      const auto re = static_cast<Eigen::Index>(2 * v), im = re + 1;
-      const double r = std::hypot(psi[re], psi[im]);
-      if (r > 0) psi[re] /= r, psi[im] /= r;
-    }
-    psi = solver.solve(sigma * (B * psi));
-  }
-  out.eigenvalue = psi.dot(A * psi) / psi.dot(B * psi);  // the Rayleigh quotient of the result
+  const Eigen::VectorXd psi = multilevel_minimiser(fine, sigma, params);
+  out.eigenvalue = rayleigh_quotient(fine, psi);
 
   // Per edge the phase difference that agrees with ψ at both ends, and per vertex one real
   // phase lifted along the orientation tree (step 3 of the header).

@@ -16,7 +16,9 @@
 //      that are not branch triangles, under Σ A_i |ψ_i|² = 1 (lumped vertex areas): the smallest
 //      eigenvector of A ψ = λ B ψ as a 2n × 2n real problem, by inverse iteration on a sparse
 //      Cholesky factor of A + σB; then relaxed towards |ψ_i| = 1 (the eigenvector fades where
-//      the field is hard to follow, and its phase drifts there; see the .cpp).
+//      the field is hard to follow, and its phase drifts there; see the .cpp). Above
+//      `direct_below` vertices the problem is first restricted to aggregates of neighbouring
+//      vertices (level by level) and solved there, then prolonged and smoothed.
 //   3. Per edge the phase difference that agrees with ψ at both ends, ω̃_ij = ω_ij +
 //      wrap(arg M_ij ψ_j − arg ψ_i − ω_ij); per vertex one real phase Φ_i (arg ψ_i plus whole
 //      periods) lifted along the same tree, Φ_j = Φ_i + ω̃_ij.
@@ -57,6 +59,10 @@ struct StripePhaseParams {
   double period = 0.05;                   // stripe period in world units (> 0)
   int iterations = 40;                    // inverse iterations (hard limit 1000)
   int relaxation = 30;                    // steps towards |ψ| = 1 after them (0 to 1000)
+  // Meshes of more vertices are solved on coarser levels of aggregates and smoothed back up
+  // (see the .cpp); at most this many are factored directly.
+  std::size_t direct_below = 20000;
+  int sweeps = 30;  // smoothing sweeps per level on the way back up (0 to 1000)
   // Eq. 5 through the solve: the target frequency at vertex i is ν·frequency_scale[i] (the
   // mapped eigenvalue), so the stripes' spacing itself follows it; empty: ν everywhere.
   std::vector<double> frequency_scale = {};

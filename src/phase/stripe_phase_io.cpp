@@ -21,6 +21,9 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
   h = fnv1a(&p.period, sizeof p.period, h);
   h = fnv1a(&p.iterations, sizeof p.iterations, h);
   h = fnv1a(&p.relaxation, sizeof p.relaxation, h);
+  const uint64_t direct_below = p.direct_below;
+  h = fnv1a(&direct_below, sizeof direct_below, h);
+  h = fnv1a(&p.sweeps, sizeof p.sweeps, h);
   h = fnv1a(p.frequency_scale.data(), p.frequency_scale.size() * sizeof(double), h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

@@ -60,14 +60,16 @@ double worst_seam(const TensorField2& f, const StripePhase& s) {
   return worst;
 }
 
-TEST(StripePhase, ConstantDirectionGivesStraightStripesOfTheTargetPeriod) {
+void expect_straight_stripes(std::size_t direct_below) {
   // Major eigenvector at 0.4 rad everywhere: the phase grows along the minor one, n = (−sin, cos).
   const double angle = 0.4, c = std::cos(angle), s = std::sin(angle);
   const TensorField2 f = testing::grid_field(41, {0, 0}, {1, 1}, [&](Vec2) {
     // R·diag(2, 1)·Rᵀ
     return SymTensor2{2 * c * c + s * s, c * s, 2 * s * s + c * c};
   });
-  const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.1});
+  StripePhaseParams params{EigenField::kMajor, 0.1};
+  params.direct_below = direct_below;
+  const StripePhase phase = solve_stripe_phase(f, params);
   const double nu = 2 * std::numbers::pi / 0.1;
   EXPECT_NEAR(phase.frequency, nu, 1e-12);
   EXPECT_LT(phase.eigenvalue, 1e-6 * nu * nu);
@@ -81,13 +83,25 @@ TEST(StripePhase, ConstantDirectionGivesStraightStripesOfTheTargetPeriod) {
   EXPECT_LT(worst_seam(f, phase), 1e-9);
 }
 
-TEST(StripePhase, ConcentricTrajectoriesGiveCircularStripes) {
+TEST(StripePhase, ConstantDirectionGivesStraightStripesOfTheTargetPeriod) {
+  expect_straight_stripes(20000);  // solved directly (1681 vertices)
+}
+
+// The multilevel path (aggregates, coarse solve, smoothing back up) represents a wave of the
+// target frequency exactly, so it gives the same straight stripes.
+TEST(StripePhase, MultilevelGivesTheSameStraightStripes) {
+  expect_straight_stripes(100);
+}
+
+void expect_circular_stripes(std::size_t direct_below) {
   // T = t tᵀ·r² + 0.01·I with t the tangent: major trajectories are circles about the origin,
   // the minor eigenvector is radial, so the phase grows with r.
   const TensorField2 f = testing::grid_field(81, {-1, -1}, {1, 1}, [](Vec2 p) {
     return SymTensor2{p.y * p.y + 0.01, -p.x * p.y, p.x * p.x + 0.01};
   });
-  const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.1});
+  StripePhaseParams params{EigenField::kMajor, 0.1};
+  params.direct_below = direct_below;
+  const StripePhase phase = solve_stripe_phase(f, params);
   const double nu = phase.frequency;
   int checked = 0;
   double worst_angle = 0, worst_rate = 0;
@@ -111,6 +125,14 @@ TEST(StripePhase, ConcentricTrajectoriesGiveCircularStripes) {
   EXPECT_LT(worst_angle, 1.5);
   EXPECT_LT(worst_rate, 0.03);
   EXPECT_LT(worst_seam(f, phase), 1e-9);
+}
+
+TEST(StripePhase, ConcentricTrajectoriesGiveCircularStripes) {
+  expect_circular_stripes(20000);  // directly (6561 vertices)
+}
+
+TEST(StripePhase, MultilevelGivesTheSameCircularStripes) {
+  expect_circular_stripes(500);
 }
 
 // α = a·x' + b·y', β = c·x' + d·y' about an off-grid point (so it lies inside one triangle).
