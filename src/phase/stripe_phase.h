@@ -61,7 +61,7 @@ struct StripePhaseParams {
   int relaxation = 30;                    // steps towards |ψ| = 1 after them (0 to 1000)
   // Meshes of more vertices are solved on coarser levels of aggregates and smoothed back up
   // (see the .cpp); at most this many are factored directly.
-  std::size_t direct_below = 20000;
+  std::size_t direct_below = 5000;
   int sweeps = 30;  // smoothing sweeps per level on the way back up (0 to 1000)
   // Eq. 5 through the solve: the target frequency at vertex i is ν·frequency_scale[i] (the
   // mapped eigenvalue), so the stripes' spacing itself follows it; empty: ν everywhere.

@@ -84,7 +84,7 @@ void expect_straight_stripes(std::size_t direct_below) {
 }
 
 TEST(StripePhase, ConstantDirectionGivesStraightStripesOfTheTargetPeriod) {
-  expect_straight_stripes(20000);  // solved directly (1681 vertices)
+  expect_straight_stripes(1u << 20);  // solved directly
 }
 
 // The multilevel path (aggregates, coarse solve, smoothing back up) represents a wave of the
@@ -128,7 +128,7 @@ void expect_circular_stripes(std::size_t direct_below) {
 }
 
 TEST(StripePhase, ConcentricTrajectoriesGiveCircularStripes) {
-  expect_circular_stripes(20000);  // directly (6561 vertices)
+  expect_circular_stripes(1u << 20);  // directly
 }
 
 TEST(StripePhase, MultilevelGivesTheSameCircularStripes) {
