@@ -15,7 +15,8 @@
 // means. A plain program, not a test: figures are for reading, not asserting.
 //
 // Measured on this machine, fig4a at 1024², 4 spp: 1.963 with layers.0.coordinates=cell (the
-// paper's per-cell (s, t)), 0.983 with the global phase.
+// paper's per-cell (s, t)), 0.994 with the global phase; scenes/fem-two-punches.json (FreeFEM):
+// 1.761 and 0.805.
 #include <fmt/core.h>
 
 #include <array>
