@@ -28,6 +28,17 @@ SceneDesc unit_square_view() {
   return d;
 }
 
+// One quad cell on the unit square, (s, t) = (x, y), major eigenvector along x.
+CellMesh unit_square_cell() {
+  CellMesh m;
+  m.parameterization = Parameterization::kQuad;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  m.st = m.points;
+  m.tensors.assign(4, SymTensor2{2, 0, 1});
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return m;
+}
+
 // Assembled by the pipeline stage (assemble_scene) from one synthetic quad cell.
 struct SquareScene {
   std::unique_ptr<PreparedScene> prepared;
@@ -35,13 +46,7 @@ struct SquareScene {
   SquareScene() {
     StageResults stages;
     stages.field = testing::grid_field(2, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{2, 0, 1}; });
-    CellMesh m;
-    m.parameterization = Parameterization::kQuad;
-    m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-    m.st = m.points;
-    m.tensors.assign(4, SymTensor2{2, 0, 1});
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    stages.cells.cells.push_back(m);
+    stages.cells.cells.push_back(unit_square_cell());
     prepared = assemble_scene(unit_square_view(), std::move(stages));
   }
 
@@ -269,13 +274,7 @@ namespace {
 TEST(ShearLayer, GlobalPhasesGiveDiagonalsAtFortyFiveDegrees) {
   StageResults stages;
   stages.field = testing::grid_field(81, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{2, 0, 1}; });
-  CellMesh m;
-  m.parameterization = Parameterization::kQuad;
-  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  m.st = m.points;
-  m.tensors.assign(4, SymTensor2{2, 0, 1});
-  m.triangles = {{0, 1, 2}, {0, 2, 3}};
-  stages.cells.cells.push_back(m);
+  stages.cells.cells.push_back(unit_square_cell());
   SceneDesc d = unit_square_view();
   d.film.spp = 1;
   Layer l;

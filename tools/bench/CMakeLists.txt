@@ -1,6 +1,7 @@
 # Benchmark programs: plain executables that print figures (never run by ctest).
 add_executable(field_bench field_bench.cpp)
 target_link_libraries(field_bench PRIVATE tl_sources)
+target_include_directories(field_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(field_bench)
 
 add_executable(segment_bench segment_bench.cpp)

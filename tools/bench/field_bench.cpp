@@ -5,31 +5,19 @@
 // For the two-point load cut at z = 0.5, prints per resolution: generation seconds, the
 // peak resident memory of the process so far (MB), the point-location rate, and the .vtu
 // write time and size. A plain program, not a test: figures are for reading, not asserting.
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
 
+#include "common/process_stats.h"
 #include "field/point_locator.h"
 #include "sources/plane_cut.h"
 #include "sources/vtu_writer.h"
 
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux reports KiB
-}
-
-}  // namespace
+using tl::peak_rss_mb;
+using tl::seconds_since;
 
 int main(int argc, char** argv) {
   std::vector<int> sizes;

@@ -10,8 +10,6 @@
 // within 10° of the field's eigenvector, and the median and 95th percentile angle. Then the same
 // alignment for the one-point load. A plain program, not a test: figures are for reading, not
 // asserting.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,21 +17,15 @@
 #include <vector>
 
 #include "common/bench_args.h"
+#include "common/process_stats.h"
 #include "phase/phase_alignment.h"
 #include "phase/stripe_phase.h"
 #include "sources/plane_cut.h"
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux reports KiB
-}
+using tl::peak_rss_mb;
+using tl::seconds_since;
 
 void report(const char* name, int n, const tl::TensorField2& f) {
   // The renderer's base period for the default scene (8 px stripes across a 1024 px film),
