@@ -26,8 +26,9 @@ TEST(SceneFile, DefaultSceneLoadsWithItsPresets) {
   EXPECT_TRUE(std::holds_alternative<DebugLayer>(s.layers[0].kind));
   EXPECT_EQ(as<DebugLayer>(s.layers[0]).view, DebugView::kTauR);
   EXPECT_TRUE(std::holds_alternative<StripeLayer>(s.layers[1].kind));
-  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.period_px, 8);  // from the preset
-  EXPECT_EQ(as<StripeLayer>(s.layers[1]).background.a, 0.0);   // the scene's entry overrides it
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).line_width, 0.45);     // from the preset
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.period_px, 10);  // the scene's entry overrides it
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).background.a, 0.0);    // and this
   EXPECT_EQ(s.output.files, (std::vector<std::string>{"default.exr", "default.png"}));
   EXPECT_EQ(s.hash.size(), 16u);
 }
