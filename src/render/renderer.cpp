@@ -94,21 +94,23 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
                 Vec3 dpdy, double scale) {
   const Vec2 px{dpdx.x / scale, dpdx.y / scale}, py{dpdy.x / scale, dpdy.y / scale};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
+  // The phase in periods at the hit and its derivatives per pixel.
+  const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
+    const PhaseSample s = sample_phase(phase, in.field.mesh, at.triangle, at.bary);
+    value = kPerPeriod * s.phase;
+    d_dx = kPerPeriod * dot(s.gradient, px);
+    d_dy = kPerPeriod * dot(s.gradient, py);
+  };
+  SurfaceDerivatives& d = p.phase_per_pixel;
   if (in.phase_minor) {
-    const PhaseSample s = sample_phase(*in.phase_minor, in.field.mesh, at.triangle, at.bary);
     p.has_phase[0] = true;
     p.phase_scaled[0] = in.phase_minor->frequency_scaled;
-    p.phase.x = kPerPeriod * s.phase;
-    p.phase_per_pixel.ds_dx = kPerPeriod * dot(s.gradient, px);
-    p.phase_per_pixel.ds_dy = kPerPeriod * dot(s.gradient, py);
+    sample(*in.phase_minor, p.phase.x, d.ds_dx, d.ds_dy);
   }
   if (in.phase_major) {
-    const PhaseSample s = sample_phase(*in.phase_major, in.field.mesh, at.triangle, at.bary);
     p.has_phase[1] = true;
     p.phase_scaled[1] = in.phase_major->frequency_scaled;
-    p.phase.y = kPerPeriod * s.phase;
-    p.phase_per_pixel.dt_dx = kPerPeriod * dot(s.gradient, px);
-    p.phase_per_pixel.dt_dy = kPerPeriod * dot(s.gradient, py);
+    sample(*in.phase_major, p.phase.y, d.dt_dx, d.dt_dy);
   }
 }
 

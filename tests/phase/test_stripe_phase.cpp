@@ -31,32 +31,33 @@ Vec2 gradient(const TensorField2& f, const StripePhase& s, std::size_t t) {
   return {(d1 * e2.y - d2 * e1.y) / det, (d2 * e1.x - d1 * e2.x) / det};
 }
 
+// Calls visit(u, t, a, b) once for every edge ab shared by two triangles u < t of the mesh.
+template <typename Visit>
+void for_each_shared_edge(const TriMesh2& mesh, Visit visit) {
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> first;  // edge → the first triangle seen
+  for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = mesh.triangles[t][c], b = mesh.triangles[t][(c + 1) % 3];
+      const auto [it, fresh] = first.emplace(std::make_pair(std::min(a, b), std::max(a, b)), t);
+      if (!fresh) visit(it->second, t, a, b);
+    }
+}
+
 // The largest jump of cos(phase) — an even stripe profile — at the two ends of every edge
 // shared by two triangles that are not branch or fork triangles.
 double worst_seam(const TensorField2& f, const StripePhase& s) {
-  std::map<std::pair<uint32_t, uint32_t>, std::pair<std::size_t, int>> first;
   double worst = 0;
-  for (std::size_t t = 0; t < f.mesh.triangles.size(); ++t) {
-    if (s.kind[t] != PhaseTriangle::kRegular) continue;
-    for (int c = 0; c < 3; ++c) {
-      const uint32_t a = f.mesh.triangles[t][c], b = f.mesh.triangles[t][(c + 1) % 3];
-      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      const auto it = first.find(key);
-      if (it == first.end()) {
-        first[key] = {t, c};
-        continue;
+  for_each_shared_edge(f.mesh, [&](uint32_t u, uint32_t t, uint32_t a, uint32_t b) {
+    if (s.kind[u] != PhaseTriangle::kRegular || s.kind[t] != PhaseTriangle::kRegular) return;
+    for (uint32_t v : {a, b}) {
+      double pu = 0, pt = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (f.mesh.triangles[u][k] == v) pu = s.corner_phase[u][k];
+        if (f.mesh.triangles[t][k] == v) pt = s.corner_phase[t][k];
       }
-      const auto [u, cu] = it->second;
-      for (uint32_t v : {a, b}) {
-        double pu = 0, pt = 0;
-        for (int k = 0; k < 3; ++k) {
-          if (f.mesh.triangles[u][k] == v) pu = s.corner_phase[u][k];
-          if (f.mesh.triangles[t][k] == v) pt = s.corner_phase[t][k];
-        }
-        worst = std::max(worst, std::abs(std::cos(pu) - std::cos(pt)));
-      }
+      worst = std::max(worst, std::abs(std::cos(pu) - std::cos(pt)));
     }
-  }
+  });
   return worst;
 }
 
@@ -235,7 +236,6 @@ TEST(StripePhase, BothSidesOfEveryEdgeAgree) {
   const TensorField2 f =
       sample_plane_cut(loads, parse_axis_plane("z=0.5", loads.half_size), 65, 65);
   const StripePhase phase = solve_stripe_phase(f, {EigenField::kMajor, 0.15});
-  std::map<std::pair<uint32_t, uint32_t>, std::pair<uint32_t, int>> first;
   double worst = 0;
   int edges = 0, jumps = 0, forks = 0;
   const auto bary_of = [&](uint32_t t, uint32_t vertex, double w, uint32_t other) {
@@ -246,36 +246,25 @@ TEST(StripePhase, BothSidesOfEveryEdgeAgree) {
     }
     return b;
   };
-  for (uint32_t t = 0; t < f.mesh.triangles.size(); ++t) {
-    forks += phase.kind[t] == PhaseTriangle::kForkPositive ||
-             phase.kind[t] == PhaseTriangle::kForkNegative;
-    for (int c = 0; c < 3; ++c) {
-      const uint32_t a = f.mesh.triangles[t][c], b = f.mesh.triangles[t][(c + 1) % 3];
-      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      const auto it = first.find(key);
-      if (it == first.end()) {
-        first[key] = {t, c};
-        continue;
-      }
-      const uint32_t u = it->second.first;
-      if (phase.kind[u] == PhaseTriangle::kBranch || phase.kind[t] == PhaseTriangle::kBranch)
-        continue;
-      ++edges;
-      bool jumped = false;
-      for (double w : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const double pu =
-            sample_phase(phase, f.mesh, u, bary_of(u, a, w, b)).phase / (2 * std::numbers::pi);
-        const double pt =
-            sample_phase(phase, f.mesh, t, bary_of(t, a, w, b)).phase / (2 * std::numbers::pi);
-        // Up to whole periods and a sign.
-        const double same = std::abs(pu - pt - std::round(pu - pt));
-        const double flipped = std::abs(pu + pt - std::round(pu + pt));
-        worst = std::max(worst, std::min(same, flipped));
-        jumped |= std::abs(pu - pt) > 1e-9;
-      }
-      jumps += jumped;
+  for (PhaseTriangle k : phase.kind)
+    forks += k == PhaseTriangle::kForkPositive || k == PhaseTriangle::kForkNegative;
+  for_each_shared_edge(f.mesh, [&](uint32_t u, uint32_t t, uint32_t a, uint32_t b) {
+    if (phase.kind[u] == PhaseTriangle::kBranch || phase.kind[t] == PhaseTriangle::kBranch) return;
+    ++edges;
+    bool jumped = false;
+    for (double w : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const double pu =
+          sample_phase(phase, f.mesh, u, bary_of(u, a, w, b)).phase / (2 * std::numbers::pi);
+      const double pt =
+          sample_phase(phase, f.mesh, t, bary_of(t, a, w, b)).phase / (2 * std::numbers::pi);
+      // Up to whole periods and a sign.
+      const double same = std::abs(pu - pt - std::round(pu - pt));
+      const double flipped = std::abs(pu + pt - std::round(pu + pt));
+      worst = std::max(worst, std::min(same, flipped));
+      jumped |= std::abs(pu - pt) > 1e-9;
     }
-  }
+    jumps += jumped;
+  });
   std::printf("%d edges, %d with a jump (cuts), %d fork triangles, worst %.2e periods\n", edges,
               jumps, forks, worst);
   EXPECT_GT(edges, 10000);
