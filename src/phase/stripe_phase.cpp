@@ -233,9 +233,9 @@ Eigen::VectorXd direct_minimiser(const Level& level, double sigma,
   // 2b. The eigenvector's magnitude gathers where the field is easy to follow and fades where it
   // is not, and there its phase drifts off the field. Relax towards |ψ_i| = 1 instead: scale
   // every vertex to magnitude 1, then one implicit smoothing step (K ψ' = σBψ, a step of
-  // ∂ψ/∂τ = −(A/σB)ψ), repeated. Measured on the two-point load, 257², period 1/50 of the
-  // domain, solved directly: 84 % of the anisotropic points within 10° of the field before,
-  // 96 % after 30 steps.
+  // ∂ψ/∂τ = −(A/σB)ψ), repeated. Measured on the two-point load, 257², the period of four mean
+  // edges (1/54 of the side), solved directly: 84.2 % of the anisotropic points within 10° of
+  // the field with no relaxation, 96.1 % after 30 steps.
   for (int it = 0; it < params.relaxation; ++it) {
     for (std::size_t v = 0; v < n; ++v) {
       const auto re = static_cast<Eigen::Index>(2 * v), im = re + 1;
