@@ -198,7 +198,7 @@ TEST(StripePhase, FrequencyScaleSetsTheSpacing) {
   }
   std::printf("Eq. 5 in the solve: worst |dphi/dy| / (nu F) - 1 = %.2e\n", worst);
   // Measured 4.6e-3 (ω averages F of an edge's two ends: second order in the edge length);
-  // without the scale the spacing would be off by up to 38 %.
+  // without the scale the spacing would be off by up to 83 % (1/F − 1 at λ2 = −1.5).
   EXPECT_LT(worst, 1e-2);
   // Refused: a scale per vertex or none, positive and finite.
   params.frequency_scale.pop_back();
