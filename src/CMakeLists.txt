@@ -16,7 +16,8 @@ add_library(tl_field
   field/mesh_validation.cpp
   field/point_locator.cpp
   field/field_summary.cpp
-  field/mesh_boundary.cpp)
+  field/mesh_boundary.cpp
+  field/field_scale.cpp)
 target_link_libraries(tl_field PUBLIC tl_core)
 tensorloom_target_defaults(tl_field)
 

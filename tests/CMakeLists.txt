@@ -18,7 +18,8 @@ endfunction()
 tensorloom_test(test_field
   field/test_eigen2.cpp
   field/test_point_locator.cpp
-  field/test_mesh_validation.cpp)
+  field/test_mesh_validation.cpp
+  field/test_field_scale.cpp)
 target_link_libraries(test_field PRIVATE tl_sources Eigen3::Eigen)
 
 tensorloom_test(test_sources

@@ -83,6 +83,23 @@ void JsonReader::number(const char* key, double& out, double min, double max, bo
   out = x;
 }
 
+void JsonReader::number_or_auto(const char* key, std::optional<double>& out, double min,
+                                double max, bool min_exclusive) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  if (v->is_string() && v->get<std::string>() == "auto") {
+    out.reset();
+    return;
+  }
+  const std::string range =
+      std::string(min_exclusive ? "(" : "[") + fmt_number(min) + ", " + fmt_number(max) + "]";
+  if (!v->is_number())
+    fail(key, "expected \"auto\" or a number in " + range + ", got " + describe(*v));
+  double x = 0;
+  number(key, x, min, max, min_exclusive);
+  out = x;
+}
+
 void JsonReader::integer(const char* key, int& out, long long min, long long max) {
   const nlohmann::json* v = find(key);
   if (!v) return;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ class JsonReader {
   JsonReader(const nlohmann::json& object, std::string path, std::string file);
 
   void number(const char* key, double& out, double min, double max, bool min_exclusive = false);
+  // "auto" (leaves `out` empty) or a number in the range.
+  void number_or_auto(const char* key, std::optional<double>& out, double min, double max,
+                      bool min_exclusive = false);
   void integer(const char* key, int& out, long long min, long long max);
   void boolean(const char* key, bool& out);
   void string(const char* key, std::string& out, const std::vector<std::string>& allowed = {});

@@ -17,7 +17,7 @@ Invariants compute_invariants(const Eigen2& e, double A) {
 }
 
 double EigenvalueMapping::operator()(double lambda) const {
-  return a + sigma * std::tanh(lambda);
+  return a + sigma * std::tanh(lambda / lambda_ref);
 }
 
 void EigenvalueMapping::validate(const char* where) const {

@@ -4,7 +4,8 @@
 //                                                     as the paper writes it)
 //   τ_R = |λ1 − λ2| / sqrt(λ1² + λ2² + A²)            relative shear, A > 0 (Eq. 1)
 //   det = λ1·λ2,  trace = λ1 + λ2
-//   F(λ) = a + σ·tanh(λ)                              eigenvalue mapping (Eq. 2)
+//   F(λ) = a + σ·tanh(λ / λ_ref)                      eigenvalue mapping (Eq. 2), on the
+//                                                     field's scale λ_ref (field_scale.h)
 //
 // A keeps τ_R finite at the zero tensor and sets the stress level below which a tensor
 // counts as isotropic. F maps stresses of either sign into (a − |σ|, a + |σ|); it must stay
@@ -27,6 +28,9 @@ Invariants compute_invariants(const Eigen2& e, double A);
 struct EigenvalueMapping {
   double a = 1.0;      // offset
   double sigma = 0.5;  // slope scale
+  // The field's stress level (field_scale.h): F sees λ̂ = λ / λ_ref. Not a scene key of the
+  // mapping: the pipeline sets it from the field's scale in every mapping it uses.
+  double lambda_ref = 1.0;
 
   double operator()(double lambda) const;
   // Throws InputError (with `where` as the place) unless a > |σ| and both are finite.

@@ -7,16 +7,25 @@
 //                                             place them) | boundary-points (a small sphere at
 //                                             every resampled cell boundary point, Fig. 3)
 //   grid       "grid"        [16, 16]         columns and rows of the grid placement
-//   scale      "scale"       0 (auto)         world units per unit of F(λ): radius_i = scale ·
-//                                             F(λ_i) (Eq. 2). Auto: the largest possible glyph
-//                                             (radius (a + |σ|)·scale) is 0.4 × the spacing
-//                                             (√ of the median cell area, the mean mesh edge, or
-//                                             the grid step); boundary points: the sphere
-//                                             radius (auto: ¼ of the median point spacing)
-//   fit        "fit"         "overall"        overall: one scale for all glyphs (sizes compare
-//                                             across the image); cell: barycentroid glyphs are
-//                                             scaled each to fit its own cell (largest radius
-//                                             0.3·√area), shapes still compare
+//   scale      "scale"       0 (auto)         world units per unit of F(λ̂): radius_i = scale ·
+//                                             F(λ̂_i) (Eq. 2, λ̂ = λ / λ_ref of the field's
+//                                             scale). Auto, barycentroids: the largest glyph
+//                                             of a cell reaches 0.9 × its clearance (the
+//                                             distance from the barycentroid to the cell's
+//                                             boundary) in three cells of four — the lower
+//                                             quartile, so most glyphs keep the one scale and
+//                                             sizes compare; vertices, grid: the largest
+//                                             possible glyph (radius (a + |σ|)·scale) is 0.4 ×
+//                                             the mean mesh edge or the grid step; boundary
+//                                             points: the sphere radius (auto: ¼ of the median
+//                                             point spacing)
+//   fit        "fit"         "overall"        overall: one scale for all glyphs, and a
+//                                             barycentroid glyph that would reach past 0.9 × its
+//                                             cell's clearance is shrunk (shape kept) to it, so
+//                                             no glyph leaves its cell and none overlaps another
+//                                             (cells are disjoint); cell: every barycentroid
+//                                             glyph scaled to 0.9 × its own cell's clearance
+//                                             (sizes no longer compare, shapes do)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
 //   mapping    "mapping"     {a:1, sigma:0.5} F of Eq. 2
 //
@@ -44,11 +53,25 @@ struct GlyphPlacementParams {
   EigenvalueMapping mapping;
 };
 
-// An ellipsoid from a tensor at a point, radii scale·F(λ).
+// The fraction of a cell's clearance a barycentroid glyph may reach.
+inline constexpr double kGlyphFill = 0.9;
+
+// An ellipsoid from a tensor at a point, radii scale·F(λ̂).
 Ellipsoid tensor_ellipsoid(Vec2 at, const SymTensor2& t, const GlyphPlacementParams& params,
                            double scale, uint32_t cell);
 
+// The distance from `p` to the nearest boundary edge (outer or hole) of the cell's
+// triangulation: the largest disc about p inside the cell, when p is inside.
+double cell_clearance(const CellMesh& cell, Vec2 p);
+
+struct GlyphPlacementStats {
+  double scale = 0;      // the one scale used (world units per unit of F)
+  int shrunk = 0;        // barycentroid glyphs shrunk to fit their cell
+  double min_axis_ratio = 0, max_axis_ratio = 0;  // in-plane radii, larger over smaller
+};
+
 std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocator& locator,
-                                    const CellGeometry& cells, const GlyphPlacementParams& params);
+                                    const CellGeometry& cells, const GlyphPlacementParams& params,
+                                    GlyphPlacementStats* stats = nullptr);
 
 }  // namespace tl

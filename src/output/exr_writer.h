@@ -31,6 +31,9 @@ struct ExrHeader {
   std::array<double, 16> world_to_camera{}, world_to_ndc{};  // row-major, column vectors
   int samples_per_pixel = 1;
   unsigned long long seed = 0;
+  // The field's scale (field_scale.h), so a figure can state it: "tensorloom:lambdaRef",
+  // "tensorloom:relativeShearConstant" (double attributes, in the field's units).
+  double lambda_ref = 1, relative_shear_constant = 1;
 };
 
 class ExrWriter {

@@ -83,6 +83,9 @@ struct StripePhase {
   double frequency = 0;           // ν, radians per world unit
   double eigenvalue = 0;          // λ of the solve (0 for a field the phase can follow exactly)
   bool frequency_scaled = false;  // solved with a frequency scale (Eq. 5 is in the phase)
+  // Eq. 5: the mapped eigenvalue F_ref at which the phase runs at ν (frequency_scale = F_ref / F).
+  // Set by the caller that chose the scale (not solved, not cached).
+  double frequency_reference = 1;
   std::vector<std::array<double, 3>> corner_phase;  // per field triangle, radians
   std::vector<PhaseTriangle> kind;                  // per field triangle
   std::vector<BranchPhases> branches;               // per branch triangle, by triangle index

@@ -41,7 +41,7 @@ RenderInputs PreparedScene::inputs() const {
           *locator,
           camera,
           layers,
-          scene.segmentation.relative_shear_constant,
+          field_scale.relative_shear_constant,
           glyph_style,
           phase_major ? &*phase_major : nullptr,
           phase_minor ? &*phase_minor : nullptr};
@@ -56,6 +56,7 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);
+  stages.scale = resolve_field_scale(stages.field, scene.field.scale);
   CachedStages cached = prepare_segmentation(stages.field, scene.segmentation, options);
   prepare_cells(cached, stages.field, scene.cells, options);
   stages.segmentation = std::move(*cached.segmentation);
@@ -74,10 +75,13 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   const Framing framing = frame_scene(scene, stages.field);
   auto p = std::make_unique<PreparedScene>(scene, std::move(stages), framing.camera);
   const TensorField2& field = p->stages.field;
-  const double A = scene.segmentation.relative_shear_constant;
+  p->field_scale = p->stages.scale ? *p->stages.scale : resolve_field_scale(field, scene.field.scale);
+  const double A = p->field_scale.relative_shear_constant;
+  const double lambda_ref = p->field_scale.lambda_ref;
   p->locator = std::make_unique<PointLocator>(field.mesh);
 
   std::vector<Layer> layers = scene.layers;
+  for (Layer& l : layers) set_field_scale(l, lambda_ref);
   resolve_color_ranges(layers, field, A);
   for (const Layer& layer : layers) {
     PreparedLayer prepared{layer, nullptr};
@@ -114,16 +118,25 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
       hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
     const double pixel =
         std::max(hi.x - lo.x, hi.y - lo.y) / std::max(framing.width, framing.height);
+    double reference[2] = {1, 1};  // F_ref of each field's Eq. 5 phase
     const auto params = [&](int k) {
       StripePhaseParams q;
       q.field = k == 1 ? EigenField::kMajor : EigenField::kMinor;
       q.period = stripe_phase_period(field.mesh, wanted_px[k] * pixel);
       if (eq5[k]) {  // the major field's stripes by λ2, the minor's by λ1 (as Eq. 5's η_t, η_s)
+        // Eq. 5 multiplies η (the coordinate's change per pixel) by F: a large F (expansion)
+        // means fewer periods per pixel, so the phase's frequency is ν·F_ref/F. F_ref is the
+        // smallest F over the field, so the most compressed stripes have the period asked for
+        // (and the mesh carries them: the period is checked against it above), the others are
+        // wider by F/F_ref.
         q.frequency_scale.resize(field.tensors.size());
+        reference[k] = INFINITY;
         for (std::size_t v = 0; v < field.tensors.size(); ++v) {
           const Eigen2 e = eigen_decompose(field.tensors[v]);
           q.frequency_scale[v] = (*mapping[k])(k == 1 ? e.lambda2 : e.lambda1);
+          reference[k] = std::min(reference[k], q.frequency_scale[v]);
         }
+        for (double& f : q.frequency_scale) f = reference[k] / f;
       }
       return q;
     };
@@ -135,12 +148,16 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
         [&] {
           if (wanted_px[0] > 0) p->phase_minor = prepare_stripe_phase(field, params(0), cache);
         });
+    if (p->phase_major) p->phase_major->frequency_reference = reference[1];
+    if (p->phase_minor) p->phase_minor->frequency_reference = reference[0];
   }
 
   if (p->stages.glyphs) {
     p->glyphs = *p->stages.glyphs;
   } else if (scene.glyphs) {
-    p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, scene.glyphs->placement);
+    GlyphPlacementParams placement = scene.glyphs->placement;
+    placement.mapping.lambda_ref = lambda_ref;
+    p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, placement);
   }
   if (scene.glyphs) {
     p->glyph_style = scene.glyphs->style;

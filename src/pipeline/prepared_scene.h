@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cells/cell_geometry.h"
+#include "field/field_scale.h"
 #include "field/point_locator.h"
 #include "glyphs/ellipsoid.h"
 #include "glyphs/glyph_style.h"
@@ -44,6 +45,7 @@ struct StageResults {
   Segmentation segmentation;  // may be empty (synthetic cells: no overlay marks)
   CellGeometry cells;
   std::optional<std::vector<Ellipsoid>> glyphs;  // given: used instead of the scene's placement
+  std::optional<FieldScale> scale;  // none: resolved from the field and the scene's "field" keys
   bool segmentation_from_cache = false, cells_from_cache = false;
 };
 
@@ -64,6 +66,8 @@ struct PreparedScene {
   std::optional<StripePhase> phase_major, phase_minor;
   std::optional<BlurParams> blur;  // weight ranges resolved
   std::optional<OpacityParams> opacity;
+  // λ_ref and A of the field (field_scale.h), in every eigenvalue mapping and τ_R of the scene.
+  FieldScale field_scale;
   double seconds_prepare = 0;  // field, segmentation and cells (not the assembly)
 
   PreparedScene(SceneDesc description, StageResults results, Camera cam)

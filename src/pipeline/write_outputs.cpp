@@ -42,6 +42,8 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.world_to_ndc = prepared.camera.world_to_ndc();
       h.samples_per_pixel = settings.spp;
       h.seed = settings.seed;
+      h.lambda_ref = prepared.field_scale.lambda_ref;
+      h.relative_shear_constant = prepared.field_scale.relative_shear_constant;
       exrs.push_back(std::make_unique<ExrWriter>(o, h));
     } else {
       previews.push_back(std::make_unique<PreviewWriter>(o, settings.window, run.software));

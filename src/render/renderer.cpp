@@ -104,12 +104,14 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
   SurfaceDerivatives& d = p.phase_per_pixel;
   if (in.phase_minor) {
     p.has_phase[0] = true;
-    p.phase_scaled[0] = in.phase_minor->frequency_scaled;
+    p.phase_reference[0] =
+        in.phase_minor->frequency_scaled ? in.phase_minor->frequency_reference : 0;
     sample(*in.phase_minor, p.phase.x, d.ds_dx, d.ds_dy);
   }
   if (in.phase_major) {
     p.has_phase[1] = true;
-    p.phase_scaled[1] = in.phase_major->frequency_scaled;
+    p.phase_reference[1] =
+        in.phase_major->frequency_scaled ? in.phase_major->frequency_reference : 0;
     sample(*in.phase_major, p.phase.y, d.dt_dx, d.dt_dy);
   }
 }

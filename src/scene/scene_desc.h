@@ -4,7 +4,9 @@
 // {
 //   "title", "description": free text (the gallery shows them)
 //   "field":        {"builtin": {"load": "two-point", "plane": "z=0.5", "resolution": "257", …}}
-//                   or {"file": "stress.vtu", "array": "stress"} (relative to the scene file)
+//                   or {"file": "stress.vtu", "array": "stress"} (relative to the scene file);
+//                   both with "lambda_ref" and "relative_shear_constant": "auto" (default) or
+//                   a stress in the field's units (src/field/field_scale.h)
 //   "segmentation": the parameters of params_json.h
 //   "cells":        {"d_min": 0, "d_max": 0, "max_angle_degrees": 10, "steiner_spacing": 0,
 //                    "corner_angle_degrees": 30}
@@ -39,6 +41,7 @@
 #include <vector>
 
 #include "cells/cell_geometry.h"
+#include "field/field_scale.h"
 #include "glyphs/glyph_placement.h"
 #include "glyphs/glyph_style.h"
 #include "post/scalar_blur.h"
@@ -54,6 +57,7 @@ struct FieldDesc {
   std::string file;  // empty: the built-in field
   std::string array;
   BuiltinField builtin;
+  FieldScaleParams scale;  // "lambda_ref", "relative_shear_constant": "auto" or a stress
 };
 
 struct CameraDesc {

@@ -69,6 +69,14 @@ GlobalPhaseUse global_phase_use(const Layer& layer) {
       layer.kind);
 }
 
+void set_field_scale(Layer& layer, double lambda_ref) {
+  std::visit(
+      [&](auto& k) {
+        if constexpr (requires { k.scale.mapping; }) k.scale.mapping.lambda_ref = lambda_ref;
+      },
+      layer.kind);
+}
+
 Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay) {
   if (p.cls == CellClass::kDegenerate && layer.degenerate != DegenerateCells::kPattern) {
     if (layer.degenerate == DegenerateCells::kSkip) return {};

@@ -71,6 +71,10 @@ struct GlobalPhaseUse {
 };
 GlobalPhaseUse global_phase_use(const Layer& layer);
 
+// Sets the field's stress level λ_ref (field_scale.h) in the layer's eigenvalue mapping, if it
+// has one (Eq. 2 then maps λ / λ_ref).
+void set_field_scale(Layer& layer, double lambda_ref);
+
 // The "type" names of every kind, in LayerKind order.
 const std::vector<std::string>& layer_type_names();
 // Sets `kind` to the kind named `type` (one of layer_type_names()) and reads its keys.

@@ -7,10 +7,15 @@ namespace tl {
 Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale) {
   Eta eta = pattern_eta(p.phase_per_pixel, p.eigen, scale);
   if (scale.frequency == FrequencyMode::kEigenvalue) {
-    // pattern_eta multiplied by the mapped eigenvalue; a scaled phase carries it already.
+    // pattern_eta multiplied by the mapped eigenvalue; a scaled phase carries it already (its
+    // frequency is ν·F_ref/F, prepared_scene.cpp), so its levels are those of the unscaled
+    // phase: the measured derivative times F/F_ref — the same level everywhere, and the
+    // density varies with the phase itself.
     const Eta even = pattern_frequency(p.phase_per_pixel);
-    if (p.phase_scaled[0]) eta.s = even.s / scale.mapping(p.eigen.lambda1);
-    if (p.phase_scaled[1]) eta.t = even.t / scale.mapping(p.eigen.lambda2);
+    if (p.phase_reference[0] > 0)
+      eta.s = even.s * scale.mapping(p.eigen.lambda1) / p.phase_reference[0];
+    if (p.phase_reference[1] > 0)
+      eta.t = even.t * scale.mapping(p.eigen.lambda2) / p.phase_reference[1];
   }
   return eta;
 }

@@ -39,8 +39,9 @@ PatternFrame pattern_frame(const ShadingPoint& p, PatternCoordinates coordinates
 
 // η of the global phases at p for a pattern of `scale`: Eq. 3 from their derivatives, or
 // Eq. 5. A phase solved with Eq. 5's frequency scale already draws the eigenvalues in its
-// spacing; its levels are then chosen for the base frequency (its η divided by the mapped
-// eigenvalue), so the spacing changes on screen instead of being evened out by Eq. 4.
+// spacing; its levels are then chosen for the base frequency (its η times F/F_ref, see
+// ShadingPoint::phase_reference), so the spacing changes on screen instead of being evened out
+// by Eq. 4.
 Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale);
 
 // Eq. 4's levels for a frame's η; over global phases no coarser than the base (n0 ≥ 1).

@@ -31,7 +31,9 @@ struct ShadingPoint {
   // (s, t) stand — and their derivatives per pixel (ds_* of x, dt_* of y). has_phase says which
   // the scene solved (x, y).
   bool has_phase[2] = {false, false};
-  bool phase_scaled[2] = {false, false};  // solved with Eq. 5's frequency scale (x, y)
+  // Solved with Eq. 5's frequency scale (x, y): the mapped eigenvalue F at which the phase runs
+  // at its base frequency (its frequency is ν·reference/F); 0: not scaled.
+  double phase_reference[2] = {0, 0};
   Vec2 phase;
   SurfaceDerivatives phase_per_pixel;
 };

@@ -56,6 +56,8 @@ ExrHeader header_for(const RenderSettings& s) {
   h.scene_hash = "0123456789abcdef";
   h.world_to_camera = small_scene().camera->world_to_camera();
   h.samples_per_pixel = s.spp;
+  h.lambda_ref = 0.246;
+  h.relative_shear_constant = 0.0123;
   return h;
 }
 
@@ -118,6 +120,13 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
   EXPECT_EQ(spec.get_string_attribute("software"), "tensorloom test");
   EXPECT_EQ(spec.get_string_attribute("tensorloom:sceneHash"), "0123456789abcdef");
   EXPECT_EQ(spec.get_int_attribute("samplesPerPixel"), 4);
+  // The field's scale, so a figure can state it.
+  double lambda_ref = 0, shear_constant = 0;
+  ASSERT_TRUE(spec.getattribute("tensorloom:lambdaRef", OIIO::TypeDesc::DOUBLE, &lambda_ref));
+  ASSERT_TRUE(
+      spec.getattribute("tensorloom:relativeShearConstant", OIIO::TypeDesc::DOUBLE, &shear_constant));
+  EXPECT_EQ(lambda_ref, 0.246);
+  EXPECT_EQ(shear_constant, 0.0123);
   EXPECT_NE(spec.find_attribute("worldToCamera"), nullptr);
 
   // Read as float (ids read exactly as uint separately) and compare with the film and field.
@@ -146,7 +155,8 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
       if (!tensor) continue;
       const Eigen2 e = eigen_decompose(*tensor);
       const double scale = std::max(1.0, std::abs(e.lambda1) + std::abs(e.lambda2));
-      EXPECT_NEAR(p[tr], compute_invariants(e, 1.0).tau_r, 2e-5);
+      const double A = small_scene().prepared->field_scale.relative_shear_constant;
+      EXPECT_NEAR(p[tr], compute_invariants(e, A).tau_r, 2e-5);
       EXPECT_NEAR(p[l1], e.lambda1, 2e-5 * scale);
       EXPECT_NEAR(p[l2], e.lambda2, 2e-5 * scale);
       ++compared;

@@ -117,7 +117,8 @@ TEST(Renderer, DataChannelsEqualTheFieldAtPixelCentres) {
       if (px.cell_id == kNoCell) continue;  // (a centre within float rounding of the border)
       ++inside;
       const Eigen2 e = eigen_decompose(*tensor);
-      const Invariants inv = compute_invariants(e, 1.0);
+      const Invariants inv =
+          compute_invariants(e, sc.prepared->field_scale.relative_shear_constant);
       const double scale = std::max(1.0, std::abs(e.lambda1) + std::abs(e.lambda2));
       EXPECT_NEAR(px.lambda1, e.lambda1, 2e-5 * scale) << x << "," << y;
       EXPECT_NEAR(px.lambda2, e.lambda2, 2e-5 * scale) << x << "," << y;

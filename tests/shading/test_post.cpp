@@ -29,7 +29,9 @@ BlurParams blur_low_shear() {
   BlurParams b;
   b.radius_px = 3;
   b.weight.auto_range = false;
-  b.weight.lo = 0, b.weight.hi = 0.5;  // τ_R ≥ 0.5 sharp, τ_R = 0 blurred with σ = 3 px
+  // By τ (absolute): the small scene's relative shear is high almost everywhere.
+  b.weight.scalar = Scalar::kTau;
+  b.weight.lo = 0, b.weight.hi = 0.5;  // τ ≥ 0.5 sharp, τ = 0 blurred with σ = 3 px
   return b;
 }
 

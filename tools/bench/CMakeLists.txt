@@ -27,3 +27,8 @@ add_executable(seam_bench seam_bench.cpp)
 target_link_libraries(seam_bench PRIVATE tl_pipeline fmt::fmt)
 target_include_directories(seam_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(seam_bench)
+
+add_executable(encoding_report encoding_report.cpp)
+target_link_libraries(encoding_report PRIVATE tl_pipeline fmt::fmt)
+target_include_directories(encoding_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(encoding_report)

@@ -1,0 +1,75 @@
+#include "field/field_scale.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "core/error.h"
+#include "field/eigen2.h"
+
+namespace tl {
+
+double area_weighted_quantile(const TriMesh2& mesh, const std::vector<double>& values, double q) {
+  std::vector<double> weight(mesh.points.size(), 0.0);
+  for (const auto& t : mesh.triangles) {
+    const Vec2 a = mesh.points[t[0]], b = mesh.points[t[1]], c = mesh.points[t[2]];
+    const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    for (uint32_t v : t) weight[v] += area / 3;
+  }
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  // Ties broken by index: the result does not depend on the sort's stability.
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    return values[i] < values[j] || (values[i] == values[j] && i < j);
+  });
+  const double total = std::accumulate(weight.begin(), weight.end(), 0.0);
+  if (order.empty() || !(total > 0)) return 0;
+  // The smallest value whose cumulative weight reaches q of the total.
+  double sum = 0;
+  for (std::size_t i : order) {
+    sum += weight[i];
+    if (sum >= q * total) return values[i];
+  }
+  return values[order.back()];
+}
+
+FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams& params,
+                               const char* where) {
+  const auto check = [&](const std::optional<double>& v, const char* key) {
+    if (v && !(std::isfinite(*v) && *v > 0))
+      throw InputError("", std::string(where) + "." + key,
+                       key + std::string(" must be a positive stress in the field's units; got ") +
+                           std::to_string(*v),
+                       "give a positive number, or \"auto\" to take it from the field");
+  };
+  check(params.lambda_ref, "lambda_ref");
+  check(params.relative_shear_constant, "relative_shear_constant");
+
+  FieldScale s;
+  if (params.lambda_ref) {
+    s.lambda_ref = *params.lambda_ref;
+  } else {
+    std::vector<double> magnitude(field.tensors.size());
+    for (std::size_t i = 0; i < field.tensors.size(); ++i) {
+      const Eigen2 e = eigen_decompose(field.tensors[i]);
+      magnitude[i] = std::max(std::abs(e.lambda1), std::abs(e.lambda2));
+    }
+    s.lambda_ref = area_weighted_quantile(field.mesh, magnitude, kFieldScalePercentile);
+    s.lambda_ref_auto = true;
+    if (!(s.lambda_ref > 0) || !std::isfinite(s.lambda_ref))
+      throw InputError(field.origin, std::string(where) + ".lambda_ref",
+                       "the field's stresses are zero almost everywhere, so it has no stress "
+                       "level to draw eigenvalues at",
+                       "give \"lambda_ref\" in the field's units");
+  }
+  if (params.relative_shear_constant) {
+    s.relative_shear_constant = *params.relative_shear_constant;
+  } else {
+    s.relative_shear_constant = kRelativeShearFraction * s.lambda_ref;
+    s.relative_shear_auto = true;
+  }
+  return s;
+}
+
+}  // namespace tl

@@ -1,0 +1,85 @@
+// The field scale (field_scale.h) against closed-form answers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/grid_field.h"
+#include "core/error.h"
+#include "field/field_scale.h"
+#include "field/invariants.h"
+
+namespace tl {
+namespace {
+
+// The worked example of the header: T = diag(2, −2) everywhere.
+TEST(FieldScale, UniformTensorGivesItsMagnitudeAndAFiftiethOfIt) {
+  const TensorField2 f =
+      testing::grid_field(9, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{2, 0, -2}; });
+  const FieldScale s = resolve_field_scale(f, {});
+  EXPECT_DOUBLE_EQ(s.lambda_ref, 2.0);
+  EXPECT_DOUBLE_EQ(s.relative_shear_constant, 0.1);
+  EXPECT_TRUE(s.lambda_ref_auto && s.relative_shear_auto);
+  const Invariants inv = compute_invariants(eigen_decompose(SymTensor2{2, 0, -2}),
+                                            s.relative_shear_constant);
+  EXPECT_NEAR(inv.tau_r, 4 / std::sqrt(8.01), 1e-12);
+  // λ̂ = ±1 in the mapping.
+  EigenvalueMapping m;
+  m.lambda_ref = s.lambda_ref;
+  EXPECT_NEAR(m(2.0), 1 + 0.5 * std::tanh(1.0), 1e-15);
+}
+
+// T = x·I on [0, 1]²: ‖T‖ = x is uniform over the area, so its 95th percentile is 0.95 — also on
+// a mesh graded towards x = 1, where a plain percentile over the vertices is pulled up.
+TEST(FieldScale, PercentileIsAreaWeighted) {
+  const auto iso = [](Vec2 p) { return SymTensor2{p.x, 0, p.x}; };
+  EXPECT_NEAR(resolve_field_scale(testing::grid_field(201, {0, 0}, {1, 1}, iso), {}).lambda_ref,
+              0.95, 0.006);
+  TensorField2 graded = testing::grid_field(101, {0, 0}, {1, 1}, iso);
+  for (std::size_t i = 0; i < graded.mesh.points.size(); ++i) {
+    Vec2& p = graded.mesh.points[i];
+    p.x = 1 - (1 - p.x) * (1 - p.x) * (1 - p.x);  // vertices crowd towards x = 1
+    graded.tensors[i] = iso(p);
+  }
+  EXPECT_NEAR(resolve_field_scale(graded, {}).lambda_ref, 0.95, 0.01);
+  std::vector<double> x;
+  for (const Vec2& p : graded.mesh.points) x.push_back(p.x);
+  std::sort(x.begin(), x.end());
+  EXPECT_GT(x[x.size() * 95 / 100], 0.999);  // what an unweighted percentile would give
+}
+
+// A few huge values (a singular load point) do not move the scale; the maximum would.
+TEST(FieldScale, SingularSpotDoesNotSetTheScale) {
+  const TensorField2 f = testing::grid_field(101, {0, 0}, {1, 1}, [](Vec2 p) {
+    const double r = std::hypot(p.x - 0.5, p.y - 0.5);
+    return r < 0.03 ? SymTensor2{1e6, 0, -1e6} : SymTensor2{1, 0, 0};
+  });
+  EXPECT_DOUBLE_EQ(resolve_field_scale(f, {}).lambda_ref, 1.0);
+}
+
+TEST(FieldScale, GivenValuesAreKeptAndCheckedWithAPlace) {
+  const TensorField2 f =
+      testing::grid_field(5, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{3, 0, 1}; });
+  FieldScaleParams given;
+  given.lambda_ref = 250;
+  FieldScale s = resolve_field_scale(f, given);
+  EXPECT_EQ(s.lambda_ref, 250);
+  EXPECT_EQ(s.relative_shear_constant, 12.5);  // still 5 % of λ_ref
+  EXPECT_FALSE(s.lambda_ref_auto);
+  given.relative_shear_constant = 7;
+  s = resolve_field_scale(f, given);
+  EXPECT_EQ(s.relative_shear_constant, 7);
+  given.lambda_ref = -1;
+  try {
+    resolve_field_scale(f, given);
+    FAIL() << "a negative lambda_ref was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field.lambda_ref"), std::string::npos) << e.what();
+  }
+  const TensorField2 zero =
+      testing::grid_field(5, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{0, 0, 0}; });
+  EXPECT_THROW(resolve_field_scale(zero, {}), InputError);
+}
+
+}  // namespace
+}  // namespace tl
