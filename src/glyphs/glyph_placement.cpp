@@ -23,7 +23,7 @@ Ellipsoid tensor_ellipsoid(Vec2 at, const SymTensor2& t, const GlyphPlacementPar
   return g;
 }
 
-double cell_clearance(const CellMesh& cell, Vec2 p) {
+std::vector<std::array<Vec2, 2>> cell_boundary_edges(const CellMesh& cell) {
   // Boundary edges are those of one triangle only; counted in a sorted list (no hashing).
   std::vector<std::pair<uint32_t, uint32_t>> edges;
   edges.reserve(cell.triangles.size() * 3);
@@ -31,25 +31,43 @@ double cell_clearance(const CellMesh& cell, Vec2 p) {
     for (int k = 0; k < 3; ++k)
       edges.emplace_back(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
   std::sort(edges.begin(), edges.end());
-  double best = INFINITY;
+  std::vector<std::array<Vec2, 2>> out;
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) {
-      const Vec2 a = cell.points[edges[i].first], b = cell.points[edges[i].second];
-      const Vec2 ab = b - a;
-      const double len2 = dot(ab, ab);
-      const double u = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-      best = std::min(best, length(p - (a + u * ab)));
-    }
+    if (j - i == 1) out.push_back({cell.points[edges[i].first], cell.points[edges[i].second]});
     i = j;
   }
-  return best;
+  return out;
 }
 
 namespace {
 
-double largest_in_plane_radius(const Ellipsoid& g) { return std::max(g.radius[0], g.radius[1]); }
+// Distance from the origin to segment ab.
+double origin_distance(Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double u = len2 > 0 ? std::clamp(-dot(a, ab) / len2, 0.0, 1.0) : 0.0;
+  return length(a + u * ab);
+}
+
+}  // namespace
+
+double ellipse_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& g) {
+  // In the frame where the glyph's in-plane ellipse is the unit circle, a circle of radius k
+  // about the origin misses every edge exactly when k ≤ the nearest edge's distance.
+  const Vec2 c{g.centre.x, g.centre.y};
+  const Vec2 u{g.axis[0].x, g.axis[0].y}, v{g.axis[1].x, g.axis[1].y};
+  const auto to_unit = [&](Vec2 q) {
+    const Vec2 d = q - c;
+    return Vec2{dot(d, u) / g.radius[0], dot(d, v) / g.radius[1]};
+  };
+  double best = INFINITY;
+  for (const auto& e : boundary) best = std::min(best, origin_distance(to_unit(e[0]), to_unit(e[1])));
+  return best;
+}
+
+namespace {
 
 void scale_glyph(Ellipsoid& g, double factor) {
   for (double& r : g.radius) r *= factor;
@@ -61,20 +79,30 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
                                     const CellGeometry& cells, const GlyphPlacementParams& p,
                                     GlyphPlacementStats* stats) {
   double spacing = 0;
-  // Barycentroid glyphs: each cell's clearance and its glyph at scale 1.
-  std::vector<double> clearance;
+  // Barycentroid glyphs: each at scale 1, and the scale at which it reaches kGlyphFill of the
+  // room its cell gives it.
+  std::vector<double> fit, area;
   std::vector<Ellipsoid> unit;
   if (p.placement == GlyphPlacement::kBarycentroids) {
-    std::vector<double> fits;  // the scale at which each cell's glyph reaches kGlyphFill
     for (const CellMesh& c : cells.cells) {
       if (c.parameterization == Parameterization::kNone) continue;
-      clearance.push_back(cell_clearance(c, c.barycentroid));
       unit.push_back(tensor_ellipsoid(c.barycentroid, c.barycentroid_tensor, p, 1.0, c.cell));
-      fits.push_back(kGlyphFill * clearance.back() / largest_in_plane_radius(unit.back()));
+      fit.push_back(kGlyphFill * ellipse_fit(cell_boundary_edges(c), unit.back()));
+      area.push_back(c.area);
     }
-    if (!fits.empty()) {
-      std::nth_element(fits.begin(), fits.begin() + fits.size() / 4, fits.end());
-      spacing = fits[fits.size() / 4];  // the scale itself (see the table in the header)
+    // The scale itself (see the table in the header): the area-weighted lower quartile of the
+    // fits, so that sliver cells (many, but little of the domain) do not set it.
+    std::vector<std::size_t> order(fit.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return fit[a] < fit[b] || (fit[a] == fit[b] && a < b);
+    });
+    double total = 0, sum = 0;
+    for (double a : area) total += a;
+    for (std::size_t i : order) {
+      sum += area[i];
+      spacing = fit[i];
+      if (sum >= 0.25 * total) break;
     }
   } else if (p.placement == GlyphPlacement::kVertices) {
     spacing = mean_edge_length(field.mesh);
@@ -96,12 +124,11 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
     case GlyphPlacement::kBarycentroids:
       for (std::size_t i = 0; i < unit.size(); ++i) {
         Ellipsoid g = unit[i];
-        const double fit = kGlyphFill * clearance[i] / largest_in_plane_radius(g);
         if (p.fit_each_cell) {
-          scale_glyph(g, fit);
+          scale_glyph(g, fit[i]);
         } else {
-          scale_glyph(g, std::min(scale, fit));
-          st.shrunk += fit < scale;
+          scale_glyph(g, std::min(scale, fit[i]));
+          st.shrunk += fit[i] < scale;
         }
         glyphs.push_back(g);
       }

@@ -9,22 +9,23 @@
 //   grid       "grid"        [16, 16]         columns and rows of the grid placement
 //   scale      "scale"       0 (auto)         world units per unit of F(λ̂): radius_i = scale ·
 //                                             F(λ̂_i) (Eq. 2, λ̂ = λ / λ_ref of the field's
-//                                             scale). Auto, barycentroids: the largest glyph
-//                                             of a cell reaches 0.9 × its clearance (the
-//                                             distance from the barycentroid to the cell's
-//                                             boundary) in three cells of four — the lower
-//                                             quartile, so most glyphs keep the one scale and
-//                                             sizes compare; vertices, grid: the largest
+//                                             scale). Auto, barycentroids: a glyph fills 0.9
+//                                             of the room its cell gives its ellipse
+//                                             (ellipse_fit) in cells covering three quarters of
+//                                             the domain — the area-weighted lower quartile, so
+//                                             most glyphs keep the one scale and sizes compare,
+//                                             and sliver cells (many, small) do not set it;
+//                                             vertices, grid: the largest
 //                                             possible glyph (radius (a + |σ|)·scale) is 0.4 ×
 //                                             the mean mesh edge or the grid step; boundary
 //                                             points: the sphere radius (auto: ¼ of the median
 //                                             point spacing)
 //   fit        "fit"         "overall"        overall: one scale for all glyphs, and a
-//                                             barycentroid glyph that would reach past 0.9 × its
-//                                             cell's clearance is shrunk (shape kept) to it, so
+//                                             barycentroid glyph that would fill more than 0.9 of
+//                                             its cell's room is shrunk (shape kept) to that, so
 //                                             no glyph leaves its cell and none overlaps another
 //                                             (cells are disjoint); cell: every barycentroid
-//                                             glyph scaled to 0.9 × its own cell's clearance
+//                                             glyph scaled to fill 0.9 of its own cell's room
 //                                             (sizes no longer compare, shapes do)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
 //   mapping    "mapping"     {a:1, sigma:0.5} F of Eq. 2
@@ -33,6 +34,7 @@
 // lies in the plane, so the upper half shows above the textured domain.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "cells/cell_geometry.h"
@@ -60,9 +62,13 @@ inline constexpr double kGlyphFill = 0.9;
 Ellipsoid tensor_ellipsoid(Vec2 at, const SymTensor2& t, const GlyphPlacementParams& params,
                            double scale, uint32_t cell);
 
-// The distance from `p` to the nearest boundary edge (outer or hole) of the cell's
-// triangulation: the largest disc about p inside the cell, when p is inside.
-double cell_clearance(const CellMesh& cell, Vec2 p);
+// The boundary edges (outer loop and holes) of a cell's triangulation: those of one triangle.
+std::vector<std::array<Vec2, 2>> cell_boundary_edges(const CellMesh& cell);
+// The largest factor k such that the glyph's in-plane ellipse, its radii times k about its
+// centre, crosses none of the edges: with the centre inside the cell, the scaled ellipse lies in
+// it. Exact: the ellipse is the unit circle after dividing by the radii along its axes, and a
+// circle misses a segment when its radius is below the segment's distance from the centre.
+double ellipse_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& glyph);
 
 struct GlyphPlacementStats {
   double scale = 0;      // the one scale used (world units per unit of F)

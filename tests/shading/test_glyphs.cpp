@@ -5,9 +5,15 @@
 #include "common/layers.h"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
+#include "cells/cell_geometry.h"
 #include "field/geometry2.h"
+#include "field/point_locator.h"
+#include "segmentation/segmentation.h"
+#include "sources/boussinesq.h"
+#include "sources/plane_cut.h"
 #include "glyphs/glyph_placement.h"
 #include "render/rect_cells_scene.h"
 #include "render/render_fixture.h"
@@ -135,6 +141,77 @@ TEST(GlyphPlacement, EveryBarycentroidGlyphSitsInsideItsCell) {
     const EigenvalueMapping f;
     EXPECT_NEAR(g.radius[0] / g.radius[1], f(e.lambda1) / f(e.lambda2), 1e-12);
     EXPECT_NEAR(std::abs(g.axis[0].x * e.major.x + g.axis[0].y * e.major.y), 1.0, 1e-12);
+  }
+}
+
+// Whether q lies in one of the cell's triangles (holes excluded by construction).
+bool inside_cell(const CellMesh& c, Vec2 q) {
+  for (const auto& t : c.triangles) {
+    const Vec2 a = c.points[t[0]], b = c.points[t[1]], d = c.points[t[2]];
+    if (cross(b - a, q - a) >= -1e-15 && cross(d - b, q - b) >= -1e-15 &&
+        cross(a - d, q - d) >= -1e-15)
+      return true;
+  }
+  return false;
+}
+
+Vec2 on_ellipse(const Ellipsoid& g, double angle) {
+  return Vec2{g.centre.x, g.centre.y} +
+         (g.radius[0] * std::cos(angle)) * Vec2{g.axis[0].x, g.axis[0].y} +
+         (g.radius[1] * std::sin(angle)) * Vec2{g.axis[1].x, g.axis[1].y};
+}
+
+// The ellipse's implicit value at q: < 1 inside.
+double ellipse_value(const Ellipsoid& g, Vec2 q) {
+  const Vec2 d = q - Vec2{g.centre.x, g.centre.y};
+  const double u = dot(d, Vec2{g.axis[0].x, g.axis[0].y}) / g.radius[0];
+  const double v = dot(d, Vec2{g.axis[1].x, g.axis[1].y}) / g.radius[1];
+  return u * u + v * v;
+}
+
+// One glyph per cell with one scale, shrunk where the cell is too small: every glyph's outline
+// lies inside its own cell, and no two glyphs overlap — on the two built-in loads at 97².
+TEST(GlyphPlacement, GlyphsStayInsideTheirCellsAndNeverOverlap) {
+  for (const bool two : {true, false}) {
+    const TensorField2 field =
+        sample_plane_cut(two ? two_point_load() : one_point_load(),
+                         parse_axis_plane("z=0.5", 1.0), 97, 97);
+    const Segmentation seg = segment_field(field);
+    const CellGeometry cells = build_cell_geometry(field, seg);
+    const PointLocator locator(field.mesh);
+    GlyphPlacementParams p;
+    p.mapping = {1.0, 0.9};
+    GlyphPlacementStats stats;
+    const std::vector<Ellipsoid> glyphs = place_glyphs(field, locator, cells, p, &stats);
+    ASSERT_GT(glyphs.size(), 100u);
+    std::vector<const CellMesh*> by_id(seg.cells.size(), nullptr);
+    for (const CellMesh& c : cells.cells) by_id[c.cell] = &c;
+    int unshrunk = 0;
+    for (const Ellipsoid& g : glyphs) {
+      const CellMesh& c = *by_id.at(g.cell);
+      for (int k = 0; k < 256; ++k)
+        ASSERT_TRUE(inside_cell(c, on_ellipse(g, 2 * std::numbers::pi * k / 256)))
+            << (two ? "two" : "one") << "-point load, cell " << g.cell;
+      // Radii of Eq. 2 on λ̂ times one scale, or less (shrunk): never more.
+      const Eigen2 e = eigen_decompose(g.tensor);
+      const EigenvalueMapping f = p.mapping;
+      const double k = g.radius[0] / f(e.lambda1);
+      EXPECT_NEAR(g.radius[1] / f(e.lambda2), k, 1e-9 * k);
+      EXPECT_LE(k, stats.scale * (1 + 1e-12));
+      unshrunk += k >= stats.scale * (1 - 1e-12);
+    }
+    EXPECT_EQ(unshrunk + stats.shrunk, static_cast<int>(glyphs.size()));
+    EXPECT_GT(unshrunk, 10);  // the one scale is not a fiction
+    for (std::size_t i = 0; i < glyphs.size(); ++i)
+      for (std::size_t j = 0; j < glyphs.size(); ++j) {
+        if (i == j) continue;
+        const Ellipsoid &a = glyphs[i], &b = glyphs[j];
+        const double reach = std::max(a.radius[0], a.radius[1]) + std::max(b.radius[0], b.radius[1]);
+        if (length(Vec2{a.centre.x - b.centre.x, a.centre.y - b.centre.y}) > reach) continue;
+        for (int k = 0; k < 256; ++k)
+          ASSERT_GE(ellipse_value(b, on_ellipse(a, 2 * std::numbers::pi * k / 256)), 1.0)
+              << "glyphs " << i << " and " << j << " overlap";
+      }
   }
 }
 
