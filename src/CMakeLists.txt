@@ -85,6 +85,7 @@ add_library(tl_shading
   shading/color_map.cpp
   shading/frequency.cpp
   shading/pattern_frame.cpp
+  shading/pattern_color.cpp
   shading/layer_params.cpp
   shading/layer.cpp
   ${tl_layer_kinds})

@@ -67,6 +67,11 @@ bool JsonReader::has(const char* key) const {
   return find(key) != nullptr;
 }
 
+bool JsonReader::has_object(const char* key) const {
+  const nlohmann::json* v = find(key);
+  return v && v->is_object();
+}
+
 void JsonReader::fail(const char* key, const std::string& what, const std::string& fix) const {
   throw InputError(file_, path_.empty() ? key : path_ + "." + key, what, fix);
 }

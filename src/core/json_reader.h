@@ -34,6 +34,7 @@ class JsonReader {
   // A nested object ({} when absent).
   JsonReader object(const char* key);
   bool has(const char* key) const;
+  bool has_object(const char* key) const;  // present and a JSON object
 
   // Throws for the first key that no reader asked for.
   void finish() const;

@@ -13,7 +13,11 @@ ScalarRange scalar_range(Scalar scalar, const TensorField2& field, double A, boo
     lo = std::min(lo, v), hi = std::max(hi, v);
   }
   if (!(lo <= hi)) lo = 0, hi = 1;  // an empty field
-  if (symmetric && lo < 0 && hi > 0) {
+  // A signed scalar on a diverging map: zero is the middle colour even when the field has one
+  // sign only (an all-compressive λ2 uses the cool half), so the colour tells the sign.
+  const bool is_signed = scalar == Scalar::kLambda1 || scalar == Scalar::kLambda2 ||
+                         scalar == Scalar::kDet || scalar == Scalar::kTrace;
+  if (symmetric && is_signed && (lo < 0 || hi > 0)) {
     const double m = std::max(-lo, hi);
     lo = -m, hi = m;
   }
@@ -28,9 +32,22 @@ void resolve_color_range(ScalarColorLayer& c, const TensorField2& field, double 
 }
 
 void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field, double A) {
+  const auto pattern = [&](PatternColor& c) {
+    if (c.by_scalar) resolve_color_range(*c.by_scalar, field, A);
+  };
   for (Layer& layer : layers)
-    if (auto* color = std::get_if<ScalarColorLayer>(&layer.kind))
-      resolve_color_range(*color, field, A);
+    std::visit(
+        [&](auto& k) {
+          using K = std::decay_t<decltype(k)>;
+          if constexpr (std::is_same_v<K, ScalarColorLayer>) {
+            resolve_color_range(k, field, A);
+          } else if constexpr (std::is_same_v<K, WeaveLayer>) {
+            pattern(k.major_color), pattern(k.minor_color);
+          } else if constexpr (requires { k.color.by_scalar; }) {
+            pattern(k.color);
+          }
+        },
+        layer.kind);
 }
 
 void resolve_weight_range(ScalarWeight& w, const TensorField2& field, double A) {

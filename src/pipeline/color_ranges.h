@@ -2,8 +2,8 @@
 //
 // An automatic range is the scalar's minimum and maximum over the field's vertices (the field
 // is linear in each triangle, so for λ, τ and the trace these bound the values inside too);
-// with a diverging map and a scalar of both signs it is made symmetric about 0, so zero keeps
-// the middle colour.
+// with a diverging map and a signed scalar (λ1, λ2, det, trace) it is made symmetric about 0,
+// even where the field has one sign only, so zero keeps the middle colour.
 #pragma once
 
 #include <vector>

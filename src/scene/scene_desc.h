@@ -2,7 +2,8 @@
 // scene_file.h).
 //
 // {
-//   "title", "description": free text (the gallery shows them)
+//   "title", "description", "look_for": free text (the gallery shows them; look_for is one
+//                   line saying what a reader should see in the figure)
 //   "field":        {"builtin": {"load": "two-point", "plane": "z=0.5", "resolution": "257", …}}
 //                   or {"file": "stress.vtu", "array": "stress"} (relative to the scene file);
 //                   both with "lambda_ref" and "relative_shear_constant": "auto" (default) or
@@ -100,7 +101,7 @@ struct OutputDesc {
 struct SceneDesc {
   std::string path;  // the scene file
   std::string hash;  // of the validated scene, hex
-  std::string title, description;
+  std::string title, description, look_for;
   FieldDesc field;
   SegmentationParams segmentation;
   CellParams cells;

@@ -264,6 +264,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
   try {
     top.string("title", s.title);  // free text for people and the gallery
     top.string("description", s.description);
+    top.string("look_for", s.look_for);  // one line: what a reader should see (the gallery)
     read_field(top.object("field"), path, s.field);
     if (top.has("segmentation"))
       s.segmentation = read_segmentation_params(j["segmentation"], path, "segmentation");

@@ -4,13 +4,17 @@
 //
 //   parameter    JSON key       default           meaning
 //   period_px    "period_px"    12                stitch width on screen, pixels (Eq. 3–4)
-//   leg_angle    "leg_angle"    25                slant of each leg from the wale, degrees
+//   leg_angle    "leg_angle"    45                slant of each leg from the wale, degrees: 45
+//                                                 puts the legs along the directions of maximal
+//                                                 shear (the lattice is square on screen over
+//                                                 global phases, pattern_frame.h)
 //   coordinates  "coordinates"  "global"          global: the fields' global phases (wales along
 //                                                 the major phase) | cell: the cell's (s, t)
 //                                                 (pattern_frame.h)
 //   frequency    "frequency"    "even"            even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping      "mapping"      {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
-//   color        "color"        [0.6,0.45,0.3]    the yarn
+//   color        "color"        [0.6,0.45,0.3]    the yarn, or {"scalar", "map", "range"}
+//                                                  (pattern_color.h)
 //   background   "background"   [0.03,0.03,0.03,1]  between the stitches
 //
 // Geometry: along a wale (the s axis, which the major field follows) stitches repeat every
@@ -22,6 +26,7 @@
 #pragma once
 
 #include "shading/color.h"
+#include "shading/pattern_color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
 #include "shading/pattern_frame.h"
@@ -30,10 +35,10 @@ namespace tl {
 
 struct KnitLayer {
   static constexpr const char* kType = "knit";
-  double leg_angle_degrees = 25;
+  double leg_angle_degrees = 45;
   PatternScale scale{12, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   PatternCoordinates coordinates = PatternCoordinates::kGlobal;  // pattern_frame.h
-  Rgb color{0.6, 0.45, 0.3};
+  PatternColor color{{0.6, 0.45, 0.3}};
   Rgba background{0.03, 0.03, 0.03, 1};  // premultiplied
 };
 

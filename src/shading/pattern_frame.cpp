@@ -1,5 +1,6 @@
 #include "shading/pattern_frame.h"
 
+#include <cmath>
 #include <string>
 
 namespace tl {
@@ -48,6 +49,15 @@ FrequencyLevels pattern_levels(double eta, double period_px, bool global) {
   FrequencyLevels l = frequency_levels(eta, period_px);
   if (global && l.n0 < 1) l.n0 = 1, l.n1 = 2, l.f = 0;  // the base is the coarsest there is
   return l;
+}
+
+LatticeLevels lattice_levels(const PatternFrame& f, double period_px) {
+  if (!f.global)
+    return {pattern_levels(f.eta.s, period_px, false), pattern_levels(f.eta.t, period_px, false)};
+  const FrequencyLevels l = pattern_levels(std::sqrt(f.eta.s * f.eta.t), period_px, true);
+  FrequencyLevels ls = l, lt = l;
+  ls.eta = f.eta.s, lt.eta = f.eta.t;  // each direction's own footprint for filtering
+  return {ls, lt};
 }
 
 void read_pattern_coordinates(JsonReader& r, PatternCoordinates& c) {

@@ -47,6 +47,16 @@ Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale);
 // Eq. 4's levels for a frame's η; over global phases no coarser than the base (n0 ≥ 1).
 FrequencyLevels pattern_levels(double eta, double period_px, bool global);
 
+// The levels of both directions of a lattice pattern (shear lines, knit): over global phases one
+// level pair for both, from the geometric mean of their η, so the lattice is square on screen
+// where the two phases advance alike (the blend mixes only (n, n) and (2n, 2n), never a 2:1
+// lattice whose diagonals would tilt to 27° or 63°); over the cell's (s, t) each its own (the
+// paper's: square only where the cell's map is).
+struct LatticeLevels {
+  FrequencyLevels s, t;
+};
+LatticeLevels lattice_levels(const PatternFrame& frame, double period_px);
+
 // "coordinates": "global" | "cell".
 void read_pattern_coordinates(JsonReader& r, PatternCoordinates& coordinates);
 

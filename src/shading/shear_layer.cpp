@@ -11,8 +11,7 @@ namespace tl {
 
 Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
-  const FrequencyLevels ls = pattern_levels(f.eta.s, layer.scale.period_px, f.global);
-  const FrequencyLevels lt = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+  const auto [ls, lt] = lattice_levels(f, layer.scale.period_px);
   // Over global phases the lines are centred on whole numbers of a ± b, so a sign flip of one
   // phase swaps the two families (seamless for "both").
   const double centre = f.global ? 0.5 * layer.line_width : 0.0;
@@ -27,7 +26,7 @@ Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
       c = std::max(c, box_filtered_square_wave(a - b, w, layer.line_width));
     return c;
   });
-  return over(opaque(layer.color, coverage), layer.background);
+  return over(opaque(layer.color.at(p), coverage), layer.background);
 }
 
 void read_params(JsonReader& r, ShearLayer& s, const LayerReadContext& context) {
@@ -39,7 +38,7 @@ void read_params(JsonReader& r, ShearLayer& s, const LayerReadContext& context) 
   s.lines = lines == "both"   ? ShearLines::kBoth
             : lines == "plus" ? ShearLines::kPlus
                               : ShearLines::kMinus;
-  s.color = read_rgb(r, "color", s.color);
+  read_pattern_color(r, "color", s.color);
   s.background = read_rgba(r, "background", s.background);
 }
 

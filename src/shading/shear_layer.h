@@ -12,7 +12,8 @@
 //                                            (pattern_frame.h)
 //   frequency   "frequency"   "even"         even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping     "mapping"     {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
-//   color       "color"       [0.05,0.05,0.05]  the lines
+//   color       "color"       [0.05,0.05,0.05]  the lines, or {"scalar", "map", "range"}
+//                                               (pattern_color.h)
 //   background  "background"  [0.9,0.9,0.88,1]  between them (alpha 0: lower layers show)
 //
 // With (a, b) = (s·ns, t·nt), both scaled so one unit is one period on screen, the lines are
@@ -21,6 +22,7 @@
 #pragma once
 
 #include "shading/color.h"
+#include "shading/pattern_color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
 #include "shading/pattern_frame.h"
@@ -35,7 +37,7 @@ struct ShearLayer {
   ShearLines lines = ShearLines::kBoth;
   PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   PatternCoordinates coordinates = PatternCoordinates::kGlobal;  // pattern_frame.h
-  Rgb color{0.05, 0.05, 0.05};
+  PatternColor color{{0.05, 0.05, 0.05}};
   Rgba background{0.9, 0.9, 0.88, 1};  // premultiplied
 };
 

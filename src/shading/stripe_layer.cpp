@@ -53,26 +53,26 @@ Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
     const double coverage =
         global_stripe_coverage(major ? p.phase.y : p.phase.x, major ? eta.t : eta.s,
                                layer.scale.period_px, layer.line_width, p.footprint);
-    return over(opaque(layer.color, coverage), layer.background);
+    return over(opaque(layer.color.at(p), coverage), layer.background);
   }
   const Eta eta = pattern_eta(p, layer.scale);
   const double u = major ? p.st.y : p.st.x;
   const double coverage = stripe_coverage(u, major ? eta.t : eta.s, layer.scale.period_px,
                                           layer.line_width, p.footprint);
-  return over(opaque(layer.color, coverage), layer.background);
+  return over(opaque(layer.color.at(p), coverage), layer.background);
 }
 
 void read_params(JsonReader& r, StripeLayer& s, const LayerReadContext& context) {
   std::string direction = "major";
   r.string("direction", direction, {"major", "minor"});
   s.direction = direction == "major" ? StripeDirection::kMajor : StripeDirection::kMinor;
-  if (s.direction == StripeDirection::kMinor) s.color = WeaveLayer{}.minor_color;
+  if (s.direction == StripeDirection::kMinor) s.color.rgb = WeaveLayer{}.minor_color.rgb;
   read_pattern_scale(r, s.scale, context);
   r.number("line_width", s.line_width, 0, 1, true);
   if (s.line_width >= 1)
     throw InputError("", r.path() + ".line_width", "expected a number in (0, 1), got 1", "");
   read_pattern_coordinates(r, s.coordinates);
-  s.color = read_rgb(r, "color", s.color);
+  read_pattern_color(r, "color", s.color);
   s.background = read_rgba(r, "background", s.background);
 }
 

@@ -14,7 +14,8 @@
 //                                            (pattern_frame.h), continuous across cells, stripes
 //                                            centred on whole periods; cell: the cell's (s, t),
 //                                            as the paper does (seams at hanging nodes)
-//   color       "color"       red (major) or blue (minor), the paper's field colours (linear RGB)
+//   color       "color"       red (major) or blue (minor), the paper's field colours (linear RGB),
+//                             or {"scalar", "map", "range"}: coloured by a scalar (pattern_color.h)
 //   background  "background"  [0.9,0.9,0.88,1]  between the lines (linear RGBA; alpha 0 lets
 //                                            lower layers show through)
 //
@@ -32,6 +33,7 @@
 #include "field/invariants.h"
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/pattern_color.h"
 #include "shading/layer_params.h"
 #include "shading/pattern_frame.h"
 #include "shading/shading_point.h"
@@ -46,7 +48,7 @@ struct StripeLayer {
   double line_width = 0.5;
   PatternCoordinates coordinates = PatternCoordinates::kGlobal;
   PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
-  Rgb color{0.75, 0.08, 0.06};           // the scene reader gives minor stripes blue unless told
+  PatternColor color{{0.75, 0.08, 0.06}};  // the scene reader gives minor stripes blue unless told
   Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied
 };
 

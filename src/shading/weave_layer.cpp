@@ -7,7 +7,8 @@
 
 namespace tl {
 
-Rgba weave_pattern(const WeaveLayer& layer, double a, double b) {
+Rgba weave_pattern(const WeaveLayer& layer, double a, double b, const Rgb& major_color,
+                  const Rgb& minor_color) {
   const double i = std::floor(a), j = std::floor(b);
   const double fa = a - i, fb = b - j;  // position inside the lattice cell
   const double half = 0.5 * layer.thread_width;
@@ -26,15 +27,16 @@ Rgba weave_pattern(const WeaveLayer& layer, double a, double b) {
   const double bulge = std::sqrt(std::max(0.0, 1 - across * across));
   const double undulation = 0.75 + 0.25 * std::sin(std::numbers::pi * along);
   const double light = (0.25 + 0.75 * bulge) * undulation;
-  return opaque(light * (major ? layer.major_color : layer.minor_color));
+  return opaque(light * (major ? major_color : minor_color));
 }
 
 Rgba shade(const WeaveLayer& layer, const ShadingPoint& p) {
   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
   const FrequencyLevels ls = pattern_levels(f.eta.s, layer.scale.period_px, f.global);
   const FrequencyLevels lt = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+  const Rgb major = layer.major_color.at(p), minor = layer.minor_color.at(p);
   return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {
-    return weave_pattern(layer, f.uv.x * ns + f.centre, f.uv.y * nt + f.centre);
+    return weave_pattern(layer, f.uv.x * ns + f.centre, f.uv.y * nt + f.centre, major, minor);
   });
 }
 
@@ -45,8 +47,8 @@ void read_params(JsonReader& r, WeaveLayer& w, const LayerReadContext& context) 
   r.integer("twill", w.twill, 0, 16);
   if (w.twill == 1)
     throw InputError("", r.path() + ".twill", "expected 0 (plain) or a twill of 2 or more", "");
-  w.major_color = read_rgb(r, "major_color", w.major_color);
-  w.minor_color = read_rgb(r, "minor_color", w.minor_color);
+  read_pattern_color(r, "major_color", w.major_color);
+  read_pattern_color(r, "minor_color", w.minor_color);
   w.background = read_rgba(r, "background", w.background);
 }
 

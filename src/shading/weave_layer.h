@@ -14,7 +14,8 @@
 //   frequency     "frequency"     "even"           even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping       "mapping"       {a:1, sigma:0.5} F of Eq. 2 for frequency "eigenvalue"
 //   major_color   "major_color"   [0.75,0.08,0.06] threads following the major field
-//   minor_color   "minor_color"   [0.08,0.2,0.75]  threads following the minor field
+//   minor_color   "minor_color"   [0.08,0.2,0.75]  threads following the minor field (either:
+//                                                   or {"scalar", "map", "range"}, pattern_color.h)
 //   background    "background"    [0.05,0.05,0.05,1]  the gaps between threads
 //
 // In lattice cell (i, j) = (⌊s·ns⌋, ⌊t·nt⌋) the major thread is on top when (i + j) is even
@@ -29,6 +30,7 @@
 #pragma once
 
 #include "shading/color.h"
+#include "shading/pattern_color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
 #include "shading/pattern_frame.h"
@@ -41,12 +43,13 @@ struct WeaveLayer {
   int twill = 0;
   PatternScale scale{10, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   PatternCoordinates coordinates = PatternCoordinates::kGlobal;  // pattern_frame.h
-  Rgb major_color{0.75, 0.08, 0.06}, minor_color{0.08, 0.2, 0.75};
+  PatternColor major_color{{0.75, 0.08, 0.06}}, minor_color{{0.08, 0.2, 0.75}};
   Rgba background{0.05, 0.05, 0.05, 1};  // premultiplied
 };
 
-// The weave at lattice coordinates (a, b) = (s·ns, t·nt).
-Rgba weave_pattern(const WeaveLayer& layer, double a, double b);
+// The weave at lattice coordinates (a, b) = (s·ns, t·nt), with the threads' colours there.
+Rgba weave_pattern(const WeaveLayer& layer, double a, double b, const Rgb& major_color,
+                  const Rgb& minor_color);
 Rgba shade(const WeaveLayer& layer, const ShadingPoint& p);
 // Reads the keys of the table above (\"type\" and the common keys are layer.h's).
 void read_params(JsonReader& r, WeaveLayer& layer, const LayerReadContext& context);

@@ -7,6 +7,8 @@
 #include "common/layers.h"
 
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "render/rect_cells_scene.h"
 
@@ -78,9 +80,11 @@ TEST(Patterns, TwillRibsRunDiagonally) {
 
 TEST(Patterns, KnitStitchesRepeatAlongAndAcrossTheWales) {
   const FilmBand f = unit_square().render({layer_of<KnitLayer>()});
-  EXPECT_TRUE(periodic(f, 8, 0));  // along s (the wale, following the major field)
-  EXPECT_TRUE(periodic(f, 0, 8));  // across
-  EXPECT_FALSE(periodic(f, 4, 0));
+  // Along s (the wale, following the major field) two stitches per period, each half as tall
+  // as the wale is wide; across, one wale per period.
+  EXPECT_TRUE(periodic(f, 4, 0));
+  EXPECT_TRUE(periodic(f, 0, 8));
+  EXPECT_FALSE(periodic(f, 2, 0));
   EXPECT_FALSE(periodic(f, 0, 4));
 }
 
@@ -184,6 +188,59 @@ TEST(AntiAliasing, OneFilteredSampleMatchesSixtyFourSamples) {
   }
   EXPECT_LT(sum / static_cast<double>(one.pixels.size()), 0.02);
   EXPECT_LT(worst, 0.15);
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// The "plus" shear lines over global phases whose rates differ a little (5 %) and sit between
+// two Eq. 4 levels: shaded at synthetic points (phase = rate × pixel), the lines' direction in
+// pixels is measured from the image's structure tensor: 45° ± 2° (the exact angle is atan of
+// the rate ratio, 43.6°), one family of lines (coherence). (Separate levels per phase, as
+// before, differ from the shared pair here only by the rates' 5 %: both pass; the cross-hatch
+// of 27° and 63° lattices the issue measured came from cells' (s, t) of unequal extent.)
+TEST(ShearLayer, LatticeIsSquareOnScreenBetweenLevels) {
+  ShearLayer shear;
+  shear.scale.period_px = 8;
+  shear.lines = ShearLines::kPlus;
+  shear.line_width = 0.3;
+  shear.color = {0, 0, 0};
+  shear.background = {1, 1, 1, 1};
+  const double rate_s = 0.70 / 8, rate_t = 0.735 / 8;  // periods per pixel: m = 0.51 and 0.44
+  constexpr int kSize = 256;
+  std::vector<double> image(kSize * kSize);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      ShadingPoint p;
+      p.has_phase[0] = p.has_phase[1] = true;
+      p.phase = {rate_s * (x + 0.5), rate_t * (y + 0.5)};
+      p.phase_per_pixel = {rate_s, 0, 0, rate_t};
+      p.eigen = eigen_decompose(SymTensor2{2, 0, 1});
+      image[y * kSize + x] = shade(shear, p).r;
+    }
+  // Structure tensor of the central differences: the lines run across its major eigenvector.
+  double jxx = 0, jxy = 0, jyy = 0;
+  for (int y = 1; y + 1 < kSize; ++y)
+    for (int x = 1; x + 1 < kSize; ++x) {
+      const double gx = 0.5 * (image[y * kSize + x + 1] - image[y * kSize + x - 1]);
+      const double gy = 0.5 * (image[(y + 1) * kSize + x] - image[(y - 1) * kSize + x]);
+      jxx += gx * gx, jxy += gx * gy, jyy += gy * gy;
+    }
+  const double gradient_angle = 0.5 * std::atan2(2 * jxy, jxx - jyy);
+  double line_angle = (gradient_angle + std::numbers::pi / 2) * 180 / std::numbers::pi;
+  line_angle = std::fmod(line_angle + 180, 180);
+  // The lines a + b = k run along (rate_t, −rate_s): 180° − 43.6° in image axes; the angle to
+  // the eigenvector (x) folded into [0, 90].
+  const double to_x = std::min(line_angle, 180 - line_angle);
+  const double coherence =
+      std::sqrt((jxx - jyy) * (jxx - jyy) + 4 * jxy * jxy) / (jxx + jyy);
+  std::printf("shear lattice: lines at %.2f deg to the major eigenvector, coherence %.3f\n",
+              to_x, coherence);
+  EXPECT_NEAR(to_x, 45, 2);
+  EXPECT_GT(coherence, 0.9);  // one family of lines, not a cross-hatch
 }
 
 }  // namespace
