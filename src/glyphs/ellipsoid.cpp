@@ -1,11 +1,15 @@
 #include "glyphs/ellipsoid.h"
 
+#include "glyphs/superquadric.h"
+
 #include <cmath>
 
 namespace tl {
 
 bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, double t_max,
                EllipsoidHit& hit) {
+  if (e.superquadric_alpha > 0)
+    return intersect_superquadric(e, origin, direction, t_min, t_max, hit);
   const Vec3 rel = origin - e.centre;
   double o[3], d[3];
   for (int k = 0; k < 3; ++k) {
@@ -39,9 +43,9 @@ Vec3 half_extent(const Ellipsoid& e) {
     double s = 0;
     for (int k = 0; k < 3; ++k) {
       const double c = (i == 0 ? e.axis[k].x : i == 1 ? e.axis[k].y : e.axis[k].z) * e.radius[k];
-      s += c * c;
+      s += e.superquadric_alpha > 0 ? std::abs(c) : c * c;  // a box: the sum of |R_ik r_k|
     }
-    h[i] = std::sqrt(s);
+    h[i] = e.superquadric_alpha > 0 ? s : std::sqrt(s);
   }
   return {h[0], h[1], h[2]};
 }

@@ -26,6 +26,9 @@ struct Ellipsoid {
   double radius[3];   // > 0
   uint32_t cell = 0;  // the cell it stands for (barycentroid glyphs), else kNoGlyphCell
   SymTensor2 tensor;  // the tensor it shows
+  // 0: the ellipsoid; > 0: the superquadric of superquadric.h with this in-plane exponent α
+  // (its axes and radii as above).
+  double superquadric_alpha = 0;
 };
 
 struct EllipsoidHit {
@@ -33,11 +36,12 @@ struct EllipsoidHit {
   Vec3 normal;  // unit, facing the outside
 };
 
-// The nearest intersection with t in (t_min, t_max), if any.
+// The nearest intersection with t in (t_min, t_max), if any (a superquadric glyph is passed on
+// to superquadric.h).
 bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, double t_max,
                EllipsoidHit& hit);
 
-// Axis-aligned bounds: centre ± half_extent.
+// Axis-aligned bounds: centre ± half_extent (a superquadric's: those of its box).
 Vec3 half_extent(const Ellipsoid& e);
 
 }  // namespace tl

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "field/mesh_metrics.h"
+#include "glyphs/superquadric.h"
 
 namespace tl {
 
@@ -18,6 +19,8 @@ Ellipsoid tensor_ellipsoid(Vec2 at, const SymTensor2& t, const GlyphPlacementPar
   g.radius[0] = scale * params.mapping(e.lambda1);
   g.radius[1] = scale * params.mapping(e.lambda2);
   g.radius[2] = params.thickness * std::min(g.radius[0], g.radius[1]);
+  if (params.shape == GlyphShape::kSuperquadric)
+    g.superquadric_alpha = superquadric_alpha(e.lambda1, e.lambda2, params.sharpness);
   g.cell = cell;
   g.tensor = t;
   return g;
@@ -53,7 +56,32 @@ double origin_distance(Vec2 a, Vec2 b) {
 
 }  // namespace
 
-double ellipse_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& g) {
+namespace {
+
+// The smallest superellipse gauge on segment ab (the frame's coordinates): the gauge is convex
+// for α ≤ 2 (the section is convex), so a golden-section search finds it.
+double segment_gauge(Vec2 a, Vec2 b, double alpha) {
+  const auto at = [&](double u) {
+    const Vec2 q = a + u * (b - a);
+    return superquadric_gauge(q.x, q.y, alpha);
+  };
+  double lo = 0, hi = 1;
+  constexpr double kGolden = 0.6180339887498949;
+  double u1 = hi - kGolden * (hi - lo), u2 = lo + kGolden * (hi - lo);
+  double f1 = at(u1), f2 = at(u2);
+  for (int i = 0; i < 80; ++i) {
+    if (f1 < f2) {
+      hi = u2, u2 = u1, f2 = f1, u1 = hi - kGolden * (hi - lo), f1 = at(u1);
+    } else {
+      lo = u1, u1 = u2, f1 = f2, u2 = lo + kGolden * (hi - lo), f2 = at(u2);
+    }
+  }
+  return std::min({at(0), at(1), f1, f2});
+}
+
+}  // namespace
+
+double glyph_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& g) {
   // In the frame where the glyph's in-plane ellipse is the unit circle, a circle of radius k
   // about the origin misses every edge exactly when k ≤ the nearest edge's distance.
   const Vec2 c{g.centre.x, g.centre.y};
@@ -62,8 +90,14 @@ double ellipse_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellip
     const Vec2 d = q - c;
     return Vec2{dot(d, u) / g.radius[0], dot(d, v) / g.radius[1]};
   };
+  // A superquadric with α ≤ 2 has a convex section: its own gauge (exact). With α > 2 the
+  // section (concave) lies inside the unit circle, whose fit is a safe bound.
+  const bool own_gauge = g.superquadric_alpha > 0 && g.superquadric_alpha <= 2;
   double best = INFINITY;
-  for (const auto& e : boundary) best = std::min(best, origin_distance(to_unit(e[0]), to_unit(e[1])));
+  for (const auto& e : boundary)
+    best = std::min(best, own_gauge ? segment_gauge(to_unit(e[0]), to_unit(e[1]),
+                                                     g.superquadric_alpha)
+                                    : origin_distance(to_unit(e[0]), to_unit(e[1])));
   return best;
 }
 
@@ -87,7 +121,7 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
     for (const CellMesh& c : cells.cells) {
       if (c.parameterization == Parameterization::kNone) continue;
       unit.push_back(tensor_ellipsoid(c.barycentroid, c.barycentroid_tensor, p, 1.0, c.cell));
-      fit.push_back(kGlyphFill * ellipse_fit(cell_boundary_edges(c), unit.back()));
+      fit.push_back(kGlyphFill * glyph_fit(cell_boundary_edges(c), unit.back()));
       area.push_back(c.area);
     }
     // The scale itself (see the table in the header): the area-weighted lower quartile of the

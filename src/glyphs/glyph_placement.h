@@ -11,7 +11,7 @@
 //                                             F(λ̂_i) (Eq. 2, λ̂ = λ / λ_ref of the field's
 //                                             scale). Auto, barycentroids: a glyph fills 0.9
 //                                             of the room its cell gives its ellipse
-//                                             (ellipse_fit) in cells covering three quarters of
+//                                             (glyph_fit) in cells covering three quarters of
 //                                             the domain — the area-weighted lower quartile, so
 //                                             most glyphs keep the one scale and sizes compare,
 //                                             and sliver cells (many, small) do not set it;
@@ -29,6 +29,10 @@
 //                                             (sizes no longer compare, shapes do)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
 //   mapping    "mapping"     {a:1, sigma:0.5} F of Eq. 2
+//   shape      "shape"       "ellipsoid"      ellipsoid | superquadric (superquadric.h: its
+//                                             section also tells definite from indefinite
+//                                             tensors — tension and compression at once)
+//   sharpness  "sharpness"   3                γ of the superquadric's exponent, (0, 10]
 //
 // Axes follow the eigenvectors (major first), the third axis is the plane's normal; the centre
 // lies in the plane, so the upper half shows above the textured domain.
@@ -45,6 +49,7 @@
 namespace tl {
 
 enum class GlyphPlacement { kBarycentroids, kVertices, kGrid, kBoundaryPoints };
+enum class GlyphShape { kEllipsoid, kSuperquadric };
 
 struct GlyphPlacementParams {
   GlyphPlacement placement = GlyphPlacement::kBarycentroids;
@@ -53,6 +58,8 @@ struct GlyphPlacementParams {
   bool fit_each_cell = false;
   double thickness = 0.4;
   EigenvalueMapping mapping;
+  GlyphShape shape = GlyphShape::kEllipsoid;
+  double sharpness = 3;  // γ of superquadric.h
 };
 
 // The fraction of a cell's clearance a barycentroid glyph may reach.
@@ -64,11 +71,13 @@ Ellipsoid tensor_ellipsoid(Vec2 at, const SymTensor2& t, const GlyphPlacementPar
 
 // The boundary edges (outer loop and holes) of a cell's triangulation: those of one triangle.
 std::vector<std::array<Vec2, 2>> cell_boundary_edges(const CellMesh& cell);
-// The largest factor k such that the glyph's in-plane ellipse, its radii times k about its
-// centre, crosses none of the edges: with the centre inside the cell, the scaled ellipse lies in
-// it. Exact: the ellipse is the unit circle after dividing by the radii along its axes, and a
-// circle misses a segment when its radius is below the segment's distance from the centre.
-double ellipse_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& glyph);
+// The largest factor k such that the glyph's in-plane section (its radii times k about its
+// centre) crosses none of the edges: with the centre inside the cell, the scaled section lies in
+// it. Exact for an ellipse: it is the unit circle after dividing by the radii along its axes,
+// and a circle misses a segment when its radius is below the segment's distance from the
+// centre; a superquadric's section is fitted by its own gauge (exact, α ≤ 2) or the circle
+// around it (α > 2, a safe bound).
+double glyph_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& glyph);
 
 struct GlyphPlacementStats {
   double scale = 0;      // the one scale used (world units per unit of F)

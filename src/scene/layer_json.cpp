@@ -61,6 +61,10 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
   r.string("fit", fit, {"overall", "cell"});
   p.fit_each_cell = fit == "cell";
   r.number("thickness", p.thickness, 0, 10, true);
+  std::string shape = "ellipsoid";
+  r.string("shape", shape, {"ellipsoid", "superquadric"});
+  p.shape = shape == "superquadric" ? GlyphShape::kSuperquadric : GlyphShape::kEllipsoid;
+  r.number("sharpness", p.sharpness, 0, 10, true);
   read_mapping(r, p.mapping);
   GlyphStyle& s = g.style;
   JsonReader c = r.object("color");

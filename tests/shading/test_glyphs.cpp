@@ -15,6 +15,7 @@
 #include "sources/boussinesq.h"
 #include "sources/plane_cut.h"
 #include "glyphs/glyph_placement.h"
+#include "glyphs/superquadric.h"
 #include "render/rect_cells_scene.h"
 #include "render/render_fixture.h"
 
@@ -155,23 +156,30 @@ bool inside_cell(const CellMesh& c, Vec2 q) {
   return false;
 }
 
+// A point of the glyph's in-plane outline: the ellipse, or the superellipse
+// (|x|^(2/α) + |y|^(2/α) = 1: x = ±|cos θ|^α, y = ±|sin θ|^α).
 Vec2 on_ellipse(const Ellipsoid& g, double angle) {
-  return Vec2{g.centre.x, g.centre.y} +
-         (g.radius[0] * std::cos(angle)) * Vec2{g.axis[0].x, g.axis[0].y} +
-         (g.radius[1] * std::sin(angle)) * Vec2{g.axis[1].x, g.axis[1].y};
+  const double alpha = g.superquadric_alpha > 0 ? g.superquadric_alpha : 1;
+  const double c = std::copysign(std::pow(std::abs(std::cos(angle)), alpha), std::cos(angle));
+  const double s = std::copysign(std::pow(std::abs(std::sin(angle)), alpha), std::sin(angle));
+  return Vec2{g.centre.x, g.centre.y} + (g.radius[0] * c) * Vec2{g.axis[0].x, g.axis[0].y} +
+         (g.radius[1] * s) * Vec2{g.axis[1].x, g.axis[1].y};
 }
 
-// The ellipse's implicit value at q: < 1 inside.
+// The outline's gauge at q: < 1 inside.
 double ellipse_value(const Ellipsoid& g, Vec2 q) {
   const Vec2 d = q - Vec2{g.centre.x, g.centre.y};
   const double u = dot(d, Vec2{g.axis[0].x, g.axis[0].y}) / g.radius[0];
   const double v = dot(d, Vec2{g.axis[1].x, g.axis[1].y}) / g.radius[1];
-  return u * u + v * v;
+  return g.superquadric_alpha > 0 ? superquadric_gauge(u, v, g.superquadric_alpha)
+                                  : std::sqrt(u * u + v * v);
 }
 
 // One glyph per cell with one scale, shrunk where the cell is too small: every glyph's outline
-// lies inside its own cell, and no two glyphs overlap — on the two built-in loads at 97².
+// lies inside its own cell, and no two glyphs overlap — on the two built-in loads at 97², as
+// ellipsoids and as superquadrics.
 TEST(GlyphPlacement, GlyphsStayInsideTheirCellsAndNeverOverlap) {
+  for (const GlyphShape shape : {GlyphShape::kEllipsoid, GlyphShape::kSuperquadric})
   for (const bool two : {true, false}) {
     const TensorField2 field =
         sample_plane_cut(two ? two_point_load() : one_point_load(),
@@ -181,6 +189,7 @@ TEST(GlyphPlacement, GlyphsStayInsideTheirCellsAndNeverOverlap) {
     const PointLocator locator(field.mesh);
     GlyphPlacementParams p;
     p.mapping = {1.0, 0.9};
+    p.shape = shape;
     GlyphPlacementStats stats;
     const std::vector<Ellipsoid> glyphs = place_glyphs(field, locator, cells, p, &stats);
     ASSERT_GT(glyphs.size(), 100u);
@@ -278,6 +287,86 @@ TEST(GlyphRender, GlyphIdNamesTheGlyphHitAndShadowsDarkenThePlane) {
   EXPECT_LT(shadowed.at(x, y).g, 0.9 * lit.at(x, y).g);
   scene.pixel_of(1.5 + 0.3, 1.5, x, y);  // on the lit side
   EXPECT_EQ(shadowed.at(x, y).g, lit.at(x, y).g);
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// Superquadric glyphs (superquadric.h) against a brute-force search: 2 000 random rays at random
+// glyphs — half from indefinite tensors (concave sections) — are marched in 20 000 steps for the
+// first point inside the implicit surface. A reported hit must lie on the surface (|f − 1| tiny),
+// no brute-force sample before it may be inside, and a ray the search finds inside must be hit.
+TEST(SuperquadricGlyph, IntersectionAgreesWithBruteForce) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), lam(-2, 2);
+  int hits = 0, indefinite = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Ellipsoid e = random_ellipsoid(rng);
+    double l1 = lam(rng), l2 = lam(rng);
+    if (trial % 2 == 1) l1 = std::abs(l1), l2 = -std::abs(l2);  // tension and compression
+    if (l1 < l2) std::swap(l1, l2);
+    indefinite += l1 * l2 < 0;
+    e.superquadric_alpha = superquadric_alpha(l1, l2, 3);
+    // From outside the box, aimed near the centre.
+    const Vec3 from = e.centre + 6.0 * normalized({u(rng), u(rng), u(rng)});
+    const Vec3 to = e.centre + 0.8 * Vec3{u(rng) * e.radius[0], u(rng) * e.radius[1], 0};
+    const Vec3 dir = to - from;
+    EllipsoidHit h;
+    const bool hit = intersect(e, from, dir, 0, 10, h);
+    // The frame's implicit value along the ray.
+    const auto f = [&](double t) {
+      const Vec3 p = from + t * dir - e.centre;
+      return superquadric_implicit(dot(e.axis[0], p) / e.radius[0],
+                                   dot(e.axis[1], p) / e.radius[1],
+                                   dot(e.axis[2], p) / e.radius[2], e.superquadric_alpha);
+    };
+    double first_inside = -1;
+    for (int i = 1; i <= 20000 && first_inside < 0; ++i) {
+      const double t = 10.0 * i / 20000;
+      if (f(t) < 0) first_inside = t;
+    }
+    if (first_inside >= 0) {
+      ASSERT_TRUE(hit) << "trial " << trial << ": missed a glyph the search entered at t = "
+                       << first_inside << " (alpha " << e.superquadric_alpha << ")";
+    }
+    if (!hit) continue;
+    ++hits;
+    EXPECT_NEAR(f(h.t), 0.0, 1e-9) << "trial " << trial;
+    if (first_inside >= 0) {
+      EXPECT_LE(h.t, first_inside + 1e-12) << "trial " << trial;
+    }
+    // The normal faces the ray's origin side (the ray enters there).
+    EXPECT_LT(dot(h.normal, dir), 0) << "trial " << trial;
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(indefinite, 900);
+}
+
+// The header's example: a ray straight down meets the top of any superquadric at z = r2.
+TEST(SuperquadricGlyph, TopOfThePureShearGlyph) {
+  Ellipsoid e;
+  e.axis[0] = {1, 0, 0}, e.axis[1] = {0, 1, 0}, e.axis[2] = {0, 0, 1};
+  e.radius[0] = 2, e.radius[1] = 1, e.radius[2] = 0.5;
+  e.superquadric_alpha = superquadric_alpha(1, -1, 3);
+  EXPECT_EQ(e.superquadric_alpha, 3);
+  EllipsoidHit h;
+  ASSERT_TRUE(intersect(e, {0, 0, 5}, {0, 0, -1}, 0, 100, h));
+  EXPECT_NEAR(h.t, 4.5, 1e-12);
+  EXPECT_NEAR(h.normal.z, 1, 1e-12);
+  // The astroid section: (0.45, 0.45) of the frame is outside it (|x|^(2/3) + |y|^(2/3) > 1)
+  // though inside the ellipse, so a ray down through it misses.
+  EXPECT_FALSE(intersect(e, {0.9, 0.45, 5}, {0, 0, -1}, 0, 100, h));
+  Ellipsoid round = e;
+  round.superquadric_alpha = 0;
+  EXPECT_TRUE(intersect(round, {0.9, 0.45, 5}, {0, 0, -1}, 0, 100, h));
+  // Definite and isotropic: round (α = 1); definite and anisotropic: boxy (α < 1).
+  EXPECT_EQ(superquadric_alpha(1, 1, 3), 1);
+  EXPECT_LT(superquadric_alpha(2, 1, 3), 0.5);
+  EXPECT_EQ(superquadric_alpha(1, 0, 3), kSuperquadricMinAlpha);  // the bar both rules meet at
+  EXPECT_EQ(superquadric_alpha(1, -1e-12, 3), kSuperquadricMinAlpha);
 }
 
 }  // namespace
