@@ -98,10 +98,9 @@ void JsonReader::number_or_auto(const char* key, std::optional<double>& out, dou
   }
   const std::string range =
       std::string(min_exclusive ? "(" : "[") + fmt_number(min) + ", " + fmt_number(max) + "]";
-  if (!v->is_number())
+  const double x = v->is_number() ? v->get<double>() : NAN;
+  if (!std::isfinite(x) || x < min || x > max || (min_exclusive && x == min))
     fail(key, "expected \"auto\" or a number in " + range + ", got " + describe(*v));
-  double x = 0;
-  number(key, x, min, max, min_exclusive);
   out = x;
 }
 

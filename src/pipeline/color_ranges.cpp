@@ -2,17 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "field/field_scale.h"
 
 namespace tl {
 
 ScalarRange scalar_range(Scalar scalar, const TensorField2& field, double A, bool symmetric) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (const SymTensor2& t : field.tensors) {
-    const Eigen2 e = eigen_decompose(t);
-    const double v = scalar_value(scalar, e, compute_invariants(e, A));
-    lo = std::min(lo, v), hi = std::max(hi, v);
+  std::vector<double> values(field.tensors.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const Eigen2 e = eigen_decompose(field.tensors[i]);
+    values[i] = scalar_value(scalar, e, compute_invariants(e, A));
   }
-  if (!(lo <= hi)) lo = 0, hi = 1;  // an empty field
+  double lo = area_weighted_quantile(field.mesh, values, kRangeQuantile);
+  double hi = area_weighted_quantile(field.mesh, values, 1 - kRangeQuantile);
+  if (values.empty()) lo = 0, hi = 1;
   // A signed scalar on a diverging map: zero is the middle colour even when the field has one
   // sign only (an all-compressive λ2 uses the cool half), so the colour tells the sign.
   const bool is_signed = scalar == Scalar::kLambda1 || scalar == Scalar::kLambda2 ||

@@ -1,9 +1,11 @@
 // color_ranges.h — the "auto" ranges of colour layers, from the field being rendered.
 //
-// An automatic range is the scalar's minimum and maximum over the field's vertices (the field
-// is linear in each triangle, so for λ, τ and the trace these bound the values inside too);
-// with a diverging map and a signed scalar (λ1, λ2, det, trace) it is made symmetric about 0,
-// even where the field has one sign only, so zero keeps the middle colour.
+// An automatic range runs from the scalar's area-weighted 1st to its 99th percentile over the
+// domain (field_scale.h's quantile): robust where a FEM field is singular at a load or a notch,
+// whose few huge values would otherwise squeeze every other colour into the middle of the map
+// (values beyond are clamped to the end colours). With a diverging map and a signed scalar
+// (λ1, λ2, det, trace) it is made symmetric about 0, even where the field has one sign only, so
+// zero keeps the middle colour.
 #pragma once
 
 #include <vector>
@@ -13,6 +15,8 @@
 #include "shading/layer.h"
 
 namespace tl {
+
+inline constexpr double kRangeQuantile = 0.01;
 
 struct ScalarRange {
   double lo = 0, hi = 1;

@@ -4,7 +4,8 @@
 //   parameter  JSON key (scene "post.blur" / "post.opacity")  default  meaning
 //   scalar     "scalar"     "tauR"   lambda1 | lambda2 | tau | tauR | det | trace, read from the
 //                                    pixel's data channels
-//   range      "range"      "auto"   [lo, hi] mapped to a weight in [0, 1]; auto: the field's range
+//   range      "range"      "auto"   [lo, hi] mapped to a weight in [0, 1]; auto: the field's
+//                                    area-weighted 1st to 99th percentile
 //   invert     "invert"     true     true: low values get the most (isotropic regions blurred,
 //                                    anisotropic ones kept sharp, as the paper)
 //   radius_px  "radius_px"  6        blur: the Gaussian σ at weight 1, pixels (σ = weight·radius)

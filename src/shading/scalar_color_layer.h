@@ -2,10 +2,12 @@
 //
 //   parameter  JSON key   default     meaning
 //   scalar     "scalar"   "tauR"      lambda1 | lambda2 | tau | tauR | det | trace (Eq. 1)
-//   map        "map"      "viridis"   viridis | cool-warm | blue-red | light-dark-blue | gray
-//   range      "range"    "auto"      [lo, hi], or "auto": the scalar's range over the field's
-//                                     vertices (symmetric about 0 for signed scalars with a
-//                                     diverging map, so 0 stays the middle colour)
+//   map        "map"      "viridis"   viridis | cividis | cool-warm | blue-red | light-dark-blue |
+//                                     gray
+//   range      "range"    "auto"      [lo, hi], or "auto": the scalar's area-weighted 1st to 99th
+//                                     percentile over the domain (symmetric about 0 for signed
+//                                     scalars with a diverging map, so 0 stays the middle
+//                                     colour; pipeline/color_ranges.h)
 //
 // As a base layer it colours the domain; with "blend": "multiply" on a layer above patterns it
 // tints them (the paper blends colour over its textures).

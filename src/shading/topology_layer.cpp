@@ -8,7 +8,7 @@
 
 namespace tl {
 
-enum class MarkKind { kMajor, kMinor, kRefinement, kWedge, kTrisector, kBoundaryPoint };
+enum class MarkKind { kMajor, kMinor, kRefinement, kWedge, kTrisector, kBoundaryPoint, kHangingNode };
 
 struct TopologyGeometry {
   struct Segment {
@@ -63,6 +63,9 @@ std::shared_ptr<const TopologyGeometry> prepare_topology(const TopologyLayer& la
   if (layer.boundary_points)
     for (const auto& chain : cells.chains)
       for (const Vec2& p : chain) g->points.push_back({p, MarkKind::kBoundaryPoint});
+  if (layer.hanging_nodes)
+    for (const Cell& c : seg.cells)
+      for (const Vec2& p : c.hanging_nodes) g->points.push_back({p, MarkKind::kHangingNode});
 
   Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
   const auto grow = [&](Vec2 p) {
@@ -93,7 +96,8 @@ Rgba shade(const TopologyLayer& layer, const TopologyGeometry* marks, const Shad
   const double pixel = p.pixel_world;
   const double line_half = 0.5 * layer.line_width_px * pixel;
   const double reach =
-      std::max({line_half, layer.point_radius_px * pixel, layer.boundary_point_radius_px * pixel}) +
+      std::max({line_half, layer.point_radius_px * pixel, layer.boundary_point_radius_px * pixel,
+                (layer.hanging_node_radius_px + 1) * pixel}) +
       pixel;
   const Vec2 query_lo{p.position.x - reach, p.position.y - reach},
       query_hi{p.position.x + reach, p.position.y + reach};
@@ -112,12 +116,15 @@ Rgba shade(const TopologyLayer& layer, const TopologyGeometry* marks, const Shad
   result = over(opaque(layer.refinement_color, best[2]), result);
   result = over(opaque(layer.minor_color, best[1]), result);
   result = over(opaque(layer.major_color, best[0]), result);
-  double wedge = 0, trisector = 0, dot_cover = 0;
+  double wedge = 0, trisector = 0, dot_cover = 0, ring = 0;
   g.grid.for_each_bin(query_lo, query_hi, [&](std::size_t bin) {
     for (uint32_t i : g.point_bins[bin]) {
       const auto& q = g.points[i];
       const double d = length(p.position - q.p);
-      if (q.kind == MarkKind::kBoundaryPoint)
+      if (q.kind == MarkKind::kHangingNode)  // a ring 2 px wide: the stripes show inside
+        ring = std::max(ring, coverage(std::abs(d - layer.hanging_node_radius_px * pixel),
+                                       pixel, pixel));
+      else if (q.kind == MarkKind::kBoundaryPoint)
         dot_cover = std::max(dot_cover, coverage(d, layer.boundary_point_radius_px * pixel, pixel));
       else if (q.kind == MarkKind::kWedge)
         wedge = std::max(wedge, coverage(d, layer.point_radius_px * pixel, pixel));
@@ -128,6 +135,7 @@ Rgba shade(const TopologyLayer& layer, const TopologyGeometry* marks, const Shad
   result = over(opaque(layer.boundary_point_color, dot_cover), result);
   result = over(opaque(layer.wedge_color, wedge), result);
   result = over(opaque(layer.trisector_color, trisector), result);
+  result = over(opaque(layer.hanging_node_color, ring), result);
   return result;
 }
 
@@ -146,6 +154,9 @@ void read_params(JsonReader& r, TopologyLayer& t, const LayerReadContext&) {
   r.boolean("boundary_points", t.boundary_points);
   r.number("boundary_point_radius_px", t.boundary_point_radius_px, 0, 1000);
   t.boundary_point_color = read_rgb(r, "boundary_point_color", t.boundary_point_color);
+  r.boolean("hanging_nodes", t.hanging_nodes);
+  r.number("hanging_node_radius_px", t.hanging_node_radius_px, 0, 1000);
+  t.hanging_node_color = read_rgb(r, "hanging_node_color", t.hanging_node_color);
 }
 
 }  // namespace tl

@@ -18,6 +18,12 @@
 //                                                                      boundary points (Fig. 3)
 //   boundary_point_radius_px "boundary_point_radius_px" 1.5            their radius, pixels
 //   boundary_point_color    "boundary_point_color"    [0.1,0.1,0.1]
+//   hanging_nodes           "hanging_nodes"           false            a ring around every hanging
+//                                                                      node (a side running on
+//                                                                      through a T-junction,
+//                                                                      Fig. 4d)
+//   hanging_node_radius_px  "hanging_node_radius_px"  6                the ring's radius, pixels
+//   hanging_node_color      "hanging_node_color"      [0.85,0.05,0.6]
 //
 // Everything is transparent except the marks, so the layer goes on top of a pattern. Widths
 // are in pixels at the hit (the sample's world-per-pixel size), so marks keep their width under
@@ -50,6 +56,9 @@ struct TopologyLayer {
   bool boundary_points = false;
   double boundary_point_radius_px = 1.5;
   Rgb boundary_point_color{0.1, 0.1, 0.1};
+  bool hanging_nodes = false;
+  double hanging_node_radius_px = 6;
+  Rgb hanging_node_color{0.85, 0.05, 0.6};
 };
 
 // The indexed marks of a segmentation and its cells for `layer`: computed state, which the

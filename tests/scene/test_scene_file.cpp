@@ -23,12 +23,14 @@ TEST(SceneFile, DefaultSceneLoadsWithItsPresets) {
   EXPECT_TRUE(s.field.file.empty());
   EXPECT_EQ(s.field.builtin.load, "two-point");
   ASSERT_EQ(s.layers.size(), 2u);
-  EXPECT_TRUE(std::holds_alternative<DebugLayer>(s.layers[0].kind));
-  EXPECT_EQ(as<DebugLayer>(s.layers[0]).view, DebugView::kTauR);
+  EXPECT_TRUE(std::holds_alternative<ScalarColorLayer>(s.layers[0].kind));
+  EXPECT_EQ(as<ScalarColorLayer>(s.layers[0]).scalar, Scalar::kTauR);
   EXPECT_TRUE(std::holds_alternative<StripeLayer>(s.layers[1].kind));
-  EXPECT_EQ(as<StripeLayer>(s.layers[1]).line_width, 0.45);     // from the preset
-  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.period_px, 10);  // the scene's entry overrides it
-  EXPECT_EQ(as<StripeLayer>(s.layers[1]).background.a, 0.0);    // and this
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).color.rgb.r, 0.02);   // from the preset
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.period_px, 9);  // the scene's entry overrides it
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).background.a, 0.0);   // and this
+  EXPECT_EQ(as<StripeLayer>(s.layers[1]).scale.frequency, FrequencyMode::kEigenvalue);
+  EXPECT_FALSE(s.look_for.empty());
   EXPECT_EQ(s.output.files, (std::vector<std::string>{"default.exr", "default.png"}));
   EXPECT_EQ(s.hash.size(), 16u);
 }
@@ -133,6 +135,24 @@ INSTANTIATE_TEST_SUITE_P(
                  {"output.compression=lzw"},
                  "output.compression",
                  "expected one of none, zip"},
+        BadScene{"field scale not positive",
+                 {"field.lambda_ref=0"},
+                 "field.lambda_ref",
+                 "expected \"auto\" or a number in (0,"},
+        BadScene{"field scale a word", {"field.relative_shear_constant=\"big\""},
+                 "field.relative_shear_constant", "expected \"auto\" or a number"},
+        BadScene{"colour by an unknown scalar",
+                 {"layers.1.color={\"scalar\":\"sigma\"}"},
+                 "layers.1.color.scalar",
+                 "expected one of lambda1"},
+        BadScene{"colour key of a scalar colour",
+                 {"layers.1.color={\"scalar\":\"tau\",\"maps\":\"viridis\"}"},
+                 "layers.1.color.maps",
+                 "did you mean \"map\""},
+        BadScene{"glyph shape",
+                 {"glyphs={\"shape\":\"cube\"}"},
+                 "glyphs.shape",
+                 "expected one of ellipsoid, superquadric"},
         BadScene{"segmentation key",
                  {"segmentation.refine.acuracy=0.2"},
                  "segmentation.refine.acuracy",
@@ -143,6 +163,27 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;
     });
+
+// The field's scale and the pattern colours as the scene gives them.
+TEST(SceneFile, FieldScaleAndPatternColoursAreRead) {
+  const SceneDesc a = load_scene_file(kScenes + "/default.json");
+  EXPECT_FALSE(a.field.scale.lambda_ref);  // "auto" by default
+  const SceneDesc s = load_scene_file(
+      kScenes + "/default.json",
+      {"field.lambda_ref=250", "field.relative_shear_constant=\"auto\"",
+       "layers.1.color={\"scalar\":\"lambda2\",\"map\":\"cividis\",\"range\":[-1,1]}",
+       "glyphs={\"shape\":\"superquadric\",\"sharpness\":2}"});
+  EXPECT_EQ(s.field.scale.lambda_ref, 250);
+  EXPECT_FALSE(s.field.scale.relative_shear_constant);
+  const PatternColor& c = as<StripeLayer>(s.layers[1]).color;
+  ASSERT_TRUE(c.by_scalar);
+  EXPECT_EQ(c.by_scalar->scalar, Scalar::kLambda2);
+  EXPECT_EQ(c.by_scalar->map, ColorMap::kCividis);
+  EXPECT_EQ(c.by_scalar->lo, -1);
+  ASSERT_TRUE(s.glyphs);
+  EXPECT_EQ(s.glyphs->placement.shape, GlyphShape::kSuperquadric);
+  EXPECT_EQ(s.glyphs->placement.sharpness, 2);
+}
 
 TEST(SceneFile, MalformedOverridesAreRefused) {
   nlohmann::json j = nlohmann::json::object();

@@ -10,7 +10,10 @@
 #include <numbers>
 #include <vector>
 
+#include "common/grid_field.h"
+#include "pipeline/color_ranges.h"
 #include "render/rect_cells_scene.h"
+#include "shading/color_map.h"
 
 namespace tl {
 namespace {
@@ -241,6 +244,51 @@ TEST(ShearLayer, LatticeIsSquareOnScreenBetweenLevels) {
               to_x, coherence);
   EXPECT_NEAR(to_x, 45, 2);
   EXPECT_GT(coherence, 0.9);  // one family of lines, not a cross-hatch
+}
+
+}  // namespace
+}  // namespace tl
+
+
+namespace tl {
+namespace {
+
+// Linear RGB of an sRGB byte.
+double linear(int byte) {
+  const double c = byte / 255.0;
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// Cividis hits its published stops (sRGB #00204D, #7C7B78, #FFEA46 at 0, ½, 1).
+TEST(ColorMaps, CividisMatchesItsPublishedStops) {
+  const Rgb lo = evaluate(ColorMap::kCividis, 0), mid = evaluate(ColorMap::kCividis, 0.5),
+            hi = evaluate(ColorMap::kCividis, 1);
+  EXPECT_NEAR(lo.g, linear(0x20), 1e-4);
+  EXPECT_NEAR(lo.b, linear(0x4D), 1e-4);
+  EXPECT_NEAR(mid.r, linear(0x7C), 1e-4);
+  EXPECT_NEAR(hi.g, linear(0xEA), 1e-4);
+  EXPECT_NEAR(hi.b, linear(0x46), 1e-4);
+  ColorMap m;
+  EXPECT_TRUE(parse_color_map("cividis", m));
+  EXPECT_EQ(m, ColorMap::kCividis);
+}
+
+// Automatic ranges: the 1st to 99th area-weighted percentile (a singular spot does not stretch
+// them), centred on zero for a signed scalar on a diverging map even when the field has one sign.
+TEST(ColorMaps, AutomaticRangesAreRobustAndCentreSignedScalarsOnZero) {
+  // λ2 = −(1 + x) on [0, 1]² (all compressive), with a spike of −10⁶ in one small spot.
+  const TensorField2 f = testing::grid_field(101, {0, 0}, {1, 1}, [](Vec2 p) {
+    const double spike = std::hypot(p.x - 0.5, p.y - 0.5) < 0.02 ? -1e6 : 0;
+    return SymTensor2{0.5, 0, -(1 + p.x) + spike};
+  });
+  const ScalarRange plain = scalar_range(Scalar::kLambda2, f, 1.0, false);
+  EXPECT_NEAR(plain.lo, -1.99, 0.011);  // the 1st percentile of −(1 + x), not −10⁶
+  EXPECT_NEAR(plain.hi, -1.01, 0.011);
+  const ScalarRange centred = scalar_range(Scalar::kLambda2, f, 1.0, true);
+  EXPECT_EQ(centred.lo, -centred.hi);
+  EXPECT_NEAR(centred.lo, -1.99, 0.011);
+  // τ (unsigned) is never centred.
+  EXPECT_GT(scalar_range(Scalar::kTau, f, 1.0, true).lo, 1.0);
 }
 
 }  // namespace
