@@ -25,7 +25,7 @@ void EigenvalueMapping::validate(const char* where) const {
     throw InputError("", where,
                      "eigenvalue mapping F(λ) = a + σ·tanh(λ) must stay positive; got a = " +
                          std::to_string(a) + ", σ = " + std::to_string(sigma),
-                     "choose a > |σ| (the defaults are a = 1, σ = 0.5)");
+                     "choose a > |σ| (the defaults are a = 1, σ = 0.8)");
   }
 }
 

@@ -27,7 +27,9 @@ Invariants compute_invariants(const Eigen2& e, double A);
 
 struct EigenvalueMapping {
   double a = 1.0;      // offset
-  double sigma = 0.5;  // slope scale
+  // Slope scale. 0.8: on the field scale λ̂ = ±1 (the 95th percentile of the stress) maps to
+  // 0.39 and 1.61, a ratio of 4.1 — Eq. 5 and glyph shapes read at a glance (0.5 gave 2.1).
+  double sigma = 0.8;
   // The field's stress level (field_scale.h): F sees λ̂ = λ / λ_ref. Not a scene key of the
   // mapping: the pipeline sets it from the field's scale in every mapping it uses.
   double lambda_ref = 1.0;

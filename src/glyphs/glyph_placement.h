@@ -28,7 +28,7 @@
 //                                             glyph scaled to fill 0.9 of its own cell's room
 //                                             (sizes no longer compare, shapes do)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
-//   mapping    "mapping"     {a:1, sigma:0.5} F of Eq. 2
+//   mapping    "mapping"     {a:1, sigma:0.8} F of Eq. 2
 //   shape      "shape"       "ellipsoid"      ellipsoid | superquadric (superquadric.h: its
 //                                             section also tells definite from indefinite
 //                                             tensors — tension and compression at once)

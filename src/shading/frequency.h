@@ -21,7 +21,7 @@ enum class FrequencyMode { kEven, kEigenvalue };  // Eq. 3 | Eq. 5
 //   period_px  "period_px"  (per kind)        target period on screen, pixels ("period_mm" at
 //                                            the film's dpi instead)
 //   frequency  "frequency"  "even"            even: η of Eq. 3; eigenvalue: η of Eq. 5
-//   mapping    "mapping"    {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (eigenvalue only)
+//   mapping    "mapping"    {a:1, sigma:0.8}  F(λ) = a + σ·tanh(λ) of Eq. 2 (eigenvalue only)
 struct PatternScale {
   double period_px = 8;
   FrequencyMode frequency = FrequencyMode::kEven;

@@ -6,7 +6,7 @@
 //   period_px   "period_px"   6                 grain size on screen, pixels (Eq. 3–4)
 //   frequency   "frequency"   "even"            even (Eq. 3) | eigenvalue: η scaled by
 //                                               F((λ1 + λ2)/2) on both axes (Eq. 5)
-//   mapping     "mapping"     {a:1, sigma:0.5}  F of Eq. 2
+//   mapping     "mapping"     {a:1, sigma:0.8}  F of Eq. 2
 //   color       "color"       [0.85,0.85,0.8]   bright grains
 //   dark        "dark"        [0.25,0.25,0.3]   dark grains
 //   contrast    "contrast"    1                 0: flat colour, 1: full range

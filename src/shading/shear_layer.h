@@ -11,7 +11,7 @@
 //                                            phases | cell: of the cell's (s, t)
 //                                            (pattern_frame.h)
 //   frequency   "frequency"   "even"         even (Eq. 3) | eigenvalue (Eq. 5)
-//   mapping     "mapping"     {a:1, sigma:0.5}  F of Eq. 2 for frequency "eigenvalue"
+//   mapping     "mapping"     {a:1, sigma:0.8}  F of Eq. 2 for frequency "eigenvalue"
 //   color       "color"       [0.05,0.05,0.05]  the lines, or {"scalar", "map", "range"}
 //                                               (pattern_color.h)
 //   background  "background"  [0.9,0.9,0.88,1]  between them (alpha 0: lower layers show)

@@ -8,7 +8,7 @@
 //   line_width  "line_width"  0.5            fraction of a period covered by the line, (0, 1)
 //   frequency   "frequency"   "even"         even: η of Eq. 3; eigenvalue: η of Eq. 5, scaled
 //                                            by the mapped eigenvalue λ̃2 (major) or λ̃1 (minor)
-//   mapping     "mapping"     {a:1, sigma:0.5}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
+//   mapping     "mapping"     {a:1, sigma:0.8}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
 //                                            "eigenvalue" only)
 //   coordinates "coordinates" "global"       global: the scene's global phase of the field
 //                                            (pattern_frame.h), continuous across cells, stripes

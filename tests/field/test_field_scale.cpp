@@ -26,7 +26,7 @@ TEST(FieldScale, UniformTensorGivesItsMagnitudeAndAFiftiethOfIt) {
   // λ̂ = ±1 in the mapping.
   EigenvalueMapping m;
   m.lambda_ref = s.lambda_ref;
-  EXPECT_NEAR(m(2.0), 1 + 0.5 * std::tanh(1.0), 1e-15);
+  EXPECT_NEAR(m(2.0), 1 + 0.8 * std::tanh(1.0), 1e-15);
 }
 
 // T = x·I on [0, 1]²: ‖T‖ = x is uniform over the area, so its 95th percentile is 0.95 — also on

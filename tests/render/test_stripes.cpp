@@ -122,7 +122,8 @@ double amplitude(const FilmBand& film, int x, int k) {
 
 TEST(StripeLayer, EigenvalueEncodingScalesEtaByTheMappedEigenvalue) {
   const SquareScene scene;
-  const Layer layer = black_on_white(8, FrequencyMode::kEigenvalue);
+  Layer layer = black_on_white(8, FrequencyMode::kEigenvalue);
+  as<StripeLayer>(layer).scale.mapping = {1.0, 0.5};  // the figures below are for σ = 0.5
   const FilmBand film = scene.render({layer});
   // By hand: λ2 = 1 everywhere, F(1) = 1 + 0.5·tanh(1); η_t = F/256 (Eq. 5), so
   // m = −log2(η·8) = 4.53: 16 and 32 stripes per unit of t, blended by f = m − 4 (Eq. 4), each

@@ -160,7 +160,8 @@ TEST(Frequency, EigenvalueEncodingMakesCompressionDenser) {
   // Same size cells: compression (λ2 = −2) left, expansion (λ2 = +2) right.
   const SymTensor2 compressed{1, 0, -2}, expanded{3, 0, 2};
   const RectCellsScene scene({{0, 0, 1, 1, compressed}, {1, 0, 2, 1, expanded}}, 0, 0, 2, 1, 400);
-  const Layer l = black_stripes(FrequencyMode::kEigenvalue);
+  Layer l = black_stripes(FrequencyMode::kEigenvalue);
+  as<StripeLayer>(l).scale.mapping = {1.0, 0.5};  // the figures below are for σ = 0.5
   const FilmBand f = scene.render({l});
   const double dense = stripe_period(f, 200, 0, 400), sparse = stripe_period(f, 600, 0, 400);
   ASSERT_GT(dense, 0);
