@@ -197,3 +197,53 @@ TEST(Renderer, ImpossibleSettingsAreRefused) {
 
 }  // namespace
 }  // namespace tl
+
+namespace tl {
+namespace {
+
+// The field scale (field_scale.h) makes every encoding scale-free: the same stresses in other
+// units (×1000, as kPa to MPa) give the same picture — Eq. 5's stripe spacing, τ_R and λ colours
+// with automatic ranges, glyph shapes and sizes. Without λ_ref, tanh would saturate at ×1000.
+TEST(FieldScale, EncodingsDoNotDependOnTheFieldsUnits) {
+  SceneDesc d = testing::small_scene_desc();
+  Layer colour;
+  colour.kind = ScalarColorLayer{Scalar::kTauR, ColorMap::kBlueRed, true, 0, 1};
+  StripeLayer stripes;
+  stripes.scale.period_px = 6;
+  stripes.scale.frequency = FrequencyMode::kEigenvalue;
+  stripes.color.by_scalar = ScalarColorLayer{Scalar::kLambda2, ColorMap::kCoolWarm, true, 0, 1};
+  stripes.background = {0, 0, 0, 0};
+  Layer striped;
+  striped.kind = stripes;
+  d.layers = {colour, striped};
+  d.glyphs = GlyphsDesc{};
+  const auto render_scaled = [&](double factor) {
+    StageResults stages;
+    stages.field = testing::small_scene().field;
+    stages.segmentation = testing::small_scene().segmentation;
+    stages.cells = testing::small_scene().cells;
+    const auto scale = [&](SymTensor2& t) { t.xx *= factor, t.xy *= factor, t.yy *= factor; };
+    for (SymTensor2& t : stages.field.tensors) scale(t);
+    for (CellMesh& c : stages.cells.cells) {
+      for (SymTensor2& t : c.tensors) scale(t);
+      scale(c.barycentroid_tensor);
+    }
+    const std::unique_ptr<PreparedScene> p = assemble_scene(d, std::move(stages));
+    EXPECT_GT(p->glyphs.size(), 10u);
+    return std::make_pair(render_window(p->inputs(), p->settings), p->field_scale.lambda_ref);
+  };
+  const auto [plain, ref_plain] = render_scaled(1);
+  const auto [scaled, ref_scaled] = render_scaled(1000);
+  EXPECT_NEAR(ref_scaled, 1000 * ref_plain, 1e-9 * ref_scaled);
+  ASSERT_EQ(plain.pixels.size(), scaled.pixels.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < plain.pixels.size(); ++i) {
+    const FilmPixel &a = plain.pixels[i], &b = scaled.pixels[i];
+    differ += std::abs(a.r - b.r) > 2e-3f || std::abs(a.g - b.g) > 2e-3f ||
+              std::abs(a.b - b.b) > 2e-3f;
+  }
+  EXPECT_LE(differ, plain.pixels.size() / 1000) << differ << " pixels differ";
+}
+
+}  // namespace
+}  // namespace tl
