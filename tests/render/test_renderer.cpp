@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "core/binary_io.h"
@@ -242,6 +243,8 @@ TEST(FieldScale, EncodingsDoNotDependOnTheFieldsUnits) {
     differ += std::abs(a.r - b.r) > 2e-3f || std::abs(a.g - b.g) > 2e-3f ||
               std::abs(a.b - b.b) > 2e-3f;
   }
+  std::printf("units x1000: %zu of %zu pixels differ by more than 2e-3\n", differ,
+              plain.pixels.size());
   EXPECT_LE(differ, plain.pixels.size() / 1000) << differ << " pixels differ";
 }
 
