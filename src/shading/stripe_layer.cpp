@@ -37,11 +37,12 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
 }
 
 double global_stripe_coverage(double u, double eta, double period_px, double line_width,
-                              double footprint) {
+                              double footprint, double filter_eta) {
   if (std::isinf(eta)) return line_width;
   const FrequencyLevels l = pattern_levels(eta, period_px, true);
+  const double rate = filter_eta >= 0 ? filter_eta : l.eta;
   const auto level = [&](double n) {
-    return box_filtered_square_wave(u * n + 0.5 * line_width, l.eta * n * footprint, line_width);
+    return box_filtered_square_wave(u * n + 0.5 * line_width, rate * n * footprint, line_width);
   };
   return (1 - l.f) * level(l.n0) + l.f * level(l.n1);
 }
@@ -50,9 +51,12 @@ Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
   const bool major = layer.direction == StripeDirection::kMajor;
   if (layer.coordinates == PatternCoordinates::kGlobal && p.has_phase[major ? 1 : 0]) {
     const Eta eta = global_phase_eta(p, layer.scale);
-    const double coverage =
-        global_stripe_coverage(major ? p.phase.y : p.phase.x, major ? eta.t : eta.s,
-                               layer.scale.period_px, layer.line_width, p.footprint);
+    // Levels from η (Eq. 5 folded in), the filter from how fast the phase really runs here (they
+    // differ where the phase itself carries Eq. 5: its sparse stripes are not blurred).
+    const Eta rate = pattern_frequency(p.phase_per_pixel);
+    const double coverage = global_stripe_coverage(
+        major ? p.phase.y : p.phase.x, major ? eta.t : eta.s, layer.scale.period_px,
+        layer.line_width, p.footprint, major ? rate.t : rate.s);
     return over(opaque(layer.color.at(p), coverage), layer.background);
   }
   const Eta eta = pattern_eta(p, layer.scale);

@@ -64,8 +64,10 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
 // of the base (n ≥ 1: the base is the coarsest the phase allows) and each stripe is centred on a
 // whole period, so the pattern is even in u and continuous where the line field's orientation
 // flips (u → −u) or the phase wraps (u → u + k).
+// `filter_eta` ≥ 0: the phase's own rate per pixel for the box filter, when the levels' η differs
+// from it (a phase that carries Eq. 5); < 0: η itself.
 double global_stripe_coverage(double u, double eta, double period_px, double line_width,
-                              double footprint);
+                              double footprint, double filter_eta = -1);
 
 // The mean over [u − w/2, u + w/2] of the square wave that is 1 where fract(u) < duty.
 double box_filtered_square_wave(double u, double w, double duty);
