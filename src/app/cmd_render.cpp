@@ -134,8 +134,7 @@ void register_render_command(CLI::App& app) {
     const FieldScale& fs = prepared->field_scale;
     fmt::print("  scale     lambda_ref {:.4g} ({}), A {:.4g} ({})\n", fs.lambda_ref,
                fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
-               fs.relative_shear_constant,
-               fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
+               fs.relative_shear_constant, fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", elapsed() - render_start,

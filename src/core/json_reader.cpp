@@ -88,8 +88,8 @@ void JsonReader::number(const char* key, double& out, double min, double max, bo
   out = x;
 }
 
-void JsonReader::number_or_auto(const char* key, std::optional<double>& out, double min,
-                                double max, bool min_exclusive) {
+void JsonReader::number_or_auto(const char* key, std::optional<double>& out, double min, double max,
+                                bool min_exclusive) {
   const nlohmann::json* v = find(key);
   if (!v) return;
   if (v->is_string() && v->get<std::string>() == "auto") {

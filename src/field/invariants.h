@@ -26,7 +26,7 @@ struct Invariants {
 Invariants compute_invariants(const Eigen2& e, double A);
 
 struct EigenvalueMapping {
-  double a = 1.0;      // offset
+  double a = 1.0;  // offset
   // Slope scale. 0.8: on the field scale λ̂ = ±1 (the 95th percentile of the stress) maps to
   // 0.39 and 1.61, a ratio of 4.1 — Eq. 5 and glyph shapes read at a glance (0.5 gave 2.1).
   double sigma = 0.8;

@@ -95,9 +95,9 @@ double glyph_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipso
   const bool own_gauge = g.superquadric_alpha > 0 && g.superquadric_alpha <= 2;
   double best = INFINITY;
   for (const auto& e : boundary)
-    best = std::min(best, own_gauge ? segment_gauge(to_unit(e[0]), to_unit(e[1]),
-                                                     g.superquadric_alpha)
-                                    : origin_distance(to_unit(e[0]), to_unit(e[1])));
+    best =
+        std::min(best, own_gauge ? segment_gauge(to_unit(e[0]), to_unit(e[1]), g.superquadric_alpha)
+                                 : origin_distance(to_unit(e[0]), to_unit(e[1])));
   return best;
 }
 

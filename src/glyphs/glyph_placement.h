@@ -80,8 +80,8 @@ std::vector<std::array<Vec2, 2>> cell_boundary_edges(const CellMesh& cell);
 double glyph_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& glyph);
 
 struct GlyphPlacementStats {
-  double scale = 0;      // the one scale used (world units per unit of F)
-  int shrunk = 0;        // barycentroid glyphs shrunk to fit their cell
+  double scale = 0;                               // the one scale used (world units per unit of F)
+  int shrunk = 0;                                 // barycentroid glyphs shrunk to fit their cell
   double min_axis_ratio = 0, max_axis_ratio = 0;  // in-plane radii, larger over smaller
 };
 

@@ -10,8 +10,7 @@ double superquadric_alpha(double lambda1, double lambda2, double sharpness) {
   if (!(m > 0)) return 1;  // the zero tensor: round
   const double a = std::abs(std::abs(lambda1) - std::abs(lambda2)) / m;
   const double k = lambda1 * lambda2 >= 0 ? 1.0 : 3.0;
-  return std::clamp(k * std::pow(1 - a, sharpness), kSuperquadricMinAlpha,
-                    kSuperquadricMaxAlpha);
+  return std::clamp(k * std::pow(1 - a, sharpness), kSuperquadricMinAlpha, kSuperquadricMaxAlpha);
 }
 
 double superquadric_implicit(double x, double y, double z, double alpha) {

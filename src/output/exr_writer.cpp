@@ -2,9 +2,9 @@
 
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
@@ -70,7 +70,8 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   header.insert("tensorloom:seed", Imf::StringAttribute(std::to_string(h.seed)));
   header.insert("samplesPerPixel", Imf::IntAttribute(h.samples_per_pixel));
   header.insert("tensorloom:lambdaRef", Imf::DoubleAttribute(h.lambda_ref));
-  header.insert("tensorloom:relativeShearConstant", Imf::DoubleAttribute(h.relative_shear_constant));
+  header.insert("tensorloom:relativeShearConstant",
+                Imf::DoubleAttribute(h.relative_shear_constant));
   // Imath matrices act on row vectors (p·M), so the row-major column-vector matrices are
   // stored transposed (pbrt's convention for these attributes).
   const auto matrix = [](const std::array<double, 16>& a) {

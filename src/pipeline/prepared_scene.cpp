@@ -75,7 +75,8 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   const Framing framing = frame_scene(scene, stages.field);
   auto p = std::make_unique<PreparedScene>(scene, std::move(stages), framing.camera);
   const TensorField2& field = p->stages.field;
-  p->field_scale = p->stages.scale ? *p->stages.scale : resolve_field_scale(field, scene.field.scale);
+  p->field_scale =
+      p->stages.scale ? *p->stages.scale : resolve_field_scale(field, scene.field.scale);
   const double A = p->field_scale.relative_shear_constant;
   const double lambda_ref = p->field_scale.lambda_ref;
   p->locator = std::make_unique<PointLocator>(field.mesh);

@@ -20,12 +20,11 @@ constexpr std::array<Rgb, 9> kViridisStops{{{0.0622, 0.0000, 0.0763},
 // Cividis (Nuñez, Anderton & Renslow 2018): viridis made readable with colour-vision deficiency,
 // dark blue → grey → yellow; the sRGB stops #00204D, #414D6B, #7C7B78, #BCAF6F, #FFEA46 at
 // 0, ¼, ½, ¾, 1 in linear RGB.
-constexpr std::array<Rgb, 5> kCividisStops{{
-    {0.0000, 0.0144, 0.0742},
-    {0.0529, 0.0742, 0.1470},
-    {0.2016, 0.1981, 0.1878},
-    {0.5029, 0.4287, 0.1590},
-    {1.0000, 0.8228, 0.0612}}};
+constexpr std::array<Rgb, 5> kCividisStops{{{0.0000, 0.0144, 0.0742},
+                                            {0.0529, 0.0742, 0.1470},
+                                            {0.2016, 0.1981, 0.1878},
+                                            {0.5029, 0.4287, 0.1590},
+                                            {1.0000, 0.8228, 0.0612}}};
 constexpr std::array<Rgb, 3> kBlueRedStops{
     {{0.45, 0.70, 0.95}, {0.85, 0.85, 0.85}, {0.80, 0.05, 0.03}}};
 // Moreland's cool-warm stops (sRGB (59,76,192), (221,221,221), (180,4,38)) in linear RGB.
@@ -64,8 +63,8 @@ Rgb evaluate(ColorMap map, double x) {
 }
 
 bool parse_color_map(const std::string& name, ColorMap& out) {
-  static const ColorMap maps[] = {ColorMap::kViridis, ColorMap::kBlueRed, ColorMap::kCoolWarm,
-                                  ColorMap::kLightDarkBlue, ColorMap::kGray, ColorMap::kCividis};
+  static const ColorMap maps[] = {ColorMap::kViridis,       ColorMap::kBlueRed, ColorMap::kCoolWarm,
+                                  ColorMap::kLightDarkBlue, ColorMap::kGray,    ColorMap::kCividis};
   for (std::size_t i = 0; i < std::size(maps); ++i)
     if (name == kColorMapNames[i]) {
       out = maps[i];

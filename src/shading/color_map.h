@@ -24,7 +24,7 @@ Rgb evaluate(ColorMap map, double x);
 // of a signed scalar (λ1, λ2, det, trace), so the middle colour means zero stress.
 bool parse_color_map(const std::string& name, ColorMap& out);
 bool is_diverging(ColorMap map);
-inline const char* kColorMapNames[] = {"viridis", "blue-red", "cool-warm", "light-dark-blue",
-                                       "gray",    "cividis"};
+inline const char* kColorMapNames[] = {"viridis",         "blue-red", "cool-warm",
+                                       "light-dark-blue", "gray",     "cividis"};
 
 }  // namespace tl

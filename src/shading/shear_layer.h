@@ -22,9 +22,9 @@
 #pragma once
 
 #include "shading/color.h"
-#include "shading/pattern_color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
+#include "shading/pattern_color.h"
 #include "shading/pattern_frame.h"
 
 namespace tl {

@@ -33,8 +33,8 @@
 #include "field/invariants.h"
 #include "shading/color.h"
 #include "shading/frequency.h"
-#include "shading/pattern_color.h"
 #include "shading/layer_params.h"
+#include "shading/pattern_color.h"
 #include "shading/pattern_frame.h"
 #include "shading/shading_point.h"
 
@@ -49,7 +49,7 @@ struct StripeLayer {
   PatternCoordinates coordinates = PatternCoordinates::kGlobal;
   PatternScale scale{8, FrequencyMode::kEven, {}};  // period_px, frequency, mapping (frequency.h)
   PatternColor color{{0.75, 0.08, 0.06}};  // the scene reader gives minor stripes blue unless told
-  Rgba background{0.9, 0.9, 0.88, 1.0};  // premultiplied
+  Rgba background{0.9, 0.9, 0.88, 1.0};    // premultiplied
 };
 
 Rgba shade(const StripeLayer& layer, const ShadingPoint& p);

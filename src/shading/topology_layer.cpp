@@ -8,7 +8,15 @@
 
 namespace tl {
 
-enum class MarkKind { kMajor, kMinor, kRefinement, kWedge, kTrisector, kBoundaryPoint, kHangingNode };
+enum class MarkKind {
+  kMajor,
+  kMinor,
+  kRefinement,
+  kWedge,
+  kTrisector,
+  kBoundaryPoint,
+  kHangingNode
+};
 
 struct TopologyGeometry {
   struct Segment {
@@ -122,8 +130,8 @@ Rgba shade(const TopologyLayer& layer, const TopologyGeometry* marks, const Shad
       const auto& q = g.points[i];
       const double d = length(p.position - q.p);
       if (q.kind == MarkKind::kHangingNode)  // a ring 2 px wide: the stripes show inside
-        ring = std::max(ring, coverage(std::abs(d - layer.hanging_node_radius_px * pixel),
-                                       pixel, pixel));
+        ring = std::max(ring,
+                        coverage(std::abs(d - layer.hanging_node_radius_px * pixel), pixel, pixel));
       else if (q.kind == MarkKind::kBoundaryPoint)
         dot_cover = std::max(dot_cover, coverage(d, layer.boundary_point_radius_px * pixel, pixel));
       else if (q.kind == MarkKind::kWedge)

@@ -8,7 +8,7 @@
 namespace tl {
 
 Rgba weave_pattern(const WeaveLayer& layer, double a, double b, const Rgb& major_color,
-                  const Rgb& minor_color) {
+                   const Rgb& minor_color) {
   const double i = std::floor(a), j = std::floor(b);
   const double fa = a - i, fb = b - j;  // position inside the lattice cell
   const double half = 0.5 * layer.thread_width;

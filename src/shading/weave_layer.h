@@ -30,9 +30,9 @@
 #pragma once
 
 #include "shading/color.h"
-#include "shading/pattern_color.h"
 #include "shading/frequency.h"
 #include "shading/layer_params.h"
+#include "shading/pattern_color.h"
 #include "shading/pattern_frame.h"
 
 namespace tl {
@@ -49,7 +49,7 @@ struct WeaveLayer {
 
 // The weave at lattice coordinates (a, b) = (s·ns, t·nt), with the threads' colours there.
 Rgba weave_pattern(const WeaveLayer& layer, double a, double b, const Rgb& major_color,
-                  const Rgb& minor_color);
+                   const Rgb& minor_color);
 Rgba shade(const WeaveLayer& layer, const ShadingPoint& p);
 // Reads the keys of the table above (\"type\" and the common keys are layer.h's).
 void read_params(JsonReader& r, WeaveLayer& layer, const LayerReadContext& context);

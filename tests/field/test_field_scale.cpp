@@ -14,14 +14,15 @@ namespace {
 
 // The worked example of the header: T = diag(2, −2) everywhere.
 TEST(FieldScale, UniformTensorGivesItsMagnitudeAndAFiftiethOfIt) {
-  const TensorField2 f =
-      testing::grid_field(9, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{2, 0, -2}; });
+  const TensorField2 f = testing::grid_field(9, {0, 0}, {1, 1}, [](Vec2) {
+    return SymTensor2{2, 0, -2};
+  });
   const FieldScale s = resolve_field_scale(f, {});
   EXPECT_DOUBLE_EQ(s.lambda_ref, 2.0);
   EXPECT_DOUBLE_EQ(s.relative_shear_constant, 0.1);
   EXPECT_TRUE(s.lambda_ref_auto && s.relative_shear_auto);
-  const Invariants inv = compute_invariants(eigen_decompose(SymTensor2{2, 0, -2}),
-                                            s.relative_shear_constant);
+  const Invariants inv =
+      compute_invariants(eigen_decompose(SymTensor2{2, 0, -2}), s.relative_shear_constant);
   EXPECT_NEAR(inv.tau_r, 4 / std::sqrt(8.01), 1e-12);
   // λ̂ = ±1 in the mapping.
   EigenvalueMapping m;
@@ -58,8 +59,9 @@ TEST(FieldScale, SingularSpotDoesNotSetTheScale) {
 }
 
 TEST(FieldScale, GivenValuesAreKeptAndCheckedWithAPlace) {
-  const TensorField2 f =
-      testing::grid_field(5, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{3, 0, 1}; });
+  const TensorField2 f = testing::grid_field(5, {0, 0}, {1, 1}, [](Vec2) {
+    return SymTensor2{3, 0, 1};
+  });
   FieldScaleParams given;
   given.lambda_ref = 250;
   FieldScale s = resolve_field_scale(f, given);
@@ -76,8 +78,9 @@ TEST(FieldScale, GivenValuesAreKeptAndCheckedWithAPlace) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("field.lambda_ref"), std::string::npos) << e.what();
   }
-  const TensorField2 zero =
-      testing::grid_field(5, {0, 0}, {1, 1}, [](Vec2) { return SymTensor2{0, 0, 0}; });
+  const TensorField2 zero = testing::grid_field(5, {0, 0}, {1, 1}, [](Vec2) {
+    return SymTensor2{0, 0, 0};
+  });
   EXPECT_THROW(resolve_field_scale(zero, {}), InputError);
 }
 

@@ -123,8 +123,8 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
   // The field's scale, so a figure can state it.
   double lambda_ref = 0, shear_constant = 0;
   ASSERT_TRUE(spec.getattribute("tensorloom:lambdaRef", OIIO::TypeDesc::DOUBLE, &lambda_ref));
-  ASSERT_TRUE(
-      spec.getattribute("tensorloom:relativeShearConstant", OIIO::TypeDesc::DOUBLE, &shear_constant));
+  ASSERT_TRUE(spec.getattribute("tensorloom:relativeShearConstant", OIIO::TypeDesc::DOUBLE,
+                                &shear_constant));
   EXPECT_EQ(lambda_ref, 0.246);
   EXPECT_EQ(shear_constant, 0.0123);
   EXPECT_NE(spec.find_attribute("worldToCamera"), nullptr);

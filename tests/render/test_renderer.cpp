@@ -240,8 +240,8 @@ TEST(FieldScale, EncodingsDoNotDependOnTheFieldsUnits) {
   std::size_t differ = 0;
   for (std::size_t i = 0; i < plain.pixels.size(); ++i) {
     const FilmPixel &a = plain.pixels[i], &b = scaled.pixels[i];
-    differ += std::abs(a.r - b.r) > 2e-3f || std::abs(a.g - b.g) > 2e-3f ||
-              std::abs(a.b - b.b) > 2e-3f;
+    differ +=
+        std::abs(a.r - b.r) > 2e-3f || std::abs(a.g - b.g) > 2e-3f || std::abs(a.b - b.b) > 2e-3f;
   }
   std::printf("units x1000: %zu of %zu pixels differ by more than 2e-3\n", differ,
               plain.pixels.size());

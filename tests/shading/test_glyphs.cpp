@@ -11,13 +11,13 @@
 #include "cells/cell_geometry.h"
 #include "field/geometry2.h"
 #include "field/point_locator.h"
-#include "segmentation/segmentation.h"
-#include "sources/boussinesq.h"
-#include "sources/plane_cut.h"
 #include "glyphs/glyph_placement.h"
 #include "glyphs/superquadric.h"
 #include "render/rect_cells_scene.h"
 #include "render/render_fixture.h"
+#include "segmentation/segmentation.h"
+#include "sources/boussinesq.h"
+#include "sources/plane_cut.h"
 
 namespace tl {
 namespace {
@@ -180,48 +180,48 @@ double ellipse_value(const Ellipsoid& g, Vec2 q) {
 // ellipsoids and as superquadrics.
 TEST(GlyphPlacement, GlyphsStayInsideTheirCellsAndNeverOverlap) {
   for (const GlyphShape shape : {GlyphShape::kEllipsoid, GlyphShape::kSuperquadric})
-  for (const bool two : {true, false}) {
-    const TensorField2 field =
-        sample_plane_cut(two ? two_point_load() : one_point_load(),
-                         parse_axis_plane("z=0.5", 1.0), 97, 97);
-    const Segmentation seg = segment_field(field);
-    const CellGeometry cells = build_cell_geometry(field, seg);
-    const PointLocator locator(field.mesh);
-    GlyphPlacementParams p;
-    p.mapping = {1.0, 0.9};
-    p.shape = shape;
-    GlyphPlacementStats stats;
-    const std::vector<Ellipsoid> glyphs = place_glyphs(field, locator, cells, p, &stats);
-    ASSERT_GT(glyphs.size(), 100u);
-    std::vector<const CellMesh*> by_id(seg.cells.size(), nullptr);
-    for (const CellMesh& c : cells.cells) by_id[c.cell] = &c;
-    int unshrunk = 0;
-    for (const Ellipsoid& g : glyphs) {
-      const CellMesh& c = *by_id.at(g.cell);
-      for (int k = 0; k < 256; ++k)
-        ASSERT_TRUE(inside_cell(c, on_ellipse(g, 2 * std::numbers::pi * k / 256)))
-            << (two ? "two" : "one") << "-point load, cell " << g.cell;
-      // Radii of Eq. 2 on λ̂ times one scale, or less (shrunk): never more.
-      const Eigen2 e = eigen_decompose(g.tensor);
-      const EigenvalueMapping f = p.mapping;
-      const double k = g.radius[0] / f(e.lambda1);
-      EXPECT_NEAR(g.radius[1] / f(e.lambda2), k, 1e-9 * k);
-      EXPECT_LE(k, stats.scale * (1 + 1e-12));
-      unshrunk += k >= stats.scale * (1 - 1e-12);
-    }
-    EXPECT_EQ(unshrunk + stats.shrunk, static_cast<int>(glyphs.size()));
-    EXPECT_GT(unshrunk, 10);  // the one scale is not a fiction
-    for (std::size_t i = 0; i < glyphs.size(); ++i)
-      for (std::size_t j = 0; j < glyphs.size(); ++j) {
-        if (i == j) continue;
-        const Ellipsoid &a = glyphs[i], &b = glyphs[j];
-        const double reach = std::max(a.radius[0], a.radius[1]) + std::max(b.radius[0], b.radius[1]);
-        if (length(Vec2{a.centre.x - b.centre.x, a.centre.y - b.centre.y}) > reach) continue;
+    for (const bool two : {true, false}) {
+      const TensorField2 field = sample_plane_cut(two ? two_point_load() : one_point_load(),
+                                                  parse_axis_plane("z=0.5", 1.0), 97, 97);
+      const Segmentation seg = segment_field(field);
+      const CellGeometry cells = build_cell_geometry(field, seg);
+      const PointLocator locator(field.mesh);
+      GlyphPlacementParams p;
+      p.mapping = {1.0, 0.9};
+      p.shape = shape;
+      GlyphPlacementStats stats;
+      const std::vector<Ellipsoid> glyphs = place_glyphs(field, locator, cells, p, &stats);
+      ASSERT_GT(glyphs.size(), 100u);
+      std::vector<const CellMesh*> by_id(seg.cells.size(), nullptr);
+      for (const CellMesh& c : cells.cells) by_id[c.cell] = &c;
+      int unshrunk = 0;
+      for (const Ellipsoid& g : glyphs) {
+        const CellMesh& c = *by_id.at(g.cell);
         for (int k = 0; k < 256; ++k)
-          ASSERT_GE(ellipse_value(b, on_ellipse(a, 2 * std::numbers::pi * k / 256)), 1.0)
-              << "glyphs " << i << " and " << j << " overlap";
+          ASSERT_TRUE(inside_cell(c, on_ellipse(g, 2 * std::numbers::pi * k / 256)))
+              << (two ? "two" : "one") << "-point load, cell " << g.cell;
+        // Radii of Eq. 2 on λ̂ times one scale, or less (shrunk): never more.
+        const Eigen2 e = eigen_decompose(g.tensor);
+        const EigenvalueMapping f = p.mapping;
+        const double k = g.radius[0] / f(e.lambda1);
+        EXPECT_NEAR(g.radius[1] / f(e.lambda2), k, 1e-9 * k);
+        EXPECT_LE(k, stats.scale * (1 + 1e-12));
+        unshrunk += k >= stats.scale * (1 - 1e-12);
       }
-  }
+      EXPECT_EQ(unshrunk + stats.shrunk, static_cast<int>(glyphs.size()));
+      EXPECT_GT(unshrunk, 10);  // the one scale is not a fiction
+      for (std::size_t i = 0; i < glyphs.size(); ++i)
+        for (std::size_t j = 0; j < glyphs.size(); ++j) {
+          if (i == j) continue;
+          const Ellipsoid &a = glyphs[i], &b = glyphs[j];
+          const double reach =
+              std::max(a.radius[0], a.radius[1]) + std::max(b.radius[0], b.radius[1]);
+          if (length(Vec2{a.centre.x - b.centre.x, a.centre.y - b.centre.y}) > reach) continue;
+          for (int k = 0; k < 256; ++k)
+            ASSERT_GE(ellipse_value(b, on_ellipse(a, 2 * std::numbers::pi * k / 256)), 1.0)
+                << "glyphs " << i << " and " << j << " overlap";
+        }
+    }
 }
 
 TEST(GlyphPlacement, GridPlacementCoversTheDomain) {
@@ -319,8 +319,7 @@ TEST(SuperquadricGlyph, IntersectionAgreesWithBruteForce) {
     // The frame's implicit value along the ray.
     const auto f = [&](double t) {
       const Vec3 p = from + t * dir - e.centre;
-      return superquadric_implicit(dot(e.axis[0], p) / e.radius[0],
-                                   dot(e.axis[1], p) / e.radius[1],
+      return superquadric_implicit(dot(e.axis[0], p) / e.radius[0], dot(e.axis[1], p) / e.radius[1],
                                    dot(e.axis[2], p) / e.radius[2], e.superquadric_alpha);
     };
     double first_inside = -1;
@@ -329,8 +328,9 @@ TEST(SuperquadricGlyph, IntersectionAgreesWithBruteForce) {
       if (f(t) < 0) first_inside = t;
     }
     if (first_inside >= 0) {
-      ASSERT_TRUE(hit) << "trial " << trial << ": missed a glyph the search entered at t = "
-                       << first_inside << " (alpha " << e.superquadric_alpha << ")";
+      ASSERT_TRUE(hit) << "trial " << trial
+                       << ": missed a glyph the search entered at t = " << first_inside
+                       << " (alpha " << e.superquadric_alpha << ")";
     }
     if (!hit) continue;
     ++hits;

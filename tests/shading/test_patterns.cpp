@@ -239,17 +239,15 @@ TEST(ShearLayer, LatticeIsSquareOnScreenBetweenLevels) {
   // The lines a + b = k run along (rate_t, −rate_s): 180° − 43.6° in image axes; the angle to
   // the eigenvector (x) folded into [0, 90].
   const double to_x = std::min(line_angle, 180 - line_angle);
-  const double coherence =
-      std::sqrt((jxx - jyy) * (jxx - jyy) + 4 * jxy * jxy) / (jxx + jyy);
-  std::printf("shear lattice: lines at %.2f deg to the major eigenvector, coherence %.3f\n",
-              to_x, coherence);
+  const double coherence = std::sqrt((jxx - jyy) * (jxx - jyy) + 4 * jxy * jxy) / (jxx + jyy);
+  std::printf("shear lattice: lines at %.2f deg to the major eigenvector, coherence %.3f\n", to_x,
+              coherence);
   EXPECT_NEAR(to_x, 45, 2);
   EXPECT_GT(coherence, 0.9);  // one family of lines, not a cross-hatch
 }
 
 }  // namespace
 }  // namespace tl
-
 
 namespace tl {
 namespace {

@@ -93,9 +93,10 @@ int main(int argc, char** argv) {
         if (y + 1 < h && domain(x, y + 1) && (luminance(x, y + 1) < cut) != dark) ++edges[group];
       }
     const double dc = edges[0] / std::max(1.0, pixels[0]), de = edges[1] / std::max(1.0, pixels[1]);
-    fmt::print("  edge density (edges per pixel): compressed fifth (lambda2 <= {:.3g}) {:.4f}, "
-               "expanded fifth (lambda2 >= {:.3g}) {:.4f}\n",
-               low_fifth, dc, high_fifth, de);
+    fmt::print(
+        "  edge density (edges per pixel): compressed fifth (lambda2 <= {:.3g}) {:.4f}, "
+        "expanded fifth (lambda2 >= {:.3g}) {:.4f}\n",
+        low_fifth, dc, high_fifth, de);
     fmt::print("  compressed / expanded: {:.3f}\n", de > 0 ? dc / de : 0.0);
 
     if (scene.glyphs) {
@@ -104,10 +105,10 @@ int main(int argc, char** argv) {
       GlyphPlacementStats st;
       place_glyphs(prepared->stages.field, *prepared->locator, prepared->stages.cells, placement,
                    &st);
-      fmt::print("  glyphs: {}, shrunk to fit their cell {}, axis ratio {:.2f} to {:.2f}, "
-                 "scale {:.4g}\n",
-                 prepared->glyphs.size(), st.shrunk, st.min_axis_ratio, st.max_axis_ratio,
-                 st.scale);
+      fmt::print(
+          "  glyphs: {}, shrunk to fit their cell {}, axis ratio {:.2f} to {:.2f}, "
+          "scale {:.4g}\n",
+          prepared->glyphs.size(), st.shrunk, st.min_axis_ratio, st.max_axis_ratio, st.scale);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "encoding_report: %s\n", e.what());
