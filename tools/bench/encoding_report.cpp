@@ -25,36 +25,22 @@
 #include <vector>
 
 #include "common/bench_args.h"
+#include "common/scene_render.h"
 #include "glyphs/glyph_placement.h"
-#include "pipeline/prepared_scene.h"
-#include "scene/scene_file.h"
 
 int main(int argc, char** argv) {
   using namespace tl;
   const char* usage = "encoding_report scene.json [size=1024] [spp=4] [key.path=value ...]";
   const BenchArgs args(argc, argv, usage,
                        "Eq. 5 edge-density contrast, field scale and glyph fit of a figure");
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s\n", usage);
-    return 2;
-  }
-  const int size = args.integer(2, 1024, 16, 16384);
-  const int spp = args.integer(3, 4, 1, 4096);
-  std::vector<std::string> overrides;
-  for (int i = 4; i < argc; ++i) overrides.push_back(argv[i]);
+  const SceneRenderArgs a = scene_render_args(args, argc, argv, usage);
+  const int spp = a.spp;
   try {
-    SceneDesc scene = load_scene_file(argv[1], overrides);
-    scene.film.width = size;
-    scene.film.height = 0;
-    scene.film.spp = spp;
-    scene.film.crop.reset();
-    PipelineOptions options;
-    options.use_cache = false;
-    const std::unique_ptr<PreparedScene> prepared = prepare_scene(scene, options, RenderLimits{});
-    RenderSettings settings = prepared->settings;
-    settings.cancel = nullptr;
-    const FilmBand film = render_window(prepared->inputs(), settings);
-    const int w = settings.width, h = settings.height;
+    const SceneRender r = render_scene_file(a.path, a.size, a.spp, a.overrides);
+    const SceneDesc& scene = r.scene;
+    const std::unique_ptr<PreparedScene>& prepared = r.prepared;
+    const FilmBand& film = r.film;
+    const int w = r.width, h = r.height;
     fmt::print("{}: {}x{}, {} spp\n", argv[1], w, h, spp);
     fmt::print("  scale: lambda_ref {:.4g}, A {:.4g}\n", prepared->field_scale.lambda_ref,
                prepared->field_scale.relative_shear_constant);

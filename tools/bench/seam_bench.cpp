@@ -26,35 +26,21 @@
 #include <vector>
 
 #include "common/bench_args.h"
+#include "common/scene_render.h"
 #include "field/eigen2.h"
-#include "pipeline/prepared_scene.h"
-#include "scene/scene_file.h"
 
 int main(int argc, char** argv) {
   using namespace tl;
   const BenchArgs args(argc, argv, "seam_bench scene.json [size=1024] [spp=4] [key.path=value ...]",
                        "orientation-matched luminance step across cell sides / inside cells");
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: seam_bench scene.json [size=1024] [spp=4] [key.path=value ...]\n");
-    return 2;
-  }
-  const int size = args.integer(2, 1024, 16, 16384);
-  const int spp = args.integer(3, 4, 1, 4096);
-  std::vector<std::string> overrides;
-  for (int i = 4; i < argc; ++i) overrides.push_back(argv[i]);
+  const SceneRenderArgs a = scene_render_args(
+      args, argc, argv, "seam_bench scene.json [size=1024] [spp=4] [key.path=value ...]");
+  const int spp = a.spp;
   try {
-    SceneDesc scene = load_scene_file(argv[1], overrides);
-    scene.film.width = size;
-    scene.film.height = 0;
-    scene.film.spp = spp;
-    scene.film.crop.reset();
-    PipelineOptions options;
-    options.use_cache = false;
-    const std::unique_ptr<PreparedScene> prepared = prepare_scene(scene, options, RenderLimits{});
-    RenderSettings settings = prepared->settings;
-    settings.cancel = nullptr;
-    const FilmBand film = render_window(prepared->inputs(), settings);
-    const int w = settings.width, h = settings.height;
+    const SceneRender rendered = render_scene_file(a.path, a.size, a.spp, a.overrides);
+    const std::unique_ptr<PreparedScene>& prepared = rendered.prepared;
+    const FilmBand& film = rendered.film;
+    const int w = rendered.width, h = rendered.height;
     // The major stripes' normal at each pixel centre (the minor eigenvector), where it hits.
     std::vector<Vec2> normal(static_cast<std::size_t>(w) * h);
     std::vector<bool> usable(normal.size(), false);
