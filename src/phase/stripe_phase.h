@@ -64,7 +64,8 @@ struct StripePhaseParams {
   std::size_t direct_below = 5000;
   int sweeps = 30;  // smoothing sweeps per level on the way back up (0 to 1000)
   // Eq. 5 through the solve: the target frequency at vertex i is ν·frequency_scale[i] (the
-  // mapped eigenvalue), so the stripes' spacing itself follows it; empty: ν everywhere.
+  // pipeline gives F_ref / F(λ̂), so compression — small F — is dense), so the stripes' spacing
+  // itself follows it; empty: ν everywhere.
   std::vector<double> frequency_scale = {};
 };
 
