@@ -34,6 +34,11 @@ add_test(NAME cli.field_then_info
          COMMAND sh -c "$<TARGET_FILE:tensorloom> field --load two-point --plane z=0.5 --resolution 33 -q -o cli_field.vtu && $<TARGET_FILE:tensorloom> info --json cli_field.vtu")
 # (The JSON is printed only when `field` succeeded, so the pass expression covers both steps.)
 set_tests_properties(cli.field_then_info PROPERTIES PASS_REGULAR_EXPRESSION "\"vertices\": 1089")
+# Cell-data tensors (TENSORS under CELL_DATA) are found without --array and averaged to the
+# points; info says so.
+add_test(NAME cli.info_cell_data
+         COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/vtk/cell_tensors.vtk)
+set_tests_properties(cli.info_cell_data PROPERTIES PASS_REGULAR_EXPRESSION "note       tensors from the cell array 'stress', averaged to the points by area")
 add_test(NAME cli.bad_file_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")
 # (No pass expression here: the exit status of the `test` decides.)

@@ -48,6 +48,7 @@ void register_info_command(CLI::App& app) {
             {"e2", {field.frame.e2.x, field.frame.e2.y, field.frame.e2.z}}}},
       };
       for (const FieldMetadata& m : field.metadata) j["metadata"][m.name] = m.values;
+      j["notes"] = field.notes;
       fmt::print("{}\n", j.dump(2));
       return;
     }
@@ -63,6 +64,7 @@ void register_info_command(CLI::App& app) {
         "  plane      origin ({:.6g}, {:.6g}, {:.6g})  e1 ({:.6g}, {:.6g}, {:.6g})  e2 ({:.6g}, "
         "{:.6g}, {:.6g})\n",
         f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y, f.e1.z, f.e2.x, f.e2.y, f.e2.z);
+    for (const std::string& note : field.notes) fmt::print("  note       {}\n", note);
   });
 }
 

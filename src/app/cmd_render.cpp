@@ -131,6 +131,8 @@ void register_render_command(CLI::App& app) {
                    ? std::string()
                    : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
                settings.spp, settings.seed);
+    for (const std::string& note : prepared->stages.field.notes)
+      fmt::print("  field     {}\n", note);
     const FieldScale& fs = prepared->field_scale;
     fmt::print("  scale     lambda_ref {:.4g} ({}), A {:.4g} ({})\n", fs.lambda_ref,
                fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",

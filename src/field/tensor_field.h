@@ -44,6 +44,9 @@ struct TensorField2 {
   PlaneFrame frame;
   std::string origin;  // a short description: the file it was read from, or the generator
   std::vector<FieldMetadata> metadata;
+  // How the field was made from its source, for people (`tensorloom info`, the render summary),
+  // e.g. "tensors from the cell array 'stress', averaged to the points by area".
+  std::vector<std::string> notes;
 };
 
 }  // namespace tl

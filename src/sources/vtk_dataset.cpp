@@ -58,39 +58,84 @@ PlaneFrame find_plane(const std::vector<Vec3>& pts, const std::string& file) {
   return {c, e1, e2};
 }
 
-const VtkArray& pick_tensor_array(const VtkDataset& ds, const std::string& file,
-                                  const std::string& wanted) {
+struct PickedArray {
+  const VtkArray* array = nullptr;
+  bool on_cells = false;  // one tuple per triangle (cell data)
+};
+
+PickedArray pick_tensor_array(const VtkDataset& ds, const std::string& file,
+                              const std::string& wanted) {
   std::string available;
-  for (const VtkArray& a : ds.point_arrays)
-    available += (available.empty() ? "" : ", ") + a.name + " (" + std::to_string(a.components) +
-                 " components)";
+  for (const auto* arrays : {&ds.point_arrays, &ds.cell_arrays})
+    for (const VtkArray& a : *arrays)
+      available += (available.empty() ? "" : ", ") + a.name + " (" + std::to_string(a.components) +
+                   " components" + (arrays == &ds.cell_arrays ? ", cell data)" : ")");
   if (available.empty()) available = "none";
-  const auto find = [&](const std::string& name) -> const VtkArray* {
-    for (const VtkArray& a : ds.point_arrays)
+  const auto find = [&](const std::vector<VtkArray>& arrays,
+                        const std::string& name) -> const VtkArray* {
+    for (const VtkArray& a : arrays)
       if (a.name == name) return &a;
     return nullptr;
   };
+  // Point data first: it is what the field is made of; cell data is averaged to the points.
   if (!wanted.empty()) {
-    if (const VtkArray* a = find(wanted)) return *a;
+    if (const VtkArray* a = find(ds.point_arrays, wanted)) return {a, false};
+    if (const VtkArray* a = find(ds.cell_arrays, wanted)) return {a, true};
     throw InputError(file, "point data",
-                     "no point array named '" + wanted + "'; found: " + available,
+                     "no point or cell array named '" + wanted + "'; found: " + available,
                      "pass --array with one of the names found");
   }
   if (!ds.active_tensors.empty())
-    if (const VtkArray* a = find(ds.active_tensors)) return *a;
-  const VtkArray* only = nullptr;
-  int count = 0;
-  for (const VtkArray& a : ds.point_arrays)
-    if (a.components == 9) only = &a, ++count;
-  if (count == 1) return *only;
+    if (const VtkArray* a = find(ds.point_arrays, ds.active_tensors)) return {a, false};
+  const auto only_nine = [](const std::vector<VtkArray>& arrays, int& count) {
+    const VtkArray* only = nullptr;
+    count = 0;
+    for (const VtkArray& a : arrays)
+      if (a.components == 9) only = &a, ++count;
+    return only;
+  };
+  int count = 0, cell_count = 0;
+  const VtkArray* only = only_nine(ds.point_arrays, count);
+  if (count == 1) return {only, false};
+  if (count == 0) {
+    if (!ds.active_cell_tensors.empty())
+      if (const VtkArray* a = find(ds.cell_arrays, ds.active_cell_tensors)) return {a, true};
+    const VtkArray* only_cell = only_nine(ds.cell_arrays, cell_count);
+    if (cell_count == 1) return {only_cell, true};
+  }
   throw InputError(file, "point data",
-                   count == 0 ? "missing tensor array: no TENSORS attribute and no 9-component "
-                                "point array; found: " +
-                                    available
-                              : "several 9-component point arrays and none marked as the active "
-                                "tensors; found: " +
-                                    available,
+                   count + cell_count == 0
+                       ? "missing tensor array: no TENSORS attribute and no 9-component "
+                         "point or cell array; found: " +
+                             available
+                       : "several 9-component arrays and none marked as the active "
+                         "tensors; found: " +
+                             available,
                    "pass --array NAME to choose the tensor array");
+}
+
+// Cell data to point data (as ParaView's "Cell Data to Point Data"): each vertex gets the
+// area-weighted mean of the tensors of the triangles around it. A vertex of no triangle keeps
+// the zero tensor (validation drops unused points).
+std::vector<SymTensor2> average_to_points(const TriMesh2& mesh,
+                                          const std::vector<SymTensor2>& per_triangle) {
+  std::vector<SymTensor2> sum(mesh.points.size());
+  std::vector<double> weight(mesh.points.size(), 0.0);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec2 a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
+    const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    for (uint32_t v : tri) {
+      sum[v].xx += area * per_triangle[t].xx;
+      sum[v].xy += area * per_triangle[t].xy;
+      sum[v].yy += area * per_triangle[t].yy;
+      weight[v] += area;
+    }
+  }
+  for (std::size_t v = 0; v < sum.size(); ++v)
+    if (weight[v] > 0)
+      sum[v] = {sum[v].xx / weight[v], sum[v].xy / weight[v], sum[v].yy / weight[v]};
+  return sum;
 }
 
 SymTensor2 project(const double* m, const PlaneFrame& f) {
@@ -105,14 +150,17 @@ SymTensor2 project(const double* m, const PlaneFrame& f) {
   return {r[0][0], 0.5 * (r[0][1] + r[1][0]), r[1][1]};
 }
 
+// `per`: "point" or "cell", what the tuples belong to (for the message).
 std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points,
-                                     const PlaneFrame& frame, const std::string& file) {
+                                     const PlaneFrame& frame, const std::string& file,
+                                     const char* per) {
   const std::size_t c = static_cast<std::size_t>(a.components);
   if (a.values.size() != n_points * c) {
     throw InputError(file, "array '" + a.name + "'",
                      "expected " + std::to_string(n_points) + " tuples, found " +
                          std::to_string(c ? a.values.size() / c : 0),
-                     "give one tensor per point");
+                     std::string("give one tensor per ") + per +
+                         (std::string(per) == "cell" ? " (only triangle cells are read)" : ""));
   }
   std::vector<SymTensor2> out(n_points);
   for (std::size_t i = 0; i < n_points; ++i) {
@@ -161,7 +209,15 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
     field.mesh.points[i] = {dot(d, frame.e1), dot(d, frame.e2)};
   }
   field.mesh.triangles = std::move(ds.triangles);
-  field.tensors = read_tensors(pick_tensor_array(ds, file, wanted), ds.points.size(), frame, file);
+  const PickedArray picked = pick_tensor_array(ds, file, wanted);
+  if (picked.on_cells) {
+    field.tensors = average_to_points(
+        field.mesh, read_tensors(*picked.array, field.mesh.triangles.size(), frame, file, "cell"));
+    field.notes.push_back("tensors from the cell array '" + picked.array->name +
+                          "', averaged to the points by area");
+  } else {
+    field.tensors = read_tensors(*picked.array, ds.points.size(), frame, file, "point");
+  }
   field.frame = frame;
   // Our own files store the field in its 2D coordinates (z = 0) and the cut's frame aside.
   const VtkArray* stored = find_field_array(ds, "tensorloom.plane_frame");

@@ -6,8 +6,11 @@
 //   1. finds the plane of the points: an axis plane keeps world axes (z=c → (x, y),
 //      y=c → (x, z), x=c → (y, z)); any other plane gets a best-fit frame; points off the
 //      plane by more than 1e-6 of the extent are an error;
-//   2. picks the tensor array: the one named by the caller, else the active tensors
-//      (legacy TENSORS, XML PointData Tensors="..."), else the only 9-component array;
+//   2. picks the tensor array: the one named by the caller (a point array, else a cell array),
+//      else the active point tensors (legacy TENSORS, XML PointData Tensors="..."), else the only
+//      9-component point array, else the same among the cell arrays; a cell array (one tensor
+//      per triangle: element averages, as most 2D FEM post-processors write) is averaged to the
+//      points by area, as ParaView's "Cell Data to Point Data" does, and the field's notes say so;
 //   3. reads each tensor as 9 components (3×3 row-major, projected into the plane: Eᵀ·T·E),
 //      6 (VTK's symmetric order xx, yy, zz, xy, yz, xz, projected likewise),
 //      4 (2×2 row-major in the plane's frame) or 3 (xx, yy, xy in the plane's frame);
@@ -35,8 +38,10 @@ struct VtkDataset {
   std::vector<Vec3> points;
   std::vector<std::array<uint32_t, 3>> triangles;
   std::vector<VtkArray> point_arrays;
+  std::vector<VtkArray> cell_arrays;  // one tuple per triangle, in triangle order
   std::vector<VtkArray> field_arrays;
-  std::string active_tensors;  // name of the active tensor array, or empty
+  std::string active_tensors;       // name of the active point tensor array, or empty
+  std::string active_cell_tensors;  // name of the active cell tensor array, or empty
 };
 
 TensorField2 to_tensor_field(VtkDataset dataset, const std::string& file,

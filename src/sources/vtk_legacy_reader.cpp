@@ -72,7 +72,7 @@ class LegacyParser {
   void read_cell_block(const std::string& section, std::vector<int64_t>& offsets,
                        std::vector<int64_t>& ids);
   void read_polygons(const std::string& section);
-  void read_attributes(std::size_t tuples, bool keep);
+  void read_attributes(std::size_t tuples, std::vector<VtkArray>& out, std::string& active);
   void read_field(std::size_t tuples, bool keep, std::vector<VtkArray>& out);
   void skip_metadata();
   void build_triangles();
@@ -284,7 +284,8 @@ void LegacyParser::read_field(std::size_t tuples, bool keep, std::vector<VtkArra
 }
 
 // Reads POINT_DATA or CELL_DATA attributes until the next section keyword.
-void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
+void LegacyParser::read_attributes(std::size_t tuples, std::vector<VtkArray>& out,
+                                   std::string& active) {
   while (!in_.at_end()) {
     ByteReader peek = in_;
     const std::string_view key = peek.token();
@@ -300,7 +301,7 @@ void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
       continue;
     }
     if (k == "FIELD") {
-      read_field(tuples, keep, ds_.point_arrays);
+      read_field(tuples, true, out);
       continue;
     }
     VtkArray a;
@@ -324,11 +325,11 @@ void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
     } else if (k == "TENSORS") {
       type = in_.expect_token("TENSORS type");
       a.components = 9;
-      if (keep && ds_.active_tensors.empty()) ds_.active_tensors = a.name;
+      if (active.empty()) active = a.name;
     } else if (k == "TENSORS6") {
       type = in_.expect_token("TENSORS6 type");
       a.components = 6;
-      if (keep && ds_.active_tensors.empty()) ds_.active_tensors = a.name;
+      if (active.empty()) active = a.name;
     } else if (k == "TEXTURE_COORDINATES") {
       a.components = static_cast<int>(read_count("texture dimension"));
       type = in_.expect_token("type");
@@ -348,7 +349,7 @@ void LegacyParser::read_attributes(std::size_t tuples, bool keep) {
                "the file is truncated or corrupt");
     a.values =
         read_values(tuples * static_cast<std::size_t>(a.components), type, k + " '" + a.name + "'");
-    if (keep) ds_.point_arrays.push_back(std::move(a));
+    out.push_back(std::move(a));
   }
 }
 
@@ -414,10 +415,12 @@ VtkDataset LegacyParser::parse() {
       if (n != ds_.points.size())
         in_.fail("POINT_DATA has " + std::to_string(n) + " tuples, but the file has " +
                  std::to_string(ds_.points.size()) + " points");
-      read_attributes(n, true);
+      read_attributes(n, ds_.point_arrays, ds_.active_tensors);
     } else if (k == "CELL_DATA") {
+      // One tuple per cell; only triangles are read, so cell i is triangle i (checked where a
+      // cell array is used: vtk_dataset.cpp).
       const std::size_t n = read_count("CELL_DATA count");
-      read_attributes(n, false);
+      read_attributes(n, ds_.cell_arrays, ds_.active_cell_tensors);
     } else if (k == "FIELD") {
       read_field(0, true, ds_.field_arrays);
     } else if (k == "METADATA") {

@@ -317,10 +317,39 @@ const XmlElement* named_array(const XmlElement* parent, const std::string& name)
   return nullptr;
 }
 
+// The DataArrays of a piece's <PointData> or <CellData> (`section`), `tuples` each, appended to
+// the arrays of the pieces before (`later_piece`: an array missing in an earlier piece cannot
+// be completed and is dropped).
+void read_piece_arrays(const FileContext& ctx, const XmlElement& piece, const char* section,
+                       std::size_t tuples, bool later_piece, std::vector<VtkArray>& arrays,
+                       std::string& active) {
+  const XmlElement* data = piece.child(section);
+  if (!data) return;
+  if (const std::string* t = data->attribute("Tensors"); t && active.empty()) active = *t;
+  for (const XmlElement* a : data->children_named("DataArray")) {
+    const std::string* name = a->attribute("Name");
+    VtkArray arr;
+    arr.name = name ? *name : "unnamed";
+    ArrayDecoder dec(ctx, *a, std::string(section) + " DataArray '" + arr.name + "'");
+    arr.components = dec.components();
+    const auto values = dec.decode(tuples * static_cast<std::size_t>(arr.components));
+    VtkArray* existing = nullptr;
+    for (VtkArray& e : arrays)
+      if (e.name == arr.name) existing = &e;
+    if (existing) {
+      existing->values.insert(existing->values.end(), values.begin(), values.end());
+    } else if (!later_piece) {
+      arr.values = values;
+      arrays.push_back(std::move(arr));
+    }
+  }
+}
+
 void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds) {
   const std::size_t n_points = count_attribute(ctx, piece, "NumberOfPoints");
   const std::size_t n_cells = count_attribute(ctx, piece, "NumberOfCells");
   const std::size_t base = ds.points.size();
+  const std::size_t triangles_before = ds.triangles.size();
   const auto where = [&](const std::string& what) {
     return "<Piece> (line " + std::to_string(piece.line) + "): " + what;
   };
@@ -381,28 +410,11 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
     prev = offsets[c];
   }
 
-  if (const XmlElement* pd = piece.child("PointData")) {
-    if (const std::string* t = pd->attribute("Tensors"); t && ds.active_tensors.empty())
-      ds.active_tensors = *t;
-    for (const XmlElement* a : pd->children_named("DataArray")) {
-      const std::string* name = a->attribute("Name");
-      VtkArray arr;
-      arr.name = name ? *name : "unnamed";
-      ArrayDecoder dec(ctx, *a, "PointData DataArray '" + arr.name + "'");
-      arr.components = dec.components();
-      const auto values = dec.decode(n_points * static_cast<std::size_t>(arr.components));
-      VtkArray* existing = nullptr;
-      for (VtkArray& e : ds.point_arrays)
-        if (e.name == arr.name) existing = &e;
-      if (existing) {
-        existing->values.insert(existing->values.end(), values.begin(), values.end());
-      } else {
-        if (base > 0) continue;  // an array missing in an earlier piece cannot be completed
-        arr.values = values;
-        ds.point_arrays.push_back(std::move(arr));
-      }
-    }
-  }
+  read_piece_arrays(ctx, piece, "PointData", n_points, base > 0, ds.point_arrays,
+                    ds.active_tensors);
+  // One tuple per cell; every cell is a triangle, so cell i is triangle i of the piece.
+  read_piece_arrays(ctx, piece, "CellData", n_cells, triangles_before > 0, ds.cell_arrays,
+                    ds.active_cell_tensors);
 }
 
 }  // namespace

@@ -134,3 +134,108 @@ TEST(VtkReaders, ActiveTensorsWinOverOtherArrays) {
 
 }  // namespace
 }  // namespace tl
+
+#include "sources/vtk_legacy_reader.h"
+#include "sources/vtu_reader.h"
+
+namespace tl {
+namespace {
+
+std::vector<char> bytes_of(const std::string& text) {
+  return {text.begin(), text.end()};
+}
+
+// Two triangles of areas 1 and ½ sharing the edge p0–p2, a 3-component (xx, yy, xy) tensor per
+// cell: p1 and p3 take their own triangle's tensor, p0 and p2 the area-weighted mean
+// (⅔ of the first, ⅓ of the second) — worked by hand.
+constexpr const char* kCellDataLegacy = R"(# vtk DataFile Version 4.2
+cell tensors
+ASCII
+DATASET POLYDATA
+POINTS 4 float
+0 0 0  2 0 0  0 1 0  -1 0 0
+POLYGONS 2 8
+3 0 1 2
+3 0 2 3
+CELL_DATA 2
+FIELD FieldData 1
+stress 3 2 double
+3 0 0.3
+1.5 6 -0.6
+)";
+
+void expect_cell_average(const TensorField2& f) {
+  ASSERT_EQ(f.tensors.size(), 4u);
+  const SymTensor2 first{3, 0.3, 0}, second{1.5, -0.6, 6};  // {xx, xy, yy}
+  const auto near = [](const SymTensor2& a, const SymTensor2& b) {
+    EXPECT_NEAR(a.xx, b.xx, 1e-12);
+    EXPECT_NEAR(a.xy, b.xy, 1e-12);
+    EXPECT_NEAR(a.yy, b.yy, 1e-12);
+  };
+  near(f.tensors[1], first);
+  near(f.tensors[3], second);
+  const SymTensor2 mean{2 * first.xx / 3 + second.xx / 3, 2 * first.xy / 3 + second.xy / 3,
+                        2 * first.yy / 3 + second.yy / 3};
+  near(f.tensors[0], mean);
+  near(f.tensors[2], mean);
+  ASSERT_EQ(f.notes.size(), 1u);
+  EXPECT_NE(f.notes[0].find("cell array 'stress'"), std::string::npos) << f.notes[0];
+}
+
+TEST(VtkReaders, LegacyCellDataIsAveragedToThePointsByArea) {
+  expect_cell_average(to_tensor_field(read_vtk_legacy(bytes_of(kCellDataLegacy), "cells.vtk"),
+                                      "cells.vtk", "stress"));
+  // Without --array: no point tensors, so the one tensor-like cell array is used only when it is
+  // marked (TENSORS) or has 9 components; a 3-component FIELD array is not guessed.
+  EXPECT_THROW(
+      to_tensor_field(read_vtk_legacy(bytes_of(kCellDataLegacy), "cells.vtk"), "cells.vtk"),
+      InputError);
+}
+
+TEST(VtkReaders, XmlCellDataIsAveragedToThePointsByArea) {
+  const std::string vtu = R"(<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian">
+  <UnstructuredGrid>
+    <Piece NumberOfPoints="4" NumberOfCells="2">
+      <Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">
+        0 0 0  2 0 0  0 1 0  -1 0 0</DataArray></Points>
+      <Cells>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 0 2 3</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">3 6</DataArray>
+        <DataArray type="UInt8" Name="types" format="ascii">5 5</DataArray>
+      </Cells>
+      <CellData Tensors="stress">
+        <DataArray type="Float64" Name="stress" NumberOfComponents="3" format="ascii">
+          3 0 0.3  1.5 6 -0.6</DataArray>
+      </CellData>
+    </Piece>
+  </UnstructuredGrid>
+</VTKFile>
+)";
+  // Marked as the active cell tensors: found without a name.
+  expect_cell_average(to_tensor_field(read_vtu(bytes_of(vtu), "cells.vtu"), "cells.vtu"));
+}
+
+// Point data wins over cell data of the same name; a cell array of the wrong length says what
+// it expected.
+TEST(VtkReaders, PointDataIsPreferredAndCellCountsAreChecked) {
+  std::string both = kCellDataLegacy;
+  both += "POINT_DATA 4\nFIELD FieldData 1\nstress 3 4 double\n1 1 0  1 1 0  1 1 0  1 1 0\n";
+  const TensorField2 f =
+      to_tensor_field(read_vtk_legacy(bytes_of(both), "both.vtk"), "both.vtk", "stress");
+  EXPECT_EQ(f.tensors[0].xx, 1);
+  EXPECT_TRUE(f.notes.empty());
+  std::string short_cells = kCellDataLegacy;
+  short_cells.replace(short_cells.find("CELL_DATA 2"), 11, "CELL_DATA 1");
+  short_cells.replace(short_cells.find("stress 3 2 double"), 17, "stress 3 1 double");
+  short_cells.replace(short_cells.find("1.5 6 -0.6\n"), 11, "");
+  try {
+    to_tensor_field(read_vtk_legacy(bytes_of(short_cells), "short.vtk"), "short.vtk", "stress");
+    FAIL() << "a cell array with one tuple for two triangles was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one tensor per cell"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tl
