@@ -10,28 +10,44 @@
 
 namespace tl {
 
-double area_weighted_quantile(const TriMesh2& mesh, const std::vector<double>& values, double q) {
-  std::vector<double> weight(mesh.points.size(), 0.0);
-  for (const auto& t : mesh.triangles) {
-    const Vec2 a = mesh.points[t[0]], b = mesh.points[t[1]], c = mesh.points[t[2]];
-    const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-    for (uint32_t v : t) weight[v] += area / 3;
-  }
+std::vector<double> weighted_quantiles(const std::vector<double>& values,
+                                       const std::vector<double>& weights,
+                                       const std::vector<double>& qs) {
+  std::vector<double> out(qs.size(), 0.0);
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  if (values.empty() || !(total > 0)) return out;
   std::vector<std::size_t> order(values.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   // Ties broken by index: the result does not depend on the sort's stability.
   std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
     return values[i] < values[j] || (values[i] == values[j] && i < j);
   });
-  const double total = std::accumulate(weight.begin(), weight.end(), 0.0);
-  if (order.empty() || !(total > 0)) return 0;
-  // The smallest value whose cumulative weight reaches q of the total.
-  double sum = 0;
-  for (std::size_t i : order) {
-    sum += weight[i];
-    if (sum >= q * total) return values[i];
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    out[k] = values[order.back()];
+    double sum = 0;
+    for (std::size_t i : order) {
+      sum += weights[i];
+      if (sum >= qs[k] * total) {
+        out[k] = values[i];
+        break;
+      }
+    }
   }
-  return values[order.back()];
+  return out;
+}
+
+std::vector<double> vertex_areas(const TriMesh2& mesh) {
+  std::vector<double> weight(mesh.points.size(), 0.0);
+  for (const auto& t : mesh.triangles) {
+    const Vec2 a = mesh.points[t[0]], b = mesh.points[t[1]], c = mesh.points[t[2]];
+    const double area = 0.5 * std::abs(cross(b - a, c - a));
+    for (uint32_t v : t) weight[v] += area / 3;
+  }
+  return weight;
+}
+
+double area_weighted_quantile(const TriMesh2& mesh, const std::vector<double>& values, double q) {
+  return weighted_quantiles(values, vertex_areas(mesh), {q})[0];
 }
 
 FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams& params,

@@ -49,8 +49,15 @@ struct FieldScale {
 FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams& params,
                                const char* where = "field");
 
-// The area-weighted quantile q ∈ [0, 1] of per-vertex values (lumped vertex areas: a third of
-// each adjacent triangle's area). Exposed for its test.
+// The weighted quantiles qs (each in [0, 1]) of `values`: for each q the smallest value whose
+// cumulative weight, in increasing order of value (ties by index), reaches q of the total.
+// 0 for each when there are no values or no weight. One sort for all of them.
+std::vector<double> weighted_quantiles(const std::vector<double>& values,
+                                       const std::vector<double>& weights,
+                                       const std::vector<double>& qs);
+// Lumped vertex areas: a third of each adjacent triangle's area.
+std::vector<double> vertex_areas(const TriMesh2& mesh);
+// The area-weighted quantile q of per-vertex values.
 double area_weighted_quantile(const TriMesh2& mesh, const std::vector<double>& values, double q);
 
 }  // namespace tl

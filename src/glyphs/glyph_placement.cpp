@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "field/field_scale.h"
+#include "field/geometry2.h"
 #include "field/mesh_metrics.h"
 #include "glyphs/superquadric.h"
 
@@ -46,18 +48,6 @@ std::vector<std::array<Vec2, 2>> cell_boundary_edges(const CellMesh& cell) {
 
 namespace {
 
-// Distance from the origin to segment ab.
-double origin_distance(Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double u = len2 > 0 ? std::clamp(-dot(a, ab) / len2, 0.0, 1.0) : 0.0;
-  return length(a + u * ab);
-}
-
-}  // namespace
-
-namespace {
-
 // The smallest superellipse gauge on segment ab (the frame's coordinates): the gauge is convex
 // for α ≤ 2 (the section is convex), so a golden-section search finds it.
 double segment_gauge(Vec2 a, Vec2 b, double alpha) {
@@ -97,7 +87,7 @@ double glyph_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipso
   for (const auto& e : boundary)
     best =
         std::min(best, own_gauge ? segment_gauge(to_unit(e[0]), to_unit(e[1]), g.superquadric_alpha)
-                                 : origin_distance(to_unit(e[0]), to_unit(e[1])));
+                                 : distance_to_segment({0, 0}, to_unit(e[0]), to_unit(e[1])));
   return best;
 }
 
@@ -126,18 +116,7 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
     }
     // The scale itself (see the table in the header): the area-weighted lower quartile of the
     // fits, so that sliver cells (many, but little of the domain) do not set it.
-    std::vector<std::size_t> order(fit.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return fit[a] < fit[b] || (fit[a] == fit[b] && a < b);
-    });
-    double total = 0, sum = 0;
-    for (double a : area) total += a;
-    for (std::size_t i : order) {
-      sum += area[i];
-      spacing = fit[i];
-      if (sum >= 0.25 * total) break;
-    }
+    spacing = weighted_quantiles(fit, area, {0.25})[0];
   } else if (p.placement == GlyphPlacement::kVertices) {
     spacing = mean_edge_length(field.mesh);
   }

@@ -14,8 +14,9 @@ ScalarRange scalar_range(Scalar scalar, const TensorField2& field, double A, boo
     const Eigen2 e = eigen_decompose(field.tensors[i]);
     values[i] = scalar_value(scalar, e, compute_invariants(e, A));
   }
-  double lo = area_weighted_quantile(field.mesh, values, kRangeQuantile);
-  double hi = area_weighted_quantile(field.mesh, values, 1 - kRangeQuantile);
+  const std::vector<double> q =
+      weighted_quantiles(values, vertex_areas(field.mesh), {kRangeQuantile, 1 - kRangeQuantile});
+  double lo = q[0], hi = q[1];
   if (values.empty()) lo = 0, hi = 1;
   // A signed scalar on a diverging map: zero is the middle colour even when the field has one
   // sign only (an all-compressive λ2 uses the cool half), so the colour tells the sign.

@@ -11,7 +11,7 @@ namespace {
 // (the legs reach into the next stitch). Stitches are half as tall as wide, so that legs leaning
 // 45° (the shear directions) chain into unbroken columns of V's — the wales, which read as lines
 // along the major field from afar — while neighbouring wales stay apart (each leg reaches at most
-// 0.47 across from the wale's middle).
+// 0.48 across from the wale's middle).
 double stitch_height(double x, double y, double leg_angle) {
   constexpr double kHalfWidth = 0.12, kHalfLength = 0.4;
   double h = 0;

@@ -124,7 +124,7 @@ std::vector<SymTensor2> average_to_points(const TriMesh2& mesh,
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     const Vec2 a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
-    const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    const double area = 0.5 * std::abs(cross(b - a, c - a));
     for (uint32_t v : tri) {
       sum[v].xx += area * per_triangle[t].xx;
       sum[v].xy += area * per_triangle[t].xy;
