@@ -41,6 +41,7 @@ tensorloom_target_defaults(tl_sources)
 
 add_library(tl_topology
   topology/degenerate_points.cpp
+  topology/degenerate_clusters.cpp
   topology/tensorline.cpp
   topology/topology_graph.cpp)
 target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
@@ -58,7 +59,8 @@ add_library(tl_segmentation
   segmentation/refiner.cpp
   segmentation/params_json.cpp
   segmentation/cache.cpp
-  segmentation/export.cpp)
+  segmentation/export.cpp
+  segmentation/quality.cpp)
 target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE tl_sources CGAL::CGAL TBB::tbb)
 tensorloom_target_defaults(tl_segmentation)
 

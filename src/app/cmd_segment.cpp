@@ -83,8 +83,9 @@ void register_segment_command(CLI::App& app) {
       prepare_cells(prepared, field, CellParams{}, options);
     const std::optional<CellGeometry>& cells = prepared.cells;
     const bool cells_from_cache = prepared.cells_from_cache;
+    const SegmentationQuality quality = measure_segmentation_quality(field, *seg);
     if (!st->json.empty()) {
-      nlohmann::json report = segmentation_report(*seg, params);
+      nlohmann::json report = segmentation_report(*seg, params, &quality);
       add_cells_to_report(report, *cells);
       const std::string text = report.dump(1) + "\n";
       write_file_atomically(st->json, [&](std::ostream& o) { o << text; });
@@ -93,12 +94,15 @@ void register_segment_command(CLI::App& app) {
     if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
     if (!st->png.empty()) write_segmentation_png(*seg, st->png);
     if (st->quiet) return;
-    int wedges = 0, trisectors = 0, unstable = 0, classes[4] = {0, 0, 0, 0}, separatrices = 0,
-        refinement = 0;
-    for (const auto& p : seg->degenerate.points)
+    int wedges = 0, trisectors = 0, centres = 0, unstable = 0, classes[4] = {0, 0, 0, 0},
+        separatrices = 0, refinement = 0, merged = 0;
+    for (const auto& p : seg->degenerate.points) {
       (p.type == DegenerateType::kWedge       ? wedges
        : p.type == DegenerateType::kTrisector ? trisectors
+       : p.type == DegenerateType::kCentre    ? centres
                                               : unstable) += 1;
+      merged += !p.members.empty();
+    }
     for (const auto& c : seg->cells) classes[static_cast<int>(c.cls)] += 1;
     for (const auto& l : seg->lines)
       (l.origin == LineOrigin::kSeparatrix   ? separatrices
@@ -110,13 +114,19 @@ void register_segment_command(CLI::App& app) {
     fmt::print("{}: {} vertices, {} triangles\n", field.origin, field.mesh.points.size(),
                field.mesh.triangles.size());
     fmt::print(
-        "  degenerate points  {} wedges, {} trisectors, {} unstable; {} higher-dimensional "
-        "elements\n",
-        wedges, trisectors, unstable, seg->degenerate.elements.size());
+        "  degenerate points  {} wedges, {} trisectors, {} centres, {} unstable or cancelled ({} "
+        "merged from clusters); {} higher-dimensional elements\n",
+        wedges, trisectors, centres, unstable, merged, seg->degenerate.elements.size());
     fmt::print("  lines              {} separatrices, {} refinement lines\n", separatrices,
                refinement);
     fmt::print("  cells              {} ({} quad, {} boundary, {} degenerate, {} other)\n",
                seg->cells.size(), classes[0], classes[1], classes[2], classes[3]);
+    fmt::print(
+        "  quality            lines off their field p50 {:.3f}°, p99 {:.3f}°; cells narrower "
+        "than {:.0f} % of the domain: {} of {} ({} of {} away from degenerate points)\n",
+        quality.all.p50_degrees, quality.all.p99_degrees, 100 * quality.widths.narrow_fraction,
+        quality.widths.narrow, quality.widths.cells, quality.widths.narrow_free,
+        quality.widths.free_cells);
     if (cells)
       fmt::print(
           "  cell geometry      {} vertices, {} triangles; (s,t): {} quad, {} fallback, {} "

@@ -137,7 +137,15 @@ void write_segmentation_png(const Segmentation& s, const std::string& path, int 
       canvas.polyline(ch.points, 2.0 * px, {0, 0, 0});
   }
   for (const DegeneratePoint& d : s.degenerate.points) {
-    canvas.disc(d.position, 5 * px, {0, 0, 0});
+    // Black disc: wedge; white in black: trisector; a ring: a centre (index +1); grey: index 0.
+    if (d.type == DegenerateType::kCentre) {
+      canvas.disc(d.position, 8 * px, {0, 0, 0});
+      canvas.disc(d.position, 5 * px, {1, 1, 1});
+      canvas.disc(d.position, 3 * px, {0, 0, 0});
+      continue;
+    }
+    canvas.disc(d.position, 5 * px,
+                d.index2 == 0 ? CanvasRgb{0.5f, 0.5f, 0.5f} : CanvasRgb{0, 0, 0});
     if (d.type == DegenerateType::kTrisector) canvas.disc(d.position, 3 * px, {1, 1, 1});
   }
 

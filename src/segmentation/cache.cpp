@@ -14,7 +14,7 @@
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLSEGv1\n";
+constexpr char kMagic[] = "TLSEGv2\n";
 
 Segmentation segmentation_of(BinaryReader& r) {
   Segmentation s;
@@ -22,10 +22,11 @@ Segmentation segmentation_of(BinaryReader& r) {
   for (uint64_t i = 0; i < points; ++i) {
     DegeneratePoint p;
     p.position = r.pod<Vec2>(), p.triangle = r.pod<uint32_t>(),
-    p.type = r.enumerator(DegenerateType::kUnstable);
+    p.type = r.enumerator(DegenerateType::kHigherOrder);
     p.delta = r.pod<double>(), p.a = r.pod<double>(), p.b = r.pod<double>(), p.c = r.pod<double>(),
     p.d = r.pod<double>();
     p.rays = r.pods<DegenerateRay>();
+    p.index2 = r.pod<int>(), p.radius = r.pod<double>(), p.members = r.pods<Vec2>();
     s.degenerate.points.push_back(std::move(p));
   }
   s.degenerate.elements = r.pods<DegenerateElement>();
@@ -35,7 +36,7 @@ Segmentation segmentation_of(BinaryReader& r) {
   for (uint64_t i = 0; i < lines; ++i) {
     SegLine l;
     l.points = r.pods<Vec2>(), l.origin = r.enumerator(LineOrigin::kRefinement),
-    l.field = r.enumerator(EigenField::kMinor), l.stop = r.enumerator(StopReason::kJoinedLine);
+    l.field = r.enumerator(EigenField::kMinor), l.stop = r.enumerator(StopReason::kStepCollapse);
     l.from = r.pod<int>(), l.ray = r.pod<int>();
     s.lines.push_back(std::move(l));
   }
@@ -87,6 +88,7 @@ std::string encode_segmentation(const Segmentation& s) {
     w.pod(p.position), w.pod(p.triangle), w.pod(p.type), w.pod(p.delta), w.pod(p.a), w.pod(p.b),
         w.pod(p.c), w.pod(p.d);
     w.pods(p.rays);
+    w.pod(p.index2), w.pod(p.radius), w.pods(p.members);
   }
   w.pods(s.degenerate.elements);
   w.pod(s.tensorline);

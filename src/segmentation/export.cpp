@@ -15,23 +15,60 @@ nlohmann::json points_json(const std::vector<Vec2>& pts) {
 
 }  // namespace
 
-nlohmann::json segmentation_report(const Segmentation& s, const SegmentationParams& params) {
+nlohmann::json quality_json(const SegmentationQuality& q) {
+  const auto alignment = [](const LineAlignment& a) {
+    return nlohmann::json{{"lines", a.lines},
+                          {"length", a.length},
+                          {"length_near_points", a.length_near_points},
+                          {"p50_degrees", a.p50_degrees},
+                          {"p99_degrees", a.p99_degrees},
+                          {"max_degrees", a.max_degrees},
+                          {"length_above_2_degrees", a.length_above_2_degrees}};
+  };
+  const CellWidths& w = q.widths;
+  return {{"alignment",
+           {{"separatrices", alignment(q.separatrices)},
+            {"refinement", alignment(q.refinement)},
+            {"all", alignment(q.all)}}},
+          {"longest_line_points", q.longest_line_points},
+          {"widths",
+           {{"domain_width", w.domain_width},
+            {"narrow_fraction", w.narrow_fraction},
+            {"cells", w.cells},
+            {"narrow", w.narrow},
+            {"free_cells", w.free_cells},
+            {"narrow_free", w.narrow_free},
+            {"p10", w.p10},
+            {"p50", w.p50},
+            {"p90", w.p90},
+            {"min", w.min}}}};
+}
+
+nlohmann::json segmentation_report(const Segmentation& s, const SegmentationParams& params,
+                                   const SegmentationQuality* quality) {
   nlohmann::json j;
   j["degenerate_points"] = nlohmann::json::array();
-  int wedges = 0, trisectors = 0, unstable = 0;
+  int wedges = 0, trisectors = 0, centres = 0, unstable = 0, other_structures = 0;
   for (const DegeneratePoint& p : s.degenerate.points) {
     nlohmann::json rays = nlohmann::json::array();
     for (const DegenerateRay& r : p.rays)
-      rays.push_back(
-          {{"angle", r.angle}, {"field", to_string(r.field)}, {"separatrix", r.separatrix}});
+      rays.push_back({{"angle", r.angle},
+                      {"field", to_string(r.field)},
+                      {"separatrix", r.separatrix},
+                      {"spoke", r.spoke}});
     j["degenerate_points"].push_back({{"x", p.position.x},
                                       {"y", p.position.y},
                                       {"type", to_string(p.type)},
+                                      {"index", 0.5 * p.index2},
                                       {"delta", p.delta},
+                                      {"radius", p.radius},
+                                      {"members", points_json(p.members)},
                                       {"separatrices", rays}});
     (p.type == DegenerateType::kWedge       ? wedges
      : p.type == DegenerateType::kTrisector ? trisectors
-                                            : unstable) += 1;
+     : p.type == DegenerateType::kCentre    ? centres
+     : p.type == DegenerateType::kUnstable  ? unstable
+                                            : other_structures) += 1;
   }
   j["degenerate_elements"] = nlohmann::json::array();
   for (const DegenerateElement& e : s.degenerate.elements)
@@ -40,6 +77,12 @@ nlohmann::json segmentation_report(const Segmentation& s, const SegmentationPara
          {"vertices", e.kind == DegenerateElement::Kind::kEdge
                           ? nlohmann::json{e.vertices[0], e.vertices[1]}
                           : nlohmann::json{e.vertices[0], e.vertices[1], e.vertices[2]}}});
+  nlohmann::json separatrix_stops = nlohmann::json::object();  // why each separatrix ended
+  for (const SegLine& l : s.lines)
+    if (l.origin == LineOrigin::kSeparatrix) {
+      auto& n = separatrix_stops[to_string(l.stop)];
+      n = n.is_null() ? 1 : n.get<int>() + 1;
+    }
   j["separatrices"] = nlohmann::json::array();
   j["refinement_lines"] = nlohmann::json::array();
   for (const SegLine& l : s.lines) {
@@ -73,7 +116,10 @@ nlohmann::json segmentation_report(const Segmentation& s, const SegmentationPara
   }
   j["counts"] = {{"wedges", wedges},
                  {"trisectors", trisectors},
+                 {"centres", centres},
                  {"unstable", unstable},
+                 {"cancelled_or_higher_order", other_structures},
+                 {"separatrix_stops", separatrix_stops},
                  {"separatrices", j["separatrices"].size()},
                  {"refinement_lines", j["refinement_lines"].size()},
                  {"cells", s.cells.size()},
@@ -86,6 +132,7 @@ nlohmann::json segmentation_report(const Segmentation& s, const SegmentationPara
       {"refine_s", s.stats.seconds_refine},     {"total_s", s.stats.seconds_total},
       {"split_rounds", s.stats.split_rounds},   {"splits", s.stats.splits},
       {"failed_splits", s.stats.failed_splits}, {"merges", s.stats.merges}};
+  if (quality) j["quality"] = quality_json(*quality);
   j["parameters"] = to_json(params);
   return j;
 }

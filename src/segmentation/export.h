@@ -5,6 +5,8 @@
 //          "degenerate_elements": [...], "separatrices": [{field, from, points, stop}],
 //          "refinement_lines": [...], "cells": [{id, class, sides: [{field, points}], area,
 //          hanging_nodes, degenerate_points}], "counts": {...}, "timings": {...},
+//          "quality": {alignment: {separatrices, refinement, all: {lines, length, p50_degrees,
+//          p99_degrees, max_degrees, length_above_2_degrees}}, widths: {...}} (quality.h),
 //          "parameters": {...}}
 // .vtu: one unstructured grid holding the cells as polygons (outer boundary; holes are listed
 // in the report), the lines as poly-lines and the degenerate points as vertices. Cell data:
@@ -17,11 +19,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "segmentation/quality.h"
 #include "segmentation/segmentation.h"
 
 namespace tl {
 
-nlohmann::json segmentation_report(const Segmentation& s, const SegmentationParams& params);
+// `quality`, when given, is reported under "quality".
+nlohmann::json segmentation_report(const Segmentation& s, const SegmentationParams& params,
+                                   const SegmentationQuality* quality = nullptr);
+nlohmann::json quality_json(const SegmentationQuality& q);
 void write_segmentation_vtu(const Segmentation& s, const std::string& path);
 
 }  // namespace tl

@@ -30,6 +30,8 @@ SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::
   r.integer("max_cells", p.refine.max_cells, 1, 1'000'000);
   r.boolean("merge", p.refine.merge);
   r.integer("max_merge_rounds", p.refine.max_merge_rounds, 0, 64);
+  r.number("min_separation", p.refine.min_separation, 0, 1);
+  r.number("sliver_width", p.refine.sliver_width, 0, 1);
   r.finish();
 
   JsonReader t = top.object("topology");
@@ -46,11 +48,16 @@ SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::
   tl.number("snap_radius", q.snap_radius, 0, 1e300);
   tl.number("closing_radius", q.closing_radius, 0, 1e300);
   tl.number("min_relative_shear", q.min_relative_shear, 0, 2);
+  tl.number("max_deviation_degrees", q.max_deviation_degrees, 0.01, 45);
+  tl.number("max_start_deviation_degrees", q.max_start_deviation_degrees, 0.01, 90);
+  tl.integer("max_tiny_steps", q.max_tiny_steps, 1, TensorlineParams::kHardMaxSteps);
   tl.finish();
   t.finish();
 
   JsonReader d = top.object("degenerate");
   d.number("unstable_delta", p.topology.degenerate.unstable_delta, 0, 1);
+  d.boolean("merge_clusters", p.topology.clusters.merge);
+  d.number("cluster_radius", p.topology.clusters.radius, 0, 1e300);
   d.finish();
   top.finish();
   return p;
@@ -72,7 +79,9 @@ nlohmann::json to_json(const SegmentationParams& p) {
         {"max_iterations", p.refine.max_iterations},
         {"max_cells", p.refine.max_cells},
         {"merge", p.refine.merge},
-        {"max_merge_rounds", p.refine.max_merge_rounds}}},
+        {"max_merge_rounds", p.refine.max_merge_rounds},
+        {"min_separation", p.refine.min_separation},
+        {"sliver_width", p.refine.sliver_width}}},
       {"topology",
        {{"trace_parabolic_rays", p.topology.trace_parabolic_rays},
         {"join_distance", p.topology.join_distance},
@@ -85,8 +94,14 @@ nlohmann::json to_json(const SegmentationParams& p) {
           {"max_steps", q.max_steps},
           {"snap_radius", q.snap_radius},
           {"closing_radius", q.closing_radius},
-          {"min_relative_shear", q.min_relative_shear}}}}},
-      {"degenerate", {{"unstable_delta", p.topology.degenerate.unstable_delta}}},
+          {"min_relative_shear", q.min_relative_shear},
+          {"max_deviation_degrees", q.max_deviation_degrees},
+          {"max_start_deviation_degrees", q.max_start_deviation_degrees},
+          {"max_tiny_steps", q.max_tiny_steps}}}}},
+      {"degenerate",
+       {{"unstable_delta", p.topology.degenerate.unstable_delta},
+        {"merge_clusters", p.topology.clusters.merge},
+        {"cluster_radius", p.topology.clusters.radius}}},
   };
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include "core/error.h"
 #include "field/eigen2.h"
@@ -44,6 +45,13 @@ class Refiner::Impl {
       range_[s] = hi - lo;
     }
     h_ = mean_edge_length(field.mesh);
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const Vec2& q : field.mesh.points)
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    const double domain_width = std::max(hi.x - lo.x, hi.y - lo.y);
+    separation_ = rp_.min_separation * domain_width;
+    sliver_width_ = rp_.sliver_width * domain_width;
     min_area_ = rp_.min_area > 0 ? rp_.min_area : 25 * 0.433 * h_ * h_;
     min_width_ = rp_.min_width;  // 0: no limit
   }
@@ -69,7 +77,11 @@ class Refiner::Impl {
         if (!snap.faces[fi].inside_domain) continue;
         if (inside + static_cast<int>(plans.size()) >= max_cells) break;
         Plan p{static_cast<int>(fi), 0, EigenField::kMajor};
-        if (plan_split(snap.faces[fi], stats[fi], p.seed, p.field)) plans.push_back(p);
+        bool no_room = false;
+        if (plan_split(snap, snap.faces[fi], stats[fi], p.seed, p.field, no_room))
+          plans.push_back(p);
+        else if (no_room)  // it should split, but no seed has d_sep of room: as if refused
+          refused_seeds_.insert(stats[fi].vertices.begin(), stats[fi].vertices.end());
       }
       if (plans.empty()) break;
       std::vector<std::vector<Vec2>> traced(plans.size());
@@ -109,7 +121,8 @@ class Refiner::Impl {
       map_.prune();
       stats_.split_rounds = round + 1;
       stats_.splits += static_cast<int>(new_lines.size());
-      if (map_.edge_count() == before) break;
+      // A round whose every line was refused still tries new seeds in the next one.
+      if (map_.edge_count() == before && new_lines.size() == plans.size()) break;
     }
   }
 
@@ -140,7 +153,9 @@ class Refiner::Impl {
       std::vector<int> doomed;
       for (const auto& [key, chains] : between) {
         if (blocked.count(key) || used[key.first] || used[key.second]) continue;
-        if (!union_is_homogeneous(snap, stats, key.first, key.second)) continue;
+        const bool sliver =
+            std::min(stats[key.first].width, stats[key.second].width) < sliver_width_;
+        if (!sliver && !union_is_homogeneous(snap, stats, key.first, key.second)) continue;
         if (!union_keeps_shape(snap, key.first, key.second)) continue;
         used[key.first] = used[key.second] = true;
         doomed.insert(doomed.end(), chains.begin(), chains.end());
@@ -249,13 +264,18 @@ class Refiner::Impl {
   std::vector<std::vector<double>> values_;
   std::vector<double> range_;
   double h_ = 0, min_area_ = 0, min_width_ = 0;
+  double separation_ = 0;    // d_sep: the closest a split line may come to a side of its field
+  double sliver_width_ = 0;  // narrower cells merge whatever their variation
   std::set<uint32_t> failed_seeds_;   // seeds tried (successfully or not): never reused
   std::set<uint32_t> refused_seeds_;  // seeds whose split line was refused
   std::vector<int> vertex_face_;
   bool located_ = false;
   std::set<uint32_t> relocate_;  // vertices of faces split since the last update
 
-  bool plan_split(const MapFace& f, const FaceStats& s, uint32_t& seed, EigenField& field) const {
+  // False when the face needs no split or cannot have one; `no_room` then says whether it
+  // needed one but no vertex lies d_sep inside it.
+  bool plan_split(const MapSnapshot& snap, const MapFace& f, const FaceStats& s, uint32_t& seed,
+                  EigenField& field, bool& no_room) const {
     if (f.area < min_area_ || s.vertices.size() < 3 || s.width < min_width_) return false;
     int which = 0;
     const bool too_varied = variation(s.min, s.max, &which) > rp_.accuracy;
@@ -284,16 +304,31 @@ class Refiner::Impl {
     }
     // Seed: for variation, the vertex closest to the mid value (halving the range); for size,
     // the vertex closest to the centroid. Ties go to the lower vertex index.
+    // A seed closer than d_sep to the cell's boundary could only start a line that the
+    // separation test refuses: candidates are taken best first until one is far enough.
     const double mid = 0.5 * (s.min[which] + s.max[which]);
-    double best = 1e300;
-    bool found = false;
+    std::vector<std::pair<double, uint32_t>> candidates;
     for (uint32_t v : s.vertices) {
       if (failed_seeds_.count(v)) continue;
       const double dist = length(field_.mesh.points[v] - s.centroid);
-      const double score = too_varied ? std::abs(values_[which][v] - mid) + 1e-9 * dist : dist;
-      if (score < best) best = score, seed = v, found = true;
+      candidates.push_back(
+          {too_varied ? std::abs(values_[which][v] - mid) + 1e-9 * dist : dist, v});
     }
-    if (!found) return false;
+    std::sort(candidates.begin(), candidates.end());
+    std::optional<FaceRegion> region;
+    bool found = false;
+    for (const auto& [score, v] : candidates) {
+      if (separation_ > 0) {
+        if (!region) region = region_of(snap, lines_, f);
+        if (region->distance_to_boundary(field_.mesh.points[v]) < separation_) continue;
+      }
+      seed = v, found = true;
+      break;
+    }
+    if (!found) {
+      no_room = !candidates.empty();
+      return false;
+    }
     const Eigen2 e = eigen_decompose(field_.tensors[seed]);
     const double lc = length(across);
     if (lc == 0) return false;
@@ -336,17 +371,22 @@ class Refiner::Impl {
     };
     const Tensorline fwd = half(dir), back = half(-1.0 * dir);
     const SideKind own = field == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
+    // A line squeezed against a side of its own field would cut a sliver: refuse it. Lines
+    // keep d_sep from every side of their own field (evenly spaced lines), all the way — also
+    // into a degenerate point, so that no fan of thin sectors converges on one.
+    const double keep = std::max(0.25 * h_, separation_);
     for (const Tensorline* l : {&fwd, &back}) {
-      if (l->stop == StopReason::kDegeneratePoint) {
+      const bool at_point = l->stop == StopReason::kDegeneratePoint;
+      if (at_point) {
         // Fine when the point is a corner of this face; otherwise the line ends inside it.
         if (region.distance_to_boundary(l->points.back()) > 1e-9 * h_) return {};
-        continue;
-      }
-      if (l->stop != StopReason::kLeftRegion || region.nearest_kind(l->points.back()) == own)
+      } else if (l->stop != StopReason::kLeftRegion ||
+                 region.nearest_kind(l->points.back()) == own) {
         return {};
-      // A line squeezed against a side of its own field would cut a sliver: refuse it.
-      for (std::size_t i = 1; i + 1 < l->points.size(); ++i)
-        if (region.distance_to_kind(l->points[i], own) < 0.25 * h_) return {};
+      }
+      const std::size_t end = l->points.size() - (at_point ? 1 : 0);
+      for (std::size_t i = 1; i < end; ++i)
+        if (region.distance_to_kind(l->points[i], own) < keep) return {};
     }
     std::vector<Vec2> line(back.points.rbegin(), back.points.rend());
     line.insert(line.end(), fwd.points.begin() + 1, fwd.points.end());

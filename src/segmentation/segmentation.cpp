@@ -143,7 +143,9 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   }
   for (const Separatrix& s : topology.separatrices) {
     SegLine l;
-    l.origin = LineOrigin::kSeparatrix;
+    // A centre's spokes are refinement lines: they make its sectors but are not topology.
+    l.origin = topology.degenerate.points[s.from].rays[s.ray].spoke ? LineOrigin::kRefinement
+                                                                    : LineOrigin::kSeparatrix;
     l.field = s.line.field;
     l.stop = s.line.stop;
     l.from = s.from;
@@ -207,7 +209,8 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
     const FaceRegion region = region_of(snap, seg.lines, f);
     for (std::size_t d = 0; d < degenerate_positions.size(); ++d)
       if (holding[d] == static_cast<int>(fi) ||
-          region.distance_to_boundary(degenerate_positions[d]) <= seg.tensorline.snap_radius)
+          region.distance_to_boundary(degenerate_positions[d]) <=
+              std::max(seg.tensorline.snap_radius, seg.degenerate.points[d].radius))
         cell.degenerate_points.push_back(static_cast<int>(d));
     bool on_boundary = false;
     for (const CellSide& s : cell.sides) on_boundary |= s.kind == SideKind::kBoundary;

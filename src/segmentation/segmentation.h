@@ -39,6 +39,14 @@ struct RefineParams {
   double max_aspect = 0;   // uniformity: 0 no limit; else cells more elongated are split across
   bool merge = true;
   int max_merge_rounds = 8;
+  // Evenly spaced lines (Jobard & Lefer 1997): a split line that comes closer than this to a
+  // side of its own field is refused. A fraction of the domain width (the longer side of the
+  // bounding box); 0: no limit. The default keeps cells about 2.5 % of the width apart, 25 px
+  // in a 1024-px figure: enough room for a few stripes and a glyph.
+  double min_separation = 0.025;
+  // Cells narrower (2·area/perimeter) than this fraction of the domain width are merged with a
+  // neighbour across refinement edges even when the union is not homogeneous; 0: never.
+  double sliver_width = 0.01;
 };
 
 struct SegmentationParams {
@@ -104,7 +112,7 @@ struct Cell {
   std::vector<Vec2> hanging_nodes;             // T-junctions on the boundary
   std::vector<int> degenerate_points;          // touching or inside
   std::vector<double> scalar_min, scalar_max;  // per RefineParams::scalars
-  bool split_refused = false;  // a split was tried from a vertex of this cell and refused
+  bool split_refused = false;  // a split was refused here, or no seed had d_sep of room
 
   bool operator==(const Cell&) const = default;
 };

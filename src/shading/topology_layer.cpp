@@ -65,9 +65,10 @@ std::shared_ptr<const TopologyGeometry> prepare_topology(const TopologyLayer& la
   }
   if (layer.degenerate_points)
     for (const DegeneratePoint& d : seg.degenerate.points)
-      if (d.type != DegenerateType::kUnstable)
-        g->points.push_back({d.position, d.type == DegenerateType::kWedge ? MarkKind::kWedge
-                                                                          : MarkKind::kTrisector});
+      // Positive index (wedge, centre) as a wedge mark, negative as a trisector; structures
+      // of index 0 and unstable points have no eigenvector pattern to mark.
+      if (d.index2 != 0)
+        g->points.push_back({d.position, d.index2 > 0 ? MarkKind::kWedge : MarkKind::kTrisector});
   if (layer.boundary_points)
     for (const auto& chain : cells.chains)
       for (const Vec2& p : chain) g->points.push_back({p, MarkKind::kBoundaryPoint});

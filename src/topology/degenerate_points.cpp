@@ -56,6 +56,7 @@ DegeneratePoint classify_degenerate_point(Vec2 position, double a, double b, dou
     p.type = DegenerateType::kUnstable;
   else
     p.type = p.delta > 0 ? DegenerateType::kWedge : DegenerateType::kTrisector;
+  p.index2 = p.type == DegenerateType::kWedge ? 1 : p.type == DegenerateType::kTrisector ? -1 : 0;
 
   for (double theta : separatrix_roots(a, b, c, d)) {
     for (double ray : {theta, theta + std::numbers::pi}) {

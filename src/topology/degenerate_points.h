@@ -30,17 +30,32 @@
 
 namespace tl {
 
-enum class DegenerateType { kWedge, kTrisector, kUnstable };
+// kCentre, kCancelled and kHigherOrder are structures: clusters of points merged and classified
+// by their index (degenerate_clusters.h).
+enum class DegenerateType { kWedge, kTrisector, kUnstable, kCentre, kCancelled, kHigherOrder };
 inline const char* to_string(DegenerateType t) {
-  return t == DegenerateType::kWedge       ? "wedge"
-         : t == DegenerateType::kTrisector ? "trisector"
-                                           : "unstable";
+  switch (t) {
+    case DegenerateType::kWedge:
+      return "wedge";
+    case DegenerateType::kTrisector:
+      return "trisector";
+    case DegenerateType::kUnstable:
+      return "unstable";
+    case DegenerateType::kCentre:
+      return "centre";
+    case DegenerateType::kCancelled:
+      return "cancelled";
+    case DegenerateType::kHigherOrder:
+      return "higher_order";
+  }
+  return "?";
 }
 
 struct DegenerateRay {
   double angle = 0;  // radians in [0, 2π)
   EigenField field = EigenField::kMajor;
   bool separatrix = true;  // false: the ray lies inside a parabolic sector
+  bool spoke = false;      // a centre's radial line (traced, but a refinement line, not topology)
 
   bool operator==(const DegenerateRay&) const = default;
 };
@@ -52,6 +67,10 @@ struct DegeneratePoint {
   double delta = 0;  // ad − bc
   double a = 0, b = 0, c = 0, d = 0;
   std::vector<DegenerateRay> rays;  // sorted by angle
+  // Twice the Poincaré index: +1 wedge, −1 trisector, +2 centre/node/spiral, 0 cancelled pair.
+  int index2 = 0;
+  double radius = 0;          // a merged structure's extent: lines snap to it within this
+  std::vector<Vec2> members;  // the points merged into a structure (empty for a single point)
 
   bool operator==(const DegeneratePoint&) const = default;
 };

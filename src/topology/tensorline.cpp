@@ -7,6 +7,9 @@
 #include "field/invariants.h"
 
 namespace tl {
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180;
+}  // namespace
 
 const char* to_string(StopReason r) {
   switch (r) {
@@ -26,6 +29,10 @@ const char* to_string(StopReason r) {
       return "joined_line";
     case StopReason::kLeftRegion:
       return "left_region";
+    case StopReason::kOffField:
+      return "off_field";
+    case StopReason::kStepCollapse:
+      return "step_collapse";
   }
   return "unknown";
 }
@@ -70,13 +77,28 @@ bool TensorlineTracer::rk4(Vec2 p, double h, EigenField field, Vec2 reference, V
   return true;
 }
 
+bool TensorlineTracer::follows_field(Vec2 from, Vec2 to, EigenField field,
+                                     double cos_max_deviation) const {
+  const Vec2 d = to - from;
+  const double len = length(d);
+  if (!(len > 0)) return true;
+  const auto t = source_.sample(0.5 * (from + to));
+  if (!t) return true;  // the boundary handling decides
+  const Eigen2 e = eigen_decompose(*t);
+  if (e.isotropic) return true;
+  const Vec2 v = field == EigenField::kMajor ? e.major : e.minor;
+  return std::abs(dot(v, d)) >= cos_max_deviation * len;
+}
+
 int TensorlineTracer::nearby_degenerate_point(Vec2 p, int ignore) const {
+  // The nearest point whose capture radius (the snap radius, or a structure's own) holds p.
   int best = -1;
-  double best_d = params_.snap_radius;
+  double best_d = 1e300;
   for (std::size_t i = 0; i < degenerate_.size(); ++i) {
     if (static_cast<int>(i) == ignore) continue;
     const double d = length(degenerate_[i].position - p);
-    if (d <= best_d) best = static_cast<int>(i), best_d = d;
+    if (d <= std::max(params_.snap_radius, degenerate_[i].radius) && d < best_d)
+      best = static_cast<int>(i), best_d = d;
   }
   return best;
 }
@@ -93,6 +115,22 @@ Tensorline TensorlineTracer::trace(Vec2 seed, Vec2 direction, EigenField field, 
   bool left_start = ignore_point < 0;
   bool left_seed = false;  // for closed-orbit detection: the line has moved away from its seed
   const Vec2 start_heading = heading;
+  const double cos_max_deviation = std::cos(params_.max_deviation_degrees * kDegree);
+  {
+    const auto t = source_.sample(seed);
+    if (t) {
+      const Eigen2 e = eigen_decompose(*t);
+      const Vec2 v = field == EigenField::kMajor ? e.major : e.minor;
+      if (!e.isotropic &&
+          std::abs(dot(v, heading)) < std::cos(params_.max_start_deviation_degrees * kDegree)) {
+        line.stop = StopReason::kOffField;
+        return line;
+      }
+    }
+  }
+  int tiny_run = 0;  // consecutive accepted steps shorter than 10·tolerance
+  std::size_t tiny_run_start = 0;
+  double tiny_run_length = 0;
 
   for (int step = 0; step < params_.max_steps; ++step) {
     // Anisotropy at the current point.
@@ -156,6 +194,14 @@ Tensorline TensorlineTracer::trace(Vec2 seed, Vec2 direction, EigenField field, 
       const double err = length(two_halves - full) / 15.0;
       if (err <= params_.tolerance || h <= params_.min_step) {
         next = two_halves + (1.0 / 15.0) * (two_halves - full);  // Richardson extrapolation
+        if (!follows_field(p, next, field, cos_max_deviation)) {
+          if (h <= params_.min_step) {
+            line.stop = StopReason::kOffField;
+            return line;
+          }
+          h = std::max(0.5 * h, params_.min_step);
+          continue;
+        }
         accepted = true;
         const double grow = err > 0 ? 0.9 * std::pow(params_.tolerance / err, 0.2) : 2.0;
         h = std::min(params_.max_step, h * std::clamp(grow, 0.2, 2.0));
@@ -166,6 +212,17 @@ Tensorline TensorlineTracer::trace(Vec2 seed, Vec2 direction, EigenField field, 
     const Vec2 previous = p, previous_heading = heading;
     const Vec2 delta = next - p;
     const double dlen = length(delta);
+    if (dlen < 10 * params_.tolerance) {
+      if (tiny_run++ == 0) tiny_run_start = line.points.size(), tiny_run_length = line.length;
+      if (tiny_run >= params_.max_tiny_steps) {
+        line.points.resize(tiny_run_start);
+        line.length = tiny_run_length;
+        line.stop = StopReason::kStepCollapse;
+        return line;
+      }
+    } else {
+      tiny_run = 0;
+    }
     if (dlen > 0) heading = (1.0 / dlen) * delta;
     line.length += dlen;
     p = next;
@@ -183,7 +240,8 @@ Tensorline TensorlineTracer::trace(Vec2 seed, Vec2 direction, EigenField field, 
     }
     line.points.push_back(p);
 
-    if (!left_start && length(p - degenerate_[ignore_point].position) > 2 * params_.snap_radius)
+    if (!left_start && length(p - degenerate_[ignore_point].position) >
+                           2 * std::max(params_.snap_radius, degenerate_[ignore_point].radius))
       left_start = true;
     const int snap = nearby_degenerate_point(p, left_start ? -1 : ignore_point);
     if (snap >= 0) {

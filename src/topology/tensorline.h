@@ -18,7 +18,18 @@
 //     has been farther than 2·closing_radius away (kClosedOrbit; the last point is the seed);
 //   - exceeds `max_length` (kLengthCap) or `max_steps` accepted steps (kLengthCap too);
 //   - needs a step below `min_step` (kStepUnderflow);
-//   - leaves a caller-given region (kLeftRegion; used to split a cell).
+//   - leaves a caller-given region (kLeftRegion; used to split a cell);
+//   - cannot follow its field (kOffField): the start direction is more than
+//     `max_start_deviation_degrees` off the field's eigenvector at the seed, or no step down to
+//     `min_step` keeps its chord within `max_deviation_degrees` of the eigenvector at the
+//     chord's midpoint. The midpoint test is exact for a circular arc (its chord is parallel to
+//     the tangent at the middle), so a smooth line passes it at a step whose local error
+//     already meets `tolerance`; it fails where the integrator averages eigenvectors pointing
+//     different ways — a line started across its field, which would otherwise crawl in
+//     thousands of tiny steps;
+//   - collapses (kStepCollapse): `max_tiny_steps` accepted steps in a row each shorter than
+//     10·tolerance. The crawl is cut off where the collapse began, so it is never part of a
+//     line.
 // `max_steps` is clamped to a hard limit so that no input can make a line run forever.
 #pragma once
 
@@ -40,6 +51,8 @@ enum class StopReason {
   kStepUnderflow,
   kLeftRegion,
   kJoinedLine,  // set by the topology graph: the line converged onto an earlier one
+  kOffField,
+  kStepCollapse,
 };
 const char* to_string(StopReason r);
 
@@ -55,7 +68,10 @@ struct TensorlineParams {
   double snap_radius = 0;     // degenerate points closer than this capture the line [1e-3]
   double closing_radius = 0;  // closed-orbit detection [1e-3]
   double min_relative_shear = 1e-4;
-  double relative_shear_constant = 1.0;  // A of Eq. 1 for the τ_R test
+  double relative_shear_constant = 1.0;       // A of Eq. 1 for the τ_R test
+  double max_deviation_degrees = 1.0;         // a step's chord against the field at its middle
+  double max_start_deviation_degrees = 15.0;  // the start direction against the field
+  int max_tiny_steps = 200;                   // consecutive steps shorter than 10·tolerance
   static constexpr int kHardMaxSteps = 2'000'000;
 
   bool operator==(const TensorlineParams&) const = default;
@@ -94,6 +110,8 @@ class TensorlineTracer {
   // One RK4 step of size h; false when a stage leaves the domain.
   bool rk4(Vec2 p, double h, EigenField field, Vec2 reference, Vec2& out) const;
   int nearby_degenerate_point(Vec2 p, int ignore) const;
+  // The chord from → to stays within the deviation of the field's eigenvector at its middle.
+  bool follows_field(Vec2 from, Vec2 to, EigenField field, double cos_max_deviation) const;
   double relative_shear(const SymTensor2& t) const;
 };
 

@@ -140,6 +140,8 @@ TopologyGraph compute_topology(const TensorField2& field, const MeshTensorSource
                                const TopologyParams& params) {
   TopologyGraph g;
   g.degenerate = find_degenerate_points(field, params.degenerate);
+  merge_degenerate_clusters(source, g.degenerate, params.clusters, mean_edge_length(field.mesh),
+                            params.degenerate);
   g.boundary = boundary_loops(field.mesh);
   g.tensorline = derive_tensorline_params(field, params.tensorline);
 
@@ -151,7 +153,7 @@ TopologyGraph compute_topology(const TensorField2& field, const MeshTensorSource
     const DegeneratePoint& p = g.degenerate.points[i];
     if (p.type == DegenerateType::kUnstable) continue;
     for (std::size_t r = 0; r < p.rays.size(); ++r)
-      if (p.rays[r].separatrix || params.trace_parabolic_rays)
+      if (p.rays[r].separatrix || p.rays[r].spoke || params.trace_parabolic_rays)
         jobs.push_back({static_cast<int>(i), static_cast<int>(r)});
   }
   const TensorlineTracer tracer(source, g.degenerate.points, g.tensorline);
@@ -161,19 +163,33 @@ TopologyGraph compute_topology(const TensorField2& field, const MeshTensorSource
     const DegeneratePoint& p = g.degenerate.points[jobs[j].point];
     const DegenerateRay& ray = p.rays[jobs[j].ray];
     const Vec2 dir{std::cos(ray.angle), std::sin(ray.angle)};
-    const Vec2 seed = p.position + (1.5 * g.tensorline.snap_radius) * dir;
+    // From outside the structure (a merged cluster's loop), else 1.5 snap radii out.
+    const Vec2 seed = p.position + std::max(1.5 * g.tensorline.snap_radius, p.radius) * dir;
     Separatrix s;
     s.from = jobs[j].point;
     s.ray = jobs[j].ray;
     if (source.sample(seed)) {
       s.line = tracer.trace(seed, dir, ray.field, jobs[j].point);
     } else {
+      // The seed is outside: the ray reaches the boundary first. Clip it there (bisection on
+      // the inside test), the straight ray being all there is of this separatrix.
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (source.sample(p.position + mid * (seed - p.position)) ? lo : hi) = mid;
+      }
       s.line.field = ray.field;
       s.line.stop = StopReason::kBoundary;
-      s.line.points = {seed};
+      s.line.points = {p.position + lo * (seed - p.position)};
     }
-    s.line.points.insert(s.line.points.begin(), p.position);
-    s.line.length += length(seed - p.position);
+    if (s.line.stop == StopReason::kOffField && s.line.points.size() == 1) {
+      // The field at the seed disagrees with the ray: there is no separatrix to draw.
+      s.line.points = {p.position};
+      s.line.length = 0;
+    } else {
+      s.line.length += length(s.line.points.front() - p.position);
+      s.line.points.insert(s.line.points.begin(), p.position);
+    }
     traced[j] = std::move(s);
   });
   const double tol = 10 * g.tensorline.snap_radius;

@@ -1,6 +1,7 @@
 // topology_graph.h — the integral topological graph of both eigenvector fields: degenerate
 // points, the separatrices leaving them, and the domain boundary (paper §3.3, Fig. 2a).
 //
+// Degenerate points a few grid steps apart are merged into structures (degenerate_clusters.h).
 // Every separatrix ray of every degenerate point is traced, in its own field, from the point
 // itself (the polyline starts exactly at the point's coordinates, so lines meeting there
 // share a vertex). A separatrix that runs into another degenerate point is often found from
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "field/mesh_boundary.h"
+#include "topology/degenerate_clusters.h"
 #include "topology/degenerate_points.h"
 #include "topology/tensorline.h"
 
@@ -22,6 +24,7 @@ namespace tl {
 
 struct TopologyParams {
   DegenerateParams degenerate;
+  ClusterParams clusters;       // points a few grid steps apart become one structure
   TensorlineParams tensorline;  // 0 in snap_radius / closing_radius / steps: derived from the mesh
   bool trace_parabolic_rays = false;  // also trace rays inside parabolic sectors
   double join_distance = 0;           // 0: 0.1 × mean edge length

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "cells/cell_geometry.h"
 #include "cells/cells_io.h"
@@ -21,18 +22,27 @@ struct Prepared {
   CellGeometry cells;
 };
 
-// One segmentation per (load, resolution), shared by the tests of this file.
-const Prepared& prepared(const std::string& load, const std::string& resolution) {
-  static std::map<std::pair<std::string, std::string>, Prepared> cache;
-  auto it = cache.find({load, resolution});
+// One segmentation per (load, resolution, density), shared by the tests of this file. "Dense"
+// turns off what keeps the default cells wide (clusters, line separation, sliver merging): its
+// thin cells are where pinched loops and failed (s, t) maps still occur.
+const Prepared& prepared(const std::string& load, const std::string& resolution,
+                         bool dense = false) {
+  static std::map<std::tuple<std::string, std::string, bool>, Prepared> cache;
+  auto it = cache.find({load, resolution, dense});
   if (it == cache.end()) {
     BuiltinField b;
     b.load = load, b.resolution = resolution;
+    SegmentationParams params;
+    if (dense) {
+      params.topology.clusters.merge = false;
+      params.refine.min_separation = 0;
+      params.refine.sliver_width = 0;
+    }
     Prepared p;
     p.field = make_builtin_field(b);
-    p.segmentation = segment_field(p.field);
+    p.segmentation = segment_field(p.field, params);
     p.cells = build_cell_geometry(p.field, p.segmentation);
-    it = cache.emplace(std::make_pair(load, resolution), std::move(p)).first;
+    it = cache.emplace(std::make_tuple(load, resolution, dense), std::move(p)).first;
   }
   return it->second;
 }
@@ -44,9 +54,10 @@ const Prepared& prepared(const std::string& load, const std::string& resolution)
 TEST(BuiltinFieldCaches, RoundTripFieldByFieldIncludingRareCells) {
   int fallback = 0, pinched = 0, holed = 0;
   for (const char* load : {"one-point", "two-point"})
-    for (const char* resolution : {"97", "257"}) {
-      SCOPED_TRACE(std::string(load) + " " + resolution);
-      const Prepared& p = prepared(load, resolution);
+    for (const auto& [resolution, dense] :
+         {std::pair{"97", false}, std::pair{"257", false}, std::pair{"257", true}}) {
+      SCOPED_TRACE(std::string(load) + " " + resolution + (dense ? " dense" : ""));
+      const Prepared& p = prepared(load, resolution, dense);
       std::string why;
       const auto seg = decode_segmentation(encode_segmentation(p.segmentation), why);
       ASSERT_TRUE(seg) << why;

@@ -230,7 +230,11 @@ TEST(CellGeometry, TwoPointLoadWholeChain) {
     for (const Vec2& st : m.st)
       EXPECT_TRUE(st.x >= -1e-12 && st.x <= 1 + 1e-12 && st.y >= -1e-12 && st.y <= 1 + 1e-12);
   }
-  EXPECT_GT(quad_maps, 150);
+  // Most quad cells get a quad map (the cells are wide: segmentation keeps lines d_sep apart).
+  int quad_cells = 0;
+  for (const Cell& c : s.cells) quad_cells += c.cls == CellClass::kQuad;
+  EXPECT_GT(quad_maps, 40);
+  EXPECT_GE(quad_maps, quad_cells * 9 / 10);
   // Spacing of the resampled chains: inside [d_min, d_max] (1 % slack: chords of arcs), except
   // vertices kept by the angle criterion, chains shorter than d_min, and chains beside a cell
   // too small to resample (they keep their exact vertices).

@@ -226,11 +226,16 @@ TEST(Segmentation, ResolutionAndUniformityCriteria) {
     const Eigen2 e = eigen_decompose({sxx, sxy, syy});
     return std::sqrt(e.lambda1 / std::max(e.lambda2, 1e-300));
   };
-  SegmentationParams u;
+  // The criterion on its own: without the line separation and sliver merging that keep the
+  // default cells wide (and so rarely elongated).
+  SegmentationParams dense;
+  dense.refine.min_separation = 0;
+  dense.refine.sliver_width = 0;
+  SegmentationParams u = dense;
   u.refine.max_aspect = 4;
   u.refine.max_iterations = 32;
   const Segmentation uniform = segment_field(field, u);
-  const Segmentation plain = segment_field(field);
+  const Segmentation plain = segment_field(field, dense);
   int elongated_uniform = 0, elongated_plain = 0;
   for (const Cell& c : uniform.cells)
     elongated_uniform +=
@@ -261,13 +266,15 @@ TEST(Segmentation, SameResultWithOneAndTwoThreads) {
 }
 
 struct Counts {
-  int wedges = 0, trisectors = 0, cells = 0, quads = 0, separatrices = 0;
+  int wedges = 0, trisectors = 0, centres = 0, cells = 0, quads = 0, separatrices = 0;
 };
 
 Counts count(const Segmentation& s) {
   Counts c;
   for (const auto& p : s.degenerate.points)
-    (p.type == DegenerateType::kWedge ? c.wedges : c.trisectors) += 1;
+    (p.type == DegenerateType::kWedge       ? c.wedges
+     : p.type == DegenerateType::kTrisector ? c.trisectors
+                                            : c.centres) += 1;
   for (const auto& cell : s.cells) c.quads += cell.cls == CellClass::kQuad, c.cells += 1;
   for (const auto& l : s.lines) c.separatrices += l.origin == LineOrigin::kSeparatrix;
   return c;
@@ -293,9 +300,11 @@ TEST(Segmentation, BuiltInFieldsSegmentWithKnownCounts) {
   EXPECT_EQ(y.cells, TL_EXPECT_TWO_POINT_Y_CELLS);
   EXPECT_EQ(one.cells, TL_EXPECT_ONE_POINT_CELLS);
   // The one-point load's centre is an index +1 point, unstable under linear interpolation: the
-  // 97² grid (a vertex right on the axis) splits it into three wedges close together.
-  EXPECT_EQ(one.wedges, 3);
+  // 97² grid (a vertex right on the axis) splits it into wedges close together, which are
+  // merged into one centre (degenerate_clusters.h).
+  EXPECT_EQ(one.wedges, 0);
   EXPECT_EQ(one.trisectors, 0);
+  EXPECT_EQ(one.centres, 1);
   EXPECT_EQ(y.wedges + y.trisectors, 0);
 }
 

@@ -191,7 +191,7 @@ TEST(GlyphPlacement, GlyphsStayInsideTheirCellsAndNeverOverlap) {
       p.shape = shape;
       GlyphPlacementStats stats;
       const std::vector<Ellipsoid> glyphs = place_glyphs(field, locator, cells, p, &stats);
-      ASSERT_GT(glyphs.size(), 100u);
+      ASSERT_GT(glyphs.size(), 25u);  // one per barycentroid cell: 34 on the 97² one-point load
       std::vector<const CellMesh*> by_id(seg.cells.size(), nullptr);
       for (const CellMesh& c : cells.cells) by_id[c.cell] = &c;
       int unshrunk = 0;
