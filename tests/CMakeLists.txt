@@ -61,7 +61,7 @@ tensorloom_test(test_segmentation segmentation/test_segmentation.cpp
 target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::tbb)
 # Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).
 target_compile_definitions(test_segmentation PRIVATE
-  TL_EXPECT_TWO_POINT_Z_CELLS=98 TL_EXPECT_TWO_POINT_Z_QUADS=54 TL_EXPECT_TWO_POINT_Y_CELLS=64 TL_EXPECT_ONE_POINT_CELLS=34)
+  TL_EXPECT_TWO_POINT_Z_CELLS=186 TL_EXPECT_TWO_POINT_Z_QUADS=140 TL_EXPECT_TWO_POINT_Y_CELLS=106 TL_EXPECT_ONE_POINT_CELLS=115)
 
 tensorloom_test(test_cells cells/test_cells.cpp cells/test_cache_round_trip.cpp)
 target_link_libraries(test_cells PRIVATE tl_cells tl_sources)

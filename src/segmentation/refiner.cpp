@@ -304,8 +304,15 @@ class Refiner::Impl {
     }
     // Seed: for variation, the vertex closest to the mid value (halving the range); for size,
     // the vertex closest to the centroid. Ties go to the lower vertex index.
-    // A seed closer than d_sep to the cell's boundary could only start a line that the
-    // separation test refuses: candidates are taken best first until one is far enough.
+    // The line's field: the one whose eigenvector at the seed is most nearly perpendicular to
+    // `across`. A seed closer than d_sep to a side of that field could only start a line that
+    // the separation test refuses: candidates are taken best first until one has room.
+    if (length(across) == 0) return false;
+    const auto field_at = [&](uint32_t v) {
+      const Eigen2 e = eigen_decompose(field_.tensors[v]);
+      return std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor
+                                                                              : EigenField::kMinor;
+    };
     const double mid = 0.5 * (s.min[which] + s.max[which]);
     std::vector<std::pair<double, uint32_t>> candidates;
     for (uint32_t v : s.vertices) {
@@ -318,22 +325,19 @@ class Refiner::Impl {
     std::optional<FaceRegion> region;
     bool found = false;
     for (const auto& [score, v] : candidates) {
+      const EigenField fv = field_at(v);
       if (separation_ > 0) {
         if (!region) region = region_of(snap, lines_, f);
-        if (region->distance_to_boundary(field_.mesh.points[v]) < separation_) continue;
+        const SideKind own = fv == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
+        if (region->distance_to_kind(field_.mesh.points[v], own) < separation_) continue;
       }
-      seed = v, found = true;
+      seed = v, field = fv, found = true;
       break;
     }
     if (!found) {
       no_room = !candidates.empty();
       return false;
     }
-    const Eigen2 e = eigen_decompose(field_.tensors[seed]);
-    const double lc = length(across);
-    if (lc == 0) return false;
-    field = std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor
-                                                                             : EigenField::kMinor;
     return true;
   }
 

@@ -36,7 +36,10 @@ struct RefineParams {
   double min_width = 0;    // 0: no limit; else narrower cells (2·area/perimeter) never split
   int max_iterations = 8;  // split rounds (hard limit 64)
   int max_cells = 20000;   // splitting stops when this many cells exist (hard limit 10⁶)
-  double max_aspect = 0;   // uniformity: 0 no limit; else cells more elongated are split across
+  // Uniformity: cells more elongated (√(λmax/λmin) of their vertices' second moments) are split
+  // across their long axis; 0: no limit. 3 cuts the one-point load's long quarter rings into
+  // sectors (radial and circular cells, 60 at 257² instead of 36), one glyph each.
+  double max_aspect = 3;
   bool merge = true;
   int max_merge_rounds = 8;
   // Evenly spaced lines (Jobard & Lefer 1997): a split line that comes closer than this to a

@@ -231,6 +231,7 @@ TEST(Segmentation, ResolutionAndUniformityCriteria) {
   SegmentationParams dense;
   dense.refine.min_separation = 0;
   dense.refine.sliver_width = 0;
+  dense.refine.max_aspect = 0;
   SegmentationParams u = dense;
   u.refine.max_aspect = 4;
   u.refine.max_iterations = 32;
