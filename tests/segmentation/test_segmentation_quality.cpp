@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "common/grid_field.h"
+#include "field/eigen2.h"
 #include "segmentation/quality.h"
 #include "sources/builtin_field.h"
 #include "sources/read_field.h"
@@ -121,6 +122,37 @@ TEST(Tensorline, AStartAcrossItsFieldStopsOffField) {
   const Tensorline along = TensorlineTracer(src, none, p).trace({0, 0}, {1, 0}, EigenField::kMajor);
   EXPECT_EQ(along.stop, StopReason::kLengthCap);
   EXPECT_NEAR(along.points.back().y, 0, 1e-12);
+}
+
+// Eigenvectors that turn by 144° across a band ~0.01 wide around x = 0.3 (no isotropy: T is a
+// rotated diag(2, 1)). A step larger than the band averages directions from both sides; the
+// tracer must shrink it until every chord is within max_deviation_degrees of the field at its
+// middle, which is what this checks, chord by chord.
+class RotatingBandSource final : public TensorSource {
+ public:
+  std::optional<SymTensor2> sample(Vec2 p) const override {
+    const double theta = 0.4 * std::numbers::pi * (1 + std::tanh((p.x - 0.3) / 0.002));
+    const double c = std::cos(theta), s = std::sin(theta);
+    return SymTensor2{2 * c * c + s * s, c * s, 2 * s * s + c * c};
+  }
+};
+
+TEST(Tensorline, EveryChordFollowsItsFieldThroughARotatingBand) {
+  const RotatingBandSource src;
+  const std::vector<DegeneratePoint> none;
+  TensorlineParams p;
+  p.max_length = 1.0;
+  p.initial_step = 0.05, p.max_step = 0.05, p.tolerance = 1e-4;
+  const Tensorline l = TensorlineTracer(src, none, p).trace({0, 0}, {1, 0}, EigenField::kMajor);
+  ASSERT_GT(l.points.size(), 10u);
+  EXPECT_GT(l.points.back().y, 0.3);  // it turned with the field
+  double worst = 0;
+  for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+    const Vec2 d = l.points[i + 1] - l.points[i];
+    const Eigen2 e = eigen_decompose(*src.sample(0.5 * (l.points[i] + l.points[i + 1])));
+    worst = std::max(worst, std::acos(std::min(1.0, std::abs(dot(e.major, d)) / length(d))));
+  }
+  EXPECT_LE(worst * 180 / std::numbers::pi, p.max_deviation_degrees + 1e-9);
 }
 
 TEST(CellWidth, StripAndSquare) {
