@@ -57,7 +57,7 @@ struct SegmentationParams {
   RefineParams refine;
   // A of Eq. 1 for refinement and tensorlines, in the field's units. Not the field scale's A
   // (field_scale.h) that the image uses: measured on the two-point load at 97², the automatic
-  // A (5 % of λ_ref) gives 163 cells of which 74 quads against 262 and 172 with A = 1 — the
+  // A (5 % of λ_ref) gives 114 cells of which 73 quads against 186 and 140 with A = 1 — the
   // truly relative τ_R is flat far from the loads and steep at degenerate points.
   double relative_shear_constant = 1.0;
 };

@@ -48,9 +48,27 @@ void run(int n) {
 
 }  // namespace
 
+int usage(const char* self, int status) {
+  std::fprintf(status ? stderr : stdout,
+               "usage: %s [resolution ...]   grid vertices per side, 2 to 16385 (default: 129 257 "
+               "513)\n",
+               self);
+  return status;
+}
+
 int main(int argc, char** argv) {
   std::vector<int> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") return usage(argv[0], 0);
+    char* end = nullptr;
+    const long n = std::strtol(argv[i], &end, 10);
+    if (end == argv[i] || *end != 0 || n < 2 || n > 16385) {
+      std::fprintf(stderr, "segment_bench: not a resolution: '%s'\n", argv[i]);
+      return usage(argv[0], 2);
+    }
+    sizes.push_back(static_cast<int>(n));
+  }
   if (sizes.empty()) sizes = {129, 257, 513};
   std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s %8s %9s %9s\n", "grid", "triangles",
               "field s", "topo s", "arr s", "refine s", "seg s", "cells", "quads", "seg MB",
