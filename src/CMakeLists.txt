@@ -34,7 +34,8 @@ add_library(tl_sources
   sources/vtu_reader.cpp
   sources/vtu_builder.cpp
   sources/vtu_writer.cpp
-  sources/read_field.cpp)
+  sources/read_field.cpp
+  sources/tensor_components.cpp)
 target_link_libraries(tl_sources PUBLIC tl_field PRIVATE Eigen3::Eigen TBB::tbb ZLIB::ZLIB)
 tensorloom_target_defaults(tl_sources)
 

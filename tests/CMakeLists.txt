@@ -25,6 +25,7 @@ target_link_libraries(test_field PRIVATE tl_sources Eigen3::Eigen)
 tensorloom_test(test_sources
   sources/test_boussinesq.cpp
   sources/test_vtk_readers.cpp
+  sources/test_tensor_components.cpp
   sources/test_vtu_roundtrip.cpp
   sources/test_malformed_inputs.cpp)
 target_link_libraries(test_sources PRIVATE tl_sources)
@@ -39,6 +40,14 @@ set_tests_properties(cli.field_then_info PROPERTIES PASS_REGULAR_EXPRESSION "\"v
 add_test(NAME cli.info_cell_data
          COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/vtk/cell_tensors.vtk)
 set_tests_properties(cli.info_cell_data PROPERTIES PASS_REGULAR_EXPRESSION "note       tensors from the cell array 'stress', averaged to the points by area")
+# --components: a swapped order is read as named (and said); a layout without xy is refused
+# with exit status 2 and a message naming the fix.
+add_test(NAME cli.info_components
+         COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/fem/plate_hole.vtk --array stress --components yy,xx,xy)
+set_tests_properties(cli.info_components PROPERTIES PASS_REGULAR_EXPRESSION "note       components of 'stress': yy,xx,xy \\(in the plane\\)")
+add_test(NAME cli.info_components_bad
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/fem/plate_hole.vtk --array stress --components xx,yy 2>&1; test $? -eq 2 && echo exit-status-2")
+set_tests_properties(cli.info_components_bad PROPERTIES PASS_REGULAR_EXPRESSION "lacks xx, yy or xy.*exit-status-2")
 add_test(NAME cli.bad_file_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")
 # (No pass expression here: the exit status of the `test` decides.)

@@ -1,5 +1,5 @@
 // tensorloom info — what a field file holds.
-//   tensorloom info field.vtu [--json] [--array NAME]
+//   tensorloom info field.vtu [--json] [--array NAME] [--components xx,yy,xy]
 #include <fmt/core.h>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -24,6 +24,8 @@ void register_info_command(CLI::App& app) {
   cmd->add_flag("--json", state->json, "Print JSON instead of text");
   cmd->add_option("--array", state->read.tensor_array,
                   "Name of the tensor point array (default: the active tensors)");
+  cmd->add_option("--components", state->read.components,
+                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
   cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
       ->capture_default_str();
   cmd->add_option("--relative-shear-constant", state->A, "A of Eq. 1 for the tauR range")

@@ -42,6 +42,8 @@ void register_segment_command(CLI::App& app) {
                   "A .vtk or .vtu field (default: a built-in field from the options below)");
   add_field_options(*cmd, st->field);
   cmd->add_option("--array", st->read.tensor_array, "Tensor point array of the input file");
+  cmd->add_option("--components", st->read.components,
+                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
   cmd->add_option("--config", st->config,
                   "Segmentation parameters (JSON; see src/segmentation/params_json.h)");
   cmd->add_option("--json", st->json,

@@ -50,9 +50,10 @@ RenderInputs PreparedScene::inputs() const {
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
                                              const RenderLimits& limits) {
   StageResults stages;
-  stages.field = scene.field.file.empty()
-                     ? make_builtin_field(scene.field.builtin)
-                     : read_tensor_field(scene.field.file, {scene.field.array});
+  stages.field =
+      scene.field.file.empty()
+          ? make_builtin_field(scene.field.builtin)
+          : read_tensor_field(scene.field.file, {scene.field.array, scene.field.components});
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);

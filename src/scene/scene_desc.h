@@ -5,7 +5,8 @@
 //   "title", "description", "look_for": free text (the gallery shows them; look_for is one
 //                   line saying what a reader should see in the figure)
 //   "field":        {"builtin": {"load": "two-point", "plane": "z=0.5", "resolution": "257", …}}
-//                   or {"file": "stress.vtu", "array": "stress"} (relative to the scene file);
+//                   or {"file": "stress.vtu", "array": "stress", "components": "xx,yy,xy"}
+//                   (relative to the scene file; components: src/sources/tensor_components.h);
 //                   both with "lambda_ref" and "relative_shear_constant": "auto" (default) or
 //                   a stress in the field's units (src/field/field_scale.h)
 //   "segmentation": the parameters of params_json.h
@@ -57,6 +58,7 @@ namespace tl {
 struct FieldDesc {
   std::string file;  // empty: the built-in field
   std::string array;
+  std::string components;  // "" = by count; else e.g. "xx,yy,zz,xy" (tensor_components.h)
   BuiltinField builtin;
   FieldScaleParams scale;  // "lambda_ref", "relative_shear_constant": "auto" or a stress
 };

@@ -23,9 +23,10 @@ TensorField2 read_tensor_field(const std::string& path, const ReadOptions& optio
     return bytes.size() - start >= n && std::memcmp(bytes.data() + start, s, n) == 0;
   };
   if (starts_with("# vtk"))
-    return to_tensor_field(read_vtk_legacy(bytes, path), path, options.tensor_array);
+    return to_tensor_field(read_vtk_legacy(bytes, path), path, options.tensor_array,
+                           options.components);
   if (starts_with("<?xml") || starts_with("<VTKFile"))
-    return to_tensor_field(read_vtu(bytes, path), path, options.tensor_array);
+    return to_tensor_field(read_vtu(bytes, path), path, options.tensor_array, options.components);
   throw InputError(path, "byte 0",
                    bytes.empty() ? "the file is empty"
                                  : "neither a legacy VTK file ('# vtk ...') nor a VTK XML file",

@@ -13,6 +13,7 @@ namespace tl {
 
 struct ReadOptions {
   std::string tensor_array;  // "" = the active tensors (see vtk_dataset.h)
+  std::string components;    // "" = by count; else e.g. "xx,yy,zz,xy" (tensor_components.h)
   std::size_t max_input_bytes = std::size_t{8} << 30;  // refuse larger files up front
 };
 

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "field/mesh_validation.h"
+#include "sources/tensor_components.h"
 
 namespace tl {
 namespace {
@@ -63,13 +64,27 @@ struct PickedArray {
   bool on_cells = false;  // one tuple per triangle (cell data)
 };
 
+// Names FEM codes give their stress arrays (compared lower-case): "stress", "sigma",
+// "cauchy_stress", Abaqus' "S", and any name holding "stress" or "sigma". Strain (or "eps")
+// arrays are never guessed: their eigenvectors are not the stress's.
+bool names_stress(std::string name) {
+  for (char& c : name) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  if (name.find("strain") != std::string::npos || name.rfind("eps", 0) == 0) return false;
+  return name == "s" || name.find("stress") != std::string::npos ||
+         name.find("sigma") != std::string::npos;
+}
+
+bool tensor_sized(const VtkArray& a) {
+  return a.components == 3 || a.components == 4 || a.components == 6 || a.components == 9;
+}
+
 PickedArray pick_tensor_array(const VtkDataset& ds, const std::string& file,
                               const std::string& wanted) {
   std::string available;
   for (const auto* arrays : {&ds.point_arrays, &ds.cell_arrays})
     for (const VtkArray& a : *arrays)
       available += (available.empty() ? "" : ", ") + a.name + " (" + std::to_string(a.components) +
-                   " components" + (arrays == &ds.cell_arrays ? ", cell data)" : ")");
+                   " components, " + (arrays == &ds.cell_arrays ? "cell" : "point") + " data)";
   if (available.empty()) available = "none";
   const auto find = [&](const std::vector<VtkArray>& arrays,
                         const std::string& name) -> const VtkArray* {
@@ -85,32 +100,42 @@ PickedArray pick_tensor_array(const VtkDataset& ds, const std::string& file,
                      "no point or cell array named '" + wanted + "'; found: " + available,
                      "pass --array with one of the names found");
   }
+  // 1. The file's own mark: the active tensors (legacy TENSORS, XML Tensors="...").
   if (!ds.active_tensors.empty())
     if (const VtkArray* a = find(ds.point_arrays, ds.active_tensors)) return {a, false};
-  const auto only_nine = [](const std::vector<VtkArray>& arrays, int& count) {
-    const VtkArray* only = nullptr;
-    count = 0;
-    for (const VtkArray& a : arrays)
-      if (a.components == 9) only = &a, ++count;
-    return only;
+  if (!ds.active_cell_tensors.empty())
+    if (const VtkArray* a = find(ds.cell_arrays, ds.active_cell_tensors)) return {a, true};
+  // 2. The one array whose name says stress, with a tensor's component count (point data
+  //    before cell data); 3. the one 9-component array that is not a strain.
+  const auto only = [&](bool (*accept)(const VtkArray&)) -> std::pair<PickedArray, int> {
+    for (const auto* arrays : {&ds.point_arrays, &ds.cell_arrays}) {
+      PickedArray found;
+      int count = 0;
+      for (const VtkArray& a : *arrays)
+        if (accept(a)) found = {&a, arrays == &ds.cell_arrays}, ++count;
+      if (count > 0) return {found, count};
+    }
+    return {{}, 0};
   };
-  int count = 0, cell_count = 0;
-  const VtkArray* only = only_nine(ds.point_arrays, count);
-  if (count == 1) return {only, false};
-  if (count == 0) {
-    if (!ds.active_cell_tensors.empty())
-      if (const VtkArray* a = find(ds.cell_arrays, ds.active_cell_tensors)) return {a, true};
-    const VtkArray* only_cell = only_nine(ds.cell_arrays, cell_count);
-    if (cell_count == 1) return {only_cell, true};
+  const auto [stress, stress_count] =
+      only([](const VtkArray& a) { return tensor_sized(a) && names_stress(a.name); });
+  if (stress_count == 1) return stress;
+  if (stress_count == 0) {
+    const auto [nine, nine_count] = only([](const VtkArray& a) {
+      std::string n = a.name;
+      for (char& c : n) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+      return a.components == 9 && n.find("strain") == std::string::npos && n.rfind("eps", 0) != 0;
+    });
+    if (nine_count == 1) return nine;
   }
   throw InputError(file, "point data",
-                   count + cell_count == 0
-                       ? "missing tensor array: no TENSORS attribute and no 9-component "
-                         "point or cell array; found: " +
-                             available
-                       : "several 9-component arrays and none marked as the active "
-                         "tensors; found: " +
-                             available,
+                   stress_count > 1 ? "several arrays are named like stress and none is marked "
+                                      "as the active tensors; found: " +
+                                          available
+                                    : "no tensor array found: no TENSORS attribute, no array "
+                                      "named like stress (stress, sigma, S) and no single "
+                                      "9-component array; found: " +
+                                          available,
                    "pass --array NAME to choose the tensor array");
 }
 
@@ -138,23 +163,16 @@ std::vector<SymTensor2> average_to_points(const TriMesh2& mesh,
   return sum;
 }
 
-SymTensor2 project(const double* m, const PlaneFrame& f) {
-  // m is a 3×3 row-major tensor; returns Eᵀ·sym(m)·E.
-  const double e[2][3] = {{f.e1.x, f.e1.y, f.e1.z}, {f.e2.x, f.e2.y, f.e2.z}};
-  double r[2][2] = {{0, 0}, {0, 0}};
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          r[a][b] += e[a][i] * 0.5 * (m[3 * i + j] + m[3 * j + i]) * e[b][j];
-  return {r[0][0], 0.5 * (r[0][1] + r[1][0]), r[1][1]};
-}
-
 // `per`: "point" or "cell", what the tuples belong to (for the message).
 std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points,
-                                     const PlaneFrame& frame, const std::string& file,
-                                     const char* per) {
+                                     const PlaneFrame& frame, const ComponentLayout& layout,
+                                     const std::string& file, const char* per) {
   const std::size_t c = static_cast<std::size_t>(a.components);
+  if (layout.order.size() != c)
+    throw InputError(file, "array '" + a.name + "'",
+                     "the array has " + std::to_string(c) + " components, the layout '" +
+                         to_string(layout) + "' names " + std::to_string(layout.order.size()),
+                     "name one component per value (use _ for values to ignore)");
   if (a.values.size() != n_points * c) {
     throw InputError(file, "array '" + a.name + "'",
                      "expected " + std::to_string(n_points) + " tuples, found " +
@@ -163,30 +181,8 @@ std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points,
                          (std::string(per) == "cell" ? " (only triangle cells are read)" : ""));
   }
   std::vector<SymTensor2> out(n_points);
-  for (std::size_t i = 0; i < n_points; ++i) {
-    const double* v = a.values.data() + i * c;
-    switch (a.components) {
-      case 9:
-        out[i] = project(v, frame);
-        break;
-      case 6: {
-        const double m[9] = {v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2]};
-        out[i] = project(m, frame);
-        break;
-      }
-      case 4:
-        out[i] = {v[0], 0.5 * (v[1] + v[2]), v[3]};
-        break;
-      case 3:
-        out[i] = {v[0], v[2], v[1]};
-        break;
-      default:
-        throw InputError(
-            file, "array '" + a.name + "'",
-            "a tensor array needs 3, 4, 6 or 9 components, found " + std::to_string(a.components),
-            "pass --array with a tensor array");
-    }
-  }
+  for (std::size_t i = 0; i < n_points; ++i)
+    out[i] = tensor_from_tuple(a.values.data() + i * c, layout, frame);
   return out;
 }
 
@@ -198,7 +194,8 @@ const VtkArray* find_field_array(const VtkDataset& ds, const std::string& name) 
 
 }  // namespace
 
-TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::string& wanted) {
+TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::string& wanted,
+                             const std::string& components) {
   if (ds.points.empty()) throw InputError(file, "", "the file has no points", "");
   TensorField2 field;
   field.origin = file;
@@ -210,13 +207,27 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
   }
   field.mesh.triangles = std::move(ds.triangles);
   const PickedArray picked = pick_tensor_array(ds, file, wanted);
+  const ComponentLayout layout =
+      components.empty()
+          ? default_component_layout(picked.array->components, file, picked.array->name)
+          : parse_component_layout(components, file, "components");
+  // Say what was assumed where it is not the obvious reading (3, 6 or 9 components).
+  if (!components.empty() || picked.array->components == 4) {
+    bool has_zz = false;
+    for (Component k : layout.order) has_zz |= k == Component::kZZ;
+    field.notes.push_back("components of '" + picked.array->name + "': " + to_string(layout) +
+                          (layout.world_axes ? " (world axes, projected into the plane)"
+                           : has_zz          ? " (in the plane; zz, out of it, ignored)"
+                                             : " (in the plane)"));
+  }
   if (picked.on_cells) {
     field.tensors = average_to_points(
-        field.mesh, read_tensors(*picked.array, field.mesh.triangles.size(), frame, file, "cell"));
+        field.mesh,
+        read_tensors(*picked.array, field.mesh.triangles.size(), frame, layout, file, "cell"));
     field.notes.push_back("tensors from the cell array '" + picked.array->name +
                           "', averaged to the points by area");
   } else {
-    field.tensors = read_tensors(*picked.array, ds.points.size(), frame, file, "point");
+    field.tensors = read_tensors(*picked.array, ds.points.size(), frame, layout, file, "point");
   }
   field.frame = frame;
   // Our own files store the field in its 2D coordinates (z = 0) and the cut's frame aside.

@@ -7,13 +7,16 @@
 //      y=c → (x, z), x=c → (y, z)); any other plane gets a best-fit frame; points off the
 //      plane by more than 1e-6 of the extent are an error;
 //   2. picks the tensor array: the one named by the caller (a point array, else a cell array),
-//      else the active point tensors (legacy TENSORS, XML PointData Tensors="..."), else the only
-//      9-component point array, else the same among the cell arrays; a cell array (one tensor
+//      else the active tensors (legacy TENSORS, XML Tensors="...": points, then cells), else
+//      the one array with 3, 4, 6 or 9 components whose name says stress ("stress", "sigma",
+//      "cauchy_stress", "S", any name holding stress or sigma; points before cells), else the
+//      only 9-component array — never an array named like strain; else an error listing every
+//      array with its components and whether it is point or cell data; a cell array (one tensor
 //      per triangle: element averages, as most 2D FEM post-processors write) is averaged to the
 //      points by area, as ParaView's "Cell Data to Point Data" does, and the field's notes say so;
-//   3. reads each tensor as 9 components (3×3 row-major, projected into the plane: Eᵀ·T·E),
-//      6 (VTK's symmetric order xx, yy, zz, xy, yz, xz, projected likewise),
-//      4 (2×2 row-major in the plane's frame) or 3 (xx, yy, xy in the plane's frame);
+//   3. reads each tuple in the layout its component count implies or the caller names
+//      (tensor_components.h: 3 xx,yy,xy and 4 xx,yy,zz,xy in the plane's frame; 6 VTK's
+//      symmetric order and 9 row-major in world axes, projected into the plane: Eᵀ·T·E);
 //   4. validates the mesh (see mesh_validation.h).
 // A file written by tensorloom (points in z = 0, field data `tensorloom.plane_frame`) gets
 // its original frame back, so a write/read round trip is exact.
@@ -45,7 +48,8 @@ struct VtkDataset {
 };
 
 TensorField2 to_tensor_field(VtkDataset dataset, const std::string& file,
-                             const std::string& tensor_array = "");
+                             const std::string& tensor_array = "",
+                             const std::string& components = "");
 
 // VTK cell type number → its name, for error messages ("VTK_QUAD (9)").
 std::string vtk_cell_type_name(int type);

@@ -185,6 +185,11 @@ TEST(SceneFile, FieldScaleAndPatternColoursAreRead) {
   ASSERT_TRUE(s.glyphs);
   EXPECT_EQ(s.glyphs->placement.shape, GlyphShape::kSuperquadric);
   EXPECT_EQ(s.glyphs->placement.sharpness, 2);
+  // The component order of a field file (tensor_components.h) is carried to the reader.
+  const SceneDesc fem =
+      load_scene_file(kScenes + "/fem-plate-hole.json", {"field.components=\"xx,yy,xy\""});
+  EXPECT_EQ(fem.field.components, "xx,yy,xy");
+  EXPECT_EQ(fem.field.array, "stress");
 }
 
 TEST(SceneFile, MalformedOverridesAreRefused) {

@@ -76,7 +76,7 @@ std::vector<BadInput> cases() {
        replace_once(ascii42, "TENSORS PointLoadTensors float\n-0.0267223",
                     "TENSORS PointLoadTensors float\nnan"),
        "point 0: non-finite tensor"},
-      {"missing tensor array", "h.vtk", kTinyLegacyNoTensors, "missing tensor array"},
+      {"missing tensor array", "h.vtk", kTinyLegacyNoTensors, "no tensor array found"},
       {"huge point count", "i.vtk",
        replace_once(ascii42, "POINTS 81 float", "POINTS 1000000000000 float"),
        "more than the file's remaining"},

@@ -135,6 +135,7 @@ TEST(VtkReaders, ActiveTensorsWinOverOtherArrays) {
 }  // namespace
 }  // namespace tl
 
+#include "sources/vtk_dataset.h"
 #include "sources/vtk_legacy_reader.h"
 #include "sources/vtu_reader.h"
 
@@ -185,11 +186,56 @@ void expect_cell_average(const TensorField2& f) {
 TEST(VtkReaders, LegacyCellDataIsAveragedToThePointsByArea) {
   expect_cell_average(to_tensor_field(read_vtk_legacy(bytes_of(kCellDataLegacy), "cells.vtk"),
                                       "cells.vtk", "stress"));
-  // Without --array: no point tensors, so the one tensor-like cell array is used only when it is
-  // marked (TENSORS) or has 9 components; a 3-component FIELD array is not guessed.
-  EXPECT_THROW(
-      to_tensor_field(read_vtk_legacy(bytes_of(kCellDataLegacy), "cells.vtk"), "cells.vtk"),
-      InputError);
+  // Without --array: no TENSORS attribute, but the one cell array is named "stress".
+  expect_cell_average(
+      to_tensor_field(read_vtk_legacy(bytes_of(kCellDataLegacy), "cells.vtk"), "cells.vtk"));
+}
+
+// Choosing the array without --array (vtk_dataset.h, step 2), and the error listing the
+// candidates when nothing says which.
+TEST(VtkReaders, AStressNamedArrayIsChosenAndStrainNever) {
+  const auto dataset = [](std::vector<std::pair<std::string, int>> point,
+                          std::vector<std::pair<std::string, int>> cell) {
+    VtkDataset ds;
+    ds.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    ds.triangles = {{0, 1, 2}};
+    for (const auto& [name, c] : point)
+      ds.point_arrays.push_back(
+          {name, c, std::vector<double>(3 * static_cast<std::size_t>(c), 1.0)});
+    for (const auto& [name, c] : cell)
+      ds.cell_arrays.push_back({name, c, std::vector<double>(static_cast<std::size_t>(c), 2.0)});
+    return ds;
+  };
+  const auto chosen = [](VtkDataset ds) {
+    const TensorField2 f = to_tensor_field(std::move(ds), "f.vtu");
+    return f.tensors[0].xx;  // 1: a point array, 2: a cell array
+  };
+  EXPECT_EQ(chosen(dataset({{"strain", 3}, {"S", 4}}, {})), 1);       // Abaqus' S
+  EXPECT_EQ(chosen(dataset({{"E", 3}}, {{"cauchy_stress", 6}})), 2);  // on the cells
+  EXPECT_EQ(chosen(dataset({{"Sigma", 3}}, {{"stress", 3}})), 1);     // points first
+  EXPECT_EQ(chosen(dataset({{"strain", 9}, {"T", 9}}, {})), 1);       // the one 9 not strain
+  // A strain alone is never taken, and neither is a stress name with a scalar's count.
+  for (auto ds :
+       {dataset({{"strain", 3}}, {}), dataset({{"eps", 9}}, {}), dataset({{"stress_xx", 1}}, {})}) {
+    try {
+      to_tensor_field(std::move(ds), "f.vtu");
+      ADD_FAILURE() << "picked an array";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("no tensor array found"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("components, point data)"), std::string::npos)
+          << e.what();
+    }
+  }
+  // Two stress-named point arrays: which one is a question only the user can answer.
+  try {
+    to_tensor_field(dataset({{"stress", 3}, {"sigma", 3}}, {{"stress", 3}}), "f.vtu");
+    ADD_FAILURE() << "picked one of two";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("several arrays are named like stress"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("stress (3 components, cell data)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(VtkReaders, XmlCellDataIsAveragedToThePointsByArea) {

@@ -1,0 +1,145 @@
+#include "sources/tensor_components.h"
+
+#include <array>
+
+#include "core/error.h"
+
+namespace tl {
+namespace {
+
+constexpr std::array<const char*, 10> kNames = {"xx", "yy", "zz", "xy", "yx",
+                                                "xz", "zx", "yz", "zy", "_"};
+
+const char* name_of(Component c) {
+  return kNames[static_cast<std::size_t>(c)];
+}
+
+constexpr char kLayouts[] =
+    "3 (xx,yy,xy), 4 (xx,yy,zz,xy), 6 (xx,yy,zz,xy,yz,xz: VTK's symmetric order) or 9 (3x3 "
+    "row-major)";
+
+bool off_plane(Component c) {
+  return c == Component::kXZ || c == Component::kZX || c == Component::kYZ || c == Component::kZY;
+}
+
+}  // namespace
+
+std::string to_string(const ComponentLayout& layout) {
+  std::string s;
+  for (Component c : layout.order) {
+    if (!s.empty()) s.push_back(',');
+    s.append(name_of(c));
+  }
+  return s;
+}
+
+ComponentLayout parse_component_layout(const std::string& spec, const std::string& file,
+                                       const std::string& where) {
+  ComponentLayout layout;
+  std::size_t start = 0;
+  bool seen[10] = {};
+  while (start <= spec.size()) {
+    const std::size_t comma = spec.find(',', start);
+    std::string name =
+        spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    // Trim blanks and lower the case: "XX, YY, XY" is the same layout.
+    const std::size_t first = name.find_first_not_of(' ');
+    const std::size_t last = name.find_last_not_of(' ');
+    name = first == std::string::npos ? std::string() : name.substr(first, last - first + 1);
+    for (char& ch : name) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    std::size_t k = 0;
+    while (k < kNames.size() && name != kNames[k]) ++k;
+    if (k == kNames.size())
+      throw InputError(file, where, "unknown component '" + name + "' in '" + spec + "'",
+                       "name each component xx, yy, zz, xy, yx, xz, zx, yz, zy or _ (ignored), "
+                       "e.g. xx,yy,xy");
+    const Component c = static_cast<Component>(k);
+    if (c != Component::kIgnored && seen[k])
+      throw InputError(file, where, "component '" + name + "' named twice in '" + spec + "'",
+                       "name each component once (use _ for values to ignore)");
+    seen[k] = true;
+    layout.order.push_back(c);
+    layout.world_axes |= off_plane(c);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  const bool has_shear =
+      seen[static_cast<int>(Component::kXY)] || seen[static_cast<int>(Component::kYX)];
+  if (!seen[static_cast<int>(Component::kXX)] || !seen[static_cast<int>(Component::kYY)] ||
+      !has_shear)
+    throw InputError(file, where, "the layout '" + spec + "' lacks xx, yy or xy",
+                     "the in-plane stress needs xx, yy and xy (or yx)");
+  return layout;
+}
+
+ComponentLayout default_component_layout(int components, const std::string& file,
+                                         const std::string& array) {
+  using C = Component;
+  switch (components) {
+    case 3:
+      return {{C::kXX, C::kYY, C::kXY}, false};
+    case 4:
+      return {{C::kXX, C::kYY, C::kZZ, C::kXY}, false};
+    case 6:
+      return {{C::kXX, C::kYY, C::kZZ, C::kXY, C::kYZ, C::kXZ}, true};
+    case 9:
+      return {{C::kXX, C::kXY, C::kXZ, C::kYX, C::kYY, C::kYZ, C::kZX, C::kZY, C::kZZ}, true};
+    default:
+      throw InputError(file, "array '" + array + "'",
+                       "a tensor array has " + std::string(kLayouts) + " components, this one " +
+                           std::to_string(components),
+                       "pass --array with a tensor array, or --components naming each value");
+  }
+}
+
+SymTensor2 tensor_from_tuple(const double* v, const ComponentLayout& layout,
+                             const PlaneFrame& frame) {
+  // Collect a 3×3 (row-major); xy and yx (etc.) are averaged when both are given.
+  double m[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  double off_count[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  const auto add = [&](int i, int j, double x) {
+    m[3 * i + j] += x, off_count[3 * i + j] += 1;
+    if (i != j) m[3 * j + i] += x, off_count[3 * j + i] += 1;
+  };
+  for (std::size_t k = 0; k < layout.order.size(); ++k) {
+    switch (layout.order[k]) {
+      case Component::kXX:
+        add(0, 0, v[k]);
+        break;
+      case Component::kYY:
+        add(1, 1, v[k]);
+        break;
+      case Component::kZZ:
+        add(2, 2, v[k]);
+        break;
+      case Component::kXY:
+      case Component::kYX:
+        add(0, 1, v[k]);
+        break;
+      case Component::kXZ:
+      case Component::kZX:
+        add(0, 2, v[k]);
+        break;
+      case Component::kYZ:
+      case Component::kZY:
+        add(1, 2, v[k]);
+        break;
+      case Component::kIgnored:
+        break;
+    }
+  }
+  for (int i = 0; i < 9; ++i)
+    if (off_count[i] > 1) m[i] /= off_count[i];
+  if (!layout.world_axes) return {m[0], m[1], m[4]};
+  // Eᵀ·T·E with E = [e1 e2] (T symmetric by construction).
+  const double e[2][3] = {{frame.e1.x, frame.e1.y, frame.e1.z},
+                          {frame.e2.x, frame.e2.y, frame.e2.z}};
+  double r[2][2] = {{0, 0}, {0, 0}};
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r[a][b] += e[a][i] * m[3 * i + j] * e[b][j];
+  return {r[0][0], 0.5 * (r[0][1] + r[1][0]), r[1][1]};
+}
+
+}  // namespace tl
