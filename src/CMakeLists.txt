@@ -30,6 +30,7 @@ add_library(tl_sources
   sources/base64.cpp
   sources/xml_lite.cpp
   sources/vtk_dataset.cpp
+  sources/vtk_cells.cpp
   sources/vtk_legacy_reader.cpp
   sources/vtu_reader.cpp
   sources/vtu_builder.cpp

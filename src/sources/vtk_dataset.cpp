@@ -177,8 +177,7 @@ std::vector<SymTensor2> read_tensors(const VtkArray& a, std::size_t n_points,
     throw InputError(file, "array '" + a.name + "'",
                      "expected " + std::to_string(n_points) + " tuples, found " +
                          std::to_string(c ? a.values.size() / c : 0),
-                     std::string("give one tensor per ") + per +
-                         (std::string(per) == "cell" ? " (only triangle cells are read)" : ""));
+                     std::string("give one tensor per ") + per);
   }
   std::vector<SymTensor2> out(n_points);
   for (std::size_t i = 0; i < n_points; ++i)
@@ -206,6 +205,9 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
     field.mesh.points[i] = {dot(d, frame.e1), dot(d, frame.e2)};
   }
   field.mesh.triangles = std::move(ds.triangles);
+  if (ds.skipped_cells > 0)
+    field.notes.push_back(std::to_string(ds.skipped_cells) +
+                          " vertex and line cells skipped (only faces are read)");
   const PickedArray picked = pick_tensor_array(ds, file, wanted);
   const ComponentLayout layout =
       components.empty()
@@ -221,9 +223,14 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
                                              : " (in the plane)"));
   }
   if (picked.on_cells) {
-    field.tensors = average_to_points(
-        field.mesh,
-        read_tensors(*picked.array, field.mesh.triangles.size(), frame, layout, file, "cell"));
+    // One tensor per cell of the file, given to each triangle the cell was split into.
+    const std::size_t cells = ds.triangle_cell.empty() ? field.mesh.triangles.size() : ds.cells;
+    const std::vector<SymTensor2> per_cell =
+        read_tensors(*picked.array, cells, frame, layout, file, "cell");
+    std::vector<SymTensor2> per_triangle(field.mesh.triangles.size());
+    for (std::size_t t = 0; t < per_triangle.size(); ++t)
+      per_triangle[t] = per_cell[ds.triangle_cell.empty() ? t : ds.triangle_cell[t]];
+    field.tensors = average_to_points(field.mesh, per_triangle);
     field.notes.push_back("tensors from the cell array '" + picked.array->name +
                           "', averaged to the points by area");
   } else {
@@ -248,7 +255,11 @@ std::string vtk_cell_type_name(int type) {
       "VTK_EMPTY_CELL", "VTK_VERTEX",         "VTK_POLY_VERTEX", "VTK_LINE",  "VTK_POLY_LINE",
       "VTK_TRIANGLE",   "VTK_TRIANGLE_STRIP", "VTK_POLYGON",     "VTK_PIXEL", "VTK_QUAD",
       "VTK_TETRA",      "VTK_VOXEL",          "VTK_HEXAHEDRON",  "VTK_WEDGE", "VTK_PYRAMID"};
-  const std::string n = type >= 0 && type < 15 ? names[type] : "cell type";
+  const std::string n = type >= 0 && type < 15 ? names[type]
+                        : type == 22           ? "VTK_QUADRATIC_TRIANGLE"
+                        : type == 23           ? "VTK_QUADRATIC_QUAD"
+                        : type == 28           ? "VTK_BIQUADRATIC_QUAD"
+                                               : "cell type";
   return n + " (" + std::to_string(type) + ")";
 }
 

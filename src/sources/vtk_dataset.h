@@ -1,7 +1,8 @@
 // vtk_dataset.h — what the VTK readers hand over, and how it becomes a TensorField2.
 //
-// Both readers (legacy .vtk and XML .vtu) fill a VtkDataset: 3D points, triangles (any other
-// cell is rejected by the reader with its index and type), and the point and field arrays as
+// Both readers (legacy .vtk and XML .vtu) fill a VtkDataset: 3D points, triangles (quads,
+// quadratic cells and convex polygons split by vtk_cells.h, vertices and lines skipped, any
+// other cell rejected with its index and type), and the point, cell and field arrays as
 // doubles. `to_tensor_field` then
 //   1. finds the plane of the points: an axis plane keeps world axes (z=c → (x, y),
 //      y=c → (x, z), x=c → (y, z)); any other plane gets a best-fit frame; points off the
@@ -40,8 +41,13 @@ struct VtkArray {
 struct VtkDataset {
   std::vector<Vec3> points;
   std::vector<std::array<uint32_t, 3>> triangles;
+  // The cell each triangle came from (vtk_cells.h splits quads and quadratic cells), and how
+  // many cells the file has (cell data holds one tuple each) and how many were skipped
+  // (vertices, lines). Empty triangle_cell: triangle i is cell i.
+  std::vector<uint32_t> triangle_cell;
+  std::size_t cells = 0, skipped_cells = 0;
   std::vector<VtkArray> point_arrays;
-  std::vector<VtkArray> cell_arrays;  // one tuple per triangle, in triangle order
+  std::vector<VtkArray> cell_arrays;  // one tuple per cell, in the file's cell order
   std::vector<VtkArray> field_arrays;
   std::string active_tensors;       // name of the active point tensor array, or empty
   std::string active_cell_tensors;  // name of the active cell tensor array, or empty

@@ -1,5 +1,7 @@
 #include "sources/vtk_legacy_reader.h"
 
+#include "sources/vtk_cells.h"
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -59,6 +61,8 @@ class LegacyParser {
   bool binary_ = false;
   VtkDataset ds_;
   bool have_cells_ = false;
+  std::size_t polydata_skipped_ = 0;              // VERTICES and LINES cells
+  std::vector<uint32_t> polygon_of_triangle_;     // POLYDATA: the polygon each triangle came from
   std::vector<int64_t> cell_offsets_, cell_ids_;  // cells of an UNSTRUCTURED_GRID
   std::vector<int64_t> cell_types_;
 
@@ -222,28 +226,36 @@ void LegacyParser::read_polygons(const std::string& section) {
   std::vector<int64_t> offsets, ids;
   read_cell_block(section, offsets, ids);
   const std::size_t cells = offsets.size() - 1;
-  if (section != "POLYGONS") {
+  if (section == "TRIANGLE_STRIPS") {
     if (cells > 0)
-      in_.fail("the file has " + std::to_string(cells) + " " + section +
-                   " cells; tensorloom reads triangle POLYGONS only",
-               "remove vertex, line and strip cells (e.g. vtkTriangleFilter)");
+      in_.fail("the file has " + std::to_string(cells) +
+                   " TRIANGLE_STRIPS cells; tensorloom does not read strips",
+               "convert them to triangles (e.g. vtkTriangleFilter)");
+    return;
+  }
+  if (section != "POLYGONS") {
+    // Vertex and line cells: boundary elements beside the faces; skipped, counted. In cell
+    // data they come before the polygons (VTK's order: verts, lines, polys).
+    polydata_skipped_ += cells;
+    ds_.skipped_cells += cells;
+    ds_.cells += cells;
     return;
   }
   for (std::size_t c = 0; c < cells; ++c) {
-    if (offsets[c + 1] - offsets[c] != 3)
-      in_.fail("POLYGONS cell " + std::to_string(c) + " has " +
-                   std::to_string(offsets[c + 1] - offsets[c]) +
-                   " vertices; only triangles are supported",
-               "triangulate the surface first (e.g. vtkTriangleFilter)");
-    std::array<uint32_t, 3> tri{};
-    for (int j = 0; j < 3; ++j) {
-      const int64_t id = ids[static_cast<std::size_t>(offsets[c]) + j];
+    std::vector<uint32_t> cell;
+    for (int64_t j = offsets[c]; j < offsets[c + 1]; ++j) {
+      const int64_t id = ids[static_cast<std::size_t>(j)];
       if (id < 0 || id > UINT32_MAX)
         in_.fail("POLYGONS cell " + std::to_string(c) + ": bad point id " + std::to_string(id));
-      tri[j] = static_cast<uint32_t>(id);
+      cell.push_back(static_cast<uint32_t>(id));
     }
-    ds_.triangles.push_back(tri);
+    const std::size_t before = ds_.triangles.size();
+    split_vtk_cell(7, cell, ds_.points, in_.file(), "POLYGONS cell " + std::to_string(c),
+                   ds_.triangles);
+    for (std::size_t t = before; t < ds_.triangles.size(); ++t)
+      polygon_of_triangle_.push_back(static_cast<uint32_t>(c));
   }
+  ds_.cells += cells;
   have_cells_ = true;
 }
 
@@ -358,28 +370,23 @@ void LegacyParser::build_triangles() {
     in_.fail("CELL_TYPES has " + std::to_string(cell_types_.size()) + " entries for " +
              std::to_string(cell_offsets_.size() - 1) + " cells");
   for (std::size_t c = 0; c < cell_types_.size(); ++c) {
-    const int64_t n = cell_offsets_[c + 1] - cell_offsets_[c];
-    const bool triangle = cell_types_[c] == 5 || (cell_types_[c] == 7 && n == 3);
-    if (!triangle)
-      throw InputError(
-          in_.file(), "cell " + std::to_string(c),
-          "unsupported cell " +
-              vtk_cell_type_name(static_cast<int>(std::clamp<int64_t>(cell_types_[c], -1, 1000))) +
-              "; tensorloom reads triangle meshes",
-          "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
-    if (n != 3)
-      throw InputError(in_.file(), "cell " + std::to_string(c),
-                       "triangle cell with " + std::to_string(n) + " vertices", "repair the cells");
-    std::array<uint32_t, 3> tri{};
-    for (int j = 0; j < 3; ++j) {
-      const int64_t id = cell_ids_[static_cast<std::size_t>(cell_offsets_[c]) + j];
+    std::vector<uint32_t> cell;
+    const std::string where = "cell " + std::to_string(c);
+    for (int64_t j = cell_offsets_[c]; j < cell_offsets_[c + 1]; ++j) {
+      const int64_t id = cell_ids_[static_cast<std::size_t>(j)];
       if (id < 0 || id > UINT32_MAX)
-        throw InputError(in_.file(), "cell " + std::to_string(c),
-                         "bad point id " + std::to_string(id), "");
-      tri[j] = static_cast<uint32_t>(id);
+        throw InputError(in_.file(), where, "bad point id " + std::to_string(id), "");
+      cell.push_back(static_cast<uint32_t>(id));
     }
-    ds_.triangles.push_back(tri);
+    const std::size_t before = ds_.triangles.size();
+    const int type = static_cast<int>(std::clamp<int64_t>(cell_types_[c], -1, 1000));
+    if (split_vtk_cell(type, cell, ds_.points, in_.file(), where, ds_.triangles) ==
+        CellSplit::kSkipped)
+      ++ds_.skipped_cells;
+    for (std::size_t t = before; t < ds_.triangles.size(); ++t)
+      ds_.triangle_cell.push_back(static_cast<uint32_t>(c));
   }
+  ds_.cells = cell_types_.size();
 }
 
 VtkDataset LegacyParser::parse() {
@@ -417,8 +424,8 @@ VtkDataset LegacyParser::parse() {
                  std::to_string(ds_.points.size()) + " points");
       read_attributes(n, ds_.point_arrays, ds_.active_tensors);
     } else if (k == "CELL_DATA") {
-      // One tuple per cell; only triangles are read, so cell i is triangle i (checked where a
-      // cell array is used: vtk_dataset.cpp).
+      // One tuple per cell (VTK's order); triangle_cell maps the triangles back to them
+      // (checked where a cell array is used: vtk_dataset.cpp).
       const std::size_t n = read_count("CELL_DATA count");
       read_attributes(n, ds_.cell_arrays, ds_.active_cell_tensors);
     } else if (k == "FIELD") {
@@ -431,7 +438,12 @@ VtkDataset LegacyParser::parse() {
     }
   }
   if (!have_points) in_.fail("the file has no POINTS section");
-  if (!cell_offsets_.empty() || !cell_types_.empty()) build_triangles();
+  if (!cell_offsets_.empty() || !cell_types_.empty()) {
+    build_triangles();
+  } else {
+    for (uint32_t polygon : polygon_of_triangle_)
+      ds_.triangle_cell.push_back(static_cast<uint32_t>(polydata_skipped_) + polygon);
+  }
   if (!have_cells_) in_.fail("the file has no cells (POLYGONS or CELLS)");
   return std::move(ds_);
 }

@@ -1,5 +1,7 @@
 #include "sources/vtu_reader.h"
 
+#include "sources/vtk_cells.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -390,29 +392,30 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
     const int type = static_cast<int>(type_ids[c]);
     const std::string cell = "cell " + std::to_string(c);
     if (size < 0) throw InputError(ctx.file, cell, "offsets decrease", "the file is corrupt");
-    if (!(type == 5 || (type == 7 && size == 3)))
-      throw InputError(
-          ctx.file, cell,
-          "unsupported cell " + vtk_cell_type_name(type) + "; tensorloom reads triangle meshes",
-          "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
-    if (size != 3)
-      throw InputError(ctx.file, cell, "triangle with " + std::to_string(size) + " vertices",
-                       "repair the cells");
-    std::array<uint32_t, 3> tri{};
-    for (int j = 0; j < 3; ++j) {
-      const double id = ids[static_cast<std::size_t>(prev) + j];
+    std::vector<uint32_t> nodes;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(size); ++j) {
+      const std::size_t at = static_cast<std::size_t>(prev) + j;
+      if (at >= ids.size())
+        throw InputError(ctx.file, cell, "offsets run past the connectivity",
+                         "the file is corrupt");
+      const double id = ids[at];
       if (!(id >= 0 && id < static_cast<double>(n_points)))
         throw InputError(ctx.file, cell, "point id " + std::to_string(id) + " out of range",
                          "the file is corrupt");
-      tri[j] = static_cast<uint32_t>(base + static_cast<std::size_t>(id));
+      nodes.push_back(static_cast<uint32_t>(base + static_cast<std::size_t>(id)));
     }
-    ds.triangles.push_back(tri);
+    const std::size_t before = ds.triangles.size();
+    if (split_vtk_cell(type, nodes, ds.points, ctx.file, cell, ds.triangles) == CellSplit::kSkipped)
+      ++ds.skipped_cells;
+    for (std::size_t t = before; t < ds.triangles.size(); ++t)
+      ds.triangle_cell.push_back(static_cast<uint32_t>(ds.cells + c));
     prev = offsets[c];
   }
+  ds.cells += n_cells;
 
   read_piece_arrays(ctx, piece, "PointData", n_points, base > 0, ds.point_arrays,
                     ds.active_tensors);
-  // One tuple per cell; every cell is a triangle, so cell i is triangle i of the piece.
+  // One tuple per cell, in cell order (triangle_cell maps the triangles back).
   read_piece_arrays(ctx, piece, "CellData", n_cells, triangles_before > 0, ds.cell_arrays,
                     ds.active_cell_tensors);
 }

@@ -65,13 +65,16 @@ std::vector<BadInput> cases() {
       {"polygon size mismatch", "d.vtk",
        replace_once(ascii42, "POLYGONS 128 512", "POLYGONS 128 500"), "POLYGONS"},
       {"quad cell", "e.vtk", replace_once(ugrid42, "CELL_TYPES 128\n5\n", "CELL_TYPES 128\n9\n"),
-       "unsupported cell VTK_QUAD (9)"},
-      {"polygon of four", "f.vtk",
-       "# vtk DataFile Version 4.2\nq\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 1 0 0 1 1 0 "
-       "0 1 0\n"
-       "POLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\nTENSORS t float\n" +
-           std::string(36 * 2, '0').replace(0, 0, ""),
-       "has 4 vertices; only triangles"},
+       "VTK_QUAD (9) with 3 nodes (it has 4)"},
+      {"wedge cell", "e2.vtk", replace_once(ugrid42, "CELL_TYPES 128\n5\n", "CELL_TYPES 128\n13\n"),
+       "unsupported cell VTK_WEDGE (13)"},
+      {"non-convex polygon", "f.vtk",
+       "# vtk DataFile Version 4.2\nq\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 2 0 0 1 0.3 "
+       "0 "
+       "1 2 0\nPOLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\nTENSORS t float\n" +
+           std::string(
+               "1 0 0 0 1 0 0 0 1\n1 0 0 0 1 0 0 0 1\n1 0 0 0 1 0 0 0 1\n1 0 0 0 1 0 0 0 1\n"),
+       "non-convex polygon (4 vertices)"},
       {"NaN tensor", "g.vtk",
        replace_once(ascii42, "TENSORS PointLoadTensors float\n-0.0267223",
                     "TENSORS PointLoadTensors float\nnan"),

@@ -1,0 +1,39 @@
+// vtk_cells.h — the planar cells FEM meshes use, as linear triangles.
+//
+//   | VTK type                 | id | split into                                             |
+//   |--------------------------|----|--------------------------------------------------------|
+//   | triangle                 |  5 | itself                                                 |
+//   | polygon (convex)         |  7 | a fan from its first vertex                            |
+//   | pixel                    |  8 | a quad (0, 1, 3, 2), then as a quad                    |
+//   | quad                     |  9 | two triangles along the shorter diagonal               |
+//   | quadratic triangle       | 22 | four, through its edge midpoints (nodes 3, 4, 5)       |
+//   | quadratic quad           | 23 | four corner triangles and the inner quad of midpoints  |
+//   | biquadratic quad         | 28 | eight around its centre node (8)                       |
+//   | vertex, poly-vertex,     |1–4 | skipped: boundary elements many codes write beside the |
+//   | line, poly-line          |    | faces; counted, and `info` says how many               |
+//
+// Quadratic cells are evaluated at their nodes only: the field is linear on each sub-triangle,
+// which is what the rest of tensorloom works with. A non-convex polygon or any other type is an
+// error naming the cell and the type. Worked example: the quad (0,0) (2,0) (2,1) (0,1) has
+// diagonals of equal length; ties take 0–2, giving (0, 1, 2) and (0, 2, 3).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "field/vec.h"
+
+namespace tl {
+
+enum class CellSplit { kTriangles, kSkipped };
+
+// Appends the triangles of one cell (point ids as given) to `out`. Throws InputError (naming
+// `file` and `where`) for a cell tensorloom cannot read, or a node count that does not fit
+// the type.
+CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& ids,
+                         const std::vector<Vec3>& points, const std::string& file,
+                         const std::string& where, std::vector<std::array<uint32_t, 3>>& out);
+
+}  // namespace tl
