@@ -33,6 +33,7 @@ add_library(tl_sources
   sources/vtk_cells.cpp
   sources/vtk_legacy_reader.cpp
   sources/vtu_reader.cpp
+  sources/pvtu_reader.cpp
   sources/vtu_builder.cpp
   sources/vtu_writer.cpp
   sources/read_field.cpp

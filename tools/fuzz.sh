@@ -2,7 +2,7 @@
 # tools/fuzz.sh — builds the libFuzzer targets (clang, ASan + UBSan; the `fuzz` preset) and
 # runs each for a set time on a corpus seeded from tests/data/, scenes/ and materials/.
 #
-#   tools/fuzz.sh [SECONDS_PER_TARGET=1800] [TARGET ...]   targets: vtk_legacy vtu scene cache
+#   tools/fuzz.sh [SECONDS_PER_TARGET=1800] [TARGET ...]   targets: vtk_legacy vtu pvtu scene cache
 #   FUZZ_PARALLEL=2 tools/fuzz.sh 1800                      two targets at a time
 #
 # Corpora grow in build-fuzz/corpus/<target>/ across runs; findings (crash-*, timeout-*,
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-1800}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(vtk_legacy vtu scene cache)
+[ ${#targets[@]} -eq 0 ] && targets=(vtk_legacy vtu pvtu scene cache)
 parallel=${FUZZ_PARALLEL:-1}
 
 cmake --preset fuzz > /dev/null
@@ -23,7 +23,8 @@ cmake --build --preset fuzz --target $(printf 'fuzz_%s ' "${targets[@]}")
 seed() {  # target → seed files
   case "$1" in
     vtk_legacy) ls tests/data/vtk/*.vtk ;;
-    vtu) ls tests/data/vtk/*.vtu ;;
+    vtu) ls tests/data/vtk/*.vtu tests/data/fuzz/vtu/mixed-cells.vtu ;;
+    pvtu) ls tests/data/fuzz/pvtu/*.pvtu ;;
     scene) ls scenes/*.json materials/*.json ;;
     cache) ;;  # made below from real cache files
   esac

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "sources/byte_reader.h"
+#include "sources/pvtu_reader.h"
 #include "sources/vtk_legacy_reader.h"
 #include "sources/vtu_reader.h"
 
@@ -25,12 +26,18 @@ TensorField2 read_tensor_field(const std::string& path, const ReadOptions& optio
   if (starts_with("# vtk"))
     return to_tensor_field(read_vtk_legacy(bytes, path), path, options.tensor_array,
                            options.components);
+  if ((starts_with("<?xml") || starts_with("<VTKFile")) && looks_like_pvtu(bytes))
+    return to_tensor_field(read_pvtu(bytes, path,
+                                     [&](const std::string& piece) {
+                                       return read_file_bytes(piece, options.max_input_bytes);
+                                     }),
+                           path, options.tensor_array, options.components);
   if (starts_with("<?xml") || starts_with("<VTKFile"))
     return to_tensor_field(read_vtu(bytes, path), path, options.tensor_array, options.components);
   throw InputError(path, "byte 0",
                    bytes.empty() ? "the file is empty"
                                  : "neither a legacy VTK file ('# vtk ...') nor a VTK XML file",
-                   "give a .vtk or .vtu file");
+                   "give a .vtk, .vtu or .pvtu file");
 }
 
 }  // namespace tl

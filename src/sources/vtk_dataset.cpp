@@ -205,6 +205,7 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
     field.mesh.points[i] = {dot(d, frame.e1), dot(d, frame.e2)};
   }
   field.mesh.triangles = std::move(ds.triangles);
+  field.notes = ds.notes;
   if (ds.skipped_cells > 0)
     field.notes.push_back(std::to_string(ds.skipped_cells) +
                           " vertex and line cells skipped (only faces are read)");

@@ -48,6 +48,9 @@ TEST(FuzzInputs, VtkLegacy) {
 TEST(FuzzInputs, Vtu) {
   EXPECT_GT(replay("vtu", fuzz::vtu_outcome), 0);
 }
+TEST(FuzzInputs, Pvtu) {
+  EXPECT_GT(replay("pvtu", fuzz::pvtu_outcome), 0);
+}
 TEST(FuzzInputs, Scene) {
   EXPECT_GT(replay("scene", fuzz::scene_outcome), 0);
 }

@@ -18,6 +18,7 @@
 #include "phase/stripe_phase_io.h"
 #include "scene/scene_file.h"
 #include "segmentation/cache.h"
+#include "sources/pvtu_reader.h"
 #include "sources/vtk_dataset.h"
 #include "sources/vtk_legacy_reader.h"
 #include "sources/vtu_reader.h"
@@ -52,6 +53,42 @@ inline std::string vtu_outcome(const uint8_t* data, std::size_t size) {
 }
 inline int vtu(const uint8_t* data, std::size_t size) {
   vtu_outcome(data, size);
+  return 0;
+}
+
+// Parallel VTK (.pvtu). Every <Piece Source> is answered with one fixed two-cell piece (a quad
+// and a triangle, cell and point data), so the fuzzer explores the .pvtu itself, the merging
+// of any number of pieces and the welding of their points.
+inline std::vector<char> pvtu_fixed_piece(const std::string&) {
+  static const std::string piece = R"(<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian">
+  <UnstructuredGrid><Piece NumberOfPoints="5" NumberOfCells="2">
+    <Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">
+      0 0 0  2 0 0  2 1 0  0 1 0  3 0 0</DataArray></Points>
+    <Cells>
+      <DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3  1 4 2</DataArray>
+      <DataArray type="Int64" Name="offsets" format="ascii">4 7</DataArray>
+      <DataArray type="UInt8" Name="types" format="ascii">9 5</DataArray>
+    </Cells>
+    <PointData Tensors="stress"><DataArray type="Float64" Name="stress" NumberOfComponents="3"
+      format="ascii">1 2 0.5  1 2 0.5  1 2 0.5  1 2 0.5  2 1 0</DataArray></PointData>
+    <CellData><DataArray type="Float64" Name="cell_stress" NumberOfComponents="3"
+      format="ascii">1 2 0.5  4 5 -1</DataArray></CellData>
+  </Piece></UnstructuredGrid>
+</VTKFile>
+)";
+  return {piece.begin(), piece.end()};
+}
+inline std::string pvtu_outcome(const uint8_t* data, std::size_t size) {
+  return field_outcome(
+      data, size,
+      [](const std::vector<char>& bytes, const char* name) {
+        return read_pvtu(bytes, name, pvtu_fixed_piece);
+      },
+      "fuzz.pvtu");
+}
+inline int pvtu(const uint8_t* data, std::size_t size) {
+  pvtu_outcome(data, size);
   return 0;
 }
 

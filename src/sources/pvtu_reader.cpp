@@ -1,0 +1,147 @@
+#include "sources/pvtu_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <string_view>
+
+#include "core/error.h"
+#include "sources/vtu_reader.h"
+#include "sources/xml_lite.h"
+
+namespace tl {
+namespace {
+
+const VtkArray* find_array(const std::vector<VtkArray>& arrays, const std::string& name) {
+  for (const VtkArray& a : arrays)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+// The arrays every piece has (same name and components), concatenated in piece order.
+std::vector<VtkArray> common_arrays(const std::vector<VtkDataset>& pieces,
+                                    std::vector<VtkArray> VtkDataset::*member) {
+  std::vector<VtkArray> out;
+  for (const VtkArray& first : pieces.front().*member) {
+    VtkArray merged{first.name, first.components, {}};
+    bool everywhere = true;
+    for (const VtkDataset& p : pieces) {
+      const VtkArray* a = find_array(p.*member, first.name);
+      if (!a || a->components != first.components) {
+        everywhere = false;
+        break;
+      }
+      merged.values.insert(merged.values.end(), a->values.begin(), a->values.end());
+    }
+    if (everywhere) out.push_back(std::move(merged));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool looks_like_pvtu(const std::vector<char>& bytes) {
+  const std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 4096));
+  return head.find("PUnstructuredGrid") != std::string_view::npos;
+}
+
+VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file) {
+  VtkDataset ds;
+  if (pieces.empty()) return ds;
+  ds.point_arrays = common_arrays(pieces, &VtkDataset::point_arrays);
+  ds.cell_arrays = common_arrays(pieces, &VtkDataset::cell_arrays);
+  ds.field_arrays = pieces.front().field_arrays;
+  ds.active_tensors = pieces.front().active_tensors;
+  ds.active_cell_tensors = pieces.front().active_cell_tensors;
+  for (const VtkDataset& p : pieces) {
+    const auto base = static_cast<uint32_t>(ds.points.size());
+    const auto cell_base = static_cast<uint32_t>(ds.cells);
+    ds.points.insert(ds.points.end(), p.points.begin(), p.points.end());
+    for (std::size_t t = 0; t < p.triangles.size(); ++t) {
+      const auto& tri = p.triangles[t];
+      ds.triangles.push_back({tri[0] + base, tri[1] + base, tri[2] + base});
+      ds.triangle_cell.push_back(
+          cell_base + (p.triangle_cell.empty() ? static_cast<uint32_t>(t) : p.triangle_cell[t]));
+    }
+    ds.cells += p.triangle_cell.empty() ? p.triangles.size() : p.cells;
+    ds.skipped_cells += p.skipped_cells;
+  }
+
+  // Weld: sort by x, compare neighbours within the tolerance (points of a piece boundary are
+  // the same node written by two processes, equal up to the writer's rounding).
+  double edges = 0;
+  for (const auto& t : ds.triangles)
+    for (int k = 0; k < 3; ++k) edges += length(ds.points[t[k]] - ds.points[t[(k + 1) % 3]]);
+  const double tol =
+      ds.triangles.empty() ? 0 : 1e-6 * edges / (3.0 * static_cast<double>(ds.triangles.size()));
+  std::vector<uint32_t> order(ds.points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return ds.points[a].x < ds.points[b].x || (ds.points[a].x == ds.points[b].x && a < b);
+  });
+  std::vector<uint32_t> same(ds.points.size());
+  std::iota(same.begin(), same.end(), 0u);
+  std::size_t welded = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const uint32_t a = order[i];
+    if (same[a] != a) continue;
+    for (std::size_t j = i + 1; j < order.size() && ds.points[order[j]].x - ds.points[a].x <= tol;
+         ++j) {
+      const uint32_t b = order[j];
+      if (same[b] == b && length(ds.points[b] - ds.points[a]) <= tol) {
+        same[b] = a;
+        ++welded;
+      }
+    }
+  }
+  for (auto& t : ds.triangles)
+    for (uint32_t& v : t) v = same[v];
+  if (pieces.size() > 1 || welded > 0)
+    ds.notes.push_back(std::to_string(pieces.size()) + " pieces of " + file + " merged, " +
+                       std::to_string(welded) + " shared points welded");
+  return ds;
+}
+
+VtkDataset read_pvtu(const std::vector<char>& bytes, const std::string& file,
+                     const PieceLoader& load_piece) {
+  const XmlDocument doc = parse_xml(bytes, file);
+  const XmlElement& root = *doc.root;
+  const std::string where = "<VTKFile> (line " + std::to_string(root.line) + ")";
+  const std::string* type = root.attribute("type");
+  if (root.name != "VTKFile" || !type || *type != "PUnstructuredGrid")
+    throw InputError(file, where, "not a parallel unstructured grid (type=\"PUnstructuredGrid\")",
+                     "give a .pvtu file");
+  const XmlElement* grid = root.child("PUnstructuredGrid");
+  if (!grid)
+    throw InputError(file, where, "missing <PUnstructuredGrid>", "the file is not a .pvtu");
+  const auto entries = grid->children_named("Piece");
+  if (entries.empty()) throw InputError(file, where, "the grid lists no <Piece>", "");
+  constexpr std::size_t kMaxPieces = 65536;
+  if (entries.size() > kMaxPieces)
+    throw InputError(file, where, std::to_string(entries.size()) + " pieces", "merge them first");
+  std::vector<VtkDataset> pieces;
+  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  for (const XmlElement* e : entries) {
+    const std::string* source = e->attribute("Source");
+    const std::string at = "<Piece> (line " + std::to_string(e->line) + ")";
+    if (!source || source->empty())
+      throw InputError(file, at, "a piece without Source", "name each piece's .vtu file");
+    const std::string path = (dir / *source).lexically_normal().string();
+    std::vector<char> piece;
+    try {
+      piece = load_piece(path);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& ex) {
+      throw InputError(file, at, "cannot read the piece " + path + ": " + ex.what(),
+                       "keep the pieces beside the .pvtu");
+    }
+    if (looks_like_pvtu(piece))
+      throw InputError(path, "", "a piece is itself a .pvtu", "pieces are .vtu files");
+    pieces.push_back(read_vtu(piece, path));
+  }
+  return merge_pieces(std::move(pieces), file);
+}
+
+}  // namespace tl
