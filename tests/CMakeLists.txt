@@ -28,6 +28,7 @@ tensorloom_test(test_sources
   sources/test_tensor_components.cpp
   sources/test_vtk_cells.cpp
   sources/test_pvtu.cpp
+  sources/test_fem_fixtures.cpp
   sources/test_vtu_roundtrip.cpp
   sources/test_malformed_inputs.cpp)
 target_link_libraries(test_sources PRIVATE tl_sources)

@@ -4,7 +4,7 @@
 # Works as root (no sudo needed) and as a user with sudo.
 #
 #   tools/setup.sh            build + test dependencies
-#   tools/setup.sh --fixtures also python3-vtk9, needed only to regenerate tests/data/
+#   tools/setup.sh --fixtures also python3-vtk9 and freefem++, needed only to regenerate tests/data/
 #   tools/setup.sh --fuzz     also clang and its libFuzzer runtime, for tools/fuzz.sh
 set -euo pipefail
 
@@ -17,7 +17,7 @@ packages=(
 )
 for option in "$@"; do
   case "$option" in
-    --fixtures) packages+=(python3-vtk9 python3-numpy) ;;
+    --fixtures) packages+=(python3-vtk9 python3-numpy freefem++) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     *) echo "tools/setup.sh: unknown option $option (use --fixtures or --fuzz)" >&2; exit 2 ;;
   esac

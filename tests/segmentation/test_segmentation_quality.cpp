@@ -219,12 +219,27 @@ TEST(SegmentationQuality, LinesFollowTheirFieldOnEveryBuiltInCut) {
 }
 
 TEST(SegmentationQuality, LinesFollowTheirFieldOnTheFemFixtures) {
-  for (const char* file : {"fem/two_punches.vtk", "fem/plate_hole.vtk"}) {
-    ReadOptions o;
-    o.tensor_array = "stress";
+  for (const char* file : {"fem/two_punches.vtk", "fem/plate_hole.vtk", "fem/lame_cylinder.vtk",
+                           "fem/rotating_disk.vtk"}) {
+    ReadOptions o;  // each has one stress-named array
     const TensorField2 f = read_tensor_field(std::string(TL_TEST_DATA) + "/" + file, o);
     expect_aligned(file, f, segment_field(f));
   }
+}
+
+// A real solver's isotropic centre (FreeFEM's rotating disk, tests/data/fem/rotating_disk.edp:
+// σrr = σθθ only at r = 0, the hoop stress the major one): one index +1 structure, its four
+// sectors the only degenerate cells.
+TEST(SegmentationQuality, RotatingDiskCentreIsOneStructure) {
+  const TensorField2 f = read_tensor_field(std::string(TL_TEST_DATA) + "/fem/rotating_disk.vtk");
+  const Segmentation s = segment_field(f);
+  ASSERT_EQ(s.degenerate.points.size(), 1u);
+  EXPECT_EQ(s.degenerate.points[0].index2, 2);
+  EXPECT_LT(length(s.degenerate.points[0].position), 0.05);
+  int degenerate = 0;
+  for (const Cell& c : s.cells) degenerate += c.cls == CellClass::kDegenerate;
+  EXPECT_EQ(degenerate, 4);
+  expect_wide("rotating disk", f, s);
 }
 
 TEST(SegmentationQuality, FewNarrowCellsAt257And513) {
