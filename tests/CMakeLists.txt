@@ -116,6 +116,10 @@ target_link_libraries(test_output PRIVATE tl_pipeline tl_output tl_preview OpenI
 add_test(NAME cli.render_default
          COMMAND sh -c "rm -f cli_render.exr cli_render.png && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x48 --spp 1 --cache-dir cache_cli_render_default -q -o cli_render.exr -o cli_render.png && test -s cli_render.png && exrheader cli_render.exr")
 set_tests_properties(cli.render_default PROPERTIES PASS_REGULAR_EXPRESSION "R, 16-bit floating-point.*cell.id, 32-bit unsigned integer.*tauR, 32-bit floating-point.*dataWindow \\(type box2i\\): \\(0 0\\) - \\(63 47\\)")
+# A stress unit named in the scene appears with the scale in the summary and in the EXR header.
+add_test(NAME cli.render_unit
+         COMMAND sh -c "rm -f cli_unit.exr && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x24 --spp 1 --cache-dir cache_cli_render_default --set 'field.unit=\"MPa\"' -o cli_unit.exr && exrheader cli_unit.exr")
+set_tests_properties(cli.render_unit PROPERTIES PASS_REGULAR_EXPRESSION "lambda_ref [0-9.]+ MPa .*tensorloom:stressUnit \\(type string\\): \"MPa\"")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
 set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")

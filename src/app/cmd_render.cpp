@@ -134,9 +134,11 @@ void register_render_command(CLI::App& app) {
     for (const std::string& note : prepared->stages.field.notes)
       fmt::print("  field     {}\n", note);
     const FieldScale& fs = prepared->field_scale;
-    fmt::print("  scale     lambda_ref {:.4g} ({}), A {:.4g} ({})\n", fs.lambda_ref,
+    const std::string unit = scene.field.unit.empty() ? "" : " " + scene.field.unit;
+    fmt::print("  scale     lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})\n", fs.lambda_ref, unit,
                fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
-               fs.relative_shear_constant, fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
+               fs.relative_shear_constant, unit,
+               fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", elapsed() - render_start,

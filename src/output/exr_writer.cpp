@@ -72,6 +72,8 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   header.insert("tensorloom:lambdaRef", Imf::DoubleAttribute(h.lambda_ref));
   header.insert("tensorloom:relativeShearConstant",
                 Imf::DoubleAttribute(h.relative_shear_constant));
+  if (!h.stress_unit.empty())
+    header.insert("tensorloom:stressUnit", Imf::StringAttribute(h.stress_unit));
   // Imath matrices act on row vectors (p·M), so the row-major column-vector matrices are
   // stored transposed (pbrt's convention for these attributes).
   const auto matrix = [](const std::array<double, 16>& a) {

@@ -34,6 +34,7 @@ struct ExrHeader {
   // The field's scale (field_scale.h), so a figure can state it: "tensorloom:lambdaRef",
   // "tensorloom:relativeShearConstant" (double attributes, in the field's units).
   double lambda_ref = 1, relative_shear_constant = 1;
+  std::string stress_unit;  // "tensorloom:stressUnit" (string), when the scene names one
 };
 
 class ExrWriter {

@@ -8,7 +8,9 @@
 //                   or {"file": "stress.vtu", "array": "stress", "components": "xx,yy,xy"}
 //                   (relative to the scene file; components: src/sources/tensor_components.h);
 //                   both with "lambda_ref" and "relative_shear_constant": "auto" (default) or
-//                   a stress in the field's units (src/field/field_scale.h)
+//                   a stress in the field's units (src/field/field_scale.h), and "unit": the
+//                   stress unit ("MPa"; default none), printed with the scale and stored in
+//                   the EXR header as tensorloom:stressUnit
 //   "segmentation": the parameters of params_json.h
 //   "cells":        {"d_min": 0, "d_max": 0, "max_angle_degrees": 10, "steiner_spacing": 0,
 //                    "corner_angle_degrees": 30}
@@ -61,6 +63,7 @@ struct FieldDesc {
   std::string components;  // "" = by count; else e.g. "xx,yy,zz,xy" (tensor_components.h)
   BuiltinField builtin;
   FieldScaleParams scale;  // "lambda_ref", "relative_shear_constant": "auto" or a stress
+  std::string unit;        // the stress unit ("MPa", "psi", …), for summaries and legends
 };
 
 struct CameraDesc {

@@ -40,6 +40,7 @@ void read_field(JsonReader r, const std::string& scene_path, FieldDesc& f) {
   r.string("file", f.file);
   r.string("array", f.array);
   r.string("components", f.components);
+  r.string("unit", f.unit);
   read_builtin_field(r.object("builtin"), f.builtin);
   r.number_or_auto("lambda_ref", f.scale.lambda_ref, 0, 1e300, true);
   r.number_or_auto("relative_shear_constant", f.scale.relative_shear_constant, 0, 1e300, true);

@@ -58,6 +58,7 @@ ExrHeader header_for(const RenderSettings& s) {
   h.samples_per_pixel = s.spp;
   h.lambda_ref = 0.246;
   h.relative_shear_constant = 0.0123;
+  h.stress_unit = "MPa";
   return h;
 }
 
@@ -127,6 +128,7 @@ TEST(ExrOutput, ChannelsTypesAndValuesReadBack) {
                                 &shear_constant));
   EXPECT_EQ(lambda_ref, 0.246);
   EXPECT_EQ(shear_constant, 0.0123);
+  EXPECT_EQ(spec.get_string_attribute("tensorloom:stressUnit"), "MPa");
   EXPECT_NE(spec.find_attribute("worldToCamera"), nullptr);
 
   // Read as float (ids read exactly as uint separately) and compare with the film and field.
