@@ -51,6 +51,7 @@ void register_info_command(CLI::App& app) {
       };
       for (const FieldMetadata& m : field.metadata) j["metadata"][m.name] = m.values;
       j["notes"] = field.notes;
+      if (!field.unit.empty()) j["unit"] = field.unit;
       fmt::print("{}\n", j.dump(2));
       return;
     }
@@ -66,6 +67,7 @@ void register_info_command(CLI::App& app) {
         "  plane      origin ({:.6g}, {:.6g}, {:.6g})  e1 ({:.6g}, {:.6g}, {:.6g})  e2 ({:.6g}, "
         "{:.6g}, {:.6g})\n",
         f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y, f.e1.z, f.e2.x, f.e2.y, f.e2.z);
+    if (!field.unit.empty()) fmt::print("  unit       {}\n", field.unit);
     for (const std::string& note : field.notes) fmt::print("  note       {}\n", note);
   });
 }

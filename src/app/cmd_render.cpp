@@ -134,7 +134,10 @@ void register_render_command(CLI::App& app) {
     for (const std::string& note : prepared->stages.field.notes)
       fmt::print("  field     {}\n", note);
     const FieldScale& fs = prepared->field_scale;
-    const std::string unit = scene.field.unit.empty() ? "" : " " + scene.field.unit;
+    // The scene's unit, else the one the field's file names.
+    const std::string& named =
+        scene.field.unit.empty() ? prepared->stages.field.unit : scene.field.unit;
+    const std::string unit = named.empty() ? "" : " " + named;
     fmt::print("  scale     lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})\n", fs.lambda_ref, unit,
                fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
                fs.relative_shear_constant, unit,

@@ -47,6 +47,7 @@ struct TensorField2 {
   // How the field was made from its source, for people (`tensorloom info`, the render summary),
   // e.g. "tensors from the cell array 'stress', averaged to the points by area".
   std::vector<std::string> notes;
+  std::string unit;  // the stress unit the file names ("MPa"), or empty
 };
 
 }  // namespace tl

@@ -44,7 +44,8 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.seed = settings.seed;
       h.lambda_ref = prepared.field_scale.lambda_ref;
       h.relative_shear_constant = prepared.field_scale.relative_shear_constant;
-      h.stress_unit = scene.field.unit;
+      h.stress_unit =
+          scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
       exrs.push_back(std::make_unique<ExrWriter>(o, h));
     } else {
       previews.push_back(std::make_unique<PreviewWriter>(o, settings.window, run.software));

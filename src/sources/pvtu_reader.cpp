@@ -52,6 +52,7 @@ VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file)
   ds.point_arrays = common_arrays(pieces, &VtkDataset::point_arrays);
   ds.cell_arrays = common_arrays(pieces, &VtkDataset::cell_arrays);
   ds.field_arrays = pieces.front().field_arrays;
+  ds.unit = pieces.front().unit;
   ds.active_tensors = pieces.front().active_tensors;
   ds.active_cell_tensors = pieces.front().active_cell_tensors;
   for (const VtkDataset& p : pieces) {

@@ -206,6 +206,7 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
   }
   field.mesh.triangles = std::move(ds.triangles);
   field.notes = ds.notes;
+  field.unit = ds.unit;
   if (ds.skipped_cells > 0)
     field.notes.push_back(std::to_string(ds.skipped_cells) +
                           " vertex and line cells skipped (only faces are read)");

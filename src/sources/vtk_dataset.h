@@ -52,6 +52,7 @@ struct VtkDataset {
   std::string active_tensors;       // name of the active point tensor array, or empty
   std::string active_cell_tensors;  // name of the active cell tensor array, or empty
   std::vector<std::string> notes;   // what the reader did that a user should know
+  std::string unit;                 // the stress unit, from a string field array "unit"
 };
 
 TensorField2 to_tensor_field(VtkDataset dataset, const std::string& file,

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <charconv>
 #include <cstring>
 #include <limits>
@@ -470,7 +471,29 @@ VtkDataset read_vtu(const std::vector<char>& bytes, const std::string& file) {
       ArrayDecoder dec(ctx, *a, "FieldData DataArray '" + arr.name + "'");
       arr.components = dec.components();
       const std::string* t = a->attribute("type");
-      if (t && *t == "String") continue;  // strings carry no numbers we use
+      if (t && *t == "String") {
+        // A string named like a unit ("unit", "units", "stress_unit"), written by VTK as ASCII
+        // codes ending in 0, is the stress unit; other strings carry nothing we use.
+        std::string lower = arr.name;
+        for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        const std::string* format = a->attribute("format");
+        if ((lower == "unit" || lower == "units" || lower == "stress_unit") &&
+            (!format || *format == "ascii")) {
+          std::string unit;
+          const std::string_view text = a->text;
+          std::size_t i = 0;
+          while (i < text.size() && unit.size() < 64) {
+            while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+            int code = 0;
+            const auto [end, ec] = std::from_chars(text.data() + i, text.data() + text.size(), code);
+            if (ec != std::errc() || code <= 0 || code > 126) break;
+            if (code >= 32) unit.push_back(static_cast<char>(code));
+            i = static_cast<std::size_t>(end - text.data());
+          }
+          ds.unit = unit;
+        }
+        continue;
+      }
       const std::size_t tuples = count_attribute(ctx, *a, "NumberOfTuples");
       arr.values = dec.decode(tuples * static_cast<std::size_t>(arr.components));
       ds.field_arrays.push_back(std::move(arr));

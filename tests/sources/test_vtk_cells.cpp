@@ -95,6 +95,9 @@ TEST(VtkCells, MixedMeshWithCellDataReadsEndToEnd) {
           1 2 0.5  99 99 99  4 5 -1</DataArray>
       </CellData>
     </Piece>
+    <FieldData>
+      <DataArray type="String" Name="unit" NumberOfTuples="1" format="ascii">77 80 97 0</DataArray>
+    </FieldData>
   </UnstructuredGrid>
 </VTKFile>
 )";
@@ -105,6 +108,7 @@ TEST(VtkCells, MixedMeshWithCellDataReadsEndToEnd) {
   EXPECT_EQ(ds.skipped_cells, 1u);
   EXPECT_EQ(ds.triangle_cell, (std::vector<uint32_t>{0, 0, 2}));
   const TensorField2 f = to_tensor_field(ds, "mixed.vtu");  // "stress" found by its name
+  EXPECT_EQ(f.unit, "MPa");  // VTK's string field data: ASCII codes ending in 0
   // Point 0 and 3 touch only the quad: its tensor exactly.
   EXPECT_DOUBLE_EQ(f.tensors[0].xx, 1);
   EXPECT_DOUBLE_EQ(f.tensors[3].yy, 2);
