@@ -11,7 +11,10 @@ namespace tl {
 
 Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
-  const auto [ls, lt] = lattice_levels(f, layer.scale.period_px);
+  // Named, not a structured binding: clang 14 (the fuzz preset) cannot capture those.
+  const LatticeLevels levels = lattice_levels(f, layer.scale.period_px);
+  const FrequencyLevels& ls = levels.s;
+  const FrequencyLevels& lt = levels.t;
   // Over global phases the lines are centred on whole numbers of a ± b, so a sign flip of one
   // phase swaps the two families (seamless for "both").
   const double centre = f.global ? 0.5 * layer.line_width : 0.0;
