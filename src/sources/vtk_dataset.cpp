@@ -64,14 +64,23 @@ struct PickedArray {
   bool on_cells = false;  // one tuple per triangle (cell data)
 };
 
-// Names FEM codes give their stress arrays (compared lower-case): "stress", "sigma",
-// "cauchy_stress", Abaqus' "S", and any name holding "stress" or "sigma". Strain (or "eps")
-// arrays are never guessed: their eigenvectors are not the stress's.
-bool names_stress(std::string name) {
+std::string lower_case(std::string name) {
   for (char& c : name) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  if (name.find("strain") != std::string::npos || name.rfind("eps", 0) == 0) return false;
-  return name == "s" || name.find("stress") != std::string::npos ||
-         name.find("sigma") != std::string::npos;
+  return name;
+}
+
+// Strain arrays ("strain", "eps…") are never guessed: their eigenvectors are not the stress's.
+bool names_strain(const std::string& name) {
+  const std::string n = lower_case(name);
+  return n.find("strain") != std::string::npos || n.rfind("eps", 0) == 0;
+}
+
+// Names FEM codes give their stress arrays (compared lower-case): "stress", "sigma",
+// "cauchy_stress", Abaqus' "S", and any name holding "stress" or "sigma" — never a strain.
+bool names_stress(const std::string& name) {
+  if (names_strain(name)) return false;
+  const std::string n = lower_case(name);
+  return n == "s" || n.find("stress") != std::string::npos || n.find("sigma") != std::string::npos;
 }
 
 bool tensor_sized(const VtkArray& a) {
@@ -121,11 +130,8 @@ PickedArray pick_tensor_array(const VtkDataset& ds, const std::string& file,
       only([](const VtkArray& a) { return tensor_sized(a) && names_stress(a.name); });
   if (stress_count == 1) return stress;
   if (stress_count == 0) {
-    const auto [nine, nine_count] = only([](const VtkArray& a) {
-      std::string n = a.name;
-      for (char& c : n) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-      return a.components == 9 && n.find("strain") == std::string::npos && n.rfind("eps", 0) != 0;
-    });
+    const auto [nine, nine_count] =
+        only([](const VtkArray& a) { return a.components == 9 && !names_strain(a.name); });
     if (nine_count == 1) return nine;
   }
   throw InputError(file, "point data",

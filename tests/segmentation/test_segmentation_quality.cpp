@@ -265,13 +265,14 @@ TEST(SegmentationQuality, OnePointCentreIsOneStructureAndOnlyItsCellsAreDegenera
     int separatrices = 0;
     for (const SegLine& l : s.lines) separatrices += l.origin == LineOrigin::kSeparatrix;
     EXPECT_EQ(separatrices, 0) << n;  // a centre has none
-    // Degenerate cells are the ones touching the centre, and only near it: every vertex of
-    // their boundary that is not on the outer arc lies on a spoke or within the first ring.
+    // Degenerate cells are the ones touching the centre, and only near it: the innermost
+    // sectors, within 0.15 of the axis (0.06 at 97², 0.11 at 257²; the domain is 2 wide).
     int degenerate = 0;
     for (const Cell& cell : s.cells)
       if (cell.cls == CellClass::kDegenerate) {
         ++degenerate;
         EXPECT_EQ(cell.degenerate_points, std::vector<int>{0});
+        for (const Vec2& q : cell_polygon(s, cell)) EXPECT_LT(length(q - c.position), 0.15) << n;
       }
     EXPECT_EQ(degenerate, 4) << n;  // the four sectors between the spokes
   }
