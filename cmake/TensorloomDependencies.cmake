@@ -23,6 +23,16 @@ tensorloom_require(ZLIB zlib1g-dev)
 tensorloom_require(nlohmann_json nlohmann-json3-dev)
 tensorloom_require(CLI11 libcli11-dev)
 tensorloom_require(fmt libfmt-dev)
+# Cairo (PDF pages, raster pages, text) has no CMake package: pkg-config finds it.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo cairo-pdf)
+endif()
+if(NOT CAIRO_FOUND)
+  message(FATAL_ERROR
+    "tensorloom: cairo not found. Install the Debian package 'libcairo2-dev' "
+    "(or run tools/setup.sh, which installs every dependency).")
+endif()
 if(TENSORLOOM_BUILD_TESTS)
   tensorloom_require(GTest libgtest-dev)
 endif()

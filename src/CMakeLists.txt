@@ -128,8 +128,16 @@ add_library(tl_preview output/preview_writer.cpp)
 target_link_libraries(tl_preview PUBLIC tl_render PRIVATE OpenImageIO::OpenImageIO)
 tensorloom_target_defaults(tl_preview)
 
+# Figures: page layout, colour bars, ticks, and their PDF, SVG and raster pages (Cairo).
+add_library(tl_figure figure/ticks.cpp figure/text_metrics.cpp figure/figure_layout.cpp
+                      figure/figure_canvas.cpp figure/cairo_figure.cpp figure/svg_figure.cpp)
+target_link_libraries(tl_figure PUBLIC tl_render tl_shading PRIVATE PkgConfig::CAIRO
+                                       OpenImageIO::OpenImageIO fmt::fmt)
+tensorloom_target_defaults(tl_figure)
+
 # Scene files: JSON → SceneDesc (plain data), material presets.
-add_library(tl_scene scene/scene_file.cpp scene/json_values.cpp scene/layer_json.cpp)
+add_library(tl_scene scene/scene_file.cpp scene/json_values.cpp scene/layer_json.cpp
+                     scene/print_size.cpp)
 target_link_libraries(tl_scene PUBLIC tl_shading tl_glyphs tl_post tl_sources tl_segmentation tl_cells)
 target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 tensorloom_target_defaults(tl_scene)
@@ -142,8 +150,9 @@ add_library(tl_pipeline pipeline/stage_cache.cpp pipeline/camera_setup.cpp
 target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_segmentation
                                          tl_sources PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_pipeline)
-add_library(tl_pipeline_output pipeline/write_outputs.cpp)
-target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview PRIVATE fmt::fmt)
+add_library(tl_pipeline_output pipeline/write_outputs.cpp pipeline/figure_outputs.cpp)
+target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview tl_figure
+                                         PRIVATE fmt::fmt)
 tensorloom_target_defaults(tl_pipeline_output)
 
 add_executable(tensorloom

@@ -103,11 +103,14 @@ target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
 tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp)
 target_link_libraries(test_shading PRIVATE tl_pipeline)
 
-tensorloom_test(test_scene scene/test_scene_file.cpp)
+tensorloom_test(test_scene scene/test_scene_file.cpp scene/test_print_size.cpp)
 target_link_libraries(test_scene PRIVATE tl_pipeline)
 target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Output files read back with OpenImageIO (the one test binary that links it).
+tensorloom_test(test_figure figure/test_figure.cpp)
+target_link_libraries(test_figure PRIVATE tl_pipeline_output fmt::fmt)
+
 tensorloom_test(test_output output/test_output.cpp output/test_regression.cpp)
 target_link_libraries(test_output PRIVATE tl_pipeline tl_output tl_preview OpenImageIO::OpenImageIO)
 
@@ -120,6 +123,16 @@ set_tests_properties(cli.render_default PROPERTIES PASS_REGULAR_EXPRESSION "R, 1
 add_test(NAME cli.render_unit
          COMMAND sh -c "rm -f cli_unit.exr && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x24 --spp 1 --cache-dir cache_cli_render_default --set 'field.unit=\"MPa\"' -o cli_unit.exr && exrheader cli_unit.exr")
 set_tests_properties(cli.render_unit PROPERTIES PASS_REGULAR_EXPRESSION "lambda_ref [0-9.]+ MPa .*tensorloom:stressUnit \\(type string\\): \"MPa\"")
+# A paper size with the pixels gives the dpi (64 px on 50.8 mm = 2 in: 32 dpi): in the PNG's pHYs
+# (whole pixels per metre: 1259, 31.98 dpi), the TIFF's resolution and the EXR's xDensity.
+add_test(NAME cli.render_print_resolution
+         COMMAND sh -c "rm -f print.png print.tif print.exr && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x0 --spp 1 --cache-dir cache_cli_render_default --set 'film.size_mm=[50.8,0]' -q -o print.png -o print.tif -o print.exr && iinfo -v print.png && iinfo -v print.tif && exrheader print.exr")
+set_tests_properties(cli.render_print_resolution PROPERTIES PASS_REGULAR_EXPRESSION "ResolutionUnit: \"inch\".*XResolution: 31.97.*YResolution: 31.97.*XResolution: 32\n.*YResolution: 32\n.*sizeMm \\(type v2f\\): \\(50.8 [0-9.]+\\).*xDensity \\(type float\\): 32\n")
+# Figures (PDF, SVG, annotated PNG) read back with pdfinfo, pdffonts, pdftotext, pdfimages,
+# an XML parse and rsvg-convert (tests/cli/figure_outputs.sh says what each checks).
+add_test(NAME cli.figure_outputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/figure_outputs.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_figure_outputs)
+set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figure-outputs-ok")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
 set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")

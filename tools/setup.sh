@@ -14,6 +14,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
+  libcairo2-dev fonts-dejavu-core poppler-utils librsvg2-bin
 )
 for option in "$@"; do
   case "$option" in

@@ -124,6 +124,17 @@ void JsonReader::boolean(const char* key, bool& out) {
   out = v->get<bool>();
 }
 
+void JsonReader::boolean_or_auto(const char* key, std::optional<bool>& out) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  if (v->is_string() && v->get<std::string>() == "auto") {
+    out.reset();
+    return;
+  }
+  if (!v->is_boolean()) fail(key, "expected true, false or \"auto\", got " + describe(*v));
+  out = v->get<bool>();
+}
+
 void JsonReader::string(const char* key, std::string& out,
                         const std::vector<std::string>& allowed) {
   const nlohmann::json* v = find(key);

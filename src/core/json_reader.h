@@ -26,6 +26,8 @@ class JsonReader {
                       bool min_exclusive = false);
   void integer(const char* key, int& out, long long min, long long max);
   void boolean(const char* key, bool& out);
+  // "auto" (leaves `out` empty), true or false.
+  void boolean_or_auto(const char* key, std::optional<bool>& out);
   void string(const char* key, std::string& out, const std::vector<std::string>& allowed = {});
   // `allowed` empty: any strings.
   void string_list(const char* key, std::vector<std::string>& out,

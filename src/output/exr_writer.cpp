@@ -7,9 +7,11 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfTiledOutputFile.h>
+#include <OpenEXR/ImfVecAttribute.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +76,10 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
                 Imf::DoubleAttribute(h.relative_shear_constant));
   if (!h.stress_unit.empty())
     header.insert("tensorloom:stressUnit", Imf::StringAttribute(h.stress_unit));
+  Imf::addXDensity(header, static_cast<float>(h.dpi));
+  header.insert("tensorloom:sizeMm",
+                Imf::V2fAttribute(Imath::V2f(static_cast<float>(h.width / h.dpi * 25.4),
+                                             static_cast<float>(h.height / h.dpi * 25.4))));
   // Imath matrices act on row vectors (p·M), so the row-major column-vector matrices are
   // stored transposed (pbrt's convention for these attributes).
   const auto matrix = [](const std::array<double, 16>& a) {

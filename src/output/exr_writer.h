@@ -35,6 +35,9 @@ struct ExrHeader {
   // "tensorloom:relativeShearConstant" (double attributes, in the field's units).
   double lambda_ref = 1, relative_shear_constant = 1;
   std::string stress_unit;  // "tensorloom:stressUnit" (string), when the scene names one
+  // Print resolution: the standard "xDensity" (pixels per inch, float) and
+  // "tensorloom:sizeMm" (the full image's paper size, v2f in millimetres).
+  double dpi = 300;
 };
 
 class ExrWriter {

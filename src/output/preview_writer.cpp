@@ -27,7 +27,7 @@ bool PreviewWriter::handles(const std::string& path) {
 }
 
 PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
-                             const std::string& software)
+                             const std::string& software, double dpi)
     : impl_(new Impl) {
   Impl& s = *impl_;
   s.path = path;
@@ -39,6 +39,9 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   spec.attribute("oiio:UnassociatedAlpha", 1);
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("Software", software);
+  spec.attribute("XResolution", static_cast<float>(dpi));
+  spec.attribute("YResolution", static_cast<float>(dpi));
+  spec.attribute("ResolutionUnit", "in");
   if (s.sixteen_bit) spec.attribute("compression", "zip");
   s.out = OIIO::ImageOutput::create(s.temporary);
   if (!s.out || !s.out->open(s.temporary, spec))

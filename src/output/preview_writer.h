@@ -3,7 +3,9 @@
 //
 // The film's premultiplied linear RGBA is un-premultiplied, then encoded with the sRGB
 // transfer function; alpha stays linear (PNG and TIFF store unassociated alpha). A crop
-// writes just the window. Like every output, it goes to a temporary name first.
+// writes just the window. The resolution tags carry the print dpi (PNG pHYs in pixels per
+// metre, TIFF XResolution/YResolution per inch). Like every output, it goes to a temporary
+// name first.
 #pragma once
 
 #include <memory>
@@ -16,7 +18,8 @@ namespace tl {
 class PreviewWriter {
  public:
   // Chooses PNG (8 bit) or TIFF (16 bit) by the extension of `path`.
-  PreviewWriter(const std::string& path, const PixelRect& window, const std::string& software);
+  PreviewWriter(const std::string& path, const PixelRect& window, const std::string& software,
+                double dpi = 300);
   ~PreviewWriter();
   PreviewWriter(const PreviewWriter&) = delete;
   PreviewWriter& operator=(const PreviewWriter&) = delete;

@@ -3,11 +3,13 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 
 #include "core/error.h"
 #include "core/file_names.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
+#include "pipeline/figure_outputs.h"
 #include "post/post_render.h"
 
 namespace tl {
@@ -17,10 +19,35 @@ void check_output_names(const std::vector<std::string>& files, const std::string
     throw InputError(where, "output.files", "nothing to write",
                      "give -o out.exr (or out.png), or list files in output.files");
   for (const std::string& o : files)
-    if (lowercase_extension(o) != ".exr" && !PreviewWriter::handles(o))
+    if (lowercase_extension(o) != ".exr" && !PreviewWriter::handles(o) &&
+        lowercase_extension(o) != ".pdf" && lowercase_extension(o) != ".svg")
       throw InputError("", "-o " + o, "unknown output format",
-                       "use .exr (colour and data), .png or .tif (preview)");
+                       "use .exr (colour and data), .png or .tif (preview), .pdf or .svg (figure)");
 }
+
+namespace {
+
+// Streams the render into `sink`, through post-processing (blur, opacity) when the scene asks.
+void render_scene(const PreparedScene& prepared, const RenderInputs& inputs, const BandSink& sink,
+                  const TileProgress& progress) {
+  const RenderSettings& settings = prepared.settings;
+  if (!prepared.blur && !prepared.opacity) {
+    render(inputs, settings, sink, progress);  // streaming: bands go straight to the files
+    return;
+  }
+  const BlurParams* blur = prepared.blur ? &*prepared.blur : nullptr;
+  const OpacityParams* opacity = prepared.opacity ? &*prepared.opacity : nullptr;
+  const PixelRect needed = post_render_window(settings, blur);
+  const double bytes = static_cast<double>(needed.width()) * needed.height() * sizeof(FilmPixel);
+  if (bytes > 6e9)
+    throw InputError(
+        prepared.scene.path, "post",
+        fmt::format("blur and opacity hold the window in memory ({:.1f} GB here)", bytes / 1e9),
+        "render the image in crops (--crop); blurred crops assemble exactly");
+  render_with_post(inputs, settings, blur, opacity, sink, progress);
+}
+
+}  // namespace
 
 void write_outputs(const PreparedScene& prepared, const std::vector<std::string>& files,
                    const OutputRun& run) {
@@ -29,8 +56,11 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
   const RenderSettings& settings = prepared.settings;
   std::vector<std::unique_ptr<ExrWriter>> exrs;
   std::vector<std::unique_ptr<PreviewWriter>> previews;
+  std::vector<std::string> figures;
   for (const std::string& o : files) {
-    if (lowercase_extension(o) == ".exr") {
+    if (is_figure_output(o, scene)) {
+      figures.push_back(o);
+    } else if (lowercase_extension(o) == ".exr") {
       ExrHeader h;
       h.width = settings.width, h.height = settings.height, h.window = settings.window;
       h.data_channels = scene.film.data_channels;
@@ -44,34 +74,45 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.seed = settings.seed;
       h.lambda_ref = prepared.field_scale.lambda_ref;
       h.relative_shear_constant = prepared.field_scale.relative_shear_constant;
-      h.stress_unit =
-          scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
+      h.stress_unit = scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
+      h.dpi = scene.film.dpi;
       exrs.push_back(std::make_unique<ExrWriter>(o, h));
     } else {
-      previews.push_back(std::make_unique<PreviewWriter>(o, settings.window, run.software));
+      previews.push_back(
+          std::make_unique<PreviewWriter>(o, settings.window, run.software, scene.film.dpi));
     }
   }
-  const BandSink write = [&](const FilmBand& band) {
-    for (auto& w : exrs) w->write_band(band);
-    for (auto& w : previews) w->write_band(band);
-  };
-  const RenderInputs inputs = prepared.inputs();
-  if (!prepared.blur && !prepared.opacity) {
-    render(inputs, settings, write, run.progress);  // streaming: bands go straight to the files
-  } else {
-    const BlurParams* blur = prepared.blur ? &*prepared.blur : nullptr;
-    const OpacityParams* opacity = prepared.opacity ? &*prepared.opacity : nullptr;
-    const PixelRect needed = post_render_window(settings, blur);
-    const double bytes = static_cast<double>(needed.width()) * needed.height() * sizeof(FilmPixel);
-    if (bytes > 6e9)
-      throw InputError(
-          scene.path, "post",
-          fmt::format("blur and opacity hold the window in memory ({:.1f} GB here)", bytes / 1e9),
-          "render the image in crops (--crop); blurred crops assemble exactly");
-    render_with_post(inputs, settings, blur, opacity, write, run.progress);
+  // A figure's render leaves the topology layers out (they become vector paths): it needs a
+  // render of its own when the scene has them and other files are written too.
+  const bool plain_files = !exrs.empty() || !previews.empty();
+  const bool figure_render_differs = !figures.empty() && has_topology_layer(prepared.layers);
+  std::unique_ptr<FigureCanvas> canvas;
+  std::optional<FigureDoc> doc;  // laid out first: its errors come before any long work
+  if (!figures.empty()) {
+    doc = layout_figure(figure_content(prepared), scene.annotations);
+    canvas = std::make_unique<FigureCanvas>(settings.window, doc->paper);
+  }
+  const std::vector<PreparedLayer> figure_layers = layers_without_topology(prepared.layers);
+  if (plain_files) {
+    const BandSink write = [&](const FilmBand& band) {
+      for (auto& w : exrs) w->write_band(band);
+      for (auto& w : previews) w->write_band(band);
+      if (canvas && !figure_render_differs) canvas->write_band(band);
+    };
+    render_scene(prepared, prepared.inputs(), write, run.progress);
+  }
+  if (canvas && (figure_render_differs || !plain_files)) {
+    RenderInputs inputs = prepared.inputs();
+    const RenderInputs without{
+        inputs.scene,       inputs.field,       inputs.locator,
+        inputs.camera,      figure_layers,      inputs.relative_shear_constant,
+        inputs.glyph_style, inputs.phase_major, inputs.phase_minor};
+    render_scene(
+        prepared, without, [&](const FilmBand& band) { canvas->write_band(band); }, run.progress);
   }
   for (auto& w : exrs) w->commit();
   for (auto& w : previews) w->commit();
+  for (const std::string& f : figures) write_figure(f, *doc, *canvas, run.software);
 }
 
 }  // namespace tl

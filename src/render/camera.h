@@ -70,6 +70,12 @@ class Camera {
     return std::visit([&](const auto& c) { return c.generate(fx, fy, differential_scale); }, c_);
   }
   bool is_orthographic() const { return std::holds_alternative<OrthographicCamera>(c_); }
+  // World units per pixel everywhere in the image (orthographic); 0 for a perspective camera,
+  // whose scale changes with depth.
+  double world_per_pixel() const {
+    const auto* o = std::get_if<OrthographicCamera>(&c_);
+    return o ? o->pixel_size() : 0;
+  }
   const CameraFrame& frame() const { return frame_; }
   // Depth along the viewing axis of the point at ray parameter t (the EXR `Z` channel).
   double depth(const Ray& ray, double t) const { return t * dot(ray.direction, -1.0 * frame_.w); }

@@ -22,7 +22,9 @@
 //   "film":         {"width": 1024, "height": 0 (from the camera's aspect), "spp": 4, "seed": 0,
 //                    "crop": [x0, y0, x1, y1] (half-open pixels), "tile": 32,
 //                    "background": [r, g, b, a], "data_channels": true, "tracer": "packets",
-//                    "dpi": 300 (for "period_mm")}
+//                    "dpi": 300, "size_mm": [w, h] (h 0: from the aspect), "print":
+//                    "single-column" | "double-column" | "a0-portrait" | "a0-landscape"}
+//                   (print size: src/scene/print_size.h; the dpi also converts "period_mm")
 //   "layers":       [{"type": "debug", "view": "cell-id"}, {"preset": "stripes-major"}, …]
 //                   bottom to top (kinds and keys: src/shading/layer.h and the file of each
 //                   kind); a "preset" loads materials/<name>.json and the other keys of the
@@ -34,6 +36,10 @@
 //   "post":         {"opacity": {"scalar": "tauR", "invert": true, "strength": 1, "range": …},
 //                    "blur": {"scalar": "tauR", "invert": true, "radius_px": 6, "range": …}}
 //                   (src/post/scalar_blur.h); a blurred render holds its window in memory
+//   "annotations":  {"placement": "margin-right", "font_pt": 8, "color_bars": true,
+//                    "scale_bar": "auto", "topology_legend": true, "line_width_pt": 0.75}
+//                   (src/figure/annotations.h): colour bars, scale bar and legends in PDF/SVG
+//                   figures and in the previews; "field.length_unit" labels the scale bar
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
 //                    "cache_dir": ""}  (relative to the working directory)
 // }
@@ -46,6 +52,7 @@
 
 #include "cells/cell_geometry.h"
 #include "field/field_scale.h"
+#include "figure/annotations.h"
 #include "glyphs/glyph_placement.h"
 #include "glyphs/glyph_style.h"
 #include "post/scalar_blur.h"
@@ -62,8 +69,9 @@ struct FieldDesc {
   std::string array;
   std::string components;  // "" = by count; else e.g. "xx,yy,zz,xy" (tensor_components.h)
   BuiltinField builtin;
-  FieldScaleParams scale;  // "lambda_ref", "relative_shear_constant": "auto" or a stress
-  std::string unit;        // the stress unit ("MPa", "psi", …), for summaries and legends
+  FieldScaleParams scale;   // "lambda_ref", "relative_shear_constant": "auto" or a stress
+  std::string unit;         // the stress unit ("MPa", "psi", …), for summaries and legends
+  std::string length_unit;  // the domain's length unit ("mm"), for the scale bar
 };
 
 struct CameraDesc {
@@ -83,7 +91,11 @@ struct FilmDesc {
   int tile = 32;
   Rgba background;  // premultiplied (the file gives straight RGBA)
   bool data_channels = true;
-  double dpi = 300;  // for lengths in millimetres (period_mm of a layer)
+  // Pixels per inch on paper: the previews' resolution tags, the PDF/SVG page size, the EXR's
+  // xDensity, and lengths in millimetres (period_mm of a layer). Resolved with the print size
+  // (print_size.h), so it is the one the width was derived from or derived from the width.
+  double dpi = 300;
+  std::array<double, 2> size_mm{0, 0};  // as asked (0: not asked); print_size.h resolves
   Tracer tracer = Tracer::kPackets;
 };
 
@@ -115,6 +127,7 @@ struct SceneDesc {
   std::vector<Layer> layers;
   std::optional<GlyphsDesc> glyphs;  // none: no glyphs
   PostDesc post;
+  std::optional<AnnotationsDesc> annotations;  // none: figures carry the overlay only
   OutputDesc output;
 };
 

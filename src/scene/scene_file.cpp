@@ -12,6 +12,7 @@
 #include "core/json_reader.h"
 #include "scene/json_values.h"
 #include "scene/layer_json.h"
+#include "scene/print_size.h"
 #include "segmentation/params_json.h"
 
 namespace tl {
@@ -41,6 +42,7 @@ void read_field(JsonReader r, const std::string& scene_path, FieldDesc& f) {
   r.string("array", f.array);
   r.string("components", f.components);
   r.string("unit", f.unit);
+  r.string("length_unit", f.length_unit);
   read_builtin_field(r.object("builtin"), f.builtin);
   r.number_or_auto("lambda_ref", f.scale.lambda_ref, 0, 1e300, true);
   r.number_or_auto("relative_shear_constant", f.scale.relative_shear_constant, 0, 1e300, true);
@@ -79,9 +81,25 @@ void read_camera(JsonReader r, const std::string& scene_path, CameraDesc& c) {
                      "choose an up vector across the viewing direction");
 }
 
-void read_film(JsonReader r, FilmDesc& f) {
-  r.integer("width", f.width, 1, 1 << 20);
-  r.integer("height", f.height, 0, 1 << 20);
+void read_film(JsonReader r, const std::string& scene_path, FilmDesc& f) {
+  PrintRequest print;
+  if (r.has("width")) r.integer("width", print.width.emplace(), 1, 1 << 20);
+  if (r.has("height")) r.integer("height", print.height.emplace(), 0, 1 << 20);
+  if (r.has("dpi")) r.number("dpi", print.dpi.emplace(), 1, 1e5);
+  std::vector<double> size_mm;
+  r.number_list("size_mm", size_mm, 2);
+  if (!size_mm.empty()) {
+    if (size_mm[0] <= 0 || size_mm[1] < 0 || size_mm[0] > 1e5 || size_mm[1] > 1e5)
+      throw InputError(scene_path, r.path() + ".size_mm",
+                       "expected [width, height] in millimetres, width > 0, height >= 0",
+                       "e.g. [178, 0] (height from the camera's aspect)");
+    print.size_mm = {size_mm[0], size_mm[1]};
+  }
+  const auto& presets = print_presets();
+  r.string("print", print.preset, std::vector<std::string>(presets.begin(), presets.end()));
+  const PrintResolution resolved = resolve_print_size(print, scene_path, r.path());
+  f.width = resolved.width, f.height = resolved.height, f.dpi = resolved.dpi;
+  f.size_mm = print.size_mm;
   r.integer("spp", f.spp, 1, 65536);
   int seed = 0;
   r.integer("seed", seed, 0, 2147483647);
@@ -99,10 +117,26 @@ void read_film(JsonReader r, FilmDesc& f) {
   r.integer("tile", f.tile, 1, 4096);
   f.background = read_rgba(r, "background", f.background);
   r.boolean("data_channels", f.data_channels);
-  r.number("dpi", f.dpi, 1, 1e5);
   std::string tracer = "packets";
   r.string("tracer", tracer, {"packets", "single"});
   f.tracer = tracer == "single" ? Tracer::kSingle : Tracer::kPackets;
+  r.finish();
+}
+
+void read_annotations(JsonReader r, AnnotationsDesc& a) {
+  std::string placement = kAnnotationPlacements[0];
+  r.string(
+      "placement", placement,
+      std::vector<std::string>(std::begin(kAnnotationPlacements), std::end(kAnnotationPlacements)));
+  for (std::size_t i = 0; i < std::size(kAnnotationPlacements); ++i)
+    if (placement == kAnnotationPlacements[i]) a.placement = static_cast<AnnotationPlacement>(i);
+  r.number("font_pt", a.font_pt, 2, 200);
+  r.boolean("color_bars", a.color_bars);
+  std::optional<bool> scale_bar;
+  r.boolean_or_auto("scale_bar", scale_bar);
+  a.scale_bar = !scale_bar ? Choice::kAuto : *scale_bar ? Choice::kOn : Choice::kOff;
+  r.boolean("topology_legend", a.topology_legend);
+  r.number("line_width_pt", a.line_width_pt, 0, 100, true);
   r.finish();
 }
 
@@ -273,7 +307,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
     top.object("segmentation");  // (marks the key as known)
     read_cells(top.object("cells"), s.cells);
     read_camera(top.object("camera"), path, s.camera);
-    read_film(top.object("film"), s.film);
+    read_film(top.object("film"), path, s.film);
     if (top.has("layers")) {
       const auto& layers = j["layers"];
       if (!layers.is_array())
@@ -296,6 +330,8 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
       read_glyphs(top.object("glyphs"), *s.glyphs);
     }
     read_post(top.object("post"), s.post);
+    if (top.has("annotations"))
+      read_annotations(top.object("annotations"), s.annotations.emplace());
     JsonReader out = top.object("output");
     out.string_list("files", s.output.files, {});
     out.string("compression", s.output.compression, {"none", "zip", "zips", "piz", "rle"});

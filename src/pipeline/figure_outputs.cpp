@@ -1,0 +1,224 @@
+#include "pipeline/figure_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "core/error.h"
+#include "core/file_names.h"
+#include "figure/cairo_figure.h"
+#include "figure/svg_figure.h"
+
+namespace tl {
+namespace {
+
+const Rgb kOutline{0.1, 0.1, 0.1};
+
+// "major eigenvalue λ₁ (MPa)": what a colour bar's title says of its scalar.
+std::string scalar_title(Scalar s, const std::string& unit) {
+  const auto with = [&](const std::string& name, const std::string& u) {
+    return u.empty() ? name : name + " (" + u + ")";
+  };
+  switch (s) {
+    case Scalar::kLambda1:
+      return with("major eigenvalue λ₁", unit);
+    case Scalar::kLambda2:
+      return with("minor eigenvalue λ₂", unit);
+    case Scalar::kTau:
+      return with("shear τ = |λ₁ − λ₂|", unit);
+    case Scalar::kTauR:
+      return "relative shear τR";
+    case Scalar::kDet:
+      return with("det = λ₁λ₂", unit.empty() ? "" : unit + "²");
+    case Scalar::kTrace:
+      return with("trace λ₁ + λ₂", unit);
+  }
+  return to_string(s);
+}
+
+// Every scalar colour of the scene once (same scalar, map and range), bottom layer first, the
+// glyphs' last.
+std::vector<ColorBarSpec> color_bars(const PreparedScene& p, const std::string& unit) {
+  std::vector<const ScalarColorLayer*> found;
+  const auto add = [&](const ScalarColorLayer& c) { found.push_back(&c); };
+  const auto add_pattern = [&](const PatternColor& c) {
+    if (c.by_scalar) add(*c.by_scalar);
+  };
+  for (const PreparedLayer& l : p.layers)
+    std::visit(
+        [&](const auto& k) {
+          using K = std::decay_t<decltype(k)>;
+          if constexpr (std::is_same_v<K, ScalarColorLayer>) add(k);
+          if constexpr (std::is_same_v<K, StripeLayer> || std::is_same_v<K, KnitLayer> ||
+                        std::is_same_v<K, ShearLayer>)
+            add_pattern(k.color);
+          if constexpr (std::is_same_v<K, WeaveLayer>) {
+            add_pattern(k.major_color);
+            add_pattern(k.minor_color);
+          }
+        },
+        l.layer.kind);
+  if (!p.glyphs.empty()) add(p.glyph_style.color);
+  std::vector<ColorBarSpec> bars;
+  for (const ScalarColorLayer* c : found) {
+    ColorBarSpec b{scalar_title(c->scalar, unit), c->lo, c->hi, c->map};
+    const bool seen = std::any_of(bars.begin(), bars.end(), [&](const ColorBarSpec& o) {
+      return o.title == b.title && o.lo == b.lo && o.hi == b.hi && o.map == b.map;
+    });
+    if (!seen) bars.push_back(b);
+  }
+  return bars;
+}
+
+// World points to the render's pixels through the camera (world_to_ndc, then the image size
+// and the crop's origin).
+struct Projection {
+  std::array<double, 16> m;
+  double width, height, x0, y0;
+  FigPoint operator()(Vec2 p) const {
+    const double x = m[0] * p.x + m[1] * p.y + m[3], y = m[4] * p.x + m[5] * p.y + m[7],
+                 w = m[12] * p.x + m[13] * p.y + m[15];
+    return {x / w * width - x0, y / w * height - y0};
+  }
+};
+
+FigGroup line_group(const char* id, const Segmentation& seg, const Projection& to_px,
+                    const std::function<bool(const SegLine&)>& take, FigStroke stroke) {
+  FigGroup g{id, false, {}, {}};
+  for (const SegLine& line : seg.lines) {
+    if (!take(line) || line.points.size() < 2) continue;
+    FigPath path{{}, false, stroke, std::nullopt};
+    for (const Vec2& q : line.points) path.points.push_back(to_px(q));
+    g.items.push_back(std::move(path));
+  }
+  return g;
+}
+
+// One topology layer as vector groups, and its legend entries for what it shows.
+void add_topology(const TopologyLayer& t, const PreparedScene& p, const Projection& to_px,
+                  double line_pt, std::vector<FigGroup>& groups, std::vector<LegendEntry>& legend) {
+  const Segmentation& seg = p.stages.segmentation;
+  const double per_px = line_pt / std::max(t.line_width_px, 1e-9);  // the layer's proportions
+  const auto push = [&](FigGroup g, LegendEntry entry) {
+    if (g.items.empty()) return;
+    groups.push_back(std::move(g));
+    const bool listed = std::any_of(legend.begin(), legend.end(),
+                                    [&](const LegendEntry& e) { return e.label == entry.label; });
+    if (!listed) legend.push_back(std::move(entry));
+  };
+  const auto origin = [](LineOrigin o) { return [o](const SegLine& l) { return l.origin == o; }; };
+  if (t.domain_boundary)
+    push(line_group("domain-boundary", seg, to_px, origin(LineOrigin::kBoundary),
+                    {t.refinement_color, line_pt}),
+         {LegendSymbol::kLine, t.refinement_color, "domain boundary"});
+  if (t.refinement_lines)
+    push(line_group("refinement-lines", seg, to_px, origin(LineOrigin::kRefinement),
+                    {t.refinement_color, line_pt}),
+         {LegendSymbol::kLine, t.refinement_color, "refinement line"});
+  if (t.separatrices) {
+    for (EigenField f : {EigenField::kMajor, EigenField::kMinor}) {
+      const bool major = f == EigenField::kMajor;
+      const Rgb color = major ? t.major_color : t.minor_color;
+      push(line_group(major ? "major-separatrices" : "minor-separatrices", seg, to_px,
+                      [f](const SegLine& l) {
+                        return l.origin == LineOrigin::kSeparatrix && l.field == f;
+                      },
+                      {color, line_pt}),
+           {LegendSymbol::kLine, color, major ? "major separatrix" : "minor separatrix"});
+    }
+  }
+  if (t.degenerate_points) {
+    FigGroup wedges{"wedges", false, {}, {}}, trisectors{"trisectors", false, {}, {}};
+    const double r = t.point_radius_px * per_px;
+    for (const DegeneratePoint& d : seg.degenerate.points) {
+      if (d.index2 == 0) continue;  // cancelled: no eigenvector pattern to mark
+      const bool wedge = d.index2 > 0;
+      (wedge ? wedges : trisectors)
+          .items.push_back(FigCircle{to_px(d.position),
+                                     r,
+                                     {kOutline, 0.25 * line_pt},
+                                     wedge ? t.wedge_color : t.trisector_color});
+    }
+    push(std::move(wedges), {LegendSymbol::kDisc, t.wedge_color, "wedge (degenerate point)"});
+    push(std::move(trisectors),
+         {LegendSymbol::kDisc, t.trisector_color, "trisector (degenerate point)"});
+  }
+  if (t.boundary_points) {
+    FigGroup g{"boundary-points", false, {}, {}};
+    for (const auto& chain : p.stages.cells.chains)
+      for (const Vec2& q : chain)
+        g.items.push_back(
+            FigCircle{to_px(q), t.boundary_point_radius_px * per_px, {}, t.boundary_point_color});
+    push(std::move(g), {LegendSymbol::kDot, t.boundary_point_color, "cell boundary point"});
+  }
+  if (t.hanging_nodes) {
+    FigGroup g{"hanging-nodes", false, {}, {}};
+    for (const Cell& c : seg.cells)
+      for (const Vec2& q : c.hanging_nodes)
+        g.items.push_back(FigCircle{
+            to_px(q), t.hanging_node_radius_px * per_px, {t.hanging_node_color, line_pt}, {}});
+    push(std::move(g), {LegendSymbol::kRing, t.hanging_node_color, "hanging node"});
+  }
+}
+
+}  // namespace
+
+bool is_figure_output(const std::string& file, const SceneDesc& scene) {
+  const std::string e = lowercase_extension(file);
+  if (e == ".pdf" || e == ".svg") return true;
+  return scene.annotations && (e == ".png" || e == ".tif" || e == ".tiff");
+}
+
+bool has_topology_layer(const std::vector<PreparedLayer>& layers) {
+  return std::any_of(layers.begin(), layers.end(), [](const PreparedLayer& l) {
+    return std::holds_alternative<TopologyLayer>(l.layer.kind);
+  });
+}
+
+std::vector<PreparedLayer> layers_without_topology(const std::vector<PreparedLayer>& layers) {
+  std::vector<PreparedLayer> out;
+  for (const PreparedLayer& l : layers)
+    if (!std::holds_alternative<TopologyLayer>(l.layer.kind)) out.push_back(l);
+  return out;
+}
+
+FigureContent figure_content(const PreparedScene& p) {
+  const SceneDesc& scene = p.scene;
+  const RenderSettings& s = p.settings;
+  FigureContent c;
+  c.image_width = s.window.width(), c.image_height = s.window.height();
+  c.dpi = scene.film.dpi;
+  c.title = scene.title;
+  const std::string unit = scene.field.unit.empty() ? p.stages.field.unit : scene.field.unit;
+  const std::optional<AnnotationsDesc>& a = scene.annotations;
+  const Projection to_px{p.camera.world_to_ndc(), static_cast<double>(s.width),
+                         static_cast<double>(s.height), static_cast<double>(s.window.x0),
+                         static_cast<double>(s.window.y0)};
+  const double line_pt = a ? a->line_width_pt : AnnotationsDesc{}.line_width_pt;
+  for (const PreparedLayer& l : p.layers)
+    if (const auto* t = std::get_if<TopologyLayer>(&l.layer.kind))
+      add_topology(*t, p, to_px, line_pt, c.overlay, c.topology_legend);
+  if (!a) return c;
+  c.color_bars = color_bars(p, unit);
+  const double world_per_pixel = p.camera.world_per_pixel();
+  if (a->scale_bar == Choice::kOn && world_per_pixel == 0)
+    throw InputError(scene.path, "annotations.scale_bar",
+                     "a perspective camera has no single scale for a scale bar",
+                     "use an orthographic camera, or \"scale_bar\": false");
+  if (a->scale_bar != Choice::kOff && world_per_pixel > 0)
+    c.scale_bar = ScaleBarSpec{world_per_pixel, scene.field.length_unit};
+  return c;
+}
+
+void write_figure(const std::string& file, const FigureDoc& doc, const FigureCanvas& render,
+                  const std::string& software) {
+  const std::string e = lowercase_extension(file);
+  if (e == ".pdf")
+    write_figure_pdf(file, doc, render, software);
+  else if (e == ".svg")
+    write_figure_svg(file, doc, render, software);
+  else
+    write_figure_raster(file, doc, render, software);
+}
+
+}  // namespace tl
