@@ -11,7 +11,7 @@ import sys
 # Lower number = lower stage. Stages on one level may not include each other.
 LEVEL = {
     "core": 0, "field": 1, "sources": 2, "topology": 2, "phase": 3, "segmentation": 3, "cells": 4,
-    "shading": 5, "glyphs": 6, "render": 7, "post": 8, "output": 8, "scene": 9,
+    "shading": 5, "glyphs": 6, "render": 7, "post": 8, "output": 8, "figure": 8, "scene": 9,
     "pipeline": 10, "app": 11,
 }
 

@@ -50,13 +50,15 @@ Block color_bar_block(const ColorBarSpec& bar, double font, double length, bool 
     widest = std::max(widest, text_width_pt(labels.back(), font));
   }
   const double thickness = font, tick = 0.3 * font, title_h = 1.4 * font;
+  const double hair = 0.05 * font;  // tick and outline strokes (0.4 pt at 8 pt)
+  const double top = vertical ? title_h + 0.5 * font : title_h;  // room for the top label
   const double ascent = text_ascent_pt(font);
   const double title_w = text_width_pt(bar.title, font);
   Block b;
   b.id = fmt::format("color-bar-{}", index + 1);
   if (vertical) {
     b.width = std::max(title_w, thickness + tick + 0.3 * font + widest);
-    b.height = title_h + length + 0.5 * font;
+    b.height = top + length + 0.5 * font;
   } else {
     b.width = std::max(title_w, length + widest);
     b.height = title_h + thickness + tick + 0.3 * font + ascent;
@@ -65,10 +67,10 @@ Block color_bar_block(const ColorBarSpec& bar, double font, double length, bool 
     g.items.push_back(FigText{{at.x, at.y + font}, bar.title, font, TextAlign::kLeft, kInk});
     const double span = bar.hi > bar.lo ? bar.hi - bar.lo : 1;
     // The bar's origin and its direction of increasing value.
-    const FigPoint bar_at{vertical ? at.x : at.x + 0.5 * widest, at.y + title_h};
+    const FigPoint bar_at{vertical ? at.x : at.x + 0.5 * widest, at.y + top};
     const double w = vertical ? thickness : length, h = vertical ? length : thickness;
     g.items.push_back(FigGradient{bar_at, w, h, vertical, gradient_stops(bar.map)});
-    g.items.push_back(rectangle(bar_at, w, h, {kGrey, 0.4}, std::nullopt));
+    g.items.push_back(rectangle(bar_at, w, h, {kGrey, hair}, std::nullopt));
     const auto place = [&](double v) {  // the point on the bar's tick side where v sits
       const double f = (v - bar.lo) / span;
       return vertical ? FigPoint{bar_at.x + w, bar_at.y + h - f * h}
@@ -77,19 +79,19 @@ Block color_bar_block(const ColorBarSpec& bar, double font, double length, bool 
     for (std::size_t i = 0; i < ticks.values.size(); ++i) {
       const FigPoint p = place(ticks.values[i]);
       if (vertical) {
-        g.items.push_back(segment(p, {p.x + tick, p.y}, {kInk, 0.4}));
+        g.items.push_back(segment(p, {p.x + tick, p.y}, {kInk, hair}));
         g.items.push_back(FigText{
             {p.x + tick + 0.3 * font, p.y + 0.35 * font}, labels[i], font, TextAlign::kLeft, kInk});
       } else {
-        g.items.push_back(segment(p, {p.x, p.y + tick}, {kInk, 0.4}));
+        g.items.push_back(segment(p, {p.x, p.y + tick}, {kInk, hair}));
         g.items.push_back(FigText{
             {p.x, p.y + tick + 0.3 * font + ascent}, labels[i], font, TextAlign::kCentre, kInk});
       }
     }
     if (bar.lo < 0 && bar.hi > 0) {  // zero stress: a line across the bar
       const FigPoint p = place(0);
-      g.items.push_back(vertical ? segment({bar_at.x, p.y}, p, {kInk, 0.8})
-                                 : segment({p.x, bar_at.y}, p, {kInk, 0.8}));
+      g.items.push_back(vertical ? segment({bar_at.x, p.y}, p, {kInk, 2 * hair})
+                                 : segment({p.x, bar_at.y}, p, {kInk, 2 * hair}));
     }
   };
   return b;
@@ -115,7 +117,7 @@ Block legend_block(const std::vector<LegendEntry>& entries, double font) {
           g.items.push_back(segment({at.x, y}, {at.x + symbol, y}, {e.color, 0.3 * font}));
           break;
         case LegendSymbol::kDisc:
-          g.items.push_back(FigCircle{mid, 0.45 * font, {kInk, 0.4}, e.color});
+          g.items.push_back(FigCircle{mid, 0.45 * font, {kInk, 0.05 * font}, e.color});
           break;
         case LegendSymbol::kRing:
           g.items.push_back(FigCircle{mid, 0.45 * font, {e.color, 0.15 * font}, std::nullopt});
@@ -247,7 +249,7 @@ FigureDoc layout_figure(const FigureContent& c, const std::optional<AnnotationsD
                           a->placement == AnnotationPlacement::kInsideBottomRight;
       const double box_w = across + 2 * gap, box_h = along + 2 * gap;
       const FigPoint box{right ? image_w - gap - box_w : gap, bottom ? image_h - gap - box_h : gap};
-      legends.items.push_back(rectangle(box, box_w, box_h, {kGrey, 0.4}, Rgb{1, 1, 1}));
+      legends.items.push_back(rectangle(box, box_w, box_h, {kGrey, 0.05 * font}, Rgb{1, 1, 1}));
       start = {box.x + gap, box.y + gap};
     }
   }
