@@ -121,7 +121,7 @@ target_link_libraries(tl_post PUBLIC tl_render PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_post)
 
 # EXR through OpenEXR (per-channel types, streaming tiles); previews through OpenImageIO.
-add_library(tl_output output/exr_writer.cpp)
+add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp)
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
 tensorloom_target_defaults(tl_output)
 add_library(tl_preview output/preview_writer.cpp)
@@ -138,7 +138,8 @@ tensorloom_target_defaults(tl_figure)
 # Scene files: JSON → SceneDesc (plain data), material presets.
 add_library(tl_scene scene/scene_file.cpp scene/json_values.cpp scene/layer_json.cpp
                      scene/print_size.cpp)
-target_link_libraries(tl_scene PUBLIC tl_shading tl_glyphs tl_post tl_sources tl_segmentation tl_cells)
+target_link_libraries(tl_scene PUBLIC tl_shading tl_glyphs tl_post tl_sources tl_segmentation tl_cells
+                       PRIVATE fmt::fmt)
 target_compile_definitions(tl_scene PRIVATE TL_SOURCE_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 tensorloom_target_defaults(tl_scene)
 
@@ -150,9 +151,10 @@ add_library(tl_pipeline pipeline/stage_cache.cpp pipeline/camera_setup.cpp
 target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_segmentation
                                          tl_sources PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_pipeline)
-add_library(tl_pipeline_output pipeline/write_outputs.cpp pipeline/figure_outputs.cpp)
+add_library(tl_pipeline_output pipeline/write_outputs.cpp pipeline/figure_outputs.cpp
+                               pipeline/farm.cpp)
 target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview tl_figure
-                                         PRIVATE fmt::fmt)
+                                         PRIVATE fmt::fmt OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_pipeline_output)
 
 add_executable(tensorloom
@@ -162,6 +164,8 @@ add_executable(tensorloom
   app/cmd_info.cpp
   app/cmd_segment.cpp
   app/cmd_render.cpp
+  app/cmd_farm.cpp
+  app/scene_overrides.cpp
   app/segmentation_png.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)

@@ -133,6 +133,11 @@ set_tests_properties(cli.render_print_resolution PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME cli.figure_outputs
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/figure_outputs.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_figure_outputs)
 set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figure-outputs-ok")
+# A farm's crops, rendered by its local script and assembled, equal the single render byte for
+# byte (tests/cli/farm_local.sh); tools/farm-test.sh runs the same on a local Slurm.
+add_test(NAME cli.farm_local
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/farm_local.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.farm_local PROPERTIES PASS_REGULAR_EXPRESSION "farm-local-ok")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
 set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")

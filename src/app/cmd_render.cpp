@@ -18,33 +18,13 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/scene_overrides.h"
 #include "core/error.h"
 #include "pipeline/prepared_scene.h"
 #include "pipeline/write_outputs.h"
 #include "scene/scene_file.h"
 
 namespace tl {
-namespace {
-
-// "W x H" → film.width / film.height overrides.
-std::vector<std::string> size_overrides(const std::string& size) {
-  const std::size_t x = size.find('x');
-  const auto whole = [](const std::string& s) {
-    return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
-  };
-  if (x == std::string::npos || !whole(size.substr(0, x)) || !whole(size.substr(x + 1)))
-    throw InputError("", "--size '" + size + "'", "expected WxH in pixels",
-                     "e.g. --size 1920x1080");
-  return {"film.width=" + size.substr(0, x), "film.height=" + size.substr(x + 1)};
-}
-
-std::string seconds_text(double s) {
-  return s < 60 ? fmt::format("{:.1f} s", s)
-                : fmt::format("{}:{:02d} min", int(s) / 60, int(s) % 60);
-}
-
-}  // namespace
-
 void register_render_command(CLI::App& app) {
   struct State {
     std::string scene, size, crop, cache_dir;
@@ -84,11 +64,8 @@ void register_render_command(CLI::App& app) {
     if (st->threads > 0)
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                       st->threads);
-    std::vector<std::string> overrides = st->sets;
-    if (st->spp > 0) overrides.push_back("film.spp=" + std::to_string(st->spp));
-    if (!st->size.empty())
-      for (const auto& o : size_overrides(st->size)) overrides.push_back(o);
-    if (!st->crop.empty()) overrides.push_back("film.crop=[" + st->crop + "]");
+    const std::vector<std::string> overrides =
+        scene_overrides(st->sets, st->spp, st->size, st->crop);
     const SceneDesc scene = load_scene_file(st->scene, overrides);
     const std::vector<std::string> outputs = st->outputs.empty() ? scene.output.files : st->outputs;
     check_output_names(outputs, st->scene);

@@ -9,5 +9,6 @@ void register_field_command(CLI::App& app);
 void register_info_command(CLI::App& app);
 void register_segment_command(CLI::App& app);
 void register_render_command(CLI::App& app);
+void register_farm_commands(CLI::App& app);  // farm and assemble
 
 }  // namespace tl

@@ -2,7 +2,9 @@
 //   tensorloom field  …   make a built-in stress field and write it as .vtu
 //   tensorloom info FILE  print what a field file holds
 //   tensorloom segment …  topology and cells of a field (cached), with report and pictures
-//   tensorloom render SCENE.json  ray-trace a scene to EXR and PNG
+//   tensorloom render SCENE.json  ray-trace a scene to EXR and PNG (and PDF/SVG figures)
+//   tensorloom farm SCENE.json …  split a render into crop tasks (Slurm or local)
+//   tensorloom assemble DIR       the crops into the final image
 // Errors a user can fix are printed as one line on stderr with a non-zero exit (2).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -20,6 +22,7 @@ int main(int argc, char** argv) {
   tl::register_info_command(app);
   tl::register_segment_command(app);
   tl::register_render_command(app);
+  tl::register_farm_commands(app);
   tl::install_interrupt_handlers();
   try {
     app.parse(argc, argv);

@@ -87,6 +87,16 @@ void PreviewWriter::write_band(const FilmBand& band) {
                      "check the free disk space");
 }
 
+void PreviewWriter::write_encoded(int y0, int y1, const void* rgba) {
+  Impl& s = *impl_;
+  const bool ok =
+      s.out->write_scanlines(y0 - s.window.y0, y1 - s.window.y0, 0,
+                             s.sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8, rgba);
+  if (!ok)
+    throw InputError(s.path, "", "cannot write the preview: " + s.out->geterror(),
+                     "check the free disk space");
+}
+
 void PreviewWriter::commit() {
   Impl& s = *impl_;
   if (!s.out->close())

@@ -25,6 +25,9 @@ class PreviewWriter {
   PreviewWriter& operator=(const PreviewWriter&) = delete;
 
   void write_band(const FilmBand& band);
+  // Rows [y0, y1) of the window, already encoded: RGBA in the file's own type (8 bits for PNG,
+  // 16 for TIFF), as read back from a preview of the same kind (the farm's assembly).
+  void write_encoded(int y0, int y1, const void* rgba);
   void commit();
 
   static bool handles(const std::string& path);  // .png, .tif, .tiff

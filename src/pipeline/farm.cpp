@@ -1,0 +1,305 @@
+#include "pipeline/farm.h"
+
+#include <fmt/core.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/file_names.h"
+#include "core/json_reader.h"
+#include "output/exr_reader.h"
+#include "output/exr_writer.h"
+#include "output/preview_writer.h"
+
+#include <OpenImageIO/imageio.h>
+
+namespace fs = std::filesystem;
+
+namespace tl {
+namespace {
+
+// A word for a POSIX shell: single-quoted, embedded quotes closed and escaped.
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+void write_script(const fs::path& path, const std::string& text) {
+  write_file_atomically(path.string(), [&](std::ostream& o) { o << text; });
+  fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                            fs::perms::others_read | fs::perms::others_exec);
+}
+
+std::string resolved(const std::string& dir, const std::string& file) {
+  return fs::path(file).is_absolute() ? file : (fs::path(dir) / file).string();
+}
+
+}  // namespace
+
+std::vector<PixelRect> farm_crops(int width, int height, int tasks, int band_rows) {
+  // Bands as evenly as whole bands allow: crop k holds bands [k·B/n, (k+1)·B/n).
+  const long long bands = (height + band_rows - 1) / band_rows;
+  const long long n = std::clamp<long long>(tasks, 1, bands);
+  std::vector<PixelRect> crops;
+  for (long long k = 0; k < n; ++k) {
+    const int b0 = static_cast<int>(k * bands / n), b1 = static_cast<int>((k + 1) * bands / n);
+    crops.push_back({0, b0 * band_rows, width, std::min(height, b1 * band_rows)});
+  }
+  return crops;
+}
+
+std::string farm_crop_file(const std::string& dir, std::size_t k, const std::string& extension) {
+  return (fs::path(dir) / "crops" / fmt::format("crop-{:04d}{}", k, extension)).string();
+}
+
+std::vector<std::string> farm_preview_extensions(const std::vector<std::string>& outputs) {
+  std::vector<std::string> out;
+  for (const std::string& o : outputs) {
+    std::string e = lowercase_extension(o);
+    if (e == ".tiff") e = ".tif";
+    if ((e == ".png" || e == ".tif") && std::find(out.begin(), out.end(), e) == out.end())
+      out.push_back(e);
+  }
+  return out;
+}
+
+void write_farm(const std::string& dir, const FarmManifest& m) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "crops", ec);
+  fs::create_directories(fs::path(dir) / "logs", ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(dir, "", "cannot create the farm folder", "check the path and permissions");
+  nlohmann::json j;
+  j["scene"] = m.scene;
+  j["overrides"] = m.overrides;
+  j["tensorloom"] = m.tensorloom;
+  j["cache_dir"] = m.cache_dir;
+  j["width"] = m.width, j["height"] = m.height, j["band_rows"] = m.band_rows;
+  j["threads"] = m.threads;
+  j["scene_hash"] = m.scene_hash;
+  j["outputs"] = m.outputs;
+  for (const PixelRect& c : m.crops) j["crops"].push_back({c.x0, c.y0, c.x1, c.y1});
+  write_file_atomically((fs::path(dir) / "farm.json").string(),
+                        [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+
+  const std::string abs_dir = fs::absolute(dir).lexically_normal().string();
+  std::string sets;
+  for (const std::string& o : m.overrides) sets += " --set " + quoted(o);
+  std::string cases;
+  for (std::size_t k = 0; k < m.crops.size(); ++k) {
+    const PixelRect& c = m.crops[k];
+    cases += fmt::format("  {}) crop={},{},{},{} ;;\n", k, c.x0, c.y0, c.x1, c.y1);
+  }
+  // Previews are assembled from preview crops: encoded from the render's full-precision
+  // colour, as the single render's are, not from the EXR's half colour.
+  std::string previews;
+  for (const std::string& e : farm_preview_extensions(m.outputs))
+    previews += " -o \"$name" + e + "\"";
+  const std::size_t n = m.crops.size();
+  write_script(fs::path(dir) / "task.sh",
+               fmt::format(R"SH(#!/bin/sh
+# Renders crop K of the farm (0 … {last}): tensorloom render with the scene's overrides and
+# --crop, into crops/crop-K.exr (written under its name only when complete).
+#   task.sh K
+set -eu
+k=$1
+case "$k" in
+{cases}  *) echo "task.sh: no crop $k (0 … {last})" >&2; exit 2 ;;
+esac
+name="{dir}/crops/crop-$(printf %04d "$k")"
+exec {tl} render {scene}{sets} --crop "$crop" --threads {threads} \
+  --cache-dir {cache} --quiet -o "$name.exr"{previews}
+)SH",
+                           fmt::arg("last", n - 1), fmt::arg("cases", cases),
+                           fmt::arg("tl", quoted(m.tensorloom)), fmt::arg("scene", quoted(m.scene)),
+                           fmt::arg("sets", sets), fmt::arg("threads", m.threads),
+                           fmt::arg("cache", quoted(m.cache_dir)), fmt::arg("dir", abs_dir),
+                           fmt::arg("previews", previews)));
+  write_script(fs::path(dir) / "run-local.sh",
+               fmt::format(R"SH(#!/bin/sh
+# The farm without Slurm: every task on this machine, JOBS at a time (default 1), then the
+# assembly. The same tasks and the same assembly as submit.sh.
+#   run-local.sh [JOBS]
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+jobs=${{1:-1}}
+seq 0 {last} | xargs -P "$jobs" -n 1 "$here/task.sh"
+exec {tl} assemble "$here"
+)SH",
+                           fmt::arg("last", n - 1), fmt::arg("tl", quoted(m.tensorloom))));
+  write_script(
+      fs::path(dir) / "farm.sbatch",
+      fmt::format(
+          R"SH(#!/bin/sh
+#SBATCH --job-name=tensorloom-crops
+#SBATCH --array=0-{last}
+#SBATCH --output={dir}/logs/crop-%a.log
+{cpus}# One crop per array task (task.sh says which).
+exec {dir}/task.sh "$SLURM_ARRAY_TASK_ID"
+)SH",
+          fmt::arg("last", n - 1), fmt::arg("dir", abs_dir),
+          fmt::arg("cpus", m.threads > 0 ? fmt::format("#SBATCH --cpus-per-task={}\n", m.threads)
+                                         : std::string())));
+  write_script(fs::path(dir) / "assemble.sbatch",
+               fmt::format(R"SH(#!/bin/sh
+#SBATCH --job-name=tensorloom-assemble
+#SBATCH --output={dir}/logs/assemble.log
+# The crops into the final image, streamed band by band (bounded memory).
+exec {tl} assemble {dir}
+)SH",
+                           fmt::arg("dir", abs_dir), fmt::arg("tl", quoted(m.tensorloom))));
+  write_script(fs::path(dir) / "submit.sh", fmt::format(R"SH(#!/bin/sh
+# Submits the crops as a job array and the assembly as a job that starts only when every
+# crop succeeded. Prints both job ids.
+set -eu
+crops=$(sbatch --parsable {dir}/farm.sbatch)
+assemble=$(sbatch --parsable --dependency=afterok:"${{crops%%;*}}" {dir}/assemble.sbatch)
+echo "crops job $crops, assembly job $assemble"
+)SH",
+                                                        fmt::arg("dir", abs_dir)));
+}
+
+FarmManifest read_farm_manifest(const std::string& dir) {
+  const std::string file = (fs::path(dir) / "farm.json").string();
+  if (!fs::is_regular_file(file))
+    throw InputError(file, "", "no farm manifest here",
+                     "run tensorloom farm SCENE --out DIR first");
+  const nlohmann::json j = parse_json_file(file);
+  FarmManifest m;
+  try {
+    m.scene = j.at("scene").get<std::string>();
+    m.overrides = j.at("overrides").get<std::vector<std::string>>();
+    m.tensorloom = j.at("tensorloom").get<std::string>();
+    m.cache_dir = j.at("cache_dir").get<std::string>();
+    m.width = j.at("width").get<int>(), m.height = j.at("height").get<int>();
+    m.band_rows = j.at("band_rows").get<int>();
+    m.threads = j.at("threads").get<int>();
+    m.scene_hash = j.at("scene_hash").get<std::string>();
+    m.outputs = j.at("outputs").get<std::vector<std::string>>();
+    for (const auto& c : j.at("crops")) {
+      const auto v = c.get<std::vector<int>>();
+      if (v.size() != 4) throw std::invalid_argument("a crop is four numbers");
+      m.crops.push_back({v[0], v[1], v[2], v[3]});
+    }
+  } catch (const std::exception& e) {
+    throw InputError(file, "", std::string("malformed manifest: ") + e.what(),
+                     "write it again with tensorloom farm");
+  }
+  if (m.crops.empty() || m.band_rows < 1)
+    throw InputError(file, "crops", "no crops", "write it again with tensorloom farm");
+  return m;
+}
+
+AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
+                             const std::vector<std::string>& outputs, const std::string& software) {
+  AssemblyReport report;
+  // Every crop is checked before anything is written.
+  std::vector<std::string> files;
+  std::unique_ptr<ExrHeader> first;
+  int next_row = 0;
+  for (std::size_t k = 0; k < m.crops.size(); ++k) {
+    files.push_back(farm_crop_file(dir, k, ".exr"));
+    if (!fs::is_regular_file(files.back()))
+      throw InputError(files.back(), "", "this crop has not been rendered (or failed)",
+                       fmt::format("run task.sh {} again, then assemble", k));
+    const ExrHeader h = ExrReader(files.back()).header();
+    const PixelRect& c = m.crops[k];
+    if (h.width != m.width || h.height != m.height || !(h.window == c) || c.y0 != next_row)
+      throw InputError(files.back(), "dataWindow",
+                       fmt::format("holds [{},{},{},{}] of a {}x{} image, not crop {} of the "
+                                   "manifest [{},{},{},{}] of {}x{}",
+                                   h.window.x0, h.window.y0, h.window.x1, h.window.y1, h.width,
+                                   h.height, k, c.x0, c.y0, c.x1, c.y1, m.width, m.height),
+                       "render this crop again with task.sh");
+    next_row = c.y1;
+    if (!first) {
+      first = std::make_unique<ExrHeader>(h);
+    } else if (h.seed != first->seed || h.samples_per_pixel != first->samples_per_pixel ||
+               h.lambda_ref != first->lambda_ref || h.world_to_ndc != first->world_to_ndc ||
+               h.data_channels != first->data_channels || h.compression != first->compression) {
+      throw InputError(files.back(), "header",
+                       "rendered with other settings than crop 0 (seed, samples, field scale, "
+                       "camera, channels or compression)",
+                       "render every crop from the same farm folder");
+    }
+  }
+  if (next_row != m.height)
+    throw InputError(dir, "crops", "the crops do not cover the image",
+                     "write the farm again with tensorloom farm");
+
+  ExrHeader final_header = *first;
+  final_header.window = {0, 0, m.width, m.height};
+  final_header.scene_hash = m.scene_hash;
+  final_header.tile_size = m.band_rows;
+  final_header.software = software;
+  std::vector<std::unique_ptr<ExrWriter>> exrs;
+  std::vector<std::unique_ptr<PreviewWriter>> previews;
+  std::vector<std::string> preview_extensions;
+  const std::vector<std::string> rendered = farm_preview_extensions(m.outputs);
+  for (const std::string& o : outputs) {
+    const std::string path = resolved(dir, o);
+    const std::string ext = lowercase_extension(o) == ".tiff" ? ".tif" : lowercase_extension(o);
+    if (ext == ".exr") {
+      exrs.push_back(std::make_unique<ExrWriter>(path, final_header));
+    } else if (PreviewWriter::handles(o)) {
+      if (std::find(rendered.begin(), rendered.end(), ext) == rendered.end())
+        throw InputError("", "-o " + o, "the tasks rendered no " + ext + " crops",
+                         "name " + ext + " among the farm's outputs (tensorloom farm -o)");
+      previews.push_back(
+          std::make_unique<PreviewWriter>(path, final_header.window, software, final_header.dpi));
+      preview_extensions.push_back(ext);
+    } else {
+      throw InputError("", "-o " + o, "assembly writes .exr, .png and .tif",
+                       "render figures (.pdf, .svg) from the scene itself");
+    }
+  }
+  FilmBand band;
+  for (std::size_t k = 0; k < m.crops.size(); ++k) {
+    ExrReader crop(files[k]);
+    const PixelRect& c = m.crops[k];
+    for (int y = c.y0; y < c.y1; y += m.band_rows) {
+      band.rect = {0, y, m.width, std::min(c.y1, y + m.band_rows)};
+      crop.read_band(band);
+      for (auto& w : exrs) w->write_band(band);
+      ++report.bands;
+      report.band_bytes = std::max(report.band_bytes, band.pixels.size() * sizeof(FilmPixel));
+    }
+  }
+  // Previews: rows of the preview crops, copied as encoded (bands of rows too).
+  for (std::size_t p = 0; p < previews.size(); ++p) {
+    const std::string& ext = preview_extensions[p];
+    std::vector<uint16_t> rows;
+    for (std::size_t k = 0; k < m.crops.size(); ++k) {
+      const std::string file = farm_crop_file(dir, k, ext);
+      OIIO::ImageSpec config;
+      config.attribute("oiio:UnassociatedAlpha", 1);  // as written: no premultiplication
+      std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file, &config);
+      const PixelRect& c = m.crops[k];
+      if (!in || in->spec().width != m.width || in->spec().height != c.height() ||
+          in->spec().nchannels != 4)
+        throw InputError(file, "", "this preview crop is missing or not of its crop's size",
+                         fmt::format("run task.sh {} again, then assemble", k));
+      const OIIO::TypeDesc type = ext == ".png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+      for (int y = c.y0; y < c.y1; y += m.band_rows) {
+        const int y1 = std::min(c.y1, y + m.band_rows);
+        rows.resize(static_cast<std::size_t>(m.width) * 4 * static_cast<std::size_t>(y1 - y));
+        if (!in->read_scanlines(0, 0, y - c.y0, y1 - c.y0, 0, 0, 4, type, rows.data()))
+          throw InputError(file, "", "cannot read the preview crop: " + in->geterror(),
+                           fmt::format("run task.sh {} again, then assemble", k));
+        previews[p]->write_encoded(y, y1, rows.data());
+      }
+    }
+  }
+  for (auto& w : exrs) w->commit();
+  for (auto& w : previews) w->commit();
+  return report;
+}
+
+}  // namespace tl
