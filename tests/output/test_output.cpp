@@ -13,9 +13,11 @@
 #include <fstream>
 #include <iterator>
 
+#include <Imath/half.h>
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "field/invariants.h"
+#include "output/exr_reader.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
 #include "render/render_fixture.h"
@@ -204,6 +206,54 @@ TEST(ExrOutput, CropKeepsTheFullDisplayWindowAndAssembles) {
 std::string file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// What the farm's assembly relies on: ExrReader gives back ExrWriter's header and pixels
+// (colour to half precision, data channels exactly), and writing them again through the
+// writer makes the same file.
+TEST(ExrReader, ReadsBackTheWritersHeaderAndPixels) {
+  RenderSettings s = small_scene().settings(2);
+  s.band_rows = 16;
+  s.window = {0, 16, SmallScene::kWidth, 64};  // a crop of whole bands
+  const std::string path = temp_path("reread.exr"), again = temp_path("rewritten.exr");
+  const FilmBand film = render_exr(path, s);
+  ExrReader reader(path);
+  const ExrHeader& h = reader.header();
+  const ExrHeader w = header_for(s);
+  EXPECT_EQ(h.width, w.width);
+  EXPECT_EQ(h.height, w.height);
+  EXPECT_EQ(h.window, w.window);
+  EXPECT_EQ(h.tile_size, 16);
+  EXPECT_EQ(h.scene_hash, w.scene_hash);
+  EXPECT_EQ(h.stress_unit, "MPa");
+  EXPECT_EQ(h.lambda_ref, 0.246);
+  EXPECT_EQ(h.samples_per_pixel, 2);
+  EXPECT_EQ(h.dpi, 300);
+  for (std::size_t i = 0; i < 16; ++i)  // the matrix went through float
+    EXPECT_EQ(h.world_to_camera[i], static_cast<float>(w.world_to_camera[i])) << i;
+  ExrWriter writer(again, h);
+  for (int y = 16; y < 64; y += 16) {
+    FilmBand band;
+    band.rect = {0, y, SmallScene::kWidth, y + 16};
+    reader.read_band(band);
+    for (int yy = band.rect.y0; yy < band.rect.y1; ++yy)
+      for (int x = 0; x < SmallScene::kWidth; ++x) {
+        const FilmPixel &a = band.at(x, yy), &b = film.at(x, yy);
+        ASSERT_EQ(a.r, static_cast<float>(Imath::half(b.r))) << x << "," << yy;
+        ASSERT_EQ(a.cell_id, b.cell_id);
+        ASSERT_EQ(a.tau_r, b.tau_r);
+        ASSERT_TRUE(a.z == b.z);
+      }
+    writer.write_band(band);
+  }
+  writer.commit();
+  EXPECT_EQ(file_bytes(path), file_bytes(again));
+  FilmBand outside;
+  outside.rect = {0, 0, SmallScene::kWidth, 16};  // above the crop
+  EXPECT_THROW(reader.read_band(outside), std::logic_error);
+  EXPECT_THROW(ExrReader(temp_path("missing.exr")), InputError);
+  fs::remove(path);
+  fs::remove(again);
 }
 
 TEST(ExrOutput, SamePixelsGiveTheSameFile) {
