@@ -130,7 +130,8 @@ tensorloom_target_defaults(tl_preview)
 
 # Figures: page layout, colour bars, ticks, and their PDF, SVG and raster pages (Cairo).
 add_library(tl_figure figure/ticks.cpp figure/text_metrics.cpp figure/figure_layout.cpp
-                      figure/figure_canvas.cpp figure/cairo_figure.cpp figure/svg_figure.cpp)
+                      figure/figure_canvas.cpp figure/cairo_figure.cpp figure/svg_figure.cpp
+                      figure/annotation_overlay.cpp)
 target_link_libraries(tl_figure PUBLIC tl_render tl_shading PRIVATE PkgConfig::CAIRO
                                        OpenImageIO::OpenImageIO fmt::fmt)
 tensorloom_target_defaults(tl_figure)

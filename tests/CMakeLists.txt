@@ -138,6 +138,10 @@ set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figu
 add_test(NAME cli.farm_local
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/farm_local.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.farm_local PROPERTIES PASS_REGULAR_EXPRESSION "farm-local-ok")
+# Annotations burnt into the EXR's colour in their corner only; data channels unchanged.
+add_test(NAME cli.annotations_in_exr
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/annotations_in_exr.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_render_default)
+set_tests_properties(cli.annotations_in_exr PROPERTIES PASS_REGULAR_EXPRESSION "annotations-in-exr-ok")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
 set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")

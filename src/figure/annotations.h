@@ -16,12 +16,18 @@
 //                                                      orthographic camera)
 //   topology_legend  "topology_legend" true            the overlay's symbols, when the scene
 //                                                      has a topology layer
+//   glyph_legend     "glyph_legend"    true            three sample glyphs at the figure's
+//                                                      scale (λ1 = λ2 = +λref; +λref, −λref;
+//                                                      −λref) with λref, when the scene has
+//                                                      glyphs of one scale (fit "overall")
+//                                                      and an orthographic camera
 //   line_width_pt    "line_width_pt"   0.75            the topology overlay's lines in the
 //                                                      vector outputs (its points scale with
 //                                                      the layer's own ratios)
 //
 // With annotations, PNG and TIFF previews are the figure's page (render, overlay, legends); the
-// EXR keeps the render (its colour and data channels never change).
+// EXR keeps the render unless "output.annotations_in_exr" (inside-* placements only) burns the
+// annotations into its colour (annotation_overlay.h); its data channels never change.
 #pragma once
 
 namespace tl {
@@ -46,7 +52,7 @@ struct AnnotationsDesc {
   double font_pt = 8;
   bool color_bars = true;
   Choice scale_bar = Choice::kAuto;
-  bool topology_legend = true;
+  bool topology_legend = true, glyph_legend = true;
   double line_width_pt = 0.75;
 };
 

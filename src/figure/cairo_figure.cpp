@@ -93,6 +93,13 @@ void draw_group(cairo_t* cr, const FigureDoc& doc, const FigGroup& group, bool a
   cairo_restore(cr);
 }
 
+void draw_groups(cairo_t* cr, const FigureDoc& doc, bool as_pdf_groups) {
+  cairo_select_font_face(cr, kFigureFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const FigGroup& g : doc.groups) draw_group(cr, doc, g, as_pdf_groups);
+}
+
 // The page in points on `cr` (already scaled to points). `raster`: the render is copied pixel
 // for pixel in device space (the page's pixels are the render's), not resampled.
 void draw_page(cairo_t* cr, const FigureDoc& doc, cairo_surface_t* render, bool raster) {
@@ -112,10 +119,7 @@ void draw_page(cairo_t* cr, const FigureDoc& doc, cairo_surface_t* render, bool 
   }
   cairo_paint(cr);
   cairo_restore(cr);
-  cairo_select_font_face(cr, kFigureFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const FigGroup& g : doc.groups) draw_group(cr, doc, g, !raster);
+  draw_groups(cr, doc, !raster);
 }
 
 void check(cairo_status_t status, const std::string& path, const char* what) {
@@ -135,6 +139,10 @@ struct Temporary {
 };
 
 }  // namespace
+
+void draw_page_groups(cairo_t* cr, const FigureDoc& doc) {
+  draw_groups(cr, doc, false);
+}
 
 int page_pixels(double points, double dpi) {
   return static_cast<int>(std::lround(points * dpi / 72.0));

@@ -12,6 +12,8 @@
 #include "figure/figure_canvas.h"
 #include "figure/figure_doc.h"
 
+typedef struct _cairo cairo_t;
+
 namespace tl {
 
 void write_figure_pdf(const std::string& path, const FigureDoc& doc, const FigureCanvas& render,
@@ -20,6 +22,9 @@ void write_figure_pdf(const std::string& path, const FigureDoc& doc, const Figur
 // The page rasterized at doc.dpi; `path` ends in .png or .tif/.tiff (resolution tags: the dpi).
 void write_figure_raster(const std::string& path, const FigureDoc& doc, const FigureCanvas& render,
                          const std::string& software);
+
+// The page's groups (not its paper nor its render) on `cr`, in points.
+void draw_page_groups(cairo_t* cr, const FigureDoc& doc);
 
 // The page's size in pixels at its dpi (the layout makes it whole).
 int page_pixels(double points, double dpi);

@@ -133,6 +133,47 @@ Block legend_block(const std::vector<LegendEntry>& entries, double font) {
   return b;
 }
 
+Block glyph_legend_block(const GlyphLegendSpec& spec, double font) {
+  double symbol = 2 * font, height = 1.4 * font;
+  for (const GlyphSample& g : spec.samples) symbol = std::max(symbol, 2 * g.major_pt);
+  double widest = text_width_pt("glyphs", font);
+  std::vector<double> rows;
+  for (const GlyphSample& g : spec.samples) {
+    rows.push_back(std::max(1.5 * font, 2 * g.minor_pt + 0.5 * font));
+    height += rows.back();
+    widest = std::max(widest, symbol + 0.5 * font + text_width_pt(g.label, font));
+  }
+  if (!spec.note.empty()) {
+    height += 1.5 * font;
+    widest = std::max(widest, text_width_pt(spec.note, font));
+  }
+  Block b;
+  b.id = "glyph-legend";
+  b.width = widest;
+  b.height = height;
+  b.emit = [=](FigPoint at, FigGroup& g) {
+    g.items.push_back(FigText{{at.x, at.y + font}, "glyphs", font, TextAlign::kLeft, kInk});
+    double y = at.y + 1.4 * font;
+    for (std::size_t i = 0; i < spec.samples.size(); ++i) {
+      const GlyphSample& s = spec.samples[i];
+      const FigPoint c{at.x + symbol / 2, y + rows[i] / 2};
+      FigPath ellipse{{}, true, {kInk, 0.05 * font}, Rgb{0.75, 0.8, 0.9}};
+      constexpr int kSides = 48;
+      for (int k = 0; k < kSides; ++k) {
+        const double t = 2 * M_PI * k / kSides;
+        ellipse.points.push_back({c.x + s.major_pt * std::cos(t), c.y + s.minor_pt * std::sin(t)});
+      }
+      g.items.push_back(std::move(ellipse));
+      g.items.push_back(FigText{
+          {at.x + symbol + 0.5 * font, c.y + 0.35 * font}, s.label, font, TextAlign::kLeft, kInk});
+      y += rows[i];
+    }
+    if (!spec.note.empty())
+      g.items.push_back(FigText{{at.x, y + 1.1 * font}, spec.note, font, TextAlign::kLeft, kInk});
+  };
+  return b;
+}
+
 std::string length_label(double length, const std::string& unit) {
   Ticks t;
   t.step = length;
@@ -214,6 +255,8 @@ FigureDoc layout_figure(const FigureContent& c, const std::optional<AnnotationsD
     }
   if (a->topology_legend && !c.topology_legend.empty())
     blocks.push_back(legend_block(c.topology_legend, font));
+  if (a->glyph_legend && c.glyph_legend)
+    blocks.push_back(glyph_legend_block(*c.glyph_legend, font));
   if (c.scale_bar) {  // in a column, no wider than the other blocks (or 6 em)
     double most = row ? 0.25 * image_w : 6 * font;
     for (const Block& b : blocks)

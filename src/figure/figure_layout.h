@@ -3,7 +3,8 @@
 // What goes on the page is given as plain data (FigureContent: the colour scales, the overlay's
 // legend entries, the scale bar's world size of a pixel, the overlay itself in the render's
 // pixels); the pipeline fills it from a prepared scene (pipeline/figure_outputs.h). The layout
-// stacks one block per annotation — colour bar, topology legend, scale bar — in a column at
+// stacks one block per annotation — colour bar, topology legend, glyph key, scale bar — in a
+// column at
 // the right of the render (margin-right), in a row beneath it (margin-bottom), or in a column
 // on a white box inside one of its corners. Sizes follow the font: a vertical colour bar is one
 // em wide and 40 % of the render's height long (6 to 24 em), tick labels on its right.
@@ -39,6 +40,16 @@ struct LegendEntry {
   std::string label;
 };
 
+// A glyph key: sample glyphs drawn at the figure's own scale (points), each with its label.
+struct GlyphSample {
+  double major_pt = 1, minor_pt = 1;  // the in-plane radii on the page
+  std::string label;
+};
+struct GlyphLegendSpec {
+  std::vector<GlyphSample> samples;
+  std::string note;  // a last line, e.g. "λref = 0.246 MPa"
+};
+
 struct ScaleBarSpec {
   double world_per_pixel = 1;  // of the render
   std::string unit;            // the field's length unit ("" : none)
@@ -50,6 +61,7 @@ struct FigureContent {
   std::string title;
   std::vector<ColorBarSpec> color_bars;
   std::vector<LegendEntry> topology_legend;  // empty: none
+  std::optional<GlyphLegendSpec> glyph_legend;
   std::optional<ScaleBarSpec> scale_bar;
   // The overlay, with points in the render's pixels (x right, y down from its top-left) and
   // widths and radii in points; the layout moves the points onto the page.

@@ -1,5 +1,7 @@
 #include "pipeline/figure_outputs.h"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -207,6 +209,20 @@ FigureContent figure_content(const PreparedScene& p) {
                      "use an orthographic camera, or \"scale_bar\": false");
   if (a->scale_bar != Choice::kOff && world_per_pixel > 0)
     c.scale_bar = ScaleBarSpec{world_per_pixel, scene.field.length_unit};
+  // The glyph key: radii scale·F(λ / λref) (Eq. 2) at the figure's scale, when all glyphs
+  // share one scale (sizes compare) and the camera has one scale.
+  if (scene.glyphs && !p.glyphs.empty() && p.glyph_scale > 0 && world_per_pixel > 0 &&
+      !scene.glyphs->placement.fit_each_cell) {
+    EigenvalueMapping f = scene.glyphs->placement.mapping;
+    f.lambda_ref = p.field_scale.lambda_ref;
+    const double pt = p.glyph_scale / world_per_pixel * 72.0 / c.dpi;  // per unit of F
+    const double up = f(f.lambda_ref), down = f(-f.lambda_ref);
+    c.glyph_legend = GlyphLegendSpec{
+        {{pt * up, pt * up, "λ₁ = λ₂ = +λref (tension)"},
+         {pt * up, pt * down, "λ₁ = +λref, λ₂ = −λref (shear)"},
+         {pt * down, pt * down, "λ₁ = λ₂ = −λref (compression)"}},
+        fmt::format("λref = {:.3g}{}", f.lambda_ref, unit.empty() ? "" : " " + unit)};
+  }
   return c;
 }
 

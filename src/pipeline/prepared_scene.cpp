@@ -159,7 +159,9 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   } else if (scene.glyphs) {
     GlyphPlacementParams placement = scene.glyphs->placement;
     placement.mapping.lambda_ref = lambda_ref;
-    p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, placement);
+    GlyphPlacementStats stats;
+    p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, placement, &stats);
+    p->glyph_scale = stats.scale;
   }
   if (scene.glyphs) {
     p->glyph_style = scene.glyphs->style;

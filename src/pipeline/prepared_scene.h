@@ -55,6 +55,7 @@ struct PreparedScene {
   StageResults stages;
   std::unique_ptr<PointLocator> locator;
   std::vector<Ellipsoid> glyphs;
+  double glyph_scale = 0;  // world units per unit of F (Eq. 2); 0: glyphs given, not placed
   GlyphStyle glyph_style;
   std::vector<PreparedLayer> layers;
   std::unique_ptr<EmbreeScene> embree;

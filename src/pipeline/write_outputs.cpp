@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_names.h"
+#include "figure/annotation_overlay.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
 #include "pipeline/figure_outputs.h"
@@ -88,14 +89,22 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
   const bool figure_render_differs = !figures.empty() && has_topology_layer(prepared.layers);
   std::unique_ptr<FigureCanvas> canvas;
   std::optional<FigureDoc> doc;  // laid out first: its errors come before any long work
-  if (!figures.empty()) {
+  if (!figures.empty() || (scene.output.annotations_in_exr && !exrs.empty()))
     doc = layout_figure(figure_content(prepared), scene.annotations);
-    canvas = std::make_unique<FigureCanvas>(settings.window, doc->paper);
-  }
+  if (!figures.empty()) canvas = std::make_unique<FigureCanvas>(settings.window, doc->paper);
+  // The annotations burnt into the EXRs' colour (the previews stay the render).
+  std::unique_ptr<AnnotationOverlay> burnt;
+  if (scene.output.annotations_in_exr && !exrs.empty())
+    burnt = std::make_unique<AnnotationOverlay>(*doc, "annotations", settings.window);
   const std::vector<PreparedLayer> figure_layers = layers_without_topology(prepared.layers);
   if (plain_files) {
+    FilmBand annotated;
     const BandSink write = [&](const FilmBand& band) {
-      for (auto& w : exrs) w->write_band(band);
+      if (burnt) {
+        annotated = band;
+        burnt->apply(annotated);
+      }
+      for (auto& w : exrs) w->write_band(burnt ? annotated : band);
       for (auto& w : previews) w->write_band(band);
       if (canvas && !figure_render_differs) canvas->write_band(band);
     };

@@ -41,7 +41,7 @@
 //                   (src/figure/annotations.h): colour bars, scale bar and legends in PDF/SVG
 //                   figures and in the previews; "field.length_unit" labels the scale bar
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
-//                    "cache_dir": ""}  (relative to the working directory)
+//                    "cache_dir": "", "annotations_in_exr": false}  (relative to the working directory)
 // }
 #pragma once
 
@@ -113,6 +113,8 @@ struct OutputDesc {
   std::vector<std::string> files;
   std::string compression = "zip";
   std::string cache_dir;  // empty: the default cache folder
+  // The annotations (inside-* placements) burnt into the EXR's colour; data channels unchanged.
+  bool annotations_in_exr = false;
 };
 
 struct SceneDesc {

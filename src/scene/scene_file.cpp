@@ -136,6 +136,7 @@ void read_annotations(JsonReader r, AnnotationsDesc& a) {
   r.boolean_or_auto("scale_bar", scale_bar);
   a.scale_bar = !scale_bar ? Choice::kAuto : *scale_bar ? Choice::kOn : Choice::kOff;
   r.boolean("topology_legend", a.topology_legend);
+  r.boolean("glyph_legend", a.glyph_legend);
   r.number("line_width_pt", a.line_width_pt, 0, 100, true);
   r.finish();
 }
@@ -336,7 +337,14 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
     out.string_list("files", s.output.files, {});
     out.string("compression", s.output.compression, {"none", "zip", "zips", "piz", "rle"});
     out.string("cache_dir", s.output.cache_dir);
+    out.boolean("annotations_in_exr", s.output.annotations_in_exr);
     out.finish();
+    if (s.output.annotations_in_exr && (!s.annotations || is_margin(s.annotations->placement)))
+      throw InputError(path, "output.annotations_in_exr",
+                       s.annotations ? "an EXR holds the render only: margins do not fit in it"
+                                     : "the scene has no annotations to burn in",
+                       s.annotations ? "use an inside-* placement (annotations.placement)"
+                                     : "add \"annotations\": {\"placement\": \"inside-top-left\"}");
     top.finish();
   } catch (const InputError& e) {
     if (!e.file().empty()) throw;

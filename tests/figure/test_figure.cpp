@@ -150,6 +150,7 @@ TEST(FigureContent, BarsHaveTheResolvedRangesAndTheOverlayHitsItsOwnPixels) {
   topology.kind = TopologyLayer{};
   d.layers = {color, topology};
   d.annotations = AnnotationsDesc{};
+  d.glyphs = GlyphsDesc{};
   d.field.length_unit = "m";
   StageResults stages;
   stages.field = make_builtin_field(d.field.builtin);
@@ -158,7 +159,9 @@ TEST(FigureContent, BarsHaveTheResolvedRangesAndTheOverlayHitsItsOwnPixels) {
   const std::unique_ptr<PreparedScene> p = assemble_scene(d, std::move(stages));
   const FigureContent c = figure_content(*p);
 
-  ASSERT_EQ(c.color_bars.size(), 1u);
+  ASSERT_EQ(c.color_bars.size(), 2u);  // the colour layer's, then the glyphs'
+  EXPECT_EQ(c.color_bars[1].map, ColorMap::kLightDarkBlue);
+  EXPECT_EQ(c.color_bars[1].hi, p->glyph_style.color.hi);
   const auto& resolved = std::get<ScalarColorLayer>(p->layers[0].layer.kind);
   EXPECT_EQ(c.color_bars[0].lo, resolved.lo);
   EXPECT_EQ(c.color_bars[0].hi, resolved.hi);
@@ -196,6 +199,15 @@ TEST(FigureContent, BarsHaveTheResolvedRangesAndTheOverlayHitsItsOwnPixels) {
   EXPECT_EQ(wedges, expected_wedges);
   EXPECT_EQ(trisectors, expected_trisectors);
   EXPECT_GT(wedges + trisectors, 0);
+  // The glyph key: radii scale·F(±λref) with F(λ) = a + σ·tanh(λ/λref) (Eq. 2; a = 1,
+  // σ = 0.8): 1.6093 and 0.3907 units of F, in points at the figure's scale.
+  ASSERT_TRUE(c.glyph_legend);
+  ASSERT_GT(p->glyph_scale, 0);
+  const double pt = p->glyph_scale / c.scale_bar->world_per_pixel * 72.0 / c.dpi;
+  ASSERT_EQ(c.glyph_legend->samples.size(), 3u);
+  EXPECT_NEAR(c.glyph_legend->samples[0].major_pt, pt * (1 + 0.8 * std::tanh(1.0)), 1e-9);
+  EXPECT_NEAR(c.glyph_legend->samples[1].minor_pt, pt * (1 - 0.8 * std::tanh(1.0)), 1e-9);
+  EXPECT_NEAR(c.glyph_legend->samples[2].major_pt, pt * (1 - 0.8 * std::tanh(1.0)), 1e-9);
   // The legend lists what the overlay draws.
   std::vector<std::string> labels;
   for (const LegendEntry& e : c.topology_legend) labels.push_back(e.label);
