@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/xml_escape.h"
 
 namespace tl {
 namespace {
@@ -17,23 +18,6 @@ std::string hex(Rgb c) {  // sRGB-encoded, as SVG colours are
     return static_cast<int>(std::lround(255 * linear_to_srgb(clamp01(v))));
   };
   return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
-}
-
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 std::string num(double v) {
@@ -99,7 +83,7 @@ void write_item(std::ostream& o, const FigItem& item, int& gradients, const std:
                                                           : "end";
     o << "<text x=\"" << num(t->at.x) << "\" y=\"" << num(t->at.y) << "\" font-size=\""
       << num(t->size) << "\" text-anchor=\"" << anchor << "\" fill=\"" << hex(t->color) << "\">"
-      << escaped(t->text) << "</text>\n";
+      << xml_escaped(t->text) << "</text>\n";
   } else if (const auto* g = std::get_if<FigGradient>(&item)) {
     const std::string id = fmt::format("{}-gradient-{}", group, gradients++);
     const FigPoint a = g->top_left;
@@ -118,7 +102,7 @@ void write_item(std::ostream& o, const FigItem& item, int& gradients, const std:
 }
 
 void write_group(std::ostream& o, const FigGroup& g) {
-  o << "<g id=\"" << escaped(g.id) << '"'
+  o << "<g id=\"" << xml_escaped(g.id) << '"'
     << (g.clip_to_image ? " clip-path=\"url(#render-area)\"" : "") << ">\n";
   int gradients = 0;
   for (const FigItem& item : g.items) write_item(o, item, gradients, g.id);
@@ -132,12 +116,12 @@ void write_figure_svg(const std::string& path, const FigureDoc& doc, const Figur
                       const std::string& software) {
   write_file_atomically(path, [&](std::ostream& o) {
     o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<!-- " << escaped(software) << " -->\n"
+      << "<!-- " << xml_escaped(software) << " -->\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
       << "version=\"1.1\" width=\"" << num(doc.width) << "pt\" height=\"" << num(doc.height)
       << "pt\" viewBox=\"0 0 " << num(doc.width) << ' ' << num(doc.height) << "\" font-family=\""
       << kFigureFont << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-    if (!doc.title.empty()) o << "<title>" << escaped(doc.title) << "</title>\n";
+    if (!doc.title.empty()) o << "<title>" << xml_escaped(doc.title) << "</title>\n";
     o << "<rect id=\"paper\" width=\"" << num(doc.width) << "\" height=\"" << num(doc.height)
       << "\" fill=\"" << hex(doc.paper) << "\"/>\n";
     const double scale = 72.0 / doc.dpi;

@@ -5,26 +5,10 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/xml_escape.h"
 
 namespace tl {
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
 
 // An appended block: UInt64 byte count, then the raw little-endian values.
 template <typename T>
@@ -67,8 +51,8 @@ void VtuBuilder::write(const std::string& path, const std::string& comment) cons
   };
   const auto arrays = [&](const std::vector<Array>& list, bool field) {
     for (const Array& a : list) {
-      std::string attrs = "type=\"Float64\" Name=\"" + escape(a.name) + "\" NumberOfComponents=\"" +
-                          std::to_string(a.components) + "\"";
+      std::string attrs = "type=\"Float64\" Name=\"" + xml_escaped(a.name) +
+                          "\" NumberOfComponents=\"" + std::to_string(a.components) + "\"";
       if (field)
         attrs +=
             " NumberOfTuples=\"" +
@@ -78,7 +62,7 @@ void VtuBuilder::write(const std::string& path, const std::string& comment) cons
     }
   };
   const std::size_t n_points = points.size() / 3;
-  xml << "<?xml version=\"1.0\"?>\n<!-- " << escape(comment) << " -->\n"
+  xml << "<?xml version=\"1.0\"?>\n<!-- " << xml_escaped(comment) << " -->\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\">\n"
       << "  <UnstructuredGrid>\n";
@@ -90,8 +74,8 @@ void VtuBuilder::write(const std::string& path, const std::string& comment) cons
   xml << "    <Piece NumberOfPoints=\"" << n_points << "\" NumberOfCells=\"" << types_.size()
       << "\">\n";
   xml << "      <PointData";
-  if (!active_tensors.empty()) xml << " Tensors=\"" << escape(active_tensors) << "\"";
-  if (!active_scalars.empty()) xml << " Scalars=\"" << escape(active_scalars) << "\"";
+  if (!active_tensors.empty()) xml << " Tensors=\"" << xml_escaped(active_tensors) << "\"";
+  if (!active_scalars.empty()) xml << " Scalars=\"" << xml_escaped(active_scalars) << "\"";
   xml << ">\n";
   arrays(point_arrays_, false);
   xml << "      </PointData>\n      <CellData>\n";
