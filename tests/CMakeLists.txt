@@ -140,7 +140,7 @@ add_test(NAME cli.farm_local
 set_tests_properties(cli.farm_local PROPERTIES PASS_REGULAR_EXPRESSION "farm-local-ok")
 # Annotations burnt into the EXR's colour in their corner only; data channels unchanged.
 add_test(NAME cli.annotations_in_exr
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/annotations_in_exr.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_render_default)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/annotations_in_exr.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_annotations_in_exr)
 set_tests_properties(cli.annotations_in_exr PROPERTIES PASS_REGULAR_EXPRESSION "annotations-in-exr-ok")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")

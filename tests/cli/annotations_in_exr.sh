@@ -5,7 +5,7 @@
 #   annotations_in_exr.sh TENSORLOOM SCENES_DIR CACHE_DIR
 set -eu
 T=$1 SCENES=$2 CACHE=$3
-R="$T render $SCENES/default.json -q --size 200x0 --spp 1 --set film.dpi=72 --cache-dir $CACHE"
+R="$T render $SCENES/default.json -q --size 200x0 --spp 1 --set film.dpi=72 --cache-dir $CACHE --set field.builtin.resolution=\"97\""
 A='annotations={"placement": "inside-top-right", "font_pt": 3}'
 rm -f burnt.exr plain.exr
 $R --set "$A" --set output.annotations_in_exr=true -o burnt.exr
