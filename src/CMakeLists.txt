@@ -60,6 +60,7 @@ add_library(tl_segmentation
   segmentation/planar_map.cpp
   segmentation/segmentation.cpp
   segmentation/refiner.cpp
+  segmentation/uncut_regions.cpp
   segmentation/params_json.cpp
   segmentation/cache.cpp
   segmentation/export.cpp

@@ -69,7 +69,7 @@ tensorloom_test(test_phase phase/test_stripe_phase.cpp)
 target_link_libraries(test_phase PRIVATE tl_phase tl_sources)
 
 tensorloom_test(test_segmentation segmentation/test_segmentation.cpp
-  segmentation/test_segmentation_quality.cpp)
+  segmentation/test_segmentation_quality.cpp segmentation/test_uncut_regions.cpp)
 target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::tbb)
 # Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).
 target_compile_definitions(test_segmentation PRIVATE

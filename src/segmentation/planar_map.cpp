@@ -242,6 +242,14 @@ MapSnapshot PlanarMap::snapshot() {
   return snap;
 }
 
+std::vector<std::array<Vec2, 2>> PlanarMap::segments() const {
+  std::vector<std::array<Vec2, 2>> out;
+  out.reserve(impl_->arr.number_of_edges());
+  for (auto e = impl_->arr.edges_begin(); e != impl_->arr.edges_end(); ++e)
+    out.push_back({to_vec(e->source()->point()), to_vec(e->target()->point())});
+  return out;
+}
+
 std::vector<int> PlanarMap::locate(const std::vector<Vec2>& points) const {
   std::vector<Point> queries;
   queries.reserve(points.size());

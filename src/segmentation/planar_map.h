@@ -58,6 +58,9 @@ class PlanarMap {
   // when it lies on an edge or vertex, or in no bounded face.
   std::vector<int> locate(const std::vector<Vec2>& points) const;
 
+  // Every edge of the arrangement as a segment, its ends rounded to doubles.
+  std::vector<std::array<Vec2, 2>> segments() const;
+
   std::size_t edge_count() const;
 
  private:

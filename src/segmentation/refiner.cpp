@@ -15,6 +15,7 @@
 #include "field/mesh_metrics.h"
 #include "segmentation/map_faces.h"
 #include "segmentation/planar_map.h"
+#include "segmentation/uncut_regions.h"
 
 namespace tl {
 
@@ -50,6 +51,8 @@ class Refiner::Impl {
       lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
       hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
     const double domain_width = std::max(hi.x - lo.x, hi.y - lo.y);
+    domain_width_ = domain_width;
+    edges_ = mesh_edges(field.mesh);
     separation_ = rp_.min_separation * domain_width;
     sliver_width_ = rp_.sliver_width * domain_width;
     min_area_ = rp_.min_area > 0 ? rp_.min_area : 25 * 0.433 * h_ * h_;
@@ -115,7 +118,7 @@ class Refiner::Impl {
         ids.push_back(id);
       }
       for (const Plan& p : plans)
-        relocate_.insert(stats[p.face].vertices.begin(), stats[p.face].vertices.end());
+        for (uint32_t v : stats[p.face].vertices) relocate_[v] = 1;
       const std::size_t before = map_.edge_count();
       map_.insert(new_lines, ids);
       map_.prune();
@@ -168,32 +171,50 @@ class Refiner::Impl {
     }
   }
 
-  // Keeps `vertex_face_` (mesh vertex → snapshot face) up to date without locating every
+  // Keeps `vertex_face_` (mesh vertex → snapshot face) up to date without an exact query per
   // vertex after every change: a face that was not split is still the same region, so one
-  // representative vertex tells where all of its vertices went; only the vertices of faces
-  // that were split are located one by one.
+  // representative vertex tells where all of its vertices went; the vertices of faces that
+  // were split (all of them, the first time) are grouped into regions no line cuts
+  // (uncut_regions.h), and one vertex per region is located. The exact arrangement answers every
+  // query, so the faces are the ones a query per vertex would give.
   void update_location() {
     const auto& pts = field_.mesh.points;
+    const std::size_t n = pts.size();
     if (!located_) {
-      vertex_face_ = map_.locate(pts);
+      vertex_face_.assign(n, 0);  // one group: no line has been seen yet
+      relocate_.assign(n, 1);
       located_ = true;
-      return;
     }
-    std::map<int, uint32_t> rep;  // old face → its first vertex
-    for (uint32_t v = 0; v < vertex_face_.size(); ++v)
-      if (vertex_face_[v] >= 0 && !rep.count(vertex_face_[v]) && !relocate_.count(v))
+    int old_faces = 0;
+    for (int f : vertex_face_) old_faces = std::max(old_faces, f + 1);
+    std::vector<uint32_t> rep(static_cast<std::size_t>(old_faces), UncutRegions::kNotMember);
+    for (uint32_t v = 0; v < n; ++v)
+      if (vertex_face_[v] >= 0 && !relocate_[v] && rep[vertex_face_[v]] == UncutRegions::kNotMember)
         rep[vertex_face_[v]] = v;
     std::vector<Vec2> queries;
-    std::vector<uint32_t> which;
-    for (const auto& [f, v] : rep) queries.push_back(pts[v]), which.push_back(v);
-    for (uint32_t v : relocate_) queries.push_back(pts[v]), which.push_back(v);
+    for (uint32_t v : rep)
+      if (v != UncutRegions::kNotMember) queries.push_back(pts[v]);
+    const std::size_t unsplit = queries.size();
+    UncutRegions regions;
+    if (std::find(relocate_.begin(), relocate_.end(), 1) != relocate_.end()) {
+      regions = uncut_regions(pts, edges_, relocate_, vertex_face_, map_.segments(),
+                              1e-9 * domain_width_);
+      for (uint32_t v : regions.representatives) queries.push_back(pts[v]);
+    }
     const std::vector<int> found = map_.locate(queries);
-    std::map<int, int> moved;  // old face → new face
-    for (std::size_t i = 0; i < rep.size(); ++i) moved[vertex_face_[which[i]]] = found[i];
-    for (uint32_t v = 0; v < vertex_face_.size(); ++v)
-      if (vertex_face_[v] >= 0 && !relocate_.count(v)) vertex_face_[v] = moved[vertex_face_[v]];
-    for (std::size_t i = rep.size(); i < which.size(); ++i) vertex_face_[which[i]] = found[i];
-    relocate_.clear();
+    std::vector<int> moved(static_cast<std::size_t>(old_faces), -1);  // old face → new face
+    for (std::size_t f = 0, i = 0; f < rep.size(); ++f)
+      if (rep[f] != UncutRegions::kNotMember) moved[f] = found[i++];
+    const auto& reps = regions.representatives;
+    for (uint32_t v = 0; v < n; ++v) {
+      if (relocate_[v]) {
+        const auto at = std::lower_bound(reps.begin(), reps.end(), regions.region[v]);
+        vertex_face_[v] = found[unsplit + static_cast<std::size_t>(at - reps.begin())];
+      } else if (vertex_face_[v] >= 0) {
+        vertex_face_[v] = moved[vertex_face_[v]];
+      }
+    }
+    std::fill(relocate_.begin(), relocate_.end(), 0);
   }
 
   std::vector<FaceStats> face_stats(const MapSnapshot& snap) {
@@ -270,7 +291,9 @@ class Refiner::Impl {
   std::set<uint32_t> refused_seeds_;  // seeds whose split line was refused
   std::vector<int> vertex_face_;
   bool located_ = false;
-  std::set<uint32_t> relocate_;  // vertices of faces split since the last update
+  std::vector<char> relocate_;  // per vertex: its face was split since the last update
+  std::vector<std::array<uint32_t, 2>> edges_;  // the mesh's edges, for uncut_regions
+  double domain_width_ = 0;
 
   // False when the face needs no split or cannot have one; `no_room` then says whether it
   // needed one but no vertex lies d_sep inside it.
