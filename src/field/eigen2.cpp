@@ -20,4 +20,30 @@ Eigen2 eigen_decompose(const SymTensor2& t) {
   return e;
 }
 
+Eigen2 eigen_decompose_fast(const SymTensor2& t) {
+  const double mean = 0.5 * (t.xx + t.yy);
+  const double alpha = t.alpha();
+  const double beta = t.beta();
+  const double radius = std::sqrt(alpha * alpha + beta * beta);
+
+  Eigen2 e;
+  e.lambda1 = mean + radius;
+  e.lambda2 = mean - radius;
+  e.isotropic = radius == 0.0;
+  if (e.isotropic) {
+    e.major = {1, 0};  // θ = 0, as eigen_decompose
+  } else {
+    const double c2 = alpha / radius, s2 = beta / radius;
+    if (alpha >= 0) {
+      const double c = std::sqrt(0.5 * (1 + c2));
+      e.major = {c, s2 / (2 * c)};
+    } else {
+      const double s = std::copysign(std::sqrt(0.5 * (1 - c2)), beta);
+      e.major = {s2 / (2 * s), s};
+    }
+  }
+  e.minor = {-e.major.y, e.major.x};
+  return e;
+}
+
 }  // namespace tl

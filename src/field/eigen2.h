@@ -26,4 +26,14 @@ struct Eigen2 {
 
 Eigen2 eigen_decompose(const SymTensor2& t);
 
+// The same analysis without trigonometry, for the renderer's samples: r = √(α² + β²), and the
+// major eigenvector from the half-angle formulas of cos 2θ = α/r, sin 2θ = β/r:
+//   α ≥ 0: cos θ = √((1 + cos 2θ)/2), sin θ = sin 2θ / (2 cos θ)
+//   α < 0: sin θ = ±√((1 − cos 2θ)/2) (the sign of β), cos θ = sin 2θ / (2 sin θ)
+// (the branch keeps the divisor ≥ √½). The eigenvalues and vectors agree with
+// eigen_decompose to a few ulps (tested), not bit for bit, with the same orientation
+// (cos θ ≥ 0, sin θ of β's sign, θ in (−π/2, π/2] as atan2 gives it).
+// Example: {xx = 3, xy = 1, yy = 3}: α = 0, β = 1, r = 1 → cos θ = √½, sin θ = √½.
+Eigen2 eigen_decompose_fast(const SymTensor2& t);
+
 }  // namespace tl

@@ -57,6 +57,23 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   return std::nullopt;
 }
 
+std::optional<PointLocation> PointLocator::locate(Vec2 p, uint32_t& hint) const {
+  if (hint < mesh_.triangles.size()) {
+    const auto& tri = mesh_.triangles[hint];
+    const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
+    // The same arithmetic as locate(), so the same weights.
+    const double area2 = cross(b - a, c - a);
+    const double w0 = cross(b - p, c - p) / area2;
+    const double w1 = cross(c - p, a - p) / area2;
+    const double w2 = 1.0 - w0 - w1;
+    constexpr double kMargin = 1e-6;
+    if (w0 > kMargin && w1 > kMargin && w2 > kMargin) return PointLocation{hint, {w0, w1, w2}};
+  }
+  std::optional<PointLocation> at = locate(p);
+  if (at) hint = at->triangle;
+  return at;
+}
+
 SymTensor2 interpolate_at(const TensorField2& field, const PointLocation& at) {
   const auto& tri = field.mesh.triangles[at.triangle];
   return at.bary[0] * field.tensors[tri[0]] + at.bary[1] * field.tensors[tri[1]] +

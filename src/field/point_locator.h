@@ -33,6 +33,13 @@ class PointLocator {
   // tolerance of 1e-12 of the triangle's size, so points on the boundary are inside).
   std::optional<PointLocation> locate(Vec2 p) const;
 
+  // The same answer, tried first in triangle `hint` (then set to the answer): coherent queries,
+  // such as the samples of one packet of pixels, mostly fall in the triangle of the last one.
+  // The hint is taken only when p lies inside it by a margin (1e-6 of its size) far beyond the
+  // tolerance of locate(), where no other triangle of a valid mesh can hold p: so the result,
+  // barycentric coordinates included, is bit for bit what locate(p) returns, whatever the hint.
+  std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const;
+
  private:
   const TriMesh2& mesh_;
   BinGrid grid_;

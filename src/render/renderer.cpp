@@ -16,6 +16,7 @@
 #include "core/interrupt.h"
 #include "render/fp_mode.h"
 #include "render/sampler.h"
+#include "shading/frequency.h"
 
 namespace tl {
 namespace {
@@ -118,8 +119,10 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
 
 // The shading point of a hit; the derivatives are rescaled from the sample's footprint
 // (`scale` of a pixel) to a whole pixel.
+// `field_hint` is the field triangle of the packet's last sample (PointLocator::locate: it only
+// saves time, never changes the answer).
 ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                           double scale) {
+                           double scale, uint32_t& field_hint) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
   ShadingPoint p;
@@ -129,9 +132,9 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
   p.parameterization = cell.parameterization;
   p.st = s.st;
   // One point location serves the tensor and the global phases.
-  const std::optional<PointLocation> at = in.locator.locate(s.position);
+  const std::optional<PointLocation> at = in.locator.locate(s.position, field_hint);
   p.tensor = at ? interpolate_at(in.field, *at) : s.tensor;
-  p.eigen = eigen_decompose(p.tensor);
+  p.eigen = eigen_decompose_fast(p.tensor);  // no trigonometry: eigen2.h
   p.invariants = compute_invariants(p.eigen, in.relative_shear_constant);
   Vec3 dpdx, dpdy;
   const Vec3 hit_point{s.position.x, s.position.y, 0};
@@ -154,7 +157,7 @@ void fill_data(const RenderInputs& in, const ShadingPoint& p, const RayWithDiffe
   px.lambda2 = static_cast<float>(p.eigen.lambda2);
   px.s = static_cast<float>(p.st.x);
   px.t = static_cast<float>(p.st.y);
-  const Eta eta = pattern_frequency(p.per_pixel);
+  const Eta eta = memo_frequency(p, p.per_pixel);
   px.eta_s = static_cast<float>(eta.s);
   px.eta_t = static_cast<float>(eta.t);
   if (p.has_phase[1]) px.phase_major = static_cast<float>(p.phase.y);
@@ -209,11 +212,13 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
   set_render_fp_mode();
   const double scale = differential_scale_for(rs.spp);
   const auto spp = static_cast<uint32_t>(rs.spp);
+  const PixelStrata strata = pixel_strata(spp);
   const bool shadows = in.glyph_style.shadows && !in.scene.glyphs().empty();
   const int bx0 = tile.x0 - tile.x0 % kBlock, by0 = tile.y0 - tile.y0 % kBlock;
   RayWithDifferentials rays[kLanes];
   bool active[kLanes];
   Hit hits[kLanes];
+  uint32_t field_hint = UINT32_MAX;
   for (int by = by0; by < tile.y1; by += kBlock)
     for (int bx = bx0; bx < tile.x1; bx += kBlock) {
       Rgba sum[kLanes] = {};
@@ -229,7 +234,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
-          const Vec2 f = pixel_sample(x, y, k, spp, rs.seed);
+          const Vec2 f = pixel_sample(x, y, k, strata, rs.seed);
           rays[i] = in.camera.generate(f.x, f.y, scale);
         }
         trace(in.scene.handle(), rs.tracer, rays, active, hits);
@@ -243,7 +248,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
             c = glyph_color(in, looks, rays[i], hits[i]);
             if (spp == 1) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           } else if (hits[i].valid) {
-            const ShadingPoint p = shading_point(in, rays[i], hits[i], scale);
+            const ShadingPoint p = shading_point(in, rays[i], hits[i], scale, field_hint);
             c = shade_layers(in.layers, p);
             if (shadows && in_shadow(in, p.position)) {
               const double lit = 1 - in.glyph_style.shadow_strength;
@@ -268,7 +273,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           if (is_glyph(hits[i]))
             fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           else
-            fill_data(in, shading_point(in, rays[i], hits[i], 1.0), rays[i], hits[i],
+            fill_data(in, shading_point(in, rays[i], hits[i], 1.0, field_hint), rays[i], hits[i],
                       band.at(x, y));
         }
       }

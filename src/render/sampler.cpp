@@ -27,22 +27,34 @@ double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint6
   return dimension_of(sample_key(x, y, index, seed), dimension);
 }
 
-Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed) {
-  if (spp <= 1)
-    return {x + 0.5, y + 0.5};  // one sample: the pixel centre (data channels rely on it)
-  const uint32_t n = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(spp))));
+PixelStrata pixel_strata(uint32_t spp) {
+  PixelStrata s;
+  s.spp = spp;
+  if (spp <= 1) return s;
+  s.n = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(spp))));
   // With spp < n² the strata are visited in a scattered order (index·stride mod n², stride
   // coprime with n² and near the golden ratio of it), so the samples still spread over the
   // pixel instead of filling its first rows.
+  const uint64_t cells = static_cast<uint64_t>(s.n) * s.n;
+  s.stride = std::max<uint64_t>(1, static_cast<uint64_t>(0.618 * static_cast<double>(cells)));
+  while (std::gcd(s.stride, cells) != 1) ++s.stride;
+  return s;
+}
+
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, uint64_t seed) {
+  if (strata.spp <= 1)
+    return {x + 0.5, y + 0.5};  // one sample: the pixel centre (data channels rely on it)
+  const uint32_t n = strata.n;
   const uint64_t cells = static_cast<uint64_t>(n) * n;
-  uint64_t stride =
-      std::max<uint64_t>(1, static_cast<uint64_t>(0.618 * static_cast<double>(cells)));
-  while (std::gcd(stride, cells) != 1) ++stride;
-  const uint64_t stratum = (static_cast<uint64_t>(index) * stride) % cells;
+  const uint64_t stratum = (static_cast<uint64_t>(index) * strata.stride) % cells;
   const double sx = static_cast<double>(stratum % n), sy = static_cast<double>(stratum / n);
   const uint64_t key = sample_key(x, y, index, seed);
   const double jx = dimension_of(key, 0), jy = dimension_of(key, 1);
   return {x + (sx + jx) / n, y + (sy + jy) / n};
+}
+
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed) {
+  return pixel_sample(x, y, index, pixel_strata(spp), seed);
 }
 
 }  // namespace tl

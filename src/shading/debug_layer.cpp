@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/hash.h"
+#include "shading/frequency.h"
 
 namespace tl {
 
@@ -29,7 +30,7 @@ Rgba shade(const DebugLayer& layer, const ShadingPoint& p) {
     case DebugView::kSt:
       return opaque({clamp01(p.st.x), clamp01(p.st.y), 0});
     case DebugView::kEta: {
-      const Eta eta = pattern_frequency(p.per_pixel);
+      const Eta eta = memo_frequency(p, p.per_pixel);
       return opaque({clamp01(eta.s * layer.eta_scale), clamp01(eta.t * layer.eta_scale), 0});
     }
     case DebugView::kTauR:

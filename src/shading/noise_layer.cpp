@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/hash.h"
+#include "shading/frequency.h"
 
 namespace tl {
 namespace {
@@ -29,7 +30,7 @@ double value_noise(double x, double y, uint64_t salt) {
 }
 
 Rgba shade(const NoiseLayer& layer, const ShadingPoint& p) {
-  Eta eta = pattern_frequency(p.per_pixel);
+  Eta eta = memo_frequency(p, p.per_pixel);
   if (layer.scale.frequency == FrequencyMode::kEigenvalue) {
     const double k = layer.scale.mapping(0.5 * (p.eigen.lambda1 + p.eigen.lambda2));
     eta.s *= k, eta.t *= k;

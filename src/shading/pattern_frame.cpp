@@ -6,17 +6,17 @@
 namespace tl {
 
 Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale) {
-  Eta eta = pattern_eta(p.phase_per_pixel, p.eigen, scale);
+  Eta eta = pattern_eta(p, p.phase_per_pixel, scale);
   if (scale.frequency == FrequencyMode::kEigenvalue) {
     // pattern_eta multiplied by the mapped eigenvalue; a scaled phase carries it already (its
     // frequency is ν·F_ref/F, prepared_scene.cpp), so its levels are those of the unscaled
     // phase: the measured derivative times F/F_ref — the same level everywhere, and the
     // density varies with the phase itself.
-    const Eta even = pattern_frequency(p.phase_per_pixel);
+    const Eta even = memo_frequency(p, p.phase_per_pixel);
     if (p.phase_reference[0] > 0)
-      eta.s = even.s * scale.mapping(p.eigen.lambda1) / p.phase_reference[0];
+      eta.s = even.s * memo_mapped(p, scale.mapping, true) / p.phase_reference[0];
     if (p.phase_reference[1] > 0)
-      eta.t = even.t * scale.mapping(p.eigen.lambda2) / p.phase_reference[1];
+      eta.t = even.t * memo_mapped(p, scale.mapping, false) / p.phase_reference[1];
   }
   return eta;
 }

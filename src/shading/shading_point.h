@@ -12,6 +12,21 @@
 
 namespace tl {
 
+// What several layers ask of the same sample, computed on first use and kept with the inputs it
+// was computed from, so a lookup compares those inputs and is never stale (shading.h's
+// memo_frequency and memo_mapped read it). Per sample, single-threaded: no synchronisation.
+struct ShadingMemo {
+  struct Rate {
+    SurfaceDerivatives of;
+    Eta eta;
+  };
+  Rate rates[2];  // the two sets of derivatives a sample has: the cell's (s, t), the phases'
+  int rate_count = 0;
+  double tanh_ref = 0, tanh_lambda1 = 0, tanh_lambda2 = 0;  // the key: λ_ref and the λ
+  double tanh1 = 0, tanh2 = 0;                              // tanh(λ/λ_ref)
+  bool has_tanh = false;
+};
+
 struct ShadingPoint {
   Vec2 position;  // in the domain plane (world z = 0)
   uint32_t cell = 0;
@@ -36,6 +51,7 @@ struct ShadingPoint {
   double phase_reference[2] = {0, 0};
   Vec2 phase;
   SurfaceDerivatives phase_per_pixel;
+  mutable ShadingMemo memo;
 };
 
 }  // namespace tl

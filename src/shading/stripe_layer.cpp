@@ -53,7 +53,7 @@ Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
     const Eta eta = global_phase_eta(p, layer.scale);
     // Levels from η (Eq. 5 folded in), the filter from how fast the phase really runs here (they
     // differ where the phase itself carries Eq. 5: its sparse stripes are not blurred).
-    const Eta rate = pattern_frequency(p.phase_per_pixel);
+    const Eta rate = memo_frequency(p, p.phase_per_pixel);
     const double coverage = global_stripe_coverage(
         major ? p.phase.y : p.phase.x, major ? eta.t : eta.s, layer.scale.period_px,
         layer.line_width, p.footprint, major ? rate.t : rate.s);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -71,6 +72,48 @@ TEST(Eigen2, ExactlyIsotropicIsFlagged) {
   EXPECT_EQ(e.lambda1, 2);
   EXPECT_EQ(e.lambda2, 2);
   EXPECT_FALSE(eigen_decompose({2, 1e-300, 2}).isotropic);
+}
+
+// The renderer's trigonometry-free analysis: the worked example of eigen2.h exactly, and the
+// same eigenvalues and eigenvectors (orientation included) as eigen_decompose to a few ulps,
+// also on the branch cut of atan2 (β = ±0, α < 0), near isotropy and on the axes.
+TEST(Eigen2Fast, WorkedExample) {
+  const Eigen2 e = eigen_decompose_fast({3, 1, 3});
+  EXPECT_EQ(e.lambda1, 4);
+  EXPECT_EQ(e.lambda2, 2);
+  EXPECT_EQ(e.major.x, std::sqrt(0.5));
+  EXPECT_NEAR(e.major.y, std::sqrt(0.5), 2.3e-16);  // one ulp
+}
+
+void expect_same_analysis(const SymTensor2& t) {
+  const Eigen2 a = eigen_decompose(t), b = eigen_decompose_fast(t);
+  const double scale = std::max({std::abs(a.lambda1), std::abs(a.lambda2), 1e-300});
+  EXPECT_NEAR(b.lambda1, a.lambda1, 1e-15 * scale) << t.xx << " " << t.xy << " " << t.yy;
+  EXPECT_NEAR(b.lambda2, a.lambda2, 1e-15 * scale) << t.xx << " " << t.xy << " " << t.yy;
+  EXPECT_EQ(b.isotropic, a.isotropic);
+  EXPECT_NEAR(b.major.x, a.major.x, 1e-15) << t.xx << " " << t.xy << " " << t.yy;
+  EXPECT_NEAR(b.major.y, a.major.y, 1e-15) << t.xx << " " << t.xy << " " << t.yy;
+  EXPECT_EQ(b.minor.x, -b.major.y);
+  EXPECT_EQ(b.minor.y, b.major.x);
+  EXPECT_NEAR(length(b.major), 1.0, 4e-16);
+}
+
+TEST(Eigen2Fast, AgreesWithTheTrigonometricAnalysis) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-10, 10);
+  for (int i = 0; i < 20000; ++i) expect_same_analysis({u(rng), u(rng), u(rng)});
+  for (const SymTensor2& t : std::initializer_list<SymTensor2>{{2, 0, 2},
+                                                               {1, 0, 3},
+                                                               {1, -0.0, 3},
+                                                               {3, 0, 1},
+                                                               {0, 1, 0},
+                                                               {0, -1, 0},
+                                                               {1, 1e-300, 3},
+                                                               {1, -1e-300, 3},
+                                                               {3, 1e-300, 1},
+                                                               {2, 1e-12, 2},
+                                                               {-1, 0.5, -1}})
+    expect_same_analysis(t);
 }
 
 TEST(Invariants, Definitions) {

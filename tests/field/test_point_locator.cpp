@@ -45,6 +45,36 @@ TEST(PointLocator, BarycentricWeightsReproducePosition) {
   EXPECT_NEAR(q.y, p.y, 1e-15);
 }
 
+// The hinted query is the same query: whatever the hint (none, the right triangle, a wrong
+// one, a neighbour across the edge the point lies on), the answer is locate()'s bit for bit.
+TEST(PointLocator, HintNeverChangesTheAnswer) {
+  const TensorField2 f = linear_field(13, -1, 1, -1, 1);
+  const PointLocator locator(f.mesh);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::uniform_int_distribution<uint32_t> tri(0, static_cast<uint32_t>(f.mesh.triangles.size()));
+  uint32_t running = UINT32_MAX;  // as the renderer uses it: the last answer
+  int hits_kept = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Half the points on mesh edges and vertices (grid lines), where triangles share points.
+    Vec2 p{u(rng), u(rng)};
+    if (k % 2) p.x = std::round(p.x * 6) / 6;
+    const auto plain = locator.locate(p);
+    uint32_t random_hint = tri(rng);  // may be past the end: no hint
+    const uint32_t before = running;
+    for (uint32_t* hint : {&random_hint, &running}) {
+      const auto hinted = locator.locate(p, *hint);
+      ASSERT_EQ(hinted.has_value(), plain.has_value());
+      if (!plain) continue;
+      EXPECT_EQ(hinted->triangle, plain->triangle) << p.x << " " << p.y;
+      EXPECT_EQ(hinted->bary, plain->bary) << p.x << " " << p.y;
+      EXPECT_EQ(*hint, plain->triangle);
+    }
+    hits_kept += plain && running == before;
+  }
+  EXPECT_GT(hits_kept, 0);
+}
+
 TEST(PointLocator, OutsideAndNonFiniteAreReported) {
   const TensorField2 f = linear_field(5, 0, 1, 0, 1);
   const PointLocator locator(f.mesh);
