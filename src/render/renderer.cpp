@@ -176,20 +176,46 @@ Rgba glyph_color(const RenderInputs& in, const std::vector<GlyphLook>& looks,
   return shade_glyph(in.glyph_style, looks[hit.prim], {hit.nx, hit.ny, hit.nz}, view);
 }
 
-// Whether a glyph blocks the key light at a point of the plane (one shadow ray).
-bool in_shadow(const RenderInputs& in, Vec2 at) {
+// Which of up to 16 points of the plane (lanes with `want[i]`) a glyph hides from the key light:
+// one packet of shadow rays, as coherent as the samples (the light is directional); the
+// reference tracer sends them one by one.
+void in_shadow(const RenderInputs& in, Tracer tracer, const Vec2* at, const bool* want,
+               bool* shadowed) {
   const Vec3 l = normalized(in.glyph_style.light);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay r{};
-  r.org_x = static_cast<float>(at.x), r.org_y = static_cast<float>(at.y), r.org_z = 0;
-  r.dir_x = static_cast<float>(l.x), r.dir_y = static_cast<float>(l.y);
-  r.dir_z = static_cast<float>(l.z);
-  r.tnear = 1e-5f;
-  r.tfar = std::numeric_limits<float>::infinity();
-  r.mask = EmbreeScene::kGlyphMask;
-  rtcOccluded1(in.scene.handle(), &context, &r);
-  return r.tfar < 0;
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) RTCRay16 r;
+  alignas(64) int valid[kLanes];
+  bool any = false;
+  for (int i = 0; i < kLanes; ++i) {
+    valid[i] = want[i] ? -1 : 0;
+    any |= want[i];
+    r.org_x[i] = static_cast<float>(at[i].x), r.org_y[i] = static_cast<float>(at[i].y);
+    r.org_z[i] = 0;
+    r.dir_x[i] = static_cast<float>(l.x), r.dir_y[i] = static_cast<float>(l.y);
+    r.dir_z[i] = static_cast<float>(l.z);
+    r.tnear[i] = 1e-5f;
+    r.tfar[i] = std::numeric_limits<float>::infinity();
+    r.time[i] = 0;
+    r.mask[i] = EmbreeScene::kGlyphMask;
+    r.id[i] = static_cast<unsigned>(i);
+    r.flags[i] = 0;
+  }
+  if (any && tracer == Tracer::kPackets) {
+    rtcOccluded16(valid, in.scene.handle(), &context, &r);
+  } else if (any) {
+    for (int i = 0; i < kLanes; ++i) {
+      if (!want[i]) continue;
+      RTCRay one{};
+      one.org_x = r.org_x[i], one.org_y = r.org_y[i], one.org_z = 0;
+      one.dir_x = r.dir_x[i], one.dir_y = r.dir_y[i], one.dir_z = r.dir_z[i];
+      one.tnear = r.tnear[i], one.tfar = r.tfar[i], one.mask = r.mask[i];
+      rtcOccluded1(in.scene.handle(), &context, &one);
+      r.tfar[i] = one.tfar;
+    }
+  }
+  for (int i = 0; i < kLanes; ++i) shadowed[i] = want[i] && r.tfar[i] < 0;
 }
 
 // A glyph's data channels: its id and tensor, its cell, its depth.
@@ -238,25 +264,33 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           rays[i] = in.camera.generate(f.x, f.y, scale);
         }
         trace(in.scene.handle(), rs.tracer, rays, active, hits);
+        Rgba c[kLanes];
+        Vec2 plane_point[kLanes];
+        bool wants_shadow[kLanes] = {}, shadowed[kLanes] = {};
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
           if (!tile.contains(x, y)) continue;
-          Rgba c = rs.background;
+          c[i] = rs.background;
           // With one sample per pixel that sample is the pixel centre: it gives the data.
           if (hits[i].valid && is_glyph(hits[i])) {
-            c = glyph_color(in, looks, rays[i], hits[i]);
+            c[i] = glyph_color(in, looks, rays[i], hits[i]);
             if (spp == 1) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           } else if (hits[i].valid) {
             const ShadingPoint p = shading_point(in, rays[i], hits[i], scale, field_hint);
-            c = shade_layers(in.layers, p);
-            if (shadows && in_shadow(in, p.position)) {
-              const double lit = 1 - in.glyph_style.shadow_strength;
-              c.r *= lit, c.g *= lit, c.b *= lit;
-            }
+            c[i] = shade_layers(in.layers, p);
+            plane_point[i] = p.position;
+            wants_shadow[i] = shadows;
             if (spp == 1) fill_data(in, p, rays[i], hits[i], band.at(x, y));
           }
-          sum[i].r += c.r, sum[i].g += c.g, sum[i].b += c.b, sum[i].a += c.a;
+        }
+        if (shadows) in_shadow(in, rs.tracer, plane_point, wants_shadow, shadowed);
+        for (int i = 0; i < kLanes; ++i) {
+          if (shadowed[i]) {
+            const double lit = 1 - in.glyph_style.shadow_strength;
+            c[i].r *= lit, c[i].g *= lit, c[i].b *= lit;
+          }
+          sum[i].r += c[i].r, sum[i].g += c[i].g, sum[i].b += c[i].b, sum[i].a += c[i].a;
         }
       }
       if (spp > 1) {  // the data channels come from one ray through the pixel centre

@@ -1,11 +1,12 @@
 // glyph_bench — analytic ellipsoid glyphs: 4 096 glyphs on a 64 × 64 grid over a plain
 // background, 2048², 4 spp, shaded (diffuse + headlight + ambient), no shadows; 1 and 2 threads.
 //
-//   build/tools/bench/glyph_bench [size=2048] [grid=64] [spp=4]
+//   build/tools/bench/glyph_bench [size=2048] [grid=64] [spp=4] [threads=0]
 //
-// Prints wall time (best of three) and the process's peak RSS. For comparison: teem's
-// `tend glyph -rt` at the same glyph count, resolution and samples takes about 4 s on this
-// machine kind (the figure).
+// threads 0: renders with 1 and 2 threads, prints wall time (best of three) and the process's
+// peak RSS. threads N > 0: one render with N threads, for timing the whole process against
+// teem's `tend glyph -rt` at the same glyphs, pixels, samples and threads — the glyph tensors
+// as an NRRD and the teem command are written by tools/bench/teem_glyphs.py (docs/performance.md).
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -21,11 +22,12 @@
 
 int main(int argc, char** argv) {
   using namespace tl;
-  const BenchArgs args(argc, argv, "glyph_bench [size=2048] [grid=64] [spp=4]",
+  const BenchArgs args(argc, argv, "glyph_bench [size=2048] [grid=64] [spp=4] [threads=0]",
                        "grid x grid shaded ellipsoids on a plane, size^2 pixels, 1 and 2 threads");
   const int size = args.integer(1, 2048, 16, 65536);
   const int grid = args.integer(2, 64, 1, 1024);
   const int spp = args.integer(3, 4, 1, 4096);
+  const int only_threads = args.integer(4, 0, 0, 1024);
   // The plain background: one square cell [0, 1]² with an isotropic tensor.
   StageResults stages;
   TensorField2& field = stages.field;
@@ -78,6 +80,15 @@ int main(int argc, char** argv) {
   settings.cancel = nullptr;
   fmt::print("glyph_bench: {} glyphs, {}x{} pixels, {} spp, shaded, no shadows\n", glyphs.size(),
              size, size, spp);
+  if (only_threads > 0) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, only_threads);
+    tbb::task_arena arena(only_threads);
+    const auto t0 = std::chrono::steady_clock::now();
+    arena.execute([&] { render(inputs, settings, [](const FilmBand&) {}); });
+    fmt::print("  {} threads: {:.2f} s (one render)\n", only_threads,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return 0;
+  }
   double first = 0;
   for (int threads : {1, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
