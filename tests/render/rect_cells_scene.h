@@ -65,9 +65,10 @@ struct RectCellsScene {
   }
 
   FilmBand render(const std::vector<Layer>& layers, int spp = 1, GlyphStyle style = {},
-                  PixelRect window = {}) const {
+                  PixelRect window = {}, int tile = 32, Tracer tracer = Tracer::kPackets) const {
     RenderSettings s;
     s.width = width, s.height = height, s.spp = spp, s.window = window;
+    s.tile = tile, s.tracer = tracer;
     const std::vector<PreparedLayer> prepared_layers = prepared_without_overlays(layers);
     RenderInputs in = prepared->inputs();
     return render_window({in.scene, in.field, in.locator, in.camera, prepared_layers, 1.0, style},

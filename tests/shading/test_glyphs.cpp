@@ -289,6 +289,48 @@ TEST(GlyphRender, GlyphIdNamesTheGlyphHitAndShadowsDarkenThePlane) {
   EXPECT_EQ(shadowed.at(x, y).g, lit.at(x, y).g);
 }
 
+// Shadow rays go as packets of a block's plane hits: the pixels may not depend on the tile
+// size (which changes which lanes of a packet are in the tile) nor, beyond rays exactly through
+// an edge, on the tracer (the reference one sends shadow rays one by one).
+TEST(Glyphs, ShadowPacketsGiveTheSameBitsForAnyTileAndAgreeWithSingleRays) {
+  std::vector<Ellipsoid> glyphs;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      Ellipsoid e;
+      e.centre = {0.5 + i, 0.5 + j, 0};
+      e.axis[0] = {std::cos(0.4 * i), std::sin(0.4 * i), 0};
+      e.axis[1] = {-std::sin(0.4 * i), std::cos(0.4 * i), 0};
+      e.axis[2] = {0, 0, 1};
+      e.radius[0] = 0.35, e.radius[1] = 0.2, e.radius[2] = 0.25;
+      e.tensor = {1, 0, 1};
+      glyphs.push_back(e);
+    }
+  const testing::RectCellsScene scene({{0, 0, 3, 3, {1, 0, 1}}}, 0, 0, 3, 3, 45, glyphs);
+  Layer plain;
+  plain.kind = ScalarColorLayer{};
+  GlyphStyle style;
+  style.light = {1, 0.5, 0.6};
+  style.shadows = true;
+  const FilmBand reference = scene.render({plain}, 2, style, {}, 32);
+  const FilmBand without = scene.render({plain}, 2, GlyphStyle{}, {}, 32);
+  int darker = 0;
+  for (std::size_t i = 0; i < reference.pixels.size(); ++i)
+    darker += reference.pixels[i].g < without.pixels[i].g;
+  EXPECT_GT(darker, 20);  // there are shadows to get wrong
+  for (int tile : {5, 7, 64}) {
+    const FilmBand other = scene.render({plain}, 2, style, {}, tile);
+    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
+      ASSERT_EQ(other.pixels[i].r, reference.pixels[i].r) << "tile " << tile << " pixel " << i;
+      ASSERT_EQ(other.pixels[i].g, reference.pixels[i].g) << "tile " << tile << " pixel " << i;
+    }
+  }
+  const FilmBand single = scene.render({plain}, 2, style, {}, 32, Tracer::kSingle);
+  int differ = 0;
+  for (std::size_t i = 0; i < reference.pixels.size(); ++i)
+    differ += std::abs(single.pixels[i].g - reference.pixels[i].g) > 1e-6f;
+  EXPECT_LE(differ, 2);
+}
+
 }  // namespace
 }  // namespace tl
 

@@ -5,7 +5,9 @@
 // Each resolution runs in a child process so that its peak resident memory is its own.
 // Prints the field generation time, the segmentation time split by stage, the cell-geometry
 // stage (resampling, triangulation, (s,t), barycentroids), the cell counts, and the peak RSS
-// of the segmentation alone and with the cell stage. A plain program: figures for reading.
+// of the segmentation alone and with the cell stage; under each row the segmentation + cell
+// seconds and their ratio to the previous row's (issue 14's goal: 513² → 1025² at most 5x for
+// 4x the triangles). A plain program: figures for reading.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,7 +30,8 @@ double peak_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-void run(int n) {
+// Runs one resolution; returns the segmentation + cell stage seconds.
+double run(int n) {
   const auto t0 = std::chrono::steady_clock::now();
   const tl::TensorField2 f =
       tl::sample_plane_cut(tl::two_point_load(), tl::parse_axis_plane("z=0.5", 1.0), n, n);
@@ -44,6 +47,7 @@ void run(int n) {
               s.stats.seconds_total, s.cells.size(), quads, seg_peak, g.stats.seconds,
               g.stats.triangles);
   std::fflush(stdout);
+  return s.stats.seconds_total + g.stats.seconds;
 }
 
 }  // namespace
@@ -73,17 +77,31 @@ int main(int argc, char** argv) {
   std::printf("%-7s %10s %8s %8s %8s %8s %8s %7s %7s %9s %8s %9s %9s\n", "grid", "triangles",
               "field s", "topo s", "arr s", "refine s", "seg s", "cells", "quads", "seg MB",
               "cells s", "cell tris", "peak MB");
+  std::printf("%-7s %10s %8s\n", "", "seg+cells s", "x prev");
+  double previous = 0;
   for (int n : sizes) {
     std::fflush(stdout);
+    int channel[2];
+    if (pipe(channel) != 0) return 1;
     const pid_t child = fork();
     if (child == 0) {
-      run(n);
+      const double seconds = run(n);
+      if (write(channel[1], &seconds, sizeof seconds) != sizeof seconds) std::_Exit(1);
       std::_Exit(0);
     }
+    close(channel[1]);
+    double seconds = 0;
+    const bool got = read(channel[0], &seconds, sizeof seconds) == sizeof seconds;
+    close(channel[0]);
     int status = 0;
     rusage usage{};
     wait4(child, &status, 0, &usage);
     std::printf(" %9.1f\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+    if (!got) continue;
+    // The growth from the previous resolution (4x the triangles when the side doubles).
+    std::printf("%-7s %10.3f %8s\n", "", seconds,
+                previous > 0 ? std::to_string(seconds / previous).substr(0, 5).c_str() : "-");
+    previous = seconds;
   }
   return 0;
 }
