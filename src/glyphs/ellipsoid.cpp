@@ -11,10 +11,11 @@ bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, do
   if (e.superquadric_alpha > 0)
     return intersect_superquadric(e, origin, direction, t_min, t_max, hit);
   const Vec3 rel = origin - e.centre;
-  double o[3], d[3];
+  double o[3], d[3], inv_r[3];
   for (int k = 0; k < 3; ++k) {
-    o[k] = dot(e.axis[k], rel) / e.radius[k];
-    d[k] = dot(e.axis[k], direction) / e.radius[k];
+    inv_r[k] = 1 / e.radius[k];  // one division per axis, not three
+    o[k] = dot(e.axis[k], rel) * inv_r[k];
+    d[k] = dot(e.axis[k], direction) * inv_r[k];
   }
   const double a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   const double b = 2 * (o[0] * d[0] + o[1] * d[1] + o[2] * d[2]);
@@ -31,7 +32,7 @@ bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, do
   }
   const Vec3 p = rel + t * direction;
   Vec3 n{0, 0, 0};
-  for (int k = 0; k < 3; ++k) n = n + (dot(e.axis[k], p) / (e.radius[k] * e.radius[k])) * e.axis[k];
+  for (int k = 0; k < 3; ++k) n = n + (dot(e.axis[k], p) * inv_r[k] * inv_r[k]) * e.axis[k];
   hit.t = t;
   hit.normal = normalized(n);
   return true;

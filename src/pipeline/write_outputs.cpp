@@ -29,9 +29,8 @@ void check_output_names(const std::vector<std::string>& files, const std::string
 namespace {
 
 // Streams the render into `sink`, through post-processing (blur, opacity) when the scene asks.
-void render_scene(const PreparedScene& prepared, const RenderInputs& inputs, const BandSink& sink,
-                  const TileProgress& progress) {
-  const RenderSettings& settings = prepared.settings;
+void render_scene(const PreparedScene& prepared, const RenderSettings& settings,
+                  const RenderInputs& inputs, const BandSink& sink, const TileProgress& progress) {
   if (!prepared.blur && !prepared.opacity) {
     render(inputs, settings, sink, progress);  // streaming: bands go straight to the files
     return;
@@ -108,7 +107,12 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       for (auto& w : previews) w->write_band(band);
       if (canvas && !figure_render_differs) canvas->write_band(band);
     };
-    render_scene(prepared, prepared.inputs(), write, run.progress);
+    // The data channels are rendered only where something reads them: an EXR that stores them,
+    // or the post-processing that blurs by them. Previews alone get colour only.
+    RenderSettings plain_settings = settings;
+    plain_settings.data_channels =
+        (!exrs.empty() && scene.film.data_channels) || prepared.blur || prepared.opacity;
+    render_scene(prepared, plain_settings, prepared.inputs(), write, run.progress);
   }
   if (canvas && (figure_render_differs || !plain_files)) {
     RenderInputs inputs = prepared.inputs();
@@ -116,8 +120,11 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
         inputs.scene,       inputs.field,       inputs.locator,
         inputs.camera,      figure_layers,      inputs.relative_shear_constant,
         inputs.glyph_style, inputs.phase_major, inputs.phase_minor};
+    RenderSettings colour_only = settings;  // a figure shows colour
+    colour_only.data_channels = prepared.blur || prepared.opacity;
     render_scene(
-        prepared, without, [&](const FilmBand& band) { canvas->write_band(band); }, run.progress);
+        prepared, colour_only, without, [&](const FilmBand& band) { canvas->write_band(band); },
+        run.progress);
   }
   for (auto& w : exrs) w->commit();
   for (auto& w : previews) w->commit();

@@ -26,4 +26,15 @@ bool hit_differentials(const RayWithDifferentials& rays, Vec3 p, Vec3 n, Vec3& d
 
 SurfaceDerivatives st_derivatives(const TriangleSt& tri, Vec3 dpdx, Vec3 dpdy);
 
+// The same in two steps: the triangle's part (dp/ds, dp/dt and its normal equations), which
+// samples on one triangle share, and the sample's; the composition is st_derivatives, bit for
+// bit.
+struct StJacobian {
+  Vec3 dpds, dpdt;
+  double a = 0, b = 0, c = 0, det = 0;  // dpds·dpds, dpds·dpdt, dpdt·dpdt, a·c − b²
+  bool valid = false;                   // false: a degenerate triangle (derivatives zero)
+};
+StJacobian st_jacobian(const TriangleSt& tri);
+SurfaceDerivatives st_derivatives(const StJacobian& j, Vec3 dpdx, Vec3 dpdy);
+
 }  // namespace tl

@@ -23,6 +23,9 @@ struct RenderSettings {
   int tile = 32;       // tile edge in pixels: work granularity only, never changes a pixel
   int band_rows = 64;  // rows per band handed to the sink
   Tracer tracer = Tracer::kPackets;
+  // False when only colour is wanted (previews, figures): no data ray through each pixel centre
+  // at spp > 1 and the data channels of the film left empty; the colour is the same.
+  bool data_channels = true;
   Rgba background;  // premultiplied; shows where a sample misses the domain
   // Polled before every tile; when it reads true the render stops by throwing Interrupted
   // (core/interrupt.h). Null: never.

@@ -117,12 +117,20 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
   }
 }
 
+// What consecutive samples of a tile share, kept to save work, never to change an answer: the
+// field triangle of the last sample (PointLocator::locate's hint) and the (s, t) Jacobian of
+// the last cell triangle hit (st_jacobian: the same bits as computing it again).
+struct TileMemo {
+  uint32_t field_hint = UINT32_MAX;
+  uint32_t jacobian_prim = UINT32_MAX;
+  StJacobian jacobian;
+};
+
 // The shading point of a hit; the derivatives are rescaled from the sample's footprint
 // (`scale` of a pixel) to a whole pixel.
-// `field_hint` is the field triangle of the packet's last sample (PointLocator::locate: it only
-// saves time, never changes the answer).
+
 ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                           double scale, uint32_t& field_hint) {
+                           double scale, TileMemo& memo) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
   ShadingPoint p;
@@ -132,14 +140,18 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
   p.parameterization = cell.parameterization;
   p.st = s.st;
   // One point location serves the tensor and the global phases.
-  const std::optional<PointLocation> at = in.locator.locate(s.position, field_hint);
+  const std::optional<PointLocation> at = in.locator.locate(s.position, memo.field_hint);
   p.tensor = at ? interpolate_at(in.field, *at) : s.tensor;
   p.eigen = eigen_decompose_fast(p.tensor);  // no trigonometry: eigen2.h
   p.invariants = compute_invariants(p.eigen, in.relative_shear_constant);
   Vec3 dpdx, dpdy;
   const Vec3 hit_point{s.position.x, s.position.y, 0};
   if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
-    const SurfaceDerivatives d = st_derivatives(s.triangle, dpdx, dpdy);
+    if (memo.jacobian_prim != hit.prim) {
+      memo.jacobian = st_jacobian(s.triangle);
+      memo.jacobian_prim = hit.prim;
+    }
+    const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
     p.per_pixel = {d.ds_dx / scale, d.ds_dy / scale, d.dt_dx / scale, d.dt_dy / scale};
     p.pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
   }
@@ -239,28 +251,31 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
   const double scale = differential_scale_for(rs.spp);
   const auto spp = static_cast<uint32_t>(rs.spp);
   const PixelStrata strata = pixel_strata(spp);
+  const bool data_from_sample = spp == 1 && rs.data_channels;
   const bool shadows = in.glyph_style.shadows && !in.scene.glyphs().empty();
   const int bx0 = tile.x0 - tile.x0 % kBlock, by0 = tile.y0 - tile.y0 % kBlock;
   RayWithDifferentials rays[kLanes];
   bool active[kLanes];
   Hit hits[kLanes];
-  uint32_t field_hint = UINT32_MAX;
+  TileMemo memo;
   for (int by = by0; by < tile.y1; by += kBlock)
     for (int bx = bx0; bx < tile.x1; bx += kBlock) {
       Rgba sum[kLanes] = {};
       const auto lane_pixel = [&](int lane, int& x, int& y) {
         x = bx + lane % kBlock, y = by + lane / kBlock;
       };
+      PixelKey keys[kLanes];
       for (int i = 0; i < kLanes; ++i) {
         int x, y;
         lane_pixel(i, x, y);
         active[i] = x < rs.width && y < rs.height;
+        keys[i] = pixel_key(x, y, rs.seed);
       }
       for (uint32_t k = 0; k < spp; ++k) {
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
-          const Vec2 f = pixel_sample(x, y, k, strata, rs.seed);
+          const Vec2 f = pixel_sample(x, y, k, strata, keys[i]);
           rays[i] = in.camera.generate(f.x, f.y, scale);
         }
         trace(in.scene.handle(), rs.tracer, rays, active, hits);
@@ -275,13 +290,13 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           // With one sample per pixel that sample is the pixel centre: it gives the data.
           if (hits[i].valid && is_glyph(hits[i])) {
             c[i] = glyph_color(in, looks, rays[i], hits[i]);
-            if (spp == 1) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
+            if (data_from_sample) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           } else if (hits[i].valid) {
-            const ShadingPoint p = shading_point(in, rays[i], hits[i], scale, field_hint);
+            const ShadingPoint p = shading_point(in, rays[i], hits[i], scale, memo);
             c[i] = shade_layers(in.layers, p);
             plane_point[i] = p.position;
             wants_shadow[i] = shadows;
-            if (spp == 1) fill_data(in, p, rays[i], hits[i], band.at(x, y));
+            if (data_from_sample) fill_data(in, p, rays[i], hits[i], band.at(x, y));
           }
         }
         if (shadows) in_shadow(in, rs.tracer, plane_point, wants_shadow, shadowed);
@@ -293,7 +308,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           sum[i].r += c[i].r, sum[i].g += c[i].g, sum[i].b += c[i].b, sum[i].a += c[i].a;
         }
       }
-      if (spp > 1) {  // the data channels come from one ray through the pixel centre
+      if (spp > 1 && rs.data_channels) {  // the data come from one ray through the centre
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
@@ -307,7 +322,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           if (is_glyph(hits[i]))
             fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           else
-            fill_data(in, shading_point(in, rays[i], hits[i], 1.0, field_hint), rays[i], hits[i],
+            fill_data(in, shading_point(in, rays[i], hits[i], 1.0, memo), rays[i], hits[i],
                       band.at(x, y));
         }
       }

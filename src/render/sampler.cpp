@@ -9,11 +9,12 @@ namespace tl {
 namespace {
 
 // The hash of (seed, x, y, index) that every dimension of a sample starts from.
+uint64_t sample_key(PixelKey pixel, uint32_t index) {
+  return mix64(pixel.hash ^ index);
+}
+
 uint64_t sample_key(int32_t x, int32_t y, uint32_t index, uint64_t seed) {
-  uint64_t h = mix64(seed ^ 0x9e3779b97f4a7c15ull);
-  h = mix64(h ^ static_cast<uint32_t>(x));
-  h = mix64(h ^ (static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32));
-  return mix64(h ^ index);
+  return sample_key(pixel_key(x, y, seed), index);
 }
 
 double dimension_of(uint64_t key, uint32_t dimension) {
@@ -22,6 +23,12 @@ double dimension_of(uint64_t key, uint32_t dimension) {
 }
 
 }  // namespace
+
+PixelKey pixel_key(int32_t x, int32_t y, uint64_t seed) {
+  uint64_t h = mix64(seed ^ 0x9e3779b97f4a7c15ull);
+  h = mix64(h ^ static_cast<uint32_t>(x));
+  return {mix64(h ^ (static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32))};
+}
 
 double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint64_t seed) {
   return dimension_of(sample_key(x, y, index, seed), dimension);
@@ -41,20 +48,20 @@ PixelStrata pixel_strata(uint32_t spp) {
   return s;
 }
 
-Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, uint64_t seed) {
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, PixelKey key) {
   if (strata.spp <= 1)
     return {x + 0.5, y + 0.5};  // one sample: the pixel centre (data channels rely on it)
   const uint32_t n = strata.n;
   const uint64_t cells = static_cast<uint64_t>(n) * n;
   const uint64_t stratum = (static_cast<uint64_t>(index) * strata.stride) % cells;
   const double sx = static_cast<double>(stratum % n), sy = static_cast<double>(stratum / n);
-  const uint64_t key = sample_key(x, y, index, seed);
-  const double jx = dimension_of(key, 0), jy = dimension_of(key, 1);
+  const uint64_t sample = sample_key(key, index);
+  const double jx = dimension_of(sample, 0), jy = dimension_of(sample, 1);
   return {x + (sx + jx) / n, y + (sy + jy) / n};
 }
 
 Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed) {
-  return pixel_sample(x, y, index, pixel_strata(spp), seed);
+  return pixel_sample(x, y, index, pixel_strata(spp), pixel_key(x, y, seed));
 }
 
 }  // namespace tl

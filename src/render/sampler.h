@@ -20,13 +20,18 @@ double sample_1d(int32_t x, int32_t y, uint32_t index, uint32_t dimension, uint6
 // The film position of sample `index` (of `spp`) in pixel (x, y): in [x, x+1) × [y, y+1).
 Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed);
 
-// The strata of `spp` samples (n × n, visited with `stride`), which depend on spp alone: a
-// renderer computes them once and passes them to the overload below, the same function.
+// The strata of `spp` samples (n × n, visited with `stride`), which depend on spp alone, and the
+// hash of (x, y, seed) every sample of a pixel starts from: a renderer computes them once (per
+// render, per pixel) and passes them to the overload below, the same function.
 struct PixelStrata {
   uint32_t spp = 1, n = 1;
   uint64_t stride = 1;
 };
+struct PixelKey {
+  uint64_t hash = 0;
+};
 PixelStrata pixel_strata(uint32_t spp);
-Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, uint64_t seed);
+PixelKey pixel_key(int32_t x, int32_t y, uint64_t seed);
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, PixelKey key);
 
 }  // namespace tl

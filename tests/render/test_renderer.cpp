@@ -89,6 +89,29 @@ TEST(Renderer, SeedChangesSamplesButNotData) {
   EXPECT_GT(colour_differs, 0);
 }
 
+// A colour-only render (previews) skips the data ray: the colour keeps its bits, the data
+// channels stay empty — at one sample (the centre) and at several.
+TEST(Renderer, ColourOnlyKeepsTheColourAndLeavesTheDataEmpty) {
+  for (int spp : {1, 4}) {
+    RenderSettings s = small_scene().settings(spp);
+    const FilmBand full = render_window(small_scene().inputs(), s);
+    s.data_channels = false;
+    const FilmBand colour = render_window(small_scene().inputs(), s);
+    int had_data = 0;
+    for (std::size_t i = 0; i < full.pixels.size(); ++i) {
+      const FilmPixel &a = full.pixels[i], &b = colour.pixels[i];
+      ASSERT_EQ(b.r, a.r) << spp << " " << i;
+      ASSERT_EQ(b.g, a.g) << spp << " " << i;
+      ASSERT_EQ(b.b, a.b) << spp << " " << i;
+      ASSERT_EQ(b.a, a.a) << spp << " " << i;
+      had_data += a.cell_id != kNoCell;
+      EXPECT_EQ(b.cell_id, kNoCell);
+      EXPECT_EQ(b.tau_r, FilmPixel{}.tau_r);
+    }
+    EXPECT_GT(had_data, 0);
+  }
+}
+
 // The world point under pixel centre (x, y) of the fixture's top-down orthographic camera.
 Vec2 pixel_centre_on_plane(int x, int y) {
   const RayWithDifferentials r = small_scene().camera->generate(x + 0.5, y + 0.5);

@@ -1,8 +1,11 @@
 // glyph_bench — analytic ellipsoid glyphs: 4 096 glyphs on a 64 × 64 grid over a plain
 // background, 2048², 4 spp, shaded (diffuse + headlight + ambient), no shadows; 1 and 2 threads.
 //
-//   build/tools/bench/glyph_bench [size=2048] [grid=64] [spp=4] [threads=0]
+//   build/tools/bench/glyph_bench [size=2048] [grid=64] [spp=4] [threads=0] [data=1]
 //
+// data 1 renders the data channels too (an EXR's render: a fifth ray per pixel at 4 spp through
+// its centre), data 0 colour only (a preview's render, and what teem's image holds: colour and
+// depth).
 // threads 0: renders with 1 and 2 threads, prints wall time (best of three) and the process's
 // peak RSS. threads N > 0: one render with N threads, for timing the whole process against
 // teem's `tend glyph -rt` at the same glyphs, pixels, samples and threads — the glyph tensors
@@ -22,12 +25,13 @@
 
 int main(int argc, char** argv) {
   using namespace tl;
-  const BenchArgs args(argc, argv, "glyph_bench [size=2048] [grid=64] [spp=4] [threads=0]",
+  const BenchArgs args(argc, argv, "glyph_bench [size=2048] [grid=64] [spp=4] [threads=0] [data=1]",
                        "grid x grid shaded ellipsoids on a plane, size^2 pixels, 1 and 2 threads");
   const int size = args.integer(1, 2048, 16, 65536);
   const int grid = args.integer(2, 64, 1, 1024);
   const int spp = args.integer(3, 4, 1, 4096);
   const int only_threads = args.integer(4, 0, 0, 1024);
+  const bool data = args.integer(5, 1, 0, 1) == 1;
   // The plain background: one square cell [0, 1]² with an isotropic tensor.
   StageResults stages;
   TensorField2& field = stages.field;
@@ -78,8 +82,9 @@ int main(int argc, char** argv) {
   const RenderInputs inputs = prepared->inputs();
   RenderSettings settings = prepared->settings;
   settings.cancel = nullptr;
-  fmt::print("glyph_bench: {} glyphs, {}x{} pixels, {} spp, shaded, no shadows\n", glyphs.size(),
-             size, size, spp);
+  settings.data_channels = data;
+  fmt::print("glyph_bench: {} glyphs, {}x{} pixels, {} spp, shaded, no shadows, {}\n",
+             glyphs.size(), size, size, spp, data ? "colour and data" : "colour only");
   if (only_threads > 0) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, only_threads);
     tbb::task_arena arena(only_threads);
