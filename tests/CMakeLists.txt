@@ -142,6 +142,11 @@ set_tests_properties(cli.farm_local PROPERTIES PASS_REGULAR_EXPRESSION "farm-loc
 add_test(NAME cli.annotations_in_exr
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/annotations_in_exr.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_annotations_in_exr)
 set_tests_properties(cli.annotations_in_exr PROPERTIES PASS_REGULAR_EXPRESSION "annotations-in-exr-ok")
+# A preview alone is rendered without the data ray (colour only): its bytes equal those of the
+# preview written beside an EXR, whose data channels are there (cell.id in the header).
+add_test(NAME cli.preview_alone_equals_preview_beside_exr
+         COMMAND sh -c "rm -f alone.png both.png both.exr && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 48x48 --spp 3 --cache-dir cache_cli_render_default -q -o alone.png && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 48x48 --spp 3 --cache-dir cache_cli_render_default -q -o both.png -o both.exr && cmp alone.png both.png && exrheader both.exr | grep -c 'cell.id' && echo same-preview")
+set_tests_properties(cli.preview_alone_equals_preview_beside_exr PROPERTIES PASS_REGULAR_EXPRESSION "1\nsame-preview")
 add_test(NAME cli.render_bad_key
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --set film.spp=-4 -o never.exr 2>&1; test $? -eq 2 && test ! -e never.exr && echo exit-status-2")
 set_tests_properties(cli.render_bad_key PROPERTIES PASS_REGULAR_EXPRESSION "default.json:film.spp: expected a positive integer.*got -4.*exit-status-2")

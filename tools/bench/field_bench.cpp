@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <random>
 
+#include "common/bench_args.h"
 #include "common/process_stats.h"
 #include "field/point_locator.h"
 #include "sources/plane_cut.h"
@@ -20,8 +21,10 @@ using tl::peak_rss_mb;
 using tl::seconds_since;
 
 int main(int argc, char** argv) {
+  const tl::BenchArgs args(argc, argv, "field_bench [resolution ...] (default: 129 257 513)",
+                           "built-in field: generation, point location and .vtu writing");
   std::vector<int> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  for (int i = 1; i < argc; ++i) sizes.push_back(args.integer(i, 0, 2, 16385));
   if (sizes.empty()) sizes = {129, 257, 513};
   const auto dir = std::filesystem::temp_directory_path();
   std::printf("%-8s %10s %10s %12s %10s %10s %12s\n", "grid", "gen s", "peak MB", "locate M/s",
