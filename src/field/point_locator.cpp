@@ -36,6 +36,15 @@ PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(mesh) {
     for_each_bin(mesh.triangles[t], [&](std::size_t bin) { bin_items_[count[bin]++] = t; });
 }
 
+std::array<double, 3> PointLocator::weights(uint32_t t, Vec2 p) const {
+  const auto& tri = mesh_.triangles[t];
+  const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
+  const double area2 = cross(b - a, c - a);
+  const double w0 = cross(b - p, c - p) / area2;
+  const double w1 = cross(c - p, a - p) / area2;
+  return {w0, w1, 1.0 - w0 - w1};
+}
+
 std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   if (bin_start_.empty() || !std::isfinite(p.x) || !std::isfinite(p.y)) return std::nullopt;
   const Vec2 f = grid_.grid_coordinates(p);
@@ -45,29 +54,18 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   const std::size_t bin = grid_.bin_of(p);
   for (uint32_t k = bin_start_[bin]; k < bin_start_[bin + 1]; ++k) {
     const uint32_t t = bin_items_[k];
-    const auto& tri = mesh_.triangles[t];
-    const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
-    const double area2 = cross(b - a, c - a);
-    const double w0 = cross(b - p, c - p) / area2;
-    const double w1 = cross(c - p, a - p) / area2;
-    const double w2 = 1.0 - w0 - w1;
+    const std::array<double, 3> w = weights(t, p);
     constexpr double kTol = -1e-12;
-    if (w0 >= kTol && w1 >= kTol && w2 >= kTol) return PointLocation{t, {w0, w1, w2}};
+    if (w[0] >= kTol && w[1] >= kTol && w[2] >= kTol) return PointLocation{t, w};
   }
   return std::nullopt;
 }
 
 std::optional<PointLocation> PointLocator::locate(Vec2 p, uint32_t& hint) const {
   if (hint < mesh_.triangles.size()) {
-    const auto& tri = mesh_.triangles[hint];
-    const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
-    // The same arithmetic as locate(), so the same weights.
-    const double area2 = cross(b - a, c - a);
-    const double w0 = cross(b - p, c - p) / area2;
-    const double w1 = cross(c - p, a - p) / area2;
-    const double w2 = 1.0 - w0 - w1;
+    const std::array<double, 3> w = weights(hint, p);  // as locate() computes them
     constexpr double kMargin = 1e-6;
-    if (w0 > kMargin && w1 > kMargin && w2 > kMargin) return PointLocation{hint, {w0, w1, w2}};
+    if (w[0] > kMargin && w[1] > kMargin && w[2] > kMargin) return PointLocation{hint, w};
   }
   std::optional<PointLocation> at = locate(p);
   if (at) hint = at->triangle;

@@ -41,6 +41,9 @@ class PointLocator {
   std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const;
 
  private:
+  // The barycentric weights of p in triangle t (both queries use this one arithmetic).
+  std::array<double, 3> weights(uint32_t t, Vec2 p) const;
+
   const TriMesh2& mesh_;
   BinGrid grid_;
   std::vector<uint32_t> bin_start_;  // nx*ny + 1 offsets into bin_items_
