@@ -108,7 +108,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       if (canvas && !figure_render_differs) canvas->write_band(band);
     };
     // The data channels are rendered only where something reads them: an EXR that stores them,
-    // or the post-processing that blurs by them. Previews alone get colour only.
+    // or the blur and opacity passes. Previews alone get colour only.
     RenderSettings plain_settings = settings;
     plain_settings.data_channels =
         (!exrs.empty() && scene.film.data_channels) || prepared.blur || prepared.opacity;

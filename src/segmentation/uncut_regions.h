@@ -10,7 +10,7 @@
 // each vertex is exactly the one CGAL would report for it — only the number of exact queries
 // changes, from one per vertex to one per region.
 //
-//   UncutRegions r = uncut_regions(mesh, edges, members, group, segments, 1e-9);
+//   UncutRegions r = uncut_regions(mesh.points, mesh_edges(mesh), members, group, segments, 1e-9);
 //   // r.region[v]: a representative vertex (the lowest index of its region) for members, or
 //   // kNotMember; r.representatives: each region's representative, ascending.
 //

@@ -18,11 +18,6 @@ FrequencyLevels frequency_levels(double eta, double period_px) {
   return l;
 }
 
-Eta pattern_eta(const SurfaceDerivatives& d, const Eigen2& eigen, const PatternScale& scale) {
-  if (scale.frequency == FrequencyMode::kEven) return pattern_frequency(d);
-  return pattern_frequency(d, scale.mapping(eigen.lambda1), scale.mapping(eigen.lambda2));
-}
-
 Eta pattern_eta(const ShadingPoint& p, const SurfaceDerivatives& d, const PatternScale& scale) {
   const Eta even = memo_frequency(p, d);
   if (scale.frequency == FrequencyMode::kEven) return even;

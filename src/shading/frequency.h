@@ -40,11 +40,8 @@ FrequencyLevels frequency_levels(double eta, double period_px);
 // η_s and η_t of a shading point for a pattern: Eq. 3, or Eq. 5 with F(λ1) on s and F(λ2) on
 // t (the mapped eigenvalues of the mapping).
 Eta pattern_eta(const ShadingPoint& p, const PatternScale& scale);
-// The same for other derivatives of p (its phases'), through p's memo.
+// The same for other per-pixel derivatives of p (the global phases'), through p's memo.
 Eta pattern_eta(const ShadingPoint& p, const SurfaceDerivatives& d, const PatternScale& scale);
-// The same for other per-pixel derivatives at p (the global phases').
-Eta pattern_eta(const SurfaceDerivatives& per_pixel, const Eigen2& eigen,
-                const PatternScale& scale);
 
 // pattern_frequency(d) (Eq. 3) for derivatives of p (its per_pixel or phase_per_pixel), once
 // per sample: later calls with the same derivatives read p's memo.

@@ -13,7 +13,7 @@
 namespace tl {
 
 // What several layers ask of the same sample, computed on first use and kept with the inputs it
-// was computed from, so a lookup compares those inputs and is never stale (shading.h's
+// was computed from, so a lookup compares those inputs and is never stale (frequency.h's
 // memo_frequency and memo_mapped read it). Per sample, single-threaded: no synchronisation.
 struct ShadingMemo {
   struct Rate {
