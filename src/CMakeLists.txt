@@ -94,6 +94,7 @@ add_library(tl_shading
   shading/pattern_color.cpp
   shading/layer_params.cpp
   shading/layer.cpp
+  shading/shading_batch.cpp
   ${tl_layer_kinds})
 target_link_libraries(tl_shading PUBLIC tl_cells tl_core)
 tensorloom_target_defaults(tl_shading)

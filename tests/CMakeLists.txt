@@ -100,7 +100,8 @@ tensorloom_test(test_render
   render/test_camera_matrices.cpp)
 target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
 
-tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp)
+tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp
+                             shading/test_shading_batch.cpp)
 target_link_libraries(test_shading PRIVATE tl_pipeline)
 
 tensorloom_test(test_scene scene/test_scene_file.cpp scene/test_print_size.cpp)

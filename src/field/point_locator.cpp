@@ -61,11 +61,28 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   return std::nullopt;
 }
 
+bool PointLocator::inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const {
+  if (t >= mesh_.triangles.size()) return false;
+  w = weights(t, p);  // as locate() computes them
+  constexpr double kMargin = 1e-6;
+  return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
+}
+
 std::optional<PointLocation> PointLocator::locate(Vec2 p, uint32_t& hint) const {
-  if (hint < mesh_.triangles.size()) {
-    const std::array<double, 3> w = weights(hint, p);  // as locate() computes them
-    constexpr double kMargin = 1e-6;
-    if (w[0] > kMargin && w[1] > kMargin && w[2] > kMargin) return PointLocation{hint, w};
+  std::array<double, 3> w;
+  if (inside_by_margin(hint, p, w)) return PointLocation{hint, w};
+  std::optional<PointLocation> at = locate(p);
+  if (at) hint = at->triangle;
+  return at;
+}
+
+std::optional<PointLocation> PointLocator::locate(Vec2 p, uint32_t& hint,
+                                                  uint32_t second_hint) const {
+  std::array<double, 3> w;
+  if (inside_by_margin(hint, p, w)) return PointLocation{hint, w};
+  if (second_hint != hint && inside_by_margin(second_hint, p, w)) {
+    hint = second_hint;
+    return PointLocation{hint, w};
   }
   std::optional<PointLocation> at = locate(p);
   if (at) hint = at->triangle;

@@ -39,10 +39,15 @@ class PointLocator {
   // tolerance of locate(), where no other triangle of a valid mesh can hold p: so the result,
   // barycentric coordinates included, is bit for bit what locate(p) returns, whatever the hint.
   std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const;
+  // The same with a second guess tried after `hint` (the renderer: a lane's own last triangle,
+  // then the one its neighbour lane just found), under the same margin rule.
+  std::optional<PointLocation> locate(Vec2 p, uint32_t& hint, uint32_t second_hint) const;
 
  private:
   // The barycentric weights of p in triangle t (both queries use this one arithmetic).
   std::array<double, 3> weights(uint32_t t, Vec2 p) const;
+  // Whether p lies in triangle t by the hint margin; `w` gets its weights.
+  bool inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const;
 
   const TriMesh2& mesh_;
   BinGrid grid_;

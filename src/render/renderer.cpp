@@ -89,10 +89,22 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
   }
 }
 
+// What consecutive samples of a tile share, kept to save work, never to change an answer: the
+// field triangle of each lane's last sample (PointLocator::locate's first guess: a lane's samples
+// lie within one pixel; the second is the triangle the lane before it just found, one pixel
+// away, which serves the first sample of a packet) and the (s, t) Jacobian of the last cell
+// triangle hit (st_jacobian: the same bits as computing it again).
+struct TileMemo {
+  std::array<uint32_t, kLanes> field_hint;
+  uint32_t jacobian_prim = UINT32_MAX;
+  StJacobian jacobian;
+  TileMemo() { field_hint.fill(UINT32_MAX); }
+};
+
 // The global phases at the hit, in periods, and their derivatives per pixel (the phase's
-// gradient at the hit times dp/dx, dp/dy).
-void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p, Vec3 dpdx,
-                Vec3 dpdy, double scale) {
+// gradient at the hit times dp/dx, dp/dy), into slot j of the batch.
+void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, Vec3 dpdy,
+                   double scale, ShadingBatch& b, std::size_t j) {
   const Vec2 px{dpdx.x / scale, dpdx.y / scale}, py{dpdy.x / scale, dpdy.y / scale};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
   // The phase in periods at the hit and its derivatives per pixel.
@@ -102,49 +114,42 @@ void add_phases(const RenderInputs& in, const PointLocation& at, ShadingPoint& p
     d_dx = kPerPeriod * dot(s.gradient, px);
     d_dy = kPerPeriod * dot(s.gradient, py);
   };
-  SurfaceDerivatives& d = p.phase_per_pixel;
   if (in.phase_minor) {
-    p.has_phase[0] = true;
-    p.phase_reference[0] =
+    b.has_phase_minor[j] = true;
+    b.reference_minor[j] =
         in.phase_minor->frequency_scaled ? in.phase_minor->frequency_reference : 0;
-    sample(*in.phase_minor, p.phase.x, d.ds_dx, d.ds_dy);
+    sample(*in.phase_minor, b.phase_minor[j], b.pds_dx[j], b.pds_dy[j]);
   }
   if (in.phase_major) {
-    p.has_phase[1] = true;
-    p.phase_reference[1] =
+    b.has_phase_major[j] = true;
+    b.reference_major[j] =
         in.phase_major->frequency_scaled ? in.phase_major->frequency_reference : 0;
-    sample(*in.phase_major, p.phase.y, d.dt_dx, d.dt_dy);
+    sample(*in.phase_major, b.phase_major[j], b.pdt_dx[j], b.pdt_dy[j]);
   }
 }
 
-// What consecutive samples of a tile share, kept to save work, never to change an answer: the
-// field triangle of the last sample (PointLocator::locate's hint) and the (s, t) Jacobian of
-// the last cell triangle hit (st_jacobian: the same bits as computing it again).
-struct TileMemo {
-  uint32_t field_hint = UINT32_MAX;
-  uint32_t jacobian_prim = UINT32_MAX;
-  StJacobian jacobian;
-};
-
-// The shading point of a hit; the derivatives are rescaled from the sample's footprint
-// (`scale` of a pixel) to a whole pixel.
-
-ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                           double scale, TileMemo& memo) {
+// The gather stage of the wavefront: what the scene, the field and the ray differentials give a
+// plane hit of packet lane `lane`, into slot j of the batch (every member of the slot written).
+// The derivatives are rescaled from the sample's footprint (`scale` of a pixel) to a whole pixel.
+void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
+                      double scale, int lane, TileMemo& memo, uint32_t& neighbour, ShadingBatch& b,
+                      std::size_t j) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
-  ShadingPoint p;
-  p.position = s.position;
-  p.cell = cell.cell;
-  p.cls = cell.cls;
-  p.parameterization = cell.parameterization;
-  p.st = s.st;
+  b.x[j] = s.position.x, b.y[j] = s.position.y;
+  b.cell[j] = cell.cell;
+  b.cls[j] = cell.cls;
+  b.parameterization[j] = cell.parameterization;
+  b.s[j] = s.st.x, b.t[j] = s.st.y;
   // One point location serves the tensor and the global phases.
-  const std::optional<PointLocation> at = in.locator.locate(s.position, memo.field_hint);
-  p.tensor = at ? interpolate_at(in.field, *at) : s.tensor;
-  p.eigen = eigen_decompose_fast(p.tensor);  // no trigonometry: eigen2.h
-  p.invariants = compute_invariants(p.eigen, in.relative_shear_constant);
+  const std::optional<PointLocation> at =
+      in.locator.locate(s.position, memo.field_hint[static_cast<std::size_t>(lane)], neighbour);
+  if (at) neighbour = at->triangle;
+  const SymTensor2 tensor = at ? interpolate_at(in.field, *at) : s.tensor;
+  b.txx[j] = tensor.xx, b.txy[j] = tensor.xy, b.tyy[j] = tensor.yy;
   Vec3 dpdx, dpdy;
+  SurfaceDerivatives per_pixel;
+  double pixel_world = 0;
   const Vec3 hit_point{s.position.x, s.position.y, 0};
   if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
     if (memo.jacobian_prim != hit.prim) {
@@ -152,12 +157,29 @@ ShadingPoint shading_point(const RenderInputs& in, const RayWithDifferentials& r
       memo.jacobian_prim = hit.prim;
     }
     const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
-    p.per_pixel = {d.ds_dx / scale, d.ds_dy / scale, d.dt_dx / scale, d.dt_dy / scale};
-    p.pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
+    per_pixel = {d.ds_dx / scale, d.ds_dy / scale, d.dt_dx / scale, d.dt_dy / scale};
+    pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
   }
-  p.footprint = scale;
-  if (at && (in.phase_major || in.phase_minor)) add_phases(in, *at, p, dpdx, dpdy, scale);
-  return p;
+  b.ds_dx[j] = per_pixel.ds_dx, b.ds_dy[j] = per_pixel.ds_dy;
+  b.dt_dx[j] = per_pixel.dt_dx, b.dt_dy[j] = per_pixel.dt_dy;
+  b.pixel_world[j] = pixel_world;
+  b.has_phase_minor[j] = b.has_phase_major[j] = false;
+  b.reference_minor[j] = b.reference_major[j] = 0;
+  b.phase_minor[j] = b.phase_major[j] = 0;
+  b.pds_dx[j] = b.pds_dy[j] = b.pdt_dx[j] = b.pdt_dy[j] = 0;
+  if (at && (in.phase_major || in.phase_minor)) gather_phases(in, *at, dpdx, dpdy, scale, b, j);
+}
+
+// Gathers the plane hits of `lanes` (packet lanes, n of them) into `b` and analyses them.
+void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays, const Hit* hits,
+                        const int* lanes, int n, double scale, TileMemo& memo, ShadingBatch& b) {
+  b.count = n;
+  b.footprint = scale;
+  uint32_t neighbour = UINT32_MAX;
+  for (int j = 0; j < n; ++j)
+    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], scale, lanes[j], memo, neighbour, b,
+                     static_cast<std::size_t>(j));
+  pad_and_analyse(b, in.relative_shear_constant);
 }
 
 void fill_data(const RenderInputs& in, const ShadingPoint& p, const RayWithDifferentials& rays,
@@ -258,6 +280,8 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
   bool active[kLanes];
   Hit hits[kLanes];
   TileMemo memo;
+  ShadingBatch batch;
+  LaneColors colors;
   for (int by = by0; by < tile.y1; by += kBlock)
     for (int bx = bx0; bx < tile.x1; bx += kBlock) {
       Rgba sum[kLanes] = {};
@@ -279,9 +303,13 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           rays[i] = in.camera.generate(f.x, f.y, scale);
         }
         trace(in.scene.handle(), rs.tracer, rays, active, hits);
+        // The wavefront: glyphs and misses lane by lane, then all plane hits of the packet as
+        // one batch (gather, vector analysis, every layer over all lanes).
         Rgba c[kLanes];
         Vec2 plane_point[kLanes];
         bool wants_shadow[kLanes] = {}, shadowed[kLanes] = {};
+        int plane_lanes[kLanes];
+        int planes = 0;
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
@@ -292,11 +320,23 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
             c[i] = glyph_color(in, looks, rays[i], hits[i]);
             if (data_from_sample) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           } else if (hits[i].valid) {
-            const ShadingPoint p = shading_point(in, rays[i], hits[i], scale, memo);
-            c[i] = shade_layers(in.layers, p);
-            plane_point[i] = p.position;
+            plane_lanes[planes++] = i;
+          }
+        }
+        if (planes > 0) {
+          gather_plane_batch(in, rays, hits, plane_lanes, planes, scale, memo, batch);
+          shade_layers(in.layers, batch, colors);
+          for (int j = 0; j < planes; ++j) {
+            const int i = plane_lanes[j];
+            const auto jj = static_cast<std::size_t>(j);
+            c[i] = {colors.r[jj], colors.g[jj], colors.b[jj], colors.a[jj]};
+            plane_point[i] = {batch.x[jj], batch.y[jj]};
             wants_shadow[i] = shadows;
-            if (data_from_sample) fill_data(in, p, rays[i], hits[i], band.at(x, y));
+            if (data_from_sample) {
+              int x, y;
+              lane_pixel(i, x, y);
+              fill_data(in, point_at(batch, j), rays[i], hits[i], band.at(x, y));
+            }
           }
         }
         if (shadows) in_shadow(in, rs.tracer, plane_point, wants_shadow, shadowed);
@@ -315,6 +355,8 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           rays[i] = in.camera.generate(x + 0.5, y + 0.5, 1.0);
         }
         trace(in.scene.handle(), rs.tracer, rays, active, hits);
+        int plane_lanes[kLanes];
+        int planes = 0;
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
@@ -322,8 +364,14 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           if (is_glyph(hits[i]))
             fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
           else
-            fill_data(in, shading_point(in, rays[i], hits[i], 1.0, memo), rays[i], hits[i],
-                      band.at(x, y));
+            plane_lanes[planes++] = i;
+        }
+        gather_plane_batch(in, rays, hits, plane_lanes, planes, 1.0, memo, batch);
+        for (int j = 0; j < planes; ++j) {
+          const int i = plane_lanes[j];
+          int x, y;
+          lane_pixel(i, x, y);
+          fill_data(in, point_at(batch, j), rays[i], hits[i], band.at(x, y));
         }
       }
       for (int i = 0; i < kLanes; ++i) {

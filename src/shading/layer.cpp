@@ -1,8 +1,10 @@
 #include "shading/layer.h"
 
+#include <optional>
 #include <type_traits>
-
 #include <utility>
+
+#include "shading/lanes.h"
 
 namespace tl {
 namespace {
@@ -24,6 +26,20 @@ Rgba shade_kind(const LayerKind& kind, const ShadingPoint& p, const TopologyGeom
           return shade(k, overlay, p);
         else
           return shade(k, p);
+      },
+      kind);
+}
+
+// Runs the vector kernel of the layer's kind over the batch, if the kind has one.
+bool shade_kind(const LayerKind& kind, const ShadingBatch& b, LaneColors& out) {
+  return std::visit(
+      [&](const auto& k) {
+        if constexpr (requires { shade(k, b, out); }) {
+          shade(k, b, out);
+          return true;
+        } else {
+          return false;
+        }
       },
       kind);
 }
@@ -94,6 +110,49 @@ Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& 
     result = l.layer.blend == BlendMode::kMultiply ? multiply(c, result) : over(c, result);
   }
   return result;
+}
+
+void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& b,
+                  LaneColors& out) {
+  // The scalar shading points, built once for all the layers that need them.
+  std::optional<std::array<ShadingPoint, kBatchLanes>> points;
+  const auto point = [&](std::size_t i) -> const ShadingPoint& {
+    if (!points) {
+      points.emplace();
+      for (int j = 0; j < b.count; ++j) (*points)[static_cast<std::size_t>(j)] = point_at(b, j);
+    }
+    return (*points)[i];
+  };
+  const auto count = static_cast<std::size_t>(b.count);
+  Lanes r(0.0), g(0.0), bl(0.0), a(0.0);  // transparent, as the scalar shade_layers starts
+  for (const PreparedLayer& l : layers) {
+    LaneColors c;
+    if (shade_kind(l.layer.kind, b, c)) {
+      const double opacity = l.layer.opacity;
+      store(opacity * load(c.r), c.r), store(opacity * load(c.g), c.g);
+      store(opacity * load(c.b), c.b), store(opacity * load(c.a), c.a);
+      // Degenerate cells the layer skips or fills with noise: shade(Layer, …) decides, per lane.
+      if (l.layer.degenerate != DegenerateCells::kPattern)
+        for (std::size_t i = 0; i < count; ++i)
+          if (b.cls[i] == CellClass::kDegenerate) {
+            const Rgba one = shade(l.layer, point(i), l.overlay.get());
+            c.r[i] = one.r, c.g[i] = one.g, c.b[i] = one.b, c.a[i] = one.a;
+          }
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        const Rgba one = shade(l.layer, point(i), l.overlay.get());
+        c.r[i] = one.r, c.g[i] = one.g, c.b[i] = one.b, c.a[i] = one.a;
+      }
+    }
+    const Lanes tr = load(c.r), tg = load(c.g), tb = load(c.b), ta = load(c.a);
+    const Lanes k = 1.0 - ta;
+    if (l.layer.blend == BlendMode::kMultiply) {  // multiply(c, result), color.h
+      r = r * (k + tr), g = g * (k + tg), bl = bl * (k + tb);
+    } else {  // over(c, result)
+      r = tr + k * r, g = tg + k * g, bl = tb + k * bl, a = ta + k * a;
+    }
+  }
+  store(r, out.r), store(g, out.g), store(bl, out.b), store(a, out.a);
 }
 
 std::vector<PreparedLayer> prepared_without_overlays(const std::vector<Layer>& layers) {

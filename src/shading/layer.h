@@ -33,6 +33,7 @@
 #include "shading/layer_params.h"
 #include "shading/noise_layer.h"
 #include "shading/scalar_color_layer.h"
+#include "shading/shading_batch.h"
 #include "shading/shading_point.h"
 #include "shading/shear_layer.h"
 #include "shading/stripe_layer.h"
@@ -83,6 +84,11 @@ void read_layer_kind(const std::string& type, JsonReader& r, LayerKind& kind,
 
 Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay = nullptr);
 Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& p);
+// The same for every sample of a batch: lane i of `out` is shade_layers(layers, point_at(b, i)).
+// A kind with a vector kernel (a shade(kind, ShadingBatch, LaneColors) overload: stripes,
+// colour) shades all lanes at once; the others shade lane by lane on the scalar shading point.
+void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& batch,
+                  LaneColors& out);
 
 // Layers without computed state (tests and benchmarks that need no overlay).
 std::vector<PreparedLayer> prepared_without_overlays(const std::vector<Layer>& layers);

@@ -10,6 +10,14 @@ Rgb PatternColor::at(const ShadingPoint& p) const {
   return {c.r, c.g, c.b};
 }
 
+void pattern_colors(const PatternColor& color, const ShadingBatch& b, LaneColors& out) {
+  if (color.by_scalar) {
+    shade(*color.by_scalar, b, out);
+    return;
+  }
+  out.r.fill(color.rgb.r), out.g.fill(color.rgb.g), out.b.fill(color.rgb.b), out.a.fill(1.0);
+}
+
 void read_pattern_color(JsonReader& r, const char* key, PatternColor& color) {
   if (!r.has_object(key)) {
     color.rgb = read_rgb(r, key, color.rgb);

@@ -29,6 +29,9 @@ struct PatternColor {
 };
 
 // Reads `key` as above (left unchanged when absent).
+// color.at(point_at(batch, i)) for every sample i of a batch (alpha 1).
+void pattern_colors(const PatternColor& color, const ShadingBatch& batch, LaneColors& out);
+
 void read_pattern_color(JsonReader& r, const char* key, PatternColor& color);
 
 }  // namespace tl

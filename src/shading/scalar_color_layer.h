@@ -16,6 +16,7 @@
 #include "field/scalar.h"
 #include "shading/color_map.h"
 #include "shading/layer_params.h"
+#include "shading/shading_batch.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -29,6 +30,8 @@ struct ScalarColorLayer {
 };
 
 Rgba shade(const ScalarColorLayer& layer, const ShadingPoint& p);
+// The same for every sample of a batch (shading_batch.h): lane i gets shade(layer, point_at(b, i)).
+void shade(const ScalarColorLayer& layer, const ShadingBatch& batch, LaneColors& out);
 
 // Reads the keys of the table above (\"type\" and the common keys are layer.h's).
 void read_params(JsonReader& r, ScalarColorLayer& layer, const LayerReadContext& context);

@@ -18,7 +18,25 @@ double square_wave_integral(double x, double duty) {
   return whole * duty + std::min(x - whole, duty);
 }
 
+[[gnu::always_inline]] inline Lanes square_wave_integral(const Lanes& x, double duty) {
+  const Lanes whole = floor_of(x);
+  return whole * duty + min_of(x - whole, Lanes(duty));
+}
+
+// Mapped eigenvalues for the layers that ask for them (Eq. 5), else none.
+struct MappedLanes {
+  LaneDoubles f1, f2;
+};
+
 }  // namespace
+
+Lanes box_filtered_square_wave(const Lanes& u, const Lanes& w, double duty) {
+  const Lanes point = select(u - floor_of(u) < duty, Lanes(1.0), Lanes(0.0));
+  const Lanes a = u - 0.5 * w, b = u + 0.5 * w;
+  const Lanes box =
+      clamp_to((square_wave_integral(b, duty) - square_wave_integral(a, duty)) / w, 0.0, 1.0);
+  return select(w < 1e-9, point, box);
+}
 
 double box_filtered_square_wave(double u, double w, double duty) {
   if (w < 1e-9) return u - std::floor(u) < duty ? 1.0 : 0.0;
@@ -64,6 +82,52 @@ Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
   const double coverage = stripe_coverage(u, major ? eta.t : eta.s, layer.scale.period_px,
                                           layer.line_width, p.footprint);
   return over(opaque(layer.color.at(p), coverage), layer.background);
+}
+
+void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
+  const bool major = layer.direction == StripeDirection::kMajor;
+  const bool eigenvalue = layer.scale.frequency == FrequencyMode::kEigenvalue;
+  MappedLanes mapped;
+  if (eigenvalue) mapped_eigenvalues(b, layer.scale.mapping, mapped.f1, mapped.f2);
+  // Per lane, as the scalar shade() above: which coordinates, η, the filter's rate and the
+  // levels (log2 has no exact vector form).
+  LaneDoubles u, rate, n0, n1, f;
+  std::array<bool, kBatchLanes> global{}, infinite{};
+  for (std::size_t i = 0; i < kBatchLanes; ++i) {
+    const bool g = layer.coordinates == PatternCoordinates::kGlobal &&
+                   (major ? b.has_phase_major[i] : b.has_phase_minor[i]);
+    // pattern_eta and global_phase_eta (pattern_frame.cpp) for the one direction used.
+    const double even =
+        g ? (major ? b.phase_eta_t[i] : b.phase_eta_s[i]) : (major ? b.eta_t[i] : b.eta_s[i]);
+    const double mapped_lambda = major ? mapped.f2[i] : mapped.f1[i];
+    double eta = eigenvalue ? even * mapped_lambda : even;
+    const double reference = major ? b.reference_major[i] : b.reference_minor[i];
+    if (g && eigenvalue && reference > 0) eta = even * mapped_lambda / reference;
+    global[i] = g;
+    infinite[i] = std::isinf(eta);
+    u[i] = g ? (major ? b.phase_major[i] : b.phase_minor[i]) : (major ? b.t[i] : b.s[i]);
+    const FrequencyLevels l = g ? pattern_levels(eta, layer.scale.period_px, true)
+                                : frequency_levels(eta, layer.scale.period_px);
+    rate[i] = g && even >= 0 ? even : l.eta;
+    n0[i] = l.n0, n1[i] = l.n1, f[i] = l.f;
+  }
+  const double w = layer.line_width;
+  const Lanes uu = load(u), r = load(rate), weight = load(f);
+  const LaneMask is_global = load_mask(global);
+  const auto level = [&](const Lanes& n) {
+    const Lanes un = uu * n;
+    return box_filtered_square_wave(select(is_global, un + 0.5 * w, un), r * n * b.footprint, w);
+  };
+  const Lanes coverage = select(load_mask(infinite), Lanes(w),
+                                (1 - weight) * level(load(n0)) + weight * level(load(n1)));
+  LaneColors color;
+  pattern_colors(layer.color, b, color);
+  // over(opaque(color, coverage), background)
+  const Lanes k = 1.0 - coverage;
+  store(load(color.r) * coverage + k * layer.background.r, out.r);
+  store(load(color.g) * coverage + k * layer.background.g, out.g);
+  store(load(color.b) * coverage + k * layer.background.b, out.b);
+  store(coverage + k * layer.background.a, out.a);
 }
 
 void read_params(JsonReader& r, StripeLayer& s, const LayerReadContext& context) {

@@ -33,9 +33,11 @@
 #include "field/invariants.h"
 #include "shading/color.h"
 #include "shading/frequency.h"
+#include "shading/lanes.h"
 #include "shading/layer_params.h"
 #include "shading/pattern_color.h"
 #include "shading/pattern_frame.h"
+#include "shading/shading_batch.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -53,6 +55,8 @@ struct StripeLayer {
 };
 
 Rgba shade(const StripeLayer& layer, const ShadingPoint& p);
+// The same for every sample of a batch (shading_batch.h): lane i gets shade(layer, point_at(b, i)).
+void shade(const StripeLayer& layer, const ShadingBatch& batch, LaneColors& out);
 // Reads the keys of the table above (\"type\" and the common keys are layer.h's).
 void read_params(JsonReader& r, StripeLayer& layer, const LayerReadContext& context);
 
@@ -71,5 +75,7 @@ double global_stripe_coverage(double u, double eta, double period_px, double lin
 
 // The mean over [u − w/2, u + w/2] of the square wave that is 1 where fract(u) < duty.
 double box_filtered_square_wave(double u, double w, double duty);
+// The same over all lanes, each lane's bits those of the scalar function.
+Lanes box_filtered_square_wave(const Lanes& u, const Lanes& w, double duty);
 
 }  // namespace tl

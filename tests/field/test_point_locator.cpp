@@ -54,7 +54,7 @@ TEST(PointLocator, HintNeverChangesTheAnswer) {
   std::uniform_real_distribution<double> u(-1.2, 1.2);
   std::uniform_int_distribution<uint32_t> tri(0, static_cast<uint32_t>(f.mesh.triangles.size()));
   uint32_t running = UINT32_MAX;  // as the renderer uses it: the last answer
-  int hits_kept = 0;
+  int hits_kept = 0, second_taken = 0;
   for (int k = 0; k < 20000; ++k) {
     // Half the points on mesh edges and vertices (grid lines), where triangles share points.
     Vec2 p{u(rng), u(rng)};
@@ -71,8 +71,21 @@ TEST(PointLocator, HintNeverChangesTheAnswer) {
       EXPECT_EQ(*hint, plain->triangle);
     }
     hits_kept += plain && running == before;
+    // Two guesses: a random one first, then the last answer or another random one.
+    for (const uint32_t second : {before, tri(rng)}) {
+      uint32_t first = tri(rng);
+      const uint32_t first_before = first;
+      const auto hinted = locator.locate(p, first, second);
+      ASSERT_EQ(hinted.has_value(), plain.has_value());
+      if (!plain) continue;
+      EXPECT_EQ(hinted->triangle, plain->triangle) << p.x << " " << p.y;
+      EXPECT_EQ(hinted->bary, plain->bary) << p.x << " " << p.y;
+      EXPECT_EQ(first, plain->triangle);
+      second_taken += first_before != plain->triangle && second == plain->triangle;
+    }
   }
   EXPECT_GT(hits_kept, 0);
+  EXPECT_GT(second_taken, 0);  // the second guess was tried, and taken
 }
 
 TEST(PointLocator, OutsideAndNonFiniteAreReported) {
