@@ -33,15 +33,13 @@ class PointLocator {
   // tolerance of 1e-12 of the triangle's size, so points on the boundary are inside).
   std::optional<PointLocation> locate(Vec2 p) const;
 
-  // The same answer, tried first in triangle `hint` (then set to the answer): coherent queries,
-  // such as the samples of one packet of pixels, mostly fall in the triangle of the last one.
+  // The same answer, tried first in triangle `hint` and a few steps from it across the mesh's
+  // edges (then set to the answer): coherent queries, such as the samples of one lane of a
+  // packet of pixels, fall in or near the triangle of the last one.
   // The hint is taken only when p lies inside it by a margin (1e-6 of its size) far beyond the
   // tolerance of locate(), where no other triangle of a valid mesh can hold p: so the result,
   // barycentric coordinates included, is bit for bit what locate(p) returns, whatever the hint.
   std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const;
-  // The same with a second guess tried after `hint` (the renderer: a lane's own last triangle,
-  // then the one its neighbour lane just found), under the same margin rule.
-  std::optional<PointLocation> locate(Vec2 p, uint32_t& hint, uint32_t second_hint) const;
 
  private:
   // The barycentric weights of p in triangle t (both queries use this one arithmetic).
@@ -53,6 +51,8 @@ class PointLocator {
   BinGrid grid_;
   std::vector<uint32_t> bin_start_;  // nx*ny + 1 offsets into bin_items_
   std::vector<uint32_t> bin_items_;  // triangle indices
+  // across_[t][k]: the triangle sharing the edge of t opposite its vertex k (UINT32_MAX: none).
+  std::vector<std::array<uint32_t, 3>> across_;
 };
 
 // The field's tensor at a location found by the locator (its triangle's vertices weighted by

@@ -90,10 +90,9 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
 }
 
 // What consecutive samples of a tile share, kept to save work, never to change an answer: the
-// field triangle of each lane's last sample (PointLocator::locate's first guess: a lane's samples
-// lie within one pixel; the second is the triangle the lane before it just found, one pixel
-// away, which serves the first sample of a packet) and the (s, t) Jacobian of the last cell
-// triangle hit (st_jacobian: the same bits as computing it again).
+// field triangle of each lane's last sample (PointLocator::locate's hint: a lane's samples lie
+// within one pixel, its first in a packet a few pixels from its last in the packet before) and the
+// (s, t) Jacobian of the last cell triangle hit (st_jacobian: the same bits as computing it again).
 struct TileMemo {
   std::array<uint32_t, kLanes> field_hint;
   uint32_t jacobian_prim = UINT32_MAX;
@@ -132,8 +131,7 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
 // plane hit of packet lane `lane`, into slot j of the batch (every member of the slot written).
 // The derivatives are rescaled from the sample's footprint (`scale` of a pixel) to a whole pixel.
 void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                      double scale, int lane, TileMemo& memo, uint32_t& neighbour, ShadingBatch& b,
-                      std::size_t j) {
+                      double scale, int lane, TileMemo& memo, ShadingBatch& b, std::size_t j) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
   b.x[j] = s.position.x, b.y[j] = s.position.y;
@@ -143,8 +141,7 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   b.s[j] = s.st.x, b.t[j] = s.st.y;
   // One point location serves the tensor and the global phases.
   const std::optional<PointLocation> at =
-      in.locator.locate(s.position, memo.field_hint[static_cast<std::size_t>(lane)], neighbour);
-  if (at) neighbour = at->triangle;
+      in.locator.locate(s.position, memo.field_hint[static_cast<std::size_t>(lane)]);
   const SymTensor2 tensor = at ? interpolate_at(in.field, *at) : s.tensor;
   b.txx[j] = tensor.xx, b.txy[j] = tensor.xy, b.tyy[j] = tensor.yy;
   Vec3 dpdx, dpdy;
@@ -175,9 +172,8 @@ void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays
                         const int* lanes, int n, double scale, TileMemo& memo, ShadingBatch& b) {
   b.count = n;
   b.footprint = scale;
-  uint32_t neighbour = UINT32_MAX;
   for (int j = 0; j < n; ++j)
-    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], scale, lanes[j], memo, neighbour, b,
+    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], scale, lanes[j], memo, b,
                      static_cast<std::size_t>(j));
   pad_and_analyse(b, in.relative_shear_constant);
 }

@@ -46,7 +46,8 @@ TEST(PointLocator, BarycentricWeightsReproducePosition) {
 }
 
 // The hinted query is the same query: whatever the hint (none, the right triangle, a wrong
-// one, a neighbour across the edge the point lies on), the answer is locate()'s bit for bit.
+// one, a neighbour across the edge the point lies on, one a few triangles away that the walk
+// starts from), the answer is locate()'s bit for bit.
 TEST(PointLocator, HintNeverChangesTheAnswer) {
   const TensorField2 f = linear_field(13, -1, 1, -1, 1);
   const PointLocator locator(f.mesh);
@@ -54,7 +55,7 @@ TEST(PointLocator, HintNeverChangesTheAnswer) {
   std::uniform_real_distribution<double> u(-1.2, 1.2);
   std::uniform_int_distribution<uint32_t> tri(0, static_cast<uint32_t>(f.mesh.triangles.size()));
   uint32_t running = UINT32_MAX;  // as the renderer uses it: the last answer
-  int hits_kept = 0, second_taken = 0;
+  int hits_kept = 0, walked = 0;
   for (int k = 0; k < 20000; ++k) {
     // Half the points on mesh edges and vertices (grid lines), where triangles share points.
     Vec2 p{u(rng), u(rng)};
@@ -71,21 +72,23 @@ TEST(PointLocator, HintNeverChangesTheAnswer) {
       EXPECT_EQ(*hint, plain->triangle);
     }
     hits_kept += plain && running == before;
-    // Two guesses: a random one first, then the last answer or another random one.
-    for (const uint32_t second : {before, tri(rng)}) {
-      uint32_t first = tri(rng);
-      const uint32_t first_before = first;
-      const auto hinted = locator.locate(p, first, second);
+    // A hint near the answer (the triangle of a point up to three triangles away): the walk.
+    const std::optional<PointLocation> near =
+        locator.locate({p.x + 0.4 * u(rng), p.y + 0.4 * u(rng)});
+    if (near) {
+      uint32_t hint = near->triangle;
+      const auto hinted = locator.locate(p, hint);
       ASSERT_EQ(hinted.has_value(), plain.has_value());
-      if (!plain) continue;
-      EXPECT_EQ(hinted->triangle, plain->triangle) << p.x << " " << p.y;
-      EXPECT_EQ(hinted->bary, plain->bary) << p.x << " " << p.y;
-      EXPECT_EQ(first, plain->triangle);
-      second_taken += first_before != plain->triangle && second == plain->triangle;
+      if (plain) {
+        EXPECT_EQ(hinted->triangle, plain->triangle) << p.x << " " << p.y;
+        EXPECT_EQ(hinted->bary, plain->bary) << p.x << " " << p.y;
+        EXPECT_EQ(hint, plain->triangle);
+        walked += near->triangle != plain->triangle;
+      }
     }
   }
   EXPECT_GT(hits_kept, 0);
-  EXPECT_GT(second_taken, 0);  // the second guess was tried, and taken
+  EXPECT_GT(walked, 1000);  // hints that were not the answer
 }
 
 TEST(PointLocator, OutsideAndNonFiniteAreReported) {
