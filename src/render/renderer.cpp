@@ -178,20 +178,21 @@ void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays
   pad_and_analyse(b, in.relative_shear_constant);
 }
 
-void fill_data(const RenderInputs& in, const ShadingPoint& p, const RayWithDifferentials& rays,
-               const Hit& hit, FilmPixel& px) {
-  px.cell_id = p.cell;
-  px.tau_r = static_cast<float>(p.invariants.tau_r);
-  px.tau = static_cast<float>(p.invariants.tau);
-  px.lambda1 = static_cast<float>(p.eigen.lambda1);
-  px.lambda2 = static_cast<float>(p.eigen.lambda2);
-  px.s = static_cast<float>(p.st.x);
-  px.t = static_cast<float>(p.st.y);
-  const Eta eta = memo_frequency(p, p.per_pixel);
-  px.eta_s = static_cast<float>(eta.s);
-  px.eta_t = static_cast<float>(eta.t);
-  if (p.has_phase[1]) px.phase_major = static_cast<float>(p.phase.y);
-  if (p.has_phase[0]) px.phase_minor = static_cast<float>(p.phase.x);
+// The data channels of sample j of the batch (a plane hit).
+void fill_data(const RenderInputs& in, const ShadingBatch& b, int j,
+               const RayWithDifferentials& rays, const Hit& hit, FilmPixel& px) {
+  const auto i = static_cast<std::size_t>(j);
+  px.cell_id = b.cell[i];
+  px.tau_r = static_cast<float>(b.tau_r[i]);
+  px.tau = static_cast<float>(b.tau[i]);
+  px.lambda1 = static_cast<float>(b.lambda1[i]);
+  px.lambda2 = static_cast<float>(b.lambda2[i]);
+  px.s = static_cast<float>(b.s[i]);
+  px.t = static_cast<float>(b.t[i]);
+  px.eta_s = static_cast<float>(b.eta_s[i]);  // Eq. 3 of the cell's (s, t)
+  px.eta_t = static_cast<float>(b.eta_t[i]);
+  if (b.has_phase_major[i]) px.phase_major = static_cast<float>(b.phase_major[i]);
+  if (b.has_phase_minor[i]) px.phase_minor = static_cast<float>(b.phase_minor[i]);
   px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
 }
 
@@ -331,7 +332,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
             if (data_from_sample) {
               int x, y;
               lane_pixel(i, x, y);
-              fill_data(in, point_at(batch, j), rays[i], hits[i], band.at(x, y));
+              fill_data(in, batch, j, rays[i], hits[i], band.at(x, y));
             }
           }
         }
@@ -367,7 +368,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           const int i = plane_lanes[j];
           int x, y;
           lane_pixel(i, x, y);
-          fill_data(in, point_at(batch, j), rays[i], hits[i], band.at(x, y));
+          fill_data(in, batch, j, rays[i], hits[i], band.at(x, y));
         }
       }
       for (int i = 0; i < kLanes; ++i) {

@@ -114,14 +114,11 @@ Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& 
 
 void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& b,
                   LaneColors& out) {
-  // The scalar shading points, built once for all the layers that need them.
-  std::optional<std::array<ShadingPoint, kBatchLanes>> points;
+  // The scalar shading points of the lanes that need them, each built once for all layers.
+  std::array<std::optional<ShadingPoint>, kBatchLanes> points;
   const auto point = [&](std::size_t i) -> const ShadingPoint& {
-    if (!points) {
-      points.emplace();
-      for (int j = 0; j < b.count; ++j) (*points)[static_cast<std::size_t>(j)] = point_at(b, j);
-    }
-    return (*points)[i];
+    if (!points[i]) points[i] = point_at(b, static_cast<int>(i));
+    return *points[i];
   };
   const auto count = static_cast<std::size_t>(b.count);
   Lanes r(0.0), g(0.0), bl(0.0), a(0.0);  // transparent, as the scalar shade_layers starts

@@ -7,7 +7,8 @@
 // framed from above by the orthographic camera, at size² pixels:
 //   (a) raw Embree: rtcIntersect16 over 4 × 4 pixel packets, no shading (the best the hardware
 //       does), and rtcIntersect1 per ray for reference;
-//   (b) tensorloom's render at 1 spp with all data channels and the default layers (τ_R colour
+//   (b) tensorloom's render at 1 spp with all data channels and the default scene's layers (τ_R
+//   colour
 //       and stripes), film bands discarded (no file);
 // each with 1 and 2 threads, best of three; prints Mrays/s and the ratio b/a.
 #include <embree3/rtcore.h>
@@ -97,10 +98,13 @@ int main(int argc, char** argv) {
   desc.field.builtin.resolution = args.text(2, "257");
   desc.film.width = desc.film.height = size;
   desc.film.spp = 1;
+  // The default scene's layers (scenes/default.json): τ_R through the blue-red map under
+  // stripes along the major field.
   Layer tau_r;
-  DebugLayer debug;
-  debug.view = DebugView::kTauR;
-  tau_r.kind = debug;
+  ScalarColorLayer colour;
+  colour.scalar = Scalar::kTauR;
+  colour.map = ColorMap::kBlueRed;
+  tau_r.kind = colour;
   StripeLayer stripes;
   stripes.background = {0, 0, 0, 0};
   Layer striped;
