@@ -23,19 +23,6 @@ double square_wave_integral(double x, double duty) {
   return whole * duty + min_of(x - whole, Lanes(duty));
 }
 
-// box_filtered_square_wave over all lanes, inlined into the kernels. Footprints below 1e-9 (the
-// point-sampled wave) are rare: that form is computed only when some lane needs it.
-[[gnu::always_inline]] inline Lanes box_filtered_square_wave_inline(const Lanes& u, const Lanes& w,
-                                                                    double duty) {
-  const Lanes a = u - 0.5 * w, b = u + 0.5 * w;
-  Lanes r =
-      clamp_to((square_wave_integral(b, duty) - square_wave_integral(a, duty)) / w, 0.0, 1.0);
-  const LaneMask point = w < 1e-9;
-  if (stdx::any_of(point))
-    stdx::where(point, r) = select(u - floor_of(u) < duty, Lanes(1.0), Lanes(0.0));
-  return r;
-}
-
 // Mapped eigenvalues for the layers that ask for them (Eq. 5), else none.
 struct MappedLanes {
   LaneDoubles f1, f2;
@@ -44,7 +31,11 @@ struct MappedLanes {
 }  // namespace
 
 Lanes box_filtered_square_wave(const Lanes& u, const Lanes& w, double duty) {
-  return box_filtered_square_wave_inline(u, w, duty);
+  const Lanes point = select(u - floor_of(u) < duty, Lanes(1.0), Lanes(0.0));
+  const Lanes a = u - 0.5 * w, b = u + 0.5 * w;
+  const Lanes box =
+      clamp_to((square_wave_integral(b, duty) - square_wave_integral(a, duty)) / w, 0.0, 1.0);
+  return select(w < 1e-9, point, box);
 }
 
 double box_filtered_square_wave(double u, double w, double duty) {
@@ -125,8 +116,7 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
   const LaneMask is_global = load_mask(global);
   const auto level = [&](const Lanes& n) {
     const Lanes un = uu * n;
-    return box_filtered_square_wave_inline(select(is_global, un + 0.5 * w, un), r * n * b.footprint,
-                                           w);
+    return box_filtered_square_wave(select(is_global, un + 0.5 * w, un), r * n * b.footprint, w);
   };
   const Lanes coverage = select(load_mask(infinite), Lanes(w),
                                 (1 - weight) * level(load(n0)) + weight * level(load(n1)));
