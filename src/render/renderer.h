@@ -8,6 +8,9 @@
 // in 4 × 4 packets of pixels aligned to the full image (not to the tile or crop), all sixteen
 // lanes always traced, so a pixel meets Embree in the same packet whatever the tile size,
 // thread count or crop window. Tiles never share pixels and colour sums run in sample order.
+// After each packet is traced its plane hits are shaded together, as one ShadingBatch
+// (shading/shading_batch.h: gathered lane by lane, analysed and shaded over all lanes), with
+// the bits the scalar shading gives each sample.
 //
 // Bands (`band_rows` rows of the window, all its columns) go through a TBB pipeline: while
 // one band is handed to the sink (encoded, written) the next is rendered, and bands reach the
