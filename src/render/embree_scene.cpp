@@ -85,15 +85,36 @@ SurfaceHit EmbreeScene::surface(uint32_t prim_id, double u, double v) const {
   SurfaceHit h;
   h.cell_index = ref.cell_index;
   for (int j = 0; j < 3; ++j) {
-    const Vec2 p = m.points[tri[j]], st = m.st[tri[j]];
-    const SymTensor2& t = m.tensors[tri[j]];
-    h.triangle.p[j] = {p.x, p.y, 0};
-    h.triangle.st[j] = st;
-    h.position = h.position + w[j] * p;
-    h.st = h.st + w[j] * st;
-    h.tensor.xx += w[j] * t.xx, h.tensor.xy += w[j] * t.xy, h.tensor.yy += w[j] * t.yy;
+    h.position = h.position + w[j] * m.points[tri[j]];
+    h.st = h.st + w[j] * m.st[tri[j]];
   }
   return h;
+}
+
+TriangleSt EmbreeScene::triangle_st(uint32_t prim_id) const {
+  const TriangleRef ref = triangles_[prim_id];
+  const CellMesh& m = cells_.cells[ref.cell_index];
+  const auto& tri = m.triangles[ref.triangle];
+  TriangleSt t;
+  for (int j = 0; j < 3; ++j) {
+    const Vec2 p = m.points[tri[j]];
+    t.p[j] = {p.x, p.y, 0};
+    t.st[j] = m.st[tri[j]];
+  }
+  return t;
+}
+
+SymTensor2 EmbreeScene::vertex_tensor(uint32_t prim_id, double u, double v) const {
+  const TriangleRef ref = triangles_[prim_id];
+  const CellMesh& m = cells_.cells[ref.cell_index];
+  const auto& tri = m.triangles[ref.triangle];
+  const double w[3] = {1 - u - v, u, v};
+  SymTensor2 t;
+  for (int j = 0; j < 3; ++j) {
+    const SymTensor2& c = m.tensors[tri[j]];
+    t.xx += w[j] * c.xx, t.xy += w[j] * c.xy, t.yy += w[j] * c.yy;
+  }
+  return t;
 }
 
 }  // namespace tl

@@ -1,5 +1,5 @@
 // embree_scene.h — the cells as one Embree 3 triangle scene (domain at z = 0), and the
-// attributes of a hit (cell, position, (s, t), the triangle for the Jacobian) from its
+// attributes of a hit (cell, position, (s, t); the triangle for the Jacobian) from its
 // primID and barycentrics.
 //
 //   EmbreeScene scene(cells);          // builds the BVH (RTC_SCENE_FLAG_ROBUST, quality MEDIUM)
@@ -26,9 +26,6 @@ struct SurfaceHit {
   uint32_t cell_index = 0;  // into CellGeometry::cells
   Vec2 position;            // in the domain plane
   Vec2 st;
-  TriangleSt triangle;  // the hit triangle's corners and their (s, t)
-  SymTensor2 tensor;    // interpolated from the cell mesh's vertices (a fallback when the
-                        // field cannot be located at `position`)
 };
 
 class EmbreeScene {
@@ -44,6 +41,11 @@ class EmbreeScene {
 
   RTCScene handle() const { return scene_; }
   SurfaceHit surface(uint32_t prim_id, double u, double v) const;
+  // The hit triangle's corners and their (s, t), for the (s, t) Jacobian.
+  TriangleSt triangle_st(uint32_t prim_id) const;
+  // The tensor interpolated from the cell mesh's vertices: a fallback where the field cannot be
+  // located at the hit. Asked for only then, like triangle_st only for a new triangle.
+  SymTensor2 vertex_tensor(uint32_t prim_id, double u, double v) const;
   std::size_t triangle_count() const { return triangles_.size(); }
   const CellGeometry& cells() const { return cells_; }
   const std::vector<Ellipsoid>& glyphs() const { return *glyphs_; }

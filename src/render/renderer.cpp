@@ -142,7 +142,8 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   // One point location serves the tensor and the global phases.
   const std::optional<PointLocation> at =
       in.locator.locate(s.position, memo.field_hint[static_cast<std::size_t>(lane)]);
-  const SymTensor2 tensor = at ? interpolate_at(in.field, *at) : s.tensor;
+  const SymTensor2 tensor =
+      at ? interpolate_at(in.field, *at) : in.scene.vertex_tensor(hit.prim, hit.u, hit.v);
   b.txx[j] = tensor.xx, b.txy[j] = tensor.xy, b.tyy[j] = tensor.yy;
   Vec3 dpdx, dpdy;
   SurfaceDerivatives per_pixel;
@@ -150,7 +151,7 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   const Vec3 hit_point{s.position.x, s.position.y, 0};
   if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
     if (memo.jacobian_prim != hit.prim) {
-      memo.jacobian = st_jacobian(s.triangle);
+      memo.jacobian = st_jacobian(in.scene.triangle_st(hit.prim));
       memo.jacobian_prim = hit.prim;
     }
     const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
@@ -279,6 +280,11 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
   TileMemo memo;
   ShadingBatch batch;
   LaneColors colors;
+  // Per sample; declared once, since zeroing them per sample showed in the glyph scene's
+  // profile. A lane's colour is set for every sample inside the tile (the others are never
+  // written out), a plane point read only where a shadow ray is wanted.
+  Rgba c[kLanes];
+  Vec2 plane_point[kLanes];
   for (int by = by0; by < tile.y1; by += kBlock)
     for (int bx = bx0; bx < tile.x1; bx += kBlock) {
       Rgba sum[kLanes] = {};
@@ -302,8 +308,6 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
         trace(in.scene.handle(), rs.tracer, rays, active, hits);
         // The wavefront: glyphs and misses lane by lane, then all plane hits of the packet as
         // one batch (gather, vector analysis, every layer over all lanes).
-        Rgba c[kLanes];
-        Vec2 plane_point[kLanes];
         bool wants_shadow[kLanes] = {}, shadowed[kLanes] = {};
         int plane_lanes[kLanes];
         int planes = 0;
