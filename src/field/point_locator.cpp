@@ -91,7 +91,8 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p, uint32_t& hint) const 
   if (inside_by_margin(hint, p, w)) return PointLocation{hint, w};
   // A short walk: step across the edge p lies farthest beyond, a few times (a packet's first
   // sample is a few pixels from its lane's last one, a few field triangles away). Fig. 4c at
-  // 2048², 4 spp: the hint holds 48 % of the samples, the walk finds 50 %, 2 % search the bins.
+  // 2048², 4 spp (the first 10 M samples counted): the hint holds 48 %, the walk finds 50 %, 2 %
+  // search the bins.
   uint32_t walk = hint;
   for (int step = 0; step < 4 && walk < across_.size(); ++step) {
     const int k = w[0] <= w[1] && w[0] <= w[2] ? 0 : w[1] <= w[2] ? 1 : 2;

@@ -76,14 +76,20 @@ EmbreeScene::~EmbreeScene() {
   rtcReleaseDevice(device_);
 }
 
-SurfaceHit EmbreeScene::surface(uint32_t prim_id, double u, double v) const {
+const CellMesh& EmbreeScene::mesh_of(uint32_t prim_id, std::array<uint32_t, 3>& corners) const {
   const TriangleRef ref = triangles_[prim_id];
   const CellMesh& m = cells_.cells[ref.cell_index];
-  const auto& tri = m.triangles[ref.triangle];
+  corners = m.triangles[ref.triangle];
+  return m;
+}
+
+SurfaceHit EmbreeScene::surface(uint32_t prim_id, double u, double v) const {
+  std::array<uint32_t, 3> tri;
+  const CellMesh& m = mesh_of(prim_id, tri);
   // Embree's barycentrics: p = (1 − u − v)·p0 + u·p1 + v·p2.
   const double w[3] = {1 - u - v, u, v};
   SurfaceHit h;
-  h.cell_index = ref.cell_index;
+  h.cell_index = triangles_[prim_id].cell_index;
   for (int j = 0; j < 3; ++j) {
     h.position = h.position + w[j] * m.points[tri[j]];
     h.st = h.st + w[j] * m.st[tri[j]];
@@ -92,9 +98,8 @@ SurfaceHit EmbreeScene::surface(uint32_t prim_id, double u, double v) const {
 }
 
 TriangleSt EmbreeScene::triangle_st(uint32_t prim_id) const {
-  const TriangleRef ref = triangles_[prim_id];
-  const CellMesh& m = cells_.cells[ref.cell_index];
-  const auto& tri = m.triangles[ref.triangle];
+  std::array<uint32_t, 3> tri;
+  const CellMesh& m = mesh_of(prim_id, tri);
   TriangleSt t;
   for (int j = 0; j < 3; ++j) {
     const Vec2 p = m.points[tri[j]];
@@ -105,10 +110,9 @@ TriangleSt EmbreeScene::triangle_st(uint32_t prim_id) const {
 }
 
 SymTensor2 EmbreeScene::vertex_tensor(uint32_t prim_id, double u, double v) const {
-  const TriangleRef ref = triangles_[prim_id];
-  const CellMesh& m = cells_.cells[ref.cell_index];
-  const auto& tri = m.triangles[ref.triangle];
-  const double w[3] = {1 - u - v, u, v};
+  std::array<uint32_t, 3> tri;
+  const CellMesh& m = mesh_of(prim_id, tri);
+  const double w[3] = {1 - u - v, u, v};  // as surface()
   SymTensor2 t;
   for (int j = 0; j < 3; ++j) {
     const SymTensor2& c = m.tensors[tri[j]];

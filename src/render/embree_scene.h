@@ -13,6 +13,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -54,6 +55,8 @@ class EmbreeScene {
   struct TriangleRef {
     uint32_t cell_index, triangle;  // CellGeometry::cells[cell_index].triangles[triangle]
   };
+  // The cell mesh of Embree primitive `prim_id` and the primitive's three vertex indices in it.
+  const CellMesh& mesh_of(uint32_t prim_id, std::array<uint32_t, 3>& corners) const;
   const CellGeometry& cells_;
   const std::vector<Ellipsoid>* glyphs_;
   std::vector<TriangleRef> triangles_;

@@ -89,20 +89,24 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
   const bool eigenvalue = layer.scale.frequency == FrequencyMode::kEigenvalue;
   MappedLanes mapped;
   if (eigenvalue) mapped_eigenvalues(b, layer.scale.mapping, mapped.f1, mapped.f2);
-  // Per lane, as the scalar shade() above: which coordinates, η, the filter's rate and the
+  // Per sample, as the scalar shade() above: which coordinates, η, the filter's rate and the
   // levels (log2 has no exact vector form).
   LaneDoubles u, rate, n0, n1, f;
   std::array<bool, kBatchLanes> global{}, infinite{};
-  for (std::size_t i = 0; i < kBatchLanes; ++i) {
+  const auto count = static_cast<std::size_t>(b.count);
+  if (count == 0) return;  // nothing to shade (and no sample 0 to pad with)
+  for (std::size_t i = 0; i < count; ++i) {
     const bool g = layer.coordinates == PatternCoordinates::kGlobal &&
                    (major ? b.has_phase_major[i] : b.has_phase_minor[i]);
     // pattern_eta and global_phase_eta (pattern_frame.cpp) for the one direction used.
     const double even =
         g ? (major ? b.phase_eta_t[i] : b.phase_eta_s[i]) : (major ? b.eta_t[i] : b.eta_s[i]);
-    const double mapped_lambda = major ? mapped.f2[i] : mapped.f1[i];
-    double eta = eigenvalue ? even * mapped_lambda : even;
-    const double reference = major ? b.reference_major[i] : b.reference_minor[i];
-    if (g && eigenvalue && reference > 0) eta = even * mapped_lambda / reference;
+    double eta = even;
+    if (eigenvalue) {
+      const double mapped_lambda = major ? mapped.f2[i] : mapped.f1[i];
+      const double reference = major ? b.reference_major[i] : b.reference_minor[i];
+      eta = g && reference > 0 ? even * mapped_lambda / reference : even * mapped_lambda;
+    }
     global[i] = g;
     infinite[i] = std::isinf(eta);
     u[i] = g ? (major ? b.phase_major[i] : b.phase_minor[i]) : (major ? b.t[i] : b.s[i]);
@@ -110,6 +114,10 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
                                 : frequency_levels(eta, layer.scale.period_px);
     rate[i] = g && even >= 0 ? even : l.eta;
     n0[i] = l.n0, n1[i] = l.n1, f[i] = l.f;
+  }
+  for (std::size_t i = count; i < kBatchLanes; ++i) {  // padding: sample 0 again, never read
+    u[i] = u[0], rate[i] = rate[0], n0[i] = n0[0], n1[i] = n1[0], f[i] = f[0];
+    global[i] = global[0], infinite[i] = infinite[0];
   }
   const double w = layer.line_width;
   const Lanes uu = load(u), r = load(rate), weight = load(f);
