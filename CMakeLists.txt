@@ -20,6 +20,7 @@ option(TENSORLOOM_FUZZ "Build the libFuzzer targets in tools/fuzz (clang; see to
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TensorloomDependencies)
 include(TensorloomWarnings)
+include(TensorloomIsa)
 
 enable_testing()
 add_subdirectory(src)

@@ -162,6 +162,7 @@ tensorloom_target_defaults(tl_pipeline_output)
 
 add_executable(tensorloom
   app/main.cpp
+  app/isa_guard.cpp
   app/field_options.cpp
   app/cmd_field.cpp
   app/cmd_info.cpp
@@ -172,5 +173,11 @@ add_executable(tensorloom
   app/segmentation_png.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)
-target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"
+                                              TENSORLOOM_ISA_NAME="${TENSORLOOM_ISA_EFFECTIVE}")
+# The guard must itself run on any x86-64 CPU (the last -march wins).
+if(TENSORLOOM_ISA_EFFECTIVE STREQUAL "x86-64-v3")
+  set_source_files_properties(app/isa_guard.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64"
+                              COMPILE_DEFINITIONS TENSORLOOM_ISA_V3=1)
+endif()
 tensorloom_target_defaults(tensorloom)

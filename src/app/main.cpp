@@ -17,7 +17,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"tensorloom: ray-traced illustrations of segmented 2D tensor fields"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("tensorloom ") + TENSORLOOM_VERSION);
+  app.set_version_flag("--version", std::string("tensorloom ") + TENSORLOOM_VERSION +
+                                        " (instruction set " + TENSORLOOM_ISA_NAME + ")");
   tl::register_field_command(app);
   tl::register_info_command(app);
   tl::register_segment_command(app);

@@ -6,14 +6,27 @@
 
 namespace tl {
 
+EllipsoidFrame frame_of(const Ellipsoid& e) {
+  EllipsoidFrame f;
+  f.glyph = &e;
+  for (int k = 0; k < 3; ++k) f.inv_radius[k] = 1 / e.radius[k];
+  return f;
+}
+
 bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, double t_max,
                EllipsoidHit& hit) {
+  return intersect(frame_of(e), origin, direction, t_min, t_max, hit);
+}
+
+bool intersect(const EllipsoidFrame& f, Vec3 origin, Vec3 direction, double t_min, double t_max,
+               EllipsoidHit& hit) {
+  const Ellipsoid& e = *f.glyph;
   if (e.superquadric_alpha > 0)
     return intersect_superquadric(e, origin, direction, t_min, t_max, hit);
   const Vec3 rel = origin - e.centre;
-  double o[3], d[3], inv_r[3];
+  const double* inv_r = f.inv_radius;
+  double o[3], d[3];
   for (int k = 0; k < 3; ++k) {
-    inv_r[k] = 1 / e.radius[k];  // one division per axis, not three
     o[k] = dot(e.axis[k], rel) * inv_r[k];
     d[k] = dot(e.axis[k], direction) * inv_r[k];
   }

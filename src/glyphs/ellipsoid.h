@@ -36,8 +36,19 @@ struct EllipsoidHit {
   Vec3 normal;  // unit, facing the outside
 };
 
+// What the intersection asks of a glyph that does not change from ray to ray, computed once per
+// glyph by the renderer (`intersect(Ellipsoid)` builds it per call: the same values, so the
+// same bits either way). `glyph` is the ellipsoid it was made from.
+struct EllipsoidFrame {
+  const Ellipsoid* glyph = nullptr;
+  double inv_radius[3] = {};  // 1 / radius, one division per axis and glyph
+};
+EllipsoidFrame frame_of(const Ellipsoid& e);
+
 // The nearest intersection with t in (t_min, t_max), if any (a superquadric glyph is passed on
 // to superquadric.h).
+bool intersect(const EllipsoidFrame& f, Vec3 origin, Vec3 direction, double t_min, double t_max,
+               EllipsoidHit& hit);
 bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, double t_max,
                EllipsoidHit& hit);
 

@@ -19,30 +19,12 @@ OrthographicCamera::OrthographicCamera(const CameraFrame& frame, double width, i
                                        int image_height)
     : f_(frame), pixel_(width / image_width), w_(image_width), h_(image_height) {}
 
-RayWithDifferentials OrthographicCamera::generate(double fx, double fy, double scale) const {
-  // Film position relative to the image centre, in world units; y grows downwards on film.
-  const auto origin = [&](double x, double y) {
-    return f_.eye + ((x - 0.5 * w_) * pixel_) * f_.u + ((0.5 * h_ - y) * pixel_) * f_.v;
-  };
-  const Vec3 dir = -1.0 * f_.w;
-  return {{origin(fx, fy), dir}, {origin(fx + scale, fy), dir}, {origin(fx, fy + scale), dir}};
-}
-
 PerspectiveCamera::PerspectiveCamera(const CameraFrame& frame, double fov, int image_width,
                                      int image_height)
     : f_(frame),
       pixel_(2 * std::tan(0.5 * fov * std::numbers::pi / 180) / image_height),
       w_(image_width),
       h_(image_height) {}
-
-RayWithDifferentials PerspectiveCamera::generate(double fx, double fy, double scale) const {
-  const auto direction = [&](double x, double y) {
-    return ((x - 0.5 * w_) * pixel_) * f_.u + ((0.5 * h_ - y) * pixel_) * f_.v - f_.w;
-  };
-  return {{f_.eye, direction(fx, fy)},
-          {f_.eye, direction(fx + scale, fy)},
-          {f_.eye, direction(fx, fy + scale)}};
-}
 
 std::array<double, 16> Camera::world_to_camera() const {
   const CameraFrame& f = frame_;

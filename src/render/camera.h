@@ -60,6 +60,27 @@ class PerspectiveCamera {
   int w_, h_;
 };
 
+// The two generate() are defined here so that the renderer's call writes the 144-byte ray
+// straight into its packet (out of line, it was built in a temporary and copied: the copy's
+// loads stalled on the callee's stores, 2 % of the glyph scene).
+inline RayWithDifferentials OrthographicCamera::generate(double fx, double fy, double scale) const {
+  // Film position relative to the image centre, in world units; y grows downwards on film.
+  const auto origin = [&](double x, double y) {
+    return f_.eye + ((x - 0.5 * w_) * pixel_) * f_.u + ((0.5 * h_ - y) * pixel_) * f_.v;
+  };
+  const Vec3 dir = -1.0 * f_.w;
+  return {{origin(fx, fy), dir}, {origin(fx + scale, fy), dir}, {origin(fx, fy + scale), dir}};
+}
+
+inline RayWithDifferentials PerspectiveCamera::generate(double fx, double fy, double scale) const {
+  const auto direction = [&](double x, double y) {
+    return ((x - 0.5 * w_) * pixel_) * f_.u + ((0.5 * h_ - y) * pixel_) * f_.v - f_.w;
+  };
+  return {{f_.eye, direction(fx, fy)},
+          {f_.eye, direction(fx + scale, fy)},
+          {f_.eye, direction(fx, fy + scale)}};
+}
+
 // Either camera behind one interface, plus what the film's metadata records.
 class Camera {
  public:

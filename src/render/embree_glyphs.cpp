@@ -5,12 +5,12 @@
 namespace tl {
 namespace {
 
-const Ellipsoid& glyph_of(void* user, unsigned prim) {
-  return (*static_cast<const std::vector<Ellipsoid>*>(user))[prim];
+const EllipsoidFrame& frame_of(void* user, unsigned prim) {
+  return (*static_cast<const std::vector<EllipsoidFrame>*>(user))[prim];
 }
 
 void bounds(const RTCBoundsFunctionArguments* args) {
-  const Ellipsoid& e = glyph_of(args->geometryUserPtr, args->primID);
+  const Ellipsoid& e = *frame_of(args->geometryUserPtr, args->primID).glyph;
   const Vec3 h = half_extent(e);
   RTCBounds* b = args->bounds_o;
   // Widened by a float ulp or so, so that rounding to float never cuts the surface.
@@ -23,7 +23,7 @@ void bounds(const RTCBoundsFunctionArguments* args) {
 }
 
 void intersect_n(const RTCIntersectFunctionNArguments* args) {
-  const Ellipsoid& e = glyph_of(args->geometryUserPtr, args->primID);
+  const EllipsoidFrame& e = frame_of(args->geometryUserPtr, args->primID);
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
   const unsigned n = args->N;
@@ -46,7 +46,7 @@ void intersect_n(const RTCIntersectFunctionNArguments* args) {
 }
 
 void occluded_n(const RTCOccludedFunctionNArguments* args) {
-  const Ellipsoid& e = glyph_of(args->geometryUserPtr, args->primID);
+  const EllipsoidFrame& e = frame_of(args->geometryUserPtr, args->primID);
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] != -1) continue;
@@ -61,11 +61,11 @@ void occluded_n(const RTCOccludedFunctionNArguments* args) {
 
 }  // namespace
 
-void attach_glyphs(RTCDevice device, RTCScene scene, const std::vector<Ellipsoid>& glyphs,
+void attach_glyphs(RTCDevice device, RTCScene scene, const std::vector<EllipsoidFrame>& frames,
                    unsigned geometry_id, unsigned mask) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(glyphs.size()));
-  rtcSetGeometryUserData(g, const_cast<std::vector<Ellipsoid>*>(&glyphs));
+  rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(frames.size()));
+  rtcSetGeometryUserData(g, const_cast<std::vector<EllipsoidFrame>*>(&frames));
   rtcSetGeometryBoundsFunction(g, bounds, nullptr);
   rtcSetGeometryIntersectFunction(g, intersect_n);
   rtcSetGeometryOccludedFunction(g, occluded_n);

@@ -13,8 +13,8 @@
 namespace tl {
 
 // Creates the geometry on `device`, attaches it to `scene` with `geometry_id` and ray mask
-// `mask`; `glyphs` must outlive the scene.
-void attach_glyphs(RTCDevice device, RTCScene scene, const std::vector<Ellipsoid>& glyphs,
+// `mask`; `frames` (one per glyph, frame_of(glyph)) and their glyphs must outlive the scene.
+void attach_glyphs(RTCDevice device, RTCScene scene, const std::vector<EllipsoidFrame>& frames,
                    unsigned geometry_id, unsigned mask);
 
 }  // namespace tl

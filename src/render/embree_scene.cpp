@@ -61,7 +61,10 @@ EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>
       rtcAttachGeometryByID(scene_, g, kCellGeometryId);
       rtcReleaseGeometry(g);
     }
-    if (!glyphs_->empty()) attach_glyphs(device_, scene_, *glyphs_, kGlyphGeometryId, kGlyphMask);
+    if (!glyphs_->empty()) {
+      for (const Ellipsoid& e : *glyphs_) glyph_frames_.push_back(frame_of(e));
+      attach_glyphs(device_, scene_, glyph_frames_, kGlyphGeometryId, kGlyphMask);
+    }
     rtcCommitScene(scene_);
     throw_on_error(device_, "building the scene");
   } catch (...) {

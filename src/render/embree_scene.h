@@ -59,6 +59,7 @@ class EmbreeScene {
   const CellMesh& mesh_of(uint32_t prim_id, std::array<uint32_t, 3>& corners) const;
   const CellGeometry& cells_;
   const std::vector<Ellipsoid>* glyphs_;
+  std::vector<EllipsoidFrame> glyph_frames_;  // one per glyph: the user geometry's data
   std::vector<TriangleRef> triangles_;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;

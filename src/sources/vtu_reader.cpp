@@ -19,6 +19,24 @@
 namespace tl {
 namespace {
 
+// Reverses the first n (1, 2, 4 or 8) bytes of b. By constant lengths: with a variable one GCC 12
+// at -march=x86-64-v3 warns that its vectorized swap may write past an 8-byte b.
+void reverse_bytes(unsigned char (&b)[8], std::size_t n) {
+  switch (n) {
+    case 2:
+      std::reverse(b, b + 2);
+      break;
+    case 4:
+      std::reverse(b, b + 4);
+      break;
+    case 8:
+      std::reverse(b, b + 8);
+      break;
+    default:
+      break;  // one byte: nothing to swap
+  }
+}
+
 enum class Kind { kInt, kUInt, kFloat };
 struct DataType {
   Kind kind = Kind::kFloat;
@@ -148,7 +166,7 @@ class ArrayDecoder {
     const std::size_t n = ctx_.header_size;
     unsigned char b[8] = {0};
     std::memcpy(b, h.data() + index * n, n);
-    if (ctx_.little_endian != (std::endian::native == std::endian::little)) std::reverse(b, b + n);
+    if (ctx_.little_endian != (std::endian::native == std::endian::little)) reverse_bytes(b, n);
     if (n == 4) {
       uint32_t v;
       std::memcpy(&v, b, 4);
@@ -238,7 +256,7 @@ class ArrayDecoder {
     for (std::size_t i = 0; i < count; ++i) {
       unsigned char b[8];
       std::memcpy(b, raw.data() + i * t.size, t.size);
-      if (swap) std::reverse(b, b + t.size);
+      if (swap) reverse_bytes(b, t.size);
       double v = 0;
       switch (t.kind) {
         case Kind::kFloat:
@@ -485,7 +503,8 @@ VtkDataset read_vtu(const std::vector<char>& bytes, const std::string& file) {
           while (i < text.size() && unit.size() < 64) {
             while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
             int code = 0;
-            const auto [end, ec] = std::from_chars(text.data() + i, text.data() + text.size(), code);
+            const auto [end, ec] =
+                std::from_chars(text.data() + i, text.data() + text.size(), code);
             if (ec != std::errc() || code <= 0 || code > 126) break;
             if (code >= 32) unit.push_back(static_cast<char>(code));
             i = static_cast<std::size_t>(end - text.data());

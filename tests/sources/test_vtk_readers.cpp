@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "field/eigen2.h"
@@ -281,6 +283,92 @@ TEST(VtkReaders, PointDataIsPreferredAndCellCountsAreChecked) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("one tensor per cell"), std::string::npos) << e.what();
   }
+}
+
+// Binary (base64) arrays in either byte order, with either header word size, give the field
+// of the same file in ASCII: every element size the reader swaps (1, 4 and 8 bytes) is in it.
+std::string base64(const std::vector<unsigned char>& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < in.size(); i += 3) {
+    const uint32_t n = (uint32_t{in[i]} << 16) |
+                       (i + 1 < in.size() ? uint32_t{in[i + 1]} << 8 : 0) |
+                       (i + 2 < in.size() ? uint32_t{in[i + 2]} : 0);
+    out += k[(n >> 18) & 63];
+    out += k[(n >> 12) & 63];
+    out += i + 1 < in.size() ? k[(n >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? k[n & 63] : '=';
+  }
+  return out;
+}
+
+template <typename T>
+std::string binary_array(const std::vector<T>& values, bool big_endian, bool header64) {
+  std::vector<unsigned char> bytes;
+  const auto put = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) bytes.push_back(b[big_endian ? n - 1 - i : i]);
+  };
+  const uint64_t size = values.size() * sizeof(T);
+  if (header64) {
+    put(&size, 8);
+  } else {
+    const auto size32 = static_cast<uint32_t>(size);
+    put(&size32, 4);
+  }
+  for (const T& v : values) put(&v, sizeof(T));
+  return base64(bytes);
+}
+
+std::string small_vtu(const std::string& format, bool big_endian, bool header64) {
+  const std::vector<double> points = {0, 0, 0, 2, 0, 0, 0, 1, 0, -1, 0, 0};
+  const std::vector<int32_t> connectivity = {0, 1, 2, 0, 2, 3};
+  const std::vector<int64_t> offsets = {3, 6};
+  const std::vector<uint8_t> types = {5, 5};
+  const std::vector<float> stress = {3, 0, 0.25f, 1.5f, 6, -0.5f, 2, 1, 0, -1, 4, 0.125f};
+  const bool ascii = format == "ascii";
+  const auto array = [&](const auto& v) {
+    if (!ascii) return binary_array(v, big_endian, header64);
+    std::string text;
+    for (const auto& x : v) text += std::to_string(static_cast<double>(x)) + " ";
+    return text;
+  };
+  const std::string f = "format=\"" + format + "\"";
+  return std::string(
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" ") +
+         "byte_order=\"" + (big_endian ? "BigEndian" : "LittleEndian") + "\"" +
+         (header64 ? " header_type=\"UInt64\"" : "") +
+         ">\n<UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"2\">\n" +
+         "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" " + f + ">" + array(points) +
+         "</DataArray></Points>\n<Cells>\n" + "<DataArray type=\"Int32\" Name=\"connectivity\" " +
+         f + ">" + array(connectivity) +
+         "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" " + f + ">" + array(offsets) +
+         "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" " + f + ">" + array(types) +
+         "</DataArray>\n</Cells>\n<PointData Tensors=\"stress\">\n" +
+         "<DataArray type=\"Float32\" Name=\"stress\" NumberOfComponents=\"3\" " + f + ">" +
+         array(stress) + "</DataArray>\n</PointData>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
+}
+
+TEST(VtkReaders, XmlBinaryArraysReadTheSameInEitherByteOrder) {
+  const TensorField2 ascii =
+      to_tensor_field(read_vtu(bytes_of(small_vtu("ascii", false, false)), "a.vtu"), "a.vtu");
+  ASSERT_EQ(ascii.tensors.size(), 4u);
+  EXPECT_EQ(ascii.tensors[3].xx, -1);  // the ASCII reference itself is read as written
+  for (const bool big : {false, true})
+    for (const bool header64 : {false, true}) {
+      SCOPED_TRACE(std::string(big ? "BigEndian" : "LittleEndian") + (header64 ? ", UInt64" : ""));
+      const TensorField2 f =
+          to_tensor_field(read_vtu(bytes_of(small_vtu("binary", big, header64)), "b.vtu"), "b.vtu");
+      ASSERT_EQ(f.mesh.points.size(), ascii.mesh.points.size());
+      ASSERT_EQ(f.mesh.triangles, ascii.mesh.triangles);
+      for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
+        EXPECT_EQ(f.mesh.points[i].x, ascii.mesh.points[i].x);
+        EXPECT_EQ(f.mesh.points[i].y, ascii.mesh.points[i].y);
+        EXPECT_EQ(f.tensors[i].xx, ascii.tensors[i].xx);
+        EXPECT_EQ(f.tensors[i].xy, ascii.tensors[i].xy);
+        EXPECT_EQ(f.tensors[i].yy, ascii.tensors[i].yy);
+      }
+    }
 }
 
 }  // namespace
