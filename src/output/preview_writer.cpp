@@ -43,6 +43,9 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   spec.attribute("YResolution", static_cast<float>(dpi));
   spec.attribute("ResolutionUnit", "in");
   if (s.sixteen_bit) spec.attribute("compression", "zip");
+  // zlib level 3, not libpng's 6: Fig. 4c at 2048² renders to PNG 10 % faster (the encoder
+  // runs in the band sink, beside the renderer) for a file 6 % larger (docs/performance.md).
+  spec.attribute("png:compressionLevel", 3);
   s.out = OIIO::ImageOutput::create(s.temporary);
   if (!s.out || !s.out->open(s.temporary, spec))
     throw InputError(path, "", "cannot create the preview: " + OIIO::geterror(),
