@@ -95,9 +95,15 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
 // (s, t) Jacobian of the last cell triangle hit (st_jacobian: the same bits as computing it again).
 struct TileMemo {
   std::array<uint32_t, kLanes> field_hint;
+  bool first_sample_of_packet = false;
   uint32_t jacobian_prim = UINT32_MAX;
   StJacobian jacobian;
   TileMemo() { field_hint.fill(UINT32_MAX); }
+  // The lane a pixel to the left (or, in the packet's first column, above) of `lane`, gathered
+  // before it; lane 0's is lane 3 of the packet to the left, whose hint lane 3 still holds.
+  static std::size_t neighbour_of(int lane) {
+    return static_cast<std::size_t>(lane == 0 ? 3 : lane % kBlock != 0 ? lane - 1 : lane - kBlock);
+  }
 };
 
 // The global phases at the hit, in periods, and their derivatives per pixel (the phase's
@@ -139,9 +145,12 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   b.cls[j] = cell.cls;
   b.parameterization[j] = cell.parameterization;
   b.s[j] = s.st.x, b.t[j] = s.st.y;
-  // One point location serves the tensor and the global phases.
-  const std::optional<PointLocation> at =
-      in.locator.locate(s.position, memo.field_hint[static_cast<std::size_t>(lane)]);
+  // One point location serves the tensor and the global phases. The hint: the lane's last
+  // triangle (its pixel's previous sample), but for a packet's first sample the one just found
+  // a pixel to the left or above (the lane's own last one is a packet, 4 pixels, away).
+  auto& hint = memo.field_hint[static_cast<std::size_t>(lane)];
+  if (memo.first_sample_of_packet) hint = memo.field_hint[memo.neighbour_of(lane)];
+  const std::optional<PointLocation> at = in.locator.locate(s.position, hint);
   const SymTensor2 tensor =
       at ? interpolate_at(in.field, *at) : in.scene.vertex_tensor(hit.prim, hit.u, hit.v);
   b.txx[j] = tensor.xx, b.txy[j] = tensor.xy, b.tyy[j] = tensor.yy;
@@ -325,7 +334,9 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           }
         }
         if (planes > 0) {
+          memo.first_sample_of_packet = k == 0;
           gather_plane_batch(in, rays, hits, plane_lanes, planes, scale, memo, batch);
+          memo.first_sample_of_packet = false;
           shade_layers(in.layers, batch, colors);
           for (int j = 0; j < planes; ++j) {
             const int i = plane_lanes[j];
