@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/binary_io.h"
@@ -28,9 +27,20 @@ std::optional<std::string> read_checked_file(const std::string& path, const std:
     why = "no cache file";
     return std::nullopt;
   }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string bytes = buf.str();
+  // One read into a string of the file's size (a stringstream grew and copied it several
+  // times: 2 % of a Fig. 4c render's process, whose cache files are 60 MB).
+  in.seekg(0, std::ios::end);
+  const std::streamoff length = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (length < 0) {
+    why = "cannot read the cache file";
+    return std::nullopt;
+  }
+  std::string bytes(static_cast<std::size_t>(length), '\0');
+  if (!in.read(bytes.data(), length)) {
+    why = "cannot read the cache file";
+    return std::nullopt;
+  }
   const std::size_t head = magic.size() + key.size() + 8;
   if (bytes.size() < head + 8 || bytes.compare(0, magic.size(), magic) != 0) {
     why = "not a tensorloom cache file, or truncated";
@@ -51,7 +61,9 @@ std::optional<std::string> read_checked_file(const std::string& path, const std:
     why = "checksum mismatch (corrupt or tampered)";
     return std::nullopt;
   }
-  return bytes.substr(head, size);
+  bytes.resize(head + size);  // the payload in place: no second copy
+  bytes.erase(0, head);
+  return bytes;
 }
 
 }  // namespace tl
