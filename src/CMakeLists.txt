@@ -100,7 +100,8 @@ target_link_libraries(tl_shading PUBLIC tl_cells tl_core)
 tensorloom_target_defaults(tl_shading)
 
 # Glyphs: analytic ellipsoids (exact intersection), placement, shading — pure math.
-add_library(tl_glyphs glyphs/ellipsoid.cpp glyphs/superquadric.cpp glyphs/glyph_placement.cpp
+add_library(tl_glyphs glyphs/ellipsoid.cpp glyphs/ellipsoid_lanes.cpp glyphs/superquadric.cpp
+            glyphs/glyph_placement.cpp
             glyphs/glyph_style.cpp)
 target_link_libraries(tl_glyphs PUBLIC tl_shading)
 tensorloom_target_defaults(tl_glyphs)

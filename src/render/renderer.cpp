@@ -308,10 +308,11 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
         keys[i] = pixel_key(x, y, rs.seed);
       }
       for (uint32_t k = 0; k < spp; ++k) {
+        const SampleStratum stratum = sample_stratum(k, strata);
         for (int i = 0; i < kLanes; ++i) {
           int x, y;
           lane_pixel(i, x, y);
-          const Vec2 f = pixel_sample(x, y, k, strata, keys[i]);
+          const Vec2 f = pixel_sample(x, y, stratum, keys[i]);
           rays[i] = in.camera.generate(f.x, f.y, scale);
         }
         trace(in.scene.handle(), rs.tracer, rays, active, hits);

@@ -9,17 +9,8 @@ namespace tl {
 namespace {
 
 // The hash of (seed, x, y, index) that every dimension of a sample starts from.
-uint64_t sample_key(PixelKey pixel, uint32_t index) {
-  return mix64(pixel.hash ^ index);
-}
-
 uint64_t sample_key(int32_t x, int32_t y, uint32_t index, uint64_t seed) {
   return sample_key(pixel_key(x, y, seed), index);
-}
-
-double dimension_of(uint64_t key, uint32_t dimension) {
-  const uint64_t h = mix64(key ^ (static_cast<uint64_t>(dimension) << 40));
-  return static_cast<double>(h >> 11) * 0x1.0p-53;  // 53 random bits
 }
 
 }  // namespace
@@ -48,16 +39,21 @@ PixelStrata pixel_strata(uint32_t spp) {
   return s;
 }
 
-Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, PixelKey key) {
-  if (strata.spp <= 1)
-    return {x + 0.5, y + 0.5};  // one sample: the pixel centre (data channels rely on it)
+SampleStratum sample_stratum(uint32_t index, const PixelStrata& strata) {
+  SampleStratum s;
+  s.index = index;
+  if (strata.spp <= 1) return s;
+  s.centre = false;
   const uint32_t n = strata.n;
   const uint64_t cells = static_cast<uint64_t>(n) * n;
   const uint64_t stratum = (static_cast<uint64_t>(index) * strata.stride) % cells;
-  const double sx = static_cast<double>(stratum % n), sy = static_cast<double>(stratum / n);
-  const uint64_t sample = sample_key(key, index);
-  const double jx = dimension_of(sample, 0), jy = dimension_of(sample, 1);
-  return {x + (sx + jx) / n, y + (sy + jy) / n};
+  s.sx = static_cast<double>(stratum % n), s.sy = static_cast<double>(stratum / n);
+  s.n = n;
+  return s;
+}
+
+Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, PixelKey key) {
+  return pixel_sample(x, y, sample_stratum(index, strata), key);
 }
 
 Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, uint32_t spp, uint64_t seed) {

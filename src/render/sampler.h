@@ -34,4 +34,32 @@ PixelStrata pixel_strata(uint32_t spp);
 PixelKey pixel_key(int32_t x, int32_t y, uint64_t seed);
 Vec2 pixel_sample(int32_t x, int32_t y, uint32_t index, const PixelStrata& strata, PixelKey key);
 
+// Sample `index`'s stratum, the same in every pixel: a renderer that takes sample `index` of 16
+// pixels at once computes it once for all of them (its integer divisions were a third of
+// pixel_sample's time), then the overload below per pixel, the same function again.
+struct SampleStratum {
+  uint32_t index = 0;
+  bool centre = true;     // one sample per pixel: the pixel centre
+  double sx = 0, sy = 0;  // the stratum's column and row
+  double n = 1;           // strata per side
+};
+SampleStratum sample_stratum(uint32_t index, const PixelStrata& strata);
+
+// The hash every dimension of sample `index` of a pixel starts from, and dimension `dimension`
+// of it as a uniform number in [0, 1) (53 random bits).
+inline uint64_t sample_key(PixelKey pixel, uint32_t index) {
+  return mix64(pixel.hash ^ index);
+}
+inline double dimension_of(uint64_t sample, uint32_t dimension) {
+  const uint64_t h = mix64(sample ^ (static_cast<uint64_t>(dimension) << 40));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+inline Vec2 pixel_sample(int32_t x, int32_t y, const SampleStratum& s, PixelKey key) {
+  if (s.centre) return {x + 0.5, y + 0.5};  // the data channels rely on it
+  const uint64_t sample = sample_key(key, s.index);
+  const double jx = dimension_of(sample, 0), jy = dimension_of(sample, 1);
+  return {x + (s.sx + jx) / s.n, y + (s.sy + jy) / s.n};
+}
+
 }  // namespace tl

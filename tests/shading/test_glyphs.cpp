@@ -5,12 +5,14 @@
 #include "common/layers.h"
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
 
 #include "cells/cell_geometry.h"
 #include "field/geometry2.h"
 #include "field/point_locator.h"
+#include "glyphs/ellipsoid_lanes.h"
 #include "glyphs/glyph_placement.h"
 #include "glyphs/superquadric.h"
 #include "render/rect_cells_scene.h"
@@ -85,6 +87,66 @@ TEST(Ellipsoid, IntersectionMatchesABruteForceRootSearch) {
   }
   EXPECT_GT(compared, 1900);
   EXPECT_GT(hits, 300);
+}
+
+// The packet form (ellipsoid_lanes.h) gives every ray the scalar test's bits, whichever lane it
+// sits in and however many rays share the call: hits and misses, near and far roots (rays from
+// inside, t ranges that cut the near root off), axis-aligned and float-rounded rays.
+TEST(Ellipsoid, PacketLanesGiveTheScalarBits) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> count_of(1, kBatchLanes), kind_of(0, 3);
+  int hits = 0, misses = 0, far_roots = 0;
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Ellipsoid e = random_ellipsoid(rng);
+    const EllipsoidFrame f = frame_of(e);
+    EllipsoidRays rays;
+    rays.count = count_of(rng);
+    for (int i = 0; i < rays.count; ++i) {
+      const auto j = static_cast<std::size_t>(i);
+      const int kind = kind_of(rng);
+      // Origins outside (above), inside (the centre region), or on an axis-aligned ray; as
+      // Embree hands them over: floats.
+      Vec3 o = kind == 1 ? e.centre + Vec3{0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)}
+                         : e.centre + Vec3{4 * u(rng), 4 * u(rng), 5 + u(rng)};
+      Vec3 d =
+          kind == 2 ? Vec3{0, 0, -1} : 0.7 * (e.centre + Vec3{2 * u(rng), 2 * u(rng), u(rng)} - o);
+      const auto fl = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+      o = {fl(o.x), fl(o.y), fl(o.z)}, d = {fl(d.x), fl(d.y), fl(d.z)};
+      rays.ox[j] = o.x, rays.oy[j] = o.y, rays.oz[j] = o.z;
+      rays.dx[j] = d.x, rays.dy[j] = d.y, rays.dz[j] = d.z;
+      rays.t_min[j] = kind == 3 ? 5.0 + u(rng) : 0.0;  // may cut the near root off
+      rays.t_max[j] = kind == 3 ? 1e30 : 10 + 5 * u(rng);
+    }
+    const EllipsoidRays given = rays;
+    EllipsoidRayHits h;
+    intersect(f, rays, h);
+    for (int i = 0; i < given.count; ++i) {
+      const auto j = static_cast<std::size_t>(i);
+      EllipsoidHit one;
+      const bool hit =
+          intersect(e, {given.ox[j], given.oy[j], given.oz[j]},
+                    {given.dx[j], given.dy[j], given.dz[j]}, given.t_min[j], given.t_max[j], one);
+      ASSERT_EQ(h.hit[j], hit) << "trial " << trial << ", lane " << i;
+      if (!hit) {
+        ++misses;
+        continue;
+      }
+      ++hits;
+      // The far root: the origin inside, or the near one cut off by t_min.
+      if (implicit(e, Vec3{given.ox[j], given.oy[j], given.oz[j]} +
+                          0.999 * one.t * Vec3{given.dx[j], given.dy[j], given.dz[j]}) < 0)
+        ++far_roots;
+      EXPECT_TRUE(same(h.t[j], one.t)) << trial << " " << i << ": " << h.t[j] << " vs " << one.t;
+      EXPECT_TRUE(same(h.nx[j], one.normal.x) && same(h.ny[j], one.normal.y) &&
+                  same(h.nz[j], one.normal.z))
+          << trial << " " << i;
+    }
+  }
+  EXPECT_GT(hits, 3000);
+  EXPECT_GT(misses, 3000);
+  EXPECT_GT(far_roots, 1000);
 }
 
 TEST(Ellipsoid, TheExampleOfTheHeader) {
