@@ -54,15 +54,6 @@ PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(mesh) {
     }
 }
 
-std::array<double, 3> PointLocator::weights(uint32_t t, Vec2 p) const {
-  const auto& tri = mesh_.triangles[t];
-  const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
-  const double area2 = cross(b - a, c - a);
-  const double w0 = cross(b - p, c - p) / area2;
-  const double w1 = cross(c - p, a - p) / area2;
-  return {w0, w1, 1.0 - w0 - w1};
-}
-
 std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   if (bin_start_.empty() || !std::isfinite(p.x) || !std::isfinite(p.y)) return std::nullopt;
   const Vec2 f = grid_.grid_coordinates(p);
@@ -79,20 +70,10 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
   return std::nullopt;
 }
 
-bool PointLocator::inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const {
-  if (t >= mesh_.triangles.size()) return false;
-  w = weights(t, p);  // as locate() computes them
-  constexpr double kMargin = 1e-6;
-  return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
-}
-
-std::optional<PointLocation> PointLocator::locate(Vec2 p, uint32_t& hint) const {
-  std::array<double, 3> w{};
-  if (inside_by_margin(hint, p, w)) return PointLocation{hint, w};
+std::optional<PointLocation> PointLocator::locate_near(Vec2 p, uint32_t& hint,
+                                                      std::array<double, 3> w) const {
   // A short walk: step across the edge p lies farthest beyond, a few times (a packet's first
-  // sample is a few pixels from its lane's last one, a few field triangles away). Fig. 4c at
-  // 2048², 4 spp (the first 10 M samples counted): the hint holds 48 %, the walk finds 50 %, 2 %
-  // search the bins.
+  // sample is a pixel from the one gathered before it, a few field triangles at most).
   uint32_t walk = hint;
   for (int step = 0; step < 4 && walk < across_.size(); ++step) {
     const int k = w[0] <= w[1] && w[0] <= w[2] ? 0 : w[1] <= w[2] ? 1 : 2;

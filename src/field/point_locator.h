@@ -39,13 +39,34 @@ class PointLocator {
   // The hint is taken only when p lies inside it by a margin (1e-6 of its size) far beyond the
   // tolerance of locate(), where no other triangle of a valid mesh can hold p: so the result,
   // barycentric coordinates included, is bit for bit what locate(p) returns, whatever the hint.
-  std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const;
+  // Inline, the hint's test and all: out of line, p went through the stack as two 8-byte
+  // stores read back as one 16-byte load, a stall that was a third of this call's time.
+  std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const {
+    std::array<double, 3> w{};
+    if (inside_by_margin(hint, p, w)) return PointLocation{hint, w};
+    return locate_near(p, hint, w);
+  }
 
  private:
   // The barycentric weights of p in triangle t (both queries use this one arithmetic).
-  std::array<double, 3> weights(uint32_t t, Vec2 p) const;
+  std::array<double, 3> weights(uint32_t t, Vec2 p) const {
+    const auto& tri = mesh_.triangles[t];
+    const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
+    const double area2 = cross(b - a, c - a);
+    const double w0 = cross(b - p, c - p) / area2;
+    const double w1 = cross(c - p, a - p) / area2;
+    return {w0, w1, 1.0 - w0 - w1};
+  }
   // Whether p lies in triangle t by the hint margin; `w` gets its weights.
-  bool inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const;
+  bool inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const {
+    if (t >= mesh_.triangles.size()) return false;
+    w = weights(t, p);  // as locate() computes them
+    constexpr double kMargin = 1e-6;
+    return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
+  }
+  // locate(p, hint) where the hint failed (`w`: p's weights in it): the walk, then the bins.
+  std::optional<PointLocation> locate_near(Vec2 p, uint32_t& hint,
+                                           std::array<double, 3> w) const;
 
   const TriMesh2& mesh_;
   BinGrid grid_;
