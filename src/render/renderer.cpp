@@ -106,11 +106,26 @@ struct TileMemo {
   }
 };
 
+// Division by a sample's footprint (`scale` of a pixel: 1, 1/2, 1/4 or 1/8 for 1, 4, 16 or ≥ 64
+// samples per pixel, 1/√spp between): where it is a power of two, multiplication by its
+// reciprocal, which is exact, so the same bits as the division for nine fewer divisions per
+// sample (they were a fifth of the gather's time).
+struct FootprintScale {
+  double scale = 1, reciprocal = 1;
+  bool power_of_two = true;
+  explicit FootprintScale(double s) : scale(s), reciprocal(1 / s) {
+    int exponent = 0;
+    power_of_two = std::frexp(s, &exponent) == 0.5;
+  }
+  double per_pixel(double v) const { return power_of_two ? v * reciprocal : v / scale; }
+};
+
 // The global phases at the hit, in periods, and their derivatives per pixel (the phase's
 // gradient at the hit times dp/dx, dp/dy), into slot j of the batch.
 void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, Vec3 dpdy,
-                   double scale, ShadingBatch& b, std::size_t j) {
-  const Vec2 px{dpdx.x / scale, dpdx.y / scale}, py{dpdy.x / scale, dpdy.y / scale};
+                   const FootprintScale& scale, ShadingBatch& b, std::size_t j) {
+  const Vec2 px{scale.per_pixel(dpdx.x), scale.per_pixel(dpdx.y)},
+      py{scale.per_pixel(dpdy.x), scale.per_pixel(dpdy.y)};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
   // The phase in periods at the hit and its derivatives per pixel.
   const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
@@ -137,7 +152,8 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
 // plane hit of packet lane `lane`, into slot j of the batch (every member of the slot written).
 // The derivatives are rescaled from the sample's footprint (`scale` of a pixel) to a whole pixel.
 void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                      double scale, int lane, TileMemo& memo, ShadingBatch& b, std::size_t j) {
+                      const FootprintScale& scale, int lane, TileMemo& memo, ShadingBatch& b,
+                      std::size_t j) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
   b.x[j] = s.position.x, b.y[j] = s.position.y;
@@ -164,8 +180,9 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
       memo.jacobian_prim = hit.prim;
     }
     const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
-    per_pixel = {d.ds_dx / scale, d.ds_dy / scale, d.dt_dx / scale, d.dt_dy / scale};
-    pixel_world = std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))) / scale;
+    per_pixel = {scale.per_pixel(d.ds_dx), scale.per_pixel(d.ds_dy), scale.per_pixel(d.dt_dx),
+                 scale.per_pixel(d.dt_dy)};
+    pixel_world = scale.per_pixel(std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))));
   }
   b.ds_dx[j] = per_pixel.ds_dx, b.ds_dy[j] = per_pixel.ds_dy;
   b.dt_dx[j] = per_pixel.dt_dx, b.dt_dy[j] = per_pixel.dt_dy;
@@ -182,8 +199,9 @@ void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays
                         const int* lanes, int n, double scale, TileMemo& memo, ShadingBatch& b) {
   b.count = n;
   b.footprint = scale;
+  const FootprintScale footprint(scale);
   for (int j = 0; j < n; ++j)
-    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], scale, lanes[j], memo, b,
+    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], footprint, lanes[j], memo, b,
                      static_cast<std::size_t>(j));
   pad_and_analyse(b, in.relative_shear_constant);
 }
