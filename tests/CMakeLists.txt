@@ -88,6 +88,10 @@ add_test(NAME cli.segment_bad_config
          COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 17 --no-cache --config ${CMAKE_CURRENT_BINARY_DIR}/bad_seg.json 2>&1; test $? -eq 2 && echo exit-status-2")
 # (A pass expression replaces the exit-status check, so the status is echoed and matched too.)
 set_tests_properties(cli.segment_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "bad_seg.json:refine.acuracy: unknown key. Fix: did you mean \"accuracy\".*exit-status-2")
+# The build's instruction set (cmake/TensorloomIsa.cmake) is named by --version.
+add_test(NAME cli.version_names_the_instruction_set COMMAND tensorloom --version)
+set_tests_properties(cli.version_names_the_instruction_set PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^tensorloom [0-9.]+ \\(instruction set ${TENSORLOOM_ISA_EFFECTIVE}\\)")
 add_test(NAME cli.segment_cache_reuse
          COMMAND sh -c "rm -rf cache_cli_segment_cache_reuse && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cache_cli_segment_cache_reuse -q && $<TARGET_FILE:tensorloom> segment --resolution 33 --cache-dir cache_cli_segment_cache_reuse && echo both-runs-ok")
 set_tests_properties(cli.segment_cache_reuse PROPERTIES PASS_REGULAR_EXPRESSION "from cache.*both-runs-ok")
