@@ -39,14 +39,17 @@ StJacobian st_jacobian(const TriangleSt& tri) {
 SurfaceDerivatives st_derivatives(const StJacobian& j, Vec3 dpdx, Vec3 dpdy) {
   SurfaceDerivatives out;
   if (!j.valid) return out;
-  const auto solve = [&](Vec3 dp, double& ds, double& dt) {
-    const double r1 = dot(j.dpds, dp), r2 = dot(j.dpdt, dp);
-    ds = (j.c * r1 - j.b * r2) / j.det;
-    dt = (j.a * r2 - j.b * r1) / j.det;
-    if (!std::isfinite(ds) || !std::isfinite(dt)) ds = dt = 0;
-  };
-  solve(dpdx, out.ds_dx, out.dt_dx);
-  solve(dpdy, out.ds_dy, out.dt_dy);
+  // The 2 × 2 normal equations for dp/dx and dp/dy: the four numerators first, then their four
+  // divisions by det as one loop (one vector division where the instruction set has four lanes;
+  // the same bits as four scalar ones).
+  const double r1x = dot(j.dpds, dpdx), r2x = dot(j.dpdt, dpdx);
+  const double r1y = dot(j.dpds, dpdy), r2y = dot(j.dpdt, dpdy);
+  const double numerator[4] = {j.c * r1x - j.b * r2x, j.a * r2x - j.b * r1x,
+                               j.c * r1y - j.b * r2y, j.a * r2y - j.b * r1y};
+  double q[4];
+  for (int k = 0; k < 4; ++k) q[k] = numerator[k] / j.det;
+  if (std::isfinite(q[0]) && std::isfinite(q[1])) out.ds_dx = q[0], out.dt_dx = q[1];
+  if (std::isfinite(q[2]) && std::isfinite(q[3])) out.ds_dy = q[2], out.dt_dy = q[3];
   return out;
 }
 
