@@ -44,8 +44,8 @@ SurfaceDerivatives st_derivatives(const StJacobian& j, Vec3 dpdx, Vec3 dpdy) {
   // the same bits as four scalar ones).
   const double r1x = dot(j.dpds, dpdx), r2x = dot(j.dpdt, dpdx);
   const double r1y = dot(j.dpds, dpdy), r2y = dot(j.dpdt, dpdy);
-  const double numerator[4] = {j.c * r1x - j.b * r2x, j.a * r2x - j.b * r1x,
-                               j.c * r1y - j.b * r2y, j.a * r2y - j.b * r1y};
+  const double numerator[4] = {j.c * r1x - j.b * r2x, j.a * r2x - j.b * r1x, j.c * r1y - j.b * r2y,
+                               j.a * r2y - j.b * r1y};
   double q[4];
   for (int k = 0; k < 4; ++k) q[k] = numerator[k] / j.det;
   if (std::isfinite(q[0]) && std::isfinite(q[1])) out.ds_dx = q[0], out.dt_dx = q[1];

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/exact_divisor.h"
 #include "core/interrupt.h"
 #include "render/fp_mode.h"
 #include "render/sampler.h"
@@ -106,26 +107,12 @@ struct TileMemo {
   }
 };
 
-// Division by a sample's footprint (`scale` of a pixel: 1, 1/2, 1/4 or 1/8 for 1, 4, 16 or ≥ 64
-// samples per pixel, 1/√spp between): where it is a power of two, multiplication by its
-// reciprocal, which is exact, so the same bits as the division for nine fewer divisions per
-// sample (they were a fifth of the gather's time).
-struct FootprintScale {
-  double scale = 1, reciprocal = 1;
-  bool power_of_two = true;
-  explicit FootprintScale(double s) : scale(s), reciprocal(1 / s) {
-    int exponent = 0;
-    power_of_two = std::frexp(s, &exponent) == 0.5;
-  }
-  double per_pixel(double v) const { return power_of_two ? v * reciprocal : v / scale; }
-};
-
 // The global phases at the hit, in periods, and their derivatives per pixel (the phase's
 // gradient at the hit times dp/dx, dp/dy), into slot j of the batch.
 void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, Vec3 dpdy,
-                   const FootprintScale& scale, ShadingBatch& b, std::size_t j) {
-  const Vec2 px{scale.per_pixel(dpdx.x), scale.per_pixel(dpdx.y)},
-      py{scale.per_pixel(dpdy.x), scale.per_pixel(dpdy.y)};
+                   const ExactDivisor& scale, ShadingBatch& b, std::size_t j) {
+  const Vec2 px{scale.divide(dpdx.x), scale.divide(dpdx.y)},
+      py{scale.divide(dpdy.x), scale.divide(dpdy.y)};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
   // The phase in periods at the hit and its derivatives per pixel.
   const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
@@ -152,7 +139,7 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
 // plane hit of packet lane `lane`, into slot j of the batch (every member of the slot written).
 // The derivatives are rescaled from the sample's footprint (`scale` of a pixel) to a whole pixel.
 void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                      const FootprintScale& scale, int lane, TileMemo& memo, ShadingBatch& b,
+                      const ExactDivisor& scale, int lane, TileMemo& memo, ShadingBatch& b,
                       std::size_t j) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
@@ -180,9 +167,9 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
       memo.jacobian_prim = hit.prim;
     }
     const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
-    per_pixel = {scale.per_pixel(d.ds_dx), scale.per_pixel(d.ds_dy), scale.per_pixel(d.dt_dx),
-                 scale.per_pixel(d.dt_dy)};
-    pixel_world = scale.per_pixel(std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))));
+    per_pixel = {scale.divide(d.ds_dx), scale.divide(d.ds_dy), scale.divide(d.dt_dx),
+                 scale.divide(d.dt_dy)};
+    pixel_world = scale.divide(std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))));
   }
   b.ds_dx[j] = per_pixel.ds_dx, b.ds_dy[j] = per_pixel.ds_dy;
   b.dt_dx[j] = per_pixel.dt_dx, b.dt_dy[j] = per_pixel.dt_dy;
@@ -199,7 +186,7 @@ void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays
                         const int* lanes, int n, double scale, TileMemo& memo, ShadingBatch& b) {
   b.count = n;
   b.footprint = scale;
-  const FootprintScale footprint(scale);
+  const ExactDivisor footprint(scale);  // divisions by a power of two: multiplications
   for (int j = 0; j < n; ++j)
     gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], footprint, lanes[j], memo, b,
                      static_cast<std::size_t>(j));

@@ -48,7 +48,7 @@ SampleStratum sample_stratum(uint32_t index, const PixelStrata& strata) {
   const uint64_t cells = static_cast<uint64_t>(n) * n;
   const uint64_t stratum = (static_cast<uint64_t>(index) * strata.stride) % cells;
   s.sx = static_cast<double>(stratum % n), s.sy = static_cast<double>(stratum / n);
-  s.n = n;
+  s.n = ExactDivisor(n);
   return s;
 }
 

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "core/exact_divisor.h"
 #include "core/hash.h"
 #include "field/vec.h"
 
@@ -41,7 +42,7 @@ struct SampleStratum {
   uint32_t index = 0;
   bool centre = true;     // one sample per pixel: the pixel centre
   double sx = 0, sy = 0;  // the stratum's column and row
-  double n = 1;           // strata per side
+  ExactDivisor n{1.0};    // strata per side (a power of two for 1, 4, 16, 64 … spp)
 };
 SampleStratum sample_stratum(uint32_t index, const PixelStrata& strata);
 
@@ -59,7 +60,7 @@ inline Vec2 pixel_sample(int32_t x, int32_t y, const SampleStratum& s, PixelKey 
   if (s.centre) return {x + 0.5, y + 0.5};  // the data channels rely on it
   const uint64_t sample = sample_key(key, s.index);
   const double jx = dimension_of(sample, 0), jy = dimension_of(sample, 1);
-  return {x + (s.sx + jx) / s.n, y + (s.sy + jy) / s.n};
+  return {x + s.n.divide(s.sx + jx), y + s.n.divide(s.sy + jy)};
 }
 
 }  // namespace tl

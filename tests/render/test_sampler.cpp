@@ -2,8 +2,14 @@
 // and changes with the seed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
 #include <set>
+#include <vector>
 
+#include "core/exact_divisor.h"
 #include "render/sampler.h"
 
 namespace tl {
@@ -50,6 +56,44 @@ TEST(Sampler, UniformOnAverage) {
   }
   EXPECT_NEAR(sum / n, 0.5, 0.005);
   EXPECT_NEAR(sum2 / n - (sum / n) * (sum / n), 1.0 / 12, 0.002);
+}
+
+// x / d and ExactDivisor(d).divide(x) are the same double, bit for bit, for powers of two (where
+// it multiplies) and for the other divisors (where it divides), zeros, subnormals, infinities
+// and NaN among the x; a power of two whose reciprocal would not be normal divides.
+TEST(ExactDivisor, GivesTheBitsOfTheDivision) {
+  struct Case {
+    double d;
+    bool multiplies;
+  };
+  const Case cases[] = {{1, true},          {0.5, true},       {0.25, true},
+                        {0.125, true},      {2, true},         {1024, true},
+                        {-4, true},         {0x1p-1000, true}, {0x1p1023, false},
+                        {0x1p-1030, false}, {3, false},        {1 / std::sqrt(2.0), false},
+                        {0.1, false}};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  std::vector<double> xs = {0.0,
+                            -0.0,
+                            1.0,
+                            -1.0,
+                            0x1p-1074,
+                            -0x1p-1060,
+                            0x1p-1022,
+                            std::numeric_limits<double>::max(),
+                            std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(),
+                            std::nan("")};
+  for (int i = 0; i < 20000; ++i) xs.push_back(std::ldexp(mantissa(rng), exponent(rng)));
+  for (const Case& c : cases) {
+    const ExactDivisor by(c.d);
+    EXPECT_EQ(by.power_of_two, c.multiplies) << c.d;
+    for (const double x : xs) {
+      const double want = x / c.d, got = by.divide(x);
+      ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << x << " / " << c.d;
+    }
+  }
 }
 
 }  // namespace
