@@ -11,7 +11,14 @@ namespace {
 #if defined(TENSORLOOM_ISA_V3)
 [[gnu::constructor(101)]] void refuse_a_cpu_without_x86_64_v3() {
   __builtin_cpu_init();
+#if defined(__clang__)
+  // clang 14 knows no level names; every CPU with these four has the rest of v3.
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+      __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2"))
+    return;
+#else
   if (__builtin_cpu_supports("x86-64-v3")) return;
+#endif
   const char* message =
       "tensorloom: error: this build uses the x86-64-v3 instruction set (AVX2, FMA), which this "
       "CPU lacks; rebuild with `cmake -DTENSORLOOM_ISA=x86-64` (the same images, more slowly)\n";
