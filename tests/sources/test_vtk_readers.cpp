@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/same_field.h"
 #include "core/error.h"
 #include "field/eigen2.h"
 #include "sources/cube_load.h"
@@ -359,15 +360,7 @@ TEST(VtkReaders, XmlBinaryArraysReadTheSameInEitherByteOrder) {
       SCOPED_TRACE(std::string(big ? "BigEndian" : "LittleEndian") + (header64 ? ", UInt64" : ""));
       const TensorField2 f =
           to_tensor_field(read_vtu(bytes_of(small_vtu("binary", big, header64)), "b.vtu"), "b.vtu");
-      ASSERT_EQ(f.mesh.points.size(), ascii.mesh.points.size());
-      ASSERT_EQ(f.mesh.triangles, ascii.mesh.triangles);
-      for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
-        EXPECT_EQ(f.mesh.points[i].x, ascii.mesh.points[i].x);
-        EXPECT_EQ(f.mesh.points[i].y, ascii.mesh.points[i].y);
-        EXPECT_EQ(f.tensors[i].xx, ascii.tensors[i].xx);
-        EXPECT_EQ(f.tensors[i].xy, ascii.tensors[i].xy);
-        EXPECT_EQ(f.tensors[i].yy, ascii.tensors[i].yy);
-      }
+      testing::expect_same_field(f, ascii);
     }
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/same_field.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "sources/plane_cut.h"
@@ -27,15 +28,7 @@ TEST(VtuRoundTrip, IdenticalFieldFrameAndMetadata) {
   const fs::path path = temp_dir() / "roundtrip.vtu";
   write_vtu(f, path.string());
   const TensorField2 g = read_tensor_field(path.string());
-  ASSERT_EQ(g.mesh.points.size(), f.mesh.points.size());
-  for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
-    EXPECT_EQ(g.mesh.points[i].x, f.mesh.points[i].x);
-    EXPECT_EQ(g.mesh.points[i].y, f.mesh.points[i].y);
-    EXPECT_EQ(g.tensors[i].xx, f.tensors[i].xx);
-    EXPECT_EQ(g.tensors[i].xy, f.tensors[i].xy);
-    EXPECT_EQ(g.tensors[i].yy, f.tensors[i].yy);
-  }
-  EXPECT_EQ(g.mesh.triangles, f.mesh.triangles);
+  testing::expect_same_field(g, f);
   EXPECT_EQ(g.frame.origin.y, 0.3);
   EXPECT_EQ(g.frame.e2.z, 1.0);
   // The generator's parameters travel as field data.
