@@ -5,8 +5,8 @@
 #
 # Builds `tensorloom` twice, for the x86-64 baseline (build-isa-x86-64/) and for x86-64-v3
 # (build-isa-x86-64-v3/; needs a CPU with AVX2 and FMA to run), renders every scene in scenes/
-# at size² with both (the segmentation shared through one cache folder, so only the renderer's
-# arithmetic differs) and compares the EXRs byte for byte. Exits 1 if any differs. Takes about
+# at size² with both, each computing its own segmentation, cells and phases (a fresh cache
+# folder per set, so the whole pipeline is compared), and compares the EXRs byte for byte. Exits 1 if any differs. Takes about
 # 20 minutes on 2 cores, most of it the two builds; not part of CI. An existing build folder of
 # either set can stand in: BUILD_X86_64=… or BUILD_X86_64_V3=… (e.g. BUILD_X86_64_V3=build where
 # `cmake --preset release` chose v3).
@@ -14,6 +14,7 @@ set -eu
 size=${1:-256}
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/build-isa-check
+rm -rf "$out"
 mkdir -p "$out"
 build_x86_64=${BUILD_X86_64:-$root/build-isa-x86-64}
 build_x86_64_v3=${BUILD_X86_64_V3:-$root/build-isa-x86-64-v3}
@@ -30,7 +31,7 @@ for scene in "$root"/scenes/*.json; do
     dir=$build_x86_64
     [ "$isa" = x86-64-v3 ] && dir=$build_x86_64_v3
     "$dir/src/tensorloom" render "$scene" -q --size "${size}x$size" \
-      --cache-dir "$out/cache" -o "$out/$name.$isa.exr"
+      --cache-dir "$out/cache-$isa" -o "$out/$name.$isa.exr"
   done
   scenes=$((scenes + 1))
   if cmp -s "$out/$name.x86-64.exr" "$out/$name.x86-64-v3.exr"; then
