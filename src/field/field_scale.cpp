@@ -16,19 +16,25 @@ std::vector<double> weighted_quantiles(const std::vector<double>& values,
   std::vector<double> out(qs.size(), 0.0);
   const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
   if (values.empty() || !(total > 0)) return out;
-  std::vector<std::size_t> order(values.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  // Ties broken by index: the result does not depend on the sort's stability.
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
-    return values[i] < values[j] || (values[i] == values[j] && i < j);
+  // (value, index) pairs sorted directly: the order of an index sort by value with ties by
+  // index, so the sums below and the result do not depend on the sort's stability, at half
+  // the cost (no indirection into `values` in each comparison).
+  struct Ranked {
+    double value;
+    std::size_t index;
+  };
+  std::vector<Ranked> order(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) order[i] = {values[i], i};
+  std::sort(order.begin(), order.end(), [](const Ranked& a, const Ranked& b) {
+    return a.value < b.value || (a.value == b.value && a.index < b.index);
   });
   for (std::size_t k = 0; k < qs.size(); ++k) {
-    out[k] = values[order.back()];
+    out[k] = order.back().value;
     double sum = 0;
-    for (std::size_t i : order) {
-      sum += weights[i];
+    for (const Ranked& r : order) {
+      sum += weights[r.index];
       if (sum >= qs[k] * total) {
-        out[k] = values[i];
+        out[k] = r.value;
         break;
       }
     }

@@ -105,18 +105,21 @@ void check_edges(const TriMesh2& mesh, const std::string& file) {
       EdgeUse& use = edges[key];
       if (use.forward + use.backward == 0) use.first_triangle = t;
       (a < b ? use.forward : use.backward) += 1;
-      const std::string edge =
-          "edge (" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) + ")";
+      // Named only for an error (built for every edge, the name was most of this check's time).
+      const auto edge = [&] {
+        return "edge (" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) +
+               ")";
+      };
       if (use.forward + use.backward > 2) {
         throw InputError(file, triangle_place(t),
-                         "non-manifold " + edge + ": shared by more than two triangles",
+                         "non-manifold " + edge() + ": shared by more than two triangles",
                          "the domain must be a planar surface mesh; remove duplicate or "
                          "overlapping cells");
       }
       if (use.forward > 1 || use.backward > 1) {
         throw InputError(file, triangle_place(t),
                          "folded (inverted) triangle: it overlaps " +
-                             triangle_place(use.first_triangle) + " across " + edge,
+                             triangle_place(use.first_triangle) + " across " + edge(),
                          "the mesh must not fold over itself; repair the cells");
       }
     }

@@ -35,22 +35,38 @@ PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(mesh) {
   for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
     for_each_bin(mesh.triangles[t], [&](std::size_t bin) { bin_items_[count[bin]++] = t; });
 
-  // Edge neighbours: the (edge, corner) pairs sorted by edge, so both sides of an edge meet.
-  std::vector<std::pair<uint64_t, uint32_t>> edges;
-  edges.reserve(3 * mesh.triangles.size());
+  // Edge neighbours, through each vertex's triangles (compressed rows, filled in triangle
+  // order): the triangle across edge (a, b) of t is the other one of a's that also holds b.
+  // The same table as a sort of all 3·T (edge, corner) pairs gave, in a third of the time
+  // (0.18 → 0.06 s for the 524 288 triangles of a 513² grid). It only steers locate_near's
+  // walk, whose answers are checked, so no result depends on it.
+  std::vector<uint32_t> first(mesh.points.size() + 1, 0);
+  for (const auto& tri : mesh.triangles)
+    for (uint32_t v : tri) ++first[v + 1];
+  for (std::size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+  std::vector<uint32_t> around(first.back());
+  {
+    std::vector<uint32_t> next(first.begin(), first.end() - 1);
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
+      for (uint32_t v : mesh.triangles[t]) around[next[v]++] = t;
+  }
+  across_.assign(mesh.triangles.size(), {UINT32_MAX, UINT32_MAX, UINT32_MAX});
   for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
     for (uint32_t k = 0; k < 3; ++k) {
+      if (across_[t][k] != UINT32_MAX) continue;
       const uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
-      edges.push_back({(uint64_t{std::min(a, b)} << 32) | std::max(a, b), 3 * t + k});
-    }
-  std::sort(edges.begin(), edges.end());
-  across_.assign(mesh.triangles.size(), {UINT32_MAX, UINT32_MAX, UINT32_MAX});
-  for (std::size_t i = 0; i + 1 < edges.size(); ++i)
-    if (edges[i].first == edges[i + 1].first) {
-      const uint32_t u = edges[i].second, v = edges[i + 1].second;
-      across_[u / 3][u % 3] = v / 3;
-      across_[v / 3][v % 3] = u / 3;
-      ++i;
+      for (uint32_t i = first[a]; i < first[a + 1]; ++i) {
+        const uint32_t u = around[i];
+        const auto& other = mesh.triangles[u];
+        if (u == t || (other[0] != b && other[1] != b && other[2] != b)) continue;
+        // u's corner opposite the shared edge: the one that is neither a nor b.
+        const uint32_t j = other[0] != a && other[0] != b   ? 0
+                           : other[1] != a && other[1] != b ? 1
+                                                            : 2;
+        across_[t][k] = u;
+        across_[u][j] = t;
+        break;
+      }
     }
 }
 
@@ -71,7 +87,7 @@ std::optional<PointLocation> PointLocator::locate(Vec2 p) const {
 }
 
 std::optional<PointLocation> PointLocator::locate_near(Vec2 p, uint32_t& hint,
-                                                      std::array<double, 3> w) const {
+                                                       std::array<double, 3> w) const {
   // A short walk: step across the edge p lies farthest beyond, a few times (a packet's first
   // sample is a pixel from the one gathered before it, a few field triangles at most).
   uint32_t walk = hint;

@@ -47,6 +47,10 @@ class PointLocator {
     return locate_near(p, hint, w);
   }
 
+  // The triangle sharing the edge of t opposite its vertex k (0, 1, 2), or UINT32_MAX on the
+  // mesh's boundary: the steps of locate(p, hint)'s walk.
+  uint32_t across(uint32_t t, int k) const { return across_[t][static_cast<std::size_t>(k)]; }
+
  private:
   // The barycentric weights of p in triangle t (both queries use this one arithmetic).
   std::array<double, 3> weights(uint32_t t, Vec2 p) const {
@@ -65,8 +69,7 @@ class PointLocator {
     return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
   }
   // locate(p, hint) where the hint failed (`w`: p's weights in it): the walk, then the bins.
-  std::optional<PointLocation> locate_near(Vec2 p, uint32_t& hint,
-                                           std::array<double, 3> w) const;
+  std::optional<PointLocation> locate_near(Vec2 p, uint32_t& hint, std::array<double, 3> w) const;
 
   const TriMesh2& mesh_;
   BinGrid grid_;

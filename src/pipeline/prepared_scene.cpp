@@ -1,8 +1,6 @@
 #include "pipeline/prepared_scene.h"
 
 #include <fmt/core.h>
-#include <tbb/parallel_invoke.h>
-
 #include <algorithm>
 #include <optional>
 
@@ -12,6 +10,7 @@
 #include "glyphs/glyph_placement.h"
 #include "pipeline/camera_setup.h"
 #include "pipeline/color_ranges.h"
+#include "pipeline/side_by_side.h"
 #include "sources/read_field.h"
 
 namespace tl {
@@ -31,6 +30,83 @@ void check_limits(const SceneDesc& scene, const Framing& framing, const RenderLi
                      fmt::format("{:.3g} samples to trace, more than the limit {:.3g}", samples,
                                  limits.max_samples),
                      "raise it with --max-samples, or lower spp or the size");
+}
+
+// The global phases the layers use, solved once per field for the finest stripes any layer
+// asks for at the default framing (the whole domain across the film), no finer than the mesh
+// carries (stripe_phase_period); Eq. 4 levels are whole multiples of it.
+// Eq. 5 goes into the solve (the frequency scaled by the mapped eigenvalue per vertex) when
+// every layer using that phase asks for it with the same mapping; otherwise the phase is
+// even and eigenvalue layers scale their levels instead (frequency.h).
+struct PhaseRequest {
+  double wanted_px[2] = {0, 0};  // minor, major: the finest period_px asked; 0: none
+  bool eq5[2] = {true, true};
+  std::optional<EigenvalueMapping> mapping[2];
+};
+
+PhaseRequest phase_request(const std::vector<Layer>& layers) {
+  PhaseRequest r;
+  for (const Layer& l : layers) {
+    const GlobalPhaseUse use = global_phase_use(l);
+    for (int k = 0; k < 2; ++k) {
+      if (use.period_px[k] <= 0) continue;
+      r.wanted_px[k] =
+          r.wanted_px[k] == 0 ? use.period_px[k] : std::min(r.wanted_px[k], use.period_px[k]);
+      const bool same = !r.mapping[k] || (r.mapping[k]->a == use.scale.mapping.a &&
+                                          r.mapping[k]->sigma == use.scale.mapping.sigma);
+      r.eq5[k] = r.eq5[k] && use.scale.frequency == FrequencyMode::kEigenvalue && same;
+      r.mapping[k] = use.scale.mapping;
+    }
+  }
+  return r;
+}
+
+void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const Framing& framing,
+                           const PipelineOptions* cache) {
+  const TensorField2& field = p.stages.field;
+  if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty()) return;
+  Vec2 lo = field.mesh.points[0], hi = lo;
+  for (const Vec2& q : field.mesh.points)
+    lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
+    hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+  const double pixel = std::max(hi.x - lo.x, hi.y - lo.y) / std::max(framing.width, framing.height);
+  double reference[2] = {1, 1};  // F_ref of each field's Eq. 5 phase
+  const auto params = [&](int k) {
+    StripePhaseParams q;
+    q.field = k == 1 ? EigenField::kMajor : EigenField::kMinor;
+    q.period = stripe_phase_period(field.mesh, request.wanted_px[k] * pixel);
+    if (request.eq5[k]) {  // the major field's stripes by λ2, the minor's by λ1 (Eq. 5's η_t, η_s)
+      // Eq. 5 multiplies η (the coordinate's change per pixel) by F: a large F (expansion)
+      // means fewer periods per pixel, so the phase's frequency is ν·F_ref/F. F_ref is the
+      // smallest F over the field, so the most compressed stripes have the period asked for
+      // (and the mesh carries them: the period is checked against it above), the others are
+      // wider by F/F_ref.
+      q.frequency_scale.resize(field.tensors.size());
+      reference[k] = INFINITY;
+      for (std::size_t v = 0; v < field.tensors.size(); ++v) {
+        const Eigen2 e = eigen_decompose(field.tensors[v]);
+        q.frequency_scale[v] = (*request.mapping[k])(k == 1 ? e.lambda2 : e.lambda1);
+        reference[k] = std::min(reference[k], q.frequency_scale[v]);
+      }
+      for (double& f : q.frequency_scale) f = reference[k] / f;
+    }
+    return q;
+  };
+  const FieldDigest digest = !cache                  ? FieldDigest{}
+                             : p.stages.field_digest ? *p.stages.field_digest
+                                                     : digest_field(field);
+  // The two solves are independent (same bits whichever runs first): one per core.
+  side_by_side(
+      [&] {
+        if (request.wanted_px[1] > 0)
+          p.phase_major = prepare_stripe_phase(field, digest, params(1), cache);
+      },
+      [&] {
+        if (request.wanted_px[0] > 0)
+          p.phase_minor = prepare_stripe_phase(field, digest, params(0), cache);
+      });
+  if (p.phase_major) p.phase_major->frequency_reference = reference[1];
+  if (p.phase_minor) p.phase_minor->frequency_reference = reference[0];
 }
 
 }  // namespace
@@ -57,11 +133,17 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);
-  stages.scale = resolve_field_scale(stages.field, scene.field.scale);
-  CachedStages cached = prepare_segmentation(stages.field, scene.segmentation, options);
-  prepare_cells(cached, stages.field, scene.cells, options);
+  // The scale (a sort of the field's magnitudes) beside the segmentation and cells (read from
+  // the cache or computed): neither reads what the other writes.
+  CachedStages cached;
+  side_by_side([&] { stages.scale = resolve_field_scale(stages.field, scene.field.scale); },
+               [&] {
+                 cached = prepare_segmentation(stages.field, scene.segmentation, options);
+                 prepare_cells(cached, stages.field, scene.cells, options);
+               });
   stages.segmentation = std::move(*cached.segmentation);
   stages.cells = std::move(*cached.cells);
+  stages.field_digest = cached.field_digest;
   stages.segmentation_from_cache = cached.segmentation_from_cache;
   stages.cells_from_cache = cached.cells_from_cache;
   const double seconds =
@@ -80,79 +162,24 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
       p->stages.scale ? *p->stages.scale : resolve_field_scale(field, scene.field.scale);
   const double A = p->field_scale.relative_shear_constant;
   const double lambda_ref = p->field_scale.lambda_ref;
-  p->locator = std::make_unique<PointLocator>(field.mesh);
-
   std::vector<Layer> layers = scene.layers;
   for (Layer& l : layers) set_field_scale(l, lambda_ref);
-  resolve_color_ranges(layers, field, A);
-  for (const Layer& layer : layers) {
-    PreparedLayer prepared{layer, nullptr};
-    if (const auto* topology = std::get_if<TopologyLayer>(&layer.kind))
-      prepared.overlay = prepare_topology(*topology, p->stages.segmentation, p->stages.cells);
-    p->layers.push_back(std::move(prepared));
-  }
-
-  // The global phases the layers use, solved once per field for the finest stripes any layer
-  // asks for at the default framing (the whole domain across the film), no finer than the mesh
-  // carries (stripe_phase_period); Eq. 4 levels are whole multiples of it.
-  // Eq. 5 goes into the solve (the frequency scaled by the mapped eigenvalue per vertex) when
-  // every layer using that phase asks for it with the same mapping; otherwise the phase is
-  // even and eigenvalue layers scale their levels instead (frequency.h).
-  double wanted_px[2] = {0, 0};  // minor, major: the finest period_px asked; 0: none
-  bool eq5[2] = {true, true};
-  std::optional<EigenvalueMapping> mapping[2];
-  for (const Layer& l : layers) {
-    const GlobalPhaseUse use = global_phase_use(l);
-    for (int k = 0; k < 2; ++k) {
-      if (use.period_px[k] <= 0) continue;
-      wanted_px[k] =
-          wanted_px[k] == 0 ? use.period_px[k] : std::min(wanted_px[k], use.period_px[k]);
-      const bool same = !mapping[k] || (mapping[k]->a == use.scale.mapping.a &&
-                                        mapping[k]->sigma == use.scale.mapping.sigma);
-      eq5[k] = eq5[k] && use.scale.frequency == FrequencyMode::kEigenvalue && same;
-      mapping[k] = use.scale.mapping;
-    }
-  }
-  if ((wanted_px[0] > 0 || wanted_px[1] > 0) && !field.mesh.points.empty()) {
-    Vec2 lo = field.mesh.points[0], hi = lo;
-    for (const Vec2& q : field.mesh.points)
-      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
-      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-    const double pixel =
-        std::max(hi.x - lo.x, hi.y - lo.y) / std::max(framing.width, framing.height);
-    double reference[2] = {1, 1};  // F_ref of each field's Eq. 5 phase
-    const auto params = [&](int k) {
-      StripePhaseParams q;
-      q.field = k == 1 ? EigenField::kMajor : EigenField::kMinor;
-      q.period = stripe_phase_period(field.mesh, wanted_px[k] * pixel);
-      if (eq5[k]) {  // the major field's stripes by λ2, the minor's by λ1 (as Eq. 5's η_t, η_s)
-        // Eq. 5 multiplies η (the coordinate's change per pixel) by F: a large F (expansion)
-        // means fewer periods per pixel, so the phase's frequency is ν·F_ref/F. F_ref is the
-        // smallest F over the field, so the most compressed stripes have the period asked for
-        // (and the mesh carries them: the period is checked against it above), the others are
-        // wider by F/F_ref.
-        q.frequency_scale.resize(field.tensors.size());
-        reference[k] = INFINITY;
-        for (std::size_t v = 0; v < field.tensors.size(); ++v) {
-          const Eigen2 e = eigen_decompose(field.tensors[v]);
-          q.frequency_scale[v] = (*mapping[k])(k == 1 ? e.lambda2 : e.lambda1);
-          reference[k] = std::min(reference[k], q.frequency_scale[v]);
+  const PhaseRequest phases = phase_request(layers);
+  // The point locator and the colour ranges beside the global phases (read from the cache or
+  // solved): about a tenth and two tenths of a second at 513². The phase side reads only
+  // `phases`, made above; the other side alone touches `layers`.
+  side_by_side(
+      [&] {
+        p->locator = std::make_unique<PointLocator>(field.mesh);
+        resolve_color_ranges(layers, field, A);
+        for (const Layer& layer : layers) {
+          PreparedLayer prepared{layer, nullptr};
+          if (const auto* topology = std::get_if<TopologyLayer>(&layer.kind))
+            prepared.overlay = prepare_topology(*topology, p->stages.segmentation, p->stages.cells);
+          p->layers.push_back(std::move(prepared));
         }
-        for (double& f : q.frequency_scale) f = reference[k] / f;
-      }
-      return q;
-    };
-    // The two solves are independent (same bits whichever runs first): one per core.
-    tbb::parallel_invoke(
-        [&] {
-          if (wanted_px[1] > 0) p->phase_major = prepare_stripe_phase(field, params(1), cache);
-        },
-        [&] {
-          if (wanted_px[0] > 0) p->phase_minor = prepare_stripe_phase(field, params(0), cache);
-        });
-    if (p->phase_major) p->phase_major->frequency_reference = reference[1];
-    if (p->phase_minor) p->phase_minor->frequency_reference = reference[0];
-  }
+      },
+      [&] { prepare_global_phases(*p, phases, framing, cache); });
 
   if (p->stages.glyphs) {
     p->glyphs = *p->stages.glyphs;

@@ -46,6 +46,7 @@ struct StageResults {
   CellGeometry cells;
   std::optional<std::vector<Ellipsoid>> glyphs;  // given: used instead of the scene's placement
   std::optional<FieldScale> scale;  // none: resolved from the field and the scene's "field" keys
+  std::optional<FieldDigest> field_digest;  // none: made from the field where a cache needs it
   bool segmentation_from_cache = false, cells_from_cache = false;
 };
 

@@ -50,7 +50,8 @@ std::string cache_dir(const PipelineOptions& o) {
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options) {
   CachedStages p;
-  p.segmentation_key = segmentation_cache_key(field, params);
+  p.field_digest = digest_field(field);
+  p.segmentation_key = segmentation_cache_key(p.field_digest, params);
   const std::string dir = cache_dir(options);
   p.segmentation_cache_file = dir + "/segmentation-" + p.segmentation_key + ".bin";
   p.segmentation = load_or_build<Segmentation>(
@@ -92,12 +93,12 @@ void prepare_cells(CachedStages& p, const TensorField2& field, const CellParams&
       [&](const CellGeometry& g) { save_cell_geometry(g, file, key); });
 }
 
-StripePhase prepare_stripe_phase(const TensorField2& field, const StripePhaseParams& params,
-                                 const PipelineOptions* options) {
+StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& digest,
+                                 const StripePhaseParams& params, const PipelineOptions* options) {
   if (!options || !options->use_cache) return solve_stripe_phase(field, params);
   const std::string dir = cache_dir(*options);
   const std::string key =
-      stripe_phase_cache_key(segmentation_cache_key(field, SegmentationParams{}), params);
+      stripe_phase_cache_key(segmentation_cache_key(digest, SegmentationParams{}), params);
   const std::string file = dir + "/phase-" + key + ".bin";
   bool from_cache = false;
   return *load_or_build<StripePhase>(

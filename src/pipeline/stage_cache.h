@@ -9,6 +9,7 @@
 
 #include "cells/cell_geometry.h"
 #include "phase/stripe_phase.h"
+#include "segmentation/cache.h"
 #include "segmentation/segmentation.h"
 
 namespace tl {
@@ -25,13 +26,15 @@ struct CachedStages {
   std::optional<CellGeometry> cells;
   bool segmentation_from_cache = false, cells_from_cache = false;
   std::string segmentation_key, segmentation_cache_file;
+  FieldDigest field_digest;  // the field's share of the keys, for the phases' keys too
 };
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options);
 // The stripe phase from the cache when it holds it, else solved and stored (no cache: solved).
-StripePhase prepare_stripe_phase(const TensorField2& field, const StripePhaseParams& params,
-                                 const PipelineOptions* options);
+// `digest`: digest_field(field), made once by the caller.
+StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& digest,
+                                 const StripePhaseParams& params, const PipelineOptions* options);
 void prepare_cells(CachedStages& prepared, const TensorField2& field, const CellParams& params,
                    const PipelineOptions& options);
 

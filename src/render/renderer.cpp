@@ -96,7 +96,6 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
 // (s, t) Jacobian of the last cell triangle hit (st_jacobian: the same bits as computing it again).
 struct TileMemo {
   std::array<uint32_t, kLanes> field_hint;
-  bool first_sample_of_packet = false;
   uint32_t jacobian_prim = UINT32_MAX;
   StJacobian jacobian;
   TileMemo() { field_hint.fill(UINT32_MAX); }
@@ -138,9 +137,11 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
 // The gather stage of the wavefront: what the scene, the field and the ray differentials give a
 // plane hit of packet lane `lane`, into slot j of the batch (every member of the slot written).
 // The derivatives are rescaled from the sample's footprint (`scale` of a pixel) to a whole pixel.
+// `first_of_packet`: the packet's first sample of its pixels (the field hint comes from the lane
+// a pixel away, not from the lane's own last sample, a packet away).
 void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, const Hit& hit,
-                      const ExactDivisor& scale, int lane, TileMemo& memo, ShadingBatch& b,
-                      std::size_t j) {
+                      const ExactDivisor& scale, bool first_of_packet, int lane, TileMemo& memo,
+                      ShadingBatch& b, std::size_t j) {
   const SurfaceHit s = in.scene.surface(hit.prim, hit.u, hit.v);
   const CellMesh& cell = in.scene.cells().cells[s.cell_index];
   b.x[j] = s.position.x, b.y[j] = s.position.y;
@@ -152,7 +153,7 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   // triangle (its pixel's previous sample), but for a packet's first sample the one just found
   // a pixel to the left or above (the lane's own last one is a packet, 4 pixels, away).
   auto& hint = memo.field_hint[static_cast<std::size_t>(lane)];
-  if (memo.first_sample_of_packet) hint = memo.field_hint[memo.neighbour_of(lane)];
+  if (first_of_packet) hint = memo.field_hint[memo.neighbour_of(lane)];
   const std::optional<PointLocation> at = in.locator.locate(s.position, hint);
   const SymTensor2 tensor =
       at ? interpolate_at(in.field, *at) : in.scene.vertex_tensor(hit.prim, hit.u, hit.v);
@@ -183,13 +184,13 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
 
 // Gathers the plane hits of `lanes` (packet lanes, n of them) into `b` and analyses them.
 void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays, const Hit* hits,
-                        const int* lanes, int n, double scale, TileMemo& memo, ShadingBatch& b) {
+                        const int* lanes, int n, const ExactDivisor& footprint,
+                        bool first_of_packet, TileMemo& memo, ShadingBatch& b) {
   b.count = n;
-  b.footprint = scale;
-  const ExactDivisor footprint(scale);  // divisions by a power of two: multiplications
+  b.footprint = footprint.divisor;
   for (int j = 0; j < n; ++j)
-    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], footprint, lanes[j], memo, b,
-                     static_cast<std::size_t>(j));
+    gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], footprint, first_of_packet, lanes[j], memo,
+                     b, static_cast<std::size_t>(j));
   pad_and_analyse(b, in.relative_shear_constant);
 }
 
@@ -283,6 +284,9 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
   if (rs.cancel && rs.cancel->load(std::memory_order_relaxed)) throw Interrupted();
   set_render_fp_mode();
   const double scale = differential_scale_for(rs.spp);
+  // Divisions by the sample's footprint and (for the data ray) by a whole pixel: powers of two
+  // for 1, 4, 16 … spp, so multiplications.
+  const ExactDivisor footprint(scale), whole_pixel(1.0);
   const auto spp = static_cast<uint32_t>(rs.spp);
   const PixelStrata strata = pixel_strata(spp);
   const bool data_from_sample = spp == 1 && rs.data_channels;
@@ -340,9 +344,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           }
         }
         if (planes > 0) {
-          memo.first_sample_of_packet = k == 0;
-          gather_plane_batch(in, rays, hits, plane_lanes, planes, scale, memo, batch);
-          memo.first_sample_of_packet = false;
+          gather_plane_batch(in, rays, hits, plane_lanes, planes, footprint, k == 0, memo, batch);
           shade_layers(in.layers, batch, colors);
           for (int j = 0; j < planes; ++j) {
             const int i = plane_lanes[j];
@@ -384,7 +386,7 @@ void render_tile(const RenderInputs& in, const RenderSettings& rs,
           else
             plane_lanes[planes++] = i;
         }
-        gather_plane_batch(in, rays, hits, plane_lanes, planes, 1.0, memo, batch);
+        gather_plane_batch(in, rays, hits, plane_lanes, planes, whole_pixel, false, memo, batch);
         for (int j = 0; j < planes; ++j) {
           const int i = plane_lanes[j];
           int x, y;

@@ -112,12 +112,21 @@ std::string encode_segmentation(const Segmentation& s) {
   return w.bytes;
 }
 
-std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params) {
+FieldDigest digest_field(const TensorField2& field) {
   uint64_t h = fnv1a(kMagic, sizeof(kMagic));
   h = fnv1a(field.mesh.points.data(), field.mesh.points.size() * sizeof(Vec2), h);
   h = fnv1a(field.mesh.triangles.data(),
             field.mesh.triangles.size() * sizeof(field.mesh.triangles[0]), h);
   h = fnv1a(field.tensors.data(), field.tensors.size() * sizeof(SymTensor2), h);
+  return {h};
+}
+
+std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params) {
+  return segmentation_cache_key(digest_field(field), params);
+}
+
+std::string segmentation_cache_key(const FieldDigest& field, const SegmentationParams& params) {
+  uint64_t h = field.hash;  // the FNV chain goes on from the field's bytes to the parameters'
   const std::string p = to_json(params).dump();
   h = fnv1a(p.data(), p.size(), h);
   char hex[17];

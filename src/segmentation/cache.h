@@ -13,7 +13,17 @@
 
 namespace tl {
 
-// Hash of the field (points, triangles, tensors) and of the parameters' JSON.
+// The field's share of the cache keys: its points, triangles and tensors hashed, once for all
+// the keys made from it (the segmentation's, the cells' and both phases'; hashing a 513² field
+// takes about 25 ms).
+struct FieldDigest {
+  uint64_t hash = 0;
+};
+FieldDigest digest_field(const TensorField2& field);
+
+// Hash of the field (points, triangles, tensors) and of the parameters' JSON; the two forms give
+// the same key.
+std::string segmentation_cache_key(const FieldDigest& field, const SegmentationParams& params);
 std::string segmentation_cache_key(const TensorField2& field, const SegmentationParams& params);
 
 // The payload save_segmentation checksums and writes (exposed for round-trip tests).

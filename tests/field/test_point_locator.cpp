@@ -1,6 +1,7 @@
 // Point location and linear interpolation: exact for linear fields, "outside" reported cleanly.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "common/grid_field.h"
@@ -118,6 +119,42 @@ TEST(PointLocator, NonConvexDomainHasHoles) {
   EXPECT_FALSE(locator.locate({0.75, 0.75}));
   EXPECT_TRUE(locator.locate({0.25, 0.75}));
   EXPECT_TRUE(locator.locate({0.75, 0.25}));
+}
+
+// The walk's steps, against their geometric meaning: the triangle across edge k of t is the one
+// holding a point just beyond that edge's midpoint, and none on the domain's boundary (an
+// L-shaped domain, so the boundary has an inner corner, with its vertices jittered).
+TEST(PointLocator, AcrossEachEdgeIsTheTriangleBeyondIt) {
+  TensorField2 f = linear_field(13, 0, 1, 0, 1);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (Vec2& q : f.mesh.points)
+    if (q.x > 0 && q.x < 1 && q.y > 0 && q.y < 1) q = {q.x + jitter(rng), q.y + jitter(rng)};
+  std::vector<std::array<uint32_t, 3>> kept;
+  for (const auto& t : f.mesh.triangles) {
+    const Vec2 c = (1.0 / 3) * (f.mesh.points[t[0]] + f.mesh.points[t[1]] + f.mesh.points[t[2]]);
+    if (!(c.x > 0.5 && c.y > 0.5)) kept.push_back(t);
+  }
+  f.mesh.triangles = kept;
+  const PointLocator locator(f.mesh);
+  int inner = 0, boundary = 0;
+  for (uint32_t t = 0; t < f.mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto& tri = f.mesh.triangles[t];
+      const Vec2 a = f.mesh.points[tri[(k + 1) % 3]], b = f.mesh.points[tri[(k + 2) % 3]];
+      const Vec2 e = b - a;
+      const Vec2 outward = (1e-4 / std::sqrt(e.x * e.x + e.y * e.y)) * Vec2{e.y, -e.x};
+      const auto beyond = locator.locate(0.5 * (a + b) + outward);  // counter-clockwise: right
+      if (beyond) {
+        ++inner;
+        EXPECT_EQ(locator.across(t, k), beyond->triangle) << t << " " << k;
+      } else {
+        ++boundary;
+        EXPECT_EQ(locator.across(t, k), UINT32_MAX) << t << " " << k;
+      }
+    }
+  EXPECT_GT(inner, 500);
+  EXPECT_GT(boundary, 40);
 }
 
 TEST(PointLocator, BinsScaleWithTheMesh) {

@@ -343,6 +343,12 @@ TEST(SegmentationCache, RoundTripAndCorruption) {
   p.refine.accuracy = 0.3;
   EXPECT_NE(k1, segmentation_cache_key(f, p));
   EXPECT_EQ(k1, segmentation_cache_key(f, SegmentationParams{}));
+  EXPECT_EQ(k1, segmentation_cache_key(digest_field(f), SegmentationParams{}));
+  // A changed tensor changes the field's digest, and so every key made from it.
+  TensorField2 g = f;
+  g.tensors[5].xy += 1e-9;
+  EXPECT_NE(digest_field(g).hash, digest_field(f).hash);
+  EXPECT_NE(k1, segmentation_cache_key(g, SegmentationParams{}));
 }
 
 TEST(SegmentationParams, ConfigErrorsNameTheKey) {
