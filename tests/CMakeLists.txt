@@ -108,7 +108,8 @@ tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp s
                              shading/test_shading_batch.cpp)
 target_link_libraries(test_shading PRIVATE tl_pipeline)
 
-tensorloom_test(test_scene scene/test_scene_file.cpp scene/test_print_size.cpp)
+tensorloom_test(test_scene scene/test_scene_file.cpp scene/test_print_size.cpp
+  pipeline/test_side_by_side.cpp)
 target_link_libraries(test_scene PRIVATE tl_pipeline)
 target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
