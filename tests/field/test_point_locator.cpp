@@ -18,6 +18,16 @@ TensorField2 linear_field(int n, double x0, double x1, double y0, double y1) {
   });
 }
 
+// An L-shaped domain: the triangles of a unit-square grid less its upper-right quarter.
+void remove_upper_right_quarter(TensorField2& f) {
+  std::vector<std::array<uint32_t, 3>> kept;
+  for (const auto& t : f.mesh.triangles) {
+    const Vec2 c = (1.0 / 3) * (f.mesh.points[t[0]] + f.mesh.points[t[1]] + f.mesh.points[t[2]]);
+    if (!(c.x > 0.5 && c.y > 0.5)) kept.push_back(t);
+  }
+  f.mesh.triangles = kept;
+}
+
 TEST(PointLocator, LinearFieldIsInterpolatedExactly) {
   const TensorField2 f = linear_field(17, -2, 3, -1, 1);
   const PointLocator locator(f.mesh);
@@ -107,14 +117,8 @@ TEST(PointLocator, OutsideAndNonFiniteAreReported) {
 }
 
 TEST(PointLocator, NonConvexDomainHasHoles) {
-  // An L-shaped domain: the grid minus its upper-right quarter.
   TensorField2 f = linear_field(9, 0, 1, 0, 1);
-  std::vector<std::array<uint32_t, 3>> kept;
-  for (const auto& t : f.mesh.triangles) {
-    const Vec2 c = (1.0 / 3) * (f.mesh.points[t[0]] + f.mesh.points[t[1]] + f.mesh.points[t[2]]);
-    if (!(c.x > 0.5 && c.y > 0.5)) kept.push_back(t);
-  }
-  f.mesh.triangles = kept;
+  remove_upper_right_quarter(f);
   const PointLocator locator(f.mesh);
   EXPECT_FALSE(locator.locate({0.75, 0.75}));
   EXPECT_TRUE(locator.locate({0.25, 0.75}));
@@ -130,12 +134,7 @@ TEST(PointLocator, AcrossEachEdgeIsTheTriangleBeyondIt) {
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);
   for (Vec2& q : f.mesh.points)
     if (q.x > 0 && q.x < 1 && q.y > 0 && q.y < 1) q = {q.x + jitter(rng), q.y + jitter(rng)};
-  std::vector<std::array<uint32_t, 3>> kept;
-  for (const auto& t : f.mesh.triangles) {
-    const Vec2 c = (1.0 / 3) * (f.mesh.points[t[0]] + f.mesh.points[t[1]] + f.mesh.points[t[2]]);
-    if (!(c.x > 0.5 && c.y > 0.5)) kept.push_back(t);
-  }
-  f.mesh.triangles = kept;
+  remove_upper_right_quarter(f);
   const PointLocator locator(f.mesh);
   int inner = 0, boundary = 0;
   for (uint32_t t = 0; t < f.mesh.triangles.size(); ++t)
