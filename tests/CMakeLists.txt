@@ -201,6 +201,10 @@ target_include_directories(test_fuzz_inputs PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 target_link_libraries(test_fuzz_inputs PRIVATE tl_sources tl_scene tl_cells tl_segmentation)
 # A scene whose field is a file (written by `tensorloom field`) renders exactly like the same
 # built-in field: the .vtu keeps every bit of the tensors, so the two PNGs are identical.
+# A field with no stress level is refused before the segmentation: nothing reaches the cache.
+add_test(NAME cli.zero_field_refused_before_segmentation
+         COMMAND sh -c "rm -rf cache_zero_field; $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 16x16 --cache-dir cache_zero_field --set \"field={\\\"file\\\": \\\"${CMAKE_CURRENT_SOURCE_DIR}/data/vtk/zero_stress.vtk\\\"}\" -o zero_field.png 2>&1; echo exit=$?; echo cached=$(ls cache_zero_field 2>/dev/null | wc -l)")
+set_tests_properties(cli.zero_field_refused_before_segmentation PROPERTIES PASS_REGULAR_EXPRESSION "zero almost everywhere.*exit=2.*cached=0")
 add_test(NAME cli.render_field_file
          COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 48x48 --spp 1 --cache-dir cache_cli_render_field_file' && $<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $R --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" -o render_field.exr -o render_field.png && $R -q --set 'field.builtin.resolution=\"33\"' -o render_builtin.png && exrheader render_field.exr && idiff -fail 0 -warn 0 render_builtin.png render_field.png")
 set_tests_properties(cli.render_field_file PROPERTIES PASS_REGULAR_EXPRESSION "render_field.vtu: [0-9]+ cells.*cell.id, 32-bit unsigned integer.*PASS")

@@ -133,14 +133,11 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);
-  // The scale (a sort of the field's magnitudes) beside the segmentation and cells (read from
-  // the cache or computed): neither reads what the other writes.
-  CachedStages cached;
-  side_by_side([&] { stages.scale = resolve_field_scale(stages.field, scene.field.scale); },
-               [&] {
-                 cached = prepare_segmentation(stages.field, scene.segmentation, options);
-                 prepare_cells(cached, stages.field, scene.cells, options);
-               });
+  // The scale before the segmentation, not beside it: a field with no stress level is refused
+  // here, before a segmentation that can take minutes (and a cache file nothing can use).
+  stages.scale = resolve_field_scale(stages.field, scene.field.scale);
+  CachedStages cached = prepare_segmentation(stages.field, scene.segmentation, options);
+  prepare_cells(cached, stages.field, scene.cells, options);
   stages.segmentation = std::move(*cached.segmentation);
   stages.cells = std::move(*cached.cells);
   stages.field_digest = cached.field_digest;

@@ -2,8 +2,8 @@
 // errors they throw reported in a fixed order: the first step's error whichever finished
 // first, so a scene with two faults always names the same one.
 //
-//   side_by_side([&] { scale = resolve_field_scale(field, params); },
-//                [&] { stages = prepare_segmentation(field, seg_params, options); });
+//   side_by_side([&] { locator = std::make_unique<PointLocator>(field.mesh); },
+//                [&] { phase = prepare_stripe_phase(field, digest, params, cache); });
 //
 // The steps must not write what the other reads (each fills its own results); nothing they
 // compute depends on which runs first, so the results are the same bits as one after the other.
