@@ -24,6 +24,7 @@ include(TensorloomIsa)
 
 enable_testing()
 add_subdirectory(src)
+add_subdirectory(examples)
 if(TENSORLOOM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,7 +1,7 @@
 # One library per pipeline stage; each links only what it needs, so that test binaries stay
 # small and CGAL's -frounding-math never reaches render code.
 
-add_library(tl_core core/error.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
+add_library(tl_core core/error.cpp core/check.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
                     core/file_names.cpp
                     core/interrupt.cpp)
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -51,7 +51,8 @@ target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_topology)
 
 # The global stripe phase per eigenvector field (Knöppel et al. 2015) on the field's own mesh.
-add_library(tl_phase phase/stripe_phase.cpp phase/stripe_phase_io.cpp phase/phase_alignment.cpp)
+add_library(tl_phase phase/stripe_phase.cpp phase/phase_setup.cpp phase/stripe_phase_io.cpp
+                     phase/phase_alignment.cpp)
 target_link_libraries(tl_phase PUBLIC tl_topology PRIVATE Eigen3::Eigen)
 tensorloom_target_defaults(tl_phase)
 
@@ -127,8 +128,8 @@ tensorloom_target_defaults(tl_post)
 add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp)
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
 tensorloom_target_defaults(tl_output)
-add_library(tl_preview output/preview_writer.cpp)
-target_link_libraries(tl_preview PUBLIC tl_render PRIVATE OpenImageIO::OpenImageIO)
+add_library(tl_preview output/preview_writer.cpp output/segmentation_png.cpp)
+target_link_libraries(tl_preview PUBLIC tl_render tl_segmentation PRIVATE OpenImageIO::OpenImageIO)
 tensorloom_target_defaults(tl_preview)
 
 # Figures: page layout, colour bars, ticks, and their PDF, SVG and raster pages (Cairo).
@@ -170,8 +171,7 @@ add_executable(tensorloom
   app/cmd_segment.cpp
   app/cmd_render.cpp
   app/cmd_farm.cpp
-  app/scene_overrides.cpp
-  app/segmentation_png.cpp)
+  app/scene_overrides.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"

@@ -1,9 +1,15 @@
 include(GoogleTest)
 
-# The include rule of docs/architecture.md: no stage includes a stage above it.
+# The include rule of docs/architecture.md: no stage includes a stage above it, every folder of
+# src/ has a level, and the document's picture is the table the check enforces.
 add_test(NAME architecture.include_layers
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR}/src)
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR}/src
+                 --doc ${PROJECT_SOURCE_DIR}/docs/architecture.md)
 set_tests_properties(architecture.include_layers PROPERTIES PASS_REGULAR_EXPRESSION "check_layers: 0 upward")
+# One function per step: no function in src/ over 100 lines (docs/architecture.md).
+add_test(NAME architecture.function_length
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_function_length.py ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(architecture.function_length PROPERTIES PASS_REGULAR_EXPRESSION "check_function_length: 0 functions over 100 lines")
 
 # One test binary per stage keeps link times short and failures easy to place.
 function(tensorloom_test name)
@@ -11,9 +17,20 @@ function(tensorloom_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE TL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Failed expectations on the project's structs print values (common/printers.h), not bytes.
+  target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/common/printers.h)
   tensorloom_target_defaults(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# examples/minimal.cpp, built with the project, renders its EXR, which carries the field's
+# scale and one layer of colour (exrheader, from the openexr package).
+add_test(NAME example.minimal
+         COMMAND sh -c "rm -f example_minimal.exr && $<TARGET_FILE:minimal> example_minimal.exr && exrheader example_minimal.exr")
+set_tests_properties(example.minimal PROPERTIES PASS_REGULAR_EXPRESSION "cells, 256x[0-9]+ pixels.*tensorloom:lambdaRef")
+
+tensorloom_test(test_core core/test_core.cpp)
+target_link_libraries(test_core PRIVATE tl_core tl_field)
 
 tensorloom_test(test_field
   field/test_eigen2.cpp
@@ -105,8 +122,9 @@ tensorloom_test(test_render
 target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
 
 tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp
-                             shading/test_shading_batch.cpp)
+                             shading/test_shading_batch.cpp shading/test_parameter_tables.cpp)
 target_link_libraries(test_shading PRIVATE tl_pipeline)
+target_compile_definitions(test_shading PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 tensorloom_test(test_scene scene/test_scene_file.cpp scene/test_print_size.cpp
   pipeline/test_side_by_side.cpp)
@@ -176,7 +194,7 @@ set_tests_properties(cli.render_one_point_cache_reused PROPERTIES
 add_test(NAME cli.render_every_scene
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_every_scene.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_render_every_scene)
 set_tests_properties(cli.render_every_scene PROPERTIES PASS_REGULAR_EXPRESSION "all-scenes-rendered")
-# Two figure scenes against committed references, with idiff's tolerances (README, "Tests").
+# Two figure scenes against committed references, with idiff's tolerances (docs/testing.md).
 foreach(scene fig4c-both-relative-shear fig5a-glyphs)
   add_test(NAME cli.regression.${scene}
            COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/${scene}.json -q --size 128x128 --spp 2 --cache-dir cache_regression_${scene} -o regression_${scene}.png && idiff -fail 0.016 -failpercent 1 -hardfail 0.25 ${CMAKE_CURRENT_SOURCE_DIR}/data/render/${scene}-128.png regression_${scene}.png")

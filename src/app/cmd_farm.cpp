@@ -67,24 +67,9 @@ void register_farm_commands(CLI::App& app) {
     if (scene.film.crop)
       throw InputError(st->scene, "film.crop", "a farm splits the whole image into crops itself",
                        "remove film.crop (render a crop with tensorloom render --crop)");
-    std::vector<std::string> outputs = st->outputs.empty() ? scene.output.files : st->outputs;
-    std::erase_if(outputs, [](const std::string& o) {
-      const std::string e = lowercase_extension(o);
-      return e == ".pdf" || e == ".svg";  // figures come from the scene, not from crops
-    });
-    if (outputs.empty())
-      throw InputError(st->scene, "output.files", "nothing an assembly can write",
-                       "give -o poster.exr (and -o poster.png)");
-    for (const std::string& o : outputs)
-      if (lowercase_extension(o) != ".exr" && lowercase_extension(o) != ".png" &&
-          lowercase_extension(o) != ".tif" && lowercase_extension(o) != ".tiff")
-        throw InputError("", "-o " + o, "assembly writes .exr, .png and .tif", "");
-    if (scene.annotations)
-      for (const std::string& o : outputs)
-        if (lowercase_extension(o) != ".exr")
-          throw InputError(st->scene, "annotations",
-                           "an assembled preview has no annotations (" + o + ")",
-                           "assemble the EXR, and render the figure pages from the scene");
+    const std::vector<std::string> outputs =
+        assembly_outputs(st->outputs.empty() ? scene.output.files : st->outputs, st->scene,
+                         scene.annotations.has_value());
     FarmManifest m;
     m.scene = fs::absolute(st->scene).lexically_normal().string();
     m.overrides = overrides;

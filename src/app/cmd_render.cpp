@@ -20,11 +20,50 @@
 #include "app/commands.h"
 #include "app/scene_overrides.h"
 #include "core/error.h"
+#include "core/output_kinds.h"
 #include "pipeline/prepared_scene.h"
 #include "pipeline/write_outputs.h"
 #include "scene/scene_file.h"
 
 namespace tl {
+namespace {
+
+// What was rendered, from what, at which scale, and into which files.
+void print_summary(const PreparedScene& prepared, const std::vector<std::string>& outputs,
+                   double seconds_rendered) {
+  const SceneDesc& scene = prepared.scene;
+  const RenderSettings& settings = prepared.settings;
+  const PixelRect& w = settings.window;
+  fmt::print("{}: {} cells, {} triangles, {} glyphs{}\n", prepared.stages.field.origin,
+             prepared.stages.cells.cells.size(), prepared.embree->triangle_count(),
+             prepared.glyphs.size(),
+             prepared.stages.cells_from_cache
+                 ? " (from cache)"
+                 : fmt::format(" (prepared in {:.2f} s)", prepared.seconds_prepare));
+  fmt::print("  image     {}x{}{}, {} spp, seed {}\n", settings.width, settings.height,
+             w == PixelRect{0, 0, settings.width, settings.height}
+                 ? std::string()
+                 : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
+             settings.spp, settings.seed);
+  for (const std::string& note : prepared.stages.field.notes) fmt::print("  field     {}\n", note);
+  const FieldScale& fs = prepared.field_scale;
+  // The scene's unit, else the one the field's file names.
+  const std::string& named =
+      scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
+  const std::string unit = named.empty() ? "" : " " + named;
+  fmt::print("  scale     lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})\n", fs.lambda_ref, unit,
+             fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
+             fs.relative_shear_constant, unit,
+             fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", seconds_rendered,
+             static_cast<double>(usage.ru_maxrss) / 1024.0);
+  for (const std::string& o : outputs) fmt::print("  wrote     {}\n", o);
+}
+
+}  // namespace
+
 void register_render_command(CLI::App& app) {
   struct State {
     std::string scene, size, crop, cache_dir;
@@ -37,8 +76,8 @@ void register_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene file to EXR and/or PNG/TIFF");
   cmd->add_option("scene", st->scene, "The scene (JSON; see scenes/default.json)")->required();
   cmd->add_option("-o,--output", st->outputs,
-                  "Output file(s): .exr (colour and data), .png or .tif (preview); repeatable "
-                  "(default: the scene's output.files)");
+                  std::string("Output file(s), repeatable (default: the scene's output.files): ") +
+                      output_kinds_help());
   cmd->add_option("--threads", st->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--spp", st->spp, "Samples per pixel (film.spp)")->check(CLI::Range(1, 65536));
@@ -95,35 +134,7 @@ void register_render_command(CLI::App& app) {
     write_outputs(*prepared, outputs, run);
     if (terminal) fmt::print(stderr, "\r\033[K");
     if (st->quiet) return;
-    const RenderSettings& settings = prepared->settings;
-    const PixelRect& w = settings.window;
-    fmt::print("{}: {} cells, {} triangles, {} glyphs{}\n", prepared->stages.field.origin,
-               prepared->stages.cells.cells.size(), prepared->embree->triangle_count(),
-               prepared->glyphs.size(),
-               prepared->stages.cells_from_cache
-                   ? " (from cache)"
-                   : fmt::format(" (prepared in {:.2f} s)", prepared->seconds_prepare));
-    fmt::print("  image     {}x{}{}, {} spp, seed {}\n", settings.width, settings.height,
-               w == PixelRect{0, 0, settings.width, settings.height}
-                   ? std::string()
-                   : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
-               settings.spp, settings.seed);
-    for (const std::string& note : prepared->stages.field.notes)
-      fmt::print("  field     {}\n", note);
-    const FieldScale& fs = prepared->field_scale;
-    // The scene's unit, else the one the field's file names.
-    const std::string& named =
-        scene.field.unit.empty() ? prepared->stages.field.unit : scene.field.unit;
-    const std::string unit = named.empty() ? "" : " " + named;
-    fmt::print("  scale     lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})\n", fs.lambda_ref, unit,
-               fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
-               fs.relative_shear_constant, unit,
-               fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", elapsed() - render_start,
-               static_cast<double>(usage.ru_maxrss) / 1024.0);
-    for (const std::string& o : outputs) fmt::print("  wrote     {}\n", o);
+    print_summary(*prepared, outputs, elapsed() - render_start);
   });
 }
 

@@ -14,11 +14,11 @@
 
 #include "app/commands.h"
 #include "app/field_options.h"
-#include "app/segmentation_png.h"
 #include "cells/cells_io.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "output/segmentation_png.h"
 #include "pipeline/stage_cache.h"
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
@@ -26,6 +26,61 @@
 #include "sources/read_field.h"
 
 namespace tl {
+
+namespace {
+
+// The command's summary: what the segmentation found, its quality, and where the time went
+// (`cache_file` non-empty: the segmentation came from it).
+void print_summary(const TensorField2& field, const Segmentation& seg, const CellGeometry* cells,
+                   const SegmentationQuality& quality, const std::string& cache_file,
+                   bool cells_from_cache, double seconds) {
+  int wedges = 0, trisectors = 0, centres = 0, unstable = 0, classes[4] = {0, 0, 0, 0},
+      separatrices = 0, refinement = 0, merged = 0;
+  for (const auto& p : seg.degenerate.points) {
+    (p.type == DegenerateType::kWedge       ? wedges
+     : p.type == DegenerateType::kTrisector ? trisectors
+     : p.type == DegenerateType::kCentre    ? centres
+                                            : unstable) += 1;
+    merged += !p.members.empty();
+  }
+  for (const auto& c : seg.cells) classes[static_cast<int>(c.cls)] += 1;
+  for (const auto& l : seg.lines)
+    (l.origin == LineOrigin::kSeparatrix   ? separatrices
+     : l.origin == LineOrigin::kRefinement ? refinement
+                                           : unstable) += l.origin == LineOrigin::kBoundary ? 0 : 1;
+  fmt::print("{}: {} vertices, {} triangles\n", field.origin, field.mesh.points.size(),
+             field.mesh.triangles.size());
+  fmt::print(
+      "  degenerate points  {} wedges, {} trisectors, {} centres, {} unstable or cancelled ({} "
+      "merged from clusters); {} higher-dimensional elements\n",
+      wedges, trisectors, centres, unstable, merged, seg.degenerate.elements.size());
+  fmt::print("  lines              {} separatrices, {} refinement lines\n", separatrices,
+             refinement);
+  fmt::print("  cells              {} ({} quad, {} boundary, {} degenerate, {} other)\n",
+             seg.cells.size(), classes[0], classes[1], classes[2], classes[3]);
+  fmt::print(
+      "  quality            lines off their field p50 {:.3f}°, p99 {:.3f}°; cells narrower "
+      "than {:.0f} % of the domain: {} of {} ({} of {} away from degenerate points)\n",
+      quality.all.p50_degrees, quality.all.p99_degrees, 100 * quality.widths.narrow_fraction,
+      quality.widths.narrow, quality.widths.cells, quality.widths.narrow_free,
+      quality.widths.free_cells);
+  if (cells)
+    fmt::print(
+        "  cell geometry      {} vertices, {} triangles; (s,t): {} quad, {} fallback, {} "
+        "none{}\n",
+        cells->stats.vertices, cells->stats.triangles, cells->stats.quad, cells->stats.fallback,
+        cells->stats.none,
+        cells_from_cache ? " (cached)" : fmt::format(" ({:.2f} s)", cells->stats.seconds));
+  if (!cache_file.empty())
+    fmt::print("  from cache         {} ({:.2f} s)\n", cache_file, seconds);
+  else
+    fmt::print(
+        "  seconds            {:.2f} (topology {:.2f}, arrangement {:.2f}, refinement {:.2f})\n",
+        seconds, seg.stats.seconds_topology, seg.stats.seconds_arrangement,
+        seg.stats.seconds_refine);
+}
+
+}  // namespace
 
 void register_segment_command(CLI::App& app) {
   struct State {
@@ -96,53 +151,10 @@ void register_segment_command(CLI::App& app) {
     if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
     if (!st->png.empty()) write_segmentation_png(*seg, st->png);
     if (st->quiet) return;
-    int wedges = 0, trisectors = 0, centres = 0, unstable = 0, classes[4] = {0, 0, 0, 0},
-        separatrices = 0, refinement = 0, merged = 0;
-    for (const auto& p : seg->degenerate.points) {
-      (p.type == DegenerateType::kWedge       ? wedges
-       : p.type == DegenerateType::kTrisector ? trisectors
-       : p.type == DegenerateType::kCentre    ? centres
-                                              : unstable) += 1;
-      merged += !p.members.empty();
-    }
-    for (const auto& c : seg->cells) classes[static_cast<int>(c.cls)] += 1;
-    for (const auto& l : seg->lines)
-      (l.origin == LineOrigin::kSeparatrix   ? separatrices
-       : l.origin == LineOrigin::kRefinement ? refinement
-                                             : unstable) +=
-          l.origin == LineOrigin::kBoundary ? 0 : 1;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fmt::print("{}: {} vertices, {} triangles\n", field.origin, field.mesh.points.size(),
-               field.mesh.triangles.size());
-    fmt::print(
-        "  degenerate points  {} wedges, {} trisectors, {} centres, {} unstable or cancelled ({} "
-        "merged from clusters); {} higher-dimensional elements\n",
-        wedges, trisectors, centres, unstable, merged, seg->degenerate.elements.size());
-    fmt::print("  lines              {} separatrices, {} refinement lines\n", separatrices,
-               refinement);
-    fmt::print("  cells              {} ({} quad, {} boundary, {} degenerate, {} other)\n",
-               seg->cells.size(), classes[0], classes[1], classes[2], classes[3]);
-    fmt::print(
-        "  quality            lines off their field p50 {:.3f}°, p99 {:.3f}°; cells narrower "
-        "than {:.0f} % of the domain: {} of {} ({} of {} away from degenerate points)\n",
-        quality.all.p50_degrees, quality.all.p99_degrees, 100 * quality.widths.narrow_fraction,
-        quality.widths.narrow, quality.widths.cells, quality.widths.narrow_free,
-        quality.widths.free_cells);
-    if (cells)
-      fmt::print(
-          "  cell geometry      {} vertices, {} triangles; (s,t): {} quad, {} fallback, {} "
-          "none{}\n",
-          cells->stats.vertices, cells->stats.triangles, cells->stats.quad, cells->stats.fallback,
-          cells->stats.none,
-          cells_from_cache ? " (cached)" : fmt::format(" ({:.2f} s)", cells->stats.seconds));
-    if (from_cache)
-      fmt::print("  from cache         {} ({:.2f} s)\n", cache_file, seconds);
-    else
-      fmt::print(
-          "  seconds            {:.2f} (topology {:.2f}, arrangement {:.2f}, refinement {:.2f})\n",
-          seconds, seg->stats.seconds_topology, seg->stats.seconds_arrangement,
-          seg->stats.seconds_refine);
+    print_summary(field, *seg, cells ? &*cells : nullptr, quality,
+                  from_cache ? cache_file : std::string(), cells_from_cache, seconds);
   });
 }
 

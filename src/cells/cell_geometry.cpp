@@ -94,51 +94,34 @@ SymTensor2 tensor_at(const Context& ctx, Vec2 p) {
   return out;
 }
 
-CellMesh build_one(const Context& ctx, const Cell& cell) {
-  CellMesh m;
-  m.cell = cell.id;
-  m.cls = cell.cls;
-  const Loop outer = assemble(ctx.seg, ctx.chains, cell.outer);
-  std::vector<std::vector<Vec2>> loops = {outer.points};
-  for (const auto& h : cell.holes) loops.push_back(assemble(ctx.seg, ctx.chains, h).points);
-  if (outer.points.size() < 3) return m;
-  CellTriangulation tri = triangulate_cell(loops, ctx.spacing);
-  if (tri.triangles.empty()) return m;
-  // A triangle whose three corners all lie on the outer loop within one side (an ear along a
-  // concave side) would collapse onto the square's edge in (s, t): give it an interior vertex.
-  {
-    const std::size_t n = outer.points.size();
-    std::vector<Vec2> ears;
-    const auto same_side = [&](uint32_t a, uint32_t b) {
-      if (a >= n || b >= n) return false;
-      // No kind change between the two loop positions (going the short way round).
-      const std::size_t lo = std::min(a, b), hi = std::max(a, b);
-      const bool wrap = hi - lo > n / 2;
-      const std::size_t stop = wrap ? (lo + 1) % n : (hi + 1) % n;
-      for (std::size_t i = wrap ? hi : (lo + 1) % n; i != stop; i = (i + 1) % n)
-        if (outer.kinds[i] != outer.kinds[(i + n - 1) % n]) return false;
-      return true;
-    };
-    for (const auto& t : tri.triangles)
-      if (t[0] < n && t[1] < n && t[2] < n && same_side(t[0], t[1]) && same_side(t[1], t[2]) &&
-          same_side(t[0], t[2]))
-        ears.push_back((1.0 / 3) * (tri.points[t[0]] + tri.points[t[1]] + tri.points[t[2]]));
-    if (!ears.empty()) tri = triangulate_cell(loops, ctx.spacing, ears);
-  }
-  m.points = tri.points;
-  m.triangles = tri.triangles;
-  // The outer loop's distinct points come first in `points` (a pinched loop, or a hole that
-  // touches it, visits a point twice, and the triangulation stores it once).
-  for (std::size_t i = 0; i < outer.points.size(); ++i)
-    m.outer_points = std::max<std::size_t>(m.outer_points, tri.loop_index[i] + 1);
-  m.boundary_points = tri.boundary_points;
-  for (const auto& t : m.triangles)
-    m.area += 0.5 * cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
-  m.tensors.reserve(m.points.size());
-  for (const Vec2& p : m.points) m.tensors.push_back(tensor_at(ctx, p));
+// A triangle whose three corners all lie on the outer loop within one side (an ear along a
+// concave side) would collapse onto the square's edge in (s, t): each such triangle gets an
+// interior vertex, and the cell is triangulated again.
+void remove_ears(const Loop& outer, const std::vector<std::vector<Vec2>>& loops, double spacing,
+                 CellTriangulation& tri) {
+  const std::size_t n = outer.points.size();
+  const auto same_side = [&](uint32_t a, uint32_t b) {
+    if (a >= n || b >= n) return false;
+    // No kind change between the two loop positions (going the short way round).
+    const std::size_t lo = std::min(a, b), hi = std::max(a, b);
+    const bool wrap = hi - lo > n / 2;
+    const std::size_t stop = wrap ? (lo + 1) % n : (hi + 1) % n;
+    for (std::size_t i = wrap ? hi : (lo + 1) % n; i != stop; i = (i + 1) % n)
+      if (outer.kinds[i] != outer.kinds[(i + n - 1) % n]) return false;
+    return true;
+  };
+  std::vector<Vec2> ears;
+  for (const auto& t : tri.triangles)
+    if (t[0] < n && t[1] < n && t[2] < n && same_side(t[0], t[1]) && same_side(t[1], t[2]) &&
+        same_side(t[0], t[2]))
+      ears.push_back((1.0 / 3) * (tri.points[t[0]] + tri.points[t[1]] + tri.points[t[2]]));
+  if (!ears.empty()) tri = triangulate_cell(loops, spacing, ears);
+}
 
-  // Barycentroid: candidates are triangle centroids (inside by construction), at most 256;
-  // the distance polygon is the outer loop thinned to at most 256 vertices.
+// Barycentroid: candidates are triangle centroids (inside by construction), at most 256;
+// the distance polygon is the outer loop thinned to at most 256 vertices.
+void place_barycentroid(const Context& ctx, const Loop& outer,
+                        const std::vector<std::vector<Vec2>>& loops, CellMesh& m) {
   std::vector<Vec2> candidates;
   const std::size_t stride = std::max<std::size_t>(1, m.triangles.size() / 256);
   for (std::size_t i = 0; i < m.triangles.size(); i += stride) {
@@ -165,50 +148,63 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
   m.barycentroid = b.point;
   m.barycentroid_tensor = tensor_at(ctx, m.barycentroid);
   m.frame = eigen_decompose(m.barycentroid_tensor);
+}
 
-  // Texture coordinates.
+// Which pair of opposite sides between the four corners runs along the major field (0: the
+// sides from corners 0 and 2; 1: from 1 and 3): by the sides' kinds, and for boundary sides by
+// how well they follow the major eigenvector.
+int major_side_pair(const Context& ctx, const Loop& outer,
+                    const std::vector<std::size_t>& corners) {
+  double score[2] = {0, 0};
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t a = corners[k];
+    const SideKind kind = outer.kinds[a];
+    double s = 0;
+    if (kind == SideKind::kMajor) {
+      s = 1;
+    } else if (kind == SideKind::kMinor) {
+      s = -1;
+    } else {
+      const Vec2 dir = outer.points[corners[(k + 1) % 4]] - outer.points[a];
+      const Eigen2 e = eigen_decompose(tensor_at(ctx, outer.points[a] + 0.5 * dir));
+      const double l = length(dir);
+      s = l > 0 ? (std::abs(dot(e.major, dir)) - std::abs(dot(e.minor, dir))) / l : 0;
+    }
+    score[k % 2] += s;
+  }
+  return score[0] >= score[1] ? 0 : 1;
+}
+
+// (s, t) of a quad-like cell with four corners: its triangulation mapped onto the unit square,
+// the major sides at the bottom and top. False (with m.flipped set) when the map folds, or the
+// cell is no such quad.
+bool map_quad_cell(const Context& ctx, const Cell& cell, const Loop& outer, CellMesh& m) {
   const bool quad_like = cell.cls == CellClass::kQuad || cell.cls == CellClass::kBoundary;
-  std::vector<std::size_t> corners =
-      quad_like ? corners_of(outer, ctx.params.corner_angle_degrees * std::numbers::pi / 180)
-                : std::vector<std::size_t>{};
+  if (!quad_like) return false;
+  const std::vector<std::size_t> corners =
+      corners_of(outer, ctx.params.corner_angle_degrees * std::numbers::pi / 180);
   // A loop that visits a point twice (pinched) cannot map onto the square's boundary.
   const bool simple = m.outer_points == outer.points.size();
-  if (corners.size() == 4 && cell.holes.empty() && simple) {
-    // Which pair of opposite sides runs along the major field: by the sides' kinds, and for
-    // boundary sides by how well they follow the major eigenvector.
-    double score[2] = {0, 0};
-    for (int k = 0; k < 4; ++k) {
-      const std::size_t a = corners[k];
-      const SideKind kind = outer.kinds[a];
-      double s = 0;
-      if (kind == SideKind::kMajor)
-        s = 1;
-      else if (kind == SideKind::kMinor)
-        s = -1;
-      else {
-        const Vec2 dir = outer.points[corners[(k + 1) % 4]] - outer.points[a];
-        const Eigen2 e = eigen_decompose(tensor_at(ctx, outer.points[a] + 0.5 * dir));
-        const double l = length(dir);
-        s = l > 0 ? (std::abs(dot(e.major, dir)) - std::abs(dot(e.minor, dir))) / l : 0;
-      }
-      score[k % 2] += s;
-    }
-    const int first = score[0] >= score[1] ? 0 : 1;  // the bottom side
-    QuadMapInput in;
-    in.points = &m.points;
-    in.triangles = &m.triangles;
-    in.boundary_points = m.outer_points;
-    for (int k = 0; k < 4; ++k) in.corners[k] = corners[(first + k) % 4];
-    int flipped = 0;
-    std::vector<Vec2> st = map_quad_to_unit_square(in, &flipped);
-    if (!st.empty() && flipped == 0) {
-      m.st = std::move(st);
-      m.parameterization = Parameterization::kQuad;
-      return m;
-    }
+  if (corners.size() != 4 || !cell.holes.empty() || !simple) return false;
+  const int first = major_side_pair(ctx, outer, corners);  // the bottom side
+  QuadMapInput in;
+  in.points = &m.points;
+  in.triangles = &m.triangles;
+  in.boundary_points = m.outer_points;
+  for (int k = 0; k < 4; ++k) in.corners[k] = corners[(first + k) % 4];
+  int flipped = 0;
+  std::vector<Vec2> st = map_quad_to_unit_square(in, &flipped);
+  if (st.empty() || flipped != 0) {
     m.flipped = flipped;
+    return false;
   }
-  // Fallback: coordinates in the barycentroid's eigen frame, scaled into [0, 1].
+  m.st = std::move(st);
+  m.parameterization = Parameterization::kQuad;
+  return true;
+}
+
+// Fallback (s, t): coordinates in the barycentroid's eigen frame, scaled into [0, 1].
+void frame_coordinates(CellMesh& m) {
   double extent = 0;
   for (const Vec2& p : m.points)
     extent = std::max({extent, std::abs(dot(p - m.barycentroid, m.frame.major)),
@@ -219,6 +215,32 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
     m.st[i] = {0.5 + scale * dot(m.points[i] - m.barycentroid, m.frame.major),
                0.5 + scale * dot(m.points[i] - m.barycentroid, m.frame.minor)};
   m.parameterization = Parameterization::kFallback;
+}
+
+CellMesh build_one(const Context& ctx, const Cell& cell) {
+  CellMesh m;
+  m.cell = cell.id;
+  m.cls = cell.cls;
+  const Loop outer = assemble(ctx.seg, ctx.chains, cell.outer);
+  std::vector<std::vector<Vec2>> loops = {outer.points};
+  for (const auto& h : cell.holes) loops.push_back(assemble(ctx.seg, ctx.chains, h).points);
+  if (outer.points.size() < 3) return m;
+  CellTriangulation tri = triangulate_cell(loops, ctx.spacing);
+  if (tri.triangles.empty()) return m;
+  remove_ears(outer, loops, ctx.spacing, tri);
+  m.points = tri.points;
+  m.triangles = tri.triangles;
+  // The outer loop's distinct points come first in `points` (a pinched loop, or a hole that
+  // touches it, visits a point twice, and the triangulation stores it once).
+  for (std::size_t i = 0; i < outer.points.size(); ++i)
+    m.outer_points = std::max<std::size_t>(m.outer_points, tri.loop_index[i] + 1);
+  m.boundary_points = tri.boundary_points;
+  for (const auto& t : m.triangles)
+    m.area += 0.5 * cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
+  m.tensors.reserve(m.points.size());
+  for (const Vec2& p : m.points) m.tensors.push_back(tensor_at(ctx, p));
+  place_barycentroid(ctx, outer, loops, m);
+  if (!map_quad_cell(ctx, cell, outer, m)) frame_coordinates(m);
   return m;
 }
 

@@ -55,10 +55,8 @@ CellTriangulation triangulate_cell(const std::vector<std::vector<Vec2>>& loops, 
   out.boundary_points = out.points.size();
 
   if (spacing > 0 && !loops.empty() && !loops[0].empty()) {
-    Vec2 lo = loops[0][0], hi = loops[0][0];
-    for (const Vec2& p : loops[0])
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    const Box2 box = bounding_box(loops[0]);
+    const Vec2 lo = box.lo, hi = box.hi;
     const long long i0 = static_cast<long long>(std::ceil(lo.x / spacing)),
                     i1 = static_cast<long long>(std::floor(hi.x / spacing));
     const long long j0 = static_cast<long long>(std::ceil(lo.y / spacing)),

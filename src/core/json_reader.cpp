@@ -56,19 +56,23 @@ JsonReader::JsonReader(const nlohmann::json& object, std::string path, std::stri
                      "expected an object, got " + describe(object), "");
 }
 
-const nlohmann::json* JsonReader::find(const char* key) const {
-  known_.insert(key);
+const nlohmann::json* JsonReader::lookup(const char* key) const {
   if (!object_->is_object()) return nullptr;
   const auto it = object_->find(key);
   return it == object_->end() ? nullptr : &*it;
 }
 
+const nlohmann::json* JsonReader::find(const char* key) {
+  accept(key);
+  return lookup(key);
+}
+
 bool JsonReader::has(const char* key) const {
-  return find(key) != nullptr;
+  return lookup(key) != nullptr;
 }
 
 bool JsonReader::has_object(const char* key) const {
-  const nlohmann::json* v = find(key);
+  const nlohmann::json* v = lookup(key);
   return v && v->is_object();
 }
 

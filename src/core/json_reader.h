@@ -35,21 +35,30 @@ class JsonReader {
   void number_list(const char* key, std::vector<double>& out, std::size_t count);
   // A nested object ({} when absent).
   JsonReader object(const char* key);
+  // Whether the key is present; asking does not make it known (finish() still refuses it).
   bool has(const char* key) const;
   bool has_object(const char* key) const;  // present and a JSON object
+  // Marks a key as read by the caller itself (a value it takes from the JSON directly, such as
+  // a list of layers), so that finish() accepts it.
+  void accept(const char* key) { known_.insert(key); }
 
   // Throws for the first key that no reader asked for.
   void finish() const;
 
   const std::string& path() const { return path_; }
+  // The keys asked for so far (read, or accepted): on an empty object, every key a reader
+  // function reads (tests/shading/test_parameter_tables.cpp holds them against the docs).
+  const std::set<std::string>& known_keys() const { return known_; }
 
  private:
   const nlohmann::json* object_;
   nlohmann::json empty_;
   std::string path_, file_;
-  mutable std::set<std::string> known_;
+  std::set<std::string> known_;
 
-  const nlohmann::json* find(const char* key) const;
+  // The value of `key` or null; `read` (every value reader) marks the key as known.
+  const nlohmann::json* lookup(const char* key) const;
+  const nlohmann::json* find(const char* key);
   [[noreturn]] void fail(const char* key, const std::string& what,
                          const std::string& fix = "") const;
 };

@@ -1,13 +1,15 @@
 // geometry2.h — the one home of elementary planar geometry shared by the stages: even-odd
 // point-in-polygon over several loops (an outer boundary and its holes), closest points and
-// distances to segments and polylines, signed area.
+// distances to segments and polylines, signed area, axis-aligned bounding boxes.
 //
 //   closest_point_on_segment({0, 1}, {-1, 0}, {1, 0})  == Vec2{0, 0}
 //   distance_to_segment({0, 1}, {-1, 0}, {1, 0})       == 1
 //   signed_area({{0, 0}, {1, 0}, {0, 1}})               == 0.5 (counter-clockwise)
+//   bounding_box(mesh.points).longer_side()             the domain's extent
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "field/vec.h"
@@ -56,6 +58,29 @@ inline double signed_area(const std::vector<Vec2>& loop) {
   double a = 0;
   for (std::size_t i = 0; i < loop.size(); ++i) a += cross(loop[i], loop[(i + 1) % loop.size()]);
   return 0.5 * a;
+}
+
+// An axis-aligned box; empty (lo > hi) until a point is added. Min and max are exact, so a box
+// is the same whichever order its points come in.
+struct Box2 {
+  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
+
+  void add(Vec2 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  bool empty() const { return lo.x > hi.x; }
+  Vec2 size() const { return hi - lo; }
+  double longer_side() const { return std::max(hi.x - lo.x, hi.y - lo.y); }
+  Vec2 centre() const { return 0.5 * (lo + hi); }
+};
+
+// The box of any range of points (a vector, a polyline, a loop).
+template <typename Points>
+Box2 bounding_box(const Points& points) {
+  Box2 box;
+  for (const Vec2& p : points) box.add(p);
+  return box;
 }
 
 }  // namespace tl

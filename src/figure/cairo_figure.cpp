@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/output_kinds.h"
 
 namespace tl {
 namespace {
@@ -180,7 +181,7 @@ void write_figure_raster(const std::string& path, const FigureDoc& doc, const Fi
   cairo_destroy(cr);
   cairo_surface_flush(page);
 
-  const bool sixteen = lowercase_extension(path) != ".png";
+  const bool sixteen = output_kind(path) != OutputKind::kPng;
   OIIO::ImageSpec spec(w, h, 3, sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("Software", software);

@@ -120,9 +120,8 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
   } else if (p.placement == GlyphPlacement::kVertices) {
     spacing = mean_edge_length(field.mesh);
   }
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (const Vec2& q : field.mesh.points)
-    x0 = std::min(x0, q.x), y0 = std::min(y0, q.y), x1 = std::max(x1, q.x), y1 = std::max(y1, q.y);
+  const Box2 box = bounding_box(field.mesh.points);
+  const double x0 = box.lo.x, y0 = box.lo.y, x1 = box.hi.x, y1 = box.hi.y;
   const double step_x = (x1 - x0) / p.grid_x, step_y = (y1 - y0) / p.grid_y;
   if (p.placement == GlyphPlacement::kGrid) spacing = std::min(step_x, step_y);
   const double scale = p.scale > 0 ? p.scale

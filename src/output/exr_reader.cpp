@@ -14,6 +14,7 @@
 
 #include <cstdlib>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace tl {
@@ -110,9 +111,9 @@ void ExrReader::read_band(FilmBand& band) {
   Impl& s = *impl_;
   const PixelRect& w = s.header.window;
   // OpenEXR reads whole rows of the data window: the band spans its columns.
-  if (band.rect.x0 != w.x0 || band.rect.x1 != w.x1 || band.rect.y0 < w.y0 || band.rect.y1 > w.y1 ||
-      band.rect.height() <= 0)
-    throw std::logic_error("ExrReader: a band is rows of the data window, all its columns");
+  TL_CHECK(band.rect.x0 == w.x0 && band.rect.x1 == w.x1 && band.rect.y0 >= w.y0 &&
+               band.rect.y1 <= w.y1 && band.rect.height() > 0,
+           "a band read from an EXR is rows of its data window, all its columns");
   band.pixels.assign(
       static_cast<std::size_t>(band.rect.width()) * static_cast<std::size_t>(band.rect.height()),
       FilmPixel{});

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/check.h"
 #include "core/error.h"
 
 namespace tl {
@@ -144,9 +145,9 @@ void ExrWriter::write_band(const FilmBand& band) {
     const int ts = s.header.tile_size;
     const int row0 = (band.rect.y0 - s.header.window.y0) / ts;
     const int row1 = (band.rect.y1 - 1 - s.header.window.y0) / ts;
-    if (row0 != s.next_tile_row || (band.rect.y0 - s.header.window.y0) % ts != 0 ||
-        band.rect.x0 != s.header.window.x0 || band.rect.x1 != s.header.window.x1)
-      throw std::logic_error("EXR bands must arrive in order, aligned to the tile rows");
+    TL_CHECK(row0 == s.next_tile_row && (band.rect.y0 - s.header.window.y0) % ts == 0 &&
+                 band.rect.x0 == s.header.window.x0 && band.rect.x1 == s.header.window.x1,
+             "EXR bands arrive in order, aligned to the tile rows, all columns");
     s.file->setFrameBuffer(fb);
     s.file->writeTiles(0, s.file->numXTiles() - 1, row0, row1);
     s.next_tile_row = row1 + 1;

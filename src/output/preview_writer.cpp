@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/output_kinds.h"
 #include "shading/color.h"
 
 namespace tl {
@@ -22,8 +23,8 @@ struct PreviewWriter::Impl {
 };
 
 bool PreviewWriter::handles(const std::string& path) {
-  const std::string e = lowercase_extension(path);
-  return e == ".png" || e == ".tif" || e == ".tiff";
+  const std::optional<OutputKind> kind = output_kind(path);
+  return kind && output_format(*kind).preview;
 }
 
 PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
@@ -33,7 +34,7 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   s.path = path;
   s.temporary = temporary_name_keeping_extension(path);
   s.window = window;
-  s.sixteen_bit = lowercase_extension(path) != ".png";
+  s.sixteen_bit = output_kind(path) != OutputKind::kPng;
   OIIO::ImageSpec spec(window.width(), window.height(), 4,
                        s.sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);

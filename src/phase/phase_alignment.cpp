@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "field/eigen2.h"
+#include "field/geometry2.h"
 #include "field/point_locator.h"
 
 namespace tl {
@@ -29,10 +30,8 @@ AlignmentStats measure_phase_alignment(const TensorField2& field, const StripePh
                                        int pixels) {
   AlignmentStats stats;
   if (field.mesh.points.empty() || pixels < 1) return stats;
-  Vec2 lo = field.mesh.points[0], hi = lo;
-  for (const Vec2& q : field.mesh.points)
-    lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
-    hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+  const Box2 box = bounding_box(field.mesh.points);
+  const Vec2 lo = box.lo, hi = box.hi;
   const PointLocator locator(field.mesh);
   std::vector<double> angles;
   angles.reserve(static_cast<std::size_t>(pixels) * pixels);

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/error.h"
+#include "core/check.h"
 #include "field/eigen2.h"
 #include "field/mesh_metrics.h"
 
@@ -59,6 +59,25 @@ void collect_edges(const TriMesh2& mesh, std::vector<Edge>& edges,
 
 constexpr uint32_t kNoEdge = UINT32_MAX;
 
+// Compressed rows of pairs by vertex: the indices of the pairs (edges, links) that have v as
+// an end are item[start[v] .. start[v + 1]), in pair order.
+struct VertexRows {
+  std::vector<uint32_t> start, item;
+};
+
+template <typename Pair>
+VertexRows rows_by_vertex(std::size_t n, const std::vector<Pair>& pairs) {
+  VertexRows rows;
+  rows.start.assign(n + 1, 0);
+  rows.item.resize(2 * pairs.size());
+  for (const Pair& e : pairs) ++rows.start[e.i + 1], ++rows.start[e.j + 1];
+  for (std::size_t v = 0; v < n; ++v) rows.start[v + 1] += rows.start[v];
+  std::vector<uint32_t> fill(rows.start.begin(), rows.start.end() - 1);
+  for (uint32_t k = 0; k < pairs.size(); ++k)
+    rows.item[fill[pairs[k].i]++] = k, rows.item[fill[pairs[k].j]++] = k;
+  return rows;
+}
+
 // The vertices in breadth-first order over the edges (from the lowest index of each connected
 // piece) and the edge each was reached by; x is flipped so that every vertex agrees with the
 // one it was reached from (step 0 of the header).
@@ -68,12 +87,8 @@ struct OrientationTree {
 
 OrientationTree orient_along_tree(std::size_t n, const std::vector<Edge>& edges,
                                   std::vector<Vec2>& x) {
-  std::vector<uint32_t> start(n + 1, 0), adjacent(2 * edges.size());
-  for (const Edge& e : edges) ++start[e.i + 1], ++start[e.j + 1];
-  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (uint32_t k = 0; k < edges.size(); ++k)
-    adjacent[fill[edges[k].i]++] = k, adjacent[fill[edges[k].j]++] = k;
+  const VertexRows rows = rows_by_vertex(n, edges);
+  const std::vector<uint32_t>&start = rows.start, &adjacent = rows.item;
   OrientationTree tree;
   tree.parent_edge.assign(n, kNoEdge);
   tree.order.reserve(n);
@@ -113,11 +128,14 @@ struct Map2 {
 };
 constexpr Map2 kIdentity2{{{1, 0}, {0, 1}}};
 
+Map2 transposed(const Map2& t) {
+  return {{{t.m[0][0], t.m[1][0]}, {t.m[0][1], t.m[1][1]}}};
+}
+
 Map2 transport(const Edge& e, uint32_t from) {
   const double c = e.cos_omega, s = e.sin_omega;
   const Map2 mr{{{c, -s}, {e.sign * s, e.sign * c}}};
-  if (from == e.i) return mr;
-  return {{{mr.m[0][0], mr.m[1][0]}, {mr.m[0][1], mr.m[1][1]}}};
+  return from == e.i ? mr : transposed(mr);
 }
 
 // The phase difference a → b along `e` in the orientation of X_a.
@@ -151,17 +169,9 @@ struct Level {
 };
 
 void index_links(Level& level) {
-  level.start.assign(level.n + 1, 0);
-  level.link.resize(2 * level.links.size());
-  for (const Link& l : level.links) ++level.start[l.i + 1], ++level.start[l.j + 1];
-  for (std::size_t v = 0; v < level.n; ++v) level.start[v + 1] += level.start[v];
-  std::vector<uint32_t> fill(level.start.begin(), level.start.end() - 1);
-  for (uint32_t k = 0; k < level.links.size(); ++k)
-    level.link[fill[level.links[k].i]++] = k, level.link[fill[level.links[k].j]++] = k;
-}
-
-Map2 transposed(const Map2& t) {
-  return {{{t.m[0][0], t.m[1][0]}, {t.m[0][1], t.m[1][1]}}};
+  VertexRows rows = rows_by_vertex(level.n, level.links);
+  level.start = std::move(rows.start);
+  level.link = std::move(rows.item);
 }
 
 // G of link l as seen from `from`: what it carries ψ_from with towards the other end.
@@ -220,9 +230,9 @@ Eigen::VectorXd direct_minimiser(const Level& level, double sigma,
   const auto size = A.rows();
   const Eigen::SparseMatrix<double> K = A + sigma * B;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
-  if (solver.info() != Eigen::Success)
-    throw InputError("", "phase", "the stripe phase system could not be factored",
-                     "check the mesh for degenerate triangles");
+  // K is positive definite for any mesh validation accepts (σB > 0 on every vertex with area).
+  TL_CHECK_MSG(solver.info() == Eigen::Success, "the stripe phase system A + σB is factored",
+               std::to_string(n) + " unknowns");
   // 2a. Inverse iteration towards the smallest eigenvector (from a fixed start: same bits).
   Eigen::VectorXd psi(size);
   for (Eigen::Index k = 0; k < size; ++k) psi[k] = std::cos(0.7 * static_cast<double>(k) + 0.3);
@@ -394,61 +404,59 @@ double rayleigh_quotient(const Level& level, const Eigen::VectorXd& psi) {
   return mass > 0 ? energy / mass : 0;
 }
 
-StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params) {
-  if (!(params.period > 0) || !std::isfinite(params.period))
-    throw InputError(
-        "", "phase.period",
-        "the stripe period must be a positive length, got " + std::to_string(params.period),
-        "give the period in the field's units, e.g. a fiftieth of the domain");
-  if (params.iterations < 1 || params.iterations > 1000)
-    throw InputError("", "phase.iterations", "expected 1 to 1000 inverse iterations", "e.g. 40");
-  if (!params.frequency_scale.empty() && params.frequency_scale.size() != field.mesh.points.size())
-    throw InputError("", "phase.frequency_scale", "expected one scale per vertex of the field",
-                     "leave it empty for an even frequency");
+// The contract of StripePhaseParams: the pipeline (stripe_phase_setup.h) and the benchmarks
+// build them, never a user directly, so a value out of range is our bug, not the user's input.
+void check_params(const TensorField2& field, const StripePhaseParams& params) {
+  TL_CHECK_MSG(params.period > 0 && std::isfinite(params.period),
+               "the stripe period is a positive length", "period " + std::to_string(params.period));
+  TL_CHECK(params.iterations >= 1 && params.iterations <= 1000, "1 to 1000 inverse iterations");
+  TL_CHECK(
+      params.frequency_scale.empty() || params.frequency_scale.size() == field.mesh.points.size(),
+      "one frequency scale per vertex of the field, or none");
   for (double f : params.frequency_scale)
-    if (!(f > 0) || !std::isfinite(f))
-      throw InputError("", "phase.frequency_scale",
-                       "expected positive finite frequency scales, got " + std::to_string(f),
-                       "check the eigenvalue mapping (a > |sigma|)");
-  if (params.sweeps < 0 || params.sweeps > 1000)
-    throw InputError("", "phase.sweeps", "expected 0 to 1000 smoothing sweeps", "e.g. 30");
-  if (params.relaxation < 0 || params.relaxation > 1000)
-    throw InputError("", "phase.relaxation", "expected 0 to 1000 relaxation steps", "e.g. 30");
-  const TriMesh2& mesh = field.mesh;
-  const std::size_t n = mesh.points.size();
-  StripePhase out;
-  out.field = params.field;
-  out.frequency = kTwoPi / params.period;
-  out.frequency_scaled = !params.frequency_scale.empty();
-  const double nu = out.frequency;
+    TL_CHECK_MSG(f > 0 && std::isfinite(f), "frequency scales are positive and finite",
+                 "scale " + std::to_string(f));
+  TL_CHECK(params.sweeps >= 0 && params.sweeps <= 1000, "0 to 1000 smoothing sweeps");
+  TL_CHECK(params.relaxation >= 0 && params.relaxation <= 1000, "0 to 1000 relaxation steps");
+}
 
-  // The line field the phase grows along: across the stripes' own field.
-  std::vector<Vec2> x(n);
-  for (std::size_t v = 0; v < n; ++v) {
+namespace {
+
+// The line field the phase grows along (step 0 of the header): across the stripes' own field.
+std::vector<Vec2> growth_directions(const TensorField2& field, EigenField stripes) {
+  std::vector<Vec2> x(field.tensors.size());
+  for (std::size_t v = 0; v < x.size(); ++v) {
     const Eigen2 e = eigen_decompose(field.tensors[v]);
-    x[v] = params.field == EigenField::kMajor ? e.minor : e.major;
+    x[v] = stripes == EigenField::kMajor ? e.minor : e.major;
   }
+  return x;
+}
 
-  std::vector<Edge> edges;
-  std::vector<std::array<uint32_t, 3>> triangle_edges;
-  collect_edges(mesh, edges, triangle_edges);
-  const OrientationTree tree = orient_along_tree(n, edges, x);
+// Step 1 of the header: s_ij and ω_ij per edge, for the oriented line field x.
+void edge_forms(const TriMesh2& mesh, const std::vector<Vec2>& x, double nu,
+                const std::vector<double>& frequency_scale, std::vector<Edge>& edges) {
+  const auto scale = [&](uint32_t v) { return frequency_scale.empty() ? 1.0 : frequency_scale[v]; };
   for (Edge& e : edges) {
     e.sign = dot(x[e.i], x[e.j]) < 0 ? -1 : 1;
     const Vec2 d = mesh.points[e.j] - mesh.points[e.i];
-    const auto scale = [&](uint32_t v) {
-      return params.frequency_scale.empty() ? 1.0 : params.frequency_scale[v];
-    };
     e.omega = 0.5 * nu * (scale(e.i) * dot(d, x[e.i]) + e.sign * scale(e.j) * dot(d, x[e.j]));
     e.cos_omega = std::cos(e.omega), e.sin_omega = std::sin(e.omega);
   }
-  out.kind.assign(mesh.triangles.size(), PhaseTriangle::kRegular);
-  std::vector<double> area(n, 0.0);
+}
+
+// The weights of step 2: marks branch triangles (the line field flips an odd number of times
+// around them), adds the cotangent weights of the others to their edges, and returns the lumped
+// vertex areas A_i (a third of each triangle beside the vertex, branch triangles included).
+std::vector<double> weigh_edges(const TriMesh2& mesh,
+                                const std::vector<std::array<uint32_t, 3>>& triangle_edges,
+                                std::vector<Edge>& edges, std::vector<PhaseTriangle>& kind) {
+  kind.assign(mesh.triangles.size(), PhaseTriangle::kRegular);
+  std::vector<double> area(mesh.points.size(), 0.0);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     const auto& te = triangle_edges[t];
     const int flips = edges[te[0]].sign * edges[te[1]].sign * edges[te[2]].sign;
-    if (flips < 0) out.kind[t] = PhaseTriangle::kBranch;
+    if (flips < 0) kind[t] = PhaseTriangle::kBranch;
     const Vec2 p[3] = {mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
     const double a = 0.5 * std::abs(cross(p[1] - p[0], p[2] - p[0]));
     for (int c = 0; c < 3; ++c) area[tri[c]] += a / 3;
@@ -459,13 +467,16 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
       if (s > 0) edges[te[c]].weight += 0.5 * dot(u, w) / s;  // cot of the angle at c
     }
   }
+  return area;
+}
 
-  // The energy on the mesh (step 2): one link per edge of non-zero weight; ψ_v = x[2v] + i·x[2v +
-  // 1].
+// The energy of step 2 on the mesh: one link per edge of non-zero weight; ψ_v = x[2v] +
+// i·x[2v + 1].
+Level mesh_level(const std::vector<Edge>& edges, std::vector<double> area) {
   Level fine;
-  fine.n = n;
-  fine.mass = area;
-  fine.self.assign(n, {0, 0, 0});
+  fine.n = area.size();
+  fine.mass = std::move(area);
+  fine.self.assign(fine.n, {0, 0, 0});
   for (const Edge& e : edges) {
     if (e.weight == 0) continue;
     const Map2 t = transport(e, e.i);
@@ -476,18 +487,19 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
                             {e.weight * t.m[1][0], e.weight * t.m[1][1]}}}});
   }
   index_links(fine);
-  const double sigma = 1e-3 * nu * nu;
-  const Eigen::VectorXd psi = multilevel_minimiser(fine, sigma, params);
-  out.eigenvalue = rayleigh_quotient(fine, psi);
+  return fine;
+}
 
-  // Per edge the phase difference that agrees with ψ at both ends, and per vertex one real
-  // phase lifted along the orientation tree (step 3 of the header).
+// Step 3 of the header: per edge the phase difference that agrees with ψ at both ends, and per
+// vertex one real phase lifted along the orientation tree.
+std::vector<double> lift_phases(const Eigen::VectorXd& psi, const OrientationTree& tree,
+                                std::vector<Edge>& edges) {
   const auto arg = [&](std::size_t v, int sign) {
     return std::atan2(sign * psi[static_cast<Eigen::Index>(2 * v + 1)],
                       psi[static_cast<Eigen::Index>(2 * v)]);
   };
   for (Edge& e : edges) e.delta = e.omega + wrap(arg(e.j, e.sign) - arg(e.i, 1) - e.omega);
-  std::vector<double> lifted(n, 0.0);
+  std::vector<double> lifted(tree.parent_edge.size(), 0.0);
   for (uint32_t v : tree.order) {
     const uint32_t via = tree.parent_edge[v];
     if (via == kNoEdge) {
@@ -498,8 +510,13 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
       lifted[v] = lifted[from] + difference(e, from);  // s = +1 on tree edges
     }
   }
+  return lifted;
+}
 
-  // Per triangle corner phases and kind (step 4 of the header).
+// Step 4 of the header: per triangle its corner phases and kind (regular, fork, branch).
+void corner_phases(const TriMesh2& mesh, const std::vector<Edge>& edges,
+                   const std::vector<std::array<uint32_t, 3>>& triangle_edges,
+                   const std::vector<double>& lifted, StripePhase& out) {
   out.corner_phase.resize(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
@@ -530,6 +547,31 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
                         std::abs(vertex[2] - (v0 + d02)) < 1e-6;    // equal up to rounding
     out.corner_phase[t] = agrees ? vertex : std::array<double, 3>{v0, v0 + d01, v0 + d02};
   }
+}
+
+}  // namespace
+
+// The steps of the header, in order.
+StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params) {
+  check_params(field, params);
+  const TriMesh2& mesh = field.mesh;
+  StripePhase out;
+  out.field = params.field;
+  out.frequency = kTwoPi / params.period;
+  out.frequency_scaled = !params.frequency_scale.empty();
+  const double nu = out.frequency;
+
+  std::vector<Vec2> x = growth_directions(field, params.field);
+  std::vector<Edge> edges;
+  std::vector<std::array<uint32_t, 3>> triangle_edges;
+  collect_edges(mesh, edges, triangle_edges);
+  const OrientationTree tree = orient_along_tree(mesh.points.size(), edges, x);  // step 0
+  edge_forms(mesh, x, nu, params.frequency_scale, edges);                        // step 1
+  const Level fine = mesh_level(edges, weigh_edges(mesh, triangle_edges, edges, out.kind));
+  const double sigma = 1e-3 * nu * nu;
+  const Eigen::VectorXd psi = multilevel_minimiser(fine, sigma, params);  // step 2
+  out.eigenvalue = rayleigh_quotient(fine, psi);
+  corner_phases(mesh, edges, triangle_edges, lift_phases(psi, tree, edges), out);  // steps 3, 4
   return out;
 }
 

@@ -85,12 +85,15 @@ struct StripePhase {
   double eigenvalue = 0;          // λ of the solve (0 for a field the phase can follow exactly)
   bool frequency_scaled = false;  // solved with a frequency scale (Eq. 5 is in the phase)
   // Eq. 5: the mapped eigenvalue F_ref at which the phase runs at ν (frequency_scale = F_ref / F).
-  // Set by the caller that chose the scale (not solved, not cached).
+  // Chosen with the scale by phase_setup (phase_setup.h), not solved, not cached.
   double frequency_reference = 1;
   std::vector<std::array<double, 3>> corner_phase;  // per field triangle, radians
   std::vector<PhaseTriangle> kind;                  // per field triangle
   std::vector<BranchPhases> branches;               // per branch triangle, by triangle index
   bool operator==(const StripePhase&) const = default;
+
+  // F_ref where Eq. 5 is in the phase, else 0: what shading divides back out (pattern_frame.cpp).
+  double eq5_reference() const { return frequency_scaled ? frequency_reference : 0; }
 };
 
 // The period to solve for when `wanted` (world units) is asked on `mesh`: no shorter than four
@@ -98,7 +101,7 @@ struct StripePhase {
 // A 257² grid on [−1, 1]² (mean edge 0.0092): 0.037, 1/54 of the side.
 double stripe_phase_period(const TriMesh2& mesh, double wanted);
 
-// Throws InputError for an impossible period or iteration count.
+// Throws InternalError (core/check.h) for parameters out of their ranges above.
 StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params);
 
 struct PhaseSample {

@@ -5,17 +5,15 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "field/geometry2.h"
 
 namespace tl {
 
 Framing frame_scene(const SceneDesc& scene, const TensorField2& field) {
   const CameraDesc& c = scene.camera;
   const FilmDesc& f = scene.film;
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (const Vec2& p : field.mesh.points) {
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
-    x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  }
+  const Box2 box = bounding_box(field.mesh.points);
+  const double x0 = box.lo.x, y0 = box.lo.y, x1 = box.hi.x, y1 = box.hi.y;
   const Vec3 centre{0.5 * (x0 + x1), 0.5 * (y0 + y1), 0};
   const double ex = (x1 - x0) * (1 + 2 * c.margin), ey = (y1 - y0) * (1 + 2 * c.margin);
   const int width = f.width;

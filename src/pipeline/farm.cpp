@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/file_names.h"
 #include "core/json_reader.h"
+#include "core/output_kinds.h"
 #include "output/exr_reader.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
@@ -62,10 +63,32 @@ std::string farm_crop_file(const std::string& dir, std::size_t k, const std::str
 std::vector<std::string> farm_preview_extensions(const std::vector<std::string>& outputs) {
   std::vector<std::string> out;
   for (const std::string& o : outputs) {
-    std::string e = lowercase_extension(o);
-    if (e == ".tiff") e = ".tif";
-    if ((e == ".png" || e == ".tif") && std::find(out.begin(), out.end(), e) == out.end())
-      out.push_back(e);
+    const std::optional<OutputKind> kind = output_kind(o);
+    if (!kind || !output_format(*kind).preview) continue;
+    const std::string e = output_format(*kind).extension;
+    if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<std::string> assembly_outputs(const std::vector<std::string>& outputs,
+                                          const std::string& scene_path, bool annotations) {
+  std::vector<std::string> out = outputs;
+  std::erase_if(out, [](const std::string& o) {  // figures come from the scene, not from crops
+    const std::optional<OutputKind> kind = output_kind(o);
+    return kind && output_format(*kind).page;
+  });
+  if (out.empty())
+    throw InputError(scene_path, "output.files", "nothing an assembly can write",
+                     "give -o poster.exr (and -o poster.png)");
+  for (const std::string& o : out) {
+    const std::optional<OutputKind> kind = output_kind(o);
+    if (!kind || !output_format(*kind).assembles)
+      throw InputError("", "-o " + o, "not a kind an assembly writes", assembly_kinds_help());
+    if (annotations && kind != OutputKind::kExr)
+      throw InputError(scene_path, "annotations",
+                       "an assembled preview has no annotations (" + o + ")",
+                       "assemble the EXR, and render the figure pages from the scene");
   }
   return out;
 }
@@ -197,11 +220,12 @@ FarmManifest read_farm_manifest(const std::string& dir) {
   return m;
 }
 
-AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
-                             const std::vector<std::string>& outputs, const std::string& software) {
-  AssemblyReport report;
-  // Every crop is checked before anything is written.
-  std::vector<std::string> files;
+namespace {
+
+// Every crop's EXR, checked against the manifest and against crop 0 before anything is
+// written; the header of crop 0.
+ExrHeader check_crops(const std::string& dir, const FarmManifest& m,
+                      std::vector<std::string>& files) {
   std::unique_ptr<ExrHeader> first;
   int next_row = 0;
   for (std::size_t k = 0; k < m.crops.size(); ++k) {
@@ -233,31 +257,67 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
   if (next_row != m.height)
     throw InputError(dir, "crops", "the crops do not cover the image",
                      "write the farm again with tensorloom farm");
+  return *first;
+}
 
-  ExrHeader final_header = *first;
+// The rows of every preview crop of `kind`, copied as encoded (bands of rows too).
+void copy_preview_crops(const std::string& dir, const FarmManifest& m, OutputKind kind,
+                        PreviewWriter& out) {
+  const std::string ext = output_format(kind).extension;
+  std::vector<uint16_t> rows;
+  for (std::size_t k = 0; k < m.crops.size(); ++k) {
+    const std::string file = farm_crop_file(dir, k, ext);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // as written: no premultiplication
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file, &config);
+    const PixelRect& c = m.crops[k];
+    if (!in || in->spec().width != m.width || in->spec().height != c.height() ||
+        in->spec().nchannels != 4)
+      throw InputError(file, "", "this preview crop is missing or not of its crop's size",
+                       fmt::format("run task.sh {} again, then assemble", k));
+    const OIIO::TypeDesc type =
+        kind == OutputKind::kPng ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    for (int y = c.y0; y < c.y1; y += m.band_rows) {
+      const int y1 = std::min(c.y1, y + m.band_rows);
+      rows.resize(static_cast<std::size_t>(m.width) * 4 * static_cast<std::size_t>(y1 - y));
+      if (!in->read_scanlines(0, 0, y - c.y0, y1 - c.y0, 0, 0, 4, type, rows.data()))
+        throw InputError(file, "", "cannot read the preview crop: " + in->geterror(),
+                         fmt::format("run task.sh {} again, then assemble", k));
+      out.write_encoded(y, y1, rows.data());
+    }
+  }
+}
+
+}  // namespace
+
+AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
+                             const std::vector<std::string>& outputs, const std::string& software) {
+  AssemblyReport report;
+  std::vector<std::string> files;
+  ExrHeader final_header = check_crops(dir, m, files);
   final_header.window = {0, 0, m.width, m.height};
   final_header.scene_hash = m.scene_hash;
   final_header.tile_size = m.band_rows;
   final_header.software = software;
   std::vector<std::unique_ptr<ExrWriter>> exrs;
   std::vector<std::unique_ptr<PreviewWriter>> previews;
-  std::vector<std::string> preview_extensions;
+  std::vector<OutputKind> preview_kinds;
   const std::vector<std::string> rendered = farm_preview_extensions(m.outputs);
   for (const std::string& o : outputs) {
     const std::string path = resolved(dir, o);
-    const std::string ext = lowercase_extension(o) == ".tiff" ? ".tif" : lowercase_extension(o);
-    if (ext == ".exr") {
+    const std::optional<OutputKind> kind = output_kind(o);
+    if (!kind || !output_format(*kind).assembles)
+      throw InputError("", "-o " + o, "not a kind an assembly writes", assembly_kinds_help());
+    const std::string ext = output_format(*kind).extension;
+    if (kind == OutputKind::kExr) {
       exrs.push_back(std::make_unique<ExrWriter>(path, final_header));
-    } else if (PreviewWriter::handles(o)) {
+    } else {
       if (std::find(rendered.begin(), rendered.end(), ext) == rendered.end())
         throw InputError("", "-o " + o, "the tasks rendered no " + ext + " crops",
                          "name " + ext + " among the farm's outputs (tensorloom farm -o)");
       previews.push_back(
           std::make_unique<PreviewWriter>(path, final_header.window, software, final_header.dpi));
-      preview_extensions.push_back(ext);
-    } else {
-      throw InputError("", "-o " + o, "assembly writes .exr, .png and .tif",
-                       "render figures (.pdf, .svg) from the scene itself");
+      preview_kinds.push_back(*kind);
     }
   }
   FilmBand band;
@@ -272,31 +332,8 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
       report.band_bytes = std::max(report.band_bytes, band.pixels.size() * sizeof(FilmPixel));
     }
   }
-  // Previews: rows of the preview crops, copied as encoded (bands of rows too).
-  for (std::size_t p = 0; p < previews.size(); ++p) {
-    const std::string& ext = preview_extensions[p];
-    std::vector<uint16_t> rows;
-    for (std::size_t k = 0; k < m.crops.size(); ++k) {
-      const std::string file = farm_crop_file(dir, k, ext);
-      OIIO::ImageSpec config;
-      config.attribute("oiio:UnassociatedAlpha", 1);  // as written: no premultiplication
-      std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file, &config);
-      const PixelRect& c = m.crops[k];
-      if (!in || in->spec().width != m.width || in->spec().height != c.height() ||
-          in->spec().nchannels != 4)
-        throw InputError(file, "", "this preview crop is missing or not of its crop's size",
-                         fmt::format("run task.sh {} again, then assemble", k));
-      const OIIO::TypeDesc type = ext == ".png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-      for (int y = c.y0; y < c.y1; y += m.band_rows) {
-        const int y1 = std::min(c.y1, y + m.band_rows);
-        rows.resize(static_cast<std::size_t>(m.width) * 4 * static_cast<std::size_t>(y1 - y));
-        if (!in->read_scanlines(0, 0, y - c.y0, y1 - c.y0, 0, 0, 4, type, rows.data()))
-          throw InputError(file, "", "cannot read the preview crop: " + in->geterror(),
-                           fmt::format("run task.sh {} again, then assemble", k));
-        previews[p]->write_encoded(y, y1, rows.data());
-      }
-    }
-  }
+  for (std::size_t p = 0; p < previews.size(); ++p)
+    copy_preview_crops(dir, m, preview_kinds[p], *previews[p]);
   for (auto& w : exrs) w->commit();
   for (auto& w : previews) w->commit();
   return report;

@@ -53,6 +53,11 @@ FarmManifest read_farm_manifest(const std::string& dir);
 std::string farm_crop_file(const std::string& dir, std::size_t k, const std::string& extension);
 // The preview kinds among `outputs` (".png", ".tif"), each once: the tasks render them too.
 std::vector<std::string> farm_preview_extensions(const std::vector<std::string>& outputs);
+// What a farm's assembly will write of `outputs` (the figure pages left out: they come from the
+// scene); throws InputError for a kind an assembly cannot write, for nothing left, and for
+// previews of a scene with annotations (an assembled preview has none).
+std::vector<std::string> assembly_outputs(const std::vector<std::string>& outputs,
+                                          const std::string& scene_path, bool annotations);
 
 struct AssemblyReport {
   int bands = 0;

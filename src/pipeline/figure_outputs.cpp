@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/output_kinds.h"
 #include "figure/cairo_figure.h"
 #include "figure/svg_figure.h"
 
@@ -166,9 +167,9 @@ void add_topology(const TopologyLayer& t, const PreparedScene& p, const Projecti
 }  // namespace
 
 bool is_figure_output(const std::string& file, const SceneDesc& scene) {
-  const std::string e = lowercase_extension(file);
-  if (e == ".pdf" || e == ".svg") return true;
-  return scene.annotations && (e == ".png" || e == ".tif" || e == ".tiff");
+  const std::optional<OutputKind> kind = output_kind(file);
+  if (!kind) return false;
+  return output_format(*kind).page || (scene.annotations && output_format(*kind).preview);
 }
 
 bool has_topology_layer(const std::vector<PreparedLayer>& layers) {
@@ -228,10 +229,10 @@ FigureContent figure_content(const PreparedScene& p) {
 
 void write_figure(const std::string& file, const FigureDoc& doc, const FigureCanvas& render,
                   const std::string& software) {
-  const std::string e = lowercase_extension(file);
-  if (e == ".pdf")
+  const std::optional<OutputKind> kind = output_kind(file);
+  if (kind == OutputKind::kPdf)
     write_figure_pdf(file, doc, render, software);
-  else if (e == ".svg")
+  else if (kind == OutputKind::kSvg)
     write_figure_svg(file, doc, render, software);
   else
     write_figure_raster(file, doc, render, software);

@@ -6,8 +6,9 @@
 
 #include "core/error.h"
 #include "core/interrupt.h"
-#include "field/eigen2.h"
+#include "field/geometry2.h"
 #include "glyphs/glyph_placement.h"
+#include "phase/phase_setup.h"
 #include "pipeline/camera_setup.h"
 #include "pipeline/color_ranges.h"
 #include "pipeline/side_by_side.h"
@@ -34,7 +35,7 @@ void check_limits(const SceneDesc& scene, const Framing& framing, const RenderLi
 
 // The global phases the layers use, solved once per field for the finest stripes any layer
 // asks for at the default framing (the whole domain across the film), no finer than the mesh
-// carries (stripe_phase_period); Eq. 4 levels are whole multiples of it.
+// carries (phase/phase_setup.h); Eq. 4 levels are whole multiples of it.
 // Eq. 5 goes into the solve (the frequency scaled by the mapped eigenvalue per vertex) when
 // every layer using that phase asks for it with the same mapping; otherwise the phase is
 // even and eigenvalue layers scale their levels instead (frequency.h).
@@ -65,32 +66,12 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
                            const PipelineOptions* cache) {
   const TensorField2& field = p.stages.field;
   if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty()) return;
-  Vec2 lo = field.mesh.points[0], hi = lo;
-  for (const Vec2& q : field.mesh.points)
-    lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
-    hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-  const double pixel = std::max(hi.x - lo.x, hi.y - lo.y) / std::max(framing.width, framing.height);
-  double reference[2] = {1, 1};  // F_ref of each field's Eq. 5 phase
-  const auto params = [&](int k) {
-    StripePhaseParams q;
-    q.field = k == 1 ? EigenField::kMajor : EigenField::kMinor;
-    q.period = stripe_phase_period(field.mesh, request.wanted_px[k] * pixel);
-    if (request.eq5[k]) {  // the major field's stripes by λ2, the minor's by λ1 (Eq. 5's η_t, η_s)
-      // Eq. 5 multiplies η (the coordinate's change per pixel) by F: a large F (expansion)
-      // means fewer periods per pixel, so the phase's frequency is ν·F_ref/F. F_ref is the
-      // smallest F over the field, so the most compressed stripes have the period asked for
-      // (and the mesh carries them: the period is checked against it above), the others are
-      // wider by F/F_ref.
-      q.frequency_scale.resize(field.tensors.size());
-      reference[k] = INFINITY;
-      for (std::size_t v = 0; v < field.tensors.size(); ++v) {
-        const Eigen2 e = eigen_decompose(field.tensors[v]);
-        q.frequency_scale[v] = (*request.mapping[k])(k == 1 ? e.lambda2 : e.lambda1);
-        reference[k] = std::min(reference[k], q.frequency_scale[v]);
-      }
-      for (double& f : q.frequency_scale) f = reference[k] / f;
-    }
-    return q;
+  const double pixel =
+      bounding_box(field.mesh.points).longer_side() / std::max(framing.width, framing.height);
+  const auto setup = [&](int k) {  // k = 1: the major field's stripes; 0: the minor's
+    return phase_setup(field, k == 1 ? EigenField::kMajor : EigenField::kMinor,
+                       request.wanted_px[k] * pixel,
+                       request.eq5[k] ? request.mapping[k] : std::nullopt);
   };
   const FieldDigest digest = !cache                  ? FieldDigest{}
                              : p.stages.field_digest ? *p.stages.field_digest
@@ -99,14 +80,12 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
   side_by_side(
       [&] {
         if (request.wanted_px[1] > 0)
-          p.phase_major = prepare_stripe_phase(field, digest, params(1), cache);
+          p.phase_major = prepare_stripe_phase(field, digest, setup(1), cache);
       },
       [&] {
         if (request.wanted_px[0] > 0)
-          p.phase_minor = prepare_stripe_phase(field, digest, params(0), cache);
+          p.phase_minor = prepare_stripe_phase(field, digest, setup(0), cache);
       });
-  if (p.phase_major) p.phase_major->frequency_reference = reference[1];
-  if (p.phase_minor) p.phase_minor->frequency_reference = reference[0];
 }
 
 }  // namespace

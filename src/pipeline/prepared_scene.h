@@ -4,8 +4,9 @@
 //
 //   SceneDesc scene = load_scene_file("scenes/default.json");
 //   std::unique_ptr<PreparedScene> prepared = prepare_scene(scene, PipelineOptions{});
-//   write_outputs(*prepared, {"default.exr", "default.png"}, OutputRun{});   // output.h
-//   FilmBand film = render_window(prepared->inputs(), prepared->settings);   // or in memory
+//   write_outputs(*prepared, {"default.exr", "default.png"}, OutputRun{});  // write_outputs.h
+//   FilmBand film = render_window(prepared->inputs(), prepared->settings);  // or in memory
+// (examples/minimal.cpp is this sketch compiled and run by CI.)
 //
 // prepare_scene: the field (built in or read), the limits (checked before any long work), the
 // segmentation and cell geometry (from the cache when it holds them), and then assemble_scene.
@@ -62,9 +63,9 @@ struct PreparedScene {
   std::unique_ptr<EmbreeScene> embree;
   Camera camera;
   RenderSettings settings;
-  // The global stripe phases of both fields, solved when a layer uses global coordinates, with
-  // the base period of 1/8 of the domain's longer side: the coarsest stripes a layer can ask
-  // for (its Eq. 4 levels are whole multiples of the base).
+  // The global stripe phases of both fields, solved when a layer uses global coordinates, for
+  // the finest period any layer asks at the default framing, no finer than the mesh carries
+  // (phase/phase_setup.h); a layer's Eq. 4 levels are whole multiples of that base.
   std::optional<StripePhase> phase_major, phase_minor;
   std::optional<BlurParams> blur;  // weight ranges resolved
   std::optional<OpacityParams> opacity;

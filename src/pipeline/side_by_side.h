@@ -3,7 +3,7 @@
 // first, so a scene with two faults always names the same one.
 //
 //   side_by_side([&] { locator = std::make_unique<PointLocator>(field.mesh); },
-//                [&] { phase = prepare_stripe_phase(field, digest, params, cache); });
+//                [&] { phase = prepare_stripe_phase(field, digest, setup, cache); });
 //
 // The steps must not write what the other reads (each fills its own results); nothing they
 // compute depends on which runs first, so the results are the same bits as one after the other.

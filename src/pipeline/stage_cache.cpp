@@ -94,18 +94,25 @@ void prepare_cells(CachedStages& p, const TensorField2& field, const CellParams&
 }
 
 StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& digest,
-                                 const StripePhaseParams& params, const PipelineOptions* options) {
-  if (!options || !options->use_cache) return solve_stripe_phase(field, params);
-  const std::string dir = cache_dir(*options);
-  const std::string key =
-      stripe_phase_cache_key(segmentation_cache_key(digest, SegmentationParams{}), params);
-  const std::string file = dir + "/phase-" + key + ".bin";
-  bool from_cache = false;
-  return *load_or_build<StripePhase>(
-      true, dir, file, from_cache,
-      [&](std::string& why) { return load_stripe_phase(file, key, why); },
-      [&] { return solve_stripe_phase(field, params); },
-      [&](const StripePhase& s) { save_stripe_phase(s, file, key); });
+                                 const PhaseSetup& setup, const PipelineOptions* options) {
+  const StripePhaseParams& params = setup.params;
+  StripePhase phase;
+  if (!options || !options->use_cache) {
+    phase = solve_stripe_phase(field, params);
+  } else {
+    const std::string dir = cache_dir(*options);
+    const std::string key =
+        stripe_phase_cache_key(segmentation_cache_key(digest, SegmentationParams{}), params);
+    const std::string file = dir + "/phase-" + key + ".bin";
+    bool from_cache = false;
+    phase = *load_or_build<StripePhase>(
+        true, dir, file, from_cache,
+        [&](std::string& why) { return load_stripe_phase(file, key, why); },
+        [&] { return solve_stripe_phase(field, params); },
+        [&](const StripePhase& s) { save_stripe_phase(s, file, key); });
+  }
+  phase.frequency_reference = setup.frequency_reference;  // chosen with the scale, not cached
+  return phase;
 }
 
 }  // namespace tl

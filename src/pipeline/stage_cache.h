@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cells/cell_geometry.h"
+#include "phase/phase_setup.h"
 #include "phase/stripe_phase.h"
 #include "segmentation/cache.h"
 #include "segmentation/segmentation.h"
@@ -31,10 +32,10 @@ struct CachedStages {
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options);
-// The stripe phase from the cache when it holds it, else solved and stored (no cache: solved).
-// `digest`: digest_field(field), made once by the caller.
+// The stripe phase from the cache when it holds it, else solved and stored (no cache: solved),
+// with the setup's F_ref. `digest`: digest_field(field), made once by the caller.
 StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& digest,
-                                 const StripePhaseParams& params, const PipelineOptions* options);
+                                 const PhaseSetup& setup, const PipelineOptions* options);
 void prepare_cells(CachedStages& prepared, const TensorField2& field, const CellParams& params,
                    const PipelineOptions& options);
 

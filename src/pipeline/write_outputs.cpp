@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/output_kinds.h"
 #include "figure/annotation_overlay.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
@@ -20,10 +21,8 @@ void check_output_names(const std::vector<std::string>& files, const std::string
     throw InputError(where, "output.files", "nothing to write",
                      "give -o out.exr (or out.png), or list files in output.files");
   for (const std::string& o : files)
-    if (lowercase_extension(o) != ".exr" && !PreviewWriter::handles(o) &&
-        lowercase_extension(o) != ".pdf" && lowercase_extension(o) != ".svg")
-      throw InputError("", "-o " + o, "unknown output format",
-                       "use .exr (colour and data), .png or .tif (preview), .pdf or .svg (figure)");
+    if (!output_kind(o))
+      throw InputError("", "-o " + o, "unknown output format", output_kinds_help());
 }
 
 namespace {
@@ -60,7 +59,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
   for (const std::string& o : files) {
     if (is_figure_output(o, scene)) {
       figures.push_back(o);
-    } else if (lowercase_extension(o) == ".exr") {
+    } else if (output_kind(o) == OutputKind::kExr) {
       ExrHeader h;
       h.width = settings.width, h.height = settings.height, h.window = settings.window;
       h.data_channels = scene.film.data_channels;

@@ -122,14 +122,12 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
   };
   if (in.phase_minor) {
     b.has_phase_minor[j] = true;
-    b.reference_minor[j] =
-        in.phase_minor->frequency_scaled ? in.phase_minor->frequency_reference : 0;
+    b.reference_minor[j] = in.phase_minor->eq5_reference();
     sample(*in.phase_minor, b.phase_minor[j], b.pds_dx[j], b.pds_dy[j]);
   }
   if (in.phase_major) {
     b.has_phase_major[j] = true;
-    b.reference_major[j] =
-        in.phase_major->frequency_scaled ? in.phase_major->frequency_reference : 0;
+    b.reference_major[j] = in.phase_major->eq5_reference();
     sample(*in.phase_major, b.phase_major[j], b.pdt_dx[j], b.pdt_dy[j]);
   }
 }
@@ -278,134 +276,183 @@ void fill_glyph_data(const RenderInputs& in, const std::vector<GlyphLook>& looks
   px.z = static_cast<float>(in.camera.depth(rays.ray, hit.t));
 }
 
-// Renders the pixels of `tile` (inside band.rect) block by block.
+// The pixels of one tile (inside band.rect), packet by packet: a packet is a 4 × 4 block of
+// pixels, one lane each; each of its samples is traced as 16 rays, glyph hits and misses are
+// shaded lane by lane and the plane hits as one batch (the wavefront), then summed.
+class TileRenderer {
+ public:
+  TileRenderer(const RenderInputs& in, const RenderSettings& rs,
+               const std::vector<GlyphLook>& looks, const PixelRect& tile, FilmBand& band)
+      : in_(in),
+        rs_(rs),
+        looks_(looks),
+        tile_(tile),
+        band_(band),
+        scale_(differential_scale_for(rs.spp)),
+        footprint_(scale_),
+        whole_pixel_(1.0),
+        spp_(static_cast<uint32_t>(rs.spp)),
+        strata_(pixel_strata(spp_)),
+        data_from_sample_(spp_ == 1 && rs.data_channels),
+        shadows_(in.glyph_style.shadows && !in.scene.glyphs().empty()) {}
+
+  void render() {
+    const int bx0 = tile_.x0 - tile_.x0 % kBlock, by0 = tile_.y0 - tile_.y0 % kBlock;
+    for (int by = by0; by < tile_.y1; by += kBlock)
+      for (int bx = bx0; bx < tile_.x1; bx += kBlock) render_packet(bx, by);
+  }
+
+ private:
+  const RenderInputs& in_;
+  const RenderSettings& rs_;
+  const std::vector<GlyphLook>& looks_;
+  const PixelRect& tile_;
+  FilmBand& band_;
+  // Divisions by the sample's footprint and (for the data ray) by a whole pixel: powers of two
+  // for 1, 4, 16 … spp, so multiplications.
+  const double scale_;
+  const ExactDivisor footprint_, whole_pixel_;
+  const uint32_t spp_;
+  const PixelStrata strata_;
+  const bool data_from_sample_;  // one sample per pixel: that sample (the centre) gives the data
+  const bool shadows_;
+  // Scratch of the packet in hand. Declared once per tile, since zeroing them per sample showed
+  // in the glyph scene's profile. A lane's colour is set for every sample (only those inside the
+  // tile are written out), a plane point read only where a shadow ray is wanted.
+  int bx_ = 0, by_ = 0;  // the packet's corner pixel
+  RayWithDifferentials rays_[kLanes];
+  bool active_[kLanes] = {};
+  Hit hits_[kLanes];
+  PixelKey keys_[kLanes];
+  Rgba sum_[kLanes] = {};
+  Rgba c_[kLanes];
+  Vec2 plane_point_[kLanes];
+  TileMemo memo_;
+  ShadingBatch batch_;
+  LaneColors colors_;
+
+  void lane_pixel(int lane, int& x, int& y) const {
+    x = bx_ + lane % kBlock, y = by_ + lane / kBlock;
+  }
+
+  void render_packet(int bx, int by) {
+    bx_ = bx, by_ = by;
+    for (int i = 0; i < kLanes; ++i) {
+      int x, y;
+      lane_pixel(i, x, y);
+      active_[i] = x < rs_.width && y < rs_.height;
+      keys_[i] = pixel_key(x, y, rs_.seed);
+      sum_[i] = {};
+    }
+    for (uint32_t k = 0; k < spp_; ++k) add_sample(k);
+    if (spp_ > 1 && rs_.data_channels) trace_data();  // one ray through each pixel's centre
+    write_colours();
+  }
+
+  // The lanes inside the tile whose ray hit the plane, in lane order, into `lanes` (their
+  // count returned); `on_glyph(i, x, y)` for those that hit a glyph.
+  template <typename OnGlyph>
+  int plane_hit_lanes(int* lanes, const OnGlyph& on_glyph) const {
+    int planes = 0;
+    for (int i = 0; i < kLanes; ++i) {
+      int x, y;
+      lane_pixel(i, x, y);
+      if (!tile_.contains(x, y) || !hits_[i].valid) continue;
+      if (is_glyph(hits_[i]))
+        on_glyph(i, x, y);
+      else
+        lanes[planes++] = i;
+    }
+    return planes;
+  }
+
+  // The data channels of the batch's plane hits, which came from packet lanes `lanes`.
+  void fill_plane_data(const int* lanes, int planes) {
+    for (int j = 0; j < planes; ++j) {
+      const int i = lanes[j];
+      int x, y;
+      lane_pixel(i, x, y);
+      fill_data(in_, batch_, j, rays_[i], hits_[i], band_.at(x, y));
+    }
+  }
+
+  // Sample k of every lane: traced, shaded (glyphs and misses lane by lane, then all plane hits
+  // of the packet as one batch: gather, vector analysis, every layer over all lanes), shadowed
+  // and added to the lanes' sums.
+  void add_sample(uint32_t k) {
+    const SampleStratum stratum = sample_stratum(k, strata_);
+    for (int i = 0; i < kLanes; ++i) {
+      int x, y;
+      lane_pixel(i, x, y);
+      const Vec2 f = pixel_sample(x, y, stratum, keys_[i]);
+      rays_[i] = in_.camera.generate(f.x, f.y, scale_);
+      c_[i] = rs_.background;
+    }
+    trace(in_.scene.handle(), rs_.tracer, rays_, active_, hits_);
+    bool wants_shadow[kLanes] = {}, shadowed[kLanes] = {};
+    int lanes[kLanes];
+    const int planes = plane_hit_lanes(lanes, [&](int i, int x, int y) {
+      c_[i] = glyph_color(in_, looks_, rays_[i], hits_[i]);
+      if (data_from_sample_) fill_glyph_data(in_, looks_, rays_[i], hits_[i], band_.at(x, y));
+    });
+    if (planes > 0) {
+      gather_plane_batch(in_, rays_, hits_, lanes, planes, footprint_, k == 0, memo_, batch_);
+      shade_layers(in_.layers, batch_, colors_);
+      for (int j = 0; j < planes; ++j) {
+        const int i = lanes[j];
+        const auto jj = static_cast<std::size_t>(j);
+        c_[i] = {colors_.r[jj], colors_.g[jj], colors_.b[jj], colors_.a[jj]};
+        plane_point_[i] = {batch_.x[jj], batch_.y[jj]};
+        wants_shadow[i] = shadows_;
+      }
+      if (data_from_sample_) fill_plane_data(lanes, planes);
+    }
+    if (shadows_) in_shadow(in_, rs_.tracer, plane_point_, wants_shadow, shadowed);
+    for (int i = 0; i < kLanes; ++i) {
+      if (shadowed[i]) {
+        const double lit = 1 - in_.glyph_style.shadow_strength;
+        c_[i].r *= lit, c_[i].g *= lit, c_[i].b *= lit;
+      }
+      sum_[i].r += c_[i].r, sum_[i].g += c_[i].g, sum_[i].b += c_[i].b, sum_[i].a += c_[i].a;
+    }
+  }
+
+  // With several samples per pixel the data come from one more ray through each centre.
+  void trace_data() {
+    for (int i = 0; i < kLanes; ++i) {
+      int x, y;
+      lane_pixel(i, x, y);
+      rays_[i] = in_.camera.generate(x + 0.5, y + 0.5, 1.0);
+    }
+    trace(in_.scene.handle(), rs_.tracer, rays_, active_, hits_);
+    int lanes[kLanes];
+    const int planes = plane_hit_lanes(lanes, [&](int i, int x, int y) {
+      fill_glyph_data(in_, looks_, rays_[i], hits_[i], band_.at(x, y));
+    });
+    gather_plane_batch(in_, rays_, hits_, lanes, planes, whole_pixel_, false, memo_, batch_);
+    fill_plane_data(lanes, planes);
+  }
+
+  void write_colours() {
+    for (int i = 0; i < kLanes; ++i) {
+      int x, y;
+      lane_pixel(i, x, y);
+      if (!tile_.contains(x, y)) continue;
+      FilmPixel& px = band_.at(x, y);
+      const double inv = 1.0 / rs_.spp;
+      px.r = static_cast<float>(sum_[i].r * inv);
+      px.g = static_cast<float>(sum_[i].g * inv);
+      px.b = static_cast<float>(sum_[i].b * inv);
+      px.a = static_cast<float>(sum_[i].a * inv);
+    }
+  }
+};
+
 void render_tile(const RenderInputs& in, const RenderSettings& rs,
                  const std::vector<GlyphLook>& looks, const PixelRect& tile, FilmBand& band) {
   if (rs.cancel && rs.cancel->load(std::memory_order_relaxed)) throw Interrupted();
   set_render_fp_mode();
-  const double scale = differential_scale_for(rs.spp);
-  // Divisions by the sample's footprint and (for the data ray) by a whole pixel: powers of two
-  // for 1, 4, 16 … spp, so multiplications.
-  const ExactDivisor footprint(scale), whole_pixel(1.0);
-  const auto spp = static_cast<uint32_t>(rs.spp);
-  const PixelStrata strata = pixel_strata(spp);
-  const bool data_from_sample = spp == 1 && rs.data_channels;
-  const bool shadows = in.glyph_style.shadows && !in.scene.glyphs().empty();
-  const int bx0 = tile.x0 - tile.x0 % kBlock, by0 = tile.y0 - tile.y0 % kBlock;
-  RayWithDifferentials rays[kLanes];
-  bool active[kLanes];
-  Hit hits[kLanes];
-  TileMemo memo;
-  ShadingBatch batch;
-  LaneColors colors;
-  // Per sample; declared once, since zeroing them per sample showed in the glyph scene's
-  // profile. A lane's colour is set for every sample inside the tile (the others are never
-  // written out), a plane point read only where a shadow ray is wanted.
-  Rgba c[kLanes];
-  Vec2 plane_point[kLanes];
-  for (int by = by0; by < tile.y1; by += kBlock)
-    for (int bx = bx0; bx < tile.x1; bx += kBlock) {
-      Rgba sum[kLanes] = {};
-      const auto lane_pixel = [&](int lane, int& x, int& y) {
-        x = bx + lane % kBlock, y = by + lane / kBlock;
-      };
-      PixelKey keys[kLanes];
-      for (int i = 0; i < kLanes; ++i) {
-        int x, y;
-        lane_pixel(i, x, y);
-        active[i] = x < rs.width && y < rs.height;
-        keys[i] = pixel_key(x, y, rs.seed);
-      }
-      for (uint32_t k = 0; k < spp; ++k) {
-        const SampleStratum stratum = sample_stratum(k, strata);
-        for (int i = 0; i < kLanes; ++i) {
-          int x, y;
-          lane_pixel(i, x, y);
-          const Vec2 f = pixel_sample(x, y, stratum, keys[i]);
-          rays[i] = in.camera.generate(f.x, f.y, scale);
-        }
-        trace(in.scene.handle(), rs.tracer, rays, active, hits);
-        // The wavefront: glyphs and misses lane by lane, then all plane hits of the packet as
-        // one batch (gather, vector analysis, every layer over all lanes).
-        bool wants_shadow[kLanes] = {}, shadowed[kLanes] = {};
-        int plane_lanes[kLanes];
-        int planes = 0;
-        for (int i = 0; i < kLanes; ++i) {
-          int x, y;
-          lane_pixel(i, x, y);
-          if (!tile.contains(x, y)) continue;
-          c[i] = rs.background;
-          // With one sample per pixel that sample is the pixel centre: it gives the data.
-          if (hits[i].valid && is_glyph(hits[i])) {
-            c[i] = glyph_color(in, looks, rays[i], hits[i]);
-            if (data_from_sample) fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
-          } else if (hits[i].valid) {
-            plane_lanes[planes++] = i;
-          }
-        }
-        if (planes > 0) {
-          gather_plane_batch(in, rays, hits, plane_lanes, planes, footprint, k == 0, memo, batch);
-          shade_layers(in.layers, batch, colors);
-          for (int j = 0; j < planes; ++j) {
-            const int i = plane_lanes[j];
-            const auto jj = static_cast<std::size_t>(j);
-            c[i] = {colors.r[jj], colors.g[jj], colors.b[jj], colors.a[jj]};
-            plane_point[i] = {batch.x[jj], batch.y[jj]};
-            wants_shadow[i] = shadows;
-            if (data_from_sample) {
-              int x, y;
-              lane_pixel(i, x, y);
-              fill_data(in, batch, j, rays[i], hits[i], band.at(x, y));
-            }
-          }
-        }
-        if (shadows) in_shadow(in, rs.tracer, plane_point, wants_shadow, shadowed);
-        for (int i = 0; i < kLanes; ++i) {
-          if (shadowed[i]) {
-            const double lit = 1 - in.glyph_style.shadow_strength;
-            c[i].r *= lit, c[i].g *= lit, c[i].b *= lit;
-          }
-          sum[i].r += c[i].r, sum[i].g += c[i].g, sum[i].b += c[i].b, sum[i].a += c[i].a;
-        }
-      }
-      if (spp > 1 && rs.data_channels) {  // the data come from one ray through the centre
-        for (int i = 0; i < kLanes; ++i) {
-          int x, y;
-          lane_pixel(i, x, y);
-          rays[i] = in.camera.generate(x + 0.5, y + 0.5, 1.0);
-        }
-        trace(in.scene.handle(), rs.tracer, rays, active, hits);
-        int plane_lanes[kLanes];
-        int planes = 0;
-        for (int i = 0; i < kLanes; ++i) {
-          int x, y;
-          lane_pixel(i, x, y);
-          if (!tile.contains(x, y) || !hits[i].valid) continue;
-          if (is_glyph(hits[i]))
-            fill_glyph_data(in, looks, rays[i], hits[i], band.at(x, y));
-          else
-            plane_lanes[planes++] = i;
-        }
-        gather_plane_batch(in, rays, hits, plane_lanes, planes, whole_pixel, false, memo, batch);
-        for (int j = 0; j < planes; ++j) {
-          const int i = plane_lanes[j];
-          int x, y;
-          lane_pixel(i, x, y);
-          fill_data(in, batch, j, rays[i], hits[i], band.at(x, y));
-        }
-      }
-      for (int i = 0; i < kLanes; ++i) {
-        int x, y;
-        lane_pixel(i, x, y);
-        if (!tile.contains(x, y)) continue;
-        FilmPixel& px = band.at(x, y);
-        const double inv = 1.0 / rs.spp;
-        px.r = static_cast<float>(sum[i].r * inv);
-        px.g = static_cast<float>(sum[i].g * inv);
-        px.b = static_cast<float>(sum[i].b * inv);
-        px.a = static_cast<float>(sum[i].a * inv);
-      }
-    }
+  TileRenderer(in, rs, looks, tile, band).render();
 }
 
 void check(const RenderSettings& rs, const PixelRect& w) {

@@ -34,8 +34,6 @@ void read_post(JsonReader r, PostDesc& post) {
     o.number("strength", post.opacity->strength, 0, 1);
     o.finish();
   }
-  r.object("blur");
-  r.object("opacity");
   r.finish();
 }
 
@@ -100,8 +98,4 @@ void read_layer(JsonReader r, Layer& layer, double dpi) {
   read_layer_kind(type, r, layer.kind, LayerReadContext{dpi});
   r.finish();
 }
-
-// Replaces every {"preset": name, …} layer by the preset's object with the entry's other keys
-// on top. The preset alone is validated first, so its own mistakes name its file.
-// The preset named by `entry` with the entry's other keys on top.
 }  // namespace tl

@@ -303,12 +303,13 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
     top.string("description", s.description);
     top.string("look_for", s.look_for);  // one line: what a reader should see (the gallery)
     read_field(top.object("field"), path, s.field);
+    top.accept("segmentation");  // read here from the JSON itself
     if (top.has("segmentation"))
       s.segmentation = read_segmentation_params(j["segmentation"], path, "segmentation");
-    top.object("segmentation");  // (marks the key as known)
     read_cells(top.object("cells"), s.cells);
     read_camera(top.object("camera"), path, s.camera);
     read_film(top.object("film"), path, s.film);
+    top.accept("layers");  // read here from the JSON itself
     if (top.has("layers")) {
       const auto& layers = j["layers"];
       if (!layers.is_array())
@@ -325,7 +326,6 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
     } else {
       s.layers.push_back(Layer{});  // the cell-id debug view
     }
-    top.has("layers");
     if (top.has("glyphs")) {
       s.glyphs.emplace();
       read_glyphs(top.object("glyphs"), *s.glyphs);

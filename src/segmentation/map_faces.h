@@ -6,6 +6,7 @@
 #include <chrono>
 #include <vector>
 
+#include "field/geometry2.h"
 #include "segmentation/planar_map.h"
 #include "segmentation/segmentation.h"
 

@@ -65,6 +65,11 @@ struct PlanarMap::Impl {
     std::sort(ids.begin(), ids.end());
     return ids;
   }
+
+  // The steps of snapshot(), in order.
+  void number_chains(MapSnapshot& snap);
+  std::vector<int> classify_faces();  // per bounded face: 1 inside the domain, 0 outside
+  void describe_faces(const std::vector<int>& inside, MapSnapshot& snap);
 };
 
 PlanarMap::PlanarMap(std::vector<LineOrigin> line_origins) : impl_(std::make_unique<Impl>()) {
@@ -118,25 +123,25 @@ void PlanarMap::remove_chains(const std::vector<int>& chains) {
   for (auto& e : doomed) impl_->arr.remove_edge(e);
 }
 
-MapSnapshot PlanarMap::snapshot() {
-  Arrangement& arr = impl_->arr;
-  MapSnapshot snap;
+// Chains: the arrangement's edges joined into runs between nodes; each halfedge gets its chain
+// and whether it runs against it.
+void PlanarMap::Impl::number_chains(MapSnapshot& snap) {
   for (auto he = arr.halfedges_begin(); he != arr.halfedges_end(); ++he) he->set_data({-1, false});
 
   // A node ends chains: degree ≠ 2, or the two edges carry different lines.
   const auto is_node = [&](Arrangement::Vertex_const_handle v) {
     if (v->degree() != 2) return true;
     auto c = v->incident_halfedges();
-    const auto a = impl_->line_set(c);
+    const auto a = line_set(c);
     ++c;
-    return a != impl_->line_set(c);
+    return a != line_set(c);
   };
   const auto add_chain = [&](Arrangement::Halfedge_handle first) {
     // Walks from first->source() forward until a node (or back to the start on a loop).
     const int id = static_cast<int>(snap.chains.size());
     Chain chain;
-    chain.line = impl_->primary_line(first);
-    chain.lines = impl_->line_set(first);
+    chain.line = primary_line(first);
+    chain.lines = line_set(first);
     chain.points.push_back(to_vec(first->source()->point()));
     Arrangement::Halfedge_handle he = first;
     while (true) {
@@ -173,25 +178,26 @@ MapSnapshot PlanarMap::snapshot() {
     } while (walk != he);
     add_chain(start);
   }
+}
 
+std::vector<int> PlanarMap::Impl::classify_faces() {
   // Faces: number the bounded ones; inside/outside by crossing boundary edges from the
   // unbounded face (breadth first, so the answer is exact and needs no geometry).
-  impl_->faces.clear();
+  faces.clear();
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     f->set_data(-1);
     if (f->is_unbounded()) continue;
-    f->set_data(static_cast<int>(impl_->faces.size()));
-    impl_->faces.push_back(f);
+    f->set_data(static_cast<int>(faces.size()));
+    faces.push_back(f);
   }
-  snap.faces.resize(impl_->faces.size());
-  std::vector<int> state(impl_->faces.size(), -1);  // 1 inside, 0 outside
+  std::vector<int> state(faces.size(), -1);  // 1 inside, 0 outside
   std::queue<std::pair<Arrangement::Face_handle, bool>> todo;
   todo.push({arr.unbounded_face(), false});
   const auto visit_ccb = [&](Arrangement::Ccb_halfedge_circulator c, bool inside) {
     auto end = c;
     do {
       Arrangement::Face_handle other = c->twin()->face();
-      const bool next_inside = impl_->has_boundary(c) ? !inside : inside;
+      const bool next_inside = has_boundary(c) ? !inside : inside;
       if (!other->is_unbounded() && state[other->data()] < 0) {
         state[other->data()] = next_inside ? 1 : 0;
         todo.push({other, next_inside});
@@ -205,7 +211,13 @@ MapSnapshot PlanarMap::snapshot() {
     if (!f->is_unbounded()) visit_ccb(f->outer_ccb(), inside);
     for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) visit_ccb(*h, inside);
   }
+  return state;
+}
 
+// Per bounded face its loops of chain uses, its area and whether it is inside the domain; per
+// chain the faces on its two sides.
+void PlanarMap::Impl::describe_faces(const std::vector<int>& state, MapSnapshot& snap) {
+  snap.faces.resize(faces.size());
   const auto loop_of = [&](Arrangement::Ccb_halfedge_circulator c, double& area2) {
     std::vector<ChainUse> uses;
     auto end = c;
@@ -224,8 +236,8 @@ MapSnapshot PlanarMap::snapshot() {
       uses.pop_back();
     return uses;
   };
-  for (std::size_t i = 0; i < impl_->faces.size(); ++i) {
-    Arrangement::Face_handle f = impl_->faces[i];
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    Arrangement::Face_handle f = faces[i];
     MapFace& mf = snap.faces[i];
     mf.inside_domain = state[i] == 1;
     double a2 = 0;
@@ -239,6 +251,13 @@ MapSnapshot PlanarMap::snapshot() {
     const auto [chain, reversed] = he->data();
     snap.chain_faces[chain][reversed ? 1 : 0] = he->face()->data();
   }
+}
+
+MapSnapshot PlanarMap::snapshot() {
+  MapSnapshot snap;
+  impl_->number_chains(snap);
+  const std::vector<int> state = impl_->classify_faces();
+  impl_->describe_faces(state, snap);
   return snap;
 }
 

@@ -6,6 +6,7 @@
 
 #include "field/eigen2.h"
 #include "field/field_scale.h"
+#include "field/geometry2.h"
 #include "field/point_locator.h"
 
 namespace tl {
@@ -83,12 +84,8 @@ SegmentationQuality measure_segmentation_quality(const TensorField2& field, cons
   q.refinement = line_alignment(field, refs, discs);
   q.all = line_alignment(field, all, discs);
 
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (const Vec2& p : field.mesh.points)
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   CellWidths& w = q.widths;
-  w.domain_width = std::max(hi.x - lo.x, hi.y - lo.y);
+  w.domain_width = bounding_box(field.mesh.points).longer_side();
   std::vector<double> widths;
   for (const Cell& c : s.cells) {
     const double width = w.domain_width > 0 ? cell_mean_width(s, c) / w.domain_width : 0;

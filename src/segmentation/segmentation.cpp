@@ -112,34 +112,18 @@ void describe_cell(const Segmentation& seg, const MapSnapshot& snap, Cell& cell)
 
 }  // namespace
 
-Segmentation segment_field(const TensorField2& field, const SegmentationParams& params,
-                           const SegmentationProgress& progress) {
-  const auto say = [&](const std::string& what) {
-    if (progress) progress(what);
-  };
-  validate(params);
-  const auto t0 = Clock::now();
-  Segmentation seg;
-  const MeshTensorSource source(field);
-  SegmentationParams p = params;
-  p.topology.tensorline.relative_shear_constant = params.relative_shear_constant;
-  say("degenerate points and separatrices");
-  const TopologyGraph topology = compute_topology(field, source, p.topology);
-  seg.degenerate = topology.degenerate;
-  seg.tensorline = topology.tensorline;
-  seg.duplicate_separatrices = topology.duplicates_dropped;
-  seg.joined_separatrices = topology.joined;
-  seg.stats.seconds_topology = since(t0);
+namespace {
 
-  // Lines: the boundary loops first, then the separatrices.
-  const auto t1 = Clock::now();
+// The lines the planar map starts from: the boundary loops first, then the separatrices.
+void initial_lines(const TensorField2& field, const TopologyGraph& topology,
+                   std::vector<SegLine>& lines) {
   const double h = mean_edge_length(field.mesh);
   for (const BoundaryLoop& loop : topology.boundary) {
     SegLine l;
     l.origin = LineOrigin::kBoundary;
     for (uint32_t v : loop.vertices) l.points.push_back(field.mesh.points[v]);
     l.points.push_back(field.mesh.points[loop.vertices.front()]);
-    seg.lines.push_back(std::move(l));
+    lines.push_back(std::move(l));
   }
   for (const Separatrix& s : topology.separatrices) {
     SegLine l;
@@ -158,31 +142,38 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
       const double len = length(b - a);
       if (len > 0) l.points.back() = b + (1e-6 * h / len) * (b - a);
     }
-    seg.lines.push_back(std::move(l));
+    lines.push_back(std::move(l));
   }
-  std::vector<LineOrigin> origins;
+}
+
+// The planar map of the lines, pruned of dangling pieces.
+void insert_lines(const std::vector<SegLine>& lines, PlanarMap& map) {
   std::vector<std::vector<Vec2>> polylines;
   std::vector<int> ids;
-  for (std::size_t i = 0; i < seg.lines.size(); ++i) {
-    origins.push_back(seg.lines[i].origin);
-    polylines.push_back(seg.lines[i].points);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    polylines.push_back(lines[i].points);
     ids.push_back(static_cast<int>(i));
   }
-  say("arrangement");
-  PlanarMap map(origins);
   map.insert(polylines, ids);
   map.prune();
-  seg.stats.seconds_arrangement = since(t1);
+}
 
-  const auto t2 = Clock::now();
-  Refiner refiner(field, source, p, topology, seg.lines, map, seg.stats, say);
-  refiner.split_until_stable();
-  refiner.merge_until_stable();
-  seg.stats.min_area = refiner.min_area();
-  seg.stats.min_width = refiner.min_width();
-  seg.stats.seconds_refine = since(t2);
+// A cell's class (segmentation.h): degenerate, boundary, quad or other.
+CellClass classify(const Cell& cell) {
+  bool on_boundary = false;
+  for (const CellSide& s : cell.sides) on_boundary |= s.kind == SideKind::kBoundary;
+  bool alternating = cell.sides.size() == 4;
+  for (std::size_t i = 0; alternating && i < 4; ++i)
+    alternating = cell.sides[i].kind != SideKind::kBoundary &&
+                  cell.sides[i].kind != cell.sides[(i + 1) % 4].kind;
+  if (!cell.degenerate_points.empty()) return CellClass::kDegenerate;
+  if (on_boundary) return CellClass::kBoundary;
+  if (alternating && cell.holes.empty()) return CellClass::kQuad;
+  return CellClass::kOther;
+}
 
-  // The final cells.
+// The final cells: every face of the map inside the domain, described and classified.
+void collect_cells(PlanarMap& map, Refiner& refiner, Segmentation& seg) {
   MapSnapshot snap = map.snapshot();
   seg.stats.arrangement_edges = map.edge_count();
   const auto stats = refiner.face_stats(snap);
@@ -212,22 +203,51 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
           region.distance_to_boundary(degenerate_positions[d]) <=
               std::max(seg.tensorline.snap_radius, seg.degenerate.points[d].radius))
         cell.degenerate_points.push_back(static_cast<int>(d));
-    bool on_boundary = false;
-    for (const CellSide& s : cell.sides) on_boundary |= s.kind == SideKind::kBoundary;
-    bool alternating = cell.sides.size() == 4;
-    for (std::size_t i = 0; alternating && i < 4; ++i)
-      alternating = cell.sides[i].kind != SideKind::kBoundary &&
-                    cell.sides[i].kind != cell.sides[(i + 1) % 4].kind;
-    if (!cell.degenerate_points.empty())
-      cell.cls = CellClass::kDegenerate;
-    else if (on_boundary)
-      cell.cls = CellClass::kBoundary;
-    else if (alternating && cell.holes.empty())
-      cell.cls = CellClass::kQuad;
-    else
-      cell.cls = CellClass::kOther;
+    cell.cls = classify(cell);
     seg.cells.push_back(std::move(cell));
   }
+}
+
+}  // namespace
+
+// The steps of segmentation.h, in order.
+Segmentation segment_field(const TensorField2& field, const SegmentationParams& params,
+                           const SegmentationProgress& progress) {
+  const auto say = [&](const std::string& what) {
+    if (progress) progress(what);
+  };
+  validate(params);
+  const auto t0 = Clock::now();
+  Segmentation seg;
+  const MeshTensorSource source(field);
+  SegmentationParams p = params;
+  p.topology.tensorline.relative_shear_constant = params.relative_shear_constant;
+  say("degenerate points and separatrices");
+  const TopologyGraph topology = compute_topology(field, source, p.topology);
+  seg.degenerate = topology.degenerate;
+  seg.tensorline = topology.tensorline;
+  seg.duplicate_separatrices = topology.duplicates_dropped;
+  seg.joined_separatrices = topology.joined;
+  seg.stats.seconds_topology = since(t0);
+
+  const auto t1 = Clock::now();
+  initial_lines(field, topology, seg.lines);
+  say("arrangement");
+  std::vector<LineOrigin> origins;
+  for (const SegLine& l : seg.lines) origins.push_back(l.origin);
+  PlanarMap map(origins);
+  insert_lines(seg.lines, map);
+  seg.stats.seconds_arrangement = since(t1);
+
+  const auto t2 = Clock::now();
+  Refiner refiner(field, source, p, topology, seg.lines, map, seg.stats, say);
+  refiner.split_until_stable();
+  refiner.merge_until_stable();
+  seg.stats.min_area = refiner.min_area();
+  seg.stats.min_width = refiner.min_width();
+  seg.stats.seconds_refine = since(t2);
+
+  collect_cells(map, refiner, seg);
   seg.stats.seconds_total = since(t0);
   return seg;
 }

@@ -52,15 +52,14 @@ UncutRegions uncut_regions(const std::vector<Vec2>& points,
                            const std::vector<std::array<Vec2, 2>>& segments, double tolerance) {
   const auto n = static_cast<uint32_t>(points.size());
   // Segments in bins of about the mean segment length (a query edge meets a few bins).
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  Box2 box;
   double total = 0;
   for (const auto& s : segments) {
-    for (const Vec2& p : s)
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    box.add(s[0]), box.add(s[1]);
     total += length(s[1] - s[0]);
   }
-  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+  const Vec2 lo = box.lo, hi = box.hi;
+  const double extent = box.longer_side();
   const double bin =
       segments.empty()
           ? 1.0

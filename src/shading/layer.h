@@ -3,15 +3,16 @@
 // opacity; a sample that misses the domain shows the film's background instead.
 //
 // Kinds (one file each: the parameter table at the top, the struct with its "type" name kType,
-// read_params for its keys and shade for its colour; registered by one line in LayerKind):
-//   kDebug    debug_layer.h         cell id, cell class, (s, t), η or τ_R as colours
-//   kColor    scalar_color_layer.h  a scalar (λ1, λ2, τ, τ_R, det) through a colour map
-//   kStripes  stripe_layer.h        stripes along one eigenvector field (Eq. 3–5)
-//   kWeave    weave_layer.h         threads along both fields, over and under
-//   kKnit     knit_layer.h          stockinette stitches along the major field
-//   kShear    shear_layer.h         lines along the directions of maximal shear
-//   kNoise    noise_layer.h         isotropic grain (degenerate cells)
-//   kTopology topology_layer.h      separatrices, degenerate points, boundary points on top
+// read_params for its keys and shade for its colour; registered by one entry in LayerKind):
+//   DebugLayer        "debug"     debug_layer.h         cell id, cell class, (s, t), η or τ_R
+//   ScalarColorLayer  "color"     scalar_color_layer.h  a scalar through a colour map
+//   StripeLayer       "stripes"   stripe_layer.h        stripes along one eigenvector field
+//                                                       (Eq. 3–5)
+//   WeaveLayer        "weave"     weave_layer.h         threads along both fields, over/under
+//   KnitLayer         "knit"      knit_layer.h          stockinette stitches, major field
+//   ShearLayer        "shear"     shear_layer.h         lines along the maximal shear
+//   NoiseLayer        "noise"     noise_layer.h         isotropic grain (degenerate cells)
+//   TopologyLayer     "topology"  topology_layer.h      separatrices, degenerate points on top
 //
 // Common parameters of every layer:
 //   opacity     "opacity"     1         scales the layer's colour and coverage

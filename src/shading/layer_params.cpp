@@ -77,6 +77,7 @@ void read_scalar_name(JsonReader& r, Scalar& out) {
 
 // "range": "auto" or [lo, hi] with lo < hi (left unchanged when absent).
 void read_range(JsonReader& r, bool& auto_range, double& lo, double& hi) {
+  r.accept("range");  // read below in one of two forms, when present
   if (!r.has("range")) return;
   std::string text;
   try {

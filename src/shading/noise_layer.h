@@ -4,6 +4,8 @@
 //
 //   parameter   JSON key      default           meaning
 //   period_px   "period_px"   6                 grain size on screen, pixels (Eq. 3–4)
+//   period_mm   "period_mm"   —                 on paper, in mm at the film's dpi (posters)
+//                                               instead of period_px
 //   frequency   "frequency"   "even"            even (Eq. 3) | eigenvalue: η scaled by
 //                                               F((λ1 + λ2)/2) on both axes (Eq. 5)
 //   mapping     "mapping"     {a:1, sigma:0.8}  F of Eq. 2

@@ -9,7 +9,7 @@ Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale) {
   Eta eta = pattern_eta(p, p.phase_per_pixel, scale);
   if (scale.frequency == FrequencyMode::kEigenvalue) {
     // pattern_eta multiplied by the mapped eigenvalue; a scaled phase carries it already (its
-    // frequency is ν·F_ref/F, prepared_scene.cpp), so its levels are those of the unscaled
+    // frequency is ν·F_ref/F, phase/phase_setup.h), so its levels are those of the unscaled
     // phase: the measured derivative times F/F_ref — the same level everywhere, and the
     // density varies with the phase itself.
     const Eta even = memo_frequency(p, p.phase_per_pixel);

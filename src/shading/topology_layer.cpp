@@ -76,14 +76,11 @@ std::shared_ptr<const TopologyGeometry> prepare_topology(const TopologyLayer& la
     for (const Cell& c : seg.cells)
       for (const Vec2& p : c.hanging_nodes) g->points.push_back({p, MarkKind::kHangingNode});
 
-  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
-  const auto grow = [&](Vec2 p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  };
-  for (const auto& s : g->segments) grow(s.a), grow(s.b);
-  for (const auto& p : g->points) grow(p.p);
-  if (!(hi.x >= lo.x)) lo = {0, 0}, hi = {1, 1};
+  Box2 box;
+  for (const auto& s : g->segments) box.add(s.a), box.add(s.b);
+  for (const auto& p : g->points) box.add(p.p);
+  if (box.empty()) box.lo = {0, 0}, box.hi = {1, 1};
+  const Vec2 lo = box.lo, hi = box.hi;
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, 1e-12});
   g->grid = BinGrid::with_bin_size(lo, hi, extent / 128);
   g->segment_bins.resize(g->grid.size());

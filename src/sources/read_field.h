@@ -1,7 +1,8 @@
 // read_field.h — reads a tensor field from a file, choosing the reader by content.
 //
-// "<?xml" or "<VTKFile" at the start → VTK XML (.vtu); "# vtk" → legacy VTK. Anything else is
-// an error naming the file. The result is validated (mesh_validation.h).
+// "# vtk" at the start → legacy VTK; "<?xml" or "<VTKFile" → VTK XML: a parallel file
+// (.pvtu, PUnstructuredGrid: its pieces read and joined, pvtu_reader.h) or one piece (.vtu).
+// Anything else is an error naming the file. The result is validated (mesh_validation.h).
 #pragma once
 
 #include <cstddef>

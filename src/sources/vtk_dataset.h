@@ -1,9 +1,9 @@
 // vtk_dataset.h — what the VTK readers hand over, and how it becomes a TensorField2.
 //
-// Both readers (legacy .vtk and XML .vtu) fill a VtkDataset: 3D points, triangles (quads,
-// quadratic cells and convex polygons split by vtk_cells.h, vertices and lines skipped, any
-// other cell rejected with its index and type), and the point, cell and field arrays as
-// doubles. `to_tensor_field` then
+// The readers (legacy .vtk, XML .vtu and the pieces of a .pvtu) fill a VtkDataset: 3D points,
+// triangles (quads, quadratic cells and convex polygons split by vtk_cells.h, vertices and lines
+// skipped, any other cell rejected with its index and type), and the point, cell and field arrays
+// as doubles. `to_tensor_field` then
 //   1. finds the plane of the points: an axis plane keeps world axes (z=c → (x, y),
 //      y=c → (x, z), x=c → (y, z)); any other plane gets a best-fit frame; points off the
 //      plane by more than 1e-6 of the extent are an error;

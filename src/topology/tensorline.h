@@ -113,6 +113,19 @@ class TensorlineTracer {
   // The chord from → to stays within the deviation of the field's eigenvector at its middle.
   bool follows_field(Vec2 from, Vec2 to, EigenField field, double cos_max_deviation) const;
   double relative_shear(const SymTensor2& t) const;
+
+  // The steps of trace(), in the order it takes them (tensorline.cpp). Each stop test sets the
+  // line's stop reason and returns true (false from adaptive_step) when the line ends there.
+  struct Walk;
+  Walk start_walk(Vec2 seed, Vec2 direction, EigenField field, int ignore_point) const;
+  bool starts_off_field(const Walk& w) const;
+  void clip_at_low_anisotropy(Walk& w) const;
+  bool adaptive_step(Walk& w, Vec2& next) const;  // RK4 step doubling; false: the line ended
+  void clip_at_boundary(Walk& w) const;
+  bool move_to(Walk& w, Vec2 next, const std::function<bool(Vec2)>& inside_region) const;
+  bool collapsed(Walk& w, double step_length) const;
+  bool snapped(Walk& w) const;
+  bool closes_orbit(const Walk& w, Vec2 previous, Vec2 previous_heading, double step_length) const;
 };
 
 }  // namespace tl

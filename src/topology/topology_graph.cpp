@@ -92,11 +92,8 @@ class SegmentGrid {
 void join_converging(TopologyGraph& g, const TensorField2& field, const TopologyParams& params) {
   const double h = mean_edge_length(field.mesh);
   const double d = params.join_distance > 0 ? params.join_distance : 0.1 * h;
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (const Vec2& p : field.mesh.points)
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  SegmentGrid grid(std::max(4 * d, 2 * h), lo, hi);
+  const Box2 box = bounding_box(field.mesh.points);
+  SegmentGrid grid(std::max(4 * d, 2 * h), box.lo, box.hi);
   const double keep_out = 2 * g.tensorline.snap_radius;
   const auto near_degenerate = [&](Vec2 p) {
     for (const DegeneratePoint& q : g.degenerate.points)

@@ -9,10 +9,12 @@
 #include <numbers>
 
 #include "common/grid_field.h"
+#include "core/check.h"
 #include "core/error.h"
 #include "field/eigen2.h"
 #include "field/invariants.h"
 #include "phase/phase_alignment.h"
+#include "phase/phase_setup.h"
 #include "phase/stripe_phase.h"
 #include "phase/stripe_phase_io.h"
 #include "sources/plane_cut.h"
@@ -200,11 +202,12 @@ TEST(StripePhase, FrequencyScaleSetsTheSpacing) {
   // Measured 4.6e-3 (ω averages F of an edge's two ends: second order in the edge length);
   // without the scale the spacing would be off by up to 83 % (1/F − 1 at λ2 = −1.5).
   EXPECT_LT(worst, 1e-2);
-  // Refused: a scale per vertex or none, positive and finite.
+  // Refused as broken invariants (the pipeline builds the scales): one per vertex or none,
+  // positive and finite.
   params.frequency_scale.pop_back();
-  EXPECT_THROW(solve_stripe_phase(f, params), InputError);
+  EXPECT_THROW(solve_stripe_phase(f, params), InternalError);
   params.frequency_scale.push_back(0.0);
-  EXPECT_THROW(solve_stripe_phase(f, params), InputError);
+  EXPECT_THROW(solve_stripe_phase(f, params), InternalError);
 }
 
 // θ of a fork triangle: the corners' values, linear along each side, one whole turn around.
@@ -293,13 +296,23 @@ TEST(StripePhase, AlignmentMeasureOnConcentricCircles) {
   EXPECT_LT(measure_phase_alignment(f, wrong, 200).within_10deg, 0.05);
 }
 
+// The parameters are the pipeline's, not the user's: a value out of range is an InternalError
+// that names the invariant, not an InputError with advice.
 TEST(StripePhase, ImpossibleParametersAreRefused) {
   const TensorField2 f = testing::grid_field(3, {0, 0}, {1, 1}, [](Vec2) {
     return SymTensor2{2, 0, 1};
   });
-  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.0}), InputError);
-  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, -1.0}), InputError);
-  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.1, 0}), InputError);
+  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.0}), InternalError);
+  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, -1.0}), InternalError);
+  EXPECT_THROW(solve_stripe_phase(f, {EigenField::kMajor, 0.1, 0}), InternalError);
+  try {
+    solve_stripe_phase(f, {EigenField::kMajor, -1.0});
+  } catch (const InternalError& e) {
+    EXPECT_NE(std::string(e.what()).find("the stripe period is a positive length"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("stripe_phase.cpp:"), std::string::npos) << e.what();
+  }
 }
 
 // The cache gives back every field of the phase, and refuses payloads that disagree in count or
@@ -339,4 +352,42 @@ TEST(StripePhaseCache, RoundTripAndRefusals) {
 }
 
 }  // namespace
+}  // namespace tl
+
+
+namespace tl {
+
+// Eq. 5's hand-off (phase_setup.h) against the closed form: on a field with λ1 = 2 + y and
+// λ2 = −1 + x (diagonal tensors), the major field's scale is F_ref/F(λ2), the minor's
+// F_ref/F(λ1), F_ref the smallest F; without Eq. 5 the phase is even with F_ref 1; the period
+// is raised to four mean edge lengths where the mesh cannot carry the one asked.
+TEST(PhaseSetup, Eq5ScaleAndReferenceFollowTheMappedEigenvalues) {
+  const TensorField2 f = testing::grid_field(9, {0, 0}, {1, 1}, [](Vec2 p) {
+    return SymTensor2{2 + p.y, 0, -1 + p.x};
+  });
+  EigenvalueMapping mapping;
+  mapping.a = 1, mapping.sigma = 0.8, mapping.lambda_ref = 2;
+  const auto F = [&](double lambda) { return 1 + 0.8 * std::tanh(lambda / 2); };
+  for (const EigenField which : {EigenField::kMajor, EigenField::kMinor}) {
+    const PhaseSetup s = phase_setup(f, which, 1.0, mapping);
+    const auto lambda = [&](Vec2 p) { return which == EigenField::kMajor ? -1 + p.x : 2 + p.y; };
+    double reference = INFINITY;
+    for (const Vec2& p : f.mesh.points) reference = std::min(reference, F(lambda(p)));
+    EXPECT_NEAR(s.frequency_reference, reference, 1e-15);
+    ASSERT_EQ(s.params.frequency_scale.size(), f.mesh.points.size());
+    for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+      EXPECT_NEAR(s.params.frequency_scale[v], reference / F(lambda(f.mesh.points[v])), 1e-14)
+          << v;
+    EXPECT_EQ(s.params.field, which);
+    EXPECT_EQ(s.params.period, 1.0);  // the mesh carries it (four mean edges: 0.56)
+  }
+  const PhaseSetup even = phase_setup(f, EigenField::kMajor, 1.0, std::nullopt);
+  EXPECT_TRUE(even.params.frequency_scale.empty());
+  EXPECT_EQ(even.frequency_reference, 1);
+  // Too fine for the mesh: raised to four mean edge lengths.
+  const PhaseSetup fine = phase_setup(f, EigenField::kMajor, 1e-6, std::nullopt);
+  EXPECT_EQ(fine.params.period, stripe_phase_period(f.mesh, 1e-6));
+  EXPECT_GT(fine.params.period, 0.4);
+}
+
 }  // namespace tl

@@ -18,6 +18,7 @@
 
 #include "common/bench_args.h"
 #include "common/process_stats.h"
+#include "field/geometry2.h"
 #include "phase/phase_alignment.h"
 #include "phase/stripe_phase.h"
 #include "sources/plane_cut.h"
@@ -30,12 +31,8 @@ using tl::seconds_since;
 void report(const char* name, int n, const tl::TensorField2& f) {
   // The renderer's base period for the default scene (8 px stripes across a 1024 px film),
   // no finer than the mesh carries.
-  tl::Vec2 lo = f.mesh.points[0], hi = lo;
-  for (const tl::Vec2& q : f.mesh.points)
-    lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)},
-    hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
   const double period =
-      tl::stripe_phase_period(f.mesh, 8 * std::max(hi.x - lo.x, hi.y - lo.y) / 1024);
+      tl::stripe_phase_period(f.mesh, 8 * tl::bounding_box(f.mesh.points).longer_side() / 1024);
   double seconds[2];
   tl::StripePhase phase[2];
   for (int k = 0; k < 2; ++k) {

@@ -1,4 +1,4 @@
-#include "app/segmentation_png.h"
+#include "output/segmentation_png.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "field/geometry2.h"
 #include "shading/color.h"
 #include "shading/debug_layer.h"
 
@@ -101,13 +102,13 @@ CanvasRgb class_colour(CellClass c, uint32_t id) {
 }  // namespace
 
 void write_segmentation_png(const Segmentation& s, const std::string& path, int size) {
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  Box2 box;
   for (const SegLine& l : s.lines)
     if (l.origin == LineOrigin::kBoundary)
-      for (const Vec2& p : l.points)
-        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)},
-        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+      for (const Vec2& p : l.points) box.add(p);
+  Vec2 lo = box.lo;
+  const Vec2 hi = box.hi;
+  const double extent = box.longer_side();
   const double margin = 0.03 * extent;
   lo = {lo.x - margin, lo.y - margin};
   const double scale = size / (extent + 2 * margin);

@@ -1,0 +1,29 @@
+#include "phase/phase_setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "field/eigen2.h"
+
+namespace tl {
+
+PhaseSetup phase_setup(const TensorField2& field, EigenField which, double period,
+                       const std::optional<EigenvalueMapping>& eq5) {
+  PhaseSetup setup;
+  setup.params.field = which;
+  setup.params.period = stripe_phase_period(field.mesh, period);
+  if (!eq5) return setup;
+  std::vector<double>& scale = setup.params.frequency_scale;
+  scale.resize(field.tensors.size());
+  double reference = INFINITY;
+  for (std::size_t v = 0; v < field.tensors.size(); ++v) {
+    const Eigen2 e = eigen_decompose(field.tensors[v]);
+    scale[v] = (*eq5)(which == EigenField::kMajor ? e.lambda2 : e.lambda1);
+    reference = std::min(reference, scale[v]);
+  }
+  for (double& f : scale) f = reference / f;
+  setup.frequency_reference = reference;
+  return setup;
+}
+
+}  // namespace tl

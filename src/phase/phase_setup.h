@@ -1,0 +1,36 @@
+// phase_setup.h — Eq. 5's hand-off to the solver in one place: from the period a scene's layers
+// ask for (in world units) and, when Eq. 5 goes into the solve, their eigenvalue mapping, to the
+// solver's parameters and F_ref, the mapped eigenvalue at which the solved phase runs at ν.
+//
+// Eq. 5 multiplies η (a texture coordinate's change per pixel) by F(λ): a large F (expansion)
+// means fewer periods per pixel, so the phase's target frequency at vertex i is ν·F_ref/F_i.
+// F_ref is the smallest F over the field, so the most compressed stripes have the period asked
+// for (and the mesh carries them: the period is no shorter than stripe_phase_period allows), the
+// others are wider by F/F_ref. The major field's stripes are scaled by λ2, the minor's by λ1
+// (Eq. 5's η_t and η_s). Shading divides F_ref back out (shading/pattern_frame.cpp) so that a
+// layer's Eq. 4 levels are those of the unscaled phase.
+//
+//   PhaseSetup s = phase_setup(field, EigenField::kMajor, 0.05, mapping);  // Eq. 5 in the solve
+//   StripePhase phase = solve_stripe_phase(field, s.params);
+//   phase.frequency_reference = s.frequency_reference;
+#pragma once
+
+#include <optional>
+
+#include "field/invariants.h"
+#include "field/tensor_field.h"
+#include "phase/stripe_phase.h"
+
+namespace tl {
+
+struct PhaseSetup {
+  StripePhaseParams params;
+  double frequency_reference = 1;  // F_ref (1 without Eq. 5 in the solve)
+};
+
+// `period`: the finest stripe period asked, in world units (raised to what the mesh carries);
+// `eq5`: the layers' common mapping when Eq. 5 goes into the solve, none for an even phase.
+PhaseSetup phase_setup(const TensorField2& field, EigenField which, double period,
+                       const std::optional<EigenvalueMapping>& eq5);
+
+}  // namespace tl
