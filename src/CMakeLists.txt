@@ -18,7 +18,7 @@ add_library(tl_field
   field/field_summary.cpp
   field/mesh_boundary.cpp
   field/field_scale.cpp)
-target_link_libraries(tl_field PUBLIC tl_core)
+target_link_libraries(tl_field PUBLIC tl_core PRIVATE fmt::fmt)
 tensorloom_target_defaults(tl_field)
 
 add_library(tl_sources

@@ -68,6 +68,13 @@ set_tests_properties(cli.info_components PROPERTIES PASS_REGULAR_EXPRESSION "not
 add_test(NAME cli.info_components_bad
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/fem/plate_hole.vtk --array stress --components xx,yy 2>&1; test $? -eq 2 && echo exit-status-2")
 set_tests_properties(cli.info_components_bad PROPERTIES PASS_REGULAR_EXPRESSION "lacks xx, yy or xy.*exit-status-2")
+# info prints the scale render draws the field at (λ_ref, A; automatic and given) and its τ_R
+# range with that A: a FEM fixture with cell data, so the field is not the built-in one.
+add_test(NAME cli.info_render_same_scale
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_render_scale.sh $<TARGET_FILE:tensorloom>
+                 ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/fem/lame_cylinder.vtk
+                 cache_cli_info_render_scale)
+set_tests_properties(cli.info_render_same_scale PROPERTIES PASS_REGULAR_EXPRESSION "info-render-same-scale")
 add_test(NAME cli.bad_file_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")
 # (No pass expression here: the exit status of the `test` decides.)

@@ -1,10 +1,14 @@
 // tensorloom info — what a field file holds.
 //   tensorloom info field.vtu [--json] [--array NAME] [--components xx,yy,xy]
 #include <fmt/core.h>
+
+#include <algorithm>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/commands.h"
+#include "field/field_scale.h"
 #include "field/field_summary.h"
 #include "sources/read_field.h"
 
@@ -15,7 +19,7 @@ void register_info_command(CLI::App& app) {
     std::string input;
     bool json = false;
     ReadOptions read;
-    double A = 1.0;
+    double lambda_ref = 0, A = 0;  // 0: automatic, as render's "auto"
   };
   auto state = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
@@ -28,11 +32,26 @@ void register_info_command(CLI::App& app) {
                   "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
   cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
       ->capture_default_str();
-  cmd->add_option("--relative-shear-constant", state->A, "A of Eq. 1 for the tauR range")
-      ->capture_default_str();
+  cmd->add_option("--lambda-ref", state->lambda_ref,
+                  "The field's stress level (default: automatic, as render's field.lambda_ref)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--relative-shear-constant", state->A,
+                  "A of Eq. 1 for the tauR range (default: automatic, 0.05 lambda_ref, as render)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([state] {
     const TensorField2 field = read_tensor_field(state->input, state->read);
-    const FieldSummary s = summarize(field, state->A);
+    // The scale render draws this field at (resolve_field_scale, the one function both use), so
+    // that τ_R here is the τ_R of the EXR; a field zero everywhere has none (render refuses it).
+    FieldScaleParams params;
+    if (state->lambda_ref > 0) params.lambda_ref = state->lambda_ref;
+    if (state->A > 0) params.relative_shear_constant = state->A;
+    const bool zero = std::all_of(field.tensors.begin(), field.tensors.end(),
+                                  [](const SymTensor2& t) { return t == SymTensor2{}; });
+    const std::optional<FieldScale> scale =
+        zero && !params.lambda_ref
+            ? std::nullopt
+            : std::optional<FieldScale>(resolve_field_scale(field, params, "info"));
+    const FieldSummary s = summarize(field, scale ? scale->relative_shear_constant : 1.0);
     if (state->json) {
       nlohmann::json j = {
           {"file", state->input},
@@ -43,6 +62,9 @@ void register_info_command(CLI::App& app) {
           {"lambda1", {s.lambda1.min, s.lambda1.max}},
           {"lambda2", {s.lambda2.min, s.lambda2.max}},
           {"tauR", {s.tau_r.min, s.tau_r.max}},
+          {"lambda_ref", scale ? nlohmann::json(scale->lambda_ref) : nlohmann::json()},
+          {"relative_shear_constant",
+           scale ? nlohmann::json(scale->relative_shear_constant) : nlohmann::json()},
           {"isotropic_vertices", s.isotropic_vertices},
           {"plane",
            {{"origin", {field.frame.origin.x, field.frame.origin.y, field.frame.origin.z}},
@@ -61,7 +83,13 @@ void register_info_command(CLI::App& app) {
                s.x.max, s.y.min, s.y.max, s.area);
     fmt::print("  lambda1    [{:.6g}, {:.6g}]\n  lambda2    [{:.6g}, {:.6g}]\n", s.lambda1.min,
                s.lambda1.max, s.lambda2.min, s.lambda2.max);
-    fmt::print("  tauR       [{:.4g}, {:.4g}] (A = {})\n", s.tau_r.min, s.tau_r.max, state->A);
+    if (scale) {
+      fmt::print("  scale      {}\n", describe_field_scale(*scale, field.unit));
+      fmt::print("  tauR       [{:.4g}, {:.4g}] (with that A, as render computes it)\n",
+                 s.tau_r.min, s.tau_r.max);
+    } else {
+      fmt::print("  scale      none: the field is zero everywhere (render refuses it)\n");
+    }
     const PlaneFrame& f = field.frame;
     fmt::print(
         "  plane      origin ({:.6g}, {:.6g}, {:.6g})  e1 ({:.6g}, {:.6g}, {:.6g})  e2 ({:.6g}, "

@@ -46,15 +46,10 @@ void print_summary(const PreparedScene& prepared, const std::vector<std::string>
                  : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
              settings.spp, settings.seed);
   for (const std::string& note : prepared.stages.field.notes) fmt::print("  field     {}\n", note);
-  const FieldScale& fs = prepared.field_scale;
   // The scene's unit, else the one the field's file names.
-  const std::string& named =
+  const std::string& unit =
       scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
-  const std::string unit = named.empty() ? "" : " " + named;
-  fmt::print("  scale     lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})\n", fs.lambda_ref, unit,
-             fs.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
-             fs.relative_shear_constant, unit,
-             fs.relative_shear_auto ? "0.05 lambda_ref" : "given");
+  fmt::print("  scale     {}\n", describe_field_scale(prepared.field_scale, unit));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", seconds_rendered,

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <string>
 
+#include <fmt/core.h>
+
 #include "core/error.h"
 #include "field/eigen2.h"
 
@@ -92,6 +94,14 @@ FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams
     s.relative_shear_auto = true;
   }
   return s;
+}
+
+std::string describe_field_scale(const FieldScale& scale, const std::string& unit) {
+  const std::string u = unit.empty() ? "" : " " + unit;
+  return fmt::format("lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})", scale.lambda_ref, u,
+                     scale.lambda_ref_auto ? "95th percentile of |lambda|" : "given",
+                     scale.relative_shear_constant, u,
+                     scale.relative_shear_auto ? "0.05 lambda_ref" : "given");
 }
 
 }  // namespace tl

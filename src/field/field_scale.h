@@ -25,6 +25,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "field/tensor_field.h"
 
@@ -48,6 +49,10 @@ struct FieldScale {
 // automatic λ_ref is needed and the field is zero everywhere.
 FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams& params,
                                const char* where = "field");
+
+// "lambda_ref 1.332 MPa (95th percentile of |lambda|), A 0.06662 MPa (0.05 lambda_ref)": how
+// `info` and `render` both print a scale (`unit` may be empty), so the two can be compared.
+std::string describe_field_scale(const FieldScale& scale, const std::string& unit);
 
 // The weighted quantiles qs (each in [0, 1]) of `values`: for each q the smallest value whose
 // cumulative weight, in increasing order of value (ties by index), reaches q of the total.
