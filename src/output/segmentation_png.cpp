@@ -99,6 +99,26 @@ CanvasRgb class_colour(CellClass c, uint32_t id) {
   return {tint(base.r), tint(base.g), tint(base.b)};
 }
 
+// How a line is drawn (width in pixels of a 512 px picture) and in which pass.
+struct LineStyle {
+  int pass;
+  double width;
+  CanvasRgb colour;
+};
+
+LineStyle line_style(const SegLine& l) {
+  const bool major = l.field == EigenField::kMajor;
+  switch (l.origin) {
+    case LineOrigin::kRefinement:
+      return {0, 1.0, major ? CanvasRgb{0.95f, 0.45f, 0.45f} : CanvasRgb{0.45f, 0.55f, 0.95f}};
+    case LineOrigin::kSeparatrix:
+      return {1, 2.5, major ? CanvasRgb{0.8f, 0.0f, 0.0f} : CanvasRgb{0.0f, 0.15f, 0.8f}};
+    case LineOrigin::kBoundary:
+      break;
+  }
+  return {1, 2.0, {0, 0, 0}};
+}
+
 }  // namespace
 
 void write_segmentation_png(const Segmentation& s, const std::string& path, int size) {
@@ -121,22 +141,11 @@ void write_segmentation_png(const Segmentation& s, const std::string& path, int 
     for (const auto& hole : c.holes) loops.push_back(chain_loop_polygon(s, hole));
     canvas.fill(loops, class_colour(c.cls, c.id));
   }
-  for (const Chain& ch : s.chains) {
-    const SegLine& l = s.lines[ch.line];
-    if (l.origin == LineOrigin::kRefinement)
-      canvas.polyline(ch.points, 1.0 * px,
-                      l.field == EigenField::kMajor ? CanvasRgb{0.95f, 0.45f, 0.45f}
-                                                    : CanvasRgb{0.45f, 0.55f, 0.95f});
-  }
-  for (const Chain& ch : s.chains) {
-    const SegLine& l = s.lines[ch.line];
-    if (l.origin == LineOrigin::kSeparatrix)
-      canvas.polyline(ch.points, 2.5 * px,
-                      l.field == EigenField::kMajor ? CanvasRgb{0.8f, 0.0f, 0.0f}
-                                                    : CanvasRgb{0.0f, 0.15f, 0.8f});
-    else if (l.origin == LineOrigin::kBoundary)
-      canvas.polyline(ch.points, 2.0 * px, {0, 0, 0});
-  }
+  for (int pass : {0, 1})  // refinement lines first, under the separatrices and the boundary
+    for (const Chain& ch : s.chains) {
+      const LineStyle style = line_style(s.lines[ch.line]);
+      if (style.pass == pass) canvas.polyline(ch.points, style.width * px, style.colour);
+    }
   for (const DegeneratePoint& d : s.degenerate.points) {
     // Black disc: wedge; white in black: trisector; a ring: a centre (index +1); grey: index 0.
     if (d.type == DegenerateType::kCentre) {

@@ -71,6 +71,18 @@ std::vector<std::string> farm_preview_extensions(const std::vector<std::string>&
   return out;
 }
 
+namespace {
+
+// The kind of an output an assembly writes (EXR or a preview); InputError for any other.
+OutputKind assembly_kind(const std::string& o) {
+  const std::optional<OutputKind> kind = output_kind(o);
+  if (!kind || !output_format(*kind).assembles)
+    throw InputError("", "-o " + o, "not a kind an assembly writes", assembly_kinds_help());
+  return *kind;
+}
+
+}  // namespace
+
 std::vector<std::string> assembly_outputs(const std::vector<std::string>& outputs,
                                           const std::string& scene_path, bool annotations) {
   std::vector<std::string> out = outputs;
@@ -81,15 +93,11 @@ std::vector<std::string> assembly_outputs(const std::vector<std::string>& output
   if (out.empty())
     throw InputError(scene_path, "output.files", "nothing an assembly can write",
                      "give -o poster.exr (and -o poster.png)");
-  for (const std::string& o : out) {
-    const std::optional<OutputKind> kind = output_kind(o);
-    if (!kind || !output_format(*kind).assembles)
-      throw InputError("", "-o " + o, "not a kind an assembly writes", assembly_kinds_help());
-    if (annotations && kind != OutputKind::kExr)
+  for (const std::string& o : out)
+    if (assembly_kind(o) != OutputKind::kExr && annotations)
       throw InputError(scene_path, "annotations",
                        "an assembled preview has no annotations (" + o + ")",
                        "assemble the EXR, and render the figure pages from the scene");
-  }
   return out;
 }
 
@@ -305,10 +313,8 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
   const std::vector<std::string> rendered = farm_preview_extensions(m.outputs);
   for (const std::string& o : outputs) {
     const std::string path = resolved(dir, o);
-    const std::optional<OutputKind> kind = output_kind(o);
-    if (!kind || !output_format(*kind).assembles)
-      throw InputError("", "-o " + o, "not a kind an assembly writes", assembly_kinds_help());
-    const std::string ext = output_format(*kind).extension;
+    const OutputKind kind = assembly_kind(o);
+    const std::string ext = output_format(kind).extension;
     if (kind == OutputKind::kExr) {
       exrs.push_back(std::make_unique<ExrWriter>(path, final_header));
     } else {
@@ -317,7 +323,7 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
                          "name " + ext + " among the farm's outputs (tensorloom farm -o)");
       previews.push_back(
           std::make_unique<PreviewWriter>(path, final_header.window, software, final_header.dpi));
-      preview_kinds.push_back(*kind);
+      preview_kinds.push_back(kind);
     }
   }
   FilmBand band;
