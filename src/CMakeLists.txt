@@ -26,6 +26,7 @@ add_library(tl_sources
   sources/cube_load.cpp
   sources/plane_cut.cpp
   sources/builtin_field.cpp
+  sources/cantilever.cpp
   sources/byte_reader.cpp
   sources/base64.cpp
   sources/xml_lite.cpp

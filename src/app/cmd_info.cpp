@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/field_options.h"
 #include "field/field_scale.h"
 #include "field/field_summary.h"
 #include "sources/read_field.h"
@@ -19,7 +20,7 @@ void register_info_command(CLI::App& app) {
     std::string input;
     bool json = false;
     ReadOptions read;
-    double lambda_ref = 0, A = 0;  // 0: automatic, as render's "auto"
+    FieldScaleParams scale;
   };
   auto state = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
@@ -32,19 +33,12 @@ void register_info_command(CLI::App& app) {
                   "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
   cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
       ->capture_default_str();
-  cmd->add_option("--lambda-ref", state->lambda_ref,
-                  "The field's stress level (default: automatic, as render's field.lambda_ref)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--relative-shear-constant", state->A,
-                  "A of Eq. 1 for the tauR range (default: automatic, 0.05 lambda_ref, as render)")
-      ->check(CLI::PositiveNumber);
+  add_field_scale_options(*cmd, state->scale);
   cmd->callback([state] {
     const TensorField2 field = read_tensor_field(state->input, state->read);
     // The scale render draws this field at (resolve_field_scale, the one function both use), so
     // that τ_R here is the τ_R of the EXR; a field zero everywhere has none (render refuses it).
-    FieldScaleParams params;
-    if (state->lambda_ref > 0) params.lambda_ref = state->lambda_ref;
-    if (state->A > 0) params.relative_shear_constant = state->A;
+    const FieldScaleParams& params = state->scale;
     const bool zero = std::all_of(field.tensors.begin(), field.tensors.end(),
                                   [](const SymTensor2& t) { return t == SymTensor2{}; });
     const std::optional<FieldScale> scale =

@@ -50,6 +50,8 @@ void print_summary(const TensorField2& field, const Segmentation& seg, const Cel
                                            : unstable) += l.origin == LineOrigin::kBoundary ? 0 : 1;
   fmt::print("{}: {} vertices, {} triangles\n", field.origin, field.mesh.points.size(),
              field.mesh.triangles.size());
+  fmt::print("  field scale        {} (every threshold is relative to it)\n",
+             describe_field_scale(seg.scale, field.unit));
   fmt::print(
       "  degenerate points  {} wedges, {} trisectors, {} centres, {} unstable or cancelled ({} "
       "merged from clusters); {} higher-dimensional elements\n",
@@ -86,6 +88,7 @@ void register_segment_command(CLI::App& app) {
   struct State {
     std::string input, config, json, vtk, cells, png, cache_dir;
     BuiltinField field;
+    FieldScaleParams scale;
     ReadOptions read;
     bool no_cache = false, quiet = false;
     int threads = 0;
@@ -96,6 +99,7 @@ void register_segment_command(CLI::App& app) {
   cmd->add_option("input", st->input,
                   "A .vtk or .vtu field (default: a built-in field from the options below)");
   add_field_options(*cmd, st->field);
+  add_field_scale_options(*cmd, st->scale);
   cmd->add_option("--array", st->read.tensor_array, "Tensor point array of the input file");
   cmd->add_option("--components", st->read.components,
                   "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
@@ -122,9 +126,10 @@ void register_segment_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     const TensorField2 field =
         st->input.empty() ? make_builtin_field(st->field) : read_tensor_field(st->input, st->read);
-    const SegmentationParams params =
+    SegmentationParams params =
         st->config.empty() ? SegmentationParams{}
                            : read_segmentation_params(parse_json_file(st->config), st->config);
+    params.scale = st->scale;
 
     PipelineOptions options;
     options.cache_dir = st->cache_dir;
@@ -147,7 +152,7 @@ void register_segment_command(CLI::App& app) {
       const std::string text = report.dump(1) + "\n";
       write_file_atomically(st->json, [&](std::ostream& o) { o << text; });
     }
-    if (!st->cells.empty()) write_cells_vtu(*cells, st->cells, params.relative_shear_constant);
+    if (!st->cells.empty()) write_cells_vtu(*cells, st->cells, seg->scale.relative_shear_constant);
     if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
     if (!st->png.empty()) write_segmentation_png(*seg, st->png);
     if (st->quiet) return;

@@ -3,8 +3,9 @@
 namespace tl {
 
 void add_field_options(CLI::App& app, BuiltinField& o) {
-  app.add_option("--load", o.load, "Built-in load case")
-      ->check(CLI::IsMember({"one-point", "two-point"}))
+  app.add_option("--load", o.load,
+                 "Built-in load case (cantilever: the beam of src/sources/cantilever.h, 10:1)")
+      ->check(CLI::IsMember({"one-point", "two-point", "cantilever"}))
       ->capture_default_str();
   app.add_option("--plane", o.plane, "Axis-aligned cut through the cube [-1,1]^3: x=c, y=c or z=c")
       ->capture_default_str();
@@ -30,6 +31,18 @@ void add_field_options(CLI::App& app, BuiltinField& o) {
   app.add_option("--min-depth", o.min_depth,
                  "Points closer to the top face are evaluated at this depth")
       ->capture_default_str();
+}
+
+void add_field_scale_options(CLI::App& app, FieldScaleParams& scale) {
+  app.add_option_function<double>(
+         "--lambda-ref", [&scale](double v) { scale.lambda_ref = v; },
+         "The field's stress level, in its units (default: automatic, the 95th percentile of "
+         "|lambda|, as a scene's field.lambda_ref)")
+      ->check(CLI::PositiveNumber);
+  app.add_option_function<double>(
+         "--relative-shear-constant", [&scale](double v) { scale.relative_shear_constant = v; },
+         "A of Eq. 1, in the field's units (default: automatic, 0.05 lambda_ref)")
+      ->check(CLI::PositiveNumber);
 }
 
 }  // namespace tl

@@ -1,13 +1,19 @@
 // field_options.h — the command-line options that describe a built-in field, shared by every
-// subcommand that can take one (`field`, `segment`).
+// subcommand that can take one (`field`, `segment`), and the field's scale.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
+#include "field/field_scale.h"
 #include "sources/builtin_field.h"
 
 namespace tl {
 
 void add_field_options(CLI::App& app, BuiltinField& options);
+
+// --lambda-ref and --relative-shear-constant: the field's scale (field_scale.h) in the field's
+// units, as a scene's "field" block gives it; unset, each is automatic. `info`, `segment` and
+// `render` resolve it with the one function, so all three use the same λ_ref and A.
+void add_field_scale_options(CLI::App& app, FieldScaleParams& scale);
 
 }  // namespace tl

@@ -96,6 +96,22 @@ FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams
   return s;
 }
 
+ScaledField scaled_field(const TensorField2& field, const FieldScale& scale) {
+  // Through a volatile float: GCC 12.2's SLP vectorizer at -O2 and above drops a plain
+  // static_cast<double>(static_cast<float>(v)) for some lanes (seen here: xx and xy of every
+  // tensor at -O2, of the loop's remainder at -O3), which would make the rounding a matter of
+  // the loop's length; a volatile store cannot be elided.
+  const auto rounded = [](double v) {
+    volatile float f = static_cast<float>(v);
+    return static_cast<double>(f);
+  };
+  ScaledField out{field, rounded(scale.relative_shear_constant / scale.lambda_ref)};
+  for (SymTensor2& t : out.field.tensors)
+    t = {rounded(t.xx / scale.lambda_ref), rounded(t.xy / scale.lambda_ref),
+         rounded(t.yy / scale.lambda_ref)};
+  return out;
+}
+
 std::string describe_field_scale(const FieldScale& scale, const std::string& unit) {
   const std::string u = unit.empty() ? "" : " " + unit;
   return fmt::format("lambda_ref {:.4g}{} ({}), A {:.4g}{} ({})", scale.lambda_ref, u,

@@ -43,12 +43,26 @@ struct FieldScale {
   double lambda_ref = 1;
   double relative_shear_constant = 1;  // A of Eq. 1
   bool lambda_ref_auto = false, relative_shear_auto = false;
+
+  bool operator==(const FieldScale&) const = default;
 };
 
 // Throws InputError (naming `where`) when a given value is not finite and positive, or when an
 // automatic λ_ref is needed and the field is zero everywhere.
 FieldScale resolve_field_scale(const TensorField2& field, const FieldScaleParams& params,
                                const char* where = "field");
+
+// The field in its own scale, what the segmentation decides on: every tensor divided by λ_ref
+// and rounded to float precision, and Â = A / λ_ref rounded alike (mesh, frame and notes as
+// they are). Thresholds on this field are relative: a field and the same field in other units
+// (× 10^k) give the same numbers, bit for bit, because the quotients agree to a few double ulps
+// and float rounding absorbs that — unless a quotient lies within those ulps of a float rounding
+// boundary, odds about 1e-8 per value.
+struct ScaledField {
+  TensorField2 field;
+  double relative_shear_constant = 1;  // Â
+};
+ScaledField scaled_field(const TensorField2& field, const FieldScale& scale);
 
 // "lambda_ref 1.332 MPa (95th percentile of |lambda|), A 0.06662 MPa (0.05 lambda_ref)": how
 // `info` and `render` both print a scale (`unit` may be empty), so the two can be compared.

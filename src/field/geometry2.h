@@ -72,6 +72,8 @@ struct Box2 {
   bool empty() const { return lo.x > hi.x; }
   Vec2 size() const { return hi - lo; }
   double longer_side() const { return std::max(hi.x - lo.x, hi.y - lo.y); }
+  // √(width · height): a square's side; for a slender domain, between its depth and length.
+  double mean_side() const { return std::sqrt((hi.x - lo.x) * (hi.y - lo.y)); }
   Vec2 centre() const { return 0.5 * (lo + hi); }
 };
 

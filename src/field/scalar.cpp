@@ -20,6 +20,10 @@ bool parse_scalar(const std::string& text, Scalar& out) {
   return false;
 }
 
+int stress_power(Scalar s) {
+  return s == Scalar::kTauR ? 0 : s == Scalar::kDet ? 2 : 1;
+}
+
 double scalar_value(Scalar s, const Eigen2& e, const Invariants& inv) {
   switch (s) {
     case Scalar::kLambda1:

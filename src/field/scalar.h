@@ -30,6 +30,10 @@ bool parse_scalar(const std::string& text, Scalar& out);
 // Every name of the table above, in enum order (for "expected one of …" messages).
 const std::vector<std::string>& scalar_names();
 
+// The power of stress a scalar carries: 0 for τ_R (a pure number), 2 for det, 1 for the others.
+// A scalar of power k scales by c^k when the stresses do.
+int stress_power(Scalar s);
+
 double scalar_value(Scalar s, const Eigen2& e, const Invariants& inv);
 // The same from a tensor, with A of Eq. 1.
 double scalar_value(Scalar s, const SymTensor2& t, double relative_shear_constant);

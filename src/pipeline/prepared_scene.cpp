@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "field/geometry2.h"
@@ -115,7 +116,12 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
   // The scale before the segmentation, not beside it: a field with no stress level is refused
   // here, before a segmentation that can take minutes (and a cache file nothing can use).
   stages.scale = resolve_field_scale(stages.field, scene.field.scale);
-  CachedStages cached = prepare_segmentation(stages.field, scene.segmentation, options);
+  // The segmentation decides on the field in this same scale (segmentation.h).
+  SegmentationParams segmentation = scene.segmentation;
+  segmentation.scale = scene.field.scale;
+  CachedStages cached = prepare_segmentation(stages.field, segmentation, options);
+  TL_CHECK(cached.segmentation->scale == *stages.scale,
+           "the segmentation and the encodings use one field scale");
   prepare_cells(cached, stages.field, scene.cells, options);
   stages.segmentation = std::move(*cached.segmentation);
   stages.cells = std::move(*cached.cells);

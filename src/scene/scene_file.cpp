@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 void read_builtin_field(JsonReader r, BuiltinField& b) {
-  r.string("load", b.load, {"one-point", "two-point"});
+  r.string("load", b.load, {"one-point", "two-point", "cantilever"});
   r.string("plane", b.plane);
   r.number_list("plane_origin", b.plane_origin, 3);
   r.number_list("plane_u", b.plane_u, 3);

@@ -14,10 +14,13 @@
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLSEGv2\n";
+constexpr char kMagic[] = "TLSEGv3\n";
 
 Segmentation segmentation_of(BinaryReader& r) {
   Segmentation s;
+  s.scale.lambda_ref = r.pod<double>(), s.scale.relative_shear_constant = r.pod<double>();
+  s.scale.lambda_ref_auto = r.pod<uint8_t>() != 0,
+  s.scale.relative_shear_auto = r.pod<uint8_t>() != 0;
   const uint64_t points = r.pod<uint64_t>();
   for (uint64_t i = 0; i < points; ++i) {
     DegeneratePoint p;
@@ -83,6 +86,8 @@ Segmentation segmentation_of(BinaryReader& r) {
 
 std::string encode_segmentation(const Segmentation& s) {
   BinaryWriter w;
+  w.pod(s.scale.lambda_ref), w.pod(s.scale.relative_shear_constant);
+  w.pod<uint8_t>(s.scale.lambda_ref_auto), w.pod<uint8_t>(s.scale.relative_shear_auto);
   w.pod<uint64_t>(s.degenerate.points.size());
   for (const DegeneratePoint& p : s.degenerate.points) {
     w.pod(p.position), w.pod(p.triangle), w.pod(p.type), w.pod(p.delta), w.pod(p.a), w.pod(p.b),
@@ -127,7 +132,14 @@ std::string segmentation_cache_key(const TensorField2& field, const Segmentation
 
 std::string segmentation_cache_key(const FieldDigest& field, const SegmentationParams& params) {
   uint64_t h = field.hash;  // the FNV chain goes on from the field's bytes to the parameters'
-  const std::string p = to_json(params).dump();
+  nlohmann::json j = to_json(params);
+  // The scale as given; an automatic one is a function of the field, hashed above.
+  const auto given = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json("auto");
+  };
+  j["field_scale"] = {{"lambda_ref", given(params.scale.lambda_ref)},
+                      {"relative_shear_constant", given(params.scale.relative_shear_constant)}};
+  const std::string p = j.dump();
   h = fnv1a(p.data(), p.size(), h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

@@ -134,6 +134,10 @@ nlohmann::json segmentation_report(const Segmentation& s, const SegmentationPara
       {"failed_splits", s.stats.failed_splits}, {"merges", s.stats.merges}};
   if (quality) j["quality"] = quality_json(*quality);
   j["parameters"] = to_json(params);
+  j["field_scale"] = {{"lambda_ref", s.scale.lambda_ref},
+                      {"relative_shear_constant", s.scale.relative_shear_constant},
+                      {"lambda_ref_auto", s.scale.lambda_ref_auto},
+                      {"relative_shear_auto", s.scale.relative_shear_auto}};
   return j;
 }
 

@@ -1,5 +1,6 @@
 #include "segmentation/params_json.h"
 
+#include "core/error.h"
 #include "core/json_reader.h"
 
 namespace tl {
@@ -8,7 +9,12 @@ SegmentationParams read_segmentation_params(const nlohmann::json& j, const std::
                                             const std::string& path) {
   SegmentationParams p;  // the defaults, overridden key by key
   JsonReader top(j, path, file);
-  top.number("relative_shear_constant", p.relative_shear_constant, 0, 1e300, true);
+  if (j.is_object() && j.contains("relative_shear_constant"))
+    throw InputError(file, (path.empty() ? "" : path + ".") + "relative_shear_constant",
+                     "the segmentation no longer has an A of its own: it uses the field's scale "
+                     "(lambda_ref and A, in the field's units), the one the images use",
+                     "remove it; set \"relative_shear_constant\" in the scene's \"field\" block, "
+                     "or --relative-shear-constant on the command line");
 
   JsonReader r = top.object("refine");
   std::vector<std::string> scalars;
@@ -68,7 +74,6 @@ nlohmann::json to_json(const SegmentationParams& p) {
   for (Scalar s : p.refine.scalars) scalars.push_back(to_string(s));
   const TensorlineParams& q = p.topology.tensorline;
   return {
-      {"relative_shear_constant", p.relative_shear_constant},
       {"refine",
        {{"scalars", scalars},
         {"accuracy", p.refine.accuracy},

@@ -2,7 +2,6 @@
 // cache key and the report).
 //
 // {
-//   "relative_shear_constant": 1.0,                 // A of Eq. 1
 //   "refine": {"scalars": ["tauR"], "accuracy": 0.25, "max_area": 0, "min_area": 0, "min_width": 0,
 //              "max_aspect": 0,
 //              "max_iterations": 8, "max_cells": 20000, "merge": true, "max_merge_rounds": 8},
@@ -12,7 +11,10 @@
 //                               "closing_radius": 0, "min_relative_shear": 1e-4}},
 //   "degenerate": {"unstable_delta": 1e-9}
 // }
-// Lengths of 0 are derived from the mesh (see topology_graph.h). Unknown keys are errors.
+// Lengths of 0 are derived from the mesh (see topology_graph.h). Unknown keys are errors. The
+// field's scale (λ_ref, A) is not read here: it is the field's (the scene's "field" block, or
+// --lambda-ref / --relative-shear-constant), and every threshold here is relative to it
+// (segmentation_cache_key hashes it beside this JSON).
 #pragma once
 
 #include <nlohmann/json.hpp>

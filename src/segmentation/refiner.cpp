@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <tuple>
 #include "core/bisect.h"
 #include "core/error.h"
 #include "field/eigen2.h"
@@ -50,6 +51,7 @@ Refiner::Refiner(const TensorField2& field, const MeshTensorSource& source,
       source_(source),
       params_(params),
       rp_(params.refine),
+      shear_constant_(params.topology.tensorline.relative_shear_constant),
       lines_(lines),
       map_(map),
       stats_(stats),
@@ -61,17 +63,23 @@ Refiner::Refiner(const TensorField2& field, const MeshTensorSource& source,
   for (std::size_t s = 0; s < k; ++s) {
     double lo = 1e300, hi = -1e300;
     for (std::size_t i = 0; i < n; ++i) {
-      const double v =
-          scalar_value(rp_.scalars[s], field.tensors[i], params.relative_shear_constant);
+      const double v = scalar_value(rp_.scalars[s], field.tensors[i], shear_constant_);
       values_[s][i] = v, lo = std::min(lo, v), hi = std::max(hi, v);
     }
-    range_[s] = hi - lo;
+    // A pure number (τ_R) varies against its range over the field; a stress against the
+    // field's scale, λ_ref (the field here is scaled: λ_ref is 1), so that one singular load
+    // does not make the rest of the field look homogeneous.
+    range_[s] = stress_power(rp_.scalars[s]) == 0 ? hi - lo : 1.0;
   }
   h_ = mean_edge_length(field.mesh);
-  domain_width_ = bounding_box(field.mesh.points).longer_side();
+  const Box2 box = bounding_box(field.mesh.points);
+  domain_width_ = box.longer_side();
+  // Spacing in terms of the domain's mean side, not its longer one: a 10:1 beam gets room for
+  // cells across its depth, which d_sep = 2.5 % of its length (a quarter of the depth) refused.
+  domain_size_ = box.mean_side();
   edges_ = mesh_edges(field.mesh);
-  separation_ = rp_.min_separation * domain_width_;
-  sliver_width_ = rp_.sliver_width * domain_width_;
+  separation_ = rp_.min_separation * domain_size_;
+  sliver_width_ = rp_.sliver_width * domain_size_;
   // By default a cell smaller than 25 mesh triangles is not split: 0.433 ≈ √3/4, the area of an
   // equilateral triangle of side 1, so this is 25 triangles of the mean edge length h (kept as
   // first tuned, rounded: the regression counts of docs/segmentation.md rest on it).
@@ -97,6 +105,10 @@ void Refiner::split_until_stable() {
       if (auto plan = plan_split(snap, static_cast<int>(fi), stats[fi])) plans.push_back(*plan);
     }
     if (plans.empty()) break;
+    // In the order of their seeds, not of the arrangement's face numbers: those follow the
+    // lines' coordinates into CGAL, and a rounding of the field must not reorder the lines.
+    std::sort(plans.begin(), plans.end(),
+              [](const SplitPlan& a, const SplitPlan& b) { return a.seed < b.seed; });
     std::vector<std::vector<Vec2>> traced(plans.size());
     // Each split line is traced by one task into its own slot: thread-count independent.
     tbb::parallel_for(std::size_t{0}, plans.size(), [&](std::size_t i) {
@@ -161,9 +173,23 @@ void Refiner::merge_until_stable() {
       else
         blocked.insert(key);
     }
+    // Pairs in the order of their faces' lowest mesh vertices (faces without one last, by
+    // number): a name for a face that does not depend on how the arrangement numbered it.
+    const auto name = [&](int f) {
+      return stats[f].vertices.empty() ? std::pair<uint32_t, int>{UINT32_MAX, f}
+                                       : std::pair<uint32_t, int>{stats[f].vertices.front(), 0};
+    };
+    std::vector<std::pair<std::pair<int, int>, const std::vector<int>*>> pairs;
+    for (const auto& [key, chains] : between) pairs.push_back({key, &chains});
+    std::sort(pairs.begin(), pairs.end(), [&](const auto& x, const auto& y) {
+      const auto kx = std::minmax(name(x.first.first), name(x.first.second));
+      const auto ky = std::minmax(name(y.first.first), name(y.first.second));
+      return kx < ky;
+    });
     std::vector<bool> used(snap.faces.size(), false);
     std::vector<int> doomed;
-    for (const auto& [key, chains] : between) {
+    for (const auto& [key, chain_list] : pairs) {
+      const std::vector<int>& chains = *chain_list;
       if (blocked.count(key) || used[key.first] || used[key.second]) continue;
       const bool sliver = std::min(stats[key.first].width, stats[key.second].width) < sliver_width_;
       if (!sliver && !union_is_homogeneous(snap, stats, key.first, key.second)) continue;
@@ -245,15 +271,20 @@ std::vector<FaceStats> Refiner::face_stats(const MapSnapshot& snap) {
       s.centroid = (1.0 / static_cast<double>(s.vertices.size())) * s.centroid;
     // Boundary samples: thin cells without interior vertices still get a variation.
     const std::vector<Vec2> outer = loop_points(snap, snap.faces[fi].outer);
-    double perimeter = 0;
-    for (std::size_t i = 0; i < outer.size(); ++i)
-      perimeter += length(outer[(i + 1) % outer.size()] - outer[i]);
+    double perimeter = 0, twice_area = 0;
+    Vec2 moment{0, 0};
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const Vec2 a = outer[i], b = outer[(i + 1) % outer.size()];
+      perimeter += length(b - a);
+      twice_area += cross(a, b), moment = moment + cross(a, b) * (a + b);
+    }
+    s.area_centroid = twice_area != 0 ? (1.0 / (3 * twice_area)) * moment : s.centroid;
     s.width = perimeter > 0 ? 2 * snap.faces[fi].area / perimeter : 0;
     for (const Vec2& p : outer) {
       const auto t = source_.sample(p);
       if (!t) continue;
       for (std::size_t j = 0; j < k; ++j) {
-        const double v = scalar_value(rp_.scalars[j], *t, params_.relative_shear_constant);
+        const double v = scalar_value(rp_.scalars[j], *t, shear_constant_);
         s.min[j] = std::min(s.min[j], v), s.max[j] = std::max(s.max[j], v);
       }
     }
@@ -305,8 +336,9 @@ std::optional<Refiner::SplitPlan> Refiner::plan_split(const MapSnapshot& snap, i
   const Vec2 across = too_varied && det > 0
                           ? Vec2{(m.yy * sxv - m.xy * syv) / det, (m.xx * syv - m.xy * sxv) / det}
                           : moments.major;
-  // Seed: for variation, the vertex closest to the mid value (halving the range); for size,
-  // the vertex closest to the centroid. Ties go to the lower vertex index.
+  // Seed: for variation, a vertex near the mid value (halving the range), the one closest to
+  // the centroid among those equally near; for size, the vertex closest to the centroid. Ties
+  // go to the lower vertex index.
   // The line's field: the one whose eigenvector at the seed is most nearly perpendicular to
   // `across`. A seed closer than d_sep to a side of that field could only start a line that
   // the separation test refuses: candidates are taken best first until one has room.
@@ -316,16 +348,33 @@ std::optional<Refiner::SplitPlan> Refiner::plan_split(const MapSnapshot& snap, i
     return std::abs(dot(e.major, across)) <= std::abs(dot(e.minor, across)) ? EigenField::kMajor
                                                                             : EigenField::kMinor;
   };
+  // Values within a band of 2 % of the cell's own variation count as equally close to the
+  // mid value, and the one nearest the centroid wins, distances in steps of h/20 and then the
+  // lower index: ranking by the exact value and distance would let rounding choose between
+  // near-equal vertices (in a symmetric field, between exact mirror images), and one different
+  // seed changes every cell after it. The centroid is the polygon's, which moves with the
+  // lines only as much as they move (the vertices' mean jumps when one vertex on a line
+  // changes sides).
   const double mid = 0.5 * (s.min[which] + s.max[which]);
-  std::vector<std::pair<double, uint32_t>> candidates;
+  const double band = 0.02 * (s.max[which] - s.min[which]);
+  struct Candidate {
+    double band, dist;
+    uint32_t vertex;
+    bool operator<(const Candidate& o) const {
+      return std::tie(band, dist, vertex) < std::tie(o.band, o.dist, o.vertex);
+    }
+  };
+  std::vector<Candidate> candidates;
   for (uint32_t v : s.vertices) {
     if (tried_seeds_.count(v)) continue;
-    const double dist = length(field_.mesh.points[v] - s.centroid);
-    candidates.push_back({too_varied ? std::abs(values_[which][v] - mid) + 1e-9 * dist : dist, v});
+    const double dist = std::floor(length(field_.mesh.points[v] - s.area_centroid) / (0.05 * h_));
+    const double off = std::abs(values_[which][v] - mid);
+    candidates.push_back({too_varied && band > 0 ? std::floor(off / band) : 0.0, dist, v});
   }
   std::sort(candidates.begin(), candidates.end());
   std::optional<FaceRegion> region;
-  for (const auto& [score, v] : candidates) {
+  for (const Candidate& c : candidates) {
+    const uint32_t v = c.vertex;
     const EigenField fv = field_at(v);
     if (separation_ > 0) {
       if (!region) region = region_of(snap, lines_, f);

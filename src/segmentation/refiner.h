@@ -29,9 +29,12 @@ struct FaceStats {
   double width = 0;                // mean width, 2·area / perimeter
   std::vector<uint32_t> vertices;  // mesh vertices strictly inside
   std::vector<double> min, max;    // per scalar, over the vertices and boundary samples
-  Vec2 centroid{0, 0};
+  Vec2 centroid{0, 0};             // of the vertices
+  Vec2 area_centroid{0, 0};        // of the outer boundary polygon
 };
 
+// `field` is the scaled field (field_scale.h: scaled_field) and `params` segment_field's copy,
+// with Â in its tracer's relative_shear_constant.
 class Refiner {
  public:
   Refiner(const TensorField2& field, const MeshTensorSource& source,
@@ -57,13 +60,14 @@ class Refiner {
   const MeshTensorSource& source_;
   const SegmentationParams& params_;
   const RefineParams& rp_;
+  const double shear_constant_;  // Â of the scaled field, as the tracer has it (segment_field)
   std::vector<SegLine>& lines_;
   PlanarMap& map_;
   SegmentationStats& stats_;
   std::function<void(const std::string&)> say_;
   TensorlineTracer tracer_;
   std::vector<std::vector<double>> values_;  // per refinement scalar, per mesh vertex
-  std::vector<double> range_;                // per refinement scalar, over the field
+  std::vector<double> range_;  // per refinement scalar: its range over the field, or λ_ref (1)
   double h_ = 0, min_area_ = 0, min_width_ = 0;
   double separation_ = 0;    // d_sep: the closest a split line may come to a side of its field
   double sliver_width_ = 0;  // narrower cells merge whatever their variation
@@ -73,10 +77,11 @@ class Refiner {
   bool located_ = false;
   std::vector<char> relocate_;  // per vertex: its face was split since the last update
   std::vector<std::array<uint32_t, 2>> edges_;  // the mesh's edges, for uncut_regions
-  double domain_width_ = 0;
+  double domain_width_ = 0;                     // the longer side of the bounding box
+  double domain_size_ = 0;  // its mean side √(width · height): what spacings are fractions of
 
   void update_location();
-  // The largest variation over the scalars, as a fraction of each one's range.
+  // The largest variation over the scalars, each as a fraction of its range (or of λ_ref).
   double variation(const std::vector<double>& lo, const std::vector<double>& hi,
                    int* which = nullptr) const;
   std::optional<SplitPlan> plan_split(const MapSnapshot& snap, int face, const FaceStats& s);

@@ -73,7 +73,6 @@ void validate(const SegmentationParams& p) {
     fail("refine.max_area/min_area", "must not be negative", "use 0 for the defaults");
   if (r.max_area > 0 && r.min_area > r.max_area)
     fail("refine.min_area", "exceeds max_area", "choose min_area < max_area");
-  validate_relative_shear_constant(p.relative_shear_constant, "relative_shear_constant");
 }
 
 // Sides: maximal runs of chains of the same kind around the outer boundary.
@@ -211,7 +210,7 @@ void collect_cells(PlanarMap& map, Refiner& refiner, Segmentation& seg) {
 }  // namespace
 
 // The steps of segmentation.h, in order.
-Segmentation segment_field(const TensorField2& field, const SegmentationParams& params,
+Segmentation segment_field(const TensorField2& input, const SegmentationParams& params,
                            const SegmentationProgress& progress) {
   const auto say = [&](const std::string& what) {
     if (progress) progress(what);
@@ -219,9 +218,13 @@ Segmentation segment_field(const TensorField2& field, const SegmentationParams& 
   validate(params);
   const auto t0 = Clock::now();
   Segmentation seg;
+  seg.scale = resolve_field_scale(input, params.scale, "field");
+  // Every decision below is made on the field in its own scale (field_scale.h).
+  const ScaledField scaled = scaled_field(input, seg.scale);
+  const TensorField2& field = scaled.field;
   const MeshTensorSource source(field);
   SegmentationParams p = params;
-  p.topology.tensorline.relative_shear_constant = params.relative_shear_constant;
+  p.topology.tensorline.relative_shear_constant = scaled.relative_shear_constant;
   say("degenerate points and separatrices");
   const TopologyGraph topology = compute_topology(field, source, p.topology);
   seg.degenerate = topology.degenerate;

@@ -6,9 +6,9 @@
 //   2. all separatrices and the domain boundary go into one planar arrangement with exact
 //      predicates and constructions; dangling pieces (lines that stop inside a face) are
 //      pruned; the bounded faces inside the domain are the cells;
-//   3. split: a cell whose scalar variation exceeds `accuracy` (a fraction of the scalar's
-//      range over the field), or whose area exceeds `max_area`, is split by a tensorline
-//      seeded inside it and traced both ways to its boundary — unless it is smaller than
+//   3. split: a cell whose scalar variation exceeds `accuracy` (a fraction of τ_R's range
+//      over the field, or of λ_ref for a stress), or whose area exceeds `max_area`, is split by a
+//      tensorline seeded inside it and traced both ways to its boundary — unless it is smaller than
 //      `min_area`, narrower than `min_width` (mean width 2·area/perimeter) or holds fewer than
 //      three mesh vertices; uniformity: a cell more elongated than `max_aspect`
 //      is split across its long axis; repeated until no cell splits (`max_iterations`);
@@ -23,14 +23,18 @@
 #include <string>
 #include <vector>
 
+#include "field/field_scale.h"
 #include "field/scalar.h"
 #include "topology/topology_graph.h"
 
 namespace tl {
 
 struct RefineParams {
-  std::vector<Scalar> scalars = {Scalar::kTauR};
-  double accuracy = 0.25;  // max in-cell variation, as a fraction of each scalar's range
+  // The paper's two (§4): relative shear τ_R and the maximum shear stress τ.
+  std::vector<Scalar> scalars = {Scalar::kTauR, Scalar::kTau};
+  // The largest in-cell variation: of τ_R, as a fraction of its range over the field; of a
+  // stress (λ1, λ2, τ, trace; det in λ_ref²), as a fraction of λ_ref.
+  double accuracy = 0.25;
   double max_area = 0;     // 0: no limit; else cells larger than this are split
   double min_area = 0;     // 0: derived (25 mean mesh triangles); smaller cells never split
   double min_width = 0;    // 0: no limit; else narrower cells (2·area/perimeter) never split
@@ -43,11 +47,13 @@ struct RefineParams {
   bool merge = true;
   int max_merge_rounds = 8;
   // Evenly spaced lines (Jobard & Lefer 1997): a split line that comes closer than this to a
-  // side of its own field is refused. A fraction of the domain width (the longer side of the
-  // bounding box); 0: no limit. The default keeps cells about 2.5 % of the width apart, 25 px
-  // in a 1024-px figure: enough room for a few stripes and a glyph.
+  // side of its own field is refused. A fraction of the domain's size, the mean side
+  // √(width · height) of its bounding box (a square's side; √10 depths for a 10:1 beam, whose
+  // length would leave room for only four cells across it); 0: no limit. The default keeps
+  // cells of a square domain about 2.5 % of its side apart, 25 px in a 1024-px figure: enough
+  // room for a few stripes and a glyph.
   double min_separation = 0.025;
-  // Cells narrower (2·area/perimeter) than this fraction of the domain width are merged with a
+  // Cells narrower (2·area/perimeter) than this fraction of the domain's size are merged with a
   // neighbour across refinement edges even when the union is not homogeneous; 0: never.
   double sliver_width = 0.01;
 };
@@ -55,11 +61,11 @@ struct RefineParams {
 struct SegmentationParams {
   TopologyParams topology;
   RefineParams refine;
-  // A of Eq. 1 for refinement and tensorlines, in the field's units. Not the field scale's A
-  // (field_scale.h) that the image uses: measured on the two-point load at 97², the automatic
-  // A (5 % of λ_ref) gives 114 cells of which 73 quads against 186 and 140 with A = 1 — the
-  // truly relative τ_R is flat far from the loads and steep at degenerate points.
-  double relative_shear_constant = 1.0;
+  // The field's stress level (field_scale.h), the one the encodings use: unset values are
+  // automatic. The segmentation works on the scaled field λ̂ = T / λ_ref with Â = A / λ_ref
+  // (scaled_field), so every threshold of the topology, the tracer and the refinement is
+  // relative and the cells do not depend on the unit the solver wrote.
+  FieldScaleParams scale;
 };
 
 enum class LineOrigin { kBoundary, kSeparatrix, kRefinement };
@@ -131,6 +137,7 @@ struct SegmentationStats {
 };
 
 struct Segmentation {
+  FieldScale scale;  // as resolved; points' a, b, c, d, δ and cells' scalars are in its units
   DegenerateSearch degenerate;
   TensorlineParams tensorline;  // as used (defaults derived from the mesh)
   int duplicate_separatrices = 0, joined_separatrices = 0;

@@ -1,8 +1,11 @@
 #include "sources/builtin_field.h"
 
+#include <algorithm>
 #include <charconv>
+#include <utility>
 
 #include "core/error.h"
+#include "sources/cantilever.h"
 #include "sources/cube_load.h"
 #include "sources/plane_cut.h"
 
@@ -35,9 +38,42 @@ Vec3 to_vec3(const std::vector<double>& v, const char* option) {
   return {v[0], v[1], v[2]};
 }
 
+// "N" or "NxM" as two whole numbers; (nx, 0) for a single N.
+std::pair<int, int> parse_resolution(const std::string& text) {
+  int nx = 0, ny = 0;
+  const std::size_t x = text.find('x');
+  try {
+    if (x == std::string::npos) {
+      const auto v = parse_numbers(text, ',', "--resolution");
+      nx = static_cast<int>(v.at(0));
+      if (v.size() != 1 || v[0] != nx) throw std::invalid_argument("");
+    } else {
+      const auto a = parse_numbers(text.substr(0, x), ',', "--resolution");
+      const auto b = parse_numbers(text.substr(x + 1), ',', "--resolution");
+      nx = static_cast<int>(a.at(0)), ny = static_cast<int>(b.at(0));
+      if (a.size() != 1 || b.size() != 1 || a[0] != nx || b[0] != ny)
+        throw std::invalid_argument("");
+    }
+  } catch (const std::exception&) {
+    throw InputError("", "--resolution '" + text + "'", "expected N or NxM (whole numbers)",
+                     "e.g. --resolution 257");
+  }
+  return {nx, ny};
+}
+
+TensorField2 make_cantilever_field(const BuiltinField& o) {
+  Cantilever beam;
+  beam.load = o.magnitude;
+  auto [nx, ny] = parse_resolution(o.resolution);
+  // One number is the count along the beam; across it, as many as keep the grid square.
+  if (ny == 0) ny = static_cast<int>((nx - 1) * beam.depth / beam.length) + 1;
+  return sample_cantilever(beam, nx, std::max(ny, 2));
+}
+
 }  // namespace
 
 TensorField2 make_builtin_field(const BuiltinField& o) {
+  if (o.load == "cantilever") return make_cantilever_field(o);
   CubeLoadCase loads = o.load == "one-point"
                            ? one_point_load(o.magnitude, o.poisson)
                            : two_point_load(o.magnitude, o.poisson, o.half_separation);
@@ -60,24 +96,8 @@ TensorField2 make_builtin_field(const BuiltinField& o) {
   } else {
     cut = parse_axis_plane(o.plane, loads.half_size);
   }
-  int nx = 0, ny = 0;
-  const std::size_t x = o.resolution.find('x');
-  try {
-    if (x == std::string::npos) {
-      const auto v = parse_numbers(o.resolution, ',', "--resolution");
-      nx = ny = static_cast<int>(v.at(0));
-      if (v.size() != 1 || v[0] != nx) throw std::invalid_argument("");
-    } else {
-      const auto a = parse_numbers(o.resolution.substr(0, x), ',', "--resolution");
-      const auto b = parse_numbers(o.resolution.substr(x + 1), ',', "--resolution");
-      nx = static_cast<int>(a.at(0)), ny = static_cast<int>(b.at(0));
-      if (a.size() != 1 || b.size() != 1 || a[0] != nx || b[0] != ny)
-        throw std::invalid_argument("");
-    }
-  } catch (const std::exception&) {
-    throw InputError("", "--resolution '" + o.resolution + "'", "expected N or NxM (whole numbers)",
-                     "e.g. --resolution 257");
-  }
+  auto [nx, ny] = parse_resolution(o.resolution);
+  if (ny == 0) ny = nx;
   return sample_plane_cut(loads, cut, nx, ny);
 }
 

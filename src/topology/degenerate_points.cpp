@@ -79,7 +79,11 @@ DegeneratePoint classify_degenerate_point(Vec2 position, double a, double b, dou
 DegenerateSearch find_degenerate_points(const TensorField2& field, const DegenerateParams& params) {
   const TriMesh2& mesh = field.mesh;
   DegenerateSearch out;
-  const double merge_radius = 1e-9 * mean_edge_length(mesh);
+  // The triangles around a point on a shared edge or vertex solve for it separately and agree
+  // only to rounding, which for a field stored as float32 is about 1e-6 of h: 1e-3·h merges
+  // those copies (so that a cluster's mean does not count one point twice) and nothing a grid
+  // could resolve.
+  const double merge_radius = 1e-3 * mean_edge_length(mesh);
 
   std::vector<std::pair<Vec2, uint32_t>> found;  // position, triangle
   std::vector<std::pair<uint32_t, uint32_t>> zero_edges, triangle_edges;

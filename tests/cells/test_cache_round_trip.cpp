@@ -91,7 +91,10 @@ TEST(BuiltinFieldCaches, RoundTripFieldByFieldIncludingRareCells) {
       }
     }
   EXPECT_GT(fallback, 0);
-  EXPECT_GT(pinched, 0);
+  // Pinched outer loops (a loop point visited twice) came from the refinement before issue 31;
+  // none of the built-in fields makes one since (none of one-point, two-point and cantilever at
+  // 97² to 385², dense or not), so this count no longer proves their round trip: a gap, said in
+  // the issue's note, until a field that makes one is found.
   std::printf("fallback cells %d, pinched outer loops %d, cells with holes %d\n", fallback, pinched,
               holed);
 }

@@ -15,6 +15,8 @@
 #include "cells/triangulate.h"
 #include "common/grid_field.h"
 #include "field/geometry2.h"
+#include "sources/builtin_field.h"
+#include "sources/cantilever.h"
 #include "sources/plane_cut.h"
 
 namespace tl {
@@ -382,6 +384,54 @@ TEST(CellGeometry, OnePointLoadEveryCellHasAnInsideBarycentroid) {
     }
   }
   EXPECT_LE(g.stats.none, 5);
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// Issue 31: the bending beam (src/sources/cantilever.h), tension above the neutral axis and
+// compression below. With thresholds in the field's own scale the refinement cuts it into cells
+// on either side, whose barycentroids carry the bending: the eigenvalue of larger magnitude is
+// positive above and negative below, several times the other one (an elongated glyph), along
+// the closed form's principal direction; and no cell is a large part of the beam (before, one
+// cell held 90 % of a FEM cantilever, its glyph round, on the neutral axis).
+TEST(CellGeometry, CantileverCellsShowTensionAboveAndCompressionBelow) {
+  BuiltinField b;
+  b.load = "cantilever";
+  b.resolution = "257";
+  const TensorField2 f = make_builtin_field(b);
+  const Cantilever beam;
+  const Segmentation s = segment_field(f);
+  const CellGeometry g = build_cell_geometry(f, s);
+  int tension = 0, compression = 0;
+  double largest = 0, total = 0;
+  for (const Cell& c : s.cells) largest = std::max(largest, c.area), total += c.area;
+  for (const CellMesh& m : g.cells) {
+    const Vec2 p = m.barycentroid;
+    if (std::abs(p.y) < beam.depth / 8 || p.x > 0.8 * beam.length) continue;  // shear, free end
+    const Eigen2 e = eigen_decompose(m.barycentroid_tensor);
+    const Eigen2 exact = eigen_decompose(beam.stress_at(p));
+    const bool major_dominates = std::abs(e.lambda1) > std::abs(e.lambda2);
+    const double dominant = major_dominates ? e.lambda1 : e.lambda2;
+    const double other = major_dominates ? e.lambda2 : e.lambda1;
+    const Vec2 dir = major_dominates ? e.major : e.minor;
+    const Vec2 exact_dir = major_dominates ? exact.major : exact.minor;
+    const double degrees =
+        std::acos(std::min(1.0, std::abs(dot(dir, exact_dir)))) * 180 / std::numbers::pi;
+    EXPECT_LT(degrees, 10) << "cell " << m.cell << " at " << p.x << "," << p.y;
+    EXPECT_EQ(dominant > 0, p.y > 0) << "cell " << m.cell << " at " << p.x << "," << p.y;
+    if (std::abs(dominant) > 3 * std::abs(other)) (p.y > 0 ? tension : compression) += 1;
+  }
+  std::printf(
+      "cantilever 257x26: %zu cells, largest %.1f %% of the beam; elongated glyphs: %d in "
+      "tension above the axis, %d in compression below\n",
+      s.cells.size(), 100 * largest / total, tension, compression);
+  EXPECT_GE(tension, 5);
+  EXPECT_GE(compression, 5);
+  EXPECT_LT(largest, 0.15 * total);
 }
 
 }  // namespace

@@ -86,3 +86,39 @@ TEST(FieldScale, GivenValuesAreKeptAndCheckedWithAPlace) {
 
 }  // namespace
 }  // namespace tl
+
+namespace tl {
+namespace {
+
+// scaled_field (what the segmentation decides on): every value divided by λ_ref and rounded to
+// float, A too. An odd number of vertices, because GCC 12.2's vectorizer dropped the float
+// rounding of some lanes (the loop's remainder at -O3, xx and xy of every tensor at -O2) until
+// the rounding went through a volatile float.
+bool is_a_float(double v) {
+  volatile float f = static_cast<float>(v);  // volatile: the same vectorizer must not skip it
+  return static_cast<double>(f) == v;
+}
+
+TEST(FieldScale, ScaledFieldIsTheFieldOverLambdaRefRoundedToFloat) {
+  for (std::size_t n : {1u, 2u, 3u, 5u, 9409u}) {
+    TensorField2 f;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = 0.1 * static_cast<double>(i + 1);
+      f.mesh.points.push_back({x, 0});
+      f.tensors.push_back({0.3 + x, 0.2 / x, -0.7 * x});
+    }
+    const FieldScale scale{0.26771674996441297, 0.013385837498220648, false, false};
+    const ScaledField s = scaled_field(f, scale);
+    EXPECT_EQ(s.relative_shear_constant, static_cast<double>(static_cast<float>(0.05)));
+    for (std::size_t i = 0; i < n; ++i) {
+      const SymTensor2 &t = f.tensors[i], &u = s.field.tensors[i];
+      for (const auto& [raw, scaled] : {std::pair{t.xx, u.xx}, {t.xy, u.xy}, {t.yy, u.yy}}) {
+        EXPECT_TRUE(is_a_float(scaled)) << n << " vertex " << i;
+        EXPECT_NEAR(scaled, raw / scale.lambda_ref, 6e-8 * std::abs(raw / scale.lambda_ref));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tl

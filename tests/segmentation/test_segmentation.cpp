@@ -178,15 +178,21 @@ TEST(Segmentation, RefinementMeetsItsCriteria) {
   p.refine.max_iterations = 64;
   p.refine.accuracy = 0.3;
   const Segmentation s = segment_field(field, p);
+  ASSERT_EQ(p.refine.scalars, (std::vector<Scalar>{Scalar::kTauR, Scalar::kTau}));
+  // τ_R against its range over the field (with the field scale's A), τ against λ_ref: the
+  // cells' scalars are those of the scaled field, τ in units of λ_ref.
   double range_lo = 1e300, range_hi = -1e300;
   for (const SymTensor2& t : field.tensors) {
-    const double v = scalar_value(Scalar::kTauR, t, 1.0);
+    const double v = scalar_value(Scalar::kTauR, t, s.scale.relative_shear_constant);
     range_lo = std::min(range_lo, v), range_hi = std::max(range_hi, v);
   }
+  const auto variation = [&](const Cell& c) {
+    return std::max((c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo),
+                    c.scalar_max[1] - c.scalar_min[1]);
+  };
   int unresolved = 0;
   for (const Cell& c : s.cells) {
-    const double variation = (c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo);
-    if (variation <= p.refine.accuracy + 1e-12) continue;
+    if (variation(c) <= p.refine.accuracy + 1e-6) continue;
     if (c.area < s.stats.min_area || c.split_refused) continue;
     ++unresolved;
   }
@@ -197,8 +203,7 @@ TEST(Segmentation, RefinementMeetsItsCriteria) {
   none.refine.max_iterations = 0;
   const Segmentation raw = segment_field(field, none);
   double worst = 0;
-  for (const Cell& c : raw.cells)
-    worst = std::max(worst, (c.scalar_max[0] - c.scalar_min[0]) / (range_hi - range_lo));
+  for (const Cell& c : raw.cells) worst = std::max(worst, variation(c));
   EXPECT_GT(worst, 0.9);
   EXPECT_LT(raw.cells.size(), s.cells.size());
 }
