@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "sources/grid_mesh.h"
 
 namespace tl {
 
@@ -33,13 +34,7 @@ TensorField2 sample_cantilever(const Cantilever& beam, int nx, int ny) {
       field.mesh.points.push_back({x, y});
       field.tensors.push_back(beam.stress_at({x, y}));
     }
-  for (int j = 0; j + 1 < ny; ++j)
-    for (int i = 0; i + 1 < nx; ++i) {
-      const uint32_t a = static_cast<uint32_t>(j * nx + i), b = a + 1;
-      const uint32_t c = a + static_cast<uint32_t>(nx), d = c + 1;
-      field.mesh.triangles.push_back({a, b, d});
-      field.mesh.triangles.push_back({a, d, c});
-    }
+  add_grid_triangles(field.mesh, nx, ny);
   return field;
 }
 

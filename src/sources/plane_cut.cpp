@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "sources/grid_mesh.h"
 
 namespace tl {
 
@@ -129,15 +130,7 @@ TensorField2 sample_plane_cut(const CubeLoadCase& loads, const PlaneCut& cut, in
       field.tensors[k] = in_plane_part(loads.stress_at(cut.frame.to_world({x, y})), cut.frame);
     }
   });
-  field.mesh.triangles.reserve(static_cast<std::size_t>(nx - 1) * (ny - 1) * 2);
-  for (int j = 0; j + 1 < ny; ++j) {
-    for (int i = 0; i + 1 < nx; ++i) {
-      const uint32_t a = static_cast<uint32_t>(j * nx + i), b = a + 1;
-      const uint32_t c = a + static_cast<uint32_t>(nx), d = c + 1;
-      field.mesh.triangles.push_back({a, b, d});
-      field.mesh.triangles.push_back({a, d, c});
-    }
-  }
+  add_grid_triangles(field.mesh, nx, ny);
   return field;
 }
 
