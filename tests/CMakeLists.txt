@@ -75,6 +75,11 @@ add_test(NAME cli.info_render_same_scale
                  ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/fem/lame_cylinder.vtk
                  cache_cli_info_render_scale)
 set_tests_properties(cli.info_render_same_scale PROPERTIES PASS_REGULAR_EXPRESSION "info-render-same-scale")
+# The same field in other units: the same image, the stress channels scaled (issue 31).
+add_test(NAME cli.units_same_image
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/units_same_image.sh $<TARGET_FILE:tensorloom>
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.units_same_image PROPERTIES PASS_REGULAR_EXPRESSION "units-same-image")
 add_test(NAME cli.bad_file_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt; test $? -eq 2")
 # (No pass expression here: the exit status of the `test` decides.)

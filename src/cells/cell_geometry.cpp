@@ -289,8 +289,11 @@ CellGeometry build_cell_geometry(const TensorField2& field, const Segmentation& 
         const auto t = interpolate(field, locator, p);
         if (!t) return false;
         const Eigen2 e = eigen_decompose(*t);
-        // Near isotropy the eigenvector direction means nothing: no angle test there.
-        if (compute_invariants(e, 1.0).tau_r < kMinRelativeShearForAngle) return false;
+        // Near isotropy the eigenvector direction means nothing: no angle test there. τ_R with
+        // the segmentation's A, in the field's units (A = 1 made this depend on the unit).
+        if (compute_invariants(e, seg.scale.relative_shear_constant).tau_r <
+            kMinRelativeShearForAngle)
+          return false;
         dir = major ? e.major : e.minor;
         return true;
       };
