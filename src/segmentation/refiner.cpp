@@ -181,11 +181,13 @@ void Refiner::merge_until_stable() {
     };
     std::vector<std::pair<std::pair<int, int>, const std::vector<int>*>> pairs;
     for (const auto& [key, chains] : between) pairs.push_back({key, &chains});
-    std::sort(pairs.begin(), pairs.end(), [&](const auto& x, const auto& y) {
-      const auto kx = std::minmax(name(x.first.first), name(x.first.second));
-      const auto ky = std::minmax(name(y.first.first), name(y.first.second));
-      return kx < ky;
-    });
+    // By value: std::minmax of two temporaries would return references to them.
+    const auto order = [&](const std::pair<int, int>& faces) {
+      const auto a = name(faces.first), b = name(faces.second);
+      return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+    };
+    std::sort(pairs.begin(), pairs.end(),
+              [&](const auto& x, const auto& y) { return order(x.first) < order(y.first); });
     std::vector<bool> used(snap.faces.size(), false);
     std::vector<int> doomed;
     for (const auto& [key, chain_list] : pairs) {
