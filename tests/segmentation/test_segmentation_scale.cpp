@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -36,20 +38,21 @@ Segmentation without_scale(Segmentation s) {
 struct Fixture {
   std::string name;
   TensorField2 field;
+  bool six_digit_file = false;  // read from a 6-digit ASCII file: printing it again is exact
 };
 
 std::vector<Fixture> fixtures() {
   BuiltinField cantilever;
   cantilever.load = "cantilever";
-  cantilever.resolution = "161";
+  cantilever.resolution = "157";  // not 161: its grid values are exact floats
   return {
       {"two-point z=0.5 97",
        sample_plane_cut(two_point_load(), parse_axis_plane("z=0.5", 1), 97, 97)},
       {"one-point z=0.5 97",
        sample_plane_cut(one_point_load(), parse_axis_plane("z=0.5", 1), 97, 97)},
-      {"cantilever 161x17", make_builtin_field(cantilever)},
+      {"cantilever 157x16", make_builtin_field(cantilever)},
       {"FreeFEM plate with a hole",
-       read_tensor_field(std::string(TL_TEST_DATA) + "/fem/plate_hole.vtk")},
+       read_tensor_field(std::string(TL_TEST_DATA) + "/fem/plate_hole.vtk"), true},
   };
 }
 
@@ -90,6 +93,23 @@ TEST(SegmentationScale, GivenScaleIsInTheFieldsUnits) {
   EXPECT_FALSE(without_scale(segment_field(scaled_by(field, 1000), q)) == without_scale(a));
 }
 
+// The field as a writer stores it: every component rounded to float32, or printed with 6
+// significant digits (%g, what FreeFEM's and many ASCII writers do) and read back.
+TensorField2 stored(TensorField2 f, bool ascii) {
+  const auto store = [&](double& v) {
+    if (!ascii) {
+      volatile float x = static_cast<float>(v);  // volatile: see scaled_field
+      v = x;
+      return;
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    v = std::strtod(text, nullptr);
+  };
+  for (SymTensor2& t : f.tensors) store(t.xx), store(t.xy), store(t.yy);
+  return f;
+}
+
 // Each component moved by one float32 ulp, up or down at random (a fixed seed): what storing
 // the field as float32 instead of float64 does to it, and more than 6-digit ASCII does to
 // most values' last bits.
@@ -97,7 +117,8 @@ TensorField2 perturbed(TensorField2 f, unsigned seed) {
   std::mt19937 rng(seed);
   const auto nudge = [&](double& v) {
     const float x = static_cast<float>(v);
-    v = std::nextafter(x, (rng() & 1) ? INFINITY : -INFINITY);
+    // A zero stays zero: float32 and decimal files store it exactly.
+    v = x == 0 ? 0.0 : std::nextafter(x, (rng() & 1) ? INFINITY : -INFINITY);
   };
   for (SymTensor2& t : f.tensors) nudge(t.xx), nudge(t.xy), nudge(t.yy);
   return f;
@@ -122,17 +143,24 @@ CellSummary summarize_cells(const Segmentation& s) {
   return c;
 }
 
-// The two-point load and the FreeFEM plate keep every cell; the cantilever and the one-point
-// load do not yet (a rounding still flips a decision somewhere in their refinement: measured
-// at 97² for the one-point load, 129 to 135 cells against 130, for the cantilever two quads of
-// 78 cells becoming other classes), so for them the bound is what holds today: the same
-// number of cells within 5 %.
-TEST(SegmentationScale, RoundingAtFloat32GivesTheSameCells) {
+// Stored as float32 or as 6-digit ASCII, every fixture keeps its cells (count, every class,
+// area quantiles within 1e-3). Moved by ±1 float32 ulp at random, the two-point load and the
+// FreeFEM plate keep them too; the one-point load and the cantilever not yet, so for them the
+// bound is what holds today, ±5 % cells: the one-point load is rotationally symmetric, so its
+// centre's spokes follow a neutral direction and drift with the noise (1 cell of 130 lost in
+// two of three seeds), and in one seed two of the cantilever's 78 cells change class.
+TEST(SegmentationScale, StoredAsFloat32OrAsciiGivesTheSameCells) {
   for (const Fixture& f : fixtures()) {
-    const bool exact = f.name.rfind("two-point", 0) == 0 || f.name.rfind("FreeFEM", 0) == 0;
+    const bool stable = f.name.rfind("two-point", 0) == 0 || f.name.rfind("FreeFEM", 0) == 0;
     const CellSummary base = summarize_cells(segment_field(f.field));
-    for (unsigned seed : {1u, 2u, 3u}) {
-      const CellSummary c = summarize_cells(segment_field(perturbed(f.field, seed)));
+    // 0: float32; 1: 6-digit ASCII; 2, 3, 4: ±1 float32 ulp at random.
+    for (unsigned seed : {0u, 1u, 2u, 3u, 4u}) {
+      const TensorField2 g = seed < 2 ? stored(f.field, seed == 1) : perturbed(f.field, seed);
+      if (seed != 1 || !f.six_digit_file) {
+        ASSERT_FALSE(g.tensors == f.field.tensors) << f.name << ": the rounding changed nothing";
+      }
+      const bool exact = seed < 2 || stable;
+      const CellSummary c = summarize_cells(segment_field(g));
       std::printf("%s seed %u: %zu cells (%zu unperturbed); quads %d/%d\n", f.name.c_str(), seed,
                   c.cells, base.cells, c.classes[0], base.classes[0]);
       if (!exact) {
