@@ -21,6 +21,7 @@
 #include "app/scene_overrides.h"
 #include "core/error.h"
 #include "core/output_kinds.h"
+#include "field/field_summary.h"
 #include "pipeline/prepared_scene.h"
 #include "pipeline/write_outputs.h"
 #include "scene/scene_file.h"
@@ -50,6 +51,11 @@ void print_summary(const PreparedScene& prepared, const std::vector<std::string>
   const std::string& unit =
       scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
   fmt::print("  scale     {}\n", describe_field_scale(prepared.field_scale, unit));
+  // τ_R over the field's vertices with that A: the range `info` prints for the same file.
+  const FieldSummary vertices =
+      summarize(prepared.stages.field, prepared.field_scale.relative_shear_constant);
+  fmt::print("  tauR      [{:.4g}, {:.4g}] at the vertices (with that A, as info prints it)\n",
+             vertices.tau_r.min, vertices.tau_r.max);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   fmt::print("  rendered  in {:.2f} s; peak memory {:.0f} MB\n", seconds_rendered,
