@@ -180,3 +180,46 @@ TEST(SegmentationScale, StoredAsFloat32OrAsciiGivesTheSameCells) {
 
 }  // namespace
 }  // namespace tl
+
+namespace tl {
+namespace {
+
+// x → −x: points mirrored, xy negated, each triangle's winding restored.
+TensorField2 mirrored(TensorField2 f) {
+  for (Vec2& p : f.mesh.points) p.x = -p.x;
+  for (SymTensor2& t : f.tensors) t.xy = -t.xy;
+  for (auto& tri : f.mesh.triangles) std::swap(tri[1], tri[2]);
+  return f;
+}
+
+// A mirrored field gives the mirrored topology (every degenerate point and its type) and, on
+// three of the fixtures, the same cells by count and class; on the two-point load one cell of
+// 243 differs: seeds that tie are taken by vertex index, which the mirror does not keep, so
+// there the bound is ±1 %.
+TEST(SegmentationScale, MirroredFieldGivesTheMirroredSegmentation) {
+  for (const Fixture& f : fixtures()) {
+    const Segmentation a = segment_field(f.field), b = segment_field(mirrored(f.field));
+    ASSERT_EQ(a.degenerate.points.size(), b.degenerate.points.size()) << f.name;
+    for (const DegeneratePoint& p : a.degenerate.points) {
+      bool found = false;
+      for (const DegeneratePoint& q : b.degenerate.points)
+        found |= q.type == p.type && std::abs(q.position.x + p.position.x) < 1e-9 &&
+                 std::abs(q.position.y - p.position.y) < 1e-9;
+      EXPECT_TRUE(found) << f.name << ": no mirror image of the point at " << p.position.x << ","
+                         << p.position.y;
+    }
+    const CellSummary ca = summarize_cells(a), cb = summarize_cells(b);
+    std::printf("%s mirrored: %zu cells (%zu), quads %d (%d)\n", f.name.c_str(), cb.cells, ca.cells,
+                cb.classes[0], ca.classes[0]);
+    if (f.name.rfind("two-point", 0) == 0) {
+      EXPECT_NEAR(static_cast<double>(cb.cells), static_cast<double>(ca.cells),
+                  0.01 * static_cast<double>(ca.cells));
+      continue;
+    }
+    EXPECT_EQ(cb.cells, ca.cells) << f.name;
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(cb.classes[k], ca.classes[k]) << f.name;
+  }
+}
+
+}  // namespace
+}  // namespace tl
