@@ -33,6 +33,28 @@ if(NOT CAIRO_FOUND)
     "tensorloom: cairo not found. Install the Debian package 'libcairo2-dev' "
     "(or run tools/setup.sh, which installs every dependency).")
 endif()
+# XDMF's heavy data and Exodus II files. The serial HDF5 by its own pkg-config name: with an
+# MPI flavour installed beside it (dolfinx pulls libhdf5-openmpi-dev), plain "hdf5" may be
+# that one. Exodus II (libexodusii-dev) ships a static library and a header, no CMake package.
+pkg_check_modules(HDF5_SERIAL QUIET IMPORTED_TARGET hdf5-serial)
+pkg_check_modules(NETCDF QUIET IMPORTED_TARGET netcdf)
+find_library(EXODUSII_LIBRARY NAMES exoIIv2c)
+find_path(EXODUSII_INCLUDE_DIR exodusII.h)
+foreach(_dep HDF5_SERIAL:libhdf5-dev NETCDF:libnetcdf-dev EXODUSII_LIBRARY:libexodusii-dev
+             EXODUSII_INCLUDE_DIR:libexodusii-dev)
+  string(REPLACE ":" ";" _pair "${_dep}")
+  list(GET _pair 0 _var)
+  list(GET _pair 1 _pkg)
+  if(NOT ${_var} AND NOT ${_var}_FOUND)
+    message(FATAL_ERROR
+      "tensorloom: ${_var} not found. Install the Debian package '${_pkg}' "
+      "(or run tools/setup.sh, which installs every dependency).")
+  endif()
+endforeach()
+add_library(tensorloom_exodusii INTERFACE)
+target_include_directories(tensorloom_exodusii SYSTEM INTERFACE ${EXODUSII_INCLUDE_DIR})
+target_link_libraries(tensorloom_exodusii INTERFACE ${EXODUSII_LIBRARY} PkgConfig::NETCDF)
+
 if(TENSORLOOM_BUILD_TESTS)
   tensorloom_require(GTest libgtest-dev)
 endif()

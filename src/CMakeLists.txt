@@ -13,6 +13,7 @@ add_library(tl_field
   field/mesh_metrics.cpp
   field/scalar.cpp
   field/invariants.cpp
+  field/mesh_repair.cpp
   field/mesh_validation.cpp
   field/point_locator.cpp
   field/field_summary.cpp
@@ -37,9 +38,16 @@ add_library(tl_sources
   sources/pvtu_reader.cpp
   sources/vtu_builder.cpp
   sources/vtu_writer.cpp
+  sources/pvd_reader.cpp
+  sources/time_steps.cpp
+  sources/hdf5_data.cpp
+  sources/xdmf_reader.cpp
+  sources/exodus_reader.cpp
+  sources/named_components.cpp
   sources/read_field.cpp
   sources/tensor_components.cpp)
-target_link_libraries(tl_sources PUBLIC tl_field PRIVATE Eigen3::Eigen TBB::tbb ZLIB::ZLIB)
+target_link_libraries(tl_sources PUBLIC tl_field PRIVATE Eigen3::Eigen TBB::tbb ZLIB::ZLIB
+                                                         PkgConfig::HDF5_SERIAL tensorloom_exodusii)
 tensorloom_target_defaults(tl_sources)
 
 

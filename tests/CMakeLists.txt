@@ -36,6 +36,7 @@ tensorloom_test(test_field
   field/test_eigen2.cpp
   field/test_point_locator.cpp
   field/test_mesh_validation.cpp
+  field/test_mesh_repair.cpp
   field/test_field_scale.cpp)
 target_link_libraries(test_field PRIVATE tl_sources Eigen3::Eigen)
 
@@ -46,9 +47,11 @@ tensorloom_test(test_sources
   sources/test_vtk_cells.cpp
   sources/test_pvtu.cpp
   sources/test_fem_fixtures.cpp
+  sources/test_writer_fixtures.cpp
+  sources/test_collections.cpp
   sources/test_vtu_roundtrip.cpp
   sources/test_malformed_inputs.cpp)
-target_link_libraries(test_sources PRIVATE tl_sources)
+target_link_libraries(test_sources PRIVATE tl_sources nlohmann_json::nlohmann_json)
 
 # The command line: a field is written and read back; a bad file is a one-line error, exit 2.
 add_test(NAME cli.field_then_info
@@ -85,7 +88,7 @@ add_test(NAME cli.bad_file_fails
 # (No pass expression here: the exit status of the `test` decides.)
 add_test(NAME cli.bad_file_message
          COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
-set_tests_properties(cli.bad_file_message PROPERTIES PASS_REGULAR_EXPRESSION "tensorloom: error: .*CMakeLists.txt:byte 0: neither a legacy VTK file")
+set_tests_properties(cli.bad_file_message PROPERTIES PASS_REGULAR_EXPRESSION "tensorloom: error: .*CMakeLists.txt:byte 0: not a format tensorloom reads")
 add_test(NAME cli.bad_parameter_fails
          COMMAND sh -c "$<TARGET_FILE:tensorloom> field --plane z=3 -o never.vtu 2>&1; test $? -eq 2 && test ! -e never.vtu")
 

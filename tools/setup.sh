@@ -15,10 +15,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libcairo2-dev fonts-dejavu-core poppler-utils librsvg2-bin
+  libhdf5-dev libnetcdf-dev libexodusii-dev
 )
 for option in "$@"; do
   case "$option" in
-    --fixtures) packages+=(python3-vtk9 python3-numpy freefem++) ;;
+    --fixtures) packages+=(python3-vtk9 python3-numpy freefem++ python3-dolfinx python3-meshio
+                           python3-netcdf4 python3-h5py) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     *) echo "tools/setup.sh: unknown option $option (use --fixtures or --fuzz)" >&2; exit 2 ;;
   esac

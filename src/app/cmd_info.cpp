@@ -1,5 +1,5 @@
 // tensorloom info — what a field file holds.
-//   tensorloom info field.vtu [--json] [--array NAME] [--components xx,yy,xy]
+//   tensorloom info field.vtu [--json] [--array NAME] [--components xx,yy,xy] [--time T]
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -25,12 +25,17 @@ void register_info_command(CLI::App& app) {
   auto state = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
       "info", "Print vertex and triangle counts, bounds and eigenvalue ranges of a field file");
-  cmd->add_option("file", state->input, "A .vtk or .vtu file")->required();
+  cmd->add_option("file", state->input, "A field file: .vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo")
+      ->required();
   cmd->add_flag("--json", state->json, "Print JSON instead of text");
   cmd->add_option("--array", state->read.tensor_array,
                   "Name of the tensor point array (default: the active tensors)");
   cmd->add_option("--components", state->read.components,
-                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
+                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count), or "
+                  "one array per component, e.g. xx=S11,yy=S22,xy=S12");
+  cmd->add_option("--time", state->read.time,
+                  "A collection's time step (.pvd, XDMF, Exodus): a value, first or last "
+                  "(default: last)");
   cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
       ->capture_default_str();
   add_field_scale_options(*cmd, state->scale);

@@ -75,7 +75,10 @@ void register_render_command(CLI::App& app) {
   };
   auto st = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene file to EXR and/or PNG/TIFF");
-  cmd->add_option("scene", st->scene, "The scene (JSON; see scenes/default.json)")->required();
+  cmd->add_option("scene", st->scene,
+                  "The scene (JSON; see scenes/default.json), or a field file: rendered as "
+                  "relative shear beneath the major stripes, to NAME.exr and NAME.png")
+      ->required();
   cmd->add_option("-o,--output", st->outputs,
                   std::string("Output file(s), repeatable (default: the scene's output.files): ") +
                       output_kinds_help());
@@ -106,7 +109,9 @@ void register_render_command(CLI::App& app) {
                                                       st->threads);
     const std::vector<std::string> overrides =
         scene_overrides(st->sets, st->spp, st->size, st->crop);
-    const SceneDesc scene = load_scene_file(st->scene, overrides);
+    const SceneDesc scene = looks_like_scene_file(st->scene)
+                                ? load_scene_file(st->scene, overrides)
+                                : scene_for_field_file(st->scene, overrides);
     const std::vector<std::string> outputs = st->outputs.empty() ? scene.output.files : st->outputs;
     check_output_names(outputs, st->scene);
 

@@ -102,7 +102,11 @@ void register_segment_command(CLI::App& app) {
   add_field_scale_options(*cmd, st->scale);
   cmd->add_option("--array", st->read.tensor_array, "Tensor point array of the input file");
   cmd->add_option("--components", st->read.components,
-                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count)");
+                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count), or "
+                  "one array per component, e.g. xx=S11,yy=S22,xy=S12");
+  cmd->add_option("--time", st->read.time,
+                  "A collection's time step (.pvd, XDMF, Exodus): a value, first or last "
+                  "(default: last)");
   cmd->add_option("--config", st->config,
                   "Segmentation parameters (JSON; see src/segmentation/params_json.h)");
   cmd->add_option("--json", st->json,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -153,6 +154,37 @@ void JsonReader::string(const char* key, std::string& out,
          hint.empty() ? "" : "did you mean \"" + hint + "\"?");
   }
   out = s;
+}
+
+void JsonReader::string_or_number(const char* key, std::string& out) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  if (v->is_string()) {
+    out = v->get<std::string>();
+  } else if (v->is_number()) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v->get<double>());
+    out = text;
+  } else {
+    fail(key, "expected a number or a string, got " + describe(*v));
+  }
+}
+
+void JsonReader::string_or_string_map(const char* key, std::string& out) {
+  const nlohmann::json* v = find(key);
+  if (!v) return;
+  if (v->is_string()) {
+    out = v->get<std::string>();
+    return;
+  }
+  if (!v->is_object() || v->empty())
+    fail(key, "expected a string or an object of strings, got " + describe(*v));
+  std::string joined;
+  for (const auto& [k, value] : v->items()) {
+    if (!value.is_string()) fail(key, "the value of \"" + k + "\" is not a string");
+    joined += (joined.empty() ? "" : ",") + k + "=" + value.get<std::string>();
+  }
+  out = joined;
 }
 
 void JsonReader::string_list(const char* key, std::vector<std::string>& out,

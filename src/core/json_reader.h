@@ -29,6 +29,11 @@ class JsonReader {
   // "auto" (leaves `out` empty), true or false.
   void boolean_or_auto(const char* key, std::optional<bool>& out);
   void string(const char* key, std::string& out, const std::vector<std::string>& allowed = {});
+  // A string, or a number kept as its shortest exact text ("1", "0.25"): a time step.
+  void string_or_number(const char* key, std::string& out);
+  // A string, or an object of strings kept as "key=value,key=value" (keys in sorted order):
+  // field.components' two forms.
+  void string_or_string_map(const char* key, std::string& out);
   // `allowed` empty: any strings.
   void string_list(const char* key, std::vector<std::string>& out,
                    const std::vector<std::string>& allowed);

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "field/mesh_repair.h"
 
 namespace tl {
 namespace {
@@ -54,10 +55,6 @@ void check_indices(const TriMesh2& mesh, const std::string& file) {
                              std::to_string(n) + " points)",
                          "check the cell connectivity");
       }
-    }
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
-      throw InputError(file, triangle_place(t), "triangle uses the same vertex twice",
-                       "remove degenerate cells from the mesh");
     }
   }
 }
@@ -161,6 +158,10 @@ ValidationReport validate_and_repair(TensorField2& field, const std::string& fil
   ValidationReport report;
   check_indices(field.mesh, file);
   check_finite(field, file);
+  report.repairs = repair_mesh(field);
+  if (field.mesh.triangles.empty())
+    throw InputError(file, "", "every triangle of the mesh is degenerate (zero area)",
+                     "give a mesh with triangles of positive area");
   report.reoriented_triangles = check_areas_and_orient(field.mesh, file);
   check_edges(field.mesh, file);
   // Last, so that every index in an error message above is the file's own.

@@ -109,7 +109,8 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
   stages.field =
       scene.field.file.empty()
           ? make_builtin_field(scene.field.builtin)
-          : read_tensor_field(scene.field.file, {scene.field.array, scene.field.components});
+          : read_tensor_field(scene.field.file, {scene.field.array, scene.field.components,
+                                                 ReadOptions{}.max_input_bytes, scene.field.time});
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);

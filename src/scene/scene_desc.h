@@ -6,7 +6,10 @@
 //                   line saying what a reader should see in the figure)
 //   "field":        {"builtin": {"load": "two-point", "plane": "z=0.5", "resolution": "257", …}}
 //                   or {"file": "stress.vtu", "array": "stress", "components": "xx,yy,xy"}
-//                   (relative to the scene file; components: src/sources/tensor_components.h);
+//                   (relative to the scene file; components: src/sources/tensor_components.h,
+//                   or an object naming one array per component: {"xx": "S11", …},
+//                   src/sources/named_components.h), "time": a collection's step (a value,
+//                   "first" or "last", the default; src/sources/time_steps.h);
 //                   both with "lambda_ref" and "relative_shear_constant": "auto" (default) or
 //                   a stress in the field's units (src/field/field_scale.h), and "unit": the
 //                   stress unit ("MPa"; default none), printed with the scale and stored in
@@ -41,7 +44,8 @@
 //                   (src/figure/annotations.h): colour bars, scale bar and legends in PDF/SVG
 //                   figures and in the previews; "field.length_unit" labels the scale bar
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
-//                    "cache_dir": "", "annotations_in_exr": false}  (relative to the working directory)
+//                    "cache_dir": "", "annotations_in_exr": false}  (relative to the working
+//                    directory)
 // }
 #pragma once
 
@@ -67,7 +71,9 @@ namespace tl {
 struct FieldDesc {
   std::string file;  // empty: the built-in field
   std::string array;
-  std::string components;  // "" = by count; else e.g. "xx,yy,zz,xy" (tensor_components.h)
+  std::string components;  // "" = by count; else e.g. "xx,yy,zz,xy" (tensor_components.h),
+                           // or arrays per component "xx=S11,yy=S22,xy=S12" (named_components.h)
+  std::string time;        // a collection's time step: "" (the last), "first", or a value
   BuiltinField builtin;
   FieldScaleParams scale;   // "lambda_ref", "relative_shear_constant": "auto" or a stress
   std::string unit;         // the stress unit ("MPa", "psi", …), for summaries and legends

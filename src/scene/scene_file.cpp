@@ -40,7 +40,8 @@ void read_field(JsonReader r, const std::string& scene_path, FieldDesc& f) {
     throw InputError(scene_path, r.path(), "give either \"file\" or \"builtin\", not both", "");
   r.string("file", f.file);
   r.string("array", f.array);
-  r.string("components", f.components);
+  r.string_or_string_map("components", f.components);
+  r.string_or_number("time", f.time);
   r.string("unit", f.unit);
   r.string("length_unit", f.length_unit);
   read_builtin_field(r.object("builtin"), f.builtin);
@@ -355,6 +356,26 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
 
 SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
   return read_scene(parse_json_file(path), path, overrides);
+}
+
+bool looks_like_scene_file(const std::string& path) {
+  if (fs::path(path).extension() == ".json") return true;
+  std::ifstream in(path, std::ios::binary);
+  char c = 0;
+  while (in.get(c))
+    if (c != ' ' && c != '\n' && c != '\r' && c != '\t') return c == '{';
+  return false;
+}
+
+SceneDesc scene_for_field_file(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string stem = fs::path(path).stem().string();
+  nlohmann::json scene = {{"title", fs::path(path).filename().string()},
+                          {"field", {{"file", fs::absolute(path).lexically_normal().string()}}},
+                          {"layers",
+                           {{{"preset", "relative-shear"}},
+                            {{"preset", "stripe-major"}, {"background", {0, 0, 0, 0}}}}},
+                          {"output", {{"files", {stem + ".exr", stem + ".png"}}}}};
+  return read_scene(std::move(scene), path, overrides);
 }
 
 }  // namespace tl

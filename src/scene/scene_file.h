@@ -20,6 +20,12 @@ namespace tl {
 
 SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// A field file (.vtu, .pvd, .xdmf, …) where a scene is expected: the figure of the README's
+// "your own file" — relative shear beneath the major stripes — written to STEM.exr and STEM.png
+// in the current folder. A path ending in .json, or a file starting with '{', is a scene.
+bool looks_like_scene_file(const std::string& path);
+SceneDesc scene_for_field_file(const std::string& path, const std::vector<std::string>& overrides);
+
 // The same from JSON already in memory; `path` names it in errors and anchors relative paths.
 SceneDesc read_scene(nlohmann::json scene, const std::string& path,
                      const std::vector<std::string>& overrides = {});

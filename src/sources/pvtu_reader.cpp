@@ -43,7 +43,8 @@ std::vector<VtkArray> common_arrays(const std::vector<VtkDataset>& pieces,
 
 bool looks_like_pvtu(const std::vector<char>& bytes) {
   const std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 4096));
-  return head.find("PUnstructuredGrid") != std::string_view::npos;
+  return head.find("PUnstructuredGrid") != std::string_view::npos ||
+         head.find("PPolyData") != std::string_view::npos;
 }
 
 VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file) {
@@ -110,12 +111,15 @@ VtkDataset read_pvtu(const std::vector<char>& bytes, const std::string& file,
   const XmlElement& root = *doc.root;
   const std::string where = "<VTKFile> (line " + std::to_string(root.line) + ")";
   const std::string* type = root.attribute("type");
-  if (root.name != "VTKFile" || !type || *type != "PUnstructuredGrid")
-    throw InputError(file, where, "not a parallel unstructured grid (type=\"PUnstructuredGrid\")",
-                     "give a .pvtu file");
-  const XmlElement* grid = root.child("PUnstructuredGrid");
+  const bool poly = type && *type == "PPolyData";  // ParaView's .pvtp: pieces are .vtp
+  if (root.name != "VTKFile" || !type || (*type != "PUnstructuredGrid" && !poly))
+    throw InputError(file, where,
+                     "not a parallel unstructured grid or polydata (type=\"PUnstructuredGrid\" "
+                     "or \"PPolyData\")",
+                     "give a .pvtu or .pvtp file");
+  const XmlElement* grid = root.child(*type);
   if (!grid)
-    throw InputError(file, where, "missing <PUnstructuredGrid>", "the file is not a .pvtu");
+    throw InputError(file, where, "missing <" + *type + ">", "the file is not a .pvtu or .pvtp");
   const auto entries = grid->children_named("Piece");
   if (entries.empty()) throw InputError(file, where, "the grid lists no <Piece>", "");
   constexpr std::size_t kMaxPieces = 65536;
@@ -139,7 +143,8 @@ VtkDataset read_pvtu(const std::vector<char>& bytes, const std::string& file,
                        "keep the pieces beside the .pvtu");
     }
     if (looks_like_pvtu(piece))
-      throw InputError(path, "", "a piece is itself a .pvtu", "pieces are .vtu files");
+      throw InputError(path, "", "a piece is itself a parallel file",
+                       "pieces are .vtu or .vtp files");
     pieces.push_back(read_vtu(piece, path));
   }
   return merge_pieces(std::move(pieces), file);

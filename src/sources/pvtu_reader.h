@@ -1,12 +1,12 @@
 // pvtu_reader.h — parallel VTK unstructured grids: a .pvtu names its pieces, each a .vtu.
 //
 // Parallel FEM codes write one .vtu per process and a .pvtu that lists them
-// (<PUnstructuredGrid><Piece Source="…"/>…). The pieces are read (paths relative to the .pvtu),
-// concatenated — points, triangles, point and cell arrays (an array is kept when every piece
-// has it), cell numbering — and the points the pieces share on their boundaries are welded:
-// points closer than 1e-6 of the mean edge length become one (the first in x order; the others
-// are the same node's, written twice). The dataset's notes say how many pieces were merged and
-// how many points welded.
+// (<PUnstructuredGrid><Piece Source="…"/>…); ParaView's .pvtp does the same for .vtp pieces. The
+// pieces are read (paths relative to the .pvtu), concatenated — points, triangles, point and cell
+// arrays (an array is kept when every piece has it), cell numbering — and the points the pieces
+// share on their boundaries are welded: points closer than 1e-6 of the mean edge length become one
+// (the first in x order; the others are the same node's, written twice). The dataset's notes say
+// how many pieces were merged and how many points welded.
 //
 //   read_pvtu(bytes, "run/out.pvtu", [](const std::string& path) { return file_bytes(path); })
 #pragma once
@@ -28,7 +28,7 @@ VtkDataset read_pvtu(const std::vector<char>& bytes, const std::string& file,
 // Merges `pieces` into one dataset and welds shared points (as described above).
 VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file);
 
-// True when the XML's root says PUnstructuredGrid (looked for in the first kilobytes).
+// True when the XML's root says PUnstructuredGrid or PPolyData (looked for in the first kilobytes).
 bool looks_like_pvtu(const std::vector<char>& bytes);
 
 }  // namespace tl

@@ -1,6 +1,8 @@
 #include "sources/tensor_components.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -90,6 +92,73 @@ ComponentLayout default_component_layout(int components, const std::string& file
                            std::to_string(components),
                        "pass --array with a tensor array, or --components naming each value");
   }
+}
+
+namespace {
+
+double largest_magnitude(const std::vector<double>& values) {
+  double m = 0;
+  for (double v : values) m = std::max(m, std::abs(v));
+  return m;
+}
+
+// 9 values: the symmetric 3×3, dolfinx's padded 2×2, or a refusal.
+ComponentLayout checked_nine(const std::vector<double>& v, const std::string& file,
+                             const std::string& array, std::string& note) {
+  using C = Component;
+  const double tol = 1e-6 * largest_magnitude(v);
+  const std::size_t tuples = v.size() / 9;
+  std::size_t worst = 0;
+  double asymmetry = 0;
+  bool padded = true;
+  for (std::size_t t = 0; t < tuples; ++t) {
+    const double* x = v.data() + 9 * t;
+    const double a =
+        std::max({std::abs(x[1] - x[3]), std::abs(x[2] - x[6]), std::abs(x[5] - x[7])});
+    if (a > asymmetry) asymmetry = a, worst = t;
+    padded &= std::abs(x[1] - x[2]) <= tol;
+    for (int k = 4; k < 9; ++k) padded &= std::abs(x[k]) <= tol;
+  }
+  if (asymmetry <= tol) return default_component_layout(9, file, array);
+  if (padded) {
+    note = "components of '" + array +
+           "': xx,xy,yx,yy,_,_,_,_,_ (a 2x2 tensor padded with five zeros, as dolfinx's VTKFile "
+           "writes it; read as a 3x3 it would not be symmetric)";
+    return {{C::kXX, C::kXY, C::kYX, C::kYY, C::kIgnored, C::kIgnored, C::kIgnored, C::kIgnored,
+             C::kIgnored},
+            false};
+  }
+  const double* x = v.data() + 9 * worst;
+  throw InputError(
+      file, "array '" + array + "', tuple " + std::to_string(worst),
+      "the 9 values read as a 3x3 row-major tensor are not symmetric (xy = " +
+          std::to_string(x[1]) + ", yx = " + std::to_string(x[3]) +
+          "; xz = " + std::to_string(x[2]) + ", zx = " + std::to_string(x[6]) +
+          "), so they are not a stress in that layout",
+      "name the layout with --components, e.g. xx,xy,yx,yy,_,_,_,_,_ for a padded 2x2");
+}
+
+}  // namespace
+
+ComponentLayout checked_component_layout(int components, const std::vector<double>& values,
+                                         const std::string& file, const std::string& array,
+                                         std::string& note) {
+  note.clear();
+  if (components == 9) return checked_nine(values, file, array, note);
+  if (components == 4 && values.size() >= 4) {
+    const double tol = 1e-6 * largest_magnitude(values);
+    bool equal = true, nonzero = false;
+    for (std::size_t t = 0; t + 3 < values.size(); t += 4) {
+      equal &= std::abs(values[t + 1] - values[t + 2]) <= tol;
+      nonzero |= std::abs(values[t + 1]) > tol;
+    }
+    if (equal && nonzero) {
+      note = "components of '" + array +
+             "': xx,xy,yx,yy (a 2x2 row-major tensor: values 2 and 3 agree on every tuple)";
+      return {{Component::kXX, Component::kXY, Component::kYX, Component::kYY}, false};
+    }
+  }
+  return default_component_layout(components, file, array);
 }
 
 SymTensor2 tensor_from_tuple(const double* v, const ComponentLayout& layout,

@@ -47,6 +47,19 @@ ComponentLayout parse_component_layout(const std::string& spec, const std::strin
 ComponentLayout default_component_layout(int components, const std::string& file,
                                          const std::string& array);
 
+// The layout of an array read without being told, checked against its values (`tuples` of
+// `components` each), so that no padded or transposed layout is read silently as another:
+//   - 9 values whose 3×3 reading is not symmetric (beyond 1e-6 of the array's largest value):
+//     dolfinx's VTKFile pads a 2×2 tensor as `xx xy yx yy 0 0 0 0 0`; when values 5–9 are zero
+//     and 2 = 3 that is how it is read (a 3×3 reading puts yx as σxz and yy as σyx: principal
+//     stresses off by half and more); any other asymmetric 3×3 is refused, naming the tuple;
+//   - 4 values whose second and third agree on every tuple (and are not all zero) are a 2×2
+//     row-major `xx xy yx yy` (plane-strain `xx yy zz xy` never has σyy = σzz everywhere).
+// `note` says which reading was taken when it is not the default one (else it is left empty).
+ComponentLayout checked_component_layout(int components, const std::vector<double>& values,
+                                         const std::string& file, const std::string& array,
+                                         std::string& note);
+
 // One tuple as a 2-D tensor in the plane (`frame` is used only for world-axes layouts).
 SymTensor2 tensor_from_tuple(const double* values, const ComponentLayout& layout,
                              const PlaneFrame& frame);

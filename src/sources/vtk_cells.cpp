@@ -19,6 +19,67 @@ void quad(uint32_t a, uint32_t b, uint32_t c, uint32_t d, const std::vector<Vec3
   }
 }
 
+// Node (i, j) of a Lagrange cell of order n on its lattice, in VTK's ordering: corners, then
+// the nodes of each edge in the edge's direction, then the interior (vtkHigherOrderTriangle,
+// vtkHigherOrderQuadrilateral). Triangle edges run 0→1, 1→2, 2→0; quadrilateral edges run in
+// the direction of growing i or j: 0→1, 1→2, 3→2, 0→3, and the interior goes row by row.
+// Orders 1–3, the ones dolfinx writes (an order-4 triangle's interior is itself a triangle
+// ordered recursively, not needed here).
+std::size_t lagrange_triangle_node(int n, int i, int j) {
+  const int k = n - i - j;  // lattice point p0 + i/n (p1 - p0) + j/n (p2 - p0)
+  if (i == 0 && j == 0) return 0;
+  if (i == n) return 1;
+  if (j == n) return 2;
+  if (j == 0) return static_cast<std::size_t>(3 + (i - 1));                    // edge 0→1
+  if (k == 0) return static_cast<std::size_t>(3 + (n - 1) + (j - 1));          // edge 1→2
+  if (i == 0) return static_cast<std::size_t>(3 + 2 * (n - 1) + (n - j - 1));  // edge 2→0
+  return static_cast<std::size_t>(3 * n);  // order 3: the one interior node
+}
+
+std::size_t lagrange_quad_node(int n, int i, int j) {
+  const int m = n - 1;  // nodes inside each edge
+  if (j == 0 && (i == 0 || i == n)) return i == 0 ? 0 : 1;
+  if (j == n && (i == 0 || i == n)) return i == 0 ? 3 : 2;
+  if (j == 0) return static_cast<std::size_t>(4 + (i - 1));
+  if (i == n) return static_cast<std::size_t>(4 + m + (j - 1));
+  if (j == n) return static_cast<std::size_t>(4 + 2 * m + (i - 1));
+  if (i == 0) return static_cast<std::size_t>(4 + 3 * m + (j - 1));
+  return static_cast<std::size_t>(4 + 4 * m + (j - 1) * m + (i - 1));
+}
+
+// Tetrahedra, voxels, hexahedra, wedges, pyramids and their quadratic, Lagrange and Bézier
+// kinds: a solid, which is cut, not triangulated.
+bool is_solid_cell(int type) {
+  return (type >= 10 && type <= 14) || type == 24 || type == 25 || type == 71 || type == 72 ||
+         type == 78 || type == 79;
+}
+
+// The order whose node count is `nodes`, or 0.
+int lagrange_order(bool triangle, std::size_t nodes) {
+  for (int n = 1; n <= 3; ++n)
+    if (nodes == static_cast<std::size_t>(triangle ? (n + 1) * (n + 2) / 2 : (n + 1) * (n + 1)))
+      return n;
+  return 0;
+}
+
+// A Lagrange cell as the n² linear triangles (2n² for a quadrilateral) of its node lattice.
+void split_lagrange(bool triangle, int n, const std::vector<uint32_t>& v,
+                    const std::vector<Vec3>& p, std::vector<std::array<uint32_t, 3>>& out) {
+  const auto at = [&](int i, int j) {
+    return v[triangle ? lagrange_triangle_node(n, i, j) : lagrange_quad_node(n, i, j)];
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (!triangle) {
+        quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), p, out);
+        continue;
+      }
+      if (i + j >= n) continue;
+      out.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+      if (i + j < n - 1) out.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+}
+
 }  // namespace
 
 CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::vector<Vec3>& p,
@@ -44,6 +105,12 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::ve
     case 5:
       need(3);
       out.push_back({v[0], v[1], v[2]});
+      return CellSplit::kTriangles;
+    case 6:  // triangle strip: each three consecutive points (the winding is fixed later)
+      if (v.size() < 3)
+        throw InputError(file, where, "triangle strip with " + std::to_string(v.size()) + " points",
+                         "repair the cells");
+      for (std::size_t i = 0; i + 2 < v.size(); ++i) out.push_back({v[i], v[i + 1], v[i + 2]});
       return CellSplit::kTriangles;
     case 7: {
       if (v.size() < 3)
@@ -92,12 +159,29 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::ve
         out.push_back({v[4 + k], v[(k + 1) % 4], v[8]});
       }
       return CellSplit::kTriangles;
+    case 69:
+    case 70: {
+      const bool triangle = type == 69;
+      const int order = lagrange_order(triangle, v.size());
+      if (order == 0)
+        throw InputError(file, where,
+                         vtk_cell_type_name(type) + " with " + std::to_string(v.size()) +
+                             " nodes; tensorloom reads orders 1 to 3 (" +
+                             (triangle ? "3, 6 or 10" : "4, 9 or 16") + " nodes)",
+                         "write the field at order 3 or lower (dolfinx: interpolate into a "
+                         "lower-degree space before writing)");
+      split_lagrange(triangle, order, v, p, out);
+      return CellSplit::kTriangles;
+    }
     default:
       throw InputError(file, where,
                        "unsupported cell " + vtk_cell_type_name(type) +
-                           "; tensorloom reads triangles, quads, quadratic triangles and quads, "
-                           "convex polygons",
-                       "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
+                           "; tensorloom reads triangles, triangle strips, quads, quadratic and "
+                           "Lagrange (orders 1-3) triangles and quads, convex polygons" +
+                           (is_solid_cell(type) ? "; this is a 3-D cell" : ""),
+                       is_solid_cell(type)
+                           ? "cut it with a plane (ParaView's Slice, vtkCutter) and give the slice"
+                           : "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
   }
 }
 

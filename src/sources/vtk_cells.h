@@ -3,15 +3,22 @@
 //   | VTK type                 | id | split into                                             |
 //   |--------------------------|----|--------------------------------------------------------|
 //   | triangle                 |  5 | itself                                                 |
+//   | triangle strip           |  6 | each three consecutive points                          |
 //   | polygon (convex)         |  7 | a fan from its first vertex                            |
 //   | pixel                    |  8 | a quad (0, 1, 3, 2), then as a quad                    |
 //   | quad                     |  9 | two triangles along the shorter diagonal               |
 //   | quadratic triangle       | 22 | four, through its edge midpoints (nodes 3, 4, 5)       |
 //   | quadratic quad           | 23 | four corner triangles and the inner quad of midpoints  |
 //   | biquadratic quad         | 28 | eight around its centre node (8)                       |
+//   | Lagrange triangle        | 69 | orders 1–3 (3, 6, 10 nodes): the n² triangles of its   |
+//   |                          |    | node lattice, VTK's node order (dolfinx writes 69 even |
+//   |                          |    | for linear triangles)                                  |
+//   | Lagrange quadrilateral   | 70 | orders 1–3 (4, 9, 16 nodes): the n² squares of its     |
+//   |                          |    | lattice, each split as a quad                          |
 //   | vertex, poly-vertex,     |1–4 | skipped: boundary elements many codes write beside the |
 //   | line, poly-line          |    | faces; counted, and `info` says how many               |
 //
+// Bézier cells (75, 76) are not read: their inner nodes are control points, not values.
 // Quadratic cells are evaluated at their nodes only: the field is linear on each sub-triangle,
 // which is what the rest of tensorloom works with. A non-convex polygon or any other type is an
 // error naming the cell and the type. Worked example: the quad (0,0) (2,0) (2,1) (0,1) has

@@ -3,14 +3,22 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/error.h"
 #include "field/mesh_validation.h"
+#include "sources/named_components.h"
 #include "sources/tensor_components.h"
 
 namespace tl {
 namespace {
+
+std::string format_percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g %%", 100 * fraction);
+  return text;
+}
 
 // Chooses the plane frame of the points; throws when they are not planar.
 PlaneFrame find_plane(const std::vector<Vec3>& pts, const std::string& file) {
@@ -63,25 +71,6 @@ struct PickedArray {
   const VtkArray* array = nullptr;
   bool on_cells = false;  // one tuple per triangle (cell data)
 };
-
-std::string lower_case(std::string name) {
-  for (char& c : name) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return name;
-}
-
-// Strain arrays ("strain", "eps…") are never guessed: their eigenvectors are not the stress's.
-bool names_strain(const std::string& name) {
-  const std::string n = lower_case(name);
-  return n.find("strain") != std::string::npos || n.rfind("eps", 0) == 0;
-}
-
-// Names FEM codes give their stress arrays (compared lower-case): "stress", "sigma",
-// "cauchy_stress", Abaqus' "S", and any name holding "stress" or "sigma" — never a strain.
-bool names_stress(const std::string& name) {
-  if (names_strain(name)) return false;
-  const std::string n = lower_case(name);
-  return n == "s" || n.find("stress") != std::string::npos || n.find("sigma") != std::string::npos;
-}
 
 bool tensor_sized(const VtkArray& a) {
   return a.components == 3 || a.components == 4 || a.components == 6 || a.components == 9;
@@ -197,11 +186,39 @@ const VtkArray* find_field_array(const VtkDataset& ds, const std::string& name) 
   return nullptr;
 }
 
+// What validation changed, for `info` (nothing is changed silently).
+void add_repair_notes(const ValidationReport& report, std::vector<std::string>& notes) {
+  const MeshRepairs& r = report.repairs;
+  if (r.welded_points > 0) {
+    std::string note = std::to_string(r.welded_points) + " coincident points welded";
+    if (r.welded_tensor_difference > 1e-6)
+      note += " (their tensors differ by up to " + format_percent(r.welded_tensor_difference) +
+              " of the largest: a discontinuous field; the first point's value kept)";
+    notes.push_back(note);
+  }
+  if (r.dropped_degenerate > 0)
+    notes.push_back(std::to_string(r.dropped_degenerate) +
+                    " triangles with a zero-length side removed");
+  if (r.removed_slivers > 0)
+    notes.push_back(std::to_string(r.removed_slivers) + " collinear sliver triangles removed, " +
+                    std::to_string(r.split_triangles) +
+                    " neighbours split at their middle vertex (the mesh stays conforming)");
+  if (report.removed_vertices > 0)
+    notes.push_back(std::to_string(report.removed_vertices) + " points no triangle uses removed");
+}
+
 }  // namespace
 
-TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::string& wanted,
-                             const std::string& components) {
+TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, std::string wanted,
+                             std::string components) {
   if (ds.points.empty()) throw InputError(file, "", "the file has no points", "");
+  // One scalar array per component (Exodus, converted Abaqus results): joined first.
+  if (names_component_arrays(components)) {
+    wanted = join_named_components(ds, components, file);
+    components.clear();
+  } else if (wanted.empty()) {
+    join_recognised_components(ds);
+  }
   TensorField2 field;
   field.origin = file;
   const PlaneFrame frame = find_plane(ds.points, file);
@@ -217,12 +234,15 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
     field.notes.push_back(std::to_string(ds.skipped_cells) +
                           " vertex and line cells skipped (only faces are read)");
   const PickedArray picked = pick_tensor_array(ds, file, wanted);
+  std::string layout_note;
   const ComponentLayout layout =
-      components.empty()
-          ? default_component_layout(picked.array->components, file, picked.array->name)
-          : parse_component_layout(components, file, "components");
+      components.empty() ? checked_component_layout(picked.array->components, picked.array->values,
+                                                    file, picked.array->name, layout_note)
+                         : parse_component_layout(components, file, "components");
   // Say what was assumed where it is not the obvious reading (3, 6 or 9 components).
-  if (!components.empty() || picked.array->components == 4) {
+  if (!layout_note.empty()) {
+    field.notes.push_back(layout_note);
+  } else if (!components.empty() || picked.array->components == 4) {
     bool has_zz = false;
     for (Component k : layout.order) has_zz |= k == Component::kZZ;
     field.notes.push_back("components of '" + picked.array->name + "': " + to_string(layout) +
@@ -254,7 +274,7 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, const std::
   }
   for (VtkArray& a : ds.field_arrays)
     field.metadata.push_back({a.name, std::move(a.values), a.components});
-  validate_and_repair(field, file);
+  add_repair_notes(validate_and_repair(field, file), field.notes);
   return field;
 }
 
@@ -263,11 +283,18 @@ std::string vtk_cell_type_name(int type) {
       "VTK_EMPTY_CELL", "VTK_VERTEX",         "VTK_POLY_VERTEX", "VTK_LINE",  "VTK_POLY_LINE",
       "VTK_TRIANGLE",   "VTK_TRIANGLE_STRIP", "VTK_POLYGON",     "VTK_PIXEL", "VTK_QUAD",
       "VTK_TETRA",      "VTK_VOXEL",          "VTK_HEXAHEDRON",  "VTK_WEDGE", "VTK_PYRAMID"};
-  const std::string n = type >= 0 && type < 15 ? names[type]
-                        : type == 22           ? "VTK_QUADRATIC_TRIANGLE"
-                        : type == 23           ? "VTK_QUADRATIC_QUAD"
-                        : type == 28           ? "VTK_BIQUADRATIC_QUAD"
-                                               : "cell type";
+  static const std::pair<int, const char*> higher[] = {
+      {21, "VTK_QUADRATIC_EDGE"},         {22, "VTK_QUADRATIC_TRIANGLE"},
+      {23, "VTK_QUADRATIC_QUAD"},         {24, "VTK_QUADRATIC_TETRA"},
+      {25, "VTK_QUADRATIC_HEXAHEDRON"},   {28, "VTK_BIQUADRATIC_QUAD"},
+      {68, "VTK_LAGRANGE_CURVE"},         {69, "VTK_LAGRANGE_TRIANGLE"},
+      {70, "VTK_LAGRANGE_QUADRILATERAL"}, {71, "VTK_LAGRANGE_TETRAHEDRON"},
+      {72, "VTK_LAGRANGE_HEXAHEDRON"},    {75, "VTK_BEZIER_TRIANGLE"},
+      {76, "VTK_BEZIER_QUADRILATERAL"},   {78, "VTK_BEZIER_TETRAHEDRON"},
+      {79, "VTK_BEZIER_HEXAHEDRON"}};
+  std::string n = type >= 0 && type < 15 ? names[type] : "cell type";
+  for (const auto& [id, name] : higher)
+    if (id == type) n = name;
   return n + " (" + std::to_string(type) + ")";
 }
 

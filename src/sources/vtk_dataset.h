@@ -7,7 +7,8 @@
 //   1. finds the plane of the points: an axis plane keeps world axes (z=c → (x, y),
 //      y=c → (x, z), x=c → (y, z)); any other plane gets a best-fit frame; points off the
 //      plane by more than 1e-6 of the extent are an error;
-//   2. picks the tensor array: the one named by the caller (a point array, else a cell array),
+//   2. joins a stress given as one scalar array per component (named_components.h), then
+//      picks the tensor array: the one named by the caller (a point array, else a cell array),
 //      else the active tensors (legacy TENSORS, XML Tensors="...": points, then cells), else
 //      the one array with 3, 4, 6 or 9 components whose name says stress ("stress", "sigma",
 //      "cauchy_stress", "S", any name holding stress or sigma; points before cells), else the
@@ -56,8 +57,7 @@ struct VtkDataset {
 };
 
 TensorField2 to_tensor_field(VtkDataset dataset, const std::string& file,
-                             const std::string& tensor_array = "",
-                             const std::string& components = "");
+                             std::string tensor_array = "", std::string components = "");
 
 // VTK cell type number → its name, for error messages ("VTK_QUAD (9)").
 std::string vtk_cell_type_name(int type);

@@ -82,6 +82,7 @@ struct FileContext {
   bool little_endian = true;
   std::size_t header_size = 4;
   bool compressed = false;
+  bool poly_data = false;  // a .vtp: PolyData's cell blocks instead of <Cells>
 };
 
 class ArrayDecoder {
@@ -95,12 +96,12 @@ class ArrayDecoder {
   }
 
   int components() const {
-    const std::string* c = e_.attribute("NumberOfComponents");
+    const auto c = e_.number_attribute("NumberOfComponents");
     if (!c) return 1;
     int v = 0;
     const auto [p, ec] = std::from_chars(c->data(), c->data() + c->size(), v);
     if (ec != std::errc() || p != c->data() + c->size() || v < 1 || v > 64)
-      fail("NumberOfComponents must be 1 to 64, found '" + *c + "'");
+      fail("NumberOfComponents must be 1 to 64, found '" + std::string(*c) + "'");
     return v;
   }
 
@@ -228,14 +229,15 @@ class ArrayDecoder {
 
   std::vector<unsigned char> read_appended(std::size_t expected_bytes) const {
     if (!ctx_.doc.appended_offset) fail("format=\"appended\" but the file has no <AppendedData>");
-    const std::string* off = e_.attribute("offset");
+    const auto off = e_.number_attribute("offset");
     if (!off) fail("an appended DataArray needs an offset attribute");
     uint64_t offset = 0;
     const auto [p, ec] = std::from_chars(off->data(), off->data() + off->size(), offset);
-    if (ec != std::errc() || p != off->data() + off->size()) fail("bad offset '" + *off + "'");
+    if (ec != std::errc() || p != off->data() + off->size())
+      fail("bad offset '" + std::string(*off) + "'");
     const std::size_t start = *ctx_.doc.appended_offset;
     if (offset > ctx_.bytes.size() - start)
-      fail("offset " + *off + " lies beyond the end of the file");
+      fail("offset " + std::string(*off) + " lies beyond the end of the file");
     const char* base = ctx_.bytes.data() + start + offset;
     const std::size_t left = ctx_.bytes.size() - start - static_cast<std::size_t>(offset);
     if (ctx_.doc.appended_encoding == "base64") {
@@ -312,7 +314,7 @@ class ArrayDecoder {
 };
 
 std::size_t count_attribute(const FileContext& ctx, const XmlElement& e, const char* key) {
-  const std::string* s = e.attribute(key);
+  const auto s = e.number_attribute(key);
   if (!s)
     throw InputError(ctx.file, "<" + e.name + "> (line " + std::to_string(e.line) + ")",
                      std::string("missing attribute ") + key, "the file is not a valid .vtu");
@@ -320,12 +322,12 @@ std::size_t count_attribute(const FileContext& ctx, const XmlElement& e, const c
   const auto [p, ec] = std::from_chars(s->data(), s->data() + s->size(), v);
   if (ec != std::errc() || p != s->data() + s->size())
     throw InputError(ctx.file, "<" + e.name + "> (line " + std::to_string(e.line) + ")",
-                     std::string(key) + " must be a count, found '" + *s + "'", "");
+                     std::string(key) + " must be a count, found '" + std::string(*s) + "'", "");
   // Each point or cell takes at least one byte of the file: refuse impossible counts before
   // allocating (a corrupt header must not become an out-of-memory kill).
   if (v > ctx.bytes.size())
     throw InputError(ctx.file, "<" + e.name + "> (line " + std::to_string(e.line) + ")",
-                     std::string(key) + " = " + *s + " is more than the file's " +
+                     std::string(key) + " = " + std::string(*s) + " is more than the file's " +
                          std::to_string(ctx.bytes.size()) + " bytes can hold",
                      "the file is truncated or its header is corrupt");
   return static_cast<std::size_t>(v);
@@ -366,50 +368,36 @@ void read_piece_arrays(const FileContext& ctx, const XmlElement& piece, const ch
   }
 }
 
-void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds) {
-  const std::size_t n_points = count_attribute(ctx, piece, "NumberOfPoints");
-  const std::size_t n_cells = count_attribute(ctx, piece, "NumberOfCells");
-  const std::size_t base = ds.points.size();
-  const std::size_t triangles_before = ds.triangles.size();
-  const auto where = [&](const std::string& what) {
-    return "<Piece> (line " + std::to_string(piece.line) + "): " + what;
-  };
-
-  const XmlElement* points = piece.child("Points");
-  const XmlElement* parr = points ? points->child("DataArray") : nullptr;
-  if (!parr)
-    throw InputError(ctx.file, where("Points"), "missing <Points><DataArray>",
-                     "the file is not a valid .vtu");
-  ArrayDecoder pdec(ctx, *parr, "Points DataArray");
-  if (pdec.components() != 3) pdec.fail("Points need 3 components");
-  const auto xyz = pdec.decode(3 * n_points);
-  for (std::size_t i = 0; i < n_points; ++i)
-    ds.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
-
-  const XmlElement* cells = piece.child("Cells");
-  const XmlElement* conn = named_array(cells, "connectivity");
-  const XmlElement* offs = named_array(cells, "offsets");
-  const XmlElement* types = named_array(cells, "types");
-  if (!conn || !offs || !types)
-    throw InputError(ctx.file, where("Cells"), "missing connectivity, offsets or types DataArray",
-                     "the file is not a valid .vtu");
-  const auto offsets = ArrayDecoder(ctx, *offs, "DataArray 'offsets'").decode(n_cells);
-  const auto type_ids = ArrayDecoder(ctx, *types, "DataArray 'types'").decode(n_cells);
-  const double last = n_cells ? offsets.back() : 0.0;
+// One block of cells (`n` of them): connectivity and offsets, and either a types array or
+// one type for all (a .vtp's Polys, Strips, Lines, Verts). Appends the triangles, numbering the
+// cells from ds.cells + first.
+void append_cells(const FileContext& ctx, const XmlElement& block, std::size_t n,
+                  const XmlElement* types, int fixed_type, std::size_t base, std::size_t first,
+                  VtkDataset& ds) {
+  const XmlElement* conn = named_array(&block, "connectivity");
+  const XmlElement* offs = named_array(&block, "offsets");
+  if (!conn || !offs)
+    throw InputError(ctx.file, "<" + block.name + "> (line " + std::to_string(block.line) + ")",
+                     "missing connectivity or offsets DataArray", "the file is not valid VTK XML");
+  const auto offsets = ArrayDecoder(ctx, *offs, "DataArray 'offsets'").decode(n);
+  const auto type_ids = types ? ArrayDecoder(ctx, *types, "DataArray 'types'").decode(n)
+                              : std::vector<double>(n, fixed_type);
+  const double last = n ? offsets.back() : 0.0;
   if (!(last >= 0) || last > static_cast<double>(ctx.bytes.size()))
     ArrayDecoder(ctx, *offs, "DataArray 'offsets'")
         .fail("the last offset " + std::to_string(last) + " is impossible");
   const auto ids =
       ArrayDecoder(ctx, *conn, "DataArray 'connectivity'").decode(static_cast<std::size_t>(last));
+  const std::size_t n_points = ds.points.size() - base;
   double prev = 0;
-  for (std::size_t c = 0; c < n_cells; ++c) {
+  for (std::size_t c = 0; c < n; ++c) {
     const double size = offsets[c] - prev;
     if (!(type_ids[c] >= 0 && type_ids[c] <= 255))  // VTK cell types are bytes
-      throw InputError(ctx.file, "cell " + std::to_string(c),
+      throw InputError(ctx.file, "cell " + std::to_string(first + c),
                        "cell type " + std::to_string(type_ids[c]) + " is not a VTK cell type",
                        "the file is corrupt");
     const int type = static_cast<int>(type_ids[c]);
-    const std::string cell = "cell " + std::to_string(c);
+    const std::string cell = "cell " + std::to_string(first + c);
     if (size < 0) throw InputError(ctx.file, cell, "offsets decrease", "the file is corrupt");
     std::vector<uint32_t> nodes;
     for (std::size_t j = 0; j < static_cast<std::size_t>(size); ++j) {
@@ -427,9 +415,72 @@ void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds)
     if (split_vtk_cell(type, nodes, ds.points, ctx.file, cell, ds.triangles) == CellSplit::kSkipped)
       ++ds.skipped_cells;
     for (std::size_t t = before; t < ds.triangles.size(); ++t)
-      ds.triangle_cell.push_back(static_cast<uint32_t>(ds.cells + c));
+      ds.triangle_cell.push_back(static_cast<uint32_t>(ds.cells + first + c));
     prev = offsets[c];
   }
+}
+
+// The cells of a piece: an UnstructuredGrid's <Cells>, or a PolyData's <Verts>, <Lines>,
+// <Polys>, <Strips> — in that order, VTK's cell numbering for cell data. Returns their count.
+std::size_t read_cells(const FileContext& ctx, const XmlElement& piece, std::size_t base,
+                       VtkDataset& ds) {
+  const auto where = [&](const std::string& what) {
+    return "<Piece> (line " + std::to_string(piece.line) + "): " + what;
+  };
+  if (!ctx.poly_data) {
+    const std::size_t n = count_attribute(ctx, piece, "NumberOfCells");
+    const XmlElement* cells = piece.child("Cells");
+    const XmlElement* types = named_array(cells, "types");
+    if (!cells || !types)
+      throw InputError(ctx.file, where("Cells"), "missing connectivity, offsets or types DataArray",
+                       "the file is not a valid .vtu");
+    append_cells(ctx, *cells, n, types, 0, base, 0, ds);
+    return n;
+  }
+  static const struct {
+    const char* section;
+    const char* count;
+    int type;
+  } blocks[] = {{"Verts", "NumberOfVerts", 2},
+                {"Lines", "NumberOfLines", 4},
+                {"Polys", "NumberOfPolys", 7},
+                {"Strips", "NumberOfStrips", 6}};
+  std::size_t total = 0;
+  for (const auto& b : blocks) {
+    const std::size_t n = piece.attribute(b.count) ? count_attribute(ctx, piece, b.count) : 0;
+    if (n == 0) continue;
+    const XmlElement* block = piece.child(b.section);
+    if (!block)
+      throw InputError(ctx.file, where(b.section),
+                       std::string(b.count) + " is " + std::to_string(n) + " but there is no <" +
+                           b.section + ">",
+                       "the file is not a valid .vtp");
+    append_cells(ctx, *block, n, nullptr, b.type, base, total, ds);
+    total += n;
+  }
+  return total;
+}
+
+void read_piece(const FileContext& ctx, const XmlElement& piece, VtkDataset& ds) {
+  const std::size_t n_points = count_attribute(ctx, piece, "NumberOfPoints");
+  const std::size_t base = ds.points.size();
+  const std::size_t triangles_before = ds.triangles.size();
+  const auto where = [&](const std::string& what) {
+    return "<Piece> (line " + std::to_string(piece.line) + "): " + what;
+  };
+
+  const XmlElement* points = piece.child("Points");
+  const XmlElement* parr = points ? points->child("DataArray") : nullptr;
+  if (!parr)
+    throw InputError(ctx.file, where("Points"), "missing <Points><DataArray>",
+                     "the file is not a valid .vtu");
+  ArrayDecoder pdec(ctx, *parr, "Points DataArray");
+  if (pdec.components() != 3) pdec.fail("Points need 3 components");
+  const auto xyz = pdec.decode(3 * n_points);
+  for (std::size_t i = 0; i < n_points; ++i)
+    ds.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+
+  const std::size_t n_cells = read_cells(ctx, piece, base, ds);
   ds.cells += n_cells;
 
   read_piece_arrays(ctx, piece, "PointData", n_points, base > 0, ds.point_arrays,
@@ -450,11 +501,13 @@ VtkDataset read_vtu(const std::vector<char>& bytes, const std::string& file) {
   if (root.name != "VTKFile")
     fail_root("the root element is <" + root.name + ">, expected <VTKFile>", "give a VTK XML file");
   const std::string* type = root.attribute("type");
-  if (!type || *type != "UnstructuredGrid")
-    fail_root(
-        "expected type=\"UnstructuredGrid\", found \"" + (type ? *type : std::string()) + "\"",
-        "save the data as .vtu (an unstructured grid of triangles)");
+  if (!type || (*type != "UnstructuredGrid" && *type != "PolyData"))
+    fail_root("expected type=\"UnstructuredGrid\" or \"PolyData\", found \"" +
+                  (type ? *type : std::string()) + "\"",
+              "save the data as .vtu or .vtp (ParaView: Triangulate or Tetrahedralize, then a "
+              "Slice, makes one of a structured grid)");
   FileContext ctx{bytes, file, doc};
+  ctx.poly_data = *type == "PolyData";
   if (const std::string* bo = root.attribute("byte_order")) {
     if (*bo == "BigEndian")
       ctx.little_endian = false;
@@ -474,8 +527,8 @@ VtkDataset read_vtu(const std::vector<char>& bytes, const std::string& file) {
       fail_root("unsupported compressor '" + *comp + "'",
                 "write the file with vtkZLibDataCompressor or without compression");
   }
-  const XmlElement* grid = root.child("UnstructuredGrid");
-  if (!grid) fail_root("missing <UnstructuredGrid>", "the file is not a valid .vtu");
+  const XmlElement* grid = root.child(*type);
+  if (!grid) fail_root("missing <" + *type + ">", "the file is not a valid .vtu or .vtp");
   const auto pieces = grid->children_named("Piece");
   if (pieces.empty()) fail_root("the grid has no <Piece>", "the file is not a valid .vtu");
 

@@ -25,6 +25,16 @@ const XmlElement* XmlElement::child(std::string_view child) const {
   return nullptr;
 }
 
+std::optional<std::string_view> XmlElement::number_attribute(std::string_view key) const {
+  const std::string* value = attribute(key);
+  if (!value) return std::nullopt;
+  std::string_view v = *value;
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!v.empty() && blank(v.front())) v.remove_prefix(1);
+  while (!v.empty() && blank(v.back())) v.remove_suffix(1);
+  return v;
+}
+
 namespace {
 
 class XmlParser {
@@ -79,9 +89,19 @@ class XmlParser {
         skip_until("?>");
       else if (starts_with("<!--"))
         skip_until("-->");
+      else if (starts_with("<!DOCTYPE"))
+        skip_doctype();
       else
         return;
     }
+  }
+  // <!DOCTYPE Xdmf SYSTEM "Xdmf.dtd" [ ... ]>: the internal subset may hold '>' inside its
+  // declarations, so the brackets are matched.
+  void skip_doctype() {
+    advance(std::strlen("<!DOCTYPE"));
+    while (!at_end() && peek() != '>' && peek() != '[') advance();
+    if (peek() == '[') skip_until("]");
+    skip_until(">");
   }
   static bool name_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||

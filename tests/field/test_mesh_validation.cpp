@@ -45,16 +45,11 @@ TEST(MeshValidation, ErrorsNameTheElement) {
   const Case cases[] = {
       {"index out of range", [](TensorField2& f) { f.mesh.triangles[1][2] = 9; },
        "triangle 1: vertex index 9 out of range"},
-      {"repeated vertex",
+      {"every triangle degenerate",
        [](TensorField2& f) {
-         f.mesh.triangles[0] = {0, 1, 1};
+         f.mesh.points = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};  // all on one line
        },
-       "triangle 0: triangle uses the same vertex twice"},
-      {"zero area",
-       [](TensorField2& f) {
-         f.mesh.points[2] = {0.5, 0};
-       },
-       "triangle 0: zero-area triangle"},
+       "every triangle of the mesh is degenerate"},
       {"NaN tensor", [](TensorField2& f) { f.tensors[3].xy = NAN; }, "point 3: non-finite tensor"},
       {"infinite point", [](TensorField2& f) { f.mesh.points[1].x = INFINITY; },
        "point 1: non-finite coordinate"},

@@ -44,14 +44,51 @@ TEST(TensorComponents, DefaultLayoutsByCount) {
   expect_tensor(read({1, 2, 0.5}), 1, 0.5, 2);       // xx, yy, xy
   expect_tensor(read({1, 2, 9, 0.5}), 1, 0.5, 2);    // xx, yy, zz (ignored), xy
   expect_tensor(read({1, 2, 3, 4, 5, 6}), 1, 4, 2);  // xx, yy, zz, xy, yz, xz in z = 0
-  // Row-major 3×3, asymmetric: the symmetric part is read.
-  expect_tensor(read({1, 4, 6, 2, 2, 5, 6, 5, 3}), 1, 3, 2);
+  // Row-major 3×3, symmetric: its in-plane part.
+  expect_tensor(read({1, 4, 6, 4, 2, 5, 6, 5, 3}), 1, 4, 2);
   const TensorField2 f = to_tensor_field(one_triangle({1, 2, 9, 0.5}), "t.vtk", "stress");
   ASSERT_EQ(f.notes.size(), 1u);
   EXPECT_NE(f.notes[0].find("xx,yy,zz,xy (in the plane; zz, out of it, ignored)"),
             std::string::npos)
       << f.notes[0];
   EXPECT_TRUE(to_tensor_field(one_triangle({1, 2, 0.5}), "t.vtk", "stress").notes.empty());
+}
+
+// Issue 30: dolfinx's VTKFile pads a 2×2 as xx xy yx yy 0 0 0 0 0. Read as a 3×3 it put yx
+// as σxz and yy as σyx (principal stresses off by half and more, no warning); now it is
+// recognised and read as the 2×2, with a note, and any other asymmetric 3×3 is refused.
+TEST(TensorComponents, PaddedTwoByTwoIsRecognisedAndAsymmetryRefused) {
+  const TensorField2 padded =
+      to_tensor_field(one_triangle({3, -1, -1, 2, 0, 0, 0, 0, 0}), "t.vtu", "stress");
+  for (const SymTensor2& t : padded.tensors) {
+    EXPECT_EQ(t.xx, 3);
+    EXPECT_EQ(t.xy, -1);
+    EXPECT_EQ(t.yy, 2);
+  }
+  ASSERT_EQ(padded.notes.size(), 1u);
+  EXPECT_NE(padded.notes[0].find("padded with five zeros"), std::string::npos) << padded.notes[0];
+  try {
+    to_tensor_field(one_triangle({1, 4, 6, 2, 2, 5, 6, 5, 3}), "t.vtu", "stress");
+    ADD_FAILURE() << "an asymmetric 3x3 was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not symmetric (xy = 4.000000, yx = 2.000000"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.fix().find("--components"), std::string::npos);
+  }
+  // Within rounding (1e-6 of the largest value) a 3×3 is symmetric: float32 writers.
+  expect_tensor(read({1, 4, 0, 4 + 1e-7, 2, 0, 0, 0, 3}), 1, 4 + 0.5e-7, 2);
+}
+
+// A 4-tuple whose 2nd and 3rd values agree everywhere is a 2×2 row-major (meshio's
+// "Matrix" attribute of a 2-D code), not xx, yy, zz, xy with σyy = σzz.
+TEST(TensorComponents, FourValuesWithEqualMiddleAreATwoByTwo) {
+  const TensorField2 f = to_tensor_field(one_triangle({1, 0.5, 0.5, 2}), "t.xdmf", "stress");
+  EXPECT_EQ(f.tensors[0].xx, 1);
+  EXPECT_EQ(f.tensors[0].xy, 0.5);
+  EXPECT_EQ(f.tensors[0].yy, 2);
+  ASSERT_EQ(f.notes.size(), 1u);
+  EXPECT_NE(f.notes[0].find("2x2 row-major"), std::string::npos) << f.notes[0];
 }
 
 TEST(TensorComponents, WorldAxesAreProjectedIntoAVerticalPlane) {

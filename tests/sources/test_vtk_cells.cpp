@@ -58,6 +58,64 @@ TEST(VtkCells, QuadraticCellsSplitThroughTheirNodes) {
   for (const auto& tri : c) EXPECT_EQ(tri[2], 8u);  // all around the centre node
 }
 
+// VTK's Lagrange node order, as VTK 9.1 itself gives it (vtkLagrangeTriangle's parametric
+// coordinates and vtkLagrangeQuadrilateral::PointIndexFromIJK, printed by python3-vtk9):
+// node k of the cell sits at lattice point (i, j) of an order-n cell.
+const std::vector<std::array<int, 2>> kTriangle3 = {{0, 0}, {3, 0}, {0, 3}, {1, 0}, {2, 0},
+                                                    {2, 1}, {1, 2}, {0, 2}, {0, 1}, {1, 1}};
+const std::vector<std::array<int, 2>> kQuad2 = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0},
+                                                {2, 1}, {1, 2}, {0, 1}, {1, 1}};
+const std::vector<std::array<int, 2>> kQuad3 = {{0, 0}, {3, 0}, {3, 3}, {0, 3}, {1, 0}, {2, 0},
+                                                {3, 1}, {3, 2}, {1, 3}, {2, 3}, {0, 1}, {0, 2},
+                                                {1, 1}, {2, 1}, {1, 2}, {2, 2}};
+
+// Nodes placed by VTK's order: the split must tile the cell with n² (2n²) triangles of equal
+// area, each a lattice cell — any node taken for another overlaps or flips one.
+void expect_lattice_split(int type, const std::vector<std::array<int, 2>>& lattice, int n,
+                          double cell_area) {
+  std::vector<Vec3> p;
+  std::vector<uint32_t> ids;
+  for (const auto& [i, j] : lattice) {
+    ids.push_back(static_cast<uint32_t>(p.size()));
+    p.push_back({static_cast<double>(i), static_cast<double>(j), 0});
+  }
+  const Tris t = split(type, ids, p);
+  const std::size_t expected = type == 69 ? static_cast<std::size_t>(n * n) : 2u * n * n;
+  ASSERT_EQ(t.size(), expected);
+  EXPECT_DOUBLE_EQ(area(t, p), cell_area);
+  for (const auto& tri : t) {
+    EXPECT_DOUBLE_EQ(area({tri}, p), 0.5);
+    for (int k = 0; k < 3; ++k) EXPECT_LE(length(p[tri[k]] - p[tri[(k + 1) % 3]]), 1.5);
+  }
+}
+
+TEST(VtkCells, LagrangeCellsSplitOnTheirNodeLattice) {
+  expect_lattice_split(69, {{0, 0}, {1, 0}, {0, 1}}, 1, 0.5);  // dolfinx's linear triangle
+  expect_lattice_split(69, {{0, 0}, {2, 0}, {0, 2}, {1, 0}, {1, 1}, {0, 1}}, 2, 2);
+  expect_lattice_split(69, kTriangle3, 3, 4.5);
+  expect_lattice_split(70, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 1, 1);
+  expect_lattice_split(70, kQuad2, 2, 4);
+  expect_lattice_split(70, kQuad3, 3, 9);
+  const std::vector<Vec3> p(15, Vec3{0, 0, 0});
+  Tris out;
+  try {
+    split_vtk_cell(69, std::vector<uint32_t>(15, 0), p, "f.vtu", "cell 2", out);  // order 4
+    ADD_FAILURE() << "an order-4 triangle was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("VTK_LAGRANGE_TRIANGLE (69) with 15 nodes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(VtkCells, TriangleStripsGiveEachThreeConsecutivePoints) {
+  const std::vector<Vec3> p = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}};
+  const Tris t = split(6, {0, 1, 2, 3, 4}, p);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[1], (std::array<uint32_t, 3>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(area(t, p), 1.5);
+}
+
 TEST(VtkCells, LinesAreSkippedAndOtherTypesNamed) {
   const std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   Tris out;
@@ -71,6 +129,7 @@ TEST(VtkCells, LinesAreSkippedAndOtherTypesNamed) {
     EXPECT_NE(std::string(e.what()).find("cell 7: unsupported cell VTK_TETRA (10)"),
               std::string::npos)
         << e.what();
+    EXPECT_NE(e.fix().find("cut it with a plane"), std::string::npos) << e.fix();
   }
   EXPECT_THROW(split_vtk_cell(22, {0, 1, 2}, p, "f", "c", out), InputError);  // 3 of 6 nodes
 }

@@ -1,0 +1,236 @@
+// Files written by the real writers (tests/data/writers/: FEniCSx's VTKFile and XDMFFile,
+// FreeFEM's savevtk, VTK's cutter, meshio's XDMF and Exodus — each made by the script beside
+// it), read with no option, against the closed form of the problem each solves. The
+// tolerance of each says what it allows.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "field/eigen2.h"
+#include "sources/read_field.h"
+
+namespace tl {
+namespace {
+
+std::string writers(const std::string& name) {
+  return std::string(TL_TEST_DATA) + "/writers/" + name;
+}
+
+bool has_note(const TensorField2& f, const std::string& text) {
+  for (const std::string& n : f.notes)
+    if (n.find(text) != std::string::npos) return true;
+  return false;
+}
+
+std::string notes(const TensorField2& f) {
+  std::string s;
+  for (const std::string& n : f.notes) s += n + "\n";
+  return s;
+}
+
+// The end-loaded cantilever of dolfinx_cantilever.py: L = 4, c = 0.5, load P at x = 0.
+SymTensor2 cantilever(Vec2 p, double load) {
+  const double c = 0.5, inertia = 2 * c * c * c / 3;
+  return {-load * p.x * p.y / inertia, -load * (c * c - p.y * p.y) / (2 * inertia), 0.0};
+}
+
+// The Lamé cylinder (1 ≤ r ≤ 2, internal pressure p, outer wall free).
+SymTensor2 lame(Vec2 p, double pressure) {
+  const double r2 = p.x * p.x + p.y * p.y, r = std::sqrt(r2);
+  const double srr = pressure / 3 * (1 - 4 / r2), stt = pressure / 3 * (1 + 4 / r2);
+  const double c = p.x / r, s = p.y / r;
+  return {srr * c * c + stt * s * s, (srr - stt) * s * c, srr * s * s + stt * c * c};
+}
+
+double difference(const SymTensor2& a, const SymTensor2& b) {
+  return std::max({std::abs(a.xx - b.xx), std::abs(a.xy - b.xy), std::abs(a.yy - b.yy)});
+}
+
+// The largest |T − closed form| at the vertices `inside` accepts, over the largest |closed form|.
+template <class Exact, class Inside>
+double worst_relative_error(const TensorField2& f, Exact exact, Inside inside) {
+  double worst = 0, largest = 0;
+  for (std::size_t i = 0; i < f.mesh.points.size(); ++i) {
+    const SymTensor2 e = exact(f.mesh.points[i]);
+    largest = std::max({largest, std::abs(e.xx), std::abs(e.xy), std::abs(e.yy)});
+    if (inside(f.mesh.points[i])) worst = std::max(worst, difference(f.tensors[i], e));
+  }
+  return worst / largest;
+}
+
+const auto everywhere = [](Vec2) { return true; };
+
+TEST(WriterFixtures, DolfinxVtkFileCollectionReadsTheLastStepExactly) {
+  // .pvd → .pvtu → .vtu of VTK_LAGRANGE_TRIANGLE cells with dolfinx's 9-value padded 2×2. P3
+  // displacements hold the cubic closed form, so the P1 stress is exact at the nodes up to
+  // the solver's rounding.
+  const TensorField2 f = read_tensor_field(writers("dolfinx_p1.pvd"));
+  EXPECT_EQ(f.mesh.points.size(), 85u);
+  EXPECT_EQ(f.mesh.triangles.size(), 128u);
+  EXPECT_LT(worst_relative_error(
+                f, [](Vec2 p) { return cantilever(p, 1.0); }, everywhere),
+            1e-9);
+  EXPECT_TRUE(has_note(f, "2 time steps (0, 1): read t = 1 (the last")) << notes(f);
+  EXPECT_TRUE(has_note(f, "padded with five zeros")) << notes(f);
+  // The first step, by value and by name, has half the load.
+  for (const char* first : {"0", "first"}) {
+    ReadOptions o;
+    o.time = first;
+    const TensorField2 f0 = read_tensor_field(writers("dolfinx_p1.pvd"), o);
+    EXPECT_LT(worst_relative_error(
+                  f0, [](Vec2 p) { return cantilever(p, 0.5); }, everywhere),
+              1e-9);
+  }
+  ReadOptions missing;
+  missing.time = "0.5";
+  try {
+    read_tensor_field(writers("dolfinx_p1.pvd"), missing);
+    ADD_FAILURE() << "no step at 0.5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.fix().find("the steps: 0, 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WriterFixtures, DolfinxPieceReadsAloneAndAThreeByThreeReadingWouldBeWrong) {
+  const TensorField2 f = read_tensor_field(writers("dolfinx_p1_p0_000001.vtu"));
+  EXPECT_LT(worst_relative_error(
+                f, [](Vec2 p) { return cantilever(p, 1.0); }, everywhere),
+            1e-9);
+  // What the old 9-value rule read: the 3×3 row-major, its symmetric part. yy lands in σyx,
+  // so the shear is averaged with σyy (here 0): at the free end, in pure shear, the principal
+  // stresses come out half their size — the "off by 48–84 %".
+  ReadOptions as_3x3;
+  as_3x3.components = "xx,xy,xz,yx,yy,yz,zx,zy,zz";
+  const TensorField2 wrong = read_tensor_field(writers("dolfinx_p1_p0_000001.vtu"), as_3x3);
+  double worst = 0;
+  for (std::size_t i = 0; i < wrong.mesh.points.size(); ++i) {
+    const Eigen2 e = eigen_decompose(cantilever(wrong.mesh.points[i], 1.0));
+    const double size = std::max(std::abs(e.lambda1), std::abs(e.lambda2));
+    if (size > 1e-6)
+      worst =
+          std::max(worst, std::abs(eigen_decompose(wrong.tensors[i]).lambda1 - e.lambda1) / size);
+  }
+  EXPECT_GT(worst, 0.48);
+}
+
+TEST(WriterFixtures, DolfinxXdmfPointAndCellStress) {
+  const TensorField2 p1 = read_tensor_field(writers("dolfinx_p1.xdmf"));
+  EXPECT_LT(worst_relative_error(
+                p1, [](Vec2 p) { return cantilever(p, 1.0); }, everywhere),
+            1e-9);
+  EXPECT_TRUE(has_note(p1, "attributes stress (Tensor, points)")) << notes(p1);
+  // DG0: the exact stress at each cell's midpoint, averaged to the vertices by area. The
+  // closed form is bilinear in σxx and quadratic in σxy: at an inner vertex the average of the
+  // six cells around it is exact for the linear part, and off by h²/2 · |∂²σxy/∂y²| /… for the
+  // quadratic: P h² / (8 I) ≈ 0.094 here (h = 0.25), 0.4 % of the largest stress (24).
+  const TensorField2 dg0 = read_tensor_field(writers("dolfinx_dg0.xdmf"));
+  EXPECT_TRUE(has_note(dg0, "attributes stress (Tensor, cells)")) << notes(dg0);
+  EXPECT_TRUE(has_note(dg0, "averaged to the points by area")) << notes(dg0);
+  const auto inner = [](Vec2 p) { return p.x > 0.01 && p.x < 3.99 && std::abs(p.y) < 0.49; };
+  EXPECT_LT(worst_relative_error(
+                dg0, [](Vec2 p) { return cantilever(p, 1.0); }, inner),
+            0.006);
+}
+
+TEST(WriterFixtures, FreefemSavevtkWithBlanksInItsCounts) {
+  // NumberOfCells=" 1332": VTK reads it; so do we. P2 displacements, the stress projected to
+  // P1 by FreeFEM: its error at the nodes is the FEM's own, 1.0 % on the inner wall (where the
+  // stress gradient is steepest) and 0.64 % at most inside (measured with VTK's own reader).
+  const TensorField2 f = read_tensor_field(writers("freefem_lame.vtu"));
+  EXPECT_EQ(f.mesh.points.size(), 666u);
+  EXPECT_TRUE(has_note(f, "144 vertex and line cells skipped")) << notes(f);
+  const auto inside = [](Vec2 p) {
+    const double r = std::hypot(p.x, p.y);
+    return r > 1.05 && r < 1.95;
+  };
+  EXPECT_LT(worst_relative_error(
+                f, [](Vec2 p) { return lame(p, 1.0); }, inside),
+            0.0075);
+}
+
+TEST(WriterFixtures, VtkCutterSliceReadsWithItsRepairsReported) {
+  // The cutter gives every triangle its own points and a degenerate triangle wherever the
+  // plane passes through a vertex; VTK's own measures of the slice are in the .json beside it.
+  const TensorField2 f = read_tensor_field(writers("vtk_cut_slice.vtp"));
+  std::ifstream in(writers("vtk_cut_slice.expected.json"));
+  const nlohmann::json expected = nlohmann::json::parse(in);
+  const std::size_t points = expected["points"], degenerate = expected["degenerate"];
+  EXPECT_TRUE(
+      has_note(f, std::to_string(points - f.mesh.points.size()) + " coincident points welded"))
+      << notes(f);
+  EXPECT_TRUE(has_note(f, std::to_string(degenerate) + " triangles with a zero-length side"))
+      << notes(f);
+  double area = 0, l1[2] = {1e300, -1e300}, l2[2] = {1e300, -1e300};
+  for (const auto& t : f.mesh.triangles)
+    area += 0.5 * std::abs(cross(f.mesh.points[t[1]] - f.mesh.points[t[0]],
+                                 f.mesh.points[t[2]] - f.mesh.points[t[0]]));
+  for (const SymTensor2& t : f.tensors) {
+    const Eigen2 e = eigen_decompose(t);
+    l1[0] = std::min(l1[0], e.lambda1), l1[1] = std::max(l1[1], e.lambda1);
+    l2[0] = std::min(l2[0], e.lambda2), l2[1] = std::max(l2[1], e.lambda2);
+  }
+  EXPECT_NEAR(area, expected["area"].get<double>(), 1e-4 * expected["area"].get<double>());
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(l1[k], expected["lambda1"][k].get<double>(), 1e-4);
+    EXPECT_NEAR(l2[k], expected["lambda2"][k].get<double>(), 1e-4);
+  }
+  // The closed form (vtk_cut_slice.py) at every vertex, put back in 3-D by the field's frame
+  // and projected into the plane: exact, as the cutter interpolates a linear field, up to the
+  // float32 points of vtkImageData (3.4e-8 of the largest stress).
+  const auto exact = [&](Vec2 q) {
+    const Vec3 x = f.frame.origin + q.x * f.frame.e1 + q.y * f.frame.e2;
+    const double s[3][3] = {{3 * x.y - 2 * x.z + 1, 0.5, -0.25}, {0.5, 0, 0}, {-0.25, 0, 0}};
+    const Vec3 e[2] = {f.frame.e1, f.frame.e2};
+    double r[2][2] = {};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) {
+            const double ei[3] = {e[a].x, e[a].y, e[a].z}, ej[3] = {e[b].x, e[b].y, e[b].z};
+            r[a][b] += ei[i] * s[i][j] * ej[j];
+          }
+    return SymTensor2{r[0][0], r[0][1], r[1][1]};
+  };
+  EXPECT_LT(worst_relative_error(f, exact, everywhere), 1e-6);
+}
+
+TEST(WriterFixtures, MeshioXdmfTimeSeriesAndExodusComponents) {
+  // Exact Lamé values at the nodes, written by meshio: a 2×2 "Matrix" attribute in a Temporal
+  // collection (mesh by a //Grid xpointer), and three Exodus nodal variables.
+  const TensorField2 x = read_tensor_field(writers("meshio_lame.xdmf"));
+  EXPECT_LT(worst_relative_error(
+                x, [](Vec2 p) { return lame(p, 1.0); }, everywhere),
+            1e-12);
+  EXPECT_TRUE(has_note(x, "2x2 row-major")) << notes(x);
+  ReadOptions first;
+  first.time = "first";
+  EXPECT_LT(worst_relative_error(
+                read_tensor_field(writers("meshio_lame.xdmf"), first),
+                [](Vec2 p) { return lame(p, 0.5); }, everywhere),
+            1e-12);
+  const TensorField2 e = read_tensor_field(writers("meshio_lame.exo"));
+  EXPECT_LT(worst_relative_error(
+                e, [](Vec2 p) { return lame(p, 1.0); }, everywhere),
+            1e-12);
+  EXPECT_TRUE(has_note(e, "joined from the point arrays stress_xx, stress_yy, stress_xy"))
+      << notes(e);
+}
+
+TEST(WriterFixtures, AnHdf5FileAloneNamesItsXdmf) {
+  try {
+    read_tensor_field(writers("dolfinx_p1.h5"));
+    ADD_FAILURE() << "a bare .h5 was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.fix().find("dolfinx_p1.xdmf"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tl
