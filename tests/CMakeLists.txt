@@ -62,7 +62,7 @@ set_tests_properties(cli.field_then_info PROPERTIES PASS_REGULAR_EXPRESSION "\"v
 # points; info says so.
 add_test(NAME cli.info_cell_data
          COMMAND $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/vtk/cell_tensors.vtk)
-set_tests_properties(cli.info_cell_data PROPERTIES PASS_REGULAR_EXPRESSION "note       tensors from the cell array 'stress', averaged to the points by area")
+set_tests_properties(cli.info_cell_data PROPERTIES PASS_REGULAR_EXPRESSION "note       tensors from the cell array 'stress', fitted at the points")
 # --components: a swapped order is read as named (and said); a layout without xy is refused
 # with exit status 2 and a message naming the fix.
 add_test(NAME cli.info_components
@@ -79,6 +79,16 @@ add_test(NAME cli.info_render_same_scale
                  cache_cli_info_render_scale)
 set_tests_properties(cli.info_render_same_scale PROPERTIES PASS_REGULAR_EXPRESSION "info-render-same-scale")
 # The same field in other units: the same image, the stress channels scaled (issue 31).
+# Issue 30: each real writer's file (tests/data/writers/) renders with nothing but its name,
+# and the EXR's lambda1, lambda2 agree with its closed form within 1 % inside the domain.
+add_test(NAME cli.writer_fixtures_exr
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/writer_fixtures_exr.py
+                 $<TARGET_FILE:tensorloom> ${CMAKE_CURRENT_SOURCE_DIR}/data/writers)
+set_tests_properties(cli.writer_fixtures_exr PROPERTIES PASS_REGULAR_EXPRESSION "writer-fixtures-exr")
+# `info` on each format says what it read: the steps, the arrays joined, the repairs.
+add_test(NAME cli.info_writer_files
+         COMMAND sh -c "for f in dolfinx_p1.pvd meshio_lame.exo vtk_cut_slice.vtp; do $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/writers/$f || exit 1; done")
+set_tests_properties(cli.info_writer_files PROPERTIES PASS_REGULAR_EXPRESSION "read t = 1 .*joined from the point arrays stress_xx.*721 coincident points welded.*98 triangles with a zero-length side removed")
 add_test(NAME cli.units_same_image
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/units_same_image.sh $<TARGET_FILE:tensorloom>
                  ${PROJECT_SOURCE_DIR}/scenes)

@@ -4,7 +4,8 @@
 # Works as root (no sudo needed) and as a user with sudo.
 #
 #   tools/setup.sh            build + test dependencies
-#   tools/setup.sh --fixtures also python3-vtk9 and freefem++, needed only to regenerate tests/data/
+#   tools/setup.sh --fixtures also the writers of tests/data/ (VTK, FreeFEM, dolfinx, meshio),
+#                             needed only to regenerate its files
 #   tools/setup.sh --fuzz     also clang and its libFuzzer runtime, for tools/fuzz.sh
 set -euo pipefail
 
@@ -19,7 +20,7 @@ packages=(
 )
 for option in "$@"; do
   case "$option" in
-    --fixtures) packages+=(python3-vtk9 python3-numpy freefem++ python3-dolfinx python3-meshio
+    --fixtures) packages+=(python3-vtk9 python3-numpy freefem++ libfreefem++ python3-dolfinx python3-meshio
                            python3-netcdf4 python3-h5py) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     *) echo "tools/setup.sh: unknown option $option (use --fixtures or --fuzz)" >&2; exit 2 ;;

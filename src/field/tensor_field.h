@@ -45,7 +45,7 @@ struct TensorField2 {
   std::string origin;  // a short description: the file it was read from, or the generator
   std::vector<FieldMetadata> metadata;
   // How the field was made from its source, for people (`tensorloom info`, the render summary),
-  // e.g. "tensors from the cell array 'stress', averaged to the points by area".
+  // e.g. "tensors from the cell array 'stress', fitted at the points (…)".
   std::vector<std::string> notes;
   std::string unit;  // the stress unit the file names ("MPa"), or empty
 };

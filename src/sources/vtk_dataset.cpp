@@ -1,5 +1,6 @@
 #include "sources/vtk_dataset.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -134,28 +135,131 @@ PickedArray pick_tensor_array(const VtkDataset& ds, const std::string& file,
                    "pass --array NAME to choose the tensor array");
 }
 
-// Cell data to point data (as ParaView's "Cell Data to Point Data"): each vertex gets the
-// area-weighted mean of the tensors of the triangles around it. A vertex of no triangle keeps
-// the zero tensor (validation drops unused points).
-std::vector<SymTensor2> average_to_points(const TriMesh2& mesh,
-                                          const std::vector<SymTensor2>& per_triangle) {
-  std::vector<SymTensor2> sum(mesh.points.size());
-  std::vector<double> weight(mesh.points.size(), 0.0);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
+// Cell data to point data. ParaView's "Cell Data to Point Data" takes the mean of the cells
+// around each point, which is off by half a cell's gradient everywhere and by more on the
+// boundary (there the cells are all on one side). Here each point gets the value at the point
+// of a linear least-squares fit to the cells around it (each cell's tensor at its centroid,
+// weighted by its area): exact for a linear field, inside and on the boundary alike, and of
+// second order for a smooth one. A point with fewer than four cells around it, or whose cells'
+// centroids do not span the plane, takes the fit of the nearest point (by rings of neighbours,
+// up to three) that has one; where the cells jump (two materials: the fit's residual is large)
+// or no point near has a fit, the area-weighted mean is kept. A point of no triangle keeps the
+// zero tensor (validation drops unused points).
+struct CellMoments {
+  double w = 0, x = 0, y = 0, xx = 0, xy = 0, yy = 0;  // Σ area · (1, d, d dᵀ), d = centroid − p
+  std::array<double, 3> t{}, tx{}, ty{};               // Σ area · T · (1, d)
+  int cells = 0;
+};
+using LinearFit = std::array<double, 9>;  // (a, gx, gy) for xx, xy, yy: T(d) = a + g·d
+
+// Calls visit(point, area, centroid − point, tensor as xx, xy, yy) for each corner of each cell.
+template <class Visit>
+void for_each_cell_corner(const TriMesh2& mesh, const std::vector<SymTensor2>& per_triangle,
+                          Visit visit) {
+  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    const auto& tri = mesh.triangles[k];
     const Vec2 a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
     const double area = 0.5 * std::abs(cross(b - a, c - a));
-    for (uint32_t v : tri) {
-      sum[v].xx += area * per_triangle[t].xx;
-      sum[v].xy += area * per_triangle[t].xy;
-      sum[v].yy += area * per_triangle[t].yy;
-      weight[v] += area;
-    }
+    const Vec2 centroid = (1.0 / 3.0) * (a + b + c);
+    const std::array<double, 3> t = {per_triangle[k].xx, per_triangle[k].xy, per_triangle[k].yy};
+    for (uint32_t v : tri) visit(v, area, centroid - mesh.points[v], t);
   }
-  for (std::size_t v = 0; v < sum.size(); ++v)
-    if (weight[v] > 0)
-      sum[v] = {sum[v].xx / weight[v], sum[v].xy / weight[v], sum[v].yy / weight[v]};
-  return sum;
+}
+
+// The fit at point v, or false where its cells are too few or do not span the plane.
+bool fit_linear(const CellMoments& q, LinearFit& fit) {
+  if (q.cells < 4) return false;  // three cells fit exactly: nothing tells a jump from a slope
+  const double mx = q.x / q.w, my = q.y / q.w;
+  const double cxx = q.xx / q.w - mx * mx, cxy = q.xy / q.w - mx * my, cyy = q.yy / q.w - my * my;
+  const double trace = cxx + cyy, det = cxx * cyy - cxy * cxy;
+  const double smallest = 0.5 * trace - std::sqrt(std::max(0.0, 0.25 * trace * trace - det));
+  if (!(smallest > 0.05 * trace)) return false;
+  const Eigen::Matrix3d normal{{q.w, q.x, q.y}, {q.x, q.xx, q.xy}, {q.y, q.xy, q.yy}};
+  const Eigen::LDLT<Eigen::Matrix3d> solver(normal);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d x = solver.solve(Eigen::Vector3d(q.t[i], q.tx[i], q.ty[i]));
+    fit[3 * i] = x(0), fit[3 * i + 1] = x(1), fit[3 * i + 2] = x(2);
+  }
+  return true;
+}
+
+// For each point without a fit, the nearest point with one (rings of edge neighbours, up to
+// three; in a ring the one with the most cells, then the lowest index), or UINT32_MAX.
+std::vector<uint32_t> fit_donors(const TriMesh2& mesh, const std::vector<bool>& fitted,
+                                 const std::vector<CellMoments>& m) {
+  std::vector<uint32_t> donor(mesh.points.size(), UINT32_MAX);
+  for (std::size_t v = 0; v < donor.size(); ++v)
+    if (fitted[v]) donor[v] = static_cast<uint32_t>(v);
+  for (int ring = 0; ring < 3; ++ring) {
+    std::vector<uint32_t> next = donor;
+    for (const auto& tri : mesh.triangles)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 1; b < 3; ++b) {
+          const uint32_t v = tri[a], d = donor[tri[(a + b) % 3]];
+          if (donor[v] != UINT32_MAX || d == UINT32_MAX) continue;
+          const uint32_t best = next[v];
+          if (best == UINT32_MAX || m[d].cells > m[best].cells ||
+              (m[d].cells == m[best].cells && d < best))
+            next[v] = d;
+        }
+    donor.swap(next);
+  }
+  return donor;
+}
+
+std::vector<SymTensor2> cells_to_points(const TriMesh2& mesh,
+                                        const std::vector<SymTensor2>& per_triangle) {
+  std::vector<CellMoments> m(mesh.points.size());
+  for_each_cell_corner(mesh, per_triangle, [&](uint32_t v, double area, Vec2 d, const auto& t) {
+    CellMoments& q = m[v];
+    ++q.cells;
+    q.w += area, q.x += area * d.x, q.y += area * d.y;
+    q.xx += area * d.x * d.x, q.xy += area * d.x * d.y, q.yy += area * d.y * d.y;
+    for (int i = 0; i < 3; ++i)
+      q.t[i] += area * t[i], q.tx[i] += area * t[i] * d.x, q.ty[i] += area * t[i] * d.y;
+  });
+  std::vector<LinearFit> fit(mesh.points.size());
+  std::vector<bool> fitted(mesh.points.size(), false);
+  for (std::size_t v = 0; v < fit.size(); ++v) fitted[v] = fit_linear(m[v], fit[v]);
+  // Where the cells jump a linear fit overshoots: a fit whose RMS residual exceeds a tenth of
+  // the tensors' spread around the point is not used.
+  std::vector<std::array<double, 9>> spread(mesh.points.size());  // residual², lo, hi
+  for (auto& s : spread) s = {0, 0, 0, 1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+  for_each_cell_corner(mesh, per_triangle, [&](uint32_t v, double area, Vec2 d, const auto& t) {
+    if (!fitted[v]) return;
+    for (int i = 0; i < 3; ++i) {
+      const double r = t[i] - (fit[v][3 * i] + fit[v][3 * i + 1] * d.x + fit[v][3 * i + 2] * d.y);
+      spread[v][i] += area * r * r;
+      spread[v][3 + i] = std::min(spread[v][3 + i], t[i]);
+      spread[v][6 + i] = std::max(spread[v][6 + i], t[i]);
+    }
+  });
+  // The spread of the tensor (its largest component's), not of each component: a component
+  // that is zero up to rounding has residuals as large as its spread.
+  for (std::size_t v = 0; v < fit.size(); ++v) {
+    double spread_max = 0;
+    for (int i = 0; i < 3; ++i)
+      spread_max = std::max(spread_max, spread[v][6 + i] - spread[v][3 + i]);
+    for (int i = 0; i < 3 && fitted[v]; ++i)
+      fitted[v] = std::sqrt(spread[v][i] / m[v].w) <= 0.1 * spread_max;
+  }
+  const std::vector<uint32_t> donor = fit_donors(mesh, fitted, m);
+  std::vector<SymTensor2> out(mesh.points.size());
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const CellMoments& q = m[v];
+    if (q.w <= 0) continue;
+    const uint32_t u = donor[v];
+    if (u == UINT32_MAX) {
+      out[v] = {q.t[0] / q.w, q.t[1] / q.w, q.t[2] / q.w};
+      continue;
+    }
+    const Vec2 d = mesh.points[v] - mesh.points[u];
+    const auto at = [&](int i) {
+      return fit[u][3 * i] + fit[u][3 * i + 1] * d.x + fit[u][3 * i + 2] * d.y;
+    };
+    out[v] = {at(0), at(1), at(2)};
+  }
+  return out;
 }
 
 // `per`: "point" or "cell", what the tuples belong to (for the message).
@@ -258,9 +362,10 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, std::string
     std::vector<SymTensor2> per_triangle(field.mesh.triangles.size());
     for (std::size_t t = 0; t < per_triangle.size(); ++t)
       per_triangle[t] = per_cell[ds.triangle_cell.empty() ? t : ds.triangle_cell[t]];
-    field.tensors = average_to_points(field.mesh, per_triangle);
+    field.tensors = cells_to_points(field.mesh, per_triangle);
     field.notes.push_back("tensors from the cell array '" + picked.array->name +
-                          "', averaged to the points by area");
+                          "', fitted at the points (linear least squares over the cells around "
+                          "each)");
   } else {
     field.tensors = read_tensors(*picked.array, ds.points.size(), frame, layout, file, "point");
   }

@@ -14,8 +14,9 @@
 //      "cauchy_stress", "S", any name holding stress or sigma; points before cells), else the
 //      only 9-component array — never an array named like strain; else an error listing every
 //      array with its components and whether it is point or cell data; a cell array (one tensor
-//      per triangle: element averages, as most 2D FEM post-processors write) is averaged to the
-//      points by area, as ParaView's "Cell Data to Point Data" does, and the field's notes say so;
+//      per triangle: element averages, as most 2D FEM post-processors write) is fitted at the
+//      points by linear least squares over the cells around each (exact for a linear field,
+//      where ParaView's mean of the cells is not; vtk_dataset.cpp), and the notes say so;
 //   3. reads each tuple in the layout its component count implies or the caller names
 //      (tensor_components.h: 3 xx,yy,xy and 4 xx,yy,zz,xy in the plane's frame; 6 VTK's
 //      symmetric order and 9 row-major in world axes, projected into the plane: Eᵀ·T·E);

@@ -38,7 +38,7 @@ std::vector<double> vertex_reach(const TriMesh2& m) {
 
 TEST(FemFixtures, LameCylinderCellDataMatchesTheClosedForm) {
   // Found without --array (the one array named like stress), 4 components (zz ignored), cell
-  // data averaged to the points.
+  // data fitted at the points.
   const TensorField2 f = read_tensor_field(std::string(TL_TEST_DATA) + "/fem/lame_cylinder.vtk");
   ASSERT_GE(f.notes.size(), 2u);
   const double A = 1.0 / 3, B = 4.0 / 3;
@@ -49,7 +49,8 @@ TEST(FemFixtures, LameCylinderCellDataMatchesTheClosedForm) {
     const double r = length(p), theta = std::atan2(p.y, p.x);
     const double err =
         max_abs_difference(f.tensors[i], cartesian(A - B / (r * r), A + B / (r * r), theta));
-    // A vertex gets the mean of element averages taken up to h away; the Cartesian components
+    // A vertex gets a linear fit of element averages taken up to h away (no worse than their
+    // mean, which this bound was made for); the Cartesian components
     // change by at most 4B/r³ per unit length (radially 2B/r³, and the rotation of the frame
     // (σθθ − σrr)/r = 2B/r³), so the error is at most 4B/(r − h)³ · h, plus the FE error
     // (P2 displacements: stresses to O(h²), 0.01 here).

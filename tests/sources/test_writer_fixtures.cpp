@@ -72,8 +72,8 @@ TEST(WriterFixtures, DolfinxVtkFileCollectionReadsTheLastStepExactly) {
   // displacements hold the cubic closed form, so the P1 stress is exact at the nodes up to
   // the solver's rounding.
   const TensorField2 f = read_tensor_field(writers("dolfinx_p1.pvd"));
-  EXPECT_EQ(f.mesh.points.size(), 85u);
-  EXPECT_EQ(f.mesh.triangles.size(), 128u);
+  EXPECT_EQ(f.mesh.points.size(), 297u);
+  EXPECT_EQ(f.mesh.triangles.size(), 512u);
   EXPECT_LT(worst_relative_error(
                 f, [](Vec2 p) { return cantilever(p, 1.0); }, everywhere),
             1e-9);
@@ -132,7 +132,7 @@ TEST(WriterFixtures, DolfinxXdmfPointAndCellStress) {
   // quadratic: P h² / (8 I) ≈ 0.094 here (h = 0.25), 0.4 % of the largest stress (24).
   const TensorField2 dg0 = read_tensor_field(writers("dolfinx_dg0.xdmf"));
   EXPECT_TRUE(has_note(dg0, "attributes stress (Tensor, cells)")) << notes(dg0);
-  EXPECT_TRUE(has_note(dg0, "averaged to the points by area")) << notes(dg0);
+  EXPECT_TRUE(has_note(dg0, "fitted at the points")) << notes(dg0);
   const auto inner = [](Vec2 p) { return p.x > 0.01 && p.x < 3.99 && std::abs(p.y) < 0.49; };
   EXPECT_LT(worst_relative_error(
                 dg0, [](Vec2 p) { return cantilever(p, 1.0); }, inner),
@@ -140,19 +140,19 @@ TEST(WriterFixtures, DolfinxXdmfPointAndCellStress) {
 }
 
 TEST(WriterFixtures, FreefemSavevtkWithBlanksInItsCounts) {
-  // NumberOfCells=" 1332": VTK reads it; so do we. P2 displacements, the stress projected to
-  // P1 by FreeFEM: its error at the nodes is the FEM's own, 1.0 % on the inner wall (where the
-  // stress gradient is steepest) and 0.64 % at most inside (measured with VTK's own reader).
+  // NumberOfCells=" 2842": VTK reads it; so do we. P2 displacements, the stress projected to
+  // P1 by FreeFEM: its error at the nodes is the FEM's own, 0.56 % on the inner wall (where the
+  // stress gradient is steepest) and 0.41 % at most inside (measured with VTK's own reader).
   const TensorField2 f = read_tensor_field(writers("freefem_lame.vtu"));
-  EXPECT_EQ(f.mesh.points.size(), 666u);
-  EXPECT_TRUE(has_note(f, "144 vertex and line cells skipped")) << notes(f);
+  EXPECT_EQ(f.mesh.points.size(), 1421u);
+  EXPECT_TRUE(has_note(f, "216 vertex and line cells skipped")) << notes(f);
   const auto inside = [](Vec2 p) {
     const double r = std::hypot(p.x, p.y);
     return r > 1.05 && r < 1.95;
   };
   EXPECT_LT(worst_relative_error(
                 f, [](Vec2 p) { return lame(p, 1.0); }, inside),
-            0.0075);
+            0.005);
 }
 
 TEST(WriterFixtures, VtkCutterSliceReadsWithItsRepairsReported) {

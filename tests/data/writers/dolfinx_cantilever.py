@@ -25,7 +25,7 @@ from dolfinx.fem.petsc import LinearProblem
 L, c, E, nu = 4.0, 0.5, 1000.0, 0.3
 I = 2 * c**3 / 3
 G = E / (2 * (1 + nu))
-domain = mesh.create_rectangle(MPI.COMM_WORLD, [np.array([0.0, -c]), np.array([L, c])], [16, 4],
+domain = mesh.create_rectangle(MPI.COMM_WORLD, [np.array([0.0, -c]), np.array([L, c])], [32, 8],
                                mesh.CellType.triangle)
 V = fem.VectorFunctionSpace(domain, ("CG", 3))
 

@@ -9,14 +9,14 @@
 #   meshio_lame.exo           meshio's Exodus II writer (netCDF-4): the stress as three nodal
 #                             variables stress_xx, stress_yy, stress_xy, as Exodus codes keep it
 #
-# The annulus 1 ≤ r ≤ 2 as a polar grid (9 radii × 48 angles) of triangles; at each node the
+# The annulus 1 ≤ r ≤ 2 as a polar grid (9 radii × 72 angles) of triangles; at each node the
 # closed form for a thick cylinder under internal pressure p, outer wall free (Lamé):
 #     σrr = p/3 (1 − 4/r²),   σθθ = p/3 (1 + 4/r²),   σrθ = 0
 # rotated into x, y. Exact at the nodes, linear between them.
 import meshio
 import numpy as np
 
-nr, nt = 9, 48
+nr, nt = 9, 72
 r = np.linspace(1.0, 2.0, nr)
 t = np.linspace(0.0, 2 * np.pi, nt, endpoint=False)
 R, T = np.meshgrid(r, t, indexing="ij")
