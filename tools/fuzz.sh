@@ -3,6 +3,7 @@
 # runs each for a set time on a corpus seeded from tests/data/, scenes/ and materials/.
 #
 #   tools/fuzz.sh [SECONDS_PER_TARGET=1800] [TARGET ...]   targets: vtk_legacy vtu pvtu scene cache
+#                                                          vtp xdmf pvd exodus
 #   FUZZ_PARALLEL=2 tools/fuzz.sh 1800                      two targets at a time
 #
 # Corpora grow in build-fuzz/corpus/<target>/ across runs; findings (crash-*, timeout-*,
@@ -14,7 +15,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-1800}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(vtk_legacy vtu pvtu scene cache)
+[ ${#targets[@]} -eq 0 ] && targets=(vtk_legacy vtu pvtu scene cache vtp xdmf pvd exodus)
 parallel=${FUZZ_PARALLEL:-1}
 
 cmake --preset fuzz > /dev/null
@@ -26,6 +27,10 @@ seed() {  # target → seed files
     vtu) ls tests/data/vtk/*.vtu tests/data/fuzz/vtu/mixed-cells.vtu ;;
     pvtu) ls tests/data/fuzz/pvtu/*.pvtu ;;
     scene) ls scenes/*.json materials/*.json ;;
+    vtp) ls tests/data/writers/*.vtp tests/data/fuzz/vtp/*.vtp ;;
+    xdmf) ls tests/data/fuzz/xdmf/*.xdmf ;;
+    pvd) ls tests/data/writers/*.pvd tests/data/fuzz/pvd/*.pvd ;;
+    exodus) ls tests/data/writers/*.exo ;;
     cache) ;;  # made below from real cache files
   esac
 }

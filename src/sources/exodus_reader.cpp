@@ -168,6 +168,13 @@ void read_variables(int exo, int step, const std::vector<Block>& blocks, const s
 }  // namespace
 
 VtkDataset read_exodus(const std::string& file, const std::string& time) {
+  // NetCDF first: Exodus prints its own misleading message ("a netcdf library that does not
+  // support netcdf-4") for any file NetCDF cannot open, truncated ones included.
+  int probe = -1;
+  if (nc_open(file.c_str(), NC_NOWRITE, &probe) != NC_NOERR)
+    throw InputError(file, "", "not a NetCDF file (classic or netCDF-4), so not Exodus II",
+                     "the file is truncated or not an Exodus II file; write it again");
+  nc_close(probe);
   ex_opts(0);  // errors are reported here, not printed (and never abort the process)
   int cpu_word = sizeof(double), io_word = 0;
   float version = 0;

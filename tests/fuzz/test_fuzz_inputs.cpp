@@ -54,6 +54,18 @@ TEST(FuzzInputs, Pvtu) {
 TEST(FuzzInputs, Scene) {
   EXPECT_GT(replay("scene", fuzz::scene_outcome), 0);
 }
+TEST(FuzzInputs, Vtp) {
+  EXPECT_GT(replay("vtp", fuzz::vtp_outcome), 0);
+}
+TEST(FuzzInputs, Xdmf) {
+  EXPECT_GT(replay("xdmf", fuzz::xdmf_outcome), 0);
+}
+TEST(FuzzInputs, Pvd) {
+  EXPECT_GT(replay("pvd", fuzz::pvd_outcome), 0);
+}
+TEST(FuzzInputs, Exodus) {
+  EXPECT_GT(replay("exodus", fuzz::exodus_outcome), 0);
+}
 TEST(FuzzInputs, Cache) {
   EXPECT_GT(replay("cache", fuzz::cache_outcome), 0);
 }

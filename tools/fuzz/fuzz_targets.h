@@ -8,8 +8,13 @@
 // must have (tests/data/fuzz/<target>/<input>.expected).
 #pragma once
 
+#include <unistd.h>
 #include <cstddef>
+
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -18,10 +23,14 @@
 #include "phase/stripe_phase_io.h"
 #include "scene/scene_file.h"
 #include "segmentation/cache.h"
+#include "sources/exodus_reader.h"
+#include "sources/pvd_reader.h"
 #include "sources/pvtu_reader.h"
+#include "sources/time_steps.h"
 #include "sources/vtk_dataset.h"
 #include "sources/vtk_legacy_reader.h"
 #include "sources/vtu_reader.h"
+#include "sources/xdmf_reader.h"
 
 namespace tl::fuzz {
 
@@ -131,6 +140,70 @@ inline std::string cache_outcome(const uint8_t* data, std::size_t size) {
 }
 inline int cache(const uint8_t* data, std::size_t size) {
   cache_outcome(data, size);
+  return 0;
+}
+
+// VTK XML PolyData (.vtp: polygons, strips, verts, lines) — read_vtu's other grid type.
+inline std::string vtp_outcome(const uint8_t* data, std::size_t size) {
+  return field_outcome(data, size, read_vtu, "fuzz.vtp");
+}
+inline int vtp(const uint8_t* data, std::size_t size) {
+  vtp_outcome(data, size);
+  return 0;
+}
+
+// XDMF with inline XML data (a Format="HDF" item names a file that does not exist: an error).
+inline std::string xdmf_outcome(const uint8_t* data, std::size_t size) {
+  return field_outcome(
+      data, size,
+      [](const std::vector<char>& bytes, const std::string& name) {
+        return read_xdmf(bytes, name, "");
+      },
+      "fuzz.xdmf");
+}
+inline int xdmf(const uint8_t* data, std::size_t size) {
+  xdmf_outcome(data, size);
+  return 0;
+}
+
+// A .pvd collection: its steps parsed and one chosen (the datasets it names are not opened).
+inline std::string pvd_outcome(const uint8_t* data, std::size_t size) {
+  const std::vector<char> bytes(reinterpret_cast<const char*>(data),
+                                reinterpret_cast<const char*>(data) + size);
+  try {
+    const std::vector<CollectionStep> steps = read_pvd(bytes, "fuzz.pvd");
+    std::vector<double> times;
+    for (const CollectionStep& step : steps) times.push_back(step.time);
+    pick_time_step(times, "", "fuzz.pvd");
+  } catch (const InputError& e) {
+    return std::string("error: ") + e.what();
+  }
+  return "ok";
+}
+inline int pvd(const uint8_t* data, std::size_t size) {
+  pvd_outcome(data, size);
+  return 0;
+}
+
+// Exodus II: the bytes as a file (the Exodus library opens a path), read through NetCDF.
+inline std::string exodus_outcome(const uint8_t* data, std::size_t size) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("tensorloom-fuzz-" + std::to_string(::getpid()) + ".exo");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  std::string outcome = "ok";
+  try {
+    to_tensor_field(read_exodus(path.string(), ""), "fuzz.exo", "");
+  } catch (const InputError& e) {
+    outcome = std::string("error: ") + e.what();
+  }
+  std::filesystem::remove(path);
+  return outcome;
+}
+inline int exodus(const uint8_t* data, std::size_t size) {
+  exodus_outcome(data, size);
   return 0;
 }
 
