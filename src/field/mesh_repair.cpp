@@ -20,26 +20,34 @@ double tensor_difference(const SymTensor2& a, const SymTensor2& b) {
   return std::max({std::abs(a.xx - b.xx), std::abs(a.xy - b.xy), std::abs(a.yy - b.yy)});
 }
 
-// Welds points closer than `tol`: sorted by x, each compared with the next ones within tol in x.
-void weld_points(TensorField2& field, double tol, MeshRepairs& repairs) {
-  const auto& p = field.mesh.points;
+// Points closer than `tol`, each to the lowest index among them: sorted by x, each compared
+// with the next ones within tol in x.
+std::vector<uint32_t> weld_map(const std::vector<Vec2>& p, double tol) {
   std::vector<uint32_t> order(p.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(),
             [&](uint32_t a, uint32_t b) { return p[a].x < p[b].x || (p[a].x == p[b].x && a < b); });
   std::vector<uint32_t> same(p.size());
   std::iota(same.begin(), same.end(), 0u);
-  double largest = 0, jump = 0;
-  for (const SymTensor2& t : field.tensors)
-    largest = std::max({largest, std::abs(t.xx), std::abs(t.xy), std::abs(t.yy)});
   for (std::size_t i = 0; i < order.size(); ++i) {
     for (std::size_t j = i + 1; j < order.size() && p[order[j]].x - p[order[i]].x <= tol; ++j) {
       const uint32_t a = std::min(order[i], order[j]), b = std::max(order[i], order[j]);
       if (same[a] != a || same[b] != b || length(p[b] - p[a]) > tol) continue;
       same[b] = a;
-      ++repairs.welded_points;
-      jump = std::max(jump, tensor_difference(field.tensors[a], field.tensors[b]));
     }
+  }
+  return same;
+}
+
+void weld_points(TensorField2& field, double tol, MeshRepairs& repairs) {
+  const std::vector<uint32_t> same = weld_map(field.mesh.points, tol);
+  double largest = 0, jump = 0;
+  for (const SymTensor2& t : field.tensors)
+    largest = std::max({largest, std::abs(t.xx), std::abs(t.xy), std::abs(t.yy)});
+  for (std::size_t b = 0; b < same.size(); ++b) {
+    if (same[b] == b) continue;
+    ++repairs.welded_points;
+    jump = std::max(jump, tensor_difference(field.tensors[same[b]], field.tensors[b]));
   }
   for (auto& t : field.mesh.triangles)
     for (uint32_t& v : t) v = same[v];
@@ -131,6 +139,10 @@ class SliverRemover {
 };
 
 }  // namespace
+
+std::vector<uint32_t> coincident_points(const TriMesh2& mesh) {
+  return weld_map(mesh.points, 1e-6 * mean_edge_length(mesh));
+}
 
 MeshRepairs repair_mesh(TensorField2& field) {
   MeshRepairs repairs;

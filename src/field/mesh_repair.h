@@ -20,6 +20,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "field/tensor_field.h"
 
@@ -35,5 +37,9 @@ struct MeshRepairs {
 
 // Indices must be in range (mesh_validation.h checks them first).
 MeshRepairs repair_mesh(TensorField2& field);
+
+// Step 1 alone: for each point, the point it is welded to (itself when it is kept). Cell data
+// is fitted at the points on the welded mesh (vtk_dataset.cpp), before validation welds it.
+std::vector<uint32_t> coincident_points(const TriMesh2& mesh);
 
 }  // namespace tl

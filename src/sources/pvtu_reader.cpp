@@ -70,38 +70,10 @@ VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file)
     ds.skipped_cells += p.skipped_cells;
   }
 
-  // Weld: sort by x, compare neighbours within the tolerance (points of a piece boundary are
-  // the same node written by two processes, equal up to the writer's rounding).
-  double edges = 0;
-  for (const auto& t : ds.triangles)
-    for (int k = 0; k < 3; ++k) edges += length(ds.points[t[k]] - ds.points[t[(k + 1) % 3]]);
-  const double tol =
-      ds.triangles.empty() ? 0 : 1e-6 * edges / (3.0 * static_cast<double>(ds.triangles.size()));
-  std::vector<uint32_t> order(ds.points.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    return ds.points[a].x < ds.points[b].x || (ds.points[a].x == ds.points[b].x && a < b);
-  });
-  std::vector<uint32_t> same(ds.points.size());
-  std::iota(same.begin(), same.end(), 0u);
-  std::size_t welded = 0;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const uint32_t a = order[i];
-    if (same[a] != a) continue;
-    for (std::size_t j = i + 1; j < order.size() && ds.points[order[j]].x - ds.points[a].x <= tol;
-         ++j) {
-      const uint32_t b = order[j];
-      if (same[b] == b && length(ds.points[b] - ds.points[a]) <= tol) {
-        same[b] = a;
-        ++welded;
-      }
-    }
-  }
-  for (auto& t : ds.triangles)
-    for (uint32_t& v : t) v = same[v];
-  if (pieces.size() > 1 || welded > 0)
-    ds.notes.push_back(std::to_string(pieces.size()) + " pieces of " + file + " merged, " +
-                       std::to_string(welded) + " shared points welded");
+  // The points the pieces share are welded by validation with every other coincident point
+  // (field/mesh_repair.h), which counts them.
+  if (pieces.size() > 1)
+    ds.notes.push_back(std::to_string(pieces.size()) + " pieces of " + file + " merged");
   return ds;
 }
 

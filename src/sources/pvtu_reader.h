@@ -3,10 +3,10 @@
 // Parallel FEM codes write one .vtu per process and a .pvtu that lists them
 // (<PUnstructuredGrid><Piece Source="…"/>…); ParaView's .pvtp does the same for .vtp pieces. The
 // pieces are read (paths relative to the .pvtu), concatenated — points, triangles, point and cell
-// arrays (an array is kept when every piece has it), cell numbering — and the points the pieces
-// share on their boundaries are welded: points closer than 1e-6 of the mean edge length become one
-// (the first in x order; the others are the same node's, written twice). The dataset's notes say
-// how many pieces were merged and how many points welded.
+// arrays (an array is kept when every piece has it), cell numbering. The points the pieces share
+// on their boundaries (the same node, written by two processes) are welded by validation, as
+// every coincident point is (field/mesh_repair.h). The dataset's notes say how many pieces were
+// merged; validation's, how many points were welded.
 //
 //   read_pvtu(bytes, "run/out.pvtu", [](const std::string& path) { return file_bytes(path); })
 #pragma once
@@ -25,7 +25,8 @@ using PieceLoader = std::function<std::vector<char>(const std::string& path)>;
 VtkDataset read_pvtu(const std::vector<char>& bytes, const std::string& file,
                      const PieceLoader& load_piece);
 
-// Merges `pieces` into one dataset and welds shared points (as described above).
+// Merges `pieces` into one dataset (as described above); also a .pvd step's or an XDMF
+// collection's parts.
 VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file);
 
 // True when the XML's root says PUnstructuredGrid or PPolyData (looked for in the first kilobytes).

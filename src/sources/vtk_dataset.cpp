@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "field/mesh_repair.h"
 #include "field/mesh_validation.h"
 #include "sources/named_components.h"
 #include "sources/tensor_components.h"
@@ -212,7 +213,7 @@ std::vector<SymTensor2> cells_to_points(const TriMesh2& mesh,
   std::vector<CellMoments> m(mesh.points.size());
   for_each_cell_corner(mesh, per_triangle, [&](uint32_t v, double area, Vec2 d, const auto& t) {
     CellMoments& q = m[v];
-    ++q.cells;
+    q.cells += area > 0;  // a degenerate cell (a cutter's) weighs nothing
     q.w += area, q.x += area * d.x, q.y += area * d.y;
     q.xx += area * d.x * d.x, q.xy += area * d.x * d.y, q.yy += area * d.y * d.y;
     for (int i = 0; i < 3; ++i)
@@ -362,7 +363,14 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, std::string
     std::vector<SymTensor2> per_triangle(field.mesh.triangles.size());
     for (std::size_t t = 0; t < per_triangle.size(); ++t)
       per_triangle[t] = per_cell[ds.triangle_cell.empty() ? t : ds.triangle_cell[t]];
-    field.tensors = cells_to_points(field.mesh, per_triangle);
+    // Fitted on the welded mesh: points written once per cell or per piece are one node, and
+    // the cells around it are all of its cells.
+    const std::vector<uint32_t> same = coincident_points(field.mesh);
+    TriMesh2 welded = field.mesh;
+    for (auto& t : welded.triangles)
+      for (uint32_t& v : t) v = same[v];
+    field.tensors = cells_to_points(welded, per_triangle);
+    for (std::size_t v = 0; v < same.size(); ++v) field.tensors[v] = field.tensors[same[v]];
     field.notes.push_back("tensors from the cell array '" + picked.array->name +
                           "', fitted at the points (linear least squares over the cells around "
                           "each)");

@@ -79,9 +79,11 @@ TEST(Pvtu, PiecesMergeAndSharedPointsWeld) {
     EXPECT_DOUBLE_EQ(f.tensors[i].yy, p.y);
     EXPECT_DOUBLE_EQ(f.tensors[i].xy, p.x + p.y);
   }
-  ASSERT_FALSE(f.notes.empty());
+  ASSERT_GE(f.notes.size(), 2u);
   EXPECT_NE(f.notes[0].find("2 pieces"), std::string::npos) << f.notes[0];
-  EXPECT_NE(f.notes[0].find("2 shared points welded"), std::string::npos) << f.notes[0];
+  bool welded = false;
+  for (const std::string& n : f.notes) welded |= n.find("2 coincident points welded") == 0;
+  EXPECT_TRUE(welded) << f.notes[1];
   // Cell data follows the cells of each piece: a point of piece 1 only has 3, the shared edge
   // the area-weighted mean of both pieces' triangles around it.
   o.tensor_array = "cell_stress";
