@@ -215,3 +215,52 @@ TEST(NamedComponents, ToldOrRecognised) {
 
 }  // namespace
 }  // namespace tl
+
+namespace tl {
+namespace {
+
+// Cell data fitted at the points (vtk_dataset.cpp): exact for a linear field, everywhere on a
+// grid of right triangles, and no overshoot across a jump (two materials).
+TEST(CellData, LinearFieldsExactJumpsWithoutOvershoot) {
+  constexpr int n = 8;
+  VtkDataset ds;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) ds.points.push_back({i / double(n), j / double(n), 0});
+  const auto id = [](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      ds.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      ds.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  const auto cell_array = [&](auto value) {
+    VtkDataset d = ds;
+    VtkArray a{"stress", 3, {}};
+    for (const auto& t : ds.triangles) {
+      const Vec3 c = (1.0 / 3.0) * (ds.points[t[0]] + ds.points[t[1]] + ds.points[t[2]]);
+      const SymTensor2 s = value(c.x, c.y);
+      a.values.insert(a.values.end(), {s.xx, s.yy, s.xy});
+    }
+    d.cell_arrays.push_back(a);
+    return to_tensor_field(d, "cells.vtu");
+  };
+  const TensorField2 linear = cell_array([](double x, double y) {
+    return SymTensor2{1 + 2 * x - y, 0.5 * y, 3 * x};
+  });
+  for (std::size_t v = 0; v < linear.mesh.points.size(); ++v) {
+    const Vec2 p = linear.mesh.points[v];
+    EXPECT_NEAR(linear.tensors[v].xx, 1 + 2 * p.x - p.y, 1e-12) << p.x << ", " << p.y;
+    EXPECT_NEAR(linear.tensors[v].xy, 0.5 * p.y, 1e-12);
+    EXPECT_NEAR(linear.tensors[v].yy, 3 * p.x, 1e-12);
+  }
+  // A jump along a diagonal line, 1 on one side and 3 on the other.
+  const TensorField2 jump = cell_array([](double x, double y) {
+    return SymTensor2{x + 0.7 * y < 0.8 ? 1.0 : 3.0, 0, 0};
+  });
+  for (const SymTensor2& t : jump.tensors) {
+    EXPECT_GE(t.xx, 1.0 - 1e-12);
+    EXPECT_LE(t.xx, 3.0 + 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace tl

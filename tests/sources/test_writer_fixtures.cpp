@@ -126,17 +126,18 @@ TEST(WriterFixtures, DolfinxXdmfPointAndCellStress) {
                 p1, [](Vec2 p) { return cantilever(p, 1.0); }, everywhere),
             1e-9);
   EXPECT_TRUE(has_note(p1, "attributes stress (Tensor, points)")) << notes(p1);
-  // DG0: the exact stress at each cell's midpoint, averaged to the vertices by area. The
-  // closed form is bilinear in σxx and quadratic in σxy: at an inner vertex the average of the
-  // six cells around it is exact for the linear part, and off by h²/2 · |∂²σxy/∂y²| /… for the
-  // quadratic: P h² / (8 I) ≈ 0.094 here (h = 0.25), 0.4 % of the largest stress (24).
+  // DG0: the exact stress at each cell's midpoint (σxx bilinear, σxy quadratic), fitted at the
+  // points by linear least squares: exact for the linear part, O(h²) off for the rest — 0.69 %
+  // of the largest stress inside, 0.87 % on the boundary, where a point's own cells are all on
+  // one side and it takes its neighbour's fit (their mean, ParaView's Cell Data to Point Data,
+  // is 14 % off at the clamped corner).
   const TensorField2 dg0 = read_tensor_field(writers("dolfinx_dg0.xdmf"));
   EXPECT_TRUE(has_note(dg0, "attributes stress (Tensor, cells)")) << notes(dg0);
   EXPECT_TRUE(has_note(dg0, "fitted at the points")) << notes(dg0);
   const auto inner = [](Vec2 p) { return p.x > 0.01 && p.x < 3.99 && std::abs(p.y) < 0.49; };
-  EXPECT_LT(worst_relative_error(
-                dg0, [](Vec2 p) { return cantilever(p, 1.0); }, inner),
-            0.006);
+  const auto exact = [](Vec2 p) { return cantilever(p, 1.0); };
+  EXPECT_LT(worst_relative_error(dg0, exact, inner), 0.0075);
+  EXPECT_LT(worst_relative_error(dg0, exact, everywhere), 0.01);
 }
 
 TEST(WriterFixtures, FreefemSavevtkWithBlanksInItsCounts) {
