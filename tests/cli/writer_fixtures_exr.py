@@ -112,6 +112,7 @@ check("dolfinx_dg0.xdmf", cantilever, box, "512x128")
 check("freefem_lame.vtu", lame, lambda x, y: annulus(x, y, 0.02))
 check("meshio_lame.xdmf", lame, lambda x, y: annulus(x, y, 0.02))
 check("meshio_lame.exo", lame, lambda x, y: annulus(x, y, 0.02))
+check("vtk_lame.exo", lame, lambda x, y: annulus(x, y, 0.02))
 # The slice of the box: inside the box, away from its faces (the plane's own coordinates).
 check("vtk_cut_slice.vtp", cut_stress(frame), lambda u, v: True)
 print("writer-fixtures-exr")

@@ -224,6 +224,23 @@ TEST(WriterFixtures, MeshioXdmfTimeSeriesAndExodusComponents) {
       << notes(e);
 }
 
+TEST(WriterFixtures, VtkExodusWriterElementVariables) {
+  // VTK's own Exodus writer: the closed form at each triangle's centroid as three element
+  // variables, joined and fitted at the points: second order, 0.31 % of the largest stress at
+  // the nodes inside, 2.0 % on the inner wall, where 1/r² bends most and a node extrapolates
+  // its neighbour's fit (the EXR, a pixel in from the wall, is within 0.9 %).
+  const TensorField2 f = read_tensor_field(writers("vtk_lame.exo"));
+  EXPECT_TRUE(has_note(f, "0 nodal and 3 element variables")) << notes(f);
+  EXPECT_TRUE(has_note(f, "joined from the cell arrays sigma_xx, sigma_yy, sigma_xy")) << notes(f);
+  const auto exact = [](Vec2 p) { return lame(p, 1.0); };
+  const auto inside = [](Vec2 p) {
+    const double r = std::hypot(p.x, p.y);
+    return r > 1.01 && r < 1.99;
+  };
+  EXPECT_LT(worst_relative_error(f, exact, inside), 0.005);
+  EXPECT_LT(worst_relative_error(f, exact, everywhere), 0.025);
+}
+
 TEST(WriterFixtures, AnHdf5FileAloneNamesItsXdmf) {
   try {
     read_tensor_field(writers("dolfinx_p1.h5"));
