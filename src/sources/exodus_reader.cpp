@@ -72,7 +72,8 @@ std::vector<Block> read_blocks(int exo, int n_blocks, const std::string& file, V
     char type[MAX_STR_LENGTH + 1] = {};
     int cells = 0, per = 0, attributes = 0;
     const std::string where = "element block " + std::to_string(id);
-    if (ex_get_elem_block(exo, id, type, &cells, &per, &attributes) < 0 || cells < 0 || per < 0)
+    if (ex_get_elem_block(exo, id, type, &cells, &per, &attributes) < 0 || cells < 0 || per < 0 ||
+        cells > 1 << 27 || per > 64)
       throw InputError(file, where, "cannot read the block", "");
     const int vtk = vtk_type_of(type, per);
     if (vtk == -1)
@@ -189,6 +190,14 @@ VtkDataset read_exodus(const std::string& file, const std::string& time) {
           kExodusOk ||
       nodes <= 0 || dims < 2 || dims > 3)
     throw InputError(file, "header", "cannot read the header, or the file has no nodes", "");
+  // A planar field of more nodes than this is not a field tensorloom can draw; a corrupt
+  // header must not become an out-of-memory kill.
+  constexpr int kMaxCount = 1 << 27;
+  if (nodes > kMaxCount || elements > kMaxCount || n_blocks > 1 << 16)
+    throw InputError(file, "header",
+                     std::to_string(nodes) + " nodes, " + std::to_string(elements) + " elements, " +
+                         std::to_string(n_blocks) + " blocks: more than tensorloom reads",
+                     "the header is corrupt, or cut the mesh down first");
   std::vector<double> x(static_cast<std::size_t>(nodes)), y(x.size()), z(x.size(), 0.0);
   if (ex_get_coord(exo.id, x.data(), y.data(), dims == 3 ? z.data() : nullptr) != kExodusOk)
     throw InputError(file, "coordinates", "cannot read the node coordinates", "");
