@@ -44,10 +44,13 @@ Format xml_format(std::string_view head) {
     if (head.substr(at, 5) == "<Xdmf") return Format::kXdmf;
     if (head.substr(at, 8) != "<VTKFile") return Format::kUnknown;
     const std::string_view tag = head.substr(at, head.find('>', at) - at);
-    if (tag.find("\"Collection\"") != std::string_view::npos) return Format::kCollection;
-    if (tag.find("\"PUnstructuredGrid\"") != std::string_view::npos ||
-        tag.find("\"PPolyData\"") != std::string_view::npos)
-      return Format::kParallel;
+    const auto type_is = [&](const char* type) {  // type="…" or type='…'
+      for (const char quote : {'"', '\''})
+        if (tag.find(quote + std::string(type) + quote) != std::string_view::npos) return true;
+      return false;
+    };
+    if (type_is("Collection")) return Format::kCollection;
+    if (type_is("PUnstructuredGrid") || type_is("PPolyData")) return Format::kParallel;
     return Format::kVtkXml;
   }
   return Format::kUnknown;

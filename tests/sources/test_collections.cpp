@@ -84,6 +84,12 @@ TEST(Pvd, StepsByTimePartsJoinedAndMissingFilesNamed) {
   ReadOptions one;
   one.time = "1";
   EXPECT_EQ(read_tensor_field(pvd, one).tensors[0].xx, 2);
+  // Single quotes are XML too.
+  const std::string quoted = d.write("quoted.pvd",
+                                     "<VTKFile type='Collection'><Collection>"
+                                     "<DataSet timestep='1' file='a.vtu'/>"
+                                     "</Collection></VTKFile>");
+  EXPECT_EQ(read_tensor_field(quoted).tensors[0].xx, 2);
   fs::remove(d.dir / "b1.vtu");
   EXPECT_NE(error_of(pvd).find("b1.vtu"), std::string::npos) << error_of(pvd);
   const std::string self = d.write("self.pvd", R"(<VTKFile type="Collection"><Collection>
