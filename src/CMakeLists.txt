@@ -39,6 +39,7 @@ add_library(tl_sources
   sources/vtu_builder.cpp
   sources/vtu_writer.cpp
   sources/pvd_reader.cpp
+  sources/solid_cut.cpp
   sources/time_steps.cpp
   sources/hdf5_data.cpp
   sources/xdmf_reader.cpp

@@ -49,6 +49,7 @@ tensorloom_test(test_sources
   sources/test_fem_fixtures.cpp
   sources/test_writer_fixtures.cpp
   sources/test_collections.cpp
+  sources/test_solid_cut.cpp
   sources/test_vtu_roundtrip.cpp
   sources/test_malformed_inputs.cpp)
 target_link_libraries(test_sources PRIVATE tl_sources nlohmann_json::nlohmann_json)
@@ -89,6 +90,10 @@ set_tests_properties(cli.writer_fixtures_exr PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME cli.info_writer_files
          COMMAND sh -c "for f in dolfinx_p1.pvd meshio_lame.exo vtk_cut_slice.vtp; do $<TARGET_FILE:tensorloom> info ${CMAKE_CURRENT_SOURCE_DIR}/data/writers/$f || exit 1; done")
 set_tests_properties(cli.info_writer_files PROPERTIES PASS_REGULAR_EXPRESSION "read t = 1 .*joined from the point arrays stress_xx.*721 coincident points welded.*98 triangles with a zero-length side removed")
+# A tetrahedral solid cut by a scene's field.cut renders (issue 32's first part).
+add_test(NAME cli.render_solid_cut
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x64 --spp 1 --no-cache -q -o solid_cut.png --set 'field={\"file\": \"${CMAKE_CURRENT_SOURCE_DIR}/data/writers/vtk_cut_solid.vtu\", \"cut\": {\"origin\": [1, 0.5, 0.5], \"normal\": [1, 2, 3]}}' && test -s solid_cut.png && echo solid-cut-rendered")
+set_tests_properties(cli.render_solid_cut PROPERTIES PASS_REGULAR_EXPRESSION "solid-cut-rendered")
 add_test(NAME cli.units_same_image
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/units_same_image.sh $<TARGET_FILE:tensorloom>
                  ${PROJECT_SOURCE_DIR}/scenes)

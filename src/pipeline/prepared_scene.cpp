@@ -103,14 +103,28 @@ RenderInputs PreparedScene::inputs() const {
           phase_minor ? &*phase_minor : nullptr};
 }
 
+namespace {
+
+// How the scene's field file is read: its array, layout, time step and cut.
+ReadOptions read_options(const FieldDesc& f) {
+  ReadOptions o;
+  o.tensor_array = f.array;
+  o.components = f.components;
+  o.time = f.time;
+  if (!f.cut_origin.empty())
+    o.cut = SolidCut{{f.cut_origin[0], f.cut_origin[1], f.cut_origin[2]},
+                     {f.cut_normal[0], f.cut_normal[1], f.cut_normal[2]}};
+  return o;
+}
+
+}  // namespace
+
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
                                              const RenderLimits& limits) {
   StageResults stages;
-  stages.field =
-      scene.field.file.empty()
-          ? make_builtin_field(scene.field.builtin)
-          : read_tensor_field(scene.field.file, {scene.field.array, scene.field.components,
-                                                 ReadOptions{}.max_input_bytes, scene.field.time});
+  stages.field = scene.field.file.empty()
+                     ? make_builtin_field(scene.field.builtin)
+                     : read_tensor_field(scene.field.file, read_options(scene.field));
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);

@@ -42,6 +42,15 @@ void read_field(JsonReader r, const std::string& scene_path, FieldDesc& f) {
   r.string("array", f.array);
   r.string_or_string_map("components", f.components);
   r.string_or_number("time", f.time);
+  if (r.has("cut")) {
+    JsonReader cut = r.object("cut");
+    cut.number_list("origin", f.cut_origin, 3);
+    cut.number_list("normal", f.cut_normal, 3);
+    cut.finish();
+    if (f.cut_origin.empty() || f.cut_normal.empty())
+      throw InputError(scene_path, r.path() + ".cut", "a cut needs both \"origin\" and \"normal\"",
+                       "e.g. {\"origin\": [0, 0, 0.5], \"normal\": [0, 0, 1]}");
+  }
   r.string("unit", f.unit);
   r.string("length_unit", f.length_unit);
   read_builtin_field(r.object("builtin"), f.builtin);

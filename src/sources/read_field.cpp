@@ -160,8 +160,9 @@ VtkDataset read_dataset(const std::string& path, const ReadOptions& options, int
 }  // namespace
 
 TensorField2 read_tensor_field(const std::string& path, const ReadOptions& options) {
-  return to_tensor_field(read_dataset(path, options, 0), path, options.tensor_array,
-                         options.components);
+  VtkDataset ds = read_dataset(path, options, 0);
+  if (options.cut) ds = cut_solid(ds, *options.cut, path);
+  return to_tensor_field(std::move(ds), path, options.tensor_array, options.components);
 }
 
 }  // namespace tl

@@ -80,6 +80,30 @@ void split_lagrange(bool triangle, int n, const std::vector<uint32_t>& v,
     }
 }
 
+// A convex polygon as a fan from its first vertex; a non-convex one is refused.
+void split_polygon(const std::vector<uint32_t>& v, const std::vector<Vec3>& p,
+                   const std::string& file, const std::string& where,
+                   std::vector<std::array<uint32_t, 3>>& out) {
+  if (v.size() < 3)
+    throw InputError(file, where, "polygon with " + std::to_string(v.size()) + " vertices",
+                     "repair the cells");
+  // Convex: every corner turns the same way about the polygon's (Newell) normal.
+  Vec3 normal{0, 0, 0};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec3 a = p[v[i]], b = p[v[(i + 1) % v.size()]];
+    normal = normal +
+             Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec3 a = p[v[i]], b = p[v[(i + 1) % v.size()]], c = p[v[(i + 2) % v.size()]];
+    if (dot(cross(b - a, c - b), normal) < 0)
+      throw InputError(file, where,
+                       "non-convex polygon (" + std::to_string(v.size()) + " vertices)",
+                       "triangulate it first (e.g. vtkTriangleFilter)");
+  }
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) out.push_back({v[0], v[i], v[i + 1]});
+}
+
 }  // namespace
 
 CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::vector<Vec3>& p,
@@ -97,6 +121,9 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::ve
       throw InputError(file, where, "point id " + std::to_string(id) + " out of range",
                        "the file is corrupt");
   switch (type) {
+    case 10:
+      need(4);
+      return CellSplit::kTetrahedron;
     case 1:
     case 2:
     case 3:
@@ -112,27 +139,9 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::ve
                          "repair the cells");
       for (std::size_t i = 0; i + 2 < v.size(); ++i) out.push_back({v[i], v[i + 1], v[i + 2]});
       return CellSplit::kTriangles;
-    case 7: {
-      if (v.size() < 3)
-        throw InputError(file, where, "polygon with " + std::to_string(v.size()) + " vertices",
-                         "repair the cells");
-      // Convex: every corner turns the same way about the polygon's (Newell) normal.
-      Vec3 normal{0, 0, 0};
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        const Vec3 a = p[v[i]], b = p[v[(i + 1) % v.size()]];
-        normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
-                               (a.x - b.x) * (a.y + b.y)};
-      }
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        const Vec3 a = p[v[i]], b = p[v[(i + 1) % v.size()]], c = p[v[(i + 2) % v.size()]];
-        if (dot(cross(b - a, c - b), normal) < 0)
-          throw InputError(file, where,
-                           "non-convex polygon (" + std::to_string(v.size()) + " vertices)",
-                           "triangulate it first (e.g. vtkTriangleFilter)");
-      }
-      for (std::size_t i = 1; i + 1 < v.size(); ++i) out.push_back({v[0], v[i], v[i + 1]});
+    case 7:
+      split_polygon(v, p, file, where, out);
       return CellSplit::kTriangles;
-    }
     case 8:
       need(4);
       quad(v[0], v[1], v[3], v[2], p, out);
@@ -183,6 +192,24 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::ve
                            ? "cut it with a plane (ParaView's Slice, vtkCutter) and give the slice"
                            : "triangulate the data first (e.g. vtkDataSetTriangleFilter)");
   }
+}
+
+void add_vtk_cell(int type, const std::vector<uint32_t>& ids, std::size_t cell,
+                  const std::string& file, const std::string& where, VtkDataset& ds) {
+  const std::size_t before = ds.triangles.size();
+  switch (split_vtk_cell(type, ids, ds.points, file, where, ds.triangles)) {
+    case CellSplit::kSkipped:
+      ++ds.skipped_cells;
+      break;
+    case CellSplit::kTetrahedron:
+      ds.tetrahedra.push_back({ids[0], ids[1], ids[2], ids[3]});
+      ds.tetrahedron_cell.push_back(static_cast<uint32_t>(cell));
+      break;
+    case CellSplit::kTriangles:
+      break;
+  }
+  for (std::size_t t = before; t < ds.triangles.size(); ++t)
+    ds.triangle_cell.push_back(static_cast<uint32_t>(cell));
 }
 
 }  // namespace tl

@@ -15,6 +15,7 @@
 //   |                          |    | for linear triangles)                                  |
 //   | Lagrange quadrilateral   | 70 | orders 1–3 (4, 9, 16 nodes): the n² squares of its     |
 //   |                          |    | lattice, each split as a quad                          |
+//   | tetrahedron              | 10 | kept whole for a plane cut (solid_cut.h)               |
 //   | vertex, poly-vertex,     |1–4 | skipped: boundary elements many codes write beside the |
 //   | line, poly-line          |    | faces; counted, and `info` says how many               |
 //
@@ -31,10 +32,11 @@
 #include <vector>
 
 #include "field/vec.h"
+#include "sources/vtk_dataset.h"
 
 namespace tl {
 
-enum class CellSplit { kTriangles, kSkipped };
+enum class CellSplit { kTriangles, kSkipped, kTetrahedron };
 
 // Appends the triangles of one cell (point ids as given) to `out`. Throws InputError (naming
 // `file` and `where`) for a cell tensorloom cannot read, or a node count that does not fit
@@ -42,5 +44,10 @@ enum class CellSplit { kTriangles, kSkipped };
 CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& ids,
                          const std::vector<Vec3>& points, const std::string& file,
                          const std::string& where, std::vector<std::array<uint32_t, 3>>& out);
+
+// A reader's cell, into `ds`: its triangles (split_vtk_cell), or a tetrahedron kept for a cut
+// (solid_cut.h), each numbered `cell`; skipped cells counted.
+void add_vtk_cell(int type, const std::vector<uint32_t>& ids, std::size_t cell,
+                  const std::string& file, const std::string& where, VtkDataset& ds);
 
 }  // namespace tl

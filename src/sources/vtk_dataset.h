@@ -48,6 +48,9 @@ struct VtkDataset {
   // (vertices, lines). Empty triangle_cell: triangle i is cell i.
   std::vector<uint32_t> triangle_cell;
   std::size_t cells = 0, skipped_cells = 0;
+  // A solid's tetrahedra (VTK_TETRA), kept for a plane cut (solid_cut.h), and their cells.
+  std::vector<std::array<uint32_t, 4>> tetrahedra;
+  std::vector<uint32_t> tetrahedron_cell;
   std::vector<VtkArray> point_arrays;
   std::vector<VtkArray> cell_arrays;  // one tuple per cell, in the file's cell order
   std::vector<VtkArray> field_arrays;

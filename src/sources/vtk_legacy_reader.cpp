@@ -378,13 +378,8 @@ void LegacyParser::build_triangles() {
         throw InputError(in_.file(), where, "bad point id " + std::to_string(id), "");
       cell.push_back(static_cast<uint32_t>(id));
     }
-    const std::size_t before = ds_.triangles.size();
     const int type = static_cast<int>(std::clamp<int64_t>(cell_types_[c], -1, 1000));
-    if (split_vtk_cell(type, cell, ds_.points, in_.file(), where, ds_.triangles) ==
-        CellSplit::kSkipped)
-      ++ds_.skipped_cells;
-    for (std::size_t t = before; t < ds_.triangles.size(); ++t)
-      ds_.triangle_cell.push_back(static_cast<uint32_t>(c));
+    add_vtk_cell(type, cell, c, in_.file(), where, ds_);
   }
   ds_.cells = cell_types_.size();
 }

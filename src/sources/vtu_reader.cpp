@@ -411,11 +411,7 @@ void append_cells(const FileContext& ctx, const XmlElement& block, std::size_t n
                          "the file is corrupt");
       nodes.push_back(static_cast<uint32_t>(base + static_cast<std::size_t>(id)));
     }
-    const std::size_t before = ds.triangles.size();
-    if (split_vtk_cell(type, nodes, ds.points, ctx.file, cell, ds.triangles) == CellSplit::kSkipped)
-      ++ds.skipped_cells;
-    for (std::size_t t = before; t < ds.triangles.size(); ++t)
-      ds.triangle_cell.push_back(static_cast<uint32_t>(ds.cells + first + c));
+    add_vtk_cell(type, nodes, ds.cells + first + c, ctx.file, cell, ds);
     prev = offsets[c];
   }
 }

@@ -202,6 +202,42 @@ TEST(WriterFixtures, VtkCutterSliceReadsWithItsRepairsReported) {
   EXPECT_LT(worst_relative_error(f, exact, everywhere), 1e-6);
 }
 
+TEST(WriterFixtures, OurCutOfTheSolidIsVtksCutWithoutItsRepairs) {
+  // The solid the cutter cut (vtk_cut_solid.vtu, VTK's tetrahedra), cut by tensorloom on the
+  // same plane: the same area and principal-stress ranges as VTK's slice, within 1e-4, with no
+  // point to weld and no degenerate triangle to drop.
+  std::ifstream in(writers("vtk_cut_slice.expected.json"));
+  const nlohmann::json expected = nlohmann::json::parse(in);
+  ReadOptions o;
+  o.cut = SolidCut{{1, 0.5, 0.5}, {1, 2, 3}};
+  const TensorField2 f = read_tensor_field(writers("vtk_cut_solid.vtu"), o);
+  double area = 0, l1[2] = {1e300, -1e300}, l2[2] = {1e300, -1e300};
+  for (const auto& t : f.mesh.triangles)
+    area += 0.5 * std::abs(cross(f.mesh.points[t[1]] - f.mesh.points[t[0]],
+                                 f.mesh.points[t[2]] - f.mesh.points[t[0]]));
+  for (const SymTensor2& t : f.tensors) {
+    const Eigen2 e = eigen_decompose(t);
+    l1[0] = std::min(l1[0], e.lambda1), l1[1] = std::max(l1[1], e.lambda1);
+    l2[0] = std::min(l2[0], e.lambda2), l2[1] = std::max(l2[1], e.lambda2);
+  }
+  EXPECT_NEAR(area, expected["area"].get<double>(), 1e-4 * expected["area"].get<double>());
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(l1[k], expected["lambda1"][k].get<double>(), 1e-4);
+    EXPECT_NEAR(l2[k], expected["lambda2"][k].get<double>(), 1e-4);
+  }
+  for (const std::string& n : f.notes) {
+    EXPECT_EQ(n.find("welded"), std::string::npos) << n;
+    EXPECT_EQ(n.find("removed"), std::string::npos) << n;
+  }
+  // Without a cut the solid is refused, saying how to cut it.
+  try {
+    read_tensor_field(writers("vtk_cut_solid.vtu"));
+    ADD_FAILURE() << "a solid was read without a cut";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.fix().find("--cut origin=x,y,z,normal=a,b,c"), std::string::npos) << e.what();
+  }
+}
+
 TEST(WriterFixtures, MeshioXdmfTimeSeriesAndExodusComponents) {
   // Exact Lamé values at the nodes, written by meshio: a 2×2 "Matrix" attribute in a Temporal
   // collection (mesh by a //Grid xpointer), and three Exodus nodal variables.

@@ -7,6 +7,8 @@
 #                                triangle with its own three points, and degenerate triangles
 #                                (two of their points at one place) wherever the plane passes
 #                                through a mesh vertex: 98 of 276 here
+#   vtk_cut_solid.vtu            the solid itself (tetrahedra and their stress), as VTK writes
+#                                it: tensorloom's own cut (--cut) is held to VTK's
 #   vtk_cut_slice.expected.json  what VTK measures on that slice: its area, its triangles and
 #                                slivers, the in-plane principal stresses' ranges
 #
@@ -25,7 +27,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
 from vtkmodules.vtkFiltersCore import vtkCutter
 from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 from vtkmodules.vtkFiltersVerdict import vtkCellQuality
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 
 
 def stress(p):
@@ -44,6 +46,11 @@ points = vtk_to_numpy(solid.GetPoints().GetData())
 sigma = numpy_to_vtk(np.array([stress(p).ravel() for p in points]), deep=True)
 sigma.SetName("stress")
 solid.GetPointData().SetTensors(sigma)
+
+solid_writer = vtkXMLUnstructuredGridWriter()
+solid_writer.SetInputData(solid)
+solid_writer.SetFileName("vtk_cut_solid.vtu")
+solid_writer.Write()
 
 plane = vtkPlane()
 plane.SetOrigin(1, 0.5, 0.5)
