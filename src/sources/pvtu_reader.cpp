@@ -66,10 +66,10 @@ VtkDataset merge_pieces(std::vector<VtkDataset> pieces, const std::string& file)
       ds.triangle_cell.push_back(
           cell_base + (p.triangle_cell.empty() ? static_cast<uint32_t>(t) : p.triangle_cell[t]));
     }
-    for (std::size_t t = 0; t < p.tetrahedra.size(); ++t) {
-      const auto& tet = p.tetrahedra[t];
-      ds.tetrahedra.push_back({tet[0] + base, tet[1] + base, tet[2] + base, tet[3] + base});
-      ds.tetrahedron_cell.push_back(cell_base + p.tetrahedron_cell[t]);
+    for (VtkDataset::SolidCell c : p.solids) {
+      for (uint32_t& v : c.v) v += base;
+      c.cell += cell_base;
+      ds.solids.push_back(c);
     }
     ds.cells += p.triangle_cell.empty() ? p.triangles.size() : p.cells;
     ds.skipped_cells += p.skipped_cells;

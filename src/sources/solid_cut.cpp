@@ -47,10 +47,11 @@ class SectionBuilder {
     out_.triangle_cell.push_back(cell);
   }
 
-  // A face lying in the plane, offered by a tetrahedron above or below it: the one above gives
-  // it (the one below only where none is above: the solid's own boundary face).
-  void face(std::array<uint32_t, 3> v, bool from_above, uint32_t cell) {
-    std::array<uint32_t, 3> key = v;
+  // A face lying in the plane, offered by a cell above or below it: the one above gives it
+  // (the one below only where none is above: the solid's own boundary face).
+  void face(const std::vector<uint32_t>& v, bool from_above, uint32_t cell) {
+    std::array<uint32_t, 4> key{UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX};
+    std::copy_n(v.begin(), std::min<std::size_t>(v.size(), 4), key.begin());
     std::sort(key.begin(), key.end());
     const auto [it, fresh] = face_index_.emplace(key, faces_.size());
     if (fresh)
@@ -59,13 +60,9 @@ class SectionBuilder {
       faces_[it->second] = {v, cell, true};
   }
 
-  VtkDataset& result() {
-    for (const PlaneFace& f : faces_)
-      triangle(point_on(f.v[0], f.v[0]), point_on(f.v[1], f.v[1]), point_on(f.v[2], f.v[2]),
-               f.cell);
-    faces_.clear();
-    return out_;
-  }
+  // The faces in the plane, then the mesh.
+  VtkDataset& result(Vec3 normal);
+
   const Vec3& point(uint32_t id) const { return out_.points[id]; }
 
  private:
@@ -75,12 +72,14 @@ class SectionBuilder {
   std::unordered_map<uint64_t, uint32_t> edges_;
   std::unordered_map<uint32_t, uint32_t> vertices_;
   struct PlaneFace {
-    std::array<uint32_t, 3> v;
+    std::vector<uint32_t> v;  // the solid's vertices
     uint32_t cell;
     bool from_above;
   };
   std::vector<PlaneFace> faces_;
-  std::map<std::array<uint32_t, 3>, std::size_t> face_index_;  // few: the faces in the plane
+  std::map<std::array<uint32_t, 4>, std::size_t> face_index_;  // few: the faces in the plane
+
+  friend std::vector<uint32_t> around(std::vector<uint32_t>, const SectionBuilder&, Vec3);
 
   uint32_t vertex(uint32_t v) {
     if (const auto it = vertices_.find(v); it != vertices_.end()) return it->second;
@@ -104,32 +103,95 @@ class SectionBuilder {
   }
 };
 
-// One tetrahedron's section, into `b`.
-void cut_tetrahedron(const std::array<uint32_t, 4>& t, uint32_t cell, const std::vector<double>& d,
-                     SectionBuilder& b) {
-  std::vector<uint32_t> above, below, on;
-  for (uint32_t v : t) (d[v] > 0 ? above : d[v] < 0 ? below : on).push_back(v);
-  if (on.size() == 3) {  // a face in the plane: one of its two tetrahedra gives it
-    b.face({on[0], on[1], on[2]}, !above.empty(), cell);
+// The edges of each linear solid type, by corner (VTK's node order).
+const std::vector<std::array<int, 2>>& cell_edges(int type) {
+  static const std::vector<std::array<int, 2>> tet = {{0, 1}, {0, 2}, {0, 3},
+                                                      {1, 2}, {1, 3}, {2, 3}};
+  static const std::vector<std::array<int, 2>> voxel = {{0, 1}, {2, 3}, {4, 5}, {6, 7},
+                                                        {0, 2}, {1, 3}, {4, 6}, {5, 7},
+                                                        {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static const std::vector<std::array<int, 2>> hexahedron = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
+                                                             {4, 5}, {5, 6}, {6, 7}, {7, 4},
+                                                             {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static const std::vector<std::array<int, 2>> wedge = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
+                                                        {5, 3}, {0, 3}, {1, 4}, {2, 5}};
+  static const std::vector<std::array<int, 2>> pyramid = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
+                                                          {0, 4}, {1, 4}, {2, 4}, {3, 4}};
+  switch (type) {
+    case 10:
+      return tet;
+    case 11:
+      return voxel;
+    case 12:
+      return hexahedron;
+    case 13:
+      return wedge;
+    default:
+      return pyramid;
+  }
+}
+
+std::size_t corner_count(int type) {
+  return type == 10 ? 4 : type == 13 ? 6 : type == 14 ? 5 : 8;
+}
+
+// The cut points ordered around their centroid in the plane (a convex cell's section is
+// convex, so consecutive points lie on one face of the cell).
+std::vector<uint32_t> around(std::vector<uint32_t> ids, const SectionBuilder& b, Vec3 normal) {
+  Vec3 c{0, 0, 0};
+  for (uint32_t id : ids) c = c + b.point(id);
+  c = (1.0 / static_cast<double>(ids.size())) * c;
+  const Vec3 helper = std::abs(normal.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = normalized(cross(normal, helper)), w = cross(normal, u);
+  std::vector<std::pair<double, uint32_t>> by_angle;
+  for (uint32_t id : ids) {
+    const Vec3 d = b.point(id) - c;
+    by_angle.emplace_back(std::atan2(dot(d, w), dot(d, u)), id);
+  }
+  std::sort(by_angle.begin(), by_angle.end());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = by_angle[i].second;
+  return ids;
+}
+
+VtkDataset& SectionBuilder::result(Vec3 normal) {
+  for (const PlaneFace& f : faces_) {
+    std::vector<uint32_t> ids;
+    for (uint32_t v : f.v) ids.push_back(point_on(v, v));
+    const std::vector<uint32_t> ring = around(ids, *this, normal);
+    for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+      triangle(ring[0], ring[k], ring[k + 1], f.cell);
+  }
+  faces_.clear();
+  return out_;
+}
+
+// One cell's section, into `b`.
+void cut_cell(const VtkDataset::SolidCell& cell, const std::vector<double>& d, Vec3 normal,
+              SectionBuilder& b) {
+  const std::size_t n = corner_count(cell.type);
+  bool above = false, below = false;
+  std::vector<uint32_t> on;
+  for (std::size_t k = 0; k < n; ++k) {
+    const uint32_t v = cell.v[k];
+    above |= d[v] > 0, below |= d[v] < 0;
+    if (d[v] == 0) on.push_back(v);
+  }
+  if (!(above && below)) {  // touches the plane, or misses it
+    if (on.size() >= 3) b.face(on, above, cell.cell);
     return;
   }
-  if (above.empty() || below.empty()) return;  // touches at a vertex or an edge, or misses
-  std::vector<uint32_t> corners;
-  for (uint32_t v : on) corners.push_back(b.point_on(v, v));
-  for (uint32_t a : above)
-    for (uint32_t c : below) corners.push_back(b.point_on(a, c));
-  if (corners.size() == 3) {
-    b.triangle(corners[0], corners[1], corners[2], cell);
-    return;
+  std::vector<uint32_t> points;
+  for (uint32_t v : on) points.push_back(b.point_on(v, v));
+  for (const auto& [i, j] : cell_edges(cell.type)) {
+    const uint32_t p = cell.v[static_cast<std::size_t>(i)], q = cell.v[static_cast<std::size_t>(j)];
+    if ((d[p] > 0 && d[q] < 0) || (d[p] < 0 && d[q] > 0)) points.push_back(b.point_on(p, q));
   }
-  // Four corners (two above, two below): edges a0c0, a0c1, a1c0, a1c1 make the quad
-  // a0c0 → a0c1 → a1c1 → a1c0 in order around it; split along its shorter diagonal.
-  const uint32_t q[4] = {corners[0], corners[1], corners[3], corners[2]};
-  if (length(b.point(q[0]) - b.point(q[2])) <= length(b.point(q[1]) - b.point(q[3]))) {
-    b.triangle(q[0], q[1], q[2], cell), b.triangle(q[0], q[2], q[3], cell);
-  } else {
-    b.triangle(q[0], q[1], q[3], cell), b.triangle(q[1], q[2], q[3], cell);
-  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return;
+  const std::vector<uint32_t> ring = around(points, b, normal);
+  for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+    b.triangle(ring[0], ring[k], ring[k + 1], cell.cell);
 }
 
 Vec3 parse_triple(const std::string& text, const std::string& where) {
@@ -161,8 +223,8 @@ SolidCut parse_solid_cut(const std::string& text, const std::string& where) {
 }
 
 VtkDataset cut_solid(const VtkDataset& solid, const SolidCut& cut, const std::string& file) {
-  if (solid.tetrahedra.empty())
-    throw InputError(file, "cut", "the file has no tetrahedra to cut",
+  if (solid.solids.empty())
+    throw InputError(file, "cut", "the file has no volume cells to cut",
                      "a planar field is read as it is: drop the cut");
   const Vec3 n = normalized(cut.normal);
   double extent = 0;
@@ -174,11 +236,10 @@ VtkDataset cut_solid(const VtkDataset& solid, const SolidCut& cut, const std::st
     if (std::abs(d[i]) <= 1e-9 * extent) d[i] = 0;  // on the plane, up to rounding
   }
   SectionBuilder b(solid, d);
-  for (std::size_t t = 0; t < solid.tetrahedra.size(); ++t)
-    cut_tetrahedron(solid.tetrahedra[t], solid.tetrahedron_cell[t], d, b);
-  VtkDataset& out = b.result();
+  for (const VtkDataset::SolidCell& cell : solid.solids) cut_cell(cell, d, n, b);
+  VtkDataset& out = b.result(n);
   if (out.triangles.empty())
-    throw InputError(file, "cut", "the plane misses the solid (no tetrahedron crosses it)",
+    throw InputError(file, "cut", "the plane misses the solid (no cell crosses it)",
                      "move the cut's origin inside the solid");
   out.cells = solid.cells;
   out.cell_arrays = solid.cell_arrays;
@@ -187,8 +248,8 @@ VtkDataset cut_solid(const VtkDataset& solid, const SolidCut& cut, const std::st
   out.active_cell_tensors = solid.active_cell_tensors;
   out.unit = solid.unit;
   out.notes = solid.notes;
-  out.notes.push_back("cut of " + std::to_string(solid.tetrahedra.size()) +
-                      " tetrahedra: " + std::to_string(out.triangles.size()) + " triangles, " +
+  out.notes.push_back("cut of " + std::to_string(solid.solids.size()) +
+                      " volume cells: " + std::to_string(out.triangles.size()) + " triangles, " +
                       std::to_string(out.points.size()) + " points");
   return out;
 }

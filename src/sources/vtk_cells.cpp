@@ -47,6 +47,41 @@ std::size_t lagrange_quad_node(int n, int i, int j) {
   return static_cast<std::size_t>(4 + 4 * m + (j - 1) * m + (i - 1));
 }
 
+// A solid cell's linear type (10 tetrahedron, 11 voxel, 12 hexahedron, 13 wedge, 14 pyramid)
+// and its corner count — its first nodes in VTK's order for the quadratic and Lagrange kinds —
+// or 0 for a cell that is not a solid the cut reads.
+int linear_solid_type(int type) {
+  switch (type) {
+    case 10:
+    case 24:
+    case 71:
+      return 10;
+    case 11:
+      return 11;
+    case 12:
+    case 25:
+    case 29:
+    case 72:
+      return 12;
+    case 13:
+    case 26:
+    case 73:
+      return 13;
+    case 14:
+    case 27:
+    case 74:
+      return 14;
+    default:
+      return 0;
+  }
+}
+
+std::size_t solid_corners(int type) {
+  static const std::size_t corners[] = {4, 8, 8, 6, 5};
+  const int linear = linear_solid_type(type);
+  return linear == 0 ? 0 : corners[linear - 10];
+}
+
 // Tetrahedra, voxels, hexahedra, wedges, pyramids and their quadratic, Lagrange and Bézier
 // kinds: a solid, which is cut, not triangulated.
 bool is_solid_cell(int type) {
@@ -120,10 +155,11 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& v, const std::ve
     if (id >= p.size())
       throw InputError(file, where, "point id " + std::to_string(id) + " out of range",
                        "the file is corrupt");
+  if (solid_corners(type) > 0) {
+    if (v.size() < solid_corners(type)) need(solid_corners(type));
+    return CellSplit::kSolid;
+  }
   switch (type) {
-    case 10:
-      need(4);
-      return CellSplit::kTetrahedron;
     case 1:
     case 2:
     case 3:
@@ -201,10 +237,15 @@ void add_vtk_cell(int type, const std::vector<uint32_t>& ids, std::size_t cell,
     case CellSplit::kSkipped:
       ++ds.skipped_cells;
       break;
-    case CellSplit::kTetrahedron:
-      ds.tetrahedra.push_back({ids[0], ids[1], ids[2], ids[3]});
-      ds.tetrahedron_cell.push_back(static_cast<uint32_t>(cell));
+    case CellSplit::kSolid: {
+      VtkDataset::SolidCell c;
+      const std::size_t n = solid_corners(type);
+      std::copy(ids.begin(), ids.begin() + static_cast<long>(n), c.v.begin());
+      c.cell = static_cast<uint32_t>(cell);
+      c.type = static_cast<uint8_t>(linear_solid_type(type));
+      ds.solids.push_back(c);
       break;
+    }
     case CellSplit::kTriangles:
       break;
   }

@@ -15,7 +15,9 @@
 //   |                          |    | for linear triangles)                                  |
 //   | Lagrange quadrilateral   | 70 | orders 1–3 (4, 9, 16 nodes): the n² squares of its     |
 //   |                          |    | lattice, each split as a quad                          |
-//   | tetrahedron              | 10 | kept whole for a plane cut (solid_cut.h)               |
+//   | tetrahedron, voxel,      |10– | kept whole for a plane cut (solid_cut.h), by their     |
+//   | hexahedron, wedge,       | 14 | corners; so are their quadratic (24–27, 29) and        |
+//   | pyramid                  |    | Lagrange (71–74) forms                                 |
 //   | vertex, poly-vertex,     |1–4 | skipped: boundary elements many codes write beside the |
 //   | line, poly-line          |    | faces; counted, and `info` says how many               |
 //
@@ -36,7 +38,7 @@
 
 namespace tl {
 
-enum class CellSplit { kTriangles, kSkipped, kTetrahedron };
+enum class CellSplit { kTriangles, kSkipped, kSolid };
 
 // Appends the triangles of one cell (point ids as given) to `out`. Throws InputError (naming
 // `file` and `where`) for a cell tensorloom cannot read, or a node count that does not fit
@@ -45,7 +47,7 @@ CellSplit split_vtk_cell(int type, const std::vector<uint32_t>& ids,
                          const std::vector<Vec3>& points, const std::string& file,
                          const std::string& where, std::vector<std::array<uint32_t, 3>>& out);
 
-// A reader's cell, into `ds`: its triangles (split_vtk_cell), or a tetrahedron kept for a cut
+// A reader's cell, into `ds`: its triangles (split_vtk_cell), or a solid cell kept for a cut
 // (solid_cut.h), each numbered `cell`; skipped cells counted.
 void add_vtk_cell(int type, const std::vector<uint32_t>& ids, std::size_t cell,
                   const std::string& file, const std::string& where, VtkDataset& ds);

@@ -317,10 +317,10 @@ void add_repair_notes(const ValidationReport& report, std::vector<std::string>& 
 TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, std::string wanted,
                              std::string components) {
   if (ds.points.empty()) throw InputError(file, "", "the file has no points", "");
-  if (!ds.tetrahedra.empty())
-    throw InputError(file, "cell " + std::to_string(ds.tetrahedron_cell.front()),
-                     "a 3-D solid (" + std::to_string(ds.tetrahedra.size()) +
-                         " tetrahedra): tensorloom draws planar fields",
+  if (!ds.solids.empty())
+    throw InputError(file, "cell " + std::to_string(ds.solids.front().cell),
+                     "a 3-D solid (" + std::to_string(ds.solids.size()) +
+                         " volume cells): tensorloom draws planar fields",
                      "cut it by a plane: --cut origin=x,y,z,normal=a,b,c (a scene's "
                      "\"field\": {\"cut\": {\"origin\": […], \"normal\": […]}})");
   // One scalar array per component (Exodus, converted Abaqus results): joined first.

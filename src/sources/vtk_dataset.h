@@ -48,9 +48,14 @@ struct VtkDataset {
   // (vertices, lines). Empty triangle_cell: triangle i is cell i.
   std::vector<uint32_t> triangle_cell;
   std::size_t cells = 0, skipped_cells = 0;
-  // A solid's tetrahedra (VTK_TETRA), kept for a plane cut (solid_cut.h), and their cells.
-  std::vector<std::array<uint32_t, 4>> tetrahedra;
-  std::vector<uint32_t> tetrahedron_cell;
+  // A solid's cells, kept for a plane cut (solid_cut.h): by their corners, as the linear VTK
+  // type (tetrahedron 10, voxel 11, hexahedron 12, wedge 13, pyramid 14).
+  struct SolidCell {
+    std::array<uint32_t, 8> v{};
+    uint32_t cell = 0;  // the file's cell number (for cell data)
+    uint8_t type = 0;
+  };
+  std::vector<SolidCell> solids;
   std::vector<VtkArray> point_arrays;
   std::vector<VtkArray> cell_arrays;  // one tuple per cell, in the file's cell order
   std::vector<VtkArray> field_arrays;

@@ -67,7 +67,7 @@ std::vector<BadInput> cases() {
       {"quad cell", "e.vtk", replace_once(ugrid42, "CELL_TYPES 128\n5\n", "CELL_TYPES 128\n9\n"),
        "VTK_QUAD (9) with 3 nodes (it has 4)"},
       {"wedge cell", "e2.vtk", replace_once(ugrid42, "CELL_TYPES 128\n5\n", "CELL_TYPES 128\n13\n"),
-       "unsupported cell VTK_WEDGE (13)"},
+       "VTK_WEDGE (13) with 3 nodes (it has 6)"},
       {"non-convex polygon", "f.vtk",
        "# vtk DataFile Version 4.2\nq\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0 2 0 0 1 0.3 "
        "0 "

@@ -1,4 +1,4 @@
-// Plane cuts of tetrahedral solids (solid_cut.h) against geometry and closed forms: the worked
+// Plane cuts of solids (solid_cut.h) against geometry and closed forms: the worked
 // example, a cube of tetrahedra cut off-grid, through a layer of vertices and obliquely through
 // vertices (no slivers, no duplicate points, the exact area), a linear stress exact at every
 // cut point, and the errors.
@@ -48,11 +48,35 @@ VtkDataset cube_of_tetrahedra(int n) {
             ++c[o[s]];
             tet[s + 1] = id(c[0], c[1], c[2]);
           }
-          ds.tetrahedron_cell.push_back(static_cast<uint32_t>(ds.tetrahedra.size()));
-          ds.tetrahedra.push_back(tet);
+          VtkDataset::SolidCell cell;
+          std::copy(tet.begin(), tet.end(), cell.v.begin());
+          cell.cell = static_cast<uint32_t>(ds.solids.size());
+          cell.type = 10;
+          ds.solids.push_back(cell);
         }
-  ds.cells = ds.tetrahedra.size();
+  ds.cells = ds.solids.size();
   ds.point_arrays.push_back(stress);
+  return ds;
+}
+
+// The same cube as n³ hexahedra (VTK_HEXAHEDRON: bottom face counter-clockwise, then the top).
+VtkDataset cube_of_hexahedra(int n) {
+  VtkDataset ds = cube_of_tetrahedra(n);
+  ds.solids.clear();
+  const auto id = [n](int i, int j, int k) {
+    return static_cast<uint32_t>((k * (n + 1) + j) * (n + 1) + i);
+  };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        VtkDataset::SolidCell c;
+        c.v = {id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+               id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        c.cell = static_cast<uint32_t>(ds.solids.size());
+        c.type = 12;
+        ds.solids.push_back(c);
+      }
+  ds.cells = ds.solids.size();
   return ds;
 }
 
@@ -78,8 +102,7 @@ std::size_t coincident_pairs(const VtkDataset& ds) {
 TEST(SolidCut, WorkedExample) {
   VtkDataset ds;
   ds.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  ds.tetrahedra = {{0, 1, 2, 3}};
-  ds.tetrahedron_cell = {0};
+  ds.solids = {{{0, 1, 2, 3}, 0, 10}};
   ds.cells = 1;
   const VtkDataset cut = cut_solid(ds, {{0, 0, 0.5}, {0, 0, 1}}, "tet.vtu");
   ASSERT_EQ(cut.triangles.size(), 1u);
@@ -88,43 +111,63 @@ TEST(SolidCut, WorkedExample) {
 }
 
 TEST(SolidCut, CubeCutsHaveTheirAreaNoSliversAndExactLinearStress) {
-  const VtkDataset cube = cube_of_tetrahedra(4);
-  struct Case {
-    const char* name;
-    SolidCut cut;
-    double area;
-  };
-  const Case cases[] = {
-      {"off the grid, z = 0.37", {{0, 0, 0.37}, {0, 0, 1}}, 1.0},
-      {"through a layer of vertices, x = 0.5", {{0.5, 0, 0}, {1, 0, 0}}, 1.0},
-      {"along the cube's face z = 0", {{0, 0, 0}, {0, 0, -1}}, 1.0},
-      // x + y + z = 1.5 through vertices (i + j + k = 6): a regular hexagon of side √2/2.
-      {"oblique through vertices", {{0.5, 0.5, 0.5}, {1, 1, 1}}, 3 * std::sqrt(3.0) / 4},
-      // Oblique and off every vertex: x + 2y = 1.3 crosses the cube in a rectangle of height 1
-      // and length |(1, 0.15) − (0, 0.65)| = √1.25.
-      {"oblique off the vertices", {{1.3, 0, 0}, {1, 2, 0}}, std::sqrt(1.25)},
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.name);
-    const VtkDataset cut = cut_solid(cube, c.cut, "cube.vtu");
-    double smallest = 0;
-    EXPECT_NEAR(area(cut, &smallest), c.area, 1e-12);
-    EXPECT_GT(smallest, 1e-6);  // no slivers
-    EXPECT_EQ(coincident_pairs(cut), 0u);
-    const VtkArray& s = cut.point_arrays.front();
-    ASSERT_EQ(s.values.size(), 9 * cut.points.size());
-    for (std::size_t i = 0; i < cut.points.size(); ++i) {
-      const auto exact = linear_stress(cut.points[i]);
-      for (int k = 0; k < 9; ++k) EXPECT_NEAR(s.values[9 * i + k], exact[k], 1e-12);
+  for (const VtkDataset& cube : {cube_of_tetrahedra(4), cube_of_hexahedra(4)}) {
+    SCOPED_TRACE(cube.solids.front().type == 10 ? "tetrahedra" : "hexahedra");
+    struct Case {
+      const char* name;
+      SolidCut cut;
+      double area;
+    };
+    const Case cases[] = {
+        {"off the grid, z = 0.37", {{0, 0, 0.37}, {0, 0, 1}}, 1.0},
+        {"through a layer of vertices, x = 0.5", {{0.5, 0, 0}, {1, 0, 0}}, 1.0},
+        {"along the cube's face z = 0", {{0, 0, 0}, {0, 0, -1}}, 1.0},
+        // x + y + z = 1.5 through vertices (i + j + k = 6): a regular hexagon of side √2/2.
+        {"oblique through vertices", {{0.5, 0.5, 0.5}, {1, 1, 1}}, 3 * std::sqrt(3.0) / 4},
+        // Oblique and off every vertex: x + 2y = 1.3 crosses the cube in a rectangle of height 1
+        // and length |(1, 0.15) − (0, 0.65)| = √1.25.
+        {"oblique off the vertices", {{1.3, 0, 0}, {1, 2, 0}}, std::sqrt(1.25)},
+    };
+    for (const Case& c : cases) {
+      SCOPED_TRACE(c.name);
+      const VtkDataset cut = cut_solid(cube, c.cut, "cube.vtu");
+      double smallest = 0;
+      EXPECT_NEAR(area(cut, &smallest), c.area, 1e-12);
+      EXPECT_GT(smallest, 1e-6);  // no slivers
+      EXPECT_EQ(coincident_pairs(cut), 0u);
+      const VtkArray& s = cut.point_arrays.front();
+      ASSERT_EQ(s.values.size(), 9 * cut.points.size());
+      for (std::size_t i = 0; i < cut.points.size(); ++i) {
+        const auto exact = linear_stress(cut.points[i]);
+        for (int k = 0; k < 9; ++k) EXPECT_NEAR(s.values[9 * i + k], exact[k], 1e-12);
+      }
     }
   }
 }
 
+TEST(SolidCut, WedgesAndPyramidsByTheirCorners) {
+  VtkDataset wedge;
+  wedge.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  wedge.solids = {{{0, 1, 2, 3, 4, 5}, 0, 13}};
+  EXPECT_NEAR(area(cut_solid(wedge, {{0, 0, 0.5}, {0, 0, 1}}, "w.vtu")), 0.5, 1e-12);
+  EXPECT_NEAR(area(cut_solid(wedge, {{0.5, 0, 0}, {1, 0, 0}}, "w.vtu")), 0.5, 1e-12);
+  VtkDataset pyramid;
+  pyramid.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+  pyramid.solids = {{{0, 1, 2, 3, 4}, 0, 14}};
+  EXPECT_NEAR(area(cut_solid(pyramid, {{0, 0, 0.5}, {0, 0, 1}}, "p.vtu")), 0.25, 1e-12);
+}
+
 TEST(SolidCut, AFaceInThePlaneComesOnceAndMissesAreErrors) {
   const VtkDataset cube = cube_of_tetrahedra(2);
-  // z = 0.5 is a layer of faces: each of the 4 squares' two triangles, once.
-  EXPECT_EQ(cut_solid(cube, {{0, 0, 0.5}, {0, 0, 1}}, "c.vtu").triangles.size(), 8u);
-  EXPECT_EQ(cut_solid(cube, {{0, 0, 0.5}, {0, 0, -1}}, "c.vtu").triangles.size(), 8u);
+  // z = 0.5 is a layer of faces: each of the 4 squares' two triangles, once, whichever way the
+  // normal points; so is the solid's own face z = 0.
+  for (const VtkDataset& solid : {cube, cube_of_hexahedra(2)})
+    for (const SolidCut& c : {SolidCut{{0, 0, 0.5}, {0, 0, 1}}, SolidCut{{0, 0, 0.5}, {0, 0, -1}},
+                              SolidCut{{0, 0, 0}, {0, 0, 1}}, SolidCut{{0, 0, 0}, {0, 0, -1}}}) {
+      const VtkDataset cut = cut_solid(solid, c, "c.vtu");
+      EXPECT_EQ(cut.triangles.size(), 8u);
+      EXPECT_NEAR(area(cut), 1.0, 1e-12);
+    }
   try {
     cut_solid(cube, {{0, 0, 2}, {0, 0, 1}}, "c.vtu");
     ADD_FAILURE() << "a cut that misses the solid was accepted";

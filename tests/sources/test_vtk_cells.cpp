@@ -123,17 +123,17 @@ TEST(VtkCells, LinesAreSkippedAndOtherTypesNamed) {
   EXPECT_EQ(split_vtk_cell(1, {0}, p, "f", "cell 4", out), CellSplit::kSkipped);
   EXPECT_TRUE(out.empty());
   try {
-    split_vtk_cell(12, {0, 1, 2, 3, 0, 1, 2, 3}, p, "f.vtu", "cell 7", out);
-    ADD_FAILURE() << "a hexahedron was read";
+    split_vtk_cell(78, {0, 1, 2, 3}, p, "f.vtu", "cell 7", out);
+    ADD_FAILURE() << "a Bezier tetrahedron was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cell 7: unsupported cell VTK_HEXAHEDRON (12)"),
+    EXPECT_NE(std::string(e.what()).find("cell 7: unsupported cell VTK_BEZIER_TETRAHEDRON (78)"),
               std::string::npos)
         << e.what();
     EXPECT_NE(e.fix().find("cut it with a plane"), std::string::npos) << e.fix();
   }
   EXPECT_THROW(split_vtk_cell(22, {0, 1, 2}, p, "f", "c", out), InputError);  // 3 of 6 nodes
-  // A tetrahedron is kept whole, for a cut (solid_cut.h).
-  EXPECT_EQ(split_vtk_cell(10, {0, 1, 2, 3}, p, "f", "c", out), CellSplit::kTetrahedron);
+  // A tetrahedron is kept whole (by its corners), for a cut (solid_cut.h).
+  EXPECT_EQ(split_vtk_cell(10, {0, 1, 2, 3}, p, "f", "c", out), CellSplit::kSolid);
   EXPECT_TRUE(out.empty());
 }
 
