@@ -65,6 +65,25 @@ double worst_relative_error(const TensorField2& f, Exact exact, Inside inside) {
   return worst / largest;
 }
 
+// The slice's area and principal-stress ranges against VTK's own (vtk_cut_slice.expected.json),
+// within 1e-4.
+void expect_vtks_measures(const TensorField2& f, const nlohmann::json& expected) {
+  double area = 0, l1[2] = {1e300, -1e300}, l2[2] = {1e300, -1e300};
+  for (const auto& t : f.mesh.triangles)
+    area += 0.5 * std::abs(cross(f.mesh.points[t[1]] - f.mesh.points[t[0]],
+                                 f.mesh.points[t[2]] - f.mesh.points[t[0]]));
+  for (const SymTensor2& t : f.tensors) {
+    const Eigen2 e = eigen_decompose(t);
+    l1[0] = std::min(l1[0], e.lambda1), l1[1] = std::max(l1[1], e.lambda1);
+    l2[0] = std::min(l2[0], e.lambda2), l2[1] = std::max(l2[1], e.lambda2);
+  }
+  EXPECT_NEAR(area, expected["area"].get<double>(), 1e-4 * expected["area"].get<double>());
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(l1[k], expected["lambda1"][k].get<double>(), 1e-4);
+    EXPECT_NEAR(l2[k], expected["lambda2"][k].get<double>(), 1e-4);
+  }
+}
+
 const auto everywhere = [](Vec2) { return true; };
 
 TEST(WriterFixtures, DolfinxVtkFileCollectionReadsTheLastStepExactly) {
@@ -168,20 +187,7 @@ TEST(WriterFixtures, VtkCutterSliceReadsWithItsRepairsReported) {
       << notes(f);
   EXPECT_TRUE(has_note(f, std::to_string(degenerate) + " triangles with a zero-length side"))
       << notes(f);
-  double area = 0, l1[2] = {1e300, -1e300}, l2[2] = {1e300, -1e300};
-  for (const auto& t : f.mesh.triangles)
-    area += 0.5 * std::abs(cross(f.mesh.points[t[1]] - f.mesh.points[t[0]],
-                                 f.mesh.points[t[2]] - f.mesh.points[t[0]]));
-  for (const SymTensor2& t : f.tensors) {
-    const Eigen2 e = eigen_decompose(t);
-    l1[0] = std::min(l1[0], e.lambda1), l1[1] = std::max(l1[1], e.lambda1);
-    l2[0] = std::min(l2[0], e.lambda2), l2[1] = std::max(l2[1], e.lambda2);
-  }
-  EXPECT_NEAR(area, expected["area"].get<double>(), 1e-4 * expected["area"].get<double>());
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_NEAR(l1[k], expected["lambda1"][k].get<double>(), 1e-4);
-    EXPECT_NEAR(l2[k], expected["lambda2"][k].get<double>(), 1e-4);
-  }
+  expect_vtks_measures(f, expected);
   // The closed form (vtk_cut_slice.py) at every vertex, put back in 3-D by the field's frame
   // and projected into the plane: exact, as the cutter interpolates a linear field, up to the
   // float32 points of vtkImageData (3.4e-8 of the largest stress).
@@ -211,20 +217,7 @@ TEST(WriterFixtures, OurCutOfTheSolidIsVtksCutWithoutItsRepairs) {
   ReadOptions o;
   o.cut = SolidCut{{1, 0.5, 0.5}, {1, 2, 3}};
   const TensorField2 f = read_tensor_field(writers("vtk_cut_solid.vtu"), o);
-  double area = 0, l1[2] = {1e300, -1e300}, l2[2] = {1e300, -1e300};
-  for (const auto& t : f.mesh.triangles)
-    area += 0.5 * std::abs(cross(f.mesh.points[t[1]] - f.mesh.points[t[0]],
-                                 f.mesh.points[t[2]] - f.mesh.points[t[0]]));
-  for (const SymTensor2& t : f.tensors) {
-    const Eigen2 e = eigen_decompose(t);
-    l1[0] = std::min(l1[0], e.lambda1), l1[1] = std::max(l1[1], e.lambda1);
-    l2[0] = std::min(l2[0], e.lambda2), l2[1] = std::max(l2[1], e.lambda2);
-  }
-  EXPECT_NEAR(area, expected["area"].get<double>(), 1e-4 * expected["area"].get<double>());
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_NEAR(l1[k], expected["lambda1"][k].get<double>(), 1e-4);
-    EXPECT_NEAR(l2[k], expected["lambda2"][k].get<double>(), 1e-4);
-  }
+  expect_vtks_measures(f, expected);
   for (const std::string& n : f.notes) {
     EXPECT_EQ(n.find("welded"), std::string::npos) << n;
     EXPECT_EQ(n.find("removed"), std::string::npos) << n;
