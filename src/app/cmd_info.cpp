@@ -28,18 +28,7 @@ void register_info_command(CLI::App& app) {
   cmd->add_option("file", state->input, "A field file: .vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo")
       ->required();
   cmd->add_flag("--json", state->json, "Print JSON instead of text");
-  cmd->add_option("--array", state->read.tensor_array,
-                  "Name of the tensor point array (default: the active tensors)");
-  cmd->add_option("--components", state->read.components,
-                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count), or "
-                  "one array per component, e.g. xx=S11,yy=S22,xy=S12");
-  cmd->add_option_function<std::string>(
-      "--cut",
-      [r = &state->read](const std::string& text) { r->cut = parse_solid_cut(text, "--cut"); },
-      "Cut a 3-D solid by a plane: origin=x,y,z,normal=a,b,c");
-  cmd->add_option("--time", state->read.time,
-                  "A collection's time step (.pvd, XDMF, Exodus): a value, first or last "
-                  "(default: last)");
+  add_read_options(*cmd, state->read);
   cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
       ->capture_default_str();
   add_field_scale_options(*cmd, state->scale);

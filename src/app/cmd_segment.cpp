@@ -97,20 +97,11 @@ void register_segment_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "segment", "Segment a field into cells (topology, refinement) and report them");
   cmd->add_option("input", st->input,
-                  "A .vtk or .vtu field (default: a built-in field from the options below)");
+                  "A field file (.vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo; default: a built-in "
+                  "field from the options below)");
   add_field_options(*cmd, st->field);
   add_field_scale_options(*cmd, st->scale);
-  cmd->add_option("--array", st->read.tensor_array, "Tensor point array of the input file");
-  cmd->add_option("--components", st->read.components,
-                  "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count), or "
-                  "one array per component, e.g. xx=S11,yy=S22,xy=S12");
-  cmd->add_option_function<std::string>(
-      "--cut",
-      [r = &st->read](const std::string& text) { r->cut = parse_solid_cut(text, "--cut"); },
-      "Cut a 3-D solid by a plane: origin=x,y,z,normal=a,b,c");
-  cmd->add_option("--time", st->read.time,
-                  "A collection's time step (.pvd, XDMF, Exodus): a value, first or last "
-                  "(default: last)");
+  add_read_options(*cmd, st->read);
   cmd->add_option("--config", st->config,
                   "Segmentation parameters (JSON; see src/segmentation/params_json.h)");
   cmd->add_option("--json", st->json,

@@ -45,4 +45,19 @@ void add_field_scale_options(CLI::App& app, FieldScaleParams& scale) {
       ->check(CLI::PositiveNumber);
 }
 
+void add_read_options(CLI::App& app, ReadOptions& read) {
+  app.add_option("--array", read.tensor_array,
+                 "Name of the tensor array (default: the active tensors, else the one named "
+                 "like stress)");
+  app.add_option("--components", read.components,
+                 "Order of the tensor's components, e.g. xx,yy,zz,xy (default: by count), or "
+                 "one array per component, e.g. xx=S11,yy=S22,xy=S12");
+  app.add_option_function<std::string>(
+      "--cut", [r = &read](const std::string& text) { r->cut = parse_solid_cut(text, "--cut"); },
+      "Cut a 3-D solid by a plane: origin=x,y,z,normal=a,b,c");
+  app.add_option("--time", read.time,
+                 "A collection's time step (.pvd, XDMF, Exodus): a value, first or last "
+                 "(default: last)");
+}
+
 }  // namespace tl
