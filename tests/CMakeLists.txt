@@ -94,6 +94,10 @@ set_tests_properties(cli.info_writer_files PROPERTIES PASS_REGULAR_EXPRESSION "r
 add_test(NAME cli.render_solid_cut
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x64 --spp 1 --no-cache -q -o solid_cut.png --set 'field={\"file\": \"${CMAKE_CURRENT_SOURCE_DIR}/data/writers/vtk_cut_solid.vtu\", \"cut\": {\"origin\": [1, 0.5, 0.5], \"normal\": [1, 2, 3]}}' && test -s solid_cut.png && echo solid-cut-rendered")
 set_tests_properties(cli.render_solid_cut PROPERTIES PASS_REGULAR_EXPRESSION "solid-cut-rendered")
+add_test(NAME cli.solid_cut_commands
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/solid_cut_commands.sh $<TARGET_FILE:tensorloom>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/writers ${PROJECT_SOURCE_DIR}/scenes/fem-solid-cut.json)
+set_tests_properties(cli.solid_cut_commands PROPERTIES PASS_REGULAR_EXPRESSION "solid-cut-commands")
 add_test(NAME cli.units_same_image
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/units_same_image.sh $<TARGET_FILE:tensorloom>
                  ${PROJECT_SOURCE_DIR}/scenes)

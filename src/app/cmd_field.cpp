@@ -1,5 +1,9 @@
-// tensorloom field — writes a built-in stress field as .vtu.
+// tensorloom field — writes a built-in stress field, or a field file as tensorloom reads it (a
+// solid's cut, a time step, joined components), as .vtu.
 //   tensorloom field --load two-point --plane z=0.5 --resolution 257 -o two-point.vtu
+//   tensorloom field solid.vtu --cut origin=0,0,0,normal=1,0,2 -o cut.vtu
+// A file's field is written with its points in the world, on its plane (vtu_writer.h), so the
+// cut lies over the solid in ParaView; a built-in field keeps its 2-D coordinates.
 #include <fmt/core.h>
 #include <chrono>
 #include <memory>
@@ -14,19 +18,31 @@ namespace tl {
 void register_field_command(CLI::App& app) {
   struct State {
     BuiltinField field;
+    std::string input;
+    ReadOptions read;
     std::string output;
     bool quiet = false;
   };
   auto state = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
-      "field", "Make a built-in stress field (Boussinesq point loads on a cube, cut by a plane)");
+      "field",
+      "Make a built-in stress field (Boussinesq point loads on a cube, cut by a plane), or write "
+      "a field file as tensorloom reads it (e.g. a solid's --cut) as .vtu");
+  cmd->add_option("file", state->input,
+                  "A field file to write as read (.vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo); "
+                  "without it, the built-in field");
   add_field_options(*cmd, state->field);
+  add_read_options(*cmd, state->read);
   cmd->add_option("-o,--output", state->output, "Output .vtu file")->required();
   cmd->add_flag("-q,--quiet", state->quiet, "Print nothing on success");
   cmd->callback([state] {
     const auto start = std::chrono::steady_clock::now();
-    const TensorField2 field = make_builtin_field(state->field);
-    write_vtu(field, state->output);
+    const bool from_file = !state->input.empty();
+    const TensorField2 field =
+        from_file ? read_tensor_field(state->input, state->read) : make_builtin_field(state->field);
+    VtuWriteOptions write;
+    write.world_points = from_file;
+    write_vtu(field, state->output, write);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (state->quiet) return;

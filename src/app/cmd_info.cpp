@@ -1,5 +1,6 @@
-// tensorloom info — what a field file holds.
+// tensorloom info — what a field file holds, or the field of a scene (after its cut).
 //   tensorloom info field.vtu [--json] [--array NAME] [--components xx,yy,xy] [--time T]
+//   tensorloom info scene.json [--json]       (the scene's "field" block: its file or built-in)
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -9,11 +10,36 @@
 
 #include "app/commands.h"
 #include "app/field_options.h"
+#include "core/error.h"
 #include "field/field_scale.h"
 #include "field/field_summary.h"
+#include "pipeline/prepared_scene.h"
+#include "scene/scene_file.h"
 #include "sources/read_field.h"
 
 namespace tl {
+namespace {
+
+// The field `info` describes: a field file as the read options say, or a scene's field (its
+// file read as its "field" block says, or its built-in field) with the scene's scale and unit
+// where the command line gives none.
+TensorField2 info_field(const std::string& input, const ReadOptions& read, const CLI::App& cmd,
+                        FieldScaleParams& params) {
+  if (!looks_like_scene_file(input)) return read_tensor_field(input, read);
+  for (const char* option : {"--array", "--components", "--cut", "--time"})
+    if (cmd.count(option) > 0)
+      throw InputError(input, option, "a scene's field is read as the scene says",
+                       "set it in the scene's \"field\" block, or with --set on render");
+  const SceneDesc scene = load_scene_file(input);
+  TensorField2 field = load_scene_field(scene.field);
+  if (!params.lambda_ref) params.lambda_ref = scene.field.scale.lambda_ref;
+  if (!params.relative_shear_constant)
+    params.relative_shear_constant = scene.field.scale.relative_shear_constant;
+  if (!scene.field.unit.empty()) field.unit = scene.field.unit;  // as render takes it
+  return field;
+}
+
+}  // namespace
 
 void register_info_command(CLI::App& app) {
   struct State {
@@ -25,18 +51,19 @@ void register_info_command(CLI::App& app) {
   auto state = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
       "info", "Print vertex and triangle counts, bounds and eigenvalue ranges of a field file");
-  cmd->add_option("file", state->input, "A field file: .vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo")
+  cmd->add_option("file", state->input,
+                  "A field file (.vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo) or a scene (.json)")
       ->required();
   cmd->add_flag("--json", state->json, "Print JSON instead of text");
   add_read_options(*cmd, state->read);
   cmd->add_option("--max-input-bytes", state->read.max_input_bytes, "Refuse larger input files")
       ->capture_default_str();
   add_field_scale_options(*cmd, state->scale);
-  cmd->callback([state] {
-    const TensorField2 field = read_tensor_field(state->input, state->read);
+  cmd->callback([state, cmd] {
+    FieldScaleParams params = state->scale;
+    const TensorField2 field = info_field(state->input, state->read, *cmd, params);
     // The scale render draws this field at (resolve_field_scale, the one function both use), so
     // that τ_R here is the τ_R of the EXR; a field zero everywhere has none (render refuses it).
-    const FieldScaleParams& params = state->scale;
     const bool zero = std::all_of(field.tensors.begin(), field.tensors.end(),
                                   [](const SymTensor2& t) { return t == SymTensor2{}; });
     const std::optional<FieldScale> scale =

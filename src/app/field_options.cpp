@@ -54,7 +54,7 @@ void add_read_options(CLI::App& app, ReadOptions& read) {
                  "one array per component, e.g. xx=S11,yy=S22,xy=S12");
   app.add_option_function<std::string>(
       "--cut", [r = &read](const std::string& text) { r->cut = parse_solid_cut(text, "--cut"); },
-      "Cut a 3-D solid by a plane: origin=x,y,z,normal=a,b,c");
+      "Cut a 3-D solid by a plane: origin=x,y,z,normal=a,b,c (and up=u,v,w, the 2-D y axis)");
   app.add_option("--time", read.time,
                  "A collection's time step (.pvd, XDMF, Exodus): a value, first or last "
                  "(default: last)");

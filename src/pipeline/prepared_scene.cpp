@@ -112,19 +112,24 @@ ReadOptions read_options(const FieldDesc& f) {
   o.components = f.components;
   o.time = f.time;
   if (!f.cut_origin.empty())
-    o.cut = SolidCut{{f.cut_origin[0], f.cut_origin[1], f.cut_origin[2]},
-                     {f.cut_normal[0], f.cut_normal[1], f.cut_normal[2]}};
+    o.cut =
+        SolidCut{{f.cut_origin[0], f.cut_origin[1], f.cut_origin[2]},
+                 {f.cut_normal[0], f.cut_normal[1], f.cut_normal[2]},
+                 f.cut_up.empty() ? Vec3{0, 0, 0} : Vec3{f.cut_up[0], f.cut_up[1], f.cut_up[2]}};
   return o;
 }
 
 }  // namespace
 
+TensorField2 load_scene_field(const FieldDesc& field) {
+  return field.file.empty() ? make_builtin_field(field.builtin)
+                            : read_tensor_field(field.file, read_options(field));
+}
+
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
                                              const RenderLimits& limits) {
   StageResults stages;
-  stages.field = scene.field.file.empty()
-                     ? make_builtin_field(scene.field.builtin)
-                     : read_tensor_field(scene.field.file, read_options(scene.field));
+  stages.field = load_scene_field(scene.field);
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);

@@ -81,6 +81,10 @@ struct PreparedScene {
   RenderInputs inputs() const;
 };
 
+// The scene's field as its "field" block describes it: the built-in generator, or the file read
+// with its array, components, time step and cut (what `info SCENE.json` prints).
+TensorField2 load_scene_field(const FieldDesc& field);
+
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
                                              const RenderLimits& limits = {});
 // `cache`: where solved stripe phases are kept (null: solved every time).

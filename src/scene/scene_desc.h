@@ -10,7 +10,8 @@
 //                   or an object naming one array per component: {"xx": "S11", …},
 //                   src/sources/named_components.h), "time": a collection's step (a value,
 //                   "first" or "last", the default; src/sources/time_steps.h), "cut":
-//                   {"origin": [x, y, z], "normal": [a, b, c]} for a 3-D solid
+//                   {"origin": [x, y, z], "normal": [a, b, c], "up": [u, v, w]} for a 3-D
+//                   solid ("up", optional, fixes the 2-D y axis)
 //                   (src/sources/solid_cut.h);
 //                   both with "lambda_ref" and "relative_shear_constant": "auto" (default) or
 //                   a stress in the field's units (src/field/field_scale.h), and "unit": the
@@ -77,6 +78,7 @@ struct FieldDesc {
                            // or arrays per component "xx=S11,yy=S22,xy=S12" (named_components.h)
   std::string time;        // a collection's time step: "" (the last), "first", or a value
   std::vector<double> cut_origin, cut_normal;  // a solid's plane cut (both, or neither)
+  std::vector<double> cut_up;                  // the cut's in-plane y direction (optional)
   BuiltinField builtin;
   FieldScaleParams scale;   // "lambda_ref", "relative_shear_constant": "auto" or a stress
   std::string unit;         // the stress unit ("MPa", "psi", …), for summaries and legends

@@ -46,6 +46,7 @@ void read_field(JsonReader r, const std::string& scene_path, FieldDesc& f) {
     JsonReader cut = r.object("cut");
     cut.number_list("origin", f.cut_origin, 3);
     cut.number_list("normal", f.cut_normal, 3);
+    cut.number_list("up", f.cut_up, 3);
     cut.finish();
     if (f.cut_origin.empty() || f.cut_normal.empty())
       throw InputError(scene_path, r.path() + ".cut", "a cut needs both \"origin\" and \"normal\"",

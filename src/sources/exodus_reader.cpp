@@ -29,7 +29,8 @@ std::string upper(std::string s) {
   return s;
 }
 
-// An Exodus element type as a VTK type: 0 skipped (bars), -1 a solid, -2 unknown.
+// An Exodus element type as a VTK type: 0 skipped (bars), -2 unknown. Solids are kept for a
+// cut (solid_cut.h), by their corners: Exodus numbers them first, in VTK's order.
 int vtk_type_of(const std::string& exodus_type, int nodes) {
   const std::string t = upper(exodus_type);
   const auto starts = [&](const char* p) { return t.rfind(p, 0) == 0; };
@@ -38,7 +39,10 @@ int vtk_type_of(const std::string& exodus_type, int nodes) {
     return nodes == 4 ? 9 : nodes == 8 ? 23 : nodes == 9 ? 28 : -2;
   if (starts("BAR") || starts("BEAM") || starts("TRUSS") || starts("SPHERE") || starts("EDGE"))
     return 0;
-  if (starts("TET") || starts("HEX") || starts("WEDGE") || starts("PYRAMID")) return -1;
+  if (starts("TET")) return nodes == 4 ? 10 : nodes == 10 ? 24 : -2;
+  if (starts("HEX")) return nodes == 8 ? 12 : nodes == 20 ? 25 : nodes == 27 ? 29 : -2;
+  if (starts("WEDGE")) return nodes == 6 ? 13 : nodes == 15 ? 26 : -2;
+  if (starts("PYRAMID")) return nodes == 5 ? 14 : nodes == 13 ? 27 : -2;
   return -2;
 }
 
@@ -76,14 +80,12 @@ std::vector<Block> read_blocks(int exo, int n_blocks, const std::string& file, V
         cells > 1 << 27 || per > 64)
       throw InputError(file, where, "cannot read the block", "");
     const int vtk = vtk_type_of(type, per);
-    if (vtk == -1)
-      throw InputError(file, where, std::string("a block of ") + type + ": a 3-D solid",
-                       "cut the solid by a plane (ParaView's Slice) and give the slice");
     if (vtk == -2)
       throw InputError(file, where,
                        std::string("element type ") + type + " with " + std::to_string(per) +
                            " nodes is not read",
-                       "write triangles or quadrilaterals (TRI3, TRI6, QUAD4, QUAD8, QUAD9)");
+                       "write TRI3, TRI6, QUAD4, QUAD8, QUAD9, TETRA4, TETRA10, HEX8, HEX20, "
+                       "HEX27, WEDGE6, WEDGE15, PYRAMID5 or PYRAMID13");
     std::vector<int> conn(static_cast<std::size_t>(cells) * static_cast<std::size_t>(per));
     if (!conn.empty() && ex_get_elem_conn(exo, id, conn.data()) != kExodusOk)
       throw InputError(file, where, "cannot read the connectivity", "");
@@ -98,13 +100,10 @@ std::vector<Block> read_blocks(int exo, int n_blocks, const std::string& file, V
                            "the file is corrupt");
         nodes.push_back(static_cast<uint32_t>(n));
       }
-      const std::size_t before = ds.triangles.size();
-      const std::string cell = where + ", element " + std::to_string(c + 1);
-      if (vtk == 0 ||
-          split_vtk_cell(vtk, nodes, ds.points, file, cell, ds.triangles) == CellSplit::kSkipped)
+      if (vtk == 0)
         ++ds.skipped_cells;
-      for (std::size_t t = before; t < ds.triangles.size(); ++t)
-        ds.triangle_cell.push_back(static_cast<uint32_t>(ds.cells));
+      else
+        add_vtk_cell(vtk, nodes, ds.cells, file, where + ", element " + std::to_string(c + 1), ds);
       ++ds.cells;
     }
     blocks.push_back({id, cells});

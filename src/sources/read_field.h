@@ -8,8 +8,8 @@
 //   | | <VTKFile type="Collection">              | .pvd: one time step's datasets (pvd_reader.h) |
 //   | <Xdmf>                                   | XDMF 3 with HDF5 or XML data (xdmf_reader.h) |
 //   | NetCDF or HDF5 signature, .e/.exo/.ex2   | Exodus II (exodus_reader.h)                 |
-// A solid (volume cells) is cut by `cut` first (solid_cut.h); without one it is refused, saying how.
-// An HDF5 file on its own (dolfinx's .h5) is the heavy data of an XDMF file: the error names
+// A solid (volume cells) is cut by `cut` first (solid_cut.h); without one it is refused, saying
+// how. An HDF5 file on its own (dolfinx's .h5) is the heavy data of an XDMF file: the error names
 // the .xdmf beside it. Anything else is an error naming the file. The dataset then becomes a
 // field (vtk_dataset.h: the array, the layout, the plane) and is validated and repaired
 // (mesh_validation.h); its notes say what was read and repaired.

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -38,6 +39,12 @@ class SectionBuilder {
                         (1 - t) * solid_.points[lo] + t * solid_.points[hi]);
     edges_.emplace(key, id);
     return id;
+  }
+
+  // The cut point already made on a–b (by a tetrahedron whose edge it is), if any.
+  std::optional<uint32_t> existing_point_on(uint32_t a, uint32_t b) const {
+    const auto it = edges_.find(edge_key(a, b));
+    return it == edges_.end() ? std::nullopt : std::optional<uint32_t>(it->second);
   }
 
   void triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t cell) {
@@ -102,20 +109,52 @@ class SectionBuilder {
   }
 };
 
-// The edges of each linear solid type, by corner (VTK's node order).
-const std::vector<std::array<int, 2>>& cell_edges(int type) {
-  static const std::vector<std::array<int, 2>> tet = {{0, 1}, {0, 2}, {0, 3},
-                                                      {1, 2}, {1, 3}, {2, 3}};
-  static const std::vector<std::array<int, 2>> voxel = {{0, 1}, {2, 3}, {4, 5}, {6, 7},
-                                                        {0, 2}, {1, 3}, {4, 6}, {5, 7},
-                                                        {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  static const std::vector<std::array<int, 2>> hexahedron = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
-                                                             {4, 5}, {5, 6}, {6, 7}, {7, 4},
-                                                             {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  static const std::vector<std::array<int, 2>> wedge = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
-                                                        {5, 3}, {0, 3}, {1, 4}, {2, 5}};
-  static const std::vector<std::array<int, 2>> pyramid = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
-                                                          {0, 4}, {1, 4}, {2, 4}, {3, 4}};
+// A linear solid type's corners, edges and quadrilateral faces (by corner, VTK's node order;
+// a face's corners in order around it: a tetrahedron beside one splits it by a diagonal).
+struct SolidShape {
+  std::size_t corners;
+  std::vector<std::array<int, 2>> edges;
+  std::vector<std::array<int, 4>> quad_faces;
+};
+
+const SolidShape& solid_shape(int type) {
+  static const SolidShape tet{4, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, {}};
+  static const SolidShape voxel{
+      8,
+      {{0, 1},
+       {2, 3},
+       {4, 5},
+       {6, 7},
+       {0, 2},
+       {1, 3},
+       {4, 6},
+       {5, 7},
+       {0, 4},
+       {1, 5},
+       {2, 6},
+       {3, 7}},
+      {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}}};
+  static const SolidShape hexahedron{
+      8,
+      {{0, 1},
+       {1, 2},
+       {2, 3},
+       {3, 0},
+       {4, 5},
+       {5, 6},
+       {6, 7},
+       {7, 4},
+       {0, 4},
+       {1, 5},
+       {2, 6},
+       {3, 7}},
+      {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
+  static const SolidShape wedge{
+      6,
+      {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 3}, {0, 3}, {1, 4}, {2, 5}},
+      {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}};
+  static const SolidShape pyramid{
+      5, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 4}, {2, 4}, {3, 4}}, {{0, 1, 2, 3}}};
   switch (type) {
     case 10:
       return tet;
@@ -128,10 +167,6 @@ const std::vector<std::array<int, 2>>& cell_edges(int type) {
     default:
       return pyramid;
   }
-}
-
-std::size_t corner_count(int type) {
-  return type == 10 ? 4 : type == 13 ? 6 : type == 14 ? 5 : 8;
 }
 
 // The cut points ordered around their centroid in the plane (a convex cell's section is
@@ -167,7 +202,8 @@ VtkDataset& SectionBuilder::result(Vec3 normal) {
 // One cell's section, into `b`.
 void cut_cell(const VtkDataset::SolidCell& cell, const std::vector<double>& d, Vec3 normal,
               SectionBuilder& b) {
-  const std::size_t n = corner_count(cell.type);
+  const SolidShape& shape = solid_shape(cell.type);
+  const std::size_t n = shape.corners;
   bool above = false, below = false;
   std::vector<uint32_t> on;
   for (std::size_t k = 0; k < n; ++k) {
@@ -181,14 +217,30 @@ void cut_cell(const VtkDataset::SolidCell& cell, const std::vector<double>& d, V
   }
   std::vector<uint32_t> points;
   for (uint32_t v : on) points.push_back(b.point_on(v, v));
-  for (const auto& [i, j] : cell_edges(cell.type)) {
+  for (const auto& [i, j] : shape.edges) {
     const uint32_t p = cell.v[static_cast<std::size_t>(i)], q = cell.v[static_cast<std::size_t>(j)];
     if ((d[p] > 0 && d[q] < 0) || (d[p] < 0 && d[q] > 0)) points.push_back(b.point_on(p, q));
   }
+  // A face's diagonal that a neighbouring tetrahedron cut: its point lies on this section's
+  // side, between two of its corners; it joins the ring so that no point hangs there.
+  std::vector<uint32_t> on_diagonals;
+  for (const auto& f : shape.quad_faces)
+    for (int k = 0; k < 2; ++k) {
+      const uint32_t p = cell.v[static_cast<std::size_t>(f[static_cast<std::size_t>(k)])];
+      const uint32_t q = cell.v[static_cast<std::size_t>(f[static_cast<std::size_t>(k) + 2])];
+      if (!((d[p] > 0 && d[q] < 0) || (d[p] < 0 && d[q] > 0))) continue;
+      if (const auto id = b.existing_point_on(p, q)) on_diagonals.push_back(*id);
+    }
+  points.insert(points.end(), on_diagonals.begin(), on_diagonals.end());
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() < 3) return;
-  const std::vector<uint32_t> ring = around(points, b, normal);
+  std::vector<uint32_t> ring = around(points, b, normal);
+  // Fanned from a point on a side when there is one (at most one per side: a face has one
+  // section segment), so that no triangle has three points on one side.
+  if (!on_diagonals.empty())
+    std::rotate(ring.begin(), std::find(ring.begin(), ring.end(), on_diagonals.front()),
+                ring.end());
   for (std::size_t k = 1; k + 1 < ring.size(); ++k)
     b.triangle(ring[0], ring[k], ring[k + 1], cell.cell);
 }
@@ -211,14 +263,41 @@ Vec3 parse_triple(const std::string& text, const std::string& where) {
 }  // namespace
 
 SolidCut parse_solid_cut(const std::string& text, const std::string& where) {
-  const std::size_t o = text.find("origin="), n = text.find(",normal=");
-  if (o != 0 || n == std::string::npos)
-    throw InputError("", where, "'" + text + "' is not origin=x,y,z,normal=a,b,c",
+  const std::size_t o = text.find("origin="), n = text.find(",normal="), u = text.find(",up=");
+  if (o != 0 || n == std::string::npos || (u != std::string::npos && u < n))
+    throw InputError("", where, "'" + text + "' is not origin=x,y,z,normal=a,b,c[,up=u,v,w]",
                      "e.g. --cut origin=0,0,0.5,normal=0,0,1");
-  SolidCut cut{parse_triple(text.substr(7, n - 7), where), parse_triple(text.substr(n + 8), where)};
+  const std::size_t normal_end = u == std::string::npos ? text.size() : u;
+  SolidCut cut{parse_triple(text.substr(7, n - 7), where),
+               parse_triple(text.substr(n + 8, normal_end - n - 8), where)};
+  if (u != std::string::npos) cut.up = parse_triple(text.substr(u + 4), where);
   if (!(length(cut.normal) > 0))
     throw InputError("", where, "the cut's normal is zero", "give a normal of nonzero length");
+  cut_frame(cut, where);  // checks `up`
   return cut;
+}
+
+PlaneFrame cut_frame(const SolidCut& cut, const std::string& where) {
+  const Vec3 n = normalized(cut.normal);
+  const Vec3 origin = dot(cut.origin, n) * n;
+  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  if (length(cut.up) > 0) {
+    const Vec3 up = cut.up - dot(cut.up, n) * n;
+    if (!(length(up) > 1e-9 * length(cut.up)))
+      throw InputError("", where, "the cut's up direction is along its normal",
+                       "give an up direction that lies in the plane (e.g. up=0,1,0)");
+    const Vec3 e2 = normalized(up);
+    return {origin, cross(e2, n), e2};
+  }
+  // The built-in cuts' axes for a plane normal to an axis (plane_cut.h).
+  if (std::abs(n.z) == 1) return {origin, axes[0], axes[1]};
+  if (std::abs(n.y) == 1) return {origin, axes[0], axes[2]};
+  if (std::abs(n.x) == 1) return {origin, axes[1], axes[2]};
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(dot(axes[k], n)) < std::abs(dot(axes[best], n))) best = k;
+  const Vec3 e1 = normalized(axes[best] - dot(axes[best], n) * n);
+  return {origin, e1, cross(n, e1)};
 }
 
 VtkDataset cut_solid(const VtkDataset& solid, const SolidCut& cut, const std::string& file) {
@@ -235,7 +314,12 @@ VtkDataset cut_solid(const VtkDataset& solid, const SolidCut& cut, const std::st
     if (std::abs(d[i]) <= 1e-9 * extent) d[i] = 0;  // on the plane, up to rounding
   }
   SectionBuilder b(solid, d);
-  for (const VtkDataset::SolidCell& cell : solid.solids) cut_cell(cell, d, n, b);
+  // Tetrahedra first: their cut points on the diagonals of neighbouring cells' quadrilateral
+  // faces must exist when those cells are cut (a mixed mesh then conforms).
+  for (const VtkDataset::SolidCell& cell : solid.solids)
+    if (cell.type == 10) cut_cell(cell, d, n, b);
+  for (const VtkDataset::SolidCell& cell : solid.solids)
+    if (cell.type != 10) cut_cell(cell, d, n, b);
   VtkDataset& out = b.result(n);
   if (out.triangles.empty())
     throw InputError(file, "cut", "the plane misses the solid (no cell crosses it)",
@@ -247,6 +331,7 @@ VtkDataset cut_solid(const VtkDataset& solid, const SolidCut& cut, const std::st
   out.active_cell_tensors = solid.active_cell_tensors;
   out.unit = solid.unit;
   out.notes = solid.notes;
+  out.plane = cut_frame(cut, "cut");
   out.notes.push_back("cut of " + std::to_string(solid.solids.size()) +
                       " volume cells: " + std::to_string(out.triangles.size()) + " triangles, " +
                       std::to_string(out.points.size()) + " points");

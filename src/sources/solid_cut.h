@@ -3,8 +3,8 @@
 // volumetric datasets".
 //
 // Cells: tetrahedra, voxels, hexahedra, wedges and pyramids, and their quadratic and Lagrange
-// kinds by their corners (vtk_cells.h), from .vtu, .pvtu, .pvd and legacy .vtk files. Each cell
-// the plane crosses gives its section: the points where the plane crosses its edges (and its
+// kinds by their corners (vtk_cells.h), mixed, from every reader (.vtu, .pvtu, .pvd, legacy
+// .vtk, XDMF, Exodus). Each cell the plane crosses gives its section: the points where the plane crosses its edges (and its
 // vertices on the plane), ordered around their centroid — a convex polygon, fanned into
 // triangles. One point per mesh edge (keyed by the edge) and per on-plane vertex, so
 // neighbouring sections share them and the cut conforms; a plane through a layer of vertices
@@ -33,9 +33,19 @@ namespace tl {
 struct SolidCut {
   Vec3 origin{0, 0, 0};
   Vec3 normal{0, 0, 1};
+  Vec3 up{0, 0, 0};  // the in-plane direction of the 2-D y axis; zero: chosen (cut_frame)
 };
 
-// "origin=x,y,z,normal=a,b,c" → a cut; throws InputError naming `where` for anything else.
+// The 2-D frame of the cut, right-handed about the normal (e1 × e2 = n) except where it keeps
+// the built-in cuts' axes. Its origin is the point of the plane nearest the world's origin, so
+// a cut z = c has the world's (x, y) as its coordinates. Without `up`: a plane normal to an axis
+// takes the built-in cuts' axes (z: (x, y), y: (x, z), x: (y, z)); any other plane takes the
+// world axis least aligned with its normal, projected into it, as e1. With `up`: e2 is `up`
+// projected into the plane, e1 = e2 × n. Throws InputError when `up` is along the normal.
+PlaneFrame cut_frame(const SolidCut& cut, const std::string& where);
+
+// "origin=x,y,z,normal=a,b,c[,up=u,v,w]" → a cut; throws InputError naming `where` for
+// anything else.
 SolidCut parse_solid_cut(const std::string& text, const std::string& where);
 
 // The solid's cells cut by the plane. Throws InputError (naming `file`) when the dataset has no

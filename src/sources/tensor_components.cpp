@@ -161,12 +161,11 @@ ComponentLayout checked_component_layout(int components, const std::vector<doubl
   return default_component_layout(components, file, array);
 }
 
-SymTensor2 tensor_from_tuple(const double* v, const ComponentLayout& layout,
-                             const PlaneFrame& frame) {
-  // Collect a 3×3 (row-major); xy and yx (etc.) are averaged when both are given.
-  double m[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-  double off_count[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-  const auto add = [&](int i, int j, double x) {
+std::array<double, 9> tuple_as_3x3(const double* v, const ComponentLayout& layout) {
+  // xy and yx (etc.) are averaged when both are given.
+  std::array<double, 9> m{0, 0, 0, 0, 0, 0, 0, 0, 0};
+  std::array<double, 9> off_count{0, 0, 0, 0, 0, 0, 0, 0, 0};
+  const auto add = [&](std::size_t i, std::size_t j, double x) {
     m[3 * i + j] += x, off_count[3 * i + j] += 1;
     if (i != j) m[3 * j + i] += x, off_count[3 * j + i] += 1;
   };
@@ -197,8 +196,14 @@ SymTensor2 tensor_from_tuple(const double* v, const ComponentLayout& layout,
         break;
     }
   }
-  for (int i = 0; i < 9; ++i)
+  for (std::size_t i = 0; i < 9; ++i)
     if (off_count[i] > 1) m[i] /= off_count[i];
+  return m;
+}
+
+SymTensor2 tensor_from_tuple(const double* v, const ComponentLayout& layout,
+                             const PlaneFrame& frame) {
+  const std::array<double, 9> m = tuple_as_3x3(v, layout);
   if (!layout.world_axes) return {m[0], m[1], m[4]};
   // Eᵀ·T·E with E = [e1 e2] (T symmetric by construction).
   const double e[2][3] = {{frame.e1.x, frame.e1.y, frame.e1.z},
@@ -206,8 +211,8 @@ SymTensor2 tensor_from_tuple(const double* v, const ComponentLayout& layout,
   double r[2][2] = {{0, 0}, {0, 0}};
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r[a][b] += e[a][i] * m[3 * i + j] * e[b][j];
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j) r[a][b] += e[a][i] * m[3 * i + j] * e[b][j];
   return {r[0][0], 0.5 * (r[0][1] + r[1][0]), r[1][1]};
 }
 

@@ -24,6 +24,7 @@
 // σxy = 0.5 (σzz = 9 ignored); named `xx,xy,yx,yy` it is σxx = 1, σxy = (2 + 9)/2, σyy = 0.5.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ ComponentLayout default_component_layout(int components, const std::string& file
 ComponentLayout checked_component_layout(int components, const std::vector<double>& values,
                                          const std::string& file, const std::string& array,
                                          std::string& note);
+
+// One tuple as a 3×3 tensor, row-major, in the layout's axes (zero where the layout has none).
+std::array<double, 9> tuple_as_3x3(const double* values, const ComponentLayout& layout);
 
 // One tuple as a 2-D tensor in the plane (`frame` is used only for world-axes layouts).
 SymTensor2 tensor_from_tuple(const double* values, const ComponentLayout& layout,

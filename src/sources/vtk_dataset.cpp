@@ -291,6 +291,59 @@ const VtkArray* find_field_array(const VtkDataset& ds, const std::string& name) 
   return nullptr;
 }
 
+// The frame a file written by tensorloom keeps (`tensorloom.plane_frame`), if any.
+std::optional<PlaneFrame> stored_frame(const VtkDataset& ds) {
+  const VtkArray* stored = find_field_array(ds, "tensorloom.plane_frame");
+  if (!stored || stored->values.size() != 9) return std::nullopt;
+  const auto& v = stored->values;
+  return PlaneFrame{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}};
+}
+
+// Whether every point lies in the frame's plane (to 1e-9 of the points' extent).
+bool lies_in_plane(const std::vector<Vec3>& points, const PlaneFrame& frame) {
+  const Vec3 n = cross(frame.e1, frame.e2);
+  double extent = 0;
+  for (const Vec3& p : points)
+    extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  for (const Vec3& p : points)
+    if (std::abs(dot(p - frame.origin, n)) > 1e-9 * extent) return false;
+  return true;
+}
+
+// A cut of a 3-D stress draws its in-plane part Eᵀ·σ·E; how much is left out is the traction
+// on the plane, σ·n (its normal and shear parts). Reported as the largest |σ·n| against the
+// largest ‖σ‖ (Frobenius) over the field, and where, so a user sees how planar the stress is.
+void report_out_of_plane(const VtkArray& a, const ComponentLayout& layout, const PlaneFrame& frame,
+                         bool on_cells, TensorField2& field) {
+  const Vec3 n = cross(frame.e1, frame.e2);
+  const auto c = static_cast<std::size_t>(a.components);
+  double largest_traction = 0, largest_norm = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; c > 0 && i < a.values.size() / c; ++i) {
+    const std::array<double, 9> m = tuple_as_3x3(a.values.data() + i * c, layout);
+    const Vec3 t{m[0] * n.x + m[1] * n.y + m[2] * n.z, m[3] * n.x + m[4] * n.y + m[5] * n.z,
+                 m[6] * n.x + m[7] * n.y + m[8] * n.z};
+    double norm2 = 0;
+    for (double v : m) norm2 += v * v;
+    largest_norm = std::max(largest_norm, std::sqrt(norm2));
+    if (length(t) > largest_traction) largest_traction = length(t), at = i;
+  }
+  const double fraction = largest_norm > 0 ? largest_traction / largest_norm : 0;
+  char where[96];
+  if (on_cells)
+    std::snprintf(where, sizeof where, "in cell %zu", at);
+  else
+    std::snprintf(where, sizeof where, "at (%.4g, %.4g)", field.mesh.points[at].x,
+                  field.mesh.points[at].y);
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "out of the plane: the traction on it, |sigma n|, is up to %.3g of the largest "
+                "|sigma| (%s); the in-plane part is drawn",
+                fraction, where);
+  field.notes.push_back(text);
+  field.metadata.push_back({"tensorloom.cut_out_of_plane", {fraction}, 1});
+}
+
 // What validation changed, for `info` (nothing is changed silently).
 void add_repair_notes(const ValidationReport& report, std::vector<std::string>& notes) {
   const MeshRepairs& r = report.repairs;
@@ -332,7 +385,13 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, std::string
   }
   TensorField2 field;
   field.origin = file;
-  const PlaneFrame frame = find_plane(ds.points, file);
+  // Our own files keep the cut's frame as field data, their points either in the 2-D
+  // coordinates (z = 0) or in the world on that plane (vtu_writer.h).
+  const std::optional<PlaneFrame> stored = ds.plane ? std::nullopt : stored_frame(ds);
+  const bool world_points = stored && lies_in_plane(ds.points, *stored);
+  const PlaneFrame frame = ds.plane       ? *ds.plane
+                           : world_points ? *stored
+                                          : find_plane(ds.points, file);
   field.mesh.points.resize(ds.points.size());
   for (std::size_t i = 0; i < ds.points.size(); ++i) {
     const Vec3 d = ds.points[i] - frame.origin;
@@ -383,14 +442,11 @@ TensorField2 to_tensor_field(VtkDataset ds, const std::string& file, std::string
   } else {
     field.tensors = read_tensors(*picked.array, ds.points.size(), frame, layout, file, "point");
   }
+  if (ds.plane && layout.world_axes)
+    report_out_of_plane(*picked.array, layout, frame, picked.on_cells, field);
   field.frame = frame;
-  // Our own files store the field in its 2D coordinates (z = 0) and the cut's frame aside.
-  const VtkArray* stored = find_field_array(ds, "tensorloom.plane_frame");
-  if (stored && stored->values.size() == 9 && frame.origin.z == 0 && frame.e1.x == 1 &&
-      frame.e2.y == 1) {
-    const auto& v = stored->values;
-    field.frame = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}};
-  }
+  if (stored && !world_points && frame.origin.z == 0 && frame.e1.x == 1 && frame.e2.y == 1)
+    field.frame = *stored;
   for (VtkArray& a : ds.field_arrays)
     field.metadata.push_back({a.name, std::move(a.values), a.components});
   add_repair_notes(validate_and_repair(field, file), field.notes);

@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ struct VtkDataset {
   std::string active_cell_tensors;  // name of the active cell tensor array, or empty
   std::vector<std::string> notes;   // what the reader did that a user should know
   std::string unit;                 // the stress unit, from a string field array "unit"
+  // The plane the points lie in when it is known (a solid's cut, solid_cut.h): its frame is
+  // the field's, and a 3-D tensor's part out of it is reported. Unset: found from the points.
+  std::optional<PlaneFrame> plane;
 };
 
 TensorField2 to_tensor_field(VtkDataset dataset, const std::string& file,

@@ -294,14 +294,16 @@ void XdmfReader::read_geometry(const XmlElement& g, VtkDataset& ds) {
     ds.points.push_back({axis[0][i], axis[1][i], n_axes == 3 ? axis[2][i] : 0.0});
 }
 
-// XDMF's cell names and Mixed ids, as VTK types (0: skipped; -1: a solid).
+// XDMF's cell names and Mixed ids, as VTK types (0: skipped; -2: unknown). XDMF's node orders
+// are VTK's; solids are kept for a cut (solid_cut.h), the quadratic ones by their corners.
 int vtk_type_of(const std::string& name) {
   static const std::pair<const char*, int> kNames[] = {
       {"Triangle", 5},         {"Quadrilateral", 9},  {"Triangle_6", 22},      {"Tri_6", 22},
       {"Quadrilateral_8", 23}, {"Quad_8", 23},        {"Quadrilateral_9", 28}, {"Quad_9", 28},
       {"Polygon", 7},          {"Polyline", 0},       {"Polyvertex", 0},       {"Edge_3", 0},
-      {"Tetrahedron", -1},     {"Hexahedron", -1},    {"Wedge", -1},           {"Pyramid", -1},
-      {"Tetrahedron_10", -1},  {"Hexahedron_20", -1}, {"Hexahedron_27", -1}};
+      {"Tetrahedron", 10},     {"Hexahedron", 12},    {"Wedge", 13},           {"Pyramid", 14},
+      {"Tetrahedron_10", 24},  {"Hexahedron_20", 25}, {"Hexahedron_27", 29},   {"Wedge_15", 26},
+      {"Pyramid_13", 27}};
   for (const auto& [n, t] : kNames)
     if (name == n) return t;
   return -2;
@@ -325,18 +327,35 @@ int vtk_type_of_mixed(int id) {
       return 22;
     case 0x25:
       return 23;
+    case 6:
+      return 10;
+    case 7:
+      return 14;
+    case 8:
+      return 13;
+    case 9:
+      return 12;
+    case 0x26:
+      return 24;
+    case 0x27:
+      return 27;
+    case 0x28:
+      return 26;
+    case 0x30:
+      return 25;
+    case 0x32:
+      return 29;
     default:
-      return id >= 6 ? -1 : -2;
+      return -2;
   }
 }
 
 void XdmfReader::read_topology(const XmlElement& t, VtkDataset& ds) {
   const std::string type = attribute_or(t, "TopologyType", attribute_or(t, "Type", "").c_str());
   const int vtk = type == "Mixed" ? 0 : vtk_type_of(type);
-  if (vtk == -1)
-    fail(t, "TopologyType \"" + type + "\": a 3-D solid",
-         "cut the solid by a plane (ParaView's Slice) and give the slice");
-  if (vtk == -2) fail(t, "TopologyType \"" + type + "\" is not read", "write triangles or quads");
+  if (vtk == -2)
+    fail(t, "TopologyType \"" + type + "\" is not read",
+         "write triangles, quadrilaterals, polygons or linear and quadratic solids");
   std::vector<std::size_t> dims;
   const std::vector<double> ids = data(t, dims);
   const auto node = [&](double id, std::size_t cell) {
@@ -346,13 +365,11 @@ void XdmfReader::read_topology(const XmlElement& t, VtkDataset& ds) {
     return static_cast<uint32_t>(id);
   };
   const auto add = [&](int cell_type, std::vector<uint32_t>& nodes, std::size_t cell) {
-    const std::string where = at_line(t) + ", cell " + std::to_string(cell);
-    const std::size_t before = ds.triangles.size();
-    if (cell_type == 0 || split_vtk_cell(cell_type, nodes, ds.points, file_, where, ds.triangles) ==
-                              CellSplit::kSkipped)
+    if (cell_type == 0)
       ++ds.skipped_cells;
-    for (std::size_t k = before; k < ds.triangles.size(); ++k)
-      ds.triangle_cell.push_back(static_cast<uint32_t>(cell));
+    else
+      add_vtk_cell(cell_type, nodes, cell, file_, at_line(t) + ", cell " + std::to_string(cell),
+                   ds);
   };
   std::vector<uint32_t> nodes;
   std::size_t cell = 0;
@@ -370,9 +387,10 @@ void XdmfReader::read_topology(const XmlElement& t, VtkDataset& ds) {
   } else {
     for (std::size_t i = 0; i < ids.size(); ++cell) {
       const int mixed = vtk_type_of_mixed(static_cast<int>(ids[i++]));
-      if (mixed == -1) fail(t, "a 3-D cell in the Mixed topology", "cut the solid by a plane");
       if (mixed == -2) fail(t, "an unknown cell id in the Mixed topology");
-      static const std::map<int, std::size_t> kFixed = {{5, 3}, {9, 4}, {22, 6}, {23, 8}, {28, 9}};
+      static const std::map<int, std::size_t> kFixed = {
+          {5, 3},  {9, 4},  {22, 6},  {23, 8},  {28, 9},  {10, 4},  {12, 8},
+          {13, 6}, {14, 5}, {24, 10}, {25, 20}, {26, 15}, {27, 13}, {29, 27}};
       std::size_t per = kFixed.count(mixed) ? kFixed.at(mixed) : 0;
       if (per == 0 && i < ids.size()) per = static_cast<std::size_t>(ids[i++]);  // its count
       if (i + per > ids.size()) fail(t, "the Mixed connectivity ends inside a cell");

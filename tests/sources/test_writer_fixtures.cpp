@@ -10,10 +10,13 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "core/error.h"
 #include "field/eigen2.h"
+#include "sources/cube_load.h"
+#include "sources/plane_cut.h"
 #include "sources/read_field.h"
 
 namespace tl {
@@ -229,6 +232,87 @@ TEST(WriterFixtures, OurCutOfTheSolidIsVtksCutWithoutItsRepairs) {
   } catch (const InputError& e) {
     EXPECT_NE(e.fix().find("--cut origin=x,y,z,normal=a,b,c"), std::string::npos) << e.what();
   }
+}
+
+TEST(WriterFixtures, DolfinxSolidCutIsTheBuiltInTwoPointLoad) {
+  // dolfinx_boussinesq_solid.py: the two-point load's block [−1, 1]² × [−0.5, 0.5] solved by
+  // dolfinx on 12 288 tetrahedra (VTK_LAGRANGE_TETRAHEDRON, order 1) with Boussinesq's
+  // displacement on its boundary, the stress L2-projected to P1. Cut by z = 0 — a layer of the
+  // mesh's vertices, written at z = −6.9e-18 — and by an oblique plane: the built-in cut's frame
+  // and, at every cut point, the closed form's in-plane stress Eᵀ·σ·E to the error of a P1
+  // stress on this mesh (measured: 2.3 % and 3.2 % of the largest component; the P3 solution
+  // gives 2.3 % too, so it is the P1 representation of a 1/ρ² field at h = 0.125), with no
+  // repair.
+  const CubeLoadCase loads = two_point_load();
+  const auto closed_form = [&](const TensorField2& f) {
+    return [&f, &loads](Vec2 p) {
+      return in_plane_part(loads.stress_at(f.frame.to_world(p)), f.frame);
+    };
+  };
+  ReadOptions o;
+  o.cut = SolidCut{{0, 0, 0}, {0, 0, 1}};
+  const TensorField2 z = read_tensor_field(writers("dolfinx_solid.pvd"), o);
+  const PlaneFrame builtin = parse_axis_plane("z=0", 1.0).frame;
+  EXPECT_EQ(length(z.frame.origin - builtin.origin) + length(z.frame.e1 - builtin.e1) +
+                length(z.frame.e2 - builtin.e2),
+            0);
+  EXPECT_EQ(z.mesh.points.size(), 17u * 17u);  // the vertex layer's own nodes, once each
+  EXPECT_LT(worst_relative_error(z, closed_form(z), everywhere), 0.03);
+  o.cut = SolidCut{{0, 0, -0.1}, {0.3, 0.2, 1}};
+  const TensorField2 oblique = read_tensor_field(writers("dolfinx_solid.pvd"), o);
+  EXPECT_LT(worst_relative_error(oblique, closed_form(oblique), everywhere), 0.04);
+  for (const TensorField2* f : {&z, &oblique})
+    for (const std::string& n : f->notes) {
+      EXPECT_EQ(n.find("welded"), std::string::npos) << n;
+      EXPECT_EQ(n.find("removed"), std::string::npos) << n;
+    }
+}
+
+// The area of a field's triangles and the length of the edges only one of them uses (its
+// perimeter when the mesh conforms: a hanging point adds the side it hangs on).
+std::pair<double, double> area_and_boundary(const TensorField2& f) {
+  std::map<std::pair<uint32_t, uint32_t>, int> uses;
+  double area = 0;
+  for (const auto& t : f.mesh.triangles) {
+    area += 0.5 * std::abs(cross(f.mesh.points[t[1]] - f.mesh.points[t[0]],
+                                 f.mesh.points[t[2]] - f.mesh.points[t[0]]));
+    for (std::size_t k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+  }
+  double boundary = 0;
+  for (const auto& [e, count] : uses)
+    if (count == 1) boundary += length(f.mesh.points[e.first] - f.mesh.points[e.second]);
+  return {area, boundary};
+}
+
+TEST(WriterFixtures, MeshioMixedSolidInXdmfAndExodus) {
+  // meshio_solid.py: hexahedra beside tetrahedra in one XDMF "Mixed" topology and in two Exodus
+  // blocks (HEX8, TETRA4, six nodal stress variables), an exact linear stress. Cut across the
+  // interface: the section's area and perimeter (no point hangs where the tetrahedra split the
+  // hexahedra's faces), the in-plane stress Eᵀ·σ·E exact at every cut point, no repair.
+  const auto sigma = [](Vec3 p) {
+    return Stress3{1 + p.y, 0.5 - p.x, 0.2 * p.x + 0.3 * p.y, 0.25, -0.4, 0.1};
+  };
+  const struct {
+    SolidCut cut;
+    double area, perimeter;
+  } cases[] = {{{{0, 0, 0.37}, {0, 0, 1}}, 1.0, 4.0},
+               {{{1.3, 0, 0}, {1, 2, 0}}, std::sqrt(1.25), 2 + 2 * std::sqrt(1.25)}};
+  for (const char* file : {"meshio_solid.xdmf", "meshio_solid.exo"})
+    for (const auto& c : cases) {
+      SCOPED_TRACE(file);
+      ReadOptions o;
+      o.cut = c.cut;
+      const TensorField2 f = read_tensor_field(writers(file), o);
+      const auto [area, boundary] = area_and_boundary(f);
+      EXPECT_NEAR(area, c.area, 1e-12);
+      EXPECT_NEAR(boundary, c.perimeter, 1e-12);
+      const auto exact = [&](Vec2 p) { return in_plane_part(sigma(f.frame.to_world(p)), f.frame); };
+      EXPECT_LT(worst_relative_error(f, exact, everywhere), 1e-12);
+      for (const std::string& n : f.notes) {
+        EXPECT_EQ(n.find("welded"), std::string::npos) << n;
+        EXPECT_EQ(n.find("removed"), std::string::npos) << n;
+      }
+    }
 }
 
 TEST(WriterFixtures, MeshioXdmfTimeSeriesAndExodusComponents) {

@@ -32,3 +32,8 @@ add_executable(encoding_report encoding_report.cpp)
 target_link_libraries(encoding_report PRIVATE tl_pipeline fmt::fmt)
 target_include_directories(encoding_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(encoding_report)
+
+add_executable(cut_bench cut_bench.cpp)
+target_link_libraries(cut_bench PRIVATE tl_sources)
+target_include_directories(cut_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(cut_bench)
