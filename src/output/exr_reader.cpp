@@ -99,6 +99,10 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
   if (Imf::hasXDensity(h)) out.dpi = Imf::xDensity(h);
   out.world_to_camera = matrix(h, "worldToCamera");
   out.world_to_ndc = matrix(h, "worldToNDC");
+  if (const auto* a = attribute<Imf::M33dAttribute>(h, "tensorloom:planeFrame"))
+    for (std::size_t r = 0; r < 3; ++r)
+      for (std::size_t c = 0; c < 3; ++c)
+        out.plane_frame[3 * r + c] = a->value()[static_cast<int>(r)][static_cast<int>(c)];
 }
 
 ExrReader::~ExrReader() = default;

@@ -92,6 +92,10 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   };
   header.insert("worldToCamera", matrix(h.world_to_camera));
   header.insert("worldToNDC", matrix(h.world_to_ndc));
+  const auto& f = h.plane_frame;
+  header.insert(
+      "tensorloom:planeFrame",
+      Imf::M33dAttribute(Imath::M33d(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8])));
   try {
     impl_->file = std::make_unique<Imf::TiledOutputFile>(impl_->temporary.c_str(), header,
                                                          Imf::globalThreadCount());

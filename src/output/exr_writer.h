@@ -35,6 +35,10 @@ struct ExrHeader {
   // "tensorloom:relativeShearConstant" (double attributes, in the field's units).
   double lambda_ref = 1, relative_shear_constant = 1;
   std::string stress_unit;  // "tensorloom:stressUnit" (string), when the scene names one
+  // Where the field's plane lies in 3-D (tensor_field.h's PlaneFrame: world = origin + x·e1 +
+  // y·e2, x and y the coordinates worldToNDC maps): "tensorloom:planeFrame", a double 3×3
+  // whose rows are origin, e1, e2 — for a built-in cut and a solid's cut alike.
+  std::array<double, 9> plane_frame{0, 0, 0, 1, 0, 0, 0, 1, 0};
   // Print resolution: the standard "xDensity" (pixels per inch, float) and
   // "tensorloom:sizeMm" (the full image's paper size, v2f in millimetres).
   double dpi = 300;

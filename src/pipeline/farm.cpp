@@ -255,10 +255,11 @@ ExrHeader check_crops(const std::string& dir, const FarmManifest& m,
       first = std::make_unique<ExrHeader>(h);
     } else if (h.seed != first->seed || h.samples_per_pixel != first->samples_per_pixel ||
                h.lambda_ref != first->lambda_ref || h.world_to_ndc != first->world_to_ndc ||
-               h.data_channels != first->data_channels || h.compression != first->compression) {
+               h.plane_frame != first->plane_frame || h.data_channels != first->data_channels ||
+               h.compression != first->compression) {
       throw InputError(files.back(), "header",
                        "rendered with other settings than crop 0 (seed, samples, field scale, "
-                       "camera, channels or compression)",
+                       "camera, plane, channels or compression)",
                        "render every crop from the same farm folder");
     }
   }

@@ -75,6 +75,9 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.relative_shear_constant = prepared.field_scale.relative_shear_constant;
       h.stress_unit = scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
       h.dpi = scene.film.dpi;
+      const PlaneFrame& f = prepared.stages.field.frame;
+      h.plane_frame = {f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y,
+                       f.e1.z,     f.e2.x,     f.e2.y,     f.e2.z};
       exrs.push_back(std::make_unique<ExrWriter>(o, h));
     } else {
       previews.push_back(

@@ -61,6 +61,7 @@ ExrHeader header_for(const RenderSettings& s) {
   h.lambda_ref = 0.246;
   h.relative_shear_constant = 0.0123;
   h.stress_unit = "MPa";
+  h.plane_frame = {0.1, -0.2, 0.3, 0.6, 0.8, 0, 0, 0, 1};
   return h;
 }
 
@@ -231,6 +232,7 @@ TEST(ExrReader, ReadsBackTheWritersHeaderAndPixels) {
   EXPECT_EQ(h.dpi, 300);
   for (std::size_t i = 0; i < 16; ++i)  // the matrix went through float
     EXPECT_EQ(h.world_to_camera[i], static_cast<float>(w.world_to_camera[i])) << i;
+  EXPECT_EQ(h.plane_frame, w.plane_frame);  // doubles, exactly
   ExrWriter writer(again, h);
   for (int y = 16; y < 64; y += 16) {
     FilmBand band;
