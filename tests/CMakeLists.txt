@@ -155,6 +155,7 @@ tensorloom_test(test_render
   render/test_stripes.cpp
   render/test_camera_matrices.cpp)
 target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
+target_compile_definitions(test_render PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp
                              shading/test_shading_batch.cpp shading/test_parameter_tables.cpp)

@@ -19,7 +19,9 @@ PhaseSetup phase_setup(const TensorField2& field, EigenField which, double perio
   for (std::size_t v = 0; v < field.tensors.size(); ++v) {
     const Eigen2 e = eigen_decompose(field.tensors[v]);
     scale[v] = (*eq5)(which == EigenField::kMajor ? e.lambda2 : e.lambda1);
-    reference = std::min(reference, scale[v]);
+    // The smallest F of either eigenvalue, the same for both fields' phases: one base period,
+    // so that equal eigenvalues give equal spacings (Eq. 5 between the two stripe sets).
+    reference = std::min({reference, (*eq5)(e.lambda1), (*eq5)(e.lambda2)});
   }
   for (double& f : scale) f = reference / f;
   setup.frequency_reference = reference;

@@ -4,8 +4,10 @@
 //
 // Eq. 5 multiplies η (a texture coordinate's change per pixel) by F(λ): a large F (expansion)
 // means fewer periods per pixel, so the phase's target frequency at vertex i is ν·F_ref/F_i.
-// F_ref is the smallest F over the field, so the most compressed stripes have the period asked
-// for (and the mesh carries them: the period is no shorter than stripe_phase_period allows), the
+// F_ref is the smallest F of either eigenvalue over the field — one reference for both fields'
+// phases, so that they share one base period and equal eigenvalues give equal spacings (a
+// square mesh at isotropic points) — so the most compressed stripes have the period asked for
+// (and the mesh carries them: the period is no shorter than stripe_phase_period allows), the
 // others are wider by F/F_ref. The major field's stripes are scaled by λ2, the minor's by λ1
 // (Eq. 5's η_t and η_s). Shading divides F_ref back out (shading/pattern_frame.cpp) so that a
 // layer's Eq. 4 levels are those of the unscaled phase.

@@ -371,8 +371,8 @@ TEST(PhaseSetup, Eq5ScaleAndReferenceFollowTheMappedEigenvalues) {
   for (const EigenField which : {EigenField::kMajor, EigenField::kMinor}) {
     const PhaseSetup s = phase_setup(f, which, 1.0, mapping);
     const auto lambda = [&](Vec2 p) { return which == EigenField::kMajor ? -1 + p.x : 2 + p.y; };
-    double reference = INFINITY;
-    for (const Vec2& p : f.mesh.points) reference = std::min(reference, F(lambda(p)));
+    // One F_ref for both fields: the smallest F of either eigenvalue (here λ2 = −1 + x at x = 0).
+    const double reference = F(-1);
     EXPECT_NEAR(s.frequency_reference, reference, 1e-15);
     ASSERT_EQ(s.params.frequency_scale.size(), f.mesh.points.size());
     for (std::size_t v = 0; v < f.mesh.points.size(); ++v)

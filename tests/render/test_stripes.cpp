@@ -9,7 +9,9 @@
 #include <numbers>
 
 #include "common/grid_field.h"
+#include "field/invariants.h"
 #include "pipeline/prepared_scene.h"
+#include "scene/scene_file.h"
 #include "shading/shear_layer.h"
 #include "shading/stripe_layer.h"
 
@@ -300,6 +302,69 @@ TEST(ShearLayer, GlobalPhasesGiveDiagonalsAtFortyFiveDegrees) {
   std::printf("shear diagonals: %.4g along, %.4g across\n", lo, hi);
   EXPECT_LT(lo, 0.02) << lo;  // measured 6e-16
   EXPECT_GT(hi, 0.2) << hi;   // across the lines
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// The phase's advance per pixel at (x, y), in periods: its partial derivatives as the mean
+// step over the 2w pixels around (x, y) along x and along y, each step wrapped to the nearest
+// whole period (the channel is a line field's phase); NaN where a step is far from the mean
+// (a fork or a branch cut nearby).
+double phase_rate(const FilmBand& f, int x, int y, float FilmPixel::*phase, int w = 4) {
+  const auto step = [&](int u, int v, int du, int dv) {
+    const double d = double(f.at(u + du, v + dv).*phase) - double(f.at(u, v).*phase);
+    return std::abs(d - std::round(d));
+  };
+  double g[2];
+  for (int k = 0; k < 2; ++k) {
+    const int dx = k == 0, dy = k == 1;
+    double sum = 0, largest = 0, least = 1;
+    for (int i = -w; i < w; ++i) {
+      const double s = step(x + i * dx, y + i * dy, dx, dy);
+      sum += s, largest = std::max(largest, s), least = std::min(least, s);
+    }
+    g[k] = sum / (2 * w);
+    if (largest - least > 0.3 * std::max(g[k], 1e-3)) return NAN;
+  }
+  return std::hypot(g[0], g[1]);
+}
+
+// Issue 33, item 4: Fig. 4c's two stripe sets follow Eq. 5 against each other. The major
+// field's spacing is F(λ2) and the minor's F(λ1) times one base period, so where λ1 = λ2 they
+// are equal (a square mesh) and elsewhere their ratio is F(λ2)/F(λ1): measured from the two
+// phase channels at ten anisotropic points of the 513² field at 512 px. Measured: within 1–13 %
+// (each field's spacing times its F is its base to ±6 %: a phase whose spacing varies along
+// its stripes is not a gradient, and the solve meets Eq. 5 only on average; before both fields
+// shared one F_ref the ratio was off by 1.7–2×). Issue 33 asks 10 %: not met yet.
+TEST(StripeLayer, BothFieldsFollowEq5AgainstEachOther) {
+  SceneDesc d =
+      load_scene_file(std::string(TL_SOURCE_DIR) + "/scenes/fig4c-both-relative-shear.json",
+                      {"film.width=512", "film.spp=1"});
+  PipelineOptions options;
+  options.use_cache = false;
+  const auto p = prepare_scene(d, options);
+  ASSERT_TRUE(p->phase_major && p->phase_minor);
+  const FilmBand f = render_window(p->inputs(), p->settings);
+  EigenvalueMapping F;
+  F.a = 1.0, F.sigma = 0.9, F.lambda_ref = p->field_scale.lambda_ref;  // the scene's mapping
+  int measured = 0;
+  for (int k = 0; k < 60 && measured < 10; ++k) {  // points spread over the image
+    const int x = 60 + 97 * k % 390, y = 60 + 53 * k % 390;
+    const FilmPixel& px = f.at(x, y);
+    if (px.a < 1 || px.tau_r < 0.5) continue;  // inside, anisotropic
+    const double major = phase_rate(f, x, y, &FilmPixel::phase_major);
+    const double minor = phase_rate(f, x, y, &FilmPixel::phase_minor);
+    if (!std::isfinite(major) || !std::isfinite(minor)) continue;
+    const double want = F(px.lambda2) / F(px.lambda1);  // major : minor spacing
+    EXPECT_NEAR(minor / major / want, 1.0, 0.15)
+        << "at (" << x << ", " << y << "): spacing ratio " << minor / major << ", Eq. 5 " << want;
+    ++measured;
+  }
+  EXPECT_EQ(measured, 10);
 }
 
 }  // namespace
