@@ -36,16 +36,27 @@ void resolve_color_range(ScalarColorLayer& c, const TensorField2& field, double 
   c.lo = r.lo, c.hi = r.hi;
 }
 
-void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field, double A) {
+Scalar quantity_of(Scalar scalar) {
+  return scalar == Scalar::kLambda2 ? Scalar::kLambda1 : scalar;
+}
+
+void resolve_color_ranges(std::vector<Layer>& layers, ScalarColorLayer* glyph_color,
+                          const TensorField2& field, double A) {
+  std::vector<ScalarColorLayer*> automatic;
+  const auto add = [&](ScalarColorLayer& c) {
+    if (!c.auto_range) return;
+    resolve_color_range(c, field, A);
+    automatic.push_back(&c);
+  };
   const auto pattern = [&](PatternColor& c) {
-    if (c.by_scalar) resolve_color_range(*c.by_scalar, field, A);
+    if (c.by_scalar) add(*c.by_scalar);
   };
   for (Layer& layer : layers)
     std::visit(
         [&](auto& k) {
           using K = std::decay_t<decltype(k)>;
           if constexpr (std::is_same_v<K, ScalarColorLayer>) {
-            resolve_color_range(k, field, A);
+            add(k);
           } else if constexpr (std::is_same_v<K, WeaveLayer>) {
             pattern(k.major_color), pattern(k.minor_color);
           } else if constexpr (requires { k.color.by_scalar; }) {
@@ -53,6 +64,12 @@ void resolve_color_ranges(std::vector<Layer>& layers, const TensorField2& field,
           }
         },
         layer.kind);
+  if (glyph_color) add(*glyph_color);
+  // The union per quantity (one pass: a range met later has only grown within its union).
+  for (ScalarColorLayer* c : automatic)
+    for (const ScalarColorLayer* other : automatic)
+      if (quantity_of(other->scalar) == quantity_of(c->scalar))
+        c->lo = std::min(c->lo, other->lo), c->hi = std::max(c->hi, other->hi);
 }
 
 void resolve_weight_range(ScalarWeight& w, const TensorField2& field, double A) {

@@ -11,6 +11,7 @@
 #include "core/output_kinds.h"
 #include "figure/cairo_figure.h"
 #include "figure/svg_figure.h"
+#include "pipeline/color_ranges.h"
 
 namespace tl {
 namespace {
@@ -40,7 +41,7 @@ std::string scalar_title(Scalar s, const std::string& unit) {
 }
 
 // Every scalar colour of the scene once (same scalar, map and range), bottom layer first, the
-// glyphs' last.
+// glyphs' last; λ1 and λ2 on one range and map (color_ranges.h) share one bar that says so.
 std::vector<ColorBarSpec> color_bars(const PreparedScene& p, const std::string& unit) {
   std::vector<const ScalarColorLayer*> found;
   const auto add = [&](const ScalarColorLayer& c) { found.push_back(&c); };
@@ -63,12 +64,23 @@ std::vector<ColorBarSpec> color_bars(const PreparedScene& p, const std::string& 
         l.layer.kind);
   if (!p.glyphs.empty()) add(p.glyph_style.color);
   std::vector<ColorBarSpec> bars;
+  std::vector<Scalar> shown;  // the scalar of each bar
+  const std::string both =
+      "eigenvalues λ₁, λ₂, one range" + (unit.empty() ? "" : " (" + unit + ")");
   for (const ScalarColorLayer* c : found) {
     ColorBarSpec b{scalar_title(c->scalar, unit), c->lo, c->hi, c->map};
-    const bool seen = std::any_of(bars.begin(), bars.end(), [&](const ColorBarSpec& o) {
-      return o.title == b.title && o.lo == b.lo && o.hi == b.hi && o.map == b.map;
-    });
-    if (!seen) bars.push_back(b);
+    bool seen = false;
+    for (std::size_t k = 0; k < bars.size() && !seen; ++k) {
+      const ColorBarSpec& o = bars[k];
+      if (o.lo != b.lo || o.hi != b.hi || o.map != b.map) continue;
+      if (o.title == b.title || o.title == both) {
+        seen = true;
+      } else if (quantity_of(shown[k]) == quantity_of(c->scalar)) {
+        bars[k].title = both;
+        seen = true;
+      }
+    }
+    if (!seen) bars.push_back(b), shown.push_back(c->scalar);
   }
   return bars;
 }

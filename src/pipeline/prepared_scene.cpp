@@ -167,13 +167,14 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   std::vector<Layer> layers = scene.layers;
   for (Layer& l : layers) set_field_scale(l, lambda_ref);
   const PhaseRequest phases = phase_request(layers);
+  if (scene.glyphs) p->glyph_style = scene.glyphs->style;  // its colour range resolved below
   // The point locator and the colour ranges beside the global phases (read from the cache or
   // solved): about a tenth and two tenths of a second at 513². The phase side reads only
   // `phases`, made above; the other side alone touches `layers`.
   side_by_side(
       [&] {
         p->locator = std::make_unique<PointLocator>(field.mesh);
-        resolve_color_ranges(layers, field, A);
+        resolve_color_ranges(layers, scene.glyphs ? &p->glyph_style.color : nullptr, field, A);
         for (const Layer& layer : layers) {
           PreparedLayer prepared{layer, nullptr};
           if (const auto* topology = std::get_if<TopologyLayer>(&layer.kind))
@@ -191,10 +192,6 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
     GlyphPlacementStats stats;
     p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, placement, &stats);
     p->glyph_scale = stats.scale;
-  }
-  if (scene.glyphs) {
-    p->glyph_style = scene.glyphs->style;
-    resolve_color_range(p->glyph_style.color, field, A);
   }
   p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs);
 

@@ -9,7 +9,9 @@
 #include "figure/figure_layout.h"
 #include "figure/text_metrics.h"
 #include "figure/ticks.h"
+#include "pipeline/color_ranges.h"
 #include "pipeline/figure_outputs.h"
+#include "shading/stripe_layer.h"
 #include "render/render_fixture.h"
 
 namespace tl {
@@ -140,6 +142,47 @@ TEST(FigureLayout, InsidePlacementKeepsThePageAndNoAnnotationsMeansNoLegends) {
   const FigureDoc none = layout_figure(one_bar(0, 1), std::nullopt);
   EXPECT_NEAR(none.width, 245.76, 1e-9);
   EXPECT_EQ(find_group(none, "annotations"), nullptr);
+}
+
+// Issue 33, item 5: colours that show one quantity share one automatic range — Fig. 6a's major
+// stripes by λ1 and minor stripes by λ2 on the union of their ranges (so where λ1 = λ2 both
+// stripe sets have one colour), said by one colour bar; τR beside them keeps its own.
+TEST(FigureContent, EigenvalueColoursShareOneRangeAndOneBar) {
+  SceneDesc d = testing::small_scene_desc();
+  d.field.builtin.load = "one-point";  // compressive: λ1 and λ2 have different ranges
+  const auto stripes = [](StripeDirection direction, Scalar scalar) {
+    StripeLayer s;
+    s.direction = direction;
+    s.color.by_scalar = ScalarColorLayer{scalar, ColorMap::kCoolWarm, true, 0, 1};
+    Layer l;
+    l.kind = s;
+    return l;
+  };
+  Layer shear;
+  shear.kind = ScalarColorLayer{Scalar::kTauR, ColorMap::kBlueRed, true, 0, 1};
+  d.layers = {shear, stripes(StripeDirection::kMajor, Scalar::kLambda1),
+              stripes(StripeDirection::kMinor, Scalar::kLambda2)};
+  d.annotations = AnnotationsDesc{};
+  StageResults stages;
+  stages.field = make_builtin_field(d.field.builtin);
+  stages.segmentation = segment_field(stages.field, d.segmentation);
+  stages.cells = build_cell_geometry(stages.field, stages.segmentation, d.cells);
+  const ScalarRange l1 = scalar_range(Scalar::kLambda1, stages.field, 1, true);
+  const ScalarRange l2 = scalar_range(Scalar::kLambda2, stages.field, 1, true);
+  ASSERT_NE(l1.hi, l2.hi);  // apart, each on its own
+  const std::unique_ptr<PreparedScene> p = assemble_scene(d, std::move(stages));
+  const auto range = [&](std::size_t k) {
+    const auto& c = *std::get<StripeLayer>(p->layers[k].layer.kind).color.by_scalar;
+    return std::pair{c.lo, c.hi};
+  };
+  EXPECT_EQ(range(1), range(2));
+  EXPECT_EQ(range(1), (std::pair{std::min(l1.lo, l2.lo), std::max(l1.hi, l2.hi)}));
+  const auto& tau_r = std::get<ScalarColorLayer>(p->layers[0].layer.kind);
+  EXPECT_LE(tau_r.hi, 10);  // not joined with the eigenvalues
+  const FigureContent c = figure_content(*p);
+  ASSERT_EQ(c.color_bars.size(), 2u);
+  EXPECT_EQ(c.color_bars[1].title, "eigenvalues λ₁, λ₂, one range");
+  EXPECT_EQ(c.color_bars[1].hi, range(1).second);
 }
 
 TEST(FigureContent, BarsHaveTheResolvedRangesAndTheOverlayHitsItsOwnPixels) {
