@@ -114,9 +114,12 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
       fit.push_back(kGlyphFill * glyph_fit(cell_boundary_edges(c), unit.back()));
       area.push_back(c.area);
     }
-    // The scale itself (see the table in the header): the area-weighted lower quartile of the
-    // fits, so that sliver cells (many, but little of the domain) do not set it.
-    spacing = weighted_quantiles(fit, area, {0.25})[0];
+    // The scale itself (see the table in the header): for `shrink` the area-weighted lower
+    // quartile of the fits, so that sliver cells (many, but little of the domain) do not set
+    // it; for `scale` the smallest, so that every glyph fits at it.
+    spacing = fit.empty()                 ? 0
+              : p.fit == GlyphFit::kScale ? *std::min_element(fit.begin(), fit.end())
+                                          : weighted_quantiles(fit, area, {0.25})[0];
   } else if (p.placement == GlyphPlacement::kVertices) {
     spacing = mean_edge_length(field.mesh);
   }
@@ -136,11 +139,13 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
     case GlyphPlacement::kBarycentroids:
       for (std::size_t i = 0; i < unit.size(); ++i) {
         Ellipsoid g = unit[i];
-        if (p.fit_each_cell) {
+        if (p.fit == GlyphFit::kCell) {
           scale_glyph(g, fit[i]);
-        } else {
+        } else if (p.fit == GlyphFit::kShrink) {
           scale_glyph(g, std::min(scale, fit[i]));
           st.shrunk += fit[i] < scale;
+        } else {
+          scale_glyph(g, scale);  // every glyph at the one scale (an explicit one may not fit)
         }
         glyphs.push_back(g);
       }

@@ -20,11 +20,15 @@
 //                                             the mean mesh edge or the grid step; boundary
 //                                             points: the sphere radius (auto: ¼ of the median
 //                                             point spacing)
-//   fit        "fit"         "overall"        overall: one scale for all glyphs, and a
-//                                             barycentroid glyph that would fill more than 0.9 of
-//                                             its cell's room is shrunk (shape kept) to that, so
-//                                             no glyph leaves its cell and none overlaps another
-//                                             (cells are disjoint); cell: every barycentroid
+//   fit        "fit"         "shrink"         how barycentroid glyphs meet their cells. scale:
+//                                             one scale for all, small enough that every glyph
+//                                             fits 0.9 of its cell's room (auto scale: the
+//                                             smallest fit), so sizes compare across the figure
+//                                             and none leaves its cell; shrink (old name
+//                                             "overall"): the scale above, and a glyph that
+//                                             would fill more than 0.9 of its cell's room is
+//                                             shrunk (shape kept) to that — bigger glyphs, but
+//                                             the shrunk ones are not at the scale; cell: every
 //                                             glyph scaled to fill 0.9 of its own cell's room
 //                                             (sizes no longer compare, shapes do)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
@@ -50,12 +54,15 @@ namespace tl {
 
 enum class GlyphPlacement { kBarycentroids, kVertices, kGrid, kBoundaryPoints };
 enum class GlyphShape { kEllipsoid, kSuperquadric };
+enum class GlyphFit { kScale, kShrink, kCell };
 
 struct GlyphPlacementParams {
   GlyphPlacement placement = GlyphPlacement::kBarycentroids;
   int grid_x = 16, grid_y = 16;
   double scale = 0;
-  bool fit_each_cell = false;
+  // Not yet `scale` by default: at Fig. 5a's segmentation the four cells at the centre give
+  // their glyphs 0.25 of the scale's room, which leaves every other glyph about 10 px long.
+  GlyphFit fit = GlyphFit::kShrink;
   double thickness = 0.4;
   EigenvalueMapping mapping;
   GlyphShape shape = GlyphShape::kEllipsoid;

@@ -225,7 +225,7 @@ FigureContent figure_content(const PreparedScene& p) {
   // The glyph key: radii scale·F(λ / λref) (Eq. 2) at the figure's scale, when all glyphs
   // share one scale (sizes compare) and the camera has one scale.
   if (scene.glyphs && !p.glyphs.empty() && p.glyph_scale > 0 && world_per_pixel > 0 &&
-      !scene.glyphs->placement.fit_each_cell) {
+      scene.glyphs->placement.fit != GlyphFit::kCell) {
     EigenvalueMapping f = scene.glyphs->placement.mapping;
     f.lambda_ref = p.field_scale.lambda_ref;
     const double pt = p.glyph_scale / world_per_pixel * 72.0 / c.dpi;  // per unit of F
@@ -234,7 +234,10 @@ FigureContent figure_content(const PreparedScene& p) {
         {{pt * up, pt * up, "λ₁ = λ₂ = +λref (tension)"},
          {pt * up, pt * down, "λ₁ = +λref, λ₂ = −λref (shear)"},
          {pt * down, pt * down, "λ₁ = λ₂ = −λref (compression)"}},
-        fmt::format("λref = {:.3g}{}", f.lambda_ref, unit.empty() ? "" : " " + unit)};
+        fmt::format("λref = {:.3g}{}; {}", f.lambda_ref, unit.empty() ? "" : " " + unit,
+                    p.glyphs_shrunk > 0
+                        ? fmt::format("{} glyphs shrunk to fit their cells", p.glyphs_shrunk)
+                        : std::string("every glyph at this scale"))};
   }
   return c;
 }

@@ -192,6 +192,7 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
     GlyphPlacementStats stats;
     p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, placement, &stats);
     p->glyph_scale = stats.scale;
+    p->glyphs_shrunk = stats.shrunk;
   }
   p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs);
 

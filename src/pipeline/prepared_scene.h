@@ -58,6 +58,7 @@ struct PreparedScene {
   std::unique_ptr<PointLocator> locator;
   std::vector<Ellipsoid> glyphs;
   double glyph_scale = 0;  // world units per unit of F (Eq. 2); 0: glyphs given, not placed
+  int glyphs_shrunk = 0;   // glyphs drawn below that scale to fit their cells (fit "shrink")
   GlyphStyle glyph_style;
   std::vector<PreparedLayer> layers;
   std::unique_ptr<EmbreeScene> embree;

@@ -55,9 +55,11 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
     p.grid_x = static_cast<int>(grid[0]), p.grid_y = static_cast<int>(grid[1]);
   }
   r.number("scale", p.scale, 0, 1e300);
-  std::string fit = "overall";
-  r.string("fit", fit, {"overall", "cell"});
-  p.fit_each_cell = fit == "cell";
+  std::string fit = "shrink";
+  r.string("fit", fit, {"scale", "shrink", "overall", "cell"});
+  p.fit = fit == "cell"                         ? GlyphFit::kCell
+          : fit == "shrink" || fit == "overall" ? GlyphFit::kShrink
+                                                : GlyphFit::kScale;
   r.number("thickness", p.thickness, 0, 10, true);
   std::string shape = "ellipsoid";
   r.string("shape", shape, {"ellipsoid", "superquadric"});

@@ -286,6 +286,37 @@ TEST(GlyphPlacement, GlyphsStayInsideTheirCellsAndNeverOverlap) {
     }
 }
 
+// fit "scale" (issue 33, item 6): one scale small enough for every glyph — each drawn at it
+// (Eq. 2's radii times that scale, none shrunk), each inside its own cell, and the scale the
+// one at which the tightest glyph just reaches 0.9 of its cell's room.
+TEST(GlyphPlacement, OneScaleForAllFitsEveryGlyphAtThatScale) {
+  const TensorField2 field =
+      sample_plane_cut(one_point_load(), parse_axis_plane("z=0.5", 1.0), 97, 97);
+  const Segmentation seg = segment_field(field);
+  const CellGeometry cells = build_cell_geometry(field, seg);
+  const PointLocator locator(field.mesh);
+  GlyphPlacementParams p;
+  p.mapping = {1.0, 0.9};
+  p.fit = GlyphFit::kScale;
+  GlyphPlacementStats stats;
+  const std::vector<Ellipsoid> glyphs = place_glyphs(field, locator, cells, p, &stats);
+  ASSERT_GT(glyphs.size(), 25u);
+  EXPECT_EQ(stats.shrunk, 0);
+  std::vector<const CellMesh*> by_id(seg.cells.size(), nullptr);
+  for (const CellMesh& c : cells.cells) by_id[c.cell] = &c;
+  double tightest = INFINITY;
+  for (const Ellipsoid& g : glyphs) {
+    const Eigen2 e = eigen_decompose(g.tensor);
+    EXPECT_NEAR(g.radius[0], stats.scale * p.mapping(e.lambda1), 1e-12);
+    EXPECT_NEAR(g.radius[1], stats.scale * p.mapping(e.lambda2), 1e-12);
+    const CellMesh& c = *by_id.at(g.cell);
+    for (int k = 0; k < 256; ++k)
+      ASSERT_TRUE(inside_cell(c, on_ellipse(g, 2 * std::numbers::pi * k / 256))) << g.cell;
+    tightest = std::min(tightest, glyph_fit(cell_boundary_edges(c), g));
+  }
+  EXPECT_NEAR(tightest, 1 / kGlyphFill, 1e-9);  // at the scale, the tightest fills 0.9
+}
+
 TEST(GlyphPlacement, GridPlacementCoversTheDomain) {
   const auto& sc = testing::small_scene();
   GlyphPlacementParams p;
