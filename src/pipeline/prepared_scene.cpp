@@ -69,9 +69,17 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
   if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty()) return;
   const double pixel =
       bounding_box(field.mesh.points).longer_side() / std::max(framing.width, framing.height);
+  // The period in world units to 40 bits: a period on paper or on the domain comes back from
+  // pixels with a rounding that differs with the film's size, and one phase (one cache file)
+  // serves every size. frexp, round and ldexp are exact, the same on every machine.
+  const auto world_period = [&](double px) {
+    int exponent = 0;
+    const double mantissa = std::frexp(px * pixel, &exponent);
+    return std::ldexp(std::round(std::ldexp(mantissa, 40)), exponent - 40);
+  };
   const auto setup = [&](int k) {  // k = 1: the major field's stripes; 0: the minor's
     return phase_setup(field, k == 1 ? EigenField::kMajor : EigenField::kMinor,
-                       request.wanted_px[k] * pixel,
+                       world_period(request.wanted_px[k]),
                        request.eq5[k] ? request.mapping[k] : std::nullopt);
   };
   const FieldDigest digest = !cache                  ? FieldDigest{}
@@ -165,7 +173,13 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   const double A = p->field_scale.relative_shear_constant;
   const double lambda_ref = p->field_scale.lambda_ref;
   std::vector<Layer> layers = scene.layers;
-  for (Layer& l : layers) set_field_scale(l, lambda_ref);
+  // The film's pixel in world units at the default framing, as the phases take it (below).
+  const Box2 box = bounding_box(field.mesh.points);
+  const double domain_px =
+      field.mesh.points.empty()
+          ? 0
+          : (box.hi.x - box.lo.x) / (box.longer_side() / std::max(framing.width, framing.height));
+  for (Layer& l : layers) set_field_scale(l, lambda_ref), set_film_scale(l, domain_px);
   const PhaseRequest phases = phase_request(layers);
   if (scene.glyphs) p->glyph_style = scene.glyphs->style;  // its colour range resolved below
   // The point locator and the colour ranges beside the global phases (read from the cache or

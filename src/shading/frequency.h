@@ -18,14 +18,18 @@ namespace tl {
 enum class FrequencyMode { kEven, kEigenvalue };  // Eq. 3 | Eq. 5
 
 // How big a pattern is on screen, shared by every pattern kind:
-//   period_px  "period_px"  (per kind)        target period on screen, pixels ("period_mm" at
-//                                            the film's dpi instead)
+//   period_px  "period_px"  (per kind)        target period on screen, pixels; or "period_mm"
+//                                            on paper, at the film's dpi (a print scene's
+//                                            --size preview keeps the paper size: the same
+//                                            stripes), or "period_domain", a fraction of the
+//                                            domain's width (the same stripes at any size)
 //   frequency  "frequency"  "even"            even: η of Eq. 3; eigenvalue: η of Eq. 5
 //   mapping    "mapping"    {a:1, sigma:0.8}  F(λ) = a + σ·tanh(λ) of Eq. 2 (eigenvalue only)
 struct PatternScale {
   double period_px = 8;
   FrequencyMode frequency = FrequencyMode::kEven;
   EigenvalueMapping mapping;
+  double period_domain = 0;  // > 0: period_px is set from it for the film (set_film_scale)
 };
 
 struct FrequencyLevels {

@@ -5,6 +5,7 @@
 //   parameter    JSON key       default           meaning
 //   period_px    "period_px"    12                stitch width on screen, pixels (Eq. 3–4)
 //   period_mm    "period_mm"    —                 on paper, in mm at the film's dpi (posters)
+//   period_domain "period_domain" —                 a fraction of the domain's width (any size)
 //                                                 instead of period_px
 //   leg_angle    "leg_angle"    45                slant of each leg from the wale, degrees: 45
 //                                                 puts the legs along the directions of maximal

@@ -93,6 +93,16 @@ void set_field_scale(Layer& layer, double lambda_ref) {
       layer.kind);
 }
 
+void set_film_scale(Layer& layer, double domain_width_px) {
+  std::visit(
+      [&](auto& k) {
+        if constexpr (requires { k.scale.period_domain; })
+          if (k.scale.period_domain > 0)
+            k.scale.period_px = std::max(0.5, k.scale.period_domain * domain_width_px);
+      },
+      layer.kind);
+}
+
 Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay) {
   if (p.cls == CellClass::kDegenerate && layer.degenerate != DegenerateCells::kPattern) {
     if (layer.degenerate == DegenerateCells::kSkip) return {};

@@ -77,6 +77,11 @@ GlobalPhaseUse global_phase_use(const Layer& layer);
 // has one (Eq. 2 then maps λ / λ_ref).
 void set_field_scale(Layer& layer, double lambda_ref);
 
+// Sets a pattern's period_px from its period_domain (a fraction of the domain's width), for a
+// film on which the domain is `domain_width_px` pixels wide; a period in pixels or on paper is
+// left as it is.
+void set_film_scale(Layer& layer, double domain_width_px);
+
 // The "type" names of every kind, in LayerKind order.
 const std::vector<std::string>& layer_type_names();
 // Sets `kind` to the kind named `type` (one of layer_type_names()) and reads its keys.

@@ -32,6 +32,10 @@ void read_mapping(JsonReader& r, EigenvalueMapping& mapping) {
 
 void read_pattern_scale(JsonReader& r, PatternScale& scale, const LayerReadContext& context) {
   read_period(r, scale.period_px, context.dpi);
+  r.number("period_domain", scale.period_domain, 0, 1, true);
+  if (scale.period_domain > 0 && (r.has("period_px") || r.has("period_mm")))
+    throw InputError("", r.path() + ".period_domain",
+                     "give one of period_px, period_mm and period_domain", "");
   std::string frequency = scale.frequency == FrequencyMode::kEven ? "even" : "eigenvalue";
   r.string("frequency", frequency, {"even", "eigenvalue"});
   scale.frequency = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;

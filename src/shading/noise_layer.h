@@ -5,6 +5,7 @@
 //   parameter   JSON key      default           meaning
 //   period_px   "period_px"   6                 grain size on screen, pixels (Eq. 3–4)
 //   period_mm   "period_mm"   —                 on paper, in mm at the film's dpi (posters)
+//   period_domain "period_domain" —                 a fraction of the domain's width (any size)
 //                                               instead of period_px
 //   frequency   "frequency"   "even"            even (Eq. 3) | eigenvalue: η scaled by
 //                                               F((λ1 + λ2)/2) on both axes (Eq. 5)

@@ -6,6 +6,7 @@
 //   period_px   "period_px"   8              lattice period on screen, pixels (Eq. 3–4); the
 //                                            diagonal lines are period/√2 apart
 //   period_mm   "period_mm"   —              on paper, in mm at the film's dpi (posters)
+//   period_domain "period_domain" —              a fraction of the domain's width (any size)
 //                                            instead of period_px
 //   line_width  "line_width"  0.3            fraction of a period the line covers, (0, 1)
 //   lines       "lines"       "both"         both | plus (s + t) | minus (s − t) diagonals

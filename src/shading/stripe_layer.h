@@ -6,6 +6,7 @@
 //                                            field; minor: lines of constant s
 //   period_px   "period_px"   8              target period of the stripes on screen, in pixels
 //   period_mm   "period_mm"   —              on paper, in mm at the film's dpi (posters)
+//   period_domain "period_domain" —              a fraction of the domain's width (any size)
 //                                            instead of period_px
 //   line_width  "line_width"  0.5            fraction of a period covered by the line, (0, 1)
 //   frequency   "frequency"   "even"         even: η of Eq. 3; eigenvalue: η of Eq. 5, scaled

@@ -5,6 +5,7 @@
 //   parameter     JSON key        default          meaning
 //   period_px     "period_px"     10               thread spacing on screen, pixels (Eq. 3–4)
 //   period_mm     "period_mm"     —                on paper, in mm at the film's dpi (posters)
+//   period_domain "period_domain" —                a fraction of the domain's width (any size)
 //                                                  instead of period_px
 //   thread_width  "thread_width"  0.8              fraction of a period a thread covers, (0, 1]
 //   twill         "twill"         0                0: plain weave (over one, under one); n ≥ 2:

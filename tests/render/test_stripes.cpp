@@ -5,7 +5,10 @@
 
 #include "common/layers.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "common/grid_field.h"
@@ -365,6 +368,57 @@ TEST(StripeLayer, BothFieldsFollowEq5AgainstEachOther) {
     ++measured;
   }
   EXPECT_EQ(measured, 10);
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// Issue 33, item 3: a period on the domain is the same picture at any size. The default scene's
+// stripes at period_domain 1/32 on a 256 px and a 1024 px film: a period of 4× the pixels, the
+// one phase (one cache file, its frequency equal), and so the same stripes — as many dark
+// stripes along the middle row of each image, within 2 %.
+TEST(StripeLayer, APeriodOnTheDomainIsTheSamePictureAtAnySize) {
+  const std::filesystem::path cache =
+      std::filesystem::temp_directory_path() / ("tl_period_domain_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(cache);
+  PipelineOptions options;
+  options.cache_dir = cache.string();
+  std::vector<std::unique_ptr<PreparedScene>> p;
+  std::vector<int> dark;
+  for (int width : {256, 1024}) {
+    SceneDesc d = load_scene_file(std::string(TL_SOURCE_DIR) + "/scenes/default.json",
+                                  {"field.builtin.resolution=\"129\"", "film.spp=1",
+                                   "film.width=" + std::to_string(width)});
+    StripeLayer& stripes = as<StripeLayer>(d.layers.at(1));
+    stripes.scale.period_domain = 1.0 / 32;
+    p.push_back(prepare_scene(d, options));
+    const FilmBand f = render_window(p.back()->inputs(), p.back()->settings);
+    // Dark stripes along the middle row: runs of pixels darker than halfway.
+    int runs = 0;
+    bool in = false;
+    const int y = f.rect.height() / 2;
+    for (int x = 0; x < f.rect.width(); ++x) {
+      const FilmPixel& px = f.at(x, y);
+      const bool is_dark = px.a > 0 && px.r + px.g + px.b < 1.5 * px.a;
+      runs += is_dark && !in, in = is_dark;
+    }
+    dark.push_back(runs);
+  }
+  const auto& s0 = as<StripeLayer>(p[0]->layers.at(1).layer);
+  const auto& s1 = as<StripeLayer>(p[1]->layers.at(1).layer);
+  EXPECT_NEAR(s1.scale.period_px, 4 * s0.scale.period_px, 1e-9);
+  ASSERT_TRUE(p[0]->phase_major && p[1]->phase_major);
+  EXPECT_EQ(p[0]->phase_major->frequency, p[1]->phase_major->frequency);
+  int phase_files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(cache))
+    phase_files += e.path().filename().string().rfind("phase-", 0) == 0;
+  EXPECT_EQ(phase_files, 1);
+  EXPECT_GT(dark[0], 10);
+  EXPECT_NEAR(dark[1], dark[0], 0.02 * dark[0]) << dark[0] << " and " << dark[1] << " stripes";
+  std::filesystem::remove_all(cache);
 }
 
 }  // namespace
