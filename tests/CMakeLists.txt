@@ -245,6 +245,11 @@ set_tests_properties(cli.render_interrupt_leaves_previous_output PROPERTIES PASS
 add_test(NAME cli.render_full_disk_leaves_previous_output
          COMMAND sh -c "rm -rf fsz && mkdir fsz && cd fsz && echo previous > big.exr && prlimit --fsize=300000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 1200x1200 --cache-dir ../cache_cli_render_full_disk_leaves_previous_output -o big.exr 2>&1; echo exit-status-$? && grep -q previous big.exr && test -z \"$(ls | grep tmp)\" && echo clean")
 set_tests_properties(cli.render_full_disk_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "File too large.*exit-status-2.*clean")
+# The same for a PNG, whose writer (OpenImageIO) does not report the failed writes (issue 34):
+# the file is checked for PNG's end chunk before it takes the final name.
+add_test(NAME cli.render_full_disk_png_leaves_previous_output
+         COMMAND sh -c "rm -rf fszp && mkdir fszp && cd fszp && echo previous > big.png && prlimit --fsize=100000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 512x0 --no-cache -o big.png 2>&1; echo exit-status-$? && grep -q previous big.png && test -z \"$(ls | grep tmp)\" && echo clean")
+set_tests_properties(cli.render_full_disk_png_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "not written whole.*exit-status-2.*clean")
 add_test(NAME cli.render_limits
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 100000x100000 -o never.exr 2>&1; echo exit-status-$?")
 set_tests_properties(cli.render_limits PROPERTIES PASS_REGULAR_EXPRESSION "more than the limit.*--max-pixels.*exit-status-2")

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -23,7 +25,43 @@ std::string temporary_name_keeping_extension(const std::string& path) {
   return path.substr(0, dot) + ".tmp-" + std::to_string(::getpid()) + path.substr(dot);
 }
 
+namespace {
+
+bool ends_with_png(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png";
+}
+
+// A PNG ends with its IEND chunk (length 0, "IEND", its CRC): a file cut short — a full disk,
+// a file size limit — does not. OpenImageIO's PNG writer does not report such write errors
+// (its close() succeeds), so the file itself is checked before it takes the final name.
+void check_png_is_whole(const std::string& temporary, const std::string& final_path) {
+  static const unsigned char kEnd[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+  std::ifstream in(temporary, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+  unsigned char tail[12] = {};
+  bool whole = size >= 12;
+  if (whole) {
+    in.seekg(size - 12);
+    whole = static_cast<bool>(in.read(reinterpret_cast<char*>(tail), 12)) &&
+            std::equal(tail, tail + 12, kEnd);
+  }
+  if (whole) return;
+  std::remove(temporary.c_str());
+  throw InputError(final_path, "",
+                   "the PNG was not written whole (" +
+                       std::to_string(std::max<std::streamoff>(size, 0)) +
+                       " bytes, no end chunk): the disk is full or a file size limit was hit",
+                   "free disk space (or raise the limit) and write it again; the previous file "
+                   "is left as it was");
+}
+
+}  // namespace
+
 void commit_temporary(const std::string& temporary, const std::string& final_path) {
+  if (ends_with_png(final_path)) check_png_is_whole(temporary, final_path);
   if (std::rename(temporary.c_str(), final_path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
     std::remove(temporary.c_str());

@@ -25,7 +25,9 @@ std::string temporary_name_for(const std::string& path);
 // choose the file format by the extension.
 std::string temporary_name_keeping_extension(const std::string& path);
 
-// Renames `temporary` to `final_path`, or removes it and throws InputError.
+// Renames `temporary` to `final_path`, or removes it and throws InputError — also when
+// `final_path` is a .png and the file does not end with PNG's end chunk (cut short: a full
+// disk, a file size limit; the image library does not say so).
 void commit_temporary(const std::string& temporary, const std::string& final_path);
 
 }  // namespace tl
