@@ -4,19 +4,20 @@
 //
 // Cells: tetrahedra, voxels, hexahedra, wedges and pyramids, and their quadratic and Lagrange
 // kinds by their corners (vtk_cells.h), mixed, from every reader (.vtu, .pvtu, .pvd, legacy
-// .vtk, XDMF, Exodus). Each cell the plane crosses gives its section: the points where the plane crosses its edges (and its
-// vertices on the plane), ordered around their centroid — a convex polygon, fanned into
-// triangles. One point per mesh edge (keyed by the edge) and per on-plane vertex, so
-// neighbouring sections share them and the cut conforms; a plane through a layer of vertices
-// gives no coincident points and no slivers. A cell that only touches the plane (at a vertex or
-// an edge) gives nothing; a face in the plane is given once, by the cell on the plane's
-// positive side (by the one below where there is none above: a boundary face). Point arrays are
-// interpolated linearly along each cut edge (exact for a linear field); cell arrays follow
-// their cell. The tensors are then read as for any planar dataset (vtk_dataset.h): in world
-// axes, projected into the plane.
-//
-// Not yet: a hexahedron beside tetrahedra (a mixed mesh) leaves a hanging point where the
-// plane crosses the diagonal of their shared face; XDMF and Exodus solids are refused.
+// .vtk, XDMF, Exodus). Each cell the plane crosses gives its section: the points where the
+// plane crosses its edges (and its vertices on the plane), ordered around their centroid — a
+// convex polygon, fanned into triangles. One point per mesh edge (keyed by the edge) and per
+// on-plane vertex, so neighbouring sections share them and the cut conforms; a plane through a
+// layer of vertices gives no coincident points and no slivers. A cell that only touches the
+// plane (at a vertex or an edge) gives nothing; a face in the plane is given once, by the cell
+// on the plane's positive side (by the one below where there is none above: a boundary face).
+// Mixed meshes conform too: where tetrahedra split a hexahedron's, wedge's or pyramid's
+// quadrilateral face by a diagonal, the plane's point on that diagonal joins the other cell's
+// section (tetrahedra are cut first, so it exists). Point arrays are interpolated linearly
+// along each cut edge (exact for a linear field); cell arrays follow their cell. The tensors
+// are then read as for any planar dataset (vtk_dataset.h) in the cut's frame (cut_frame):
+// world axes projected into the plane, Eᵀ·σ·E, with the traction left out of it, |σ·n|,
+// reported.
 //
 // Worked example: the tetrahedron (0,0,0) (1,0,0) (0,1,0) (0,0,1) cut by z = 0.5 gives the
 // triangle (0.5,0,0.5) (0,0.5,0.5) (0,0,0.5), area 1/8, each corner halfway along an edge from
