@@ -94,6 +94,11 @@ set_tests_properties(cli.info_writer_files PROPERTIES PASS_REGULAR_EXPRESSION "r
 add_test(NAME cli.render_solid_cut
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x64 --spp 1 --no-cache -q -o solid_cut.png --set 'field={\"file\": \"${CMAKE_CURRENT_SOURCE_DIR}/data/writers/vtk_cut_solid.vtu\", \"cut\": {\"origin\": [1, 0.5, 0.5], \"normal\": [1, 2, 3]}}' && test -s solid_cut.png && echo solid-cut-rendered")
 set_tests_properties(cli.render_solid_cut PROPERTIES PASS_REGULAR_EXPRESSION "solid-cut-rendered")
+# Options that would be ignored are refused: a built-in field's with a field file, a file's
+# read options without one.
+add_test(NAME cli.ignored_field_options_refused
+         COMMAND sh -c "$<TARGET_FILE:tensorloom> field ${CMAKE_CURRENT_SOURCE_DIR}/data/writers/vtk_cut_solid.vtu --plane z=0.3 -o never.vtu 2>&1; echo exit-status-$?; $<TARGET_FILE:tensorloom> segment --resolution 17 --no-cache --cut origin=0,0,0,normal=0,0,1 2>&1; echo exit-status-$?; test ! -e never.vtu && echo none-written")
+set_tests_properties(cli.ignored_field_options_refused PROPERTIES PASS_REGULAR_EXPRESSION "--plane: a built-in field's option.*exit-status-2.*--cut: reads a field file.*exit-status-2.*none-written")
 add_test(NAME cli.solid_cut_commands
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/solid_cut_commands.sh $<TARGET_FILE:tensorloom>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/writers ${PROJECT_SOURCE_DIR}/scenes/fem-solid-cut.json)

@@ -35,7 +35,8 @@ void register_field_command(CLI::App& app) {
   add_read_options(*cmd, state->read);
   cmd->add_option("-o,--output", state->output, "Output .vtu file")->required();
   cmd->add_flag("-q,--quiet", state->quiet, "Print nothing on success");
-  cmd->callback([state] {
+  cmd->callback([state, cmd] {
+    check_field_source_options(*cmd, state->input);
     const auto start = std::chrono::steady_clock::now();
     const bool from_file = !state->input.empty();
     const TensorField2 field =

@@ -117,7 +117,8 @@ void register_segment_command(CLI::App& app) {
   cmd->add_option("--threads", st->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", st->quiet, "Print nothing on success");
-  cmd->callback([st] {
+  cmd->callback([st, cmd] {
+    check_field_source_options(*cmd, st->input);
     std::unique_ptr<tbb::global_control> threads;
     if (st->threads > 0)
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

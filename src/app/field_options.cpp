@@ -1,6 +1,23 @@
 #include "app/field_options.h"
 
+#include "core/error.h"
+
 namespace tl {
+
+void check_field_source_options(const CLI::App& app, const std::string& file) {
+  static const char* const kBuiltin[] = {
+      "--load",      "--plane",   "--plane-origin",    "--plane-u", "--plane-v",  "--resolution",
+      "--magnitude", "--poisson", "--half-separation", "--load-at", "--min-depth"};
+  static const char* const kRead[] = {"--array", "--components", "--cut", "--time"};
+  for (const char* option : kBuiltin)
+    if (!file.empty() && app.count(option) > 0)
+      throw InputError(file, option, "a built-in field's option, given with a field file",
+                       "drop it, or drop the file to make the built-in field");
+  for (const char* option : kRead)
+    if (file.empty() && app.count(option) > 0)
+      throw InputError("", option, "reads a field file, and none was given",
+                       "give the file, or drop the option for the built-in field");
+}
 
 void add_field_options(CLI::App& app, BuiltinField& o) {
   app.add_option("--load", o.load,

@@ -17,6 +17,10 @@ void add_field_options(CLI::App& app, BuiltinField& options);
 // `render` resolve it with the one function, so all three use the same λ_ref and A.
 void add_field_scale_options(CLI::App& app, FieldScaleParams& scale);
 
+// Refuses options that would be ignored: the built-in field's with a field file, the read
+// options without one. `file`: the command's field file, or "" for the built-in field.
+void check_field_source_options(const CLI::App& app, const std::string& file);
+
 // --array, --components, --cut and --time: how a field file is read (read_field.h), the same
 // keys as a scene's "field" block (array, components, cut, time).
 void add_read_options(CLI::App& app, ReadOptions& read);

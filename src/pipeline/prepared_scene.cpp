@@ -63,12 +63,17 @@ PhaseRequest phase_request(const std::vector<Layer>& layers) {
   return r;
 }
 
+// A film pixel in world units at the default framing (the domain's longer side across the
+// film): what periods in pixels are in the world, for the phases and for period_domain alike.
+double default_pixel(const TensorField2& field, const Framing& framing) {
+  return bounding_box(field.mesh.points).longer_side() / std::max(framing.width, framing.height);
+}
+
 void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const Framing& framing,
                            const PipelineOptions* cache) {
   const TensorField2& field = p.stages.field;
   if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty()) return;
-  const double pixel =
-      bounding_box(field.mesh.points).longer_side() / std::max(framing.width, framing.height);
+  const double pixel = default_pixel(field, framing);
   // The period in world units to 40 bits: a period on paper or on the domain comes back from
   // pixels with a rounding that differs with the film's size, and one phase (one cache file)
   // serves every size. frexp, round and ldexp are exact, the same on every machine.
@@ -173,12 +178,10 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   const double A = p->field_scale.relative_shear_constant;
   const double lambda_ref = p->field_scale.lambda_ref;
   std::vector<Layer> layers = scene.layers;
-  // The film's pixel in world units at the default framing, as the phases take it (below).
+  // The domain's width in film pixels, in the pixels the phases take (default_pixel).
   const Box2 box = bounding_box(field.mesh.points);
   const double domain_px =
-      field.mesh.points.empty()
-          ? 0
-          : (box.hi.x - box.lo.x) / (box.longer_side() / std::max(framing.width, framing.height));
+      field.mesh.points.empty() ? 0 : (box.hi.x - box.lo.x) / default_pixel(field, framing);
   for (Layer& l : layers) set_field_scale(l, lambda_ref), set_film_scale(l, domain_px);
   const PhaseRequest phases = phase_request(layers);
   if (scene.glyphs) p->glyph_style = scene.glyphs->style;  // its colour range resolved below
