@@ -200,6 +200,13 @@ add_test(NAME cli.figure_outputs
 set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figure-outputs-ok")
 # A farm's crops, rendered by its local script and assembled, equal the single render byte for
 # byte (tests/cli/farm_local.sh); tools/farm-test.sh runs the same on a local Slurm.
+# Issue 34: odd inputs, interrupts and farms as a hostile but realistic user meets them: exits,
+# messages, files left behind, bounds on time and memory (tests/cli/reliability.py).
+add_test(NAME cli.reliability
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability.py $<TARGET_FILE:tensorloom>
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.reliability PROPERTIES PASS_REGULAR_EXPRESSION "reliability-ok"
+                     TIMEOUT 1500)
 add_test(NAME cli.farm_local
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/farm_local.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.farm_local PROPERTIES PASS_REGULAR_EXPRESSION "farm-local-ok")

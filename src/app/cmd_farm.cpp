@@ -67,6 +67,12 @@ void register_farm_commands(CLI::App& app) {
     if (scene.film.crop)
       throw InputError(st->scene, "film.crop", "a farm splits the whole image into crops itself",
                        "remove film.crop (render a crop with tensorloom render --crop)");
+    // Each task would draw the legend and title on its own crop (clipped, once per crop).
+    if (scene.output.annotations_in_exr)
+      throw InputError(st->scene, "output.annotations_in_exr",
+                       "annotations are drawn on the whole image, not on a farm's crops",
+                       "farm the scene without annotations_in_exr and render the figure pages "
+                       "(PDF/SVG) from the scene");
     const std::vector<std::string> outputs =
         assembly_outputs(st->outputs.empty() ? scene.output.files : st->outputs, st->scene,
                          scene.annotations.has_value());
@@ -87,9 +93,12 @@ void register_farm_commands(CLI::App& app) {
     m.width = prepared->settings.width, m.height = prepared->settings.height;
     m.band_rows = prepared->settings.band_rows;
     m.scene_hash = scene.hash;
+    m.render_identity = render_identity(*prepared);
     m.crops = farm_crops(m.width, m.height, st->tasks, m.band_rows);
-    write_farm(st->out, m);
+    const int stale = write_farm(st->out, m);
     if (st->quiet) return;
+    if (stale > 0)
+      fmt::print("{}: removed {} crop files of the farm written here before\n", st->out, stale);
     fmt::print("{}: {}x{} in {} crops of {} rows (bands of {})\n", st->scene, m.width, m.height,
                m.crops.size(), m.crops[0].height(), m.band_rows);
     fmt::print("  cache     {} (warm)\n", m.cache_dir);

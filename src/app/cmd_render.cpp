@@ -70,7 +70,7 @@ void register_render_command(CLI::App& app) {
     std::string scene, size, crop, cache_dir;
     std::vector<std::string> outputs, sets;
     int threads = 0, spp = 0;
-    double max_pixels = 2.2e9, max_samples = 1e11;
+    double max_pixels = 2.2e9, max_samples = 1e11, max_page_pixels = OutputRun{}.max_page_pixels;
     bool quiet = false, no_cache = false;
   };
   auto st = std::make_shared<State>();
@@ -97,6 +97,9 @@ void register_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-samples", st->max_samples,
                   "Refuse renders of more samples than this (window pixels x spp)")
+      ->capture_default_str();
+  cmd->add_option("--max-page-pixels", st->max_page_pixels,
+                  "Refuse PNG/TIFF figure pages of more pixels than this (drawn whole in memory)")
       ->capture_default_str();
   cmd->callback([st] {
     const auto t0 = std::chrono::steady_clock::now();
@@ -129,6 +132,7 @@ void register_render_command(CLI::App& app) {
     const double render_start = elapsed();
     OutputRun run;
     run.software = std::string("tensorloom ") + TENSORLOOM_VERSION;
+    run.max_page_pixels = st->max_page_pixels;
     run.progress = [&](int done, int total) {
       if (!terminal) return;
       const double s = elapsed() - render_start;

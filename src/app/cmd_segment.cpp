@@ -146,6 +146,7 @@ void register_segment_command(CLI::App& app) {
     const std::optional<CellGeometry>& cells = prepared.cells;
     const bool cells_from_cache = prepared.cells_from_cache;
     const SegmentationQuality quality = measure_segmentation_quality(field, *seg);
+    DeferredCommits commits;  // the outputs take their names together, or none does
     if (!st->json.empty()) {
       nlohmann::json report = segmentation_report(*seg, params, &quality);
       add_cells_to_report(report, *cells);
@@ -155,6 +156,7 @@ void register_segment_command(CLI::App& app) {
     if (!st->cells.empty()) write_cells_vtu(*cells, st->cells, seg->scale.relative_shear_constant);
     if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
     if (!st->png.empty()) write_segmentation_png(*seg, st->png);
+    commits.commit();
     if (st->quiet) return;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -5,7 +5,9 @@
 //   tensorloom render SCENE.json  ray-trace a scene to EXR and PNG (and PDF/SVG figures)
 //   tensorloom farm SCENE.json …  split a render into crop tasks (Slurm or local)
 //   tensorloom assemble DIR       the crops into the final image
-// Errors a user can fix are printed as one line on stderr with a non-zero exit (2).
+// Errors a user can fix are printed as one line on stderr with exit status 2 (the command
+// line's own errors too); out of memory 3, internal errors 4, an interrupt 128 + the signal
+// (130 for SIGINT, 143 for SIGTERM) — docs/command-line.md, "Exit status".
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -19,22 +21,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("tensorloom ") + TENSORLOOM_VERSION +
                                         " (instruction set " + TENSORLOOM_ISA_NAME + ")");
+  tl::install_interrupt_handlers();  // first: before any thread exists
   tl::register_field_command(app);
   tl::register_info_command(app);
   tl::register_segment_command(app);
   tl::register_render_command(app);
   tl::register_farm_commands(app);
-  tl::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int status = app.exit(e);  // prints the message (or the help, the version)
+    return status == 0 ? 0 : 2;
   } catch (const tl::InputError& e) {
     std::cerr << "tensorloom: error: " << e.what() << "\n";
     return 2;
   } catch (const tl::Interrupted&) {
     std::cerr << "tensorloom: interrupted; no output was written (earlier files are unchanged)\n";
-    return 130;
+    return tl::interrupt_exit_status();
   } catch (const std::bad_alloc&) {
     std::cerr << "tensorloom: error: out of memory\n";
     return 3;

@@ -5,23 +5,36 @@
 
 #include "core/atomic_file.h"
 #include "core/binary_io.h"
+#include "core/input_file.h"
 
 namespace tl {
 
 void write_checked_file(const std::string& path, const std::string& magic, const std::string& key,
                         const std::string& payload) {
   const uint64_t size = payload.size(), sum = fnv1a(payload.data(), payload.size());
-  write_file_atomically(path, [&](std::ostream& out) {
-    out.write(magic.data(), static_cast<std::streamsize>(magic.size()));
-    out.write(key.data(), static_cast<std::streamsize>(key.size()));
-    out.write(reinterpret_cast<const char*>(&size), 8);
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.write(reinterpret_cast<const char*>(&sum), 8);
-  });
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(magic.data(), static_cast<std::streamsize>(magic.size()));
+        out.write(key.data(), static_cast<std::streamsize>(key.size()));
+        out.write(reinterpret_cast<const char*>(&size), 8);
+        out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+        out.write(reinterpret_cast<const char*>(&sum), 8);
+      },
+      /*deferrable=*/false);  // a cache file is not one of a run's outputs
 }
 
 std::optional<std::string> read_checked_file(const std::string& path, const std::string& magic,
                                              const std::string& key, std::string& why) {
+  const std::string what = not_a_regular_file(path);
+  if (what == "does not exist") {
+    why = "no cache file";
+    return std::nullopt;
+  }
+  if (!what.empty()) {  // a FIFO would block the open; a folder has no size
+    why = what + ", not a cache file (remove it)";
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     why = "no cache file";
@@ -53,7 +66,8 @@ std::optional<std::string> read_checked_file(const std::string& path, const std:
   uint64_t size = 0, sum = 0;
   std::memcpy(&size, bytes.data() + head - 8, 8);
   if (size != bytes.size() - head - 8) {
-    why = "truncated (size mismatch)";
+    why = size > bytes.size() - head - 8 ? "truncated (shorter than its header says)"
+                                         : "longer than its header says (bytes appended)";
     return std::nullopt;
   }
   std::memcpy(&sum, bytes.data() + head + size, 8);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace tl {
 namespace {
@@ -244,24 +245,69 @@ void JsonReader::finish() const {
   }
 }
 
+namespace {
+
+// Line and column of byte `at` of `text`, as "line L, column C".
+std::string line_and_column(const std::string& text, std::size_t at) {
+  at = std::min(at, text.size());
+  const std::size_t line =
+      1 + static_cast<std::size_t>(
+              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const std::size_t nl = text.rfind('\n', at ? at - 1 : 0);
+  const std::size_t column = nl == std::string::npos ? at + 1 : at - nl;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// Thrown by the parser's callback beyond kMaxJsonDepth.
+struct TooDeep {};
+
+// The depth is limited before the document is built: nothing a scene means nests deeper,
+// and a document nested 100 000 deep overflows the stack of whatever walks it later.
+bool limit_depth(int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+  if (depth > kMaxJsonDepth) throw TooDeep{};
+  return true;
+}
+
+[[noreturn]] void fail_too_deep(const std::string& file) {
+  throw InputError(file, "", "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels",
+                   "a scene nests a few levels; check the file was not generated wrongly");
+}
+
+}  // namespace
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text, limit_depth);
+  } catch (const TooDeep&) {
+    fail_too_deep(file);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file, line_and_column(text, e.byte ? e.byte - 1 : 0), "invalid JSON",
+                     "check commas, quotes and brackets near there");
+  } catch (const nlohmann::json::out_of_range&) {
+    // 406: a number beyond double's range (1e400); the parser gives no position.
+    throw InputError(file, "", "a number too large for a double (beyond ±1.8e308)",
+                     "write the number within range");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, "", std::string("cannot parse the JSON: ") + e.what(), "");
+  }
+}
+
+nlohmann::json parse_json_value_or_text(const std::string& text, const std::string& where) {
+  try {
+    nlohmann::json value = nlohmann::json::parse(text, limit_depth, false);
+    return value.is_discarded() ? nlohmann::json(text) : value;
+  } catch (const TooDeep&) {
+    fail_too_deep(where);
+  }
+}
+
 nlohmann::json parse_json_file(const std::string& path) {
+  require_regular_file(path);  // a FIFO would block the open below
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the file", "check the path and permissions");
   std::stringstream text;
   text << in.rdbuf();
-  const std::string s = text.str();
-  try {
-    return nlohmann::json::parse(s);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Turn the byte offset into line and column.
-    const std::size_t at = std::min<std::size_t>(e.byte ? e.byte - 1 : 0, s.size());
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(
-                                     s.begin(), s.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    const std::size_t nl = s.rfind('\n', at ? at - 1 : 0);
-    const std::size_t column = nl == std::string::npos ? at + 1 : at - nl;
-    throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(column),
-                     "invalid JSON", "check commas, quotes and brackets near there");
-  }
+  return parse_json_text(text.str(), path);
 }
 
 }  // namespace tl

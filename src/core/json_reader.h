@@ -68,8 +68,18 @@ class JsonReader {
                          const std::string& fix = "") const;
 };
 
-// Parses a JSON file; a syntax error names the file, line and column.
+// Deeper JSON is refused (a scene nests a handful of levels).
+inline constexpr int kMaxJsonDepth = 512;
+
+// Parses a JSON file; a syntax error names the file, line and column; nesting deeper than
+// kMaxJsonDepth and numbers beyond double's range are InputErrors too.
 nlohmann::json parse_json_file(const std::string& path);
+// The same for text already read (`file` names it in errors).
+nlohmann::json parse_json_text(const std::string& text, const std::string& file);
+// A value given on the command line (--set key=VALUE): its JSON, or the text itself as a
+// string when it is not JSON (an out-of-range number stays text, so the key's reader refuses
+// it by name); nesting deeper than kMaxJsonDepth is an InputError naming `where`.
+nlohmann::json parse_json_value_or_text(const std::string& text, const std::string& where);
 
 // The closest of `candidates` to `word` by edit distance ("" when none is close).
 std::string closest_word(const std::string& word, const std::vector<std::string>& candidates);

@@ -86,6 +86,8 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
   if (const auto* a = attribute<Imf::StringAttribute>(h, "software")) out.software = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:sceneHash"))
     out.scene_hash = a->value();
+  if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:renderIdentity"))
+    out.render_identity = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:seed"))
     out.seed = std::strtoull(a->value().c_str(), nullptr, 10);
   if (const auto* a = attribute<Imf::IntAttribute>(h, "samplesPerPixel"))

@@ -28,6 +28,9 @@ struct ExrHeader {
   int tile_size = 64;
   std::string compression = "zip";  // none | zip | zips | piz | rle
   std::string software, scene_hash;
+  // "tensorloom:renderIdentity": the whole image's scene (after overrides, without the crop)
+  // and the field's digest, "<16 hex>-<16 hex>" — equal for every crop of one render.
+  std::string render_identity;
   std::array<double, 16> world_to_camera{}, world_to_ndc{};  // row-major, column vectors
   int samples_per_pixel = 1;
   unsigned long long seed = 0;

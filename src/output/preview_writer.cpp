@@ -28,7 +28,8 @@ bool PreviewWriter::handles(const std::string& path) {
 }
 
 PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
-                             const std::string& software, double dpi)
+                             const std::string& software, double dpi,
+                             const std::string& render_identity)
     : impl_(new Impl) {
   Impl& s = *impl_;
   s.path = path;
@@ -43,6 +44,11 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   spec.attribute("XResolution", static_cast<float>(dpi));
   spec.attribute("YResolution", static_cast<float>(dpi));
   spec.attribute("ResolutionUnit", "in");
+  if (!render_identity.empty()) {
+    spec.attribute("tensorloom:renderIdentity", render_identity);  // PNG: a tEXt chunk
+    if (s.sixteen_bit)                                             // TIFF keeps only its own tags
+      spec.attribute("ImageDescription", "tensorloom:renderIdentity=" + render_identity);
+  }
   if (s.sixteen_bit) spec.attribute("compression", "zip");
   // zlib level 3, not libpng's 6: Fig. 4c at 2048² renders to PNG 10 % faster (the encoder
   // runs in the band sink, beside the renderer) for a file 6 % larger (docs/performance.md).

@@ -101,8 +101,26 @@ std::vector<std::string> assembly_outputs(const std::vector<std::string>& output
   return out;
 }
 
-void write_farm(const std::string& dir, const FarmManifest& m) {
+namespace {
+
+// The crop files (crops/crop-NNNN.*) an earlier farm in `dir` left; returns how many.
+int remove_old_crops(const std::string& dir) {
+  int removed = 0;
   std::error_code ec;
+  for (fs::directory_iterator it(fs::path(dir) / "crops", ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code rm;
+    if (name.rfind("crop-", 0) == 0 && fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
+}
+
+}  // namespace
+
+int write_farm(const std::string& dir, const FarmManifest& m) {
+  std::error_code ec;
+  const int removed = remove_old_crops(dir);
   fs::create_directories(fs::path(dir) / "crops", ec);
   fs::create_directories(fs::path(dir) / "logs", ec);
   if (ec || !fs::is_directory(dir))
@@ -115,6 +133,7 @@ void write_farm(const std::string& dir, const FarmManifest& m) {
   j["width"] = m.width, j["height"] = m.height, j["band_rows"] = m.band_rows;
   j["threads"] = m.threads;
   j["scene_hash"] = m.scene_hash;
+  j["render_identity"] = m.render_identity;
   j["outputs"] = m.outputs;
   for (const PixelRect& c : m.crops) j["crops"].push_back({c.x0, c.y0, c.x1, c.y1});
   write_file_atomically((fs::path(dir) / "farm.json").string(),
@@ -195,6 +214,7 @@ assemble=$(sbatch --parsable --dependency=afterok:"${{crops%%;*}}" {dir}/assembl
 echo "crops job $crops, assembly job $assemble"
 )SH",
                                                         fmt::arg("dir", abs_dir)));
+  return removed;
 }
 
 FarmManifest read_farm_manifest(const std::string& dir) {
@@ -213,6 +233,7 @@ FarmManifest read_farm_manifest(const std::string& dir) {
     m.band_rows = j.at("band_rows").get<int>();
     m.threads = j.at("threads").get<int>();
     m.scene_hash = j.at("scene_hash").get<std::string>();
+    m.render_identity = j.value("render_identity", std::string());
     m.outputs = j.at("outputs").get<std::vector<std::string>>();
     for (const auto& c : j.at("crops")) {
       const auto v = c.get<std::vector<int>>();
@@ -225,10 +246,35 @@ FarmManifest read_farm_manifest(const std::string& dir) {
   }
   if (m.crops.empty() || m.band_rows < 1)
     throw InputError(file, "crops", "no crops", "write it again with tensorloom farm");
+  if (m.render_identity.empty())
+    throw InputError(file, "render_identity",
+                     "written by an older tensorloom: its crops cannot be checked",
+                     "write the farm again with tensorloom farm, and render its tasks");
   return m;
 }
 
 namespace {
+
+// A crop's render identity ("<scene>-<field>", prepared_scene.h) against the manifest's: a
+// crop of an earlier farm, of a scene edited between tasks, or of a field file that changed.
+void check_identity(const std::string& file, const std::string& identity, const FarmManifest& m,
+                    std::size_t k) {
+  if (identity == m.render_identity) return;
+  const std::string fix = fmt::format("run task.sh {} again, then assemble", k);
+  if (identity.empty())
+    throw InputError(file, "tensorloom:renderIdentity",
+                     "this crop does not say which render it belongs to (an older tensorloom, or "
+                     "not a crop of this farm)",
+                     fix);
+  const std::size_t dash = m.render_identity.find('-');
+  const bool same_scene = identity.compare(0, dash, m.render_identity, 0, dash) == 0;
+  throw InputError(file, "tensorloom:renderIdentity",
+                   same_scene ? "rendered from another field than the farm's (the field file "
+                                "changed since tensorloom farm)"
+                              : "rendered from another scene than the farm's (the scene file or "
+                                "the farm's settings changed since tensorloom farm)",
+                   fix + " (or write the farm again and render all its tasks)");
+}
 
 // Every crop's EXR, checked against the manifest and against crop 0 before anything is
 // written; the header of crop 0.
@@ -251,6 +297,7 @@ ExrHeader check_crops(const std::string& dir, const FarmManifest& m,
                                    h.height, k, c.x0, c.y0, c.x1, c.y1, m.width, m.height),
                        "render this crop again with task.sh");
     next_row = c.y1;
+    check_identity(files.back(), h.render_identity, m, k);
     if (!first) {
       first = std::make_unique<ExrHeader>(h);
     } else if (h.seed != first->seed || h.samples_per_pixel != first->samples_per_pixel ||
@@ -269,6 +316,47 @@ ExrHeader check_crops(const std::string& dir, const FarmManifest& m,
   return *first;
 }
 
+// The render identity a preview wrote (preview_writer.h): PNG's text, TIFF's description.
+std::string preview_identity(const OIIO::ImageSpec& spec) {
+  const std::string text = spec.get_string_attribute("tensorloom:renderIdentity");
+  if (!text.empty()) return text;
+  const std::string description = spec.get_string_attribute("ImageDescription");
+  const std::string key = "tensorloom:renderIdentity=";
+  return description.rfind(key, 0) == 0 ? description.substr(key.size()) : std::string();
+}
+
+// The rows of every preview crop of `kind`, copied as encoded (bands of rows too).
+// Preview crop k of `ext`, opened and checked (its size, its render identity).
+std::unique_ptr<OIIO::ImageInput> open_preview_crop(const std::string& dir, const FarmManifest& m,
+                                                    const std::string& ext, std::size_t k) {
+  const std::string file = farm_crop_file(dir, k, ext);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // as written: no premultiplication
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file, &config);
+  const PixelRect& c = m.crops[k];
+  if (!in || in->spec().width != m.width || in->spec().height != c.height() ||
+      in->spec().nchannels != 4)
+    throw InputError(file, "", "this preview crop is missing or not of its crop's size",
+                     fmt::format("run task.sh {} again, then assemble", k));
+  check_identity(file, preview_identity(in->spec()), m, k);
+  return in;
+}
+
+// Every preview crop the outputs need, checked before any output is opened.
+void check_preview_crops(const std::string& dir, const FarmManifest& m,
+                         const std::vector<std::string>& outputs) {
+  const std::vector<std::string> rendered = farm_preview_extensions(m.outputs);
+  for (const std::string& o : outputs) {
+    const OutputKind kind = assembly_kind(o);
+    if (kind == OutputKind::kExr) continue;
+    const std::string ext = output_format(kind).extension;
+    if (std::find(rendered.begin(), rendered.end(), ext) == rendered.end())
+      throw InputError("", "-o " + o, "the tasks rendered no " + ext + " crops",
+                       "name " + ext + " among the farm's outputs (tensorloom farm -o)");
+    for (std::size_t k = 0; k < m.crops.size(); ++k) open_preview_crop(dir, m, ext, k);
+  }
+}
+
 // The rows of every preview crop of `kind`, copied as encoded (bands of rows too).
 void copy_preview_crops(const std::string& dir, const FarmManifest& m, OutputKind kind,
                         PreviewWriter& out) {
@@ -276,14 +364,8 @@ void copy_preview_crops(const std::string& dir, const FarmManifest& m, OutputKin
   std::vector<uint16_t> rows;
   for (std::size_t k = 0; k < m.crops.size(); ++k) {
     const std::string file = farm_crop_file(dir, k, ext);
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);  // as written: no premultiplication
-    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file, &config);
+    const std::unique_ptr<OIIO::ImageInput> in = open_preview_crop(dir, m, ext, k);
     const PixelRect& c = m.crops[k];
-    if (!in || in->spec().width != m.width || in->spec().height != c.height() ||
-        in->spec().nchannels != 4)
-      throw InputError(file, "", "this preview crop is missing or not of its crop's size",
-                       fmt::format("run task.sh {} again, then assemble", k));
     const OIIO::TypeDesc type =
         kind == OutputKind::kPng ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     for (int y = c.y0; y < c.y1; y += m.band_rows) {
@@ -302,8 +384,10 @@ void copy_preview_crops(const std::string& dir, const FarmManifest& m, OutputKin
 AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
                              const std::vector<std::string>& outputs, const std::string& software) {
   AssemblyReport report;
+  DeferredCommits commits;  // the outputs take their names together, or none does
   std::vector<std::string> files;
   ExrHeader final_header = check_crops(dir, m, files);
+  check_preview_crops(dir, m, outputs);
   final_header.window = {0, 0, m.width, m.height};
   final_header.scene_hash = m.scene_hash;
   final_header.tile_size = m.band_rows;
@@ -311,19 +395,14 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
   std::vector<std::unique_ptr<ExrWriter>> exrs;
   std::vector<std::unique_ptr<PreviewWriter>> previews;
   std::vector<OutputKind> preview_kinds;
-  const std::vector<std::string> rendered = farm_preview_extensions(m.outputs);
   for (const std::string& o : outputs) {
     const std::string path = resolved(dir, o);
     const OutputKind kind = assembly_kind(o);
-    const std::string ext = output_format(kind).extension;
     if (kind == OutputKind::kExr) {
       exrs.push_back(std::make_unique<ExrWriter>(path, final_header));
     } else {
-      if (std::find(rendered.begin(), rendered.end(), ext) == rendered.end())
-        throw InputError("", "-o " + o, "the tasks rendered no " + ext + " crops",
-                         "name " + ext + " among the farm's outputs (tensorloom farm -o)");
-      previews.push_back(
-          std::make_unique<PreviewWriter>(path, final_header.window, software, final_header.dpi));
+      previews.push_back(std::make_unique<PreviewWriter>(
+          path, final_header.window, software, final_header.dpi, final_header.render_identity));
       preview_kinds.push_back(kind);
     }
   }
@@ -343,6 +422,7 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
     copy_preview_crops(dir, m, preview_kinds[p], *previews[p]);
   for (auto& w : exrs) w->commit();
   for (auto& w : previews) w->commit();
+  commits.commit();
   return report;
 }
 

@@ -34,6 +34,7 @@ struct FarmManifest {
   std::string cache_dir;               // shared by the tasks (absolute)
   int width = 0, height = 0, band_rows = 64, threads = 0;
   std::string scene_hash;            // of the scene without a crop (the single render's)
+  std::string render_identity;       // every crop's (prepared_scene.h): scene and field
   std::vector<PixelRect> crops;      // in order of y
   std::vector<std::string> outputs;  // what the assembly writes (.exr, .png, .tif)
 };
@@ -43,8 +44,9 @@ struct FarmManifest {
 std::vector<PixelRect> farm_crops(int width, int height, int tasks, int band_rows);
 
 // Writes farm.json, task.sh, run-local.sh, farm.sbatch, assemble.sbatch and submit.sh in
-// `dir` (created), and the folders crops/ and logs/.
-void write_farm(const std::string& dir, const FarmManifest& manifest);
+// `dir` (created), and the folders crops/ and logs/; the crops of an earlier farm in that
+// folder are removed (they belong to another render). Returns how many files it removed.
+int write_farm(const std::string& dir, const FarmManifest& manifest);
 
 // Throws InputError naming the file for a missing or malformed manifest.
 FarmManifest read_farm_manifest(const std::string& dir);

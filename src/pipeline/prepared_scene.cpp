@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/error.h"
+#include "core/hash.h"
 #include "core/interrupt.h"
 #include "field/geometry2.h"
 #include "glyphs/glyph_placement.h"
@@ -103,6 +104,12 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
 }
 
 }  // namespace
+
+std::string render_identity(const PreparedScene& prepared) {
+  const FieldDigest digest = prepared.stages.field_digest ? *prepared.stages.field_digest
+                                                          : digest_field(prepared.stages.field);
+  return prepared.scene.image_hash + "-" + hex64(digest.hash);
+}
 
 RenderInputs PreparedScene::inputs() const {
   return {*embree,

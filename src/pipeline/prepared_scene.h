@@ -88,6 +88,11 @@ TensorField2 load_scene_field(const FieldDesc& field);
 
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
                                              const RenderLimits& limits = {});
+
+// What every output of this render carries (ExrHeader::render_identity): the image's scene
+// hash (after overrides, without the crop) and the field's digest, "<16 hex>-<16 hex>". Two
+// crops of one image have the same; a changed scene or field file changes it.
+std::string render_identity(const PreparedScene& prepared);
 // `cache`: where solved stripe phases are kept (null: solved every time).
 std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages,
                                               const PipelineOptions* cache = nullptr);

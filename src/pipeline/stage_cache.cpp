@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "cells/cells_io.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "phase/stripe_phase_io.h"
@@ -53,6 +54,8 @@ CachedStages prepare_segmentation(const TensorField2& field, const SegmentationP
   p.field_digest = digest_field(field);
   p.segmentation_key = segmentation_cache_key(p.field_digest, params);
   const std::string dir = cache_dir(options);
+  // Temporaries of runs killed while they wrote the cache (13 MB each for a phase).
+  if (options.use_cache) remove_stale_temporaries(dir);
   p.segmentation_cache_file = dir + "/segmentation-" + p.segmentation_key + ".bin";
   p.segmentation = load_or_build<Segmentation>(
       options.use_cache, dir, p.segmentation_cache_file, p.segmentation_from_cache,

@@ -2,13 +2,19 @@
 
 #include <fmt/core.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
 #include "core/output_kinds.h"
 #include "figure/annotation_overlay.h"
+#include "figure/cairo_figure.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
 #include "pipeline/figure_outputs.h"
@@ -16,16 +22,84 @@
 
 namespace tl {
 
+namespace {
+
+// The folder `file` goes into must exist and take new files; `file` must not be a folder.
+void check_writable_place(const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path path(file);
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw InputError(file, "", "the folder " + folder.string() + " does not exist",
+                     "create it first, or write elsewhere");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(file, "", "the folder " + folder.string() + " is not writable",
+                     "write elsewhere, or change its permissions");
+  if (fs::is_directory(path, ec))
+    throw InputError(file, "", "a folder has this name", "give a file name");
+}
+
+// The name that says which file a path is, whatever its spelling ("./a.png", "a.png").
+std::string same_file_key(const std::string& file) {
+  // Made absolute first: libstdc++'s weakly_canonical leaves a relative name of a file that
+  // does not exist yet as it was.
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(file).lexically_normal();
+  const std::filesystem::path p = std::filesystem::weakly_canonical(absolute, ec);
+  return ec ? absolute.string() : p.string();
+}
+
+}  // namespace
+
 void check_output_names(const std::vector<std::string>& files, const std::string& where) {
   if (files.empty())
     throw InputError(where, "output.files", "nothing to write",
                      "give -o out.exr (or out.png), or list files in output.files");
-  for (const std::string& o : files)
+  std::set<std::string> seen;
+  for (const std::string& o : files) {
     if (!output_kind(o))
       throw InputError("", "-o " + o, "unknown output format", output_kinds_help());
+    if (!seen.insert(same_file_key(o)).second)
+      throw InputError("", "-o " + o, "this file is named twice among the outputs",
+                       "name each output once");
+    check_writable_place(o);
+  }
 }
 
 namespace {
+
+// A raster page is drawn whole in memory: refused above the limit before the render.
+void check_page_size(const FigureDoc& doc, const std::string& file, const SceneDesc& scene,
+                     double max_page_pixels) {
+  const OutputKind kind = *output_kind(file);
+  if (kind == OutputKind::kPdf || kind == OutputKind::kSvg) return;
+  const double w = page_pixels(doc.width, doc.dpi), h = page_pixels(doc.height, doc.dpi);
+  if (w * h <= max_page_pixels) return;
+  throw InputError(
+      scene.path, "annotations",
+      fmt::format("the page of {} is {:.0f}x{:.0f} pixels ({:.0f} x {:.0f} mm at {:.4g} dpi, "
+                  "{:.1f} GB to draw), more than the limit {:.3g} pixels",
+                  file, w, h, doc.width / 72 * 25.4, doc.height / 72 * 25.4, doc.dpi,
+                  w * h * 4 / 1e9, max_page_pixels),
+      "lower film.dpi or annotations.font_pt, write the page as PDF or SVG, or raise "
+      "--max-page-pixels");
+}
+
+// The EXR's data channels are 32-bit floats: eigenvalues far beyond their range would be
+// written as infinities (a field in 1e155) or zeros, silently. The colours, scaled by λ_ref,
+// are fine at any scale.
+void check_stresses_fit_data_channels(const PreparedScene& prepared) {
+  const double lambda_ref = prepared.field_scale.lambda_ref;
+  if (!(lambda_ref < 1e-30 || lambda_ref > 1e30)) return;
+  throw InputError(prepared.scene.path, "film.data_channels",
+                   fmt::format("the stresses are of the order of {:.3g} (lambda_ref), beyond "
+                               "what the EXR's 32-bit data channels hold (1e-30 to 1e30): "
+                               "lambda1, lambda2 and tau would be written as infinities or zeros",
+                               lambda_ref),
+                   "give the stresses in another unit (the field rescaled), or set "
+                   "film.data_channels false");
+}
 
 // Streams the render into `sink`, through post-processing (blur, opacity) when the scene asks.
 void render_scene(const PreparedScene& prepared, const RenderSettings& settings,
@@ -51,6 +125,10 @@ void render_scene(const PreparedScene& prepared, const RenderSettings& settings,
 void write_outputs(const PreparedScene& prepared, const std::vector<std::string>& files,
                    const OutputRun& run) {
   check_output_names(files, prepared.scene.path);
+  const std::string identity = render_identity(prepared);
+  for (const std::string& o : files)  // left by a run of these outputs that was killed
+    remove_stale_temporaries(std::filesystem::path(o).parent_path().string(), {o});
+  DeferredCommits commits;  // all files take their names at the end, or none does
   const SceneDesc& scene = prepared.scene;
   const RenderSettings& settings = prepared.settings;
   std::vector<std::unique_ptr<ExrWriter>> exrs;
@@ -60,6 +138,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
     if (is_figure_output(o, scene)) {
       figures.push_back(o);
     } else if (output_kind(o) == OutputKind::kExr) {
+      if (scene.film.data_channels) check_stresses_fit_data_channels(prepared);
       ExrHeader h;
       h.width = settings.width, h.height = settings.height, h.window = settings.window;
       h.data_channels = scene.film.data_channels;
@@ -67,6 +146,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.compression = scene.output.compression;
       h.software = run.software;
       h.scene_hash = scene.hash;
+      h.render_identity = identity;
       h.world_to_camera = prepared.camera.world_to_camera();
       h.world_to_ndc = prepared.camera.world_to_ndc();
       h.samples_per_pixel = settings.spp;
@@ -80,8 +160,8 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
                        f.e1.z,     f.e2.x,     f.e2.y,     f.e2.z};
       exrs.push_back(std::make_unique<ExrWriter>(o, h));
     } else {
-      previews.push_back(
-          std::make_unique<PreviewWriter>(o, settings.window, run.software, scene.film.dpi));
+      previews.push_back(std::make_unique<PreviewWriter>(o, settings.window, run.software,
+                                                         scene.film.dpi, identity));
     }
   }
   // A figure's render leaves the topology layers out (they become vector paths): it needs a
@@ -92,6 +172,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
   std::optional<FigureDoc> doc;  // laid out first: its errors come before any long work
   if (!figures.empty() || (scene.output.annotations_in_exr && !exrs.empty()))
     doc = layout_figure(figure_content(prepared), scene.annotations);
+  for (const std::string& f : figures) check_page_size(*doc, f, scene, run.max_page_pixels);
   if (!figures.empty()) canvas = std::make_unique<FigureCanvas>(settings.window, doc->paper);
   // The annotations burnt into the EXRs' colour (the previews stay the render).
   std::unique_ptr<AnnotationOverlay> burnt;
@@ -131,6 +212,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
   for (auto& w : exrs) w->commit();
   for (auto& w : previews) w->commit();
   for (const std::string& f : figures) write_figure(f, *doc, *canvas, run.software);
+  commits.commit();
 }
 
 }  // namespace tl

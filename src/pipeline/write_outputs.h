@@ -15,14 +15,21 @@ namespace tl {
 struct OutputRun {
   std::string software;   // written into the files' metadata
   TileProgress progress;  // may be empty
+  // A PNG or TIFF figure page is drawn whole in memory (4 bytes a pixel): larger pages are
+  // refused before the render (the command line's --max-page-pixels). An A0 page at 600 dpi
+  // is 5.6e8.
+  double max_page_pixels = 6e8;
 };
 
-// Throws InputError for an unknown extension (before any work) or a post-processed window too
-// large to hold in memory.
+// Throws InputError for an unknown extension (before any work), a raster figure page over
+// run.max_page_pixels or a post-processed window too large to hold in memory (both before the
+// render).
 void write_outputs(const PreparedScene& prepared, const std::vector<std::string>& files,
                    const OutputRun& run);
 
-// Throws InputError naming `where` unless every file has an extension we write.
+// Throws InputError naming `where` unless every file has an extension we write, no two name
+// the same file, and each one's folder exists and is writable (and the name is not a folder):
+// checked before any long work, so a run does not fail after its render.
 void check_output_names(const std::vector<std::string>& files, const std::string& where);
 
 }  // namespace tl

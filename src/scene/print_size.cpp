@@ -11,6 +11,7 @@ namespace {
 
 constexpr double kMmPerInch = 25.4;
 constexpr int kMaxPixels = 1 << 20;
+constexpr double kMinDpi = 1, kMaxDpi = 1e5;  // film.dpi's range (scene_file.cpp)
 
 std::array<double, 2> preset_size_mm(const std::string& name) {
   if (name == "single-column") return {85, 0};
@@ -53,6 +54,13 @@ PrintResolution resolve_print_size(const PrintRequest& request, const std::strin
   if (request.width) {  // the pixels fill the paper: the dpi follows
     out.width = *request.width;
     out.dpi = out.width * kMmPerInch / mm[0];
+    // The same range film.dpi has (a PNG stores the density as whole pixels per metre in 32
+    // bits; 1.6e8 dpi wrapped there).
+    if (out.dpi < kMinDpi || out.dpi > kMaxDpi)
+      throw InputError(file, where,
+                       fmt::format("{} pixels across {} mm is {:.4g} dpi, outside [{}, {:g}]",
+                                   out.width, mm[0], out.dpi, kMinDpi, kMaxDpi),
+                       "give a width or a paper size that makes a dpi in range");
   } else {
     out.dpi = request.dpi.value_or(out.dpi);
     const double px = std::round(mm[0] / kMmPerInch * out.dpi);

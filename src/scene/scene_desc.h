@@ -131,6 +131,8 @@ struct OutputDesc {
 struct SceneDesc {
   std::string path;  // the scene file
   std::string hash;  // of the validated scene, hex
+  // The same without film.crop: one for every crop of one image (the farm's render identity).
+  std::string image_hash;
   std::string title, description, look_for;
   FieldDesc field;
   SegmentationParams segmentation;

@@ -9,6 +9,7 @@
 
 #include "core/binary_io.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_reader.h"
 #include "scene/json_values.h"
 #include "scene/layer_json.h"
@@ -236,13 +237,6 @@ void expand_presets(nlohmann::json& scene, const std::string& path) {
   }
 }
 
-std::string hex64(uint64_t h) {
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, h >>= 4) s[static_cast<std::size_t>(i)] = digits[h & 15];
-  return s;
-}
-
 }  // namespace
 
 std::vector<std::string> material_search_path(const std::string& scene_path) {
@@ -268,8 +262,7 @@ void apply_override(nlohmann::json& scene, const std::string& assignment) {
     throw InputError("", "--set '" + assignment + "'", "expected key.path=value",
                      "e.g. --set film.spp=16");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
-  if (value.is_discarded()) value = text;  // not JSON: a string
+  nlohmann::json value = parse_json_value_or_text(text, "--set '" + key + "'");
   nlohmann::json* node = &scene;
   std::size_t start = 0;
   while (true) {
@@ -308,6 +301,11 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
   s.path = path;
   const std::string canonical = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   s.hash = hex64(fnv1a(canonical.data(), canonical.size()));
+  nlohmann::json whole = j;
+  if (whole.contains("film") && whole["film"].is_object()) whole["film"].erase("crop");
+  const std::string whole_text =
+      whole.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  s.image_hash = hex64(fnv1a(whole_text.data(), whole_text.size()));
   JsonReader top(j, "", path);
   try {
     top.string("title", s.title);  // free text for people and the gallery
@@ -369,6 +367,7 @@ SceneDesc load_scene_file(const std::string& path, const std::vector<std::string
 }
 
 bool looks_like_scene_file(const std::string& path) {
+  require_regular_file(path);  // a FIFO would block the open below
   if (fs::path(path).extension() == ".json") return true;
   std::ifstream in(path, std::ios::binary);
   char c = 0;

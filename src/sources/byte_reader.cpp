@@ -3,10 +3,12 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace tl {
 
 std::vector<char> read_file_bytes(const std::string& path, std::size_t max_bytes) {
+  require_regular_file(path);  // a FIFO would block the open below
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path, "", "cannot open the file", "check the path and permissions");
   const std::streamoff size = in.tellg();

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace tl {
 namespace {
@@ -27,6 +28,10 @@ Hdf5Array Hdf5Files::read(const std::string& h5_path, const std::string& dataset
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are ours to report, not printed
   auto it = open_.find(h5_path);
   if (it == open_.end()) {
+    const std::string what = not_a_regular_file(h5_path);
+    if (!what.empty() && what != "does not exist")  // a FIFO would block H5Fopen
+      throw InputError(referrer_, where, "the HDF5 file " + h5_path + " " + what,
+                       "give the .h5 file itself");
     const hid_t f = H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f < 0)
       throw InputError(referrer_, where, "cannot open the HDF5 file " + h5_path,

@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <string_view>
 
+#include "core/check.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "sources/byte_reader.h"
 #include "sources/exodus_reader.h"
 #include "sources/pvd_reader.h"
@@ -94,6 +96,18 @@ bool exodus_extension(const std::string& path) {
 
 VtkDataset read_dataset(const std::string& path, const ReadOptions& options, int depth);
 
+// Enough of a file's start to tell its format (a byte-order mark and leading white space, then
+// the first kilobytes that detect_format looks at).
+constexpr std::size_t kSniffBytes = 8192;
+
+[[noreturn]] void refuse_unknown_format(const std::string& path, bool empty) {
+  throw InputError(path, "byte 0",
+                   empty ? "the file is empty"
+                         : "not a format tensorloom reads (legacy VTK, VTK XML .vtu/.vtp/"
+                           ".pvtu/.pvd, XDMF, Exodus II)",
+                   "give a .vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf or .exo file");
+}
+
 // A .pvd: the chosen step's files, read and joined (one part each).
 VtkDataset read_collection(const std::vector<char>& bytes, const std::string& path,
                            const ReadOptions& options, int depth) {
@@ -128,8 +142,18 @@ VtkDataset read_dataset(const std::string& path, const ReadOptions& options, int
                      "collections nested more than four deep (a collection that names "
                      "itself?)",
                      "name the dataset files in the collection");
+  // Judged by its first bytes before it is read whole (a 5 GB file that is not a field is
+  // refused at once; an Exodus file is read by the NetCDF library, not from these bytes).
+  const std::vector<char> head = read_file_head(path, kSniffBytes);
+  const Format format = detect_format(head);
+  if (format == Format::kHdf5) {
+    if (exodus_extension(path)) return read_exodus(path, options.time);
+    refuse_bare_hdf5(path);
+  }
+  if (format == Format::kNetCdf) return read_exodus(path, options.time);
+  if (format == Format::kUnknown) refuse_unknown_format(path, head.empty());
   const std::vector<char> bytes = read_file_bytes(path, options.max_input_bytes);
-  switch (detect_format(bytes)) {
+  switch (format) {
     case Format::kLegacy:
       return read_vtk_legacy(bytes, path);
     case Format::kVtkXml:
@@ -142,19 +166,10 @@ VtkDataset read_dataset(const std::string& path, const ReadOptions& options, int
       return read_collection(bytes, path, options, depth);
     case Format::kXdmf:
       return read_xdmf(bytes, path, options.time);
-    case Format::kHdf5:
-      if (exodus_extension(path)) return read_exodus(path, options.time);
-      refuse_bare_hdf5(path);
-    case Format::kNetCdf:
-      return read_exodus(path, options.time);
-    case Format::kUnknown:
+    default:
       break;
   }
-  throw InputError(path, "byte 0",
-                   bytes.empty() ? "the file is empty"
-                                 : "not a format tensorloom reads (legacy VTK, VTK XML .vtu/.vtp/"
-                                   ".pvtu/.pvd, XDMF, Exodus II)",
-                   "give a .vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf or .exo file");
+  TL_CHECK(false, "every format detected is read above");
 }
 
 }  // namespace
