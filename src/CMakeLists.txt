@@ -11,6 +11,7 @@ tensorloom_target_defaults(tl_core)
 add_library(tl_field
   field/eigen2.cpp
   field/mesh_metrics.cpp
+  field/local_origin.cpp
   field/scalar.cpp
   field/invariants.cpp
   field/mesh_repair.cpp

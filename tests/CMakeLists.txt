@@ -37,6 +37,7 @@ tensorloom_test(test_field
   field/test_point_locator.cpp
   field/test_mesh_validation.cpp
   field/test_mesh_repair.cpp
+  field/test_local_origin.cpp
   field/test_field_scale.cpp)
 target_link_libraries(test_field PRIVATE tl_sources Eigen3::Eigen)
 
@@ -200,6 +201,11 @@ add_test(NAME cli.figure_outputs
 set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figure-outputs-ok")
 # A farm's crops, rendered by its local script and assembled, equal the single render byte for
 # byte (tests/cli/farm_local.sh); tools/farm-test.sh runs the same on a local Slurm.
+# Issue 34, item 3: a mesh at 10^6 and 10^9 renders the EXR it renders at the origin.
+add_test(NAME cli.far_from_origin
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_from_origin.sh $<TARGET_FILE:tensorloom>)
+set_tests_properties(cli.far_from_origin PROPERTIES PASS_REGULAR_EXPRESSION
+                     "far-from-origin-same-image")
 # Issue 34: odd inputs, interrupts and farms as a hostile but realistic user meets them: exits,
 # messages, files left behind, bounds on time and memory (tests/cli/reliability.py).
 add_test(NAME cli.reliability

@@ -32,8 +32,14 @@ const A* attribute(const Imf::Header& h, const char* name) {
   return h.findTypedAttribute<A>(name);
 }
 
+// The standard single-precision matrix, or tensorloom's double one beside it where present.
 std::array<double, 16> matrix(const Imf::Header& h, const char* name) {
   std::array<double, 16> out{};
+  if (const auto* d = attribute<Imf::M44dAttribute>(h, (std::string("tensorloom:") + name).c_str())) {
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) out[static_cast<std::size_t>(4 * r + c)] = d->value()[c][r];
+    return out;
+  }
   if (const auto* a = attribute<Imf::M44fAttribute>(h, name))
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) out[static_cast<std::size_t>(4 * r + c)] = a->value()[c][r];

@@ -94,6 +94,16 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   };
   header.insert("worldToCamera", matrix(h.world_to_camera));
   header.insert("worldToNDC", matrix(h.world_to_ndc));
+  // The same in double: single precision cannot say where a mesh placed at 10^9 is (its
+  // translation's floats are 64 apart); readers that know them prefer these.
+  const auto matrix_d = [](const std::array<double, 16>& a) {
+    Imath::M44d m;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m[c][r] = a[static_cast<std::size_t>(4 * r + c)];
+    return Imf::M44dAttribute(m);
+  };
+  header.insert("tensorloom:worldToCamera", matrix_d(h.world_to_camera));
+  header.insert("tensorloom:worldToNDC", matrix_d(h.world_to_ndc));
   const auto& f = h.plane_frame;
   header.insert(
       "tensorloom:planeFrame",

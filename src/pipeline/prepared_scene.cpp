@@ -9,6 +9,7 @@
 #include "core/hash.h"
 #include "core/interrupt.h"
 #include "field/geometry2.h"
+#include "field/local_origin.h"
 #include "glyphs/glyph_placement.h"
 #include "phase/phase_setup.h"
 #include "pipeline/camera_setup.h"
@@ -146,10 +147,26 @@ TensorField2 load_scene_field(const FieldDesc& field) {
                             : read_tensor_field(field.file, read_options(field));
 }
 
-std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
+namespace {
+
+// The scene with its camera's points in the field's local coordinates (local_origin.h).
+SceneDesc with_local_camera(SceneDesc scene, Vec2 origin) {
+  for (std::optional<Vec3>* p : {&scene.camera.eye, &scene.camera.target})
+    if (*p) (*p)->x -= origin.x, (*p)->y -= origin.y;
+  return scene;
+}
+
+}  // namespace
+
+std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, const PipelineOptions& options,
                                              const RenderLimits& limits) {
   StageResults stages;
-  stages.field = load_scene_field(scene.field);
+  stages.field = load_scene_field(given.field);
+  // Everything from here on sees the field near the origin (single precision in Embree and
+  // the camera); the files' matrices put the origin back (write_outputs.cpp).
+  const Vec2 origin = local_origin(stages.field.mesh);
+  translate_points(stages.field.mesh, {-origin.x, -origin.y});
+  const SceneDesc scene = with_local_camera(given, origin);
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);
@@ -172,6 +189,7 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
       std::chrono::duration<double>(std::chrono::steady_clock::now() - options.start).count();
   std::unique_ptr<PreparedScene> prepared = assemble_scene(scene, std::move(stages), &options);
   prepared->seconds_prepare = seconds;
+  prepared->local_origin = origin;
   return prepared;
 }
 

@@ -73,6 +73,9 @@ struct PreparedScene {
   // λ_ref and A of the field (field_scale.h), in every eigenvalue mapping and τ_R of the scene.
   FieldScale field_scale;
   double seconds_prepare = 0;  // field, segmentation and cells (not the assembly)
+  // Where the field's own origin lies: the field, the camera and everything prepared are in
+  // local coordinates, the field's minus this (field/local_origin.h); 0 for most fields.
+  Vec2 local_origin{0, 0};
 
   PreparedScene(SceneDesc description, StageResults results, Camera cam)
       : scene(std::move(description)), stages(std::move(results)), camera(std::move(cam)) {}

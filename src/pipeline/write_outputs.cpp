@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/file_names.h"
 #include "core/output_kinds.h"
+#include "field/local_origin.h"
 #include "figure/annotation_overlay.h"
 #include "figure/cairo_figure.h"
 #include "output/exr_writer.h"
@@ -147,8 +148,10 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.software = run.software;
       h.scene_hash = scene.hash;
       h.render_identity = identity;
-      h.world_to_camera = prepared.camera.world_to_camera();
-      h.world_to_ndc = prepared.camera.world_to_ndc();
+      // In the field's own coordinates, as the data channels and the plane frame are.
+      h.world_to_camera =
+          from_field_coordinates(prepared.camera.world_to_camera(), prepared.local_origin);
+      h.world_to_ndc = from_field_coordinates(prepared.camera.world_to_ndc(), prepared.local_origin);
       h.samples_per_pixel = settings.spp;
       h.seed = settings.seed;
       h.lambda_ref = prepared.field_scale.lambda_ref;

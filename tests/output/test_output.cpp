@@ -17,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "field/invariants.h"
+#include "field/local_origin.h"
 #include "output/exr_reader.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
@@ -56,7 +57,10 @@ ExrHeader header_for(const RenderSettings& s) {
   h.tile_size = s.band_rows;
   h.software = "tensorloom test";
   h.scene_hash = "0123456789abcdef";
+  h.render_identity = "0123456789abcdef-fedcba9876543210";
   h.world_to_camera = small_scene().camera->world_to_camera();
+  // A translation no float holds (a mesh placed at 10^9 + 0.1).
+  h.world_to_ndc = from_field_coordinates(small_scene().camera->world_to_ndc(), {1e9 + 0.1, 0});
   h.samples_per_pixel = s.spp;
   h.lambda_ref = 0.246;
   h.relative_shear_constant = 0.0123;
@@ -230,8 +234,11 @@ TEST(ExrReader, ReadsBackTheWritersHeaderAndPixels) {
   EXPECT_EQ(h.lambda_ref, 0.246);
   EXPECT_EQ(h.samples_per_pixel, 2);
   EXPECT_EQ(h.dpi, 300);
-  for (std::size_t i = 0; i < 16; ++i)  // the matrix went through float
-    EXPECT_EQ(h.world_to_camera[i], static_cast<float>(w.world_to_camera[i])) << i;
+  // The matrices exactly: tensorloom's double copies beside the standard float ones (a mesh at
+  // 10^9 needs them).
+  EXPECT_EQ(h.world_to_camera, w.world_to_camera);
+  EXPECT_EQ(h.world_to_ndc, w.world_to_ndc);
+  EXPECT_EQ(h.render_identity, w.render_identity);
   EXPECT_EQ(h.plane_frame, w.plane_frame);  // doubles, exactly
   ExrWriter writer(again, h);
   for (int y = 16; y < 64; y += 16) {
