@@ -3,7 +3,8 @@
 
 add_library(tl_core core/error.cpp core/check.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
                     core/file_names.cpp
-                    core/interrupt.cpp core/input_file.cpp)
+                    core/interrupt.cpp core/input_file.cpp
+                    core/memory_estimate.cpp)
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_core)

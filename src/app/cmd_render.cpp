@@ -38,7 +38,8 @@ void print_summary(const PreparedScene& prepared, const std::vector<std::string>
   fmt::print("{}: {} cells, {} triangles, {} glyphs{}\n", prepared.stages.field.origin,
              prepared.stages.cells.cells.size(), prepared.embree->triangle_count(),
              prepared.glyphs.size(),
-             prepared.stages.cells_from_cache
+             // Both stages read back: one recomputed (a torn cache file) is not "from cache".
+             prepared.stages.segmentation_from_cache && prepared.stages.cells_from_cache
                  ? " (from cache)"
                  : fmt::format(" (prepared in {:.2f} s)", prepared.seconds_prepare));
   fmt::print("  image     {}x{}{}, {} spp, seed {}\n", settings.width, settings.height,
@@ -126,6 +127,8 @@ void register_render_command(CLI::App& app) {
     options.start = t0;
     const std::unique_ptr<PreparedScene> prepared =
         prepare_scene(scene, options, RenderLimits{st->max_pixels, st->max_samples});
+    if (const std::string note = isotropy_note(*prepared); !note.empty())
+      fmt::print(stderr, "tensorloom: warning: {}\n", note);
 
     Imf::setGlobalThreadCount(
         static_cast<int>(st->threads > 0 ? st->threads : tbb::info::default_concurrency()));

@@ -61,11 +61,15 @@ void check_indices(const TriMesh2& mesh, const std::string& file) {
 
 // Rejects zero-area triangles and turns clockwise ones counter-clockwise.
 std::size_t check_areas_and_orient(TriMesh2& mesh, const std::string& file) {
+  // The box of the points the triangles use: a far point no triangle uses (removed below)
+  // must not make every triangle look like zero area.
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
-  for (const Vec2& p : mesh.points) {
-    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
-    ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
-  }
+  for (const auto& tri : mesh.triangles)
+    for (const uint32_t v : tri) {
+      const Vec2 p = mesh.points[v];
+      xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
+      ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+    }
   const double min_area = 1e-14 * (xmax - xmin) * (ymax - ymin);
 
   std::size_t reoriented = 0;

@@ -35,7 +35,8 @@ const A* attribute(const Imf::Header& h, const char* name) {
 // The standard single-precision matrix, or tensorloom's double one beside it where present.
 std::array<double, 16> matrix(const Imf::Header& h, const char* name) {
   std::array<double, 16> out{};
-  if (const auto* d = attribute<Imf::M44dAttribute>(h, (std::string("tensorloom:") + name).c_str())) {
+  if (const auto* d =
+          attribute<Imf::M44dAttribute>(h, (std::string("tensorloom:") + name).c_str())) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) out[static_cast<std::size_t>(4 * r + c)] = d->value()[c][r];
     return out;
@@ -92,6 +93,7 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
   if (const auto* a = attribute<Imf::StringAttribute>(h, "software")) out.software = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:sceneHash"))
     out.scene_hash = a->value();
+  if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:note")) out.note = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:renderIdentity"))
     out.render_identity = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:seed"))

@@ -70,6 +70,7 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
       header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
   header.insert("software", Imf::StringAttribute(h.software));
   header.insert("tensorloom:sceneHash", Imf::StringAttribute(h.scene_hash));
+  if (!h.note.empty()) header.insert("tensorloom:note", Imf::StringAttribute(h.note));
   if (!h.render_identity.empty())
     header.insert("tensorloom:renderIdentity", Imf::StringAttribute(h.render_identity));
   header.insert("tensorloom:seed", Imf::StringAttribute(std::to_string(h.seed)));

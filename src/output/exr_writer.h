@@ -31,6 +31,7 @@ struct ExrHeader {
   // "tensorloom:renderIdentity": the whole image's scene (after overrides, without the crop)
   // and the field's digest, "<16 hex>-<16 hex>" — equal for every crop of one render.
   std::string render_identity;
+  std::string note;  // "tensorloom:note" when not empty: what a reader must know of the image
   std::array<double, 16> world_to_camera{}, world_to_ndc{};  // row-major, column vectors
   int samples_per_pixel = 1;
   unsigned long long seed = 0;

@@ -8,6 +8,8 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/interrupt.h"
+#include "core/memory_estimate.h"
+#include "field/eigen2.h"
 #include "field/geometry2.h"
 #include "field/local_origin.h"
 #include "glyphs/glyph_placement.h"
@@ -149,6 +151,14 @@ TensorField2 load_scene_field(const FieldDesc& field) {
 
 namespace {
 
+// Preparing (segmentation, cells, phases, the Embree scene) takes about 1.2 kB a vertex
+// (1.4 measured on the default scene's 513² field): refused before it starts if it cannot fit.
+void check_preparation_memory(double vertices, const std::string& file, const std::string& place) {
+  check_memory_estimate(1.2e3 * vertices, file, place,
+                        fmt::format("preparing a field of {:.0f} vertices", vertices),
+                        "coarsen the mesh (or the built-in resolution), or cut a smaller part");
+}
+
 // The scene with its camera's points in the field's local coordinates (local_origin.h).
 SceneDesc with_local_camera(SceneDesc scene, Vec2 origin) {
   for (std::optional<Vec3>* p : {&scene.camera.eye, &scene.camera.target})
@@ -161,12 +171,17 @@ SceneDesc with_local_camera(SceneDesc scene, Vec2 origin) {
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, const PipelineOptions& options,
                                              const RenderLimits& limits) {
   StageResults stages;
+  if (given.field.file.empty())  // before the built-in field is made (36 s at 8193²)
+    check_preparation_memory(builtin_vertex_count(given.field.builtin), given.path,
+                             "field.builtin.resolution");
   stages.field = load_scene_field(given.field);
   // Everything from here on sees the field near the origin (single precision in Embree and
   // the camera); the files' matrices put the origin back (write_outputs.cpp).
   const Vec2 origin = local_origin(stages.field.mesh);
   translate_points(stages.field.mesh, {-origin.x, -origin.y});
   const SceneDesc scene = with_local_camera(given, origin);
+  check_preparation_memory(static_cast<double>(stages.field.mesh.points.size()), given.path,
+                           "field");
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);
@@ -202,6 +217,11 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
       p->stages.scale ? *p->stages.scale : resolve_field_scale(field, scene.field.scale);
   const double A = p->field_scale.relative_shear_constant;
   const double lambda_ref = p->field_scale.lambda_ref;
+  for (const SymTensor2& t : field.tensors) {
+    const Eigen2 e = eigen_decompose(t);
+    p->largest_relative_shear =
+        std::max(p->largest_relative_shear, (e.lambda1 - e.lambda2) / lambda_ref);
+  }
   std::vector<Layer> layers = scene.layers;
   // The domain's width in film pixels, in the pixels the phases take (default_pixel).
   const Box2 box = bounding_box(field.mesh.points);

@@ -76,6 +76,11 @@ struct PreparedScene {
   // Where the field's own origin lies: the field, the camera and everything prepared are in
   // local coordinates, the field's minus this (field/local_origin.h); 0 for most fields.
   Vec2 local_origin{0, 0};
+  // The largest τ = λ1 − λ2 over the field's points, over λ_ref: below 1e-6 the field is
+  // isotropic everywhere and has no principal directions, so the directions that patterns and
+  // glyphs draw are arbitrary — the render says so (isotropic_everywhere).
+  double largest_relative_shear = 0;
+  bool isotropic_everywhere() const { return largest_relative_shear <= 1e-6; }
 
   PreparedScene(SceneDesc description, StageResults results, Camera cam)
       : scene(std::move(description)), stages(std::move(results)), camera(std::move(cam)) {}

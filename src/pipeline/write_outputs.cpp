@@ -53,6 +53,16 @@ std::string same_file_key(const std::string& file) {
 
 }  // namespace
 
+// What the image cannot show: a field isotropic everywhere has no principal directions.
+std::string isotropy_note(const PreparedScene& prepared) {
+  if (!prepared.isotropic_everywhere()) return "";
+  return fmt::format(
+      "the field is isotropic everywhere (largest lambda1 - lambda2 is {:.2g} "
+      "lambda_ref): it has no principal directions; the directions patterns and "
+      "glyphs draw are arbitrary",
+      prepared.largest_relative_shear);
+}
+
 void check_output_names(const std::vector<std::string>& files, const std::string& where) {
   if (files.empty())
     throw InputError(where, "output.files", "nothing to write",
@@ -148,10 +158,12 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.software = run.software;
       h.scene_hash = scene.hash;
       h.render_identity = identity;
+      h.note = isotropy_note(prepared);
       // In the field's own coordinates, as the data channels and the plane frame are.
       h.world_to_camera =
           from_field_coordinates(prepared.camera.world_to_camera(), prepared.local_origin);
-      h.world_to_ndc = from_field_coordinates(prepared.camera.world_to_ndc(), prepared.local_origin);
+      h.world_to_ndc =
+          from_field_coordinates(prepared.camera.world_to_ndc(), prepared.local_origin);
       h.samples_per_pixel = settings.spp;
       h.seed = settings.seed;
       h.lambda_ref = prepared.field_scale.lambda_ref;

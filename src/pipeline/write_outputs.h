@@ -27,6 +27,10 @@ struct OutputRun {
 void write_outputs(const PreparedScene& prepared, const std::vector<std::string>& files,
                    const OutputRun& run);
 
+// The note every EXR of this render carries ("tensorloom:note"), "" when none: a field
+// isotropic everywhere (PreparedScene::isotropic_everywhere) draws directions it does not have.
+std::string isotropy_note(const PreparedScene& prepared);
+
 // Throws InputError naming `where` unless every file has an extension we write, no two name
 // the same file, and each one's folder exists and is writable (and the name is not a folder):
 // checked before any long work, so a run does not fail after its render.

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/memory_estimate.h"
 #include "sources/cantilever.h"
 #include "sources/cube_load.h"
 #include "sources/plane_cut.h"
@@ -61,13 +62,33 @@ std::pair<int, int> parse_resolution(const std::string& text) {
   return {nx, ny};
 }
 
+// A grid's field (points, tensors, two triangles a cell) and its making take about 150 bytes
+// a vertex: estimated before anything is allocated.
+void check_grid_memory(int nx, int ny, const std::string& resolution) {
+  const double vertices = static_cast<double>(nx) * ny;
+  check_memory_estimate(
+      150 * vertices, "", "--resolution '" + resolution + "'",
+      "a built-in field of " + std::to_string(nx) + "x" + std::to_string(ny) + " vertices",
+      "lower the resolution (field.builtin.resolution)");
+}
+
+// The grid's vertices along and across: one number N is N × N, or for the cantilever N
+// along the beam and as many across as keep the grid square.
+std::pair<int, int> grid_size(const BuiltinField& o) {
+  auto [nx, ny] = parse_resolution(o.resolution);
+  if (ny == 0 && o.load == "cantilever") {
+    const Cantilever beam;
+    ny = std::max(static_cast<int>((nx - 1) * beam.depth / beam.length) + 1, 2);
+  }
+  return {nx, ny == 0 ? nx : ny};
+}
+
 TensorField2 make_cantilever_field(const BuiltinField& o) {
   Cantilever beam;
   beam.load = o.magnitude;
-  auto [nx, ny] = parse_resolution(o.resolution);
-  // One number is the count along the beam; across it, as many as keep the grid square.
-  if (ny == 0) ny = static_cast<int>((nx - 1) * beam.depth / beam.length) + 1;
-  return sample_cantilever(beam, nx, std::max(ny, 2));
+  const auto [nx, ny] = grid_size(o);
+  check_grid_memory(nx, ny, o.resolution);
+  return sample_cantilever(beam, nx, ny);
 }
 
 }  // namespace
@@ -96,9 +117,14 @@ TensorField2 make_builtin_field(const BuiltinField& o) {
   } else {
     cut = parse_axis_plane(o.plane, loads.half_size);
   }
-  auto [nx, ny] = parse_resolution(o.resolution);
-  if (ny == 0) ny = nx;
+  const auto [nx, ny] = grid_size(o);
+  check_grid_memory(nx, ny, o.resolution);
   return sample_plane_cut(loads, cut, nx, ny);
+}
+
+double builtin_vertex_count(const BuiltinField& o) {
+  const auto [nx, ny] = grid_size(o);
+  return static_cast<double>(nx) * ny;
 }
 
 }  // namespace tl

@@ -27,4 +27,7 @@ struct BuiltinField {
 // Builds the field; throws InputError on impossible parameters.
 TensorField2 make_builtin_field(const BuiltinField& description);
 
+// How many vertices make_builtin_field will make (for estimates before it runs).
+double builtin_vertex_count(const BuiltinField& description);
+
 }  // namespace tl

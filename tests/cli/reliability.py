@@ -11,7 +11,6 @@ errors, infinities written for 1e155 stresses, SIGTERM exiting 130, a page ignor
     reliability.py TENSORLOOM SCENES_DIR [CASE ...]
 """
 import os
-import resource
 import shutil
 import signal
 import subprocess
@@ -46,6 +45,16 @@ def refused(args, message, timeout=60):
     expect(message in err, f"the message names the cause ({message!r})", err[-400:])
     expect("internal error" not in err, "not an internal error", err[-400:])
     return err
+
+
+def peak_mb(args, timeout=60):
+    """The peak resident memory of one tensorloom run, in MB (measured in a process of its own,
+    so that no earlier run's peak counts)."""
+    probe = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], capture_output=True);"
+             "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    p = subprocess.run([sys.executable, "-c", probe, TL] + args, cwd=WORK, capture_output=True,
+                       text=True, timeout=timeout)
+    return int(p.stdout) / 1024
 
 
 def temporaries(folder):
@@ -167,12 +176,20 @@ def case_big_file_judged_by_its_start():
     big = path("not_a_field.dat")
     with open(big, "wb") as f:
         f.truncate(3 << 30)  # 3 GB of zeros, sparse on disk
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     refused(["info", big], "not a format tensorloom reads", timeout=60)
-    peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    peak = peak_mb(["info", big])
     os.remove(big)
-    expect(peak_mb < 1000 or peak_mb <= before / 1024, "not read whole",
-           f"peak {peak_mb:.0f} MB for a 3 GB file")
+    expect(peak < 1000, "not read whole", f"peak {peak:.0f} MB for a 3 GB file")
+
+
+def case_builtin_resolution_estimated_first():
+    """16385² (allowed) once allocated 4 GB and ran on; refused at once, in little memory."""
+    refused(["field", "--resolution", "16385", "-o", "huge.vtu"], "needs about", timeout=30)
+    refused(["render", FIG4A, "--set", 'field.builtin.resolution="16385"', "--no-cache",
+             "-o", "huge.exr"], "field.builtin.resolution: preparing a field", timeout=30)
+    peak = peak_mb(["field", "--resolution", "16385", "-o", "huge.vtu"])
+    expect(peak < 1000, "refused before the field is made", f"peak {peak:.0f} MB")
+    expect(not os.path.exists(path("huge.vtu")), "nothing written")
 
 
 # --- item 8: every output is checked before the long work ----------------------------------
@@ -243,9 +260,12 @@ def case_cache_appended_bytes():
     seg = [f for f in os.listdir(cache) if f.startswith("segmentation-")][0]
     with open(os.path.join(cache, seg), "ab") as f:
         f.write(b"appended")
-    status, err, _ = run(args)
-    expect(status == 0 and "bytes appended" in err and "truncated" not in err,
-           "appended bytes are called appended", err)
+    p = subprocess.run([TL] + [a for a in args if a != "-q"], cwd=WORK, capture_output=True,
+                       text=True, timeout=120)
+    expect(p.returncode == 0 and "bytes appended" in p.stderr and "truncated" not in p.stderr,
+           "appended bytes are called appended", p.stderr)
+    expect("(from cache)" not in p.stdout, "a recomputed segmentation is not 'from cache'",
+           p.stdout)
 
 
 # --- item 2: assemble refuses crops of another render ---------------------------------------
@@ -299,7 +319,8 @@ def case_assemble_refuses_other_renders():
     shutil.copy(path(f"{other}/crops/crop-0001.png"), path(f"{out}/crops/crop-0001.png"))
     with open(path(f"{out}/final.exr"), "rb") as f:
         before = f.read()
-    refused(["assemble", out], "rendered from another scene than the farm's")
+    err = refused(["assemble", out], "rendered from another scene than the farm's")
+    expect("crop-0001.png" in err and "libpng" not in err, "names the preview crop", err)
     with open(path(f"{out}/final.exr"), "rb") as f:
         expect(f.read() == before, "the earlier assembly is left as it was")
     expect(not temporaries(path(out)), "no temporaries", str(temporaries(path(out))))
@@ -309,6 +330,39 @@ def case_farm_refuses_annotations_in_exr():
     refused(["farm", FIG6A, "--tasks", "2", "--out", "farm_annotated", "-o", "f.exr", "--set",
              "output.annotations_in_exr=true", "--set", "annotations.placement=inside-top-left"],
             "annotations are drawn on the whole image")
+
+
+# --- item 9: a field with no principal directions says so ----------------------------------
+def constant_field(name, xx, yy):
+    """A constant tensor on a 17² grid of [-1, 1]², as legacy VTK."""
+    n = 17
+    pts = [(-1 + i / 8, -1 + j / 8) for j in range(n) for i in range(n)]
+    tris = []
+    for j in range(n - 1):
+        for i in range(n - 1):
+            v = j * n + i
+            tris += [(v, v + 1, v + n + 1), (v, v + n + 1, v + n)]
+    write(name, "# vtk DataFile Version 3.0\nc\nASCII\nDATASET UNSTRUCTURED_GRID\n" +
+          f"POINTS {len(pts)} double\n" + "".join(f"{x} {y} 0\n" for x, y in pts) +
+          f"CELLS {len(tris)} {4 * len(tris)}\n" +
+          "".join(f"3 {a} {b} {c}\n" for a, b, c in tris) +
+          f"CELL_TYPES {len(tris)}\n" + "5\n" * len(tris) +
+          f"POINT_DATA {len(pts)}\nTENSORS stress double\n" +
+          f"{xx} 0 0\n0 {yy} 0\n0 0 0\n" * len(pts))
+
+
+def case_isotropic_field_says_so():
+    constant_field("isotropic.vtk", -2, -2)
+    constant_field("anisotropic.vtk", -2, -1)
+    for name, isotropic in (("isotropic", True), ("anisotropic", False)):
+        status, err, _ = run(["render", f"{name}.vtk", "--size", "64x0", "--no-cache", "-q",
+                              "-o", f"{name}.exr"])
+        expect(status == 0, f"{name} renders", err)
+        info = subprocess.run(["oiiotool", "--info", "-v", f"{name}.exr"], cwd=WORK,
+                              capture_output=True, text=True).stdout
+        said = "isotropic everywhere" in err, "tensorloom:note" in info
+        expect(said == (isotropic, isotropic), f"{name}: the warning and the EXR's note",
+               f"stderr {said[0]}, note {said[1]}")
 
 
 # --- items 5, 6: a signal ends every phase promptly, leaving the old outputs -----------------

@@ -80,6 +80,17 @@ TEST(MeshValidation, ErrorsNameTheElement) {
   }
 }
 
+// Issue 34: an unused point far away (1e12) once made the bounding box, and so the zero-area
+// threshold, so large that triangle 0 was refused as "zero-area".
+TEST(MeshValidation, AFarUnusedPointDoesNotMakeTrianglesZeroArea) {
+  TensorField2 f = square();
+  f.mesh.points.push_back({1e12, 1e12});
+  f.tensors.push_back(SymTensor2{1, 0, 2});
+  const ValidationReport r = validate_and_repair(f, "x");
+  EXPECT_EQ(r.removed_vertices, 1u);
+  EXPECT_EQ(f.mesh.triangles.size(), 2u);
+}
+
 TEST(MeshValidation, RepairsWindingAndUnusedVertices) {
   TensorField2 f = square();
   f.mesh.triangles[1] = {0, 3, 2};                      // clockwise
