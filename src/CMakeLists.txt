@@ -163,7 +163,7 @@ tensorloom_target_defaults(tl_scene)
 # The pipeline stage: a scene description to a prepared scene (field, cached segmentation and
 # cells, ranges, glyphs, overlays, Embree scene, camera) — and, in a library of its own so that
 # test binaries that render to memory do not load OpenImageIO, on to the output files.
-add_library(tl_pipeline pipeline/stage_cache.cpp pipeline/camera_setup.cpp
+add_library(tl_pipeline pipeline/stage_cache.cpp pipeline/cache_folder.cpp pipeline/camera_setup.cpp
                         pipeline/color_ranges.cpp pipeline/prepared_scene.cpp)
 target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_segmentation
                                          tl_sources PRIVATE fmt::fmt TBB::tbb)
@@ -183,6 +183,7 @@ add_executable(tensorloom
   app/cmd_segment.cpp
   app/cmd_render.cpp
   app/cmd_farm.cpp
+  app/cmd_cache.cpp
   app/scene_overrides.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)

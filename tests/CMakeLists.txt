@@ -201,6 +201,11 @@ add_test(NAME cli.figure_outputs
 set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figure-outputs-ok")
 # A farm's crops, rendered by its local script and assembled, equal the single render byte for
 # byte (tests/cli/farm_local.sh); tools/farm-test.sh runs the same on a local Slurm.
+# Issue 33: the cache's size limit (least recently used files go) and `tensorloom cache`.
+add_test(NAME cli.cache_command
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cache_command.sh $<TARGET_FILE:tensorloom>
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.cache_command PROPERTIES PASS_REGULAR_EXPRESSION "cache-command-ok")
 # Issue 34, item 3: a mesh at 10^6 and 10^9 renders the EXR it renders at the origin.
 add_test(NAME cli.far_from_origin
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_from_origin.sh $<TARGET_FILE:tensorloom>)

@@ -123,6 +123,7 @@ void register_render_command(CLI::App& app) {
     PipelineOptions options;
     options.cache_dir = st->cache_dir.empty() ? scene.output.cache_dir : st->cache_dir;
     options.use_cache = !st->no_cache;
+    options.cache_limit_bytes = scene.output.cache_limit_mb * 1e6;
     options.progress = terminal;
     options.start = t0;
     const std::unique_ptr<PreparedScene> prepared =

@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/json_reader.h"
 #include "output/segmentation_png.h"
+#include "pipeline/cache_folder.h"
 #include "pipeline/stage_cache.h"
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
@@ -136,6 +137,7 @@ void register_segment_command(CLI::App& app) {
     options.use_cache = !st->no_cache;
     options.progress = !st->quiet && ::isatty(2);
     options.start = t0;
+    const auto run_start = std::filesystem::file_time_type::clock::now();
     CachedStages prepared = prepare_segmentation(field, params, options);
     const std::optional<Segmentation>& seg = prepared.segmentation;
     const bool from_cache = prepared.segmentation_from_cache;
@@ -144,6 +146,7 @@ void register_segment_command(CLI::App& app) {
     if (!st->cells.empty() || !st->json.empty())
       prepare_cells(prepared, field, CellParams{}, options);
     const std::optional<CellGeometry>& cells = prepared.cells;
+    if (options.use_cache) trim_cache(cache_folder(options), options.cache_limit_bytes, run_start);
     const bool cells_from_cache = prepared.cells_from_cache;
     const SegmentationQuality quality = measure_segmentation_quality(field, *seg);
     DeferredCommits commits;  // the outputs take their names together, or none does

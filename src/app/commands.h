@@ -10,5 +10,6 @@ void register_info_command(CLI::App& app);
 void register_segment_command(CLI::App& app);
 void register_render_command(CLI::App& app);
 void register_farm_commands(CLI::App& app);  // farm and assemble
+void register_cache_command(CLI::App& app);
 
 }  // namespace tl

@@ -5,6 +5,7 @@
 //   tensorloom render SCENE.json  ray-trace a scene to EXR and PNG (and PDF/SVG figures)
 //   tensorloom farm SCENE.json …  split a render into crop tasks (Slurm or local)
 //   tensorloom assemble DIR       the crops into the final image
+//   tensorloom cache list|size|clear   the stage cache folder
 // Errors a user can fix are printed as one line on stderr with exit status 2 (the command
 // line's own errors too); out of memory 3, internal errors 4, an interrupt 128 + the signal
 // (130 for SIGINT, 143 for SIGTERM) — docs/command-line.md, "Exit status".
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   tl::register_segment_command(app);
   tl::register_render_command(app);
   tl::register_farm_commands(app);
+  tl::register_cache_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 
 #include "core/check.h"
@@ -14,6 +15,7 @@
 #include "field/local_origin.h"
 #include "glyphs/glyph_placement.h"
 #include "phase/phase_setup.h"
+#include "pipeline/cache_folder.h"
 #include "pipeline/camera_setup.h"
 #include "pipeline/color_ranges.h"
 #include "pipeline/side_by_side.h"
@@ -170,6 +172,7 @@ SceneDesc with_local_camera(SceneDesc scene, Vec2 origin) {
 
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, const PipelineOptions& options,
                                              const RenderLimits& limits) {
+  const auto run_start = std::filesystem::file_time_type::clock::now();
   StageResults stages;
   if (given.field.file.empty())  // before the built-in field is made (36 s at 8193²)
     check_preparation_memory(builtin_vertex_count(given.field.builtin), given.path,
@@ -205,6 +208,8 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, const Pipel
   std::unique_ptr<PreparedScene> prepared = assemble_scene(scene, std::move(stages), &options);
   prepared->seconds_prepare = seconds;
   prepared->local_origin = origin;
+  if (options.use_cache)  // the least recently used files beyond the limit, not this run's
+    trim_cache(cache_folder(options), options.cache_limit_bytes, run_start);
   return prepared;
 }
 

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "phase/stripe_phase_io.h"
+#include "pipeline/cache_folder.h"
 #include "segmentation/cache.h"
 
 namespace tl {
@@ -28,7 +29,10 @@ std::optional<T> load_or_build(bool use_cache, const std::string& dir, const std
       fmt::print(stderr, "tensorloom: warning: cache {} {}; recomputing\n", file, why);
   }
   from_cache = value.has_value();
-  if (value) return value;
+  if (value) {
+    mark_used(file);  // its time is its last use: the trim keeps what is used
+    return value;
+  }
   value = build();
   if (use_cache) {
     std::error_code ec;
@@ -42,18 +46,18 @@ std::optional<T> load_or_build(bool use_cache, const std::string& dir, const std
   return value;
 }
 
-std::string cache_dir(const PipelineOptions& o) {
+}  // namespace
+
+std::string cache_folder(const PipelineOptions& o) {
   return o.cache_dir.empty() ? default_cache_dir() : o.cache_dir;
 }
-
-}  // namespace
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options) {
   CachedStages p;
   p.field_digest = digest_field(field);
   p.segmentation_key = segmentation_cache_key(p.field_digest, params);
-  const std::string dir = cache_dir(options);
+  const std::string dir = cache_folder(options);
   // Temporaries of runs killed while they wrote the cache (13 MB each for a phase).
   if (options.use_cache) remove_stale_temporaries(dir);
   p.segmentation_cache_file = dir + "/segmentation-" + p.segmentation_key + ".bin";
@@ -86,7 +90,7 @@ CachedStages prepare_segmentation(const TensorField2& field, const SegmentationP
 
 void prepare_cells(CachedStages& p, const TensorField2& field, const CellParams& params,
                    const PipelineOptions& options) {
-  const std::string dir = cache_dir(options);
+  const std::string dir = cache_folder(options);
   const std::string key = cell_geometry_cache_key(p.segmentation_key, params);
   const std::string file = dir + "/cells-" + key + ".bin";
   p.cells = load_or_build<CellGeometry>(
@@ -103,7 +107,7 @@ StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& d
   if (!options || !options->use_cache) {
     phase = solve_stripe_phase(field, params);
   } else {
-    const std::string dir = cache_dir(*options);
+    const std::string dir = cache_folder(*options);
     const std::string key =
         stripe_phase_cache_key(segmentation_cache_key(digest, SegmentationParams{}), params);
     const std::string file = dir + "/phase-" + key + ".bin";

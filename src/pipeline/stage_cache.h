@@ -19,6 +19,9 @@ struct PipelineOptions {
   std::string cache_dir;  // empty: default_cache_dir()
   bool use_cache = true;
   bool progress = false;  // a progress line on stderr (callers pass isatty and not --quiet)
+  // The folder is trimmed to this after a run, least recently used files first
+  // (cache_folder.h; output.cache_limit_mb).
+  double cache_limit_bytes = 500e6;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 
@@ -29,6 +32,9 @@ struct CachedStages {
   std::string segmentation_key, segmentation_cache_file;
   FieldDigest field_digest;  // the field's share of the keys, for the phases' keys too
 };
+
+// The cache folder the options name (the default one when they name none).
+std::string cache_folder(const PipelineOptions& options);
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options);

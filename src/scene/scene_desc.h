@@ -47,8 +47,9 @@
 //                   (src/figure/annotations.h): colour bars, scale bar and legends in PDF/SVG
 //                   figures and in the previews; "field.length_unit" labels the scale bar
 //   "output":       {"files": ["default.exr", "default.png"], "compression": "zip",
-//                    "cache_dir": "", "annotations_in_exr": false}  (relative to the working
-//                    directory)
+//                    "cache_dir": "", "cache_limit_mb": 500, "annotations_in_exr": false}
+//                    (relative to the working directory; the cache is trimmed to its limit,
+//                    least recently used files first)
 // }
 #pragma once
 
@@ -123,7 +124,8 @@ struct PostDesc {
 struct OutputDesc {
   std::vector<std::string> files;
   std::string compression = "zip";
-  std::string cache_dir;  // empty: the default cache folder
+  std::string cache_dir;        // empty: the default cache folder
+  double cache_limit_mb = 500;  // the cache folder is trimmed to this (pipeline/cache_folder.h)
   // The annotations (inside-* placements) burnt into the EXR's colour; data channels unchanged.
   bool annotations_in_exr = false;
 };

@@ -346,6 +346,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
     out.string_list("files", s.output.files, {});
     out.string("compression", s.output.compression, {"none", "zip", "zips", "piz", "rle"});
     out.string("cache_dir", s.output.cache_dir);
+    out.number("cache_limit_mb", s.output.cache_limit_mb, 1, 1e9);
     out.boolean("annotations_in_exr", s.output.annotations_in_exr);
     out.finish();
     if (s.output.annotations_in_exr && (!s.annotations || is_margin(s.annotations->placement)))
