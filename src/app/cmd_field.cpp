@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/field_options.h"
 #include "field/field_summary.h"
+#include "pipeline/write_outputs.h"
 #include "sources/vtu_writer.h"
 
 namespace tl {
@@ -37,6 +38,7 @@ void register_field_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", state->quiet, "Print nothing on success");
   cmd->callback([state, cmd] {
     check_field_source_options(*cmd, state->input);
+    check_output_places({state->output});  // before a large field is made
     const auto start = std::chrono::steady_clock::now();
     const bool from_file = !state->input.empty();
     const TensorField2 field =

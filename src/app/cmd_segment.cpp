@@ -21,6 +21,7 @@
 #include "output/segmentation_png.h"
 #include "pipeline/cache_folder.h"
 #include "pipeline/stage_cache.h"
+#include "pipeline/write_outputs.h"
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
 #include "segmentation/params_json.h"
@@ -120,6 +121,10 @@ void register_segment_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", st->quiet, "Print nothing on success");
   cmd->callback([st, cmd] {
     check_field_source_options(*cmd, st->input);
+    std::vector<std::string> outputs;  // checked before the segmentation, which can be long
+    for (const std::string* o : {&st->json, &st->vtk, &st->cells, &st->png})
+      if (!o->empty()) outputs.push_back(*o);
+    check_output_places(outputs);
     std::unique_ptr<tbb::global_control> threads;
     if (st->threads > 0)
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

@@ -67,12 +67,17 @@ void check_output_names(const std::vector<std::string>& files, const std::string
   if (files.empty())
     throw InputError(where, "output.files", "nothing to write",
                      "give -o out.exr (or out.png), or list files in output.files");
-  std::set<std::string> seen;
-  for (const std::string& o : files) {
+  for (const std::string& o : files)
     if (!output_kind(o))
       throw InputError("", "-o " + o, "unknown output format", output_kinds_help());
+  check_output_places(files);
+}
+
+void check_output_places(const std::vector<std::string>& files) {
+  std::set<std::string> seen;
+  for (const std::string& o : files) {
     if (!seen.insert(same_file_key(o)).second)
-      throw InputError("", "-o " + o, "this file is named twice among the outputs",
+      throw InputError(o, "", "this file is named twice among the outputs",
                        "name each output once");
     check_writable_place(o);
   }

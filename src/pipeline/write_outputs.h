@@ -35,5 +35,8 @@ std::string isotropy_note(const PreparedScene& prepared);
 // the same file, and each one's folder exists and is writable (and the name is not a folder):
 // checked before any long work, so a run does not fail after its render.
 void check_output_names(const std::vector<std::string>& files, const std::string& where);
+// The second half alone, for any command's outputs (segment's reports, field's .vtu): no two
+// name the same file, each one's folder exists and is writable, and the name is no folder.
+void check_output_places(const std::vector<std::string>& files);
 
 }  // namespace tl

@@ -201,6 +201,9 @@ def case_outputs_checked_first():
     refused(base + ["-o", "a.exr", "-o", "no_such_folder/a.pdf"], "does not exist")
     os.makedirs(path("folder.png"), exist_ok=True)
     refused(base + ["-o", "folder.png"], "a folder has this name")
+    refused(["segment", "--resolution", "65", "--cache-dir", fresh, "--json", "r.json",
+             "--png", "no_such_folder/r.png"], "does not exist")
+    refused(["field", "--resolution", "65", "-o", "no_such_folder/f.vtu"], "does not exist")
     expect(not os.path.exists(fresh), "refused before the segmentation (no cache made)")
     expect(not os.path.exists(path("a.exr")), "no output written")
 
