@@ -13,6 +13,15 @@ EllipsoidFrame frame_of(const Ellipsoid& e) {
   return f;
 }
 
+bool inside_clip(const EllipsoidFrame& f, Vec3 p) {
+  if (!f.clip) return true;
+  bool inside = false;  // crossings of the ray from p towards +x
+  for (const auto& [a, b] : *f.clip)
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
+      inside = !inside;
+  return inside;
+}
+
 bool intersect(const Ellipsoid& e, Vec3 origin, Vec3 direction, double t_min, double t_max,
                EllipsoidHit& hit) {
   return intersect(frame_of(e), origin, direction, t_min, t_max, hit);

@@ -11,7 +11,9 @@
 // meets it at t = 4.5 with normal (0, 0, 1).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "field/tensor2.h"
 #include "field/vec.h"
@@ -42,7 +44,14 @@ struct EllipsoidHit {
 struct EllipsoidFrame {
   const Ellipsoid* glyph = nullptr;
   double inv_radius[3] = {};  // 1 / radius, one division per axis and glyph
+  // When set, a hit whose (x, y) lies outside this region (the even-odd rule over its edges:
+  // a cell's outer loop and holes) is a miss — a glyph cut at its cell's sides (fit "clip").
+  // Only the nearest hit is tested: exact for views straight down, as figures are.
+  const std::vector<std::array<Vec2, 2>>* clip = nullptr;
 };
+
+// Whether (x, y) of `p` lies inside the frame's clip region (always, without one).
+bool inside_clip(const EllipsoidFrame& f, Vec3 p);
 EllipsoidFrame frame_of(const Ellipsoid& e);
 
 // The nearest intersection with t in (t_min, t_max), if any (a superquadric glyph is passed on

@@ -144,6 +144,9 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
         } else if (p.fit == GlyphFit::kShrink) {
           scale_glyph(g, std::min(scale, fit[i]));
           st.shrunk += fit[i] < scale;
+        } else if (p.fit == GlyphFit::kClip) {
+          scale_glyph(g, scale);  // at the scale; the render cuts it at its cell's sides
+          st.clipped += fit[i] < scale;
         } else {
           scale_glyph(g, scale);  // every glyph at the one scale (an explicit one may not fit)
         }

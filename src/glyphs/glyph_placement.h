@@ -30,7 +30,11 @@
 //                                             shrunk (shape kept) to that — bigger glyphs, but
 //                                             the shrunk ones are not at the scale; cell: every
 //                                             glyph scaled to fill 0.9 of its own cell's room
-//                                             (sizes no longer compare, shapes do)
+//                                             (sizes no longer compare, shapes do); clip: every
+//                                             glyph at the shrink's scale, and where one is
+//                                             larger than its cell it is cut at the cell's
+//                                             sides (the render misses it outside its cell:
+//                                             sizes compare, and no glyph covers a neighbour)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
 //   mapping    "mapping"     {a:1, sigma:0.8} F of Eq. 2
 //   shape      "shape"       "ellipsoid"      ellipsoid | superquadric (superquadric.h: its
@@ -54,7 +58,7 @@ namespace tl {
 
 enum class GlyphPlacement { kBarycentroids, kVertices, kGrid, kBoundaryPoints };
 enum class GlyphShape { kEllipsoid, kSuperquadric };
-enum class GlyphFit { kScale, kShrink, kCell };
+enum class GlyphFit { kScale, kShrink, kCell, kClip };
 
 struct GlyphPlacementParams {
   GlyphPlacement placement = GlyphPlacement::kBarycentroids;
@@ -87,8 +91,9 @@ std::vector<std::array<Vec2, 2>> cell_boundary_edges(const CellMesh& cell);
 double glyph_fit(const std::vector<std::array<Vec2, 2>>& boundary, const Ellipsoid& glyph);
 
 struct GlyphPlacementStats {
-  double scale = 0;                               // the one scale used (world units per unit of F)
-  int shrunk = 0;                                 // barycentroid glyphs shrunk to fit their cell
+  double scale = 0;  // the one scale used (world units per unit of F)
+  int shrunk = 0;    // barycentroid glyphs shrunk to fit their cell
+  int clipped = 0;   // barycentroid glyphs larger than their cell, cut at its sides (fit clip)
   double min_axis_ratio = 0, max_axis_ratio = 0;  // in-plane radii, larger over smaller
 };
 

@@ -237,6 +237,9 @@ FigureContent figure_content(const PreparedScene& p) {
         fmt::format("λref = {:.3g}{}; {}", f.lambda_ref, unit.empty() ? "" : " " + unit,
                     p.glyphs_shrunk > 0
                         ? fmt::format("{} glyphs shrunk to fit their cells", p.glyphs_shrunk)
+                    : p.glyphs_clipped > 0
+                        ? fmt::format("every glyph at this scale, {} cut at their cells' sides",
+                                      p.glyphs_clipped)
                         : std::string("every glyph at this scale"))};
   }
   return c;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <unordered_map>
 
 #include "core/check.h"
 #include "core/error.h"
@@ -161,6 +162,19 @@ void check_preparation_memory(double vertices, const std::string& file, const st
                         "coarsen the mesh (or the built-in resolution), or cut a smaller part");
 }
 
+// Per glyph, the boundary edges of the cell it stands for (fit "clip"; none for a glyph of no
+// cell).
+std::vector<std::vector<std::array<Vec2, 2>>> glyph_clip_regions(
+    const std::vector<Ellipsoid>& glyphs, const CellGeometry& cells) {
+  std::unordered_map<uint32_t, const CellMesh*> by_id;
+  for (const CellMesh& c : cells.cells) by_id[c.cell] = &c;
+  std::vector<std::vector<std::array<Vec2, 2>>> clips(glyphs.size());
+  for (std::size_t i = 0; i < glyphs.size(); ++i)
+    if (const auto it = by_id.find(glyphs[i].cell); it != by_id.end())
+      clips[i] = cell_boundary_edges(*it->second);
+  return clips;
+}
+
 // The scene with its camera's points in the field's local coordinates (local_origin.h).
 SceneDesc with_local_camera(SceneDesc scene, Vec2 origin) {
   for (std::optional<Vec3>* p : {&scene.camera.eye, &scene.camera.target})
@@ -260,8 +274,11 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
     p->glyphs = place_glyphs(field, *p->locator, p->stages.cells, placement, &stats);
     p->glyph_scale = stats.scale;
     p->glyphs_shrunk = stats.shrunk;
+    p->glyphs_clipped = stats.clipped;
   }
-  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs);
+  if (scene.glyphs && scene.glyphs->placement.fit == GlyphFit::kClip)  // given glyphs too
+    p->glyph_clips = glyph_clip_regions(p->glyphs, p->stages.cells);
+  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs, &p->glyph_clips);
 
   RenderSettings& s = p->settings;
   s.width = framing.width;

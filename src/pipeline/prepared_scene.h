@@ -59,6 +59,10 @@ struct PreparedScene {
   std::vector<Ellipsoid> glyphs;
   double glyph_scale = 0;  // world units per unit of F (Eq. 2); 0: glyphs given, not placed
   int glyphs_shrunk = 0;   // glyphs drawn below that scale to fit their cells (fit "shrink")
+  int glyphs_clipped = 0;  // glyphs at that scale cut at their cells' sides (fit "clip")
+  // Per glyph, its cell's boundary edges where fit is "clip" (else empty): the Embree scene
+  // misses a glyph outside its cell (EllipsoidFrame::clip).
+  std::vector<std::vector<std::array<Vec2, 2>>> glyph_clips;
   GlyphStyle glyph_style;
   std::vector<PreparedLayer> layers;
   std::unique_ptr<EmbreeScene> embree;

@@ -66,6 +66,13 @@ void intersect_valid_rays(const EllipsoidFrame& e, const int* valid, RTCRayN* ra
   if (rays.count > 0) flush();
 }
 
+// Where ray i of the packet meets the surface at t.
+Vec3 hit_point(RTCRayN* ray, unsigned n, unsigned i, double t) {
+  return {RTCRayN_org_x(ray, n, i) + t * RTCRayN_dir_x(ray, n, i),
+          RTCRayN_org_y(ray, n, i) + t * RTCRayN_dir_y(ray, n, i),
+          RTCRayN_org_z(ray, n, i) + t * RTCRayN_dir_z(ray, n, i)};
+}
+
 void intersect_n(const RTCIntersectFunctionNArguments* args) {
   const EllipsoidFrame& e = frame_of(args->geometryUserPtr, args->primID);
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
@@ -73,6 +80,7 @@ void intersect_n(const RTCIntersectFunctionNArguments* args) {
   const unsigned n = args->N;
   intersect_valid_rays(e, args->valid, ray, n,
                        [&](unsigned i, const EllipsoidRayHits& h, std::size_t j) {
+                         if (!inside_clip(e, hit_point(ray, n, i, h.t[j]))) return;
                          RTCRayN_tfar(ray, n, i) = static_cast<float>(h.t[j]);
                          RTCHitN_Ng_x(hit, n, i) = static_cast<float>(h.nx[j]);
                          RTCHitN_Ng_y(hit, n, i) = static_cast<float>(h.ny[j]);
@@ -90,7 +98,8 @@ void occluded_n(const RTCOccludedFunctionNArguments* args) {
   RTCRayN* ray = args->ray;
   const unsigned n = args->N;
   intersect_valid_rays(
-      e, args->valid, ray, n, [&](unsigned i, const EllipsoidRayHits&, std::size_t) {
+      e, args->valid, ray, n, [&](unsigned i, const EllipsoidRayHits& h, std::size_t j) {
+        if (!inside_clip(e, hit_point(ray, n, i, h.t[j]))) return;
         RTCRayN_tfar(ray, n, i) = -std::numeric_limits<float>::infinity();  // occluded
       });
 }

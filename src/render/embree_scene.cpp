@@ -17,7 +17,8 @@ void throw_on_error(RTCDevice device, const char* what) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs)
+EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs,
+                         const std::vector<std::vector<std::array<Vec2, 2>>>* glyph_clips)
     : cells_(cells), glyphs_(glyphs) {
   static const std::vector<Ellipsoid> kNone;
   if (!glyphs_) glyphs_ = &kNone;
@@ -62,7 +63,11 @@ EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>
       rtcReleaseGeometry(g);
     }
     if (!glyphs_->empty()) {
-      for (const Ellipsoid& e : *glyphs_) glyph_frames_.push_back(frame_of(e));
+      for (std::size_t i = 0; i < glyphs_->size(); ++i) {
+        glyph_frames_.push_back(frame_of((*glyphs_)[i]));
+        if (glyph_clips && i < glyph_clips->size() && !(*glyph_clips)[i].empty())
+          glyph_frames_.back().clip = &(*glyph_clips)[i];
+      }
       attach_glyphs(device_, scene_, glyph_frames_, kGlyphGeometryId, kGlyphMask);
     }
     rtcCommitScene(scene_);

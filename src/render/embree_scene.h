@@ -35,7 +35,9 @@ class EmbreeScene {
   static constexpr unsigned kPlaneMask = 1, kGlyphMask = 2;  // shadow rays see glyphs only
 
   // `glyphs` (optional) must outlive the scene, like `cells`.
-  explicit EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs = nullptr);
+  // `glyph_clips`: per glyph, the region it is cut to (an empty list: none; EllipsoidFrame).
+  explicit EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs = nullptr,
+                       const std::vector<std::vector<std::array<Vec2, 2>>>* glyph_clips = nullptr);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

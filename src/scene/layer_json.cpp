@@ -56,8 +56,9 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
   }
   r.number("scale", p.scale, 0, 1e300);
   std::string fit = "shrink";
-  r.string("fit", fit, {"scale", "shrink", "overall", "cell"});
+  r.string("fit", fit, {"scale", "shrink", "overall", "cell", "clip"});
   p.fit = fit == "cell"                         ? GlyphFit::kCell
+          : fit == "clip"                       ? GlyphFit::kClip
           : fit == "shrink" || fit == "overall" ? GlyphFit::kShrink
                                                 : GlyphFit::kScale;
   r.number("thickness", p.thickness, 0, 10, true);

@@ -25,7 +25,8 @@ struct RectCellsScene {
 
   // `view` = the world rectangle the image shows; `pixels_per_unit` fixes the image size.
   RectCellsScene(const std::vector<RectCell>& rects, double vx0, double vy0, double vx1, double vy1,
-                 double pixels_per_unit, std::vector<Ellipsoid> glyph_list = {}) {
+                 double pixels_per_unit, std::vector<Ellipsoid> glyph_list = {},
+                 bool clip_glyphs = false) {
     StageResults stages;
     uint32_t id = 0;
     for (const RectCell& r : rects) {
@@ -58,6 +59,7 @@ struct RectCellsScene {
     d.camera.target = centre;
     d.camera.width = vx1 - vx0;
     d.film.width = width, d.film.height = height;
+    if (clip_glyphs) d.glyphs.emplace().placement.fit = GlyphFit::kClip;  // each to its cell
     prepared = assemble_scene(d, std::move(stages));
     field = &prepared->stages.field;
     cells = &prepared->stages.cells;

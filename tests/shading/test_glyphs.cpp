@@ -382,6 +382,37 @@ TEST(GlyphRender, GlyphIdNamesTheGlyphHitAndShadowsDarkenThePlane) {
   EXPECT_EQ(shadowed.at(x, y).g, lit.at(x, y).g);
 }
 
+// fit "clip": a glyph larger than its cell is drawn at its scale but cut at the cell's sides —
+// the neighbour's plane shows where it would overhang; inside its cell it is the same glyph.
+TEST(GlyphRender, ClipCutsAGlyphAtItsCellsSides) {
+  Ellipsoid e;
+  e.centre = {0.5, 0.5, 0};
+  e.axis[0] = {1, 0, 0}, e.axis[1] = {0, 1, 0}, e.axis[2] = {0, 0, 1};
+  e.radius[0] = 0.8, e.radius[1] = 0.3, e.radius[2] = 0.2;  // reaches x = 1.3, into cell 1
+  e.cell = 0;
+  e.tensor = {1, 0, 1};
+  const std::vector<testing::RectCell> rects = {{0, 0, 1, 1, {1, 0, 1}}, {1, 0, 2, 1, {1, 0, 1}}};
+  const testing::RectCellsScene whole(rects, 0, 0, 2, 1, 40, {e});
+  const testing::RectCellsScene clipped(rects, 0, 0, 2, 1, 40, {e}, /*clip_glyphs=*/true);
+  Layer plain;
+  plain.kind = ScalarColorLayer{};
+  const FilmBand a = whole.render({plain}), b = clipped.render({plain});
+  int x, y;
+  whole.pixel_of(1.15, 0.5, x, y);  // over cell 1
+  EXPECT_EQ(a.at(x, y).glyph_id, 0u);
+  EXPECT_EQ(b.at(x, y).glyph_id, kNoCell);
+  EXPECT_EQ(b.at(x, y).cell_id, 1u);
+  int inside = 0, same = 0;
+  for (int py = 0; py < whole.height; ++py)
+    for (int px = 0; px < whole.width / 2 - 1; ++px) {  // the pixels over cell 0
+      inside += a.at(px, py).glyph_id == 0;
+      same += a.at(px, py).glyph_id == 0 && b.at(px, py).glyph_id == 0 &&
+              a.at(px, py).r == b.at(px, py).r;
+    }
+  EXPECT_GT(inside, 200);
+  EXPECT_EQ(same, inside);  // inside its cell, the same glyph bit for bit
+}
+
 // Shadow rays go as packets of a block's plane hits: the pixels may not depend on the tile
 // size (which changes which lanes of a packet are in the tile) nor, beyond rays exactly through
 // an edge, on the tracer (the reference one sends shadow rays one by one).
