@@ -18,8 +18,15 @@ Ellipsoid tensor_ellipsoid(Vec2 at, const SymTensor2& t, const GlyphPlacementPar
   g.axis[0] = {e.major.x, e.major.y, 0};
   g.axis[1] = {e.minor.x, e.minor.y, 0};
   g.axis[2] = {0, 0, 1};
-  g.radius[0] = scale * params.mapping(e.lambda1);
-  g.radius[1] = scale * params.mapping(e.lambda2);
+  // Eq. 2's F, or the eigenvalues themselves on the field's scale (kept above zero: a glyph
+  // has a radius).
+  const auto radius = [&](double lambda) {
+    return params.eigenvalue_radii
+               ? scale * std::max(std::abs(lambda) / params.mapping.lambda_ref, 1e-3)
+               : scale * params.mapping(lambda);
+  };
+  g.radius[0] = radius(e.lambda1);
+  g.radius[1] = radius(e.lambda2);
   g.radius[2] = params.thickness * std::min(g.radius[0], g.radius[1]);
   if (params.shape == GlyphShape::kSuperquadric)
     g.superquadric_alpha = superquadric_alpha(e.lambda1, e.lambda2, params.sharpness);
@@ -97,6 +104,21 @@ void scale_glyph(Ellipsoid& g, double factor) {
   for (double& r : g.radius) r *= factor;
 }
 
+// Behind each glyph, the circle it is the image of: a flat disc of radius `scale`, its tensor
+// isotropic at λ_ref (so that it takes an isotropic tensor's colour).
+void add_unit_circles(std::vector<Ellipsoid>& glyphs, double scale, double lambda_ref) {
+  const std::size_t n = glyphs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    Ellipsoid disc = glyphs[i];
+    disc.radius[0] = disc.radius[1] = scale;
+    disc.radius[2] = 0.02 * scale;
+    disc.superquadric_alpha = 0;
+    disc.cell = kNoGlyphCell;
+    disc.tensor = {lambda_ref, 0, lambda_ref};
+    glyphs.push_back(disc);
+  }
+}
+
 }  // namespace
 
 std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocator& locator,
@@ -127,10 +149,11 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
   const double x0 = box.lo.x, y0 = box.lo.y, x1 = box.hi.x, y1 = box.hi.y;
   const double step_x = (x1 - x0) / p.grid_x, step_y = (y1 - y0) / p.grid_y;
   if (p.placement == GlyphPlacement::kGrid) spacing = std::min(step_x, step_y);
-  const double scale = p.scale > 0 ? p.scale
-                       : p.placement == GlyphPlacement::kBarycentroids
-                           ? spacing
-                           : 0.4 * spacing / (p.mapping.a + std::abs(p.mapping.sigma));
+  const double scale =
+      p.scale > 0 ? p.scale
+      : p.placement == GlyphPlacement::kBarycentroids
+          ? spacing
+          : 0.4 * spacing / (p.eigenvalue_radii ? 1.0 : p.mapping.a + std::abs(p.mapping.sigma));
   GlyphPlacementStats st;
   st.scale = scale;
 
@@ -191,6 +214,7 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
         }
       break;
   }
+  if (p.unit_circle) add_unit_circles(glyphs, scale, p.mapping.lambda_ref);
   for (std::size_t i = 0; i < glyphs.size(); ++i) {
     const double ratio = std::max(glyphs[i].radius[0], glyphs[i].radius[1]) /
                          std::min(glyphs[i].radius[0], glyphs[i].radius[1]);

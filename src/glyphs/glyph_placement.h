@@ -35,6 +35,14 @@
 //                                             larger than its cell it is cut at the cell's
 //                                             sides (the render misses it outside its cell:
 //                                             sizes compare, and no glyph covers a neighbour)
+//   radii      "radii"       "eq2"            eq2: radius_i = scale · F(λ̂_i) (Eq. 2, the paper's
+//                                             glyphs); eigenvalues: scale · |λ_i| / λ_ref, the
+//                                             tensor's own eigenvalues (Fig. 1: the 4:1 tensor
+//                                             as a 4:1 ellipse), at least 0.001 · scale
+//   unit_circle "unit_circle" false           true: behind each glyph the circle it is the
+//                                             image of — a flat disc of radius scale (λ = λ_ref
+//                                             in both directions), coloured as an isotropic
+//                                             tensor (Fig. 1)
 //   thickness  "thickness"   0.4              the out-of-plane radius, × the smaller in-plane one
 //   mapping    "mapping"     {a:1, sigma:0.8} F of Eq. 2
 //   shape      "shape"       "ellipsoid"      ellipsoid | superquadric (superquadric.h: its
@@ -68,6 +76,8 @@ struct GlyphPlacementParams {
   // their glyphs 0.25 of the scale's room, which leaves every other glyph about 10 px long.
   GlyphFit fit = GlyphFit::kShrink;
   double thickness = 0.4;
+  bool eigenvalue_radii = false;  // "radii": "eigenvalues" (else Eq. 2's F)
+  bool unit_circle = false;
   EigenvalueMapping mapping;
   GlyphShape shape = GlyphShape::kEllipsoid;
   double sharpness = 3;  // γ of superquadric.h

@@ -62,6 +62,10 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
           : fit == "shrink" || fit == "overall" ? GlyphFit::kShrink
                                                 : GlyphFit::kScale;
   r.number("thickness", p.thickness, 0, 10, true);
+  std::string radii = "eq2";
+  r.string("radii", radii, {"eq2", "eigenvalues"});
+  p.eigenvalue_radii = radii == "eigenvalues";
+  r.boolean("unit_circle", p.unit_circle);
   std::string shape = "ellipsoid";
   r.string("shape", shape, {"ellipsoid", "superquadric"});
   p.shape = shape == "superquadric" ? GlyphShape::kSuperquadric : GlyphShape::kEllipsoid;
