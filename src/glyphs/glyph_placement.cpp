@@ -119,6 +119,33 @@ void add_unit_circles(std::vector<Ellipsoid>& glyphs, double scale, double lambd
   }
 }
 
+// A small sphere at every resampled cell boundary point (Fig. 3); its radius `radius`, or
+// (auto) a quarter of the median point spacing, so that neighbours rarely touch.
+std::vector<Ellipsoid> boundary_point_spheres(const TensorField2& field,
+                                              const PointLocator& locator,
+                                              const CellGeometry& cells, double radius) {
+  if (!(radius > 0)) {
+    std::vector<double> gaps;
+    for (const auto& chain : cells.chains)
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+        gaps.push_back(length(chain[i + 1] - chain[i]));
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    radius = gaps.empty() ? 0.01 : gaps[gaps.size() / 2] / 4;
+  }
+  std::vector<Ellipsoid> spheres;
+  for (const auto& chain : cells.chains)
+    for (const Vec2& q : chain) {
+      Ellipsoid e;
+      e.centre = {q.x, q.y, 0};
+      e.axis[0] = {1, 0, 0}, e.axis[1] = {0, 1, 0}, e.axis[2] = {0, 0, 1};
+      e.radius[0] = e.radius[1] = e.radius[2] = radius;
+      e.cell = kNoGlyphCell;
+      e.tensor = interpolate(field, locator, q).value_or(SymTensor2{});
+      spheres.push_back(e);
+    }
+  return spheres;
+}
+
 }  // namespace
 
 std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocator& locator,
@@ -181,30 +208,9 @@ std::vector<Ellipsoid> place_glyphs(const TensorField2& field, const PointLocato
         glyphs.push_back(
             tensor_ellipsoid(field.mesh.points[i], field.tensors[i], p, scale, kNoGlyphCell));
       break;
-    case GlyphPlacement::kBoundaryPoints: {
-      // Spheres, so the radius is the same on all three axes; auto-sized from the typical
-      // spacing of the resampled points so that neighbours rarely touch.
-      double radius = p.scale;
-      if (!(radius > 0)) {
-        std::vector<double> gaps;
-        for (const auto& chain : cells.chains)
-          for (std::size_t i = 0; i + 1 < chain.size(); ++i)
-            gaps.push_back(length(chain[i + 1] - chain[i]));
-        std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
-        radius = gaps.empty() ? 0.01 : gaps[gaps.size() / 2] / 4;
-      }
-      for (const auto& chain : cells.chains)
-        for (const Vec2& q : chain) {
-          Ellipsoid e;
-          e.centre = {q.x, q.y, 0};
-          e.axis[0] = {1, 0, 0}, e.axis[1] = {0, 1, 0}, e.axis[2] = {0, 0, 1};
-          e.radius[0] = e.radius[1] = e.radius[2] = radius;
-          e.cell = kNoGlyphCell;
-          e.tensor = interpolate(field, locator, q).value_or(SymTensor2{});
-          glyphs.push_back(e);
-        }
+    case GlyphPlacement::kBoundaryPoints:
+      glyphs = boundary_point_spheres(field, locator, cells, p.scale);
       break;
-    }
     case GlyphPlacement::kGrid:
       for (int j = 0; j < p.grid_y; ++j)
         for (int i = 0; i < p.grid_x; ++i) {
