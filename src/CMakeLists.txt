@@ -137,7 +137,7 @@ target_link_libraries(tl_post PUBLIC tl_render PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_post)
 
 # EXR through OpenEXR (per-channel types, streaming tiles); previews through OpenImageIO.
-add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp)
+add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp output/exr_compare.cpp)
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
 tensorloom_target_defaults(tl_output)
 add_library(tl_preview output/preview_writer.cpp output/segmentation_png.cpp)
@@ -184,6 +184,7 @@ add_executable(tensorloom
   app/cmd_render.cpp
   app/cmd_farm.cpp
   app/cmd_cache.cpp
+  app/cmd_compare.cpp
   app/scene_overrides.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)

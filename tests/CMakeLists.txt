@@ -201,6 +201,11 @@ add_test(NAME cli.figure_outputs
 set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figure-outputs-ok")
 # A farm's crops, rendered by its local script and assembled, equal the single render byte for
 # byte (tests/cli/farm_local.sh); tools/farm-test.sh runs the same on a local Slurm.
+# Issue 35 (first part): `tensorloom compare` exits 0 same, 1 different, 2 cannot compare.
+add_test(NAME cli.compare_command
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_command.sh $<TARGET_FILE:tensorloom>
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.compare_command PROPERTIES PASS_REGULAR_EXPRESSION "compare-command-ok")
 # Issue 33: Fig. 1 as the paper draws it, measured on the render (a 4:1 ellipse in its circle).
 add_test(NAME cli.fig1_ellipse
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/fig1_ellipse.sh $<TARGET_FILE:tensorloom>

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 
 #include <Imath/half.h>
@@ -18,6 +19,7 @@
 #include "core/error.h"
 #include "field/invariants.h"
 #include "field/local_origin.h"
+#include "output/exr_compare.h"
 #include "output/exr_reader.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
@@ -325,6 +327,80 @@ TEST(PreviewOutput, PngIsUnpremultipliedSrgb) {
     }
   EXPECT_GT(opaque_checked, 4000);
   fs::remove(path);
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// compare_exrs against differences placed by hand: the counts, the largest difference and the
+// verdicts are known exactly.
+std::string write_film(const std::string& name, const std::function<void(FilmBand&)>& edit) {
+  ExrHeader h;
+  h.width = 10, h.height = 10, h.window = {0, 0, 10, 10};
+  h.tile_size = 16;
+  FilmBand band;
+  band.rect = h.window;
+  band.pixels.resize(100);
+  for (std::size_t i = 0; i < 100; ++i) {
+    FilmPixel& p = band.pixels[i];
+    p.r = p.g = p.b = 0.25f, p.a = 1;
+    p.cell_id = static_cast<uint32_t>(i % 7);
+    p.tau_r = 0.5f;  // Z stays +infinity: equal infinities are no difference
+  }
+  edit(band);
+  const std::string path = temp_path(name);
+  ExrWriter w(path, h);
+  w.write_band(band);
+  w.commit();
+  return path;
+}
+
+TEST(CompareExrs, CountsWhatDiffersAndJudgesByTheTolerances) {
+  const std::string a = write_film("cmp_a.exr", [](FilmBand&) {});
+  const std::string b = write_film("cmp_b.exr", [](FilmBand& f) {
+    for (int k : {3, 40, 77}) f.pixels[static_cast<std::size_t>(k)].r = 0.75f;  // 3 % over 0.016
+    f.pixels[5].g = 0.25f + 0.0078125f;                                         // under it
+    f.pixels[9].tau_r = 0.5f + 0.0009765625f;
+    f.pixels[11].cell_id = 99, f.pixels[12].cell_id = 98;
+  });
+  const Comparison c = compare_exrs(a, b, {});
+  const auto channel = [&](const std::string& n) {
+    return *std::find_if(c.channels.begin(), c.channels.end(),
+                         [&](const ChannelDifference& d) { return d.name == n; });
+  };
+  EXPECT_EQ(channel("R").over, 3u);
+  EXPECT_EQ(channel("R").max_abs, 0.5);
+  EXPECT_FALSE(channel("R").passes);  // 3 % of the pixels > 1 %
+  EXPECT_EQ(channel("G").over, 0u);
+  EXPECT_EQ(channel("G").max_abs, 0.0078125);
+  EXPECT_TRUE(channel("G").passes);
+  EXPECT_EQ(channel("tauR").over, 1u);  // data channels exact
+  EXPECT_FALSE(channel("tauR").passes);
+  EXPECT_EQ(channel("cell.id").over, 2u);
+  EXPECT_EQ(channel("Z").over, 0u);  // both +infinity
+  EXPECT_FALSE(c.same());
+  ComparisonSettings loose;
+  loose.colour_fraction = 0.05;
+  loose.tolerance["tauR"] = 1e-3;
+  loose.tolerance["cell.id"] = 1;  // an id change counts 1
+  EXPECT_TRUE(compare_exrs(a, b, loose).same());
+  loose.tolerance["nonsense"] = 1;
+  EXPECT_THROW(compare_exrs(a, b, loose), InputError);
+  const std::string small = temp_path("cmp_small.exr");
+  {
+    ExrHeader h;
+    h.width = 5, h.height = 5, h.window = {0, 0, 5, 5};
+    ExrWriter w(small, h);
+    FilmBand band;
+    band.rect = h.window;
+    band.pixels.resize(25);
+    w.write_band(band);
+    w.commit();
+  }
+  EXPECT_THROW(compare_exrs(a, small, {}), InputError);  // other sizes: cannot compare
 }
 
 }  // namespace
