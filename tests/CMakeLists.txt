@@ -122,7 +122,7 @@ tensorloom_test(test_topology
   topology/test_tensorline.cpp)
 target_link_libraries(test_topology PRIVATE tl_topology)
 
-tensorloom_test(test_phase phase/test_stripe_phase.cpp)
+tensorloom_test(test_phase phase/test_stripe_phase.cpp phase/test_subdivided_mesh.cpp)
 target_link_libraries(test_phase PRIVATE tl_phase tl_sources)
 
 tensorloom_test(test_segmentation segmentation/test_segmentation.cpp
@@ -162,6 +162,8 @@ tensorloom_test(test_render
   render/test_camera_matrices.cpp)
 target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
 target_compile_definitions(test_render PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# tools/bench/common/stripe_measures.h: the measures the figures are judged by.
+target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
 
 tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp
                              shading/test_shading_batch.cpp shading/test_parameter_tables.cpp)

@@ -8,10 +8,11 @@
 namespace tl {
 
 PhaseSetup phase_setup(const TensorField2& field, EigenField which, double period,
-                       const std::optional<EigenvalueMapping>& eq5) {
+                       const std::optional<EigenvalueMapping>& eq5, std::size_t max_vertices) {
   PhaseSetup setup;
   setup.params.field = which;
-  setup.params.period = stripe_phase_period(field.mesh, period);
+  setup.params.subdivision = stripe_phase_subdivision(field.mesh, period, max_vertices);
+  setup.params.period = stripe_phase_period(field.mesh, period, setup.params.subdivision);
   if (!eq5) return setup;
   std::vector<double>& scale = setup.params.frequency_scale;
   scale.resize(field.tensors.size());

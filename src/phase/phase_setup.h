@@ -30,9 +30,17 @@ struct PhaseSetup {
   double frequency_reference = 1;  // F_ref (1 without Eq. 5 in the solve)
 };
 
-// `period`: the finest stripe period asked, in world units (raised to what the mesh carries);
+// The most vertices a phase is solved on (the field's triangles cut finer for short periods,
+// subdivided_mesh.h): about 0.7 kB each while solving (Fig. 4a at 2048 px: 1.6 M vertices, a
+// 1.2 GB peak) and 50 B each in the cache, so 2.8 GB and a 200 MB cache file at most; beyond
+// it the period is raised by whole octaves (stripe_phase_period).
+constexpr std::size_t kPhaseVertexBudget = 4'000'000;
+
+// `period`: the finest stripe period asked, in world units (the field's triangles cut so that
+// the phase mesh carries it, within `max_vertices`; else raised, stripe_phase_period);
 // `eq5`: the layers' common mapping when Eq. 5 goes into the solve, none for an even phase.
 PhaseSetup phase_setup(const TensorField2& field, EigenField which, double period,
-                       const std::optional<EigenvalueMapping>& eq5);
+                       const std::optional<EigenvalueMapping>& eq5,
+                       std::size_t max_vertices = kPhaseVertexBudget);
 
 }  // namespace tl

@@ -12,6 +12,7 @@
 #include "core/check.h"
 #include "field/eigen2.h"
 #include "field/mesh_metrics.h"
+#include "phase/subdivided_mesh.h"
 
 namespace tl {
 namespace {
@@ -145,8 +146,24 @@ double difference(const Edge& e, uint32_t a) {
 
 }  // namespace
 
-double stripe_phase_period(const TriMesh2& mesh, double wanted) {
-  return std::max(wanted, 4 * mean_edge_length(mesh));
+double stripe_phase_period(const TriMesh2& mesh, double wanted, int subdivision) {
+  const double limit = 4 * mean_edge_length(mesh) / subdivision;
+  if (!(wanted > 0) || limit <= wanted) return wanted;
+  double period = wanted;
+  while (1.1 * period < limit) period *= 2;
+  return std::max(period, limit);
+}
+
+int stripe_phase_subdivision(const TriMesh2& mesh, double wanted, std::size_t max_vertices) {
+  if (!(wanted > 0) || mesh.triangles.empty()) return 1;
+  const double ratio = 4 * mean_edge_length(mesh) / (1.1 * wanted);
+  int k = std::clamp(static_cast<int>(std::ceil(ratio)), 1, kMaxSubdivision);
+  const auto v = static_cast<double>(mesh.points.size());
+  const auto e = static_cast<double>(subdivided_vertex_count(mesh, 2)) - v;  // one per edge
+  const auto t = static_cast<double>(mesh.triangles.size());
+  const auto count = [&](double s) { return v + e * (s - 1) + t * (s - 1) * (s - 2) / 2; };
+  while (k > 1 && count(k) > static_cast<double>(max_vertices)) --k;
+  return k;
 }
 
 // The energy and the mass of step 2 on one level of unknowns (the mesh's vertices, or
@@ -418,6 +435,8 @@ void check_params(const TensorField2& field, const StripePhaseParams& params) {
                  "scale " + std::to_string(f));
   TL_CHECK(params.sweeps >= 0 && params.sweeps <= 1000, "0 to 1000 smoothing sweeps");
   TL_CHECK(params.relaxation >= 0 && params.relaxation <= 1000, "0 to 1000 relaxation steps");
+  TL_CHECK(params.subdivision >= 1 && params.subdivision <= kMaxSubdivision,
+           "a subdivision of 1 to 64 segments per edge");
 }
 
 namespace {
@@ -554,6 +573,15 @@ void corner_phases(const TriMesh2& mesh, const std::vector<Edge>& edges,
 // The steps of the header, in order.
 StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params) {
   check_params(field, params);
+  if (params.subdivision > 1) {  // solved on the refined mesh, sampled through the field's
+    SubdividedField fine = subdivide_field(field, params.subdivision, params.frequency_scale);
+    StripePhaseParams on_fine = params;
+    on_fine.subdivision = 1;
+    on_fine.frequency_scale = std::move(fine.values);
+    StripePhase phase = solve_stripe_phase(fine.field, on_fine);
+    phase.subdivision = params.subdivision;
+    return phase;
+  }
   const TriMesh2& mesh = field.mesh;
   StripePhase out;
   out.field = params.field;
@@ -585,11 +613,16 @@ double fork_angle(const std::array<double, 3>& b) {
   return kTwoPi / 3 * (i + (b[j] - b[k]) / away);
 }
 
-PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_t triangle,
-                         const std::array<double, 3>& bary) {
-  const std::array<double, 3>* c = &phase.corner_phase[triangle];
+namespace {
+
+// The phase at `bary` of triangle `t` of the mesh the phase was solved on, whose corners are
+// p0, p1, p2.
+PhaseSample sample_solved_triangle(const StripePhase& phase, std::size_t t,
+                                   const std::array<Vec2, 3>& p,
+                                   const std::array<double, 3>& bary) {
+  const std::array<double, 3>* c = &phase.corner_phase[t];
   double extra = 0;
-  switch (phase.kind[triangle]) {
+  switch (phase.kind[t]) {
     case PhaseTriangle::kRegular:
       break;
     case PhaseTriangle::kForkPositive:
@@ -600,16 +633,14 @@ PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_
       break;
     case PhaseTriangle::kBranch: {
       const auto it =
-          std::lower_bound(phase.branches.begin(), phase.branches.end(), triangle,
-                           [](const BranchPhases& b, uint32_t t) { return b.triangle < t; });
+          std::lower_bound(phase.branches.begin(), phase.branches.end(), t,
+                           [](const BranchPhases& b, std::size_t at) { return b.triangle < at; });
       const int nearest = bary[0] >= bary[1] && bary[0] >= bary[2] ? 0 : bary[1] >= bary[2] ? 1 : 2;
-      if (it != phase.branches.end() && it->triangle == triangle) c = &it->phase[nearest];
+      if (it != phase.branches.end() && it->triangle == t) c = &it->phase[nearest];
       break;
     }
   }
-  const auto& tri = mesh.triangles[triangle];
-  const Vec2 e1 = mesh.points[tri[1]] - mesh.points[tri[0]];
-  const Vec2 e2 = mesh.points[tri[2]] - mesh.points[tri[0]];
+  const Vec2 e1 = p[1] - p[0], e2 = p[2] - p[0];
   const double det = cross(e1, e2);
   PhaseSample s;
   s.phase = bary[0] * (*c)[0] + bary[1] * (*c)[1] + bary[2] * (*c)[2] + extra;
@@ -618,6 +649,26 @@ PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_
     s.gradient = {(d1 * e2.y - d2 * e1.y) / det, (d2 * e1.x - d1 * e2.x) / det};
   }
   return s;
+}
+
+}  // namespace
+
+PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_t triangle,
+                         const std::array<double, 3>& bary) {
+  const auto& tri = mesh.triangles[triangle];
+  const std::array<Vec2, 3> p{mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
+  const int k = phase.subdivision;
+  if (k <= 1) return sample_solved_triangle(phase, triangle, p, bary);
+  // The sub-triangle holding the point (subdivided_mesh.h), its corners from the lattice.
+  const SubTriangle sub = locate_sub_triangle(k, bary);
+  std::array<Vec2, 3> q;
+  for (int c = 0; c < 3; ++c) {
+    const double bi = static_cast<double>(sub.corner[c][0]) / k;
+    const double bj = static_cast<double>(sub.corner[c][1]) / k;
+    q[c] = p[0] + bi * (p[1] - p[0]) + bj * (p[2] - p[0]);
+  }
+  const std::size_t kk = static_cast<std::size_t>(k);
+  return sample_solved_triangle(phase, triangle * kk * kk + sub.local, q, sub.bary);
 }
 
 }  // namespace tl

@@ -67,6 +67,10 @@ struct StripePhaseParams {
   // pipeline gives F_ref / F(λ̂), so compression — small F — is dense), so the stripes' spacing
   // itself follows it; empty: ν everywhere.
   std::vector<double> frequency_scale = {};
+  // Solved on the field's triangles each cut into subdivision² (phase/subdivided_mesh.h), the
+  // tensors and frequency scales interpolated: 1 to 64; the pipeline chooses it so that an
+  // edge is at most a quarter of the period (stripe_phase_subdivision).
+  int subdivision = 1;
 };
 
 enum class PhaseTriangle : uint8_t { kRegular, kBranch, kForkPositive, kForkNegative };
@@ -87,19 +91,31 @@ struct StripePhase {
   // Eq. 5: the mapped eigenvalue F_ref at which the phase runs at ν (frequency_scale = F_ref / F).
   // Chosen with the scale by phase_setup (phase_setup.h), not solved, not cached.
   double frequency_reference = 1;
-  std::vector<std::array<double, 3>> corner_phase;  // per field triangle, radians
-  std::vector<PhaseTriangle> kind;                  // per field triangle
-  std::vector<BranchPhases> branches;               // per branch triangle, by triangle index
+  int subdivision = 1;  // solved on field triangles cut into subdivision² (subdivided_mesh.h)
+  // Per triangle of the mesh solved on: field triangle T's sub-triangles at T·subdivision² +
+  // their local number (subdivided_mesh.h).
+  std::vector<std::array<double, 3>> corner_phase;  // radians
+  std::vector<PhaseTriangle> kind;
+  std::vector<BranchPhases> branches;  // per branch triangle, by triangle index
   bool operator==(const StripePhase&) const = default;
 
   // F_ref where Eq. 5 is in the phase, else 0: what shading divides back out (pattern_frame.cpp).
   double eq5_reference() const { return frequency_scaled ? frequency_reference : 0; }
 };
 
-// The period to solve for when `wanted` (world units) is asked on `mesh`: no shorter than four
-// mean edge lengths, below which the phase turns by about π/2 per edge and the solve aliases.
-// A 257² grid on [−1, 1]² (mean edge 0.0092): 0.037, 1/54 of the side.
-double stripe_phase_period(const TriMesh2& mesh, double wanted);
+// The period to solve for when `wanted` (world units) is asked on `mesh` cut `subdivision`
+// times (subdivided_mesh.h): no shorter than four mean edge lengths of the mesh solved on,
+// below which the phase turns by more than π/2 per edge and the solve aliases. Raised, it is
+// wanted·2^j (j ≥ 0; or the limit itself when that is within 10 % of wanted·2^j), so that
+// patterns draw one whole level of it (frequency.h's "levels": "one") and never blend two.
+// A 257² grid on [−1, 1]² (mean edge 0.0092) asked 0.01: 0.04; cut twice, 0.02.
+double stripe_phase_period(const TriMesh2& mesh, double wanted, int subdivision = 1);
+
+// How finely to cut the field's triangles for a phase of period `wanted`: the smallest k that
+// brings four mean edges within 10 % of the period (1 where the mesh is fine enough), no larger
+// than keeps the phase mesh within `max_vertices` (then stripe_phase_period raises the period).
+// The default scene's 513² field at 9 px: 1 at 1024 px, 2 at 1448 and 2048, 4 at 4096.
+int stripe_phase_subdivision(const TriMesh2& mesh, double wanted, std::size_t max_vertices);
 
 // Throws InternalError (core/check.h) for parameters out of their ranges above.
 StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params);

@@ -5,11 +5,12 @@
 
 #include "core/binary_io.h"
 #include "core/checked_file.h"
+#include "phase/subdivided_mesh.h"
 
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLPHSv3\n";
+constexpr char kMagic[] = "TLPHSv4\n";
 
 }  // namespace
 
@@ -24,6 +25,7 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
   const uint64_t direct_below = p.direct_below;
   h = fnv1a(&direct_below, sizeof direct_below, h);
   h = fnv1a(&p.sweeps, sizeof p.sweeps, h);
+  h = fnv1a(&p.subdivision, sizeof p.subdivision, h);
   h = fnv1a(p.frequency_scale.data(), p.frequency_scale.size() * sizeof(double), h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
@@ -33,6 +35,7 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
 std::string encode_stripe_phase(const StripePhase& s) {
   BinaryWriter w;
   w.pod(s.field), w.pod(s.frequency), w.pod(s.eigenvalue), w.pod(uint8_t{s.frequency_scaled});
+  w.pod(s.subdivision);
   w.pods(s.corner_phase), w.pods(s.kind);
   w.pod(static_cast<uint64_t>(s.branches.size()));
   for (const BranchPhases& b : s.branches) w.pod(b.triangle), w.pod(b.phase);
@@ -48,6 +51,9 @@ std::optional<StripePhase> decode_stripe_phase(const std::string& payload, std::
     const auto scaled = r.pod<uint8_t>();
     if (scaled > 1) throw std::runtime_error("bad flag");
     s.frequency_scaled = scaled == 1;
+    s.subdivision = r.pod<int>();
+    if (s.subdivision < 1 || s.subdivision > kMaxSubdivision)
+      throw std::runtime_error("bad subdivision");
     s.corner_phase = r.pods<std::array<double, 3>>();
     const auto kinds = r.pods<uint8_t>();
     if (kinds.size() != s.corner_phase.size())

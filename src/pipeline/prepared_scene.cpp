@@ -16,6 +16,7 @@
 #include "field/local_origin.h"
 #include "glyphs/glyph_placement.h"
 #include "phase/phase_setup.h"
+#include "phase/subdivided_mesh.h"
 #include "pipeline/cache_folder.h"
 #include "pipeline/camera_setup.h"
 #include "pipeline/color_ranges.h"
@@ -94,6 +95,17 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
                        world_period(request.wanted_px[k]),
                        request.eq5[k] ? request.mapping[k] : std::nullopt);
   };
+  // Both solves at once, each on its mesh cut as its period asks (phase_setup.h: 0.7 kB a
+  // vertex), refused before they start when they cannot fit.
+  double vertices = 0;
+  for (int k = 0; k < 2; ++k)
+    if (request.wanted_px[k] > 0)
+      vertices += static_cast<double>(subdivided_vertex_count(
+          field.mesh, stripe_phase_subdivision(field.mesh, world_period(request.wanted_px[k]),
+                                               kPhaseVertexBudget)));
+  check_memory_estimate(700 * vertices, p.scene.path, "layers",
+                        fmt::format("solving the stripe phases on {:.0f} vertices", vertices),
+                        "lower the film's size or raise the layers' period");
   const FieldDigest digest = !cache                  ? FieldDigest{}
                              : p.stages.field_digest ? *p.stages.field_digest
                                                      : digest_field(field);

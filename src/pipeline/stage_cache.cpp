@@ -7,6 +7,7 @@
 
 #include "cells/cells_io.h"
 #include "core/atomic_file.h"
+#include "core/check.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "phase/stripe_phase_io.h"
@@ -118,6 +119,11 @@ StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& d
         [&] { return solve_stripe_phase(field, params); },
         [&](const StripePhase& s) { save_stripe_phase(s, file, key); });
   }
+  // A cache file whose triangles are not this field's (cut as asked) is our bug: the key holds
+  // the field's digest and the subdivision.
+  const auto k = static_cast<std::size_t>(phase.subdivision);
+  TL_CHECK(phase.corner_phase.size() == field.mesh.triangles.size() * k * k,
+           "one phase triangle per sub-triangle of the field");
   phase.frequency_reference = setup.frequency_reference;  // chosen with the scale, not cached
   return phase;
 }

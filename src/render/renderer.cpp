@@ -186,6 +186,9 @@ void gather_plane_batch(const RenderInputs& in, const RayWithDifferentials* rays
                         bool first_of_packet, TileMemo& memo, ShadingBatch& b) {
   b.count = n;
   b.footprint = footprint.divisor;
+  constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
+  b.phase_rate[0] = in.phase_minor ? kPerPeriod * in.phase_minor->frequency : 0;
+  b.phase_rate[1] = in.phase_major ? kPerPeriod * in.phase_major->frequency : 0;
   for (int j = 0; j < n; ++j)
     gather_plane_hit(in, rays[lanes[j]], hits[lanes[j]], footprint, first_of_packet, lanes[j], memo,
                      b, static_cast<std::size_t>(j));

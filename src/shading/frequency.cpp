@@ -7,7 +7,7 @@
 
 namespace tl {
 
-FrequencyLevels frequency_levels(double eta, double period_px) {
+FrequencyLevels frequency_levels(double eta, double period_px, bool one) {
   FrequencyLevels l;
   if (!(eta > 0) || std::isinf(eta)) return l;  // n0 = 1, f = 0: one period per unit
   l.eta = eta;
@@ -19,6 +19,7 @@ FrequencyLevels frequency_levels(double eta, double period_px) {
   l.n0 = std::bit_cast<double>(static_cast<uint64_t>(static_cast<int>(m0) + 1023) << 52);
   l.n1 = 2 * l.n0;
   l.f = m - m0;
+  if (one) l.f = std::clamp((l.f - 0.5) * 10 + 0.5, 0.0, 1.0);  // 1/20 octave either side of ½
   return l;
 }
 

@@ -25,11 +25,27 @@ enum class FrequencyMode { kEven, kEigenvalue };  // Eq. 3 | Eq. 5
 //                                            domain's width (the same stripes at any size)
 //   frequency  "frequency"  "even"            even: η of Eq. 3; eigenvalue: η of Eq. 5
 //   mapping    "mapping"    {a:1, sigma:0.8}  F(λ) = a + σ·tanh(λ) of Eq. 2 (eigenvalue only)
+//   levels     "levels"     "auto"            blend: Eq. 4, the two neighbouring levels mixed by
+//                                            f (periods change smoothly with η); one: the
+//                                            nearest level alone, mixed only within 1/20 of an
+//                                            octave of the half-way point (no half-contrast
+//                                            ghost stripes; a zoom still never pops); auto:
+//                                            one over the global phases (their level is the
+//                                            same in the whole of a still), blend over the
+//                                            cell's (s, t) (the paper's: η differs per cell)
+enum class LevelChoice { kAuto, kOne, kBlend };
+
 struct PatternScale {
   double period_px = 8;
   FrequencyMode frequency = FrequencyMode::kEven;
   EigenvalueMapping mapping;
   double period_domain = 0;  // > 0: period_px is set from it for the film (set_film_scale)
+  LevelChoice levels = LevelChoice::kAuto;
+
+  // Whether patterns over global phases (global) or the cell's (s, t) draw one level.
+  bool one_level(bool global) const {
+    return levels == LevelChoice::kOne || (levels == LevelChoice::kAuto && global);
+  }
 };
 
 struct FrequencyLevels {
@@ -39,7 +55,9 @@ struct FrequencyLevels {
 };
 
 // `eta` NaN, negative, zero or infinite gives one period per unit (a degenerate Jacobian).
-FrequencyLevels frequency_levels(double eta, double period_px);
+// `one`: the nearest level alone ("levels": "one"), f 0 or 1 except within 1/20 octave of the
+// half-way point between two, where it runs from one to the other.
+FrequencyLevels frequency_levels(double eta, double period_px, bool one = false);
 
 // η_s and η_t of a shading point for a pattern: Eq. 3, or Eq. 5 with F(λ1) on s and F(λ2) on
 // t (the mapped eigenvalues of the mapping).

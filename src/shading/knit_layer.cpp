@@ -44,7 +44,7 @@ double knit_height(const KnitLayer& layer, double along, double across) {
 Rgba shade(const KnitLayer& layer, const ShadingPoint& p) {
   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
   // Named, not a structured binding: clang 14 (the fuzz preset) cannot capture those.
-  const LatticeLevels levels = lattice_levels(f, layer.scale.period_px);
+  const LatticeLevels levels = lattice_levels(f, layer.scale);
   const FrequencyLevels& ls = levels.s;
   const FrequencyLevels& lt = levels.t;
   return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {

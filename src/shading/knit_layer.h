@@ -16,6 +16,9 @@
 //                                                 (pattern_frame.h)
 //   frequency    "frequency"    "even"            even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping      "mapping"      {a:1, sigma:0.8}  F of Eq. 2 for frequency "eigenvalue"
+//   levels       "levels"       "auto"            one level or Eq. 4's blend of two: "one",
+//                                                 "blend", "auto" (one over global phases;
+//                                                 frequency.h)
 //   color        "color"        [0.6,0.45,0.3]    the yarn, or {"scalar", "map", "range"}
 //                                                  (pattern_color.h)
 //   background   "background"   [0.03,0.03,0.03,1]  between the stitches

@@ -40,6 +40,13 @@ void read_pattern_scale(JsonReader& r, PatternScale& scale, const LayerReadConte
   r.string("frequency", frequency, {"even", "eigenvalue"});
   scale.frequency = frequency == "even" ? FrequencyMode::kEven : FrequencyMode::kEigenvalue;
   read_mapping(r, scale.mapping);
+  std::string levels = scale.levels == LevelChoice::kOne     ? "one"
+                       : scale.levels == LevelChoice::kBlend ? "blend"
+                                                             : "auto";
+  r.string("levels", levels, {"auto", "one", "blend"});
+  scale.levels = levels == "one"     ? LevelChoice::kOne
+                 : levels == "blend" ? LevelChoice::kBlend
+                                     : LevelChoice::kAuto;
 }
 
 // A period on screen: "period_px", or "period_mm" at the film's dpi (posters).

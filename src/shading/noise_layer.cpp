@@ -35,8 +35,9 @@ Rgba shade(const NoiseLayer& layer, const ShadingPoint& p) {
     const double k = layer.scale.mapping(0.5 * (p.eigen.lambda1 + p.eigen.lambda2));
     eta.s *= k, eta.t *= k;
   }
-  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px);
-  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px);
+  const bool one = layer.scale.one_level(false);  // over the cell's (s, t)
+  const FrequencyLevels ls = frequency_levels(eta.s, layer.scale.period_px, one);
+  const FrequencyLevels lt = frequency_levels(eta.t, layer.scale.period_px, one);
   const uint64_t salt = mix64(p.cell + 0x1234567ull);
   const double n = blend_levels<double>(ls, lt, [&](double ns, double nt) {
     const double x = p.st.x * ns, y = p.st.y * nt;

@@ -10,6 +10,9 @@
 //   frequency   "frequency"   "even"            even (Eq. 3) | eigenvalue: η scaled by
 //                                               F((λ1 + λ2)/2) on both axes (Eq. 5)
 //   mapping     "mapping"     {a:1, sigma:0.8}  F of Eq. 2
+//   levels      "levels"      "auto"            one level or Eq. 4's blend of two: "one", "blend",
+//                                               "auto" (blend: noise runs over the cell's (s, t);
+//                                               frequency.h)
 //   color       "color"       [0.85,0.85,0.8]   bright grains
 //   dark        "dark"        [0.25,0.25,0.3]   dark grains
 //   contrast    "contrast"    1                 0: flat colour, 1: full range

@@ -15,7 +15,7 @@
 // alone asks for it, or the hit lies off the field's mesh) falls back to the cell's (s, t).
 //
 //   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
-//   const FrequencyLevels lv = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+//   const FrequencyLevels lv = frame_levels(f, false, layer.scale);
 //   coverage(f.uv.y * lv.n0 + f.centre, ...);
 #pragma once
 
@@ -30,6 +30,9 @@ enum class PatternCoordinates { kCell, kGlobal };
 struct PatternFrame {
   Vec2 uv;  // (s, t) or (minor phase, major phase) in periods
   Eta eta;  // their per-pixel derivatives (Eq. 3, or Eq. 5 with the scale's mapping)
+  // What Eq. 4's levels are chosen from: eta over the cell's (s, t); over a global phase its
+  // nominal advance per pixel (global_phase_level_eta), so that a still draws one level.
+  Eta level_eta;
   bool global = false;
   double centre = 0;  // what to add to u·n so that fract = ½ lies on whole numbers: ½ if global
 };
@@ -44,8 +47,19 @@ PatternFrame pattern_frame(const ShadingPoint& p, PatternCoordinates coordinates
 // by Eq. 4.
 Eta global_phase_eta(const ShadingPoint& p, const PatternScale& scale);
 
+// The η Eq. 4's levels are chosen from over the global phases: the phase's base frequency times
+// the pixel's world size (ShadingPoint::phase_rate), not the phase's measured derivative, which
+// wanders by tens of percent about it (at forks, where the spacing is solved to change) and
+// would pick another level there; with Eq. 5 as global_phase_eta has it. Where a phase has no
+// base frequency (a point built by hand), its measured η.
+Eta global_phase_level_eta(const ShadingPoint& p, const PatternScale& scale);
+
+// Eq. 4's levels for one direction of a frame: chosen from level_eta (one level or a blend, as
+// the scale says), filtered at eta.
+FrequencyLevels frame_levels(const PatternFrame& frame, bool s, const PatternScale& scale);
+
 // Eq. 4's levels for a frame's η; over global phases no coarser than the base (n0 ≥ 1).
-FrequencyLevels pattern_levels(double eta, double period_px, bool global);
+FrequencyLevels pattern_levels(double eta, double period_px, bool global, bool one = false);
 
 // The levels of both directions of a lattice pattern (shear lines, knit): over global phases one
 // level pair for both, from the geometric mean of their η, so the lattice is square on screen
@@ -55,7 +69,7 @@ FrequencyLevels pattern_levels(double eta, double period_px, bool global);
 struct LatticeLevels {
   FrequencyLevels s, t;
 };
-LatticeLevels lattice_levels(const PatternFrame& frame, double period_px);
+LatticeLevels lattice_levels(const PatternFrame& frame, const PatternScale& scale);
 
 // "coordinates": "global" | "cell".
 void read_pattern_coordinates(JsonReader& r, PatternCoordinates& coordinates);

@@ -127,6 +127,7 @@ ShadingPoint point_at(const ShadingBatch& b, int lane) {
   p.has_phase[1] = b.has_phase_major[i];
   p.phase_reference[0] = b.reference_minor[i];
   p.phase_reference[1] = b.reference_major[i];
+  p.phase_rate[0] = b.phase_rate[0], p.phase_rate[1] = b.phase_rate[1];
   p.phase = {b.phase_minor[i], b.phase_major[i]};
   p.phase_per_pixel = {b.pds_dx[i], b.pds_dy[i], b.pdt_dx[i], b.pdt_dy[i]};
   return p;

@@ -31,7 +31,8 @@ using LaneDoubles = std::array<double, kBatchLanes>;
 
 struct ShadingBatch {
   int count = 0;  // samples 0 … count − 1; pad_and_analyse fills the rest with sample 0
-  double footprint = 1.0;  // ShadingPoint::footprint, the same for all samples of one packet
+  double footprint = 1.0;         // ShadingPoint::footprint, the same for all samples of one packet
+  double phase_rate[2] = {0, 0};  // ShadingPoint::phase_rate, the same for the whole render
   // Gathered per sample.
   LaneDoubles x{}, y{};  // position
   std::array<uint32_t, kBatchLanes> cell{};

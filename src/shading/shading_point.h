@@ -49,6 +49,10 @@ struct ShadingPoint {
   // Solved with Eq. 5's frequency scale (x, y): the mapped eigenvalue F at which the phase runs
   // at its base frequency (its frequency is ν·reference/F); 0: not scaled.
   double phase_reference[2] = {0, 0};
+  // The phases' base frequencies in periods per world unit (1 / the period solved for, x and
+  // y): their nominal advance per pixel is pixel_world times it, the same wherever the camera
+  // sees the domain alike — what Eq. 4's levels are chosen from (pattern_frame.h).
+  double phase_rate[2] = {0, 0};
   Vec2 phase;
   SurfaceDerivatives phase_per_pixel;
   mutable ShadingMemo memo;

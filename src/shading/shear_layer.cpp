@@ -12,7 +12,7 @@ namespace tl {
 Rgba shade(const ShearLayer& layer, const ShadingPoint& p) {
   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
   // Named, not a structured binding: clang 14 (the fuzz preset) cannot capture those.
-  const LatticeLevels levels = lattice_levels(f, layer.scale.period_px);
+  const LatticeLevels levels = lattice_levels(f, layer.scale);
   const FrequencyLevels& ls = levels.s;
   const FrequencyLevels& lt = levels.t;
   // Over global phases the lines are centred on whole numbers of a ± b, so a sign flip of one

@@ -15,6 +15,8 @@
 //                                            (pattern_frame.h)
 //   frequency   "frequency"   "even"         even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping     "mapping"     {a:1, sigma:0.8}  F of Eq. 2 for frequency "eigenvalue"
+//   levels      "levels"      "auto"            one level or Eq. 4's blend of two: "one", "blend",
+//                                               "auto" (one over global phases; frequency.h)
 //   color       "color"       [0.05,0.05,0.05]  the lines, or {"scalar", "map", "range"}
 //                                               (pattern_color.h)
 //   background  "background"  [0.9,0.9,0.88,1]  between them (alpha 0: lower layers show)

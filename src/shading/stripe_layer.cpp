@@ -44,10 +44,10 @@ double box_filtered_square_wave(double u, double w, double duty) {
   return std::clamp((square_wave_integral(b, duty) - square_wave_integral(a, duty)) / w, 0.0, 1.0);
 }
 
-double stripe_coverage(double u, double eta, double period_px, double line_width,
-                       double footprint) {
+double stripe_coverage(double u, double eta, double period_px, double line_width, double footprint,
+                       bool one) {
   if (std::isinf(eta)) return line_width;  // infinitely dense: the mean
-  const FrequencyLevels l = frequency_levels(eta, period_px);
+  const FrequencyLevels l = frequency_levels(eta, period_px, one);
   const auto level = [&](double n) {  // n stripes per unit of u
     return box_filtered_square_wave(u * n, l.eta * n * footprint, line_width);
   };
@@ -55,9 +55,9 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
 }
 
 double global_stripe_coverage(double u, double eta, double period_px, double line_width,
-                              double footprint, double filter_eta) {
+                              double footprint, double filter_eta, bool one) {
   if (std::isinf(eta)) return line_width;
-  const FrequencyLevels l = pattern_levels(eta, period_px, true);
+  const FrequencyLevels l = pattern_levels(eta, period_px, true, one);
   const double rate = filter_eta >= 0 ? filter_eta : l.eta;
   const auto level = [&](double n) {
     return box_filtered_square_wave(u * n + 0.5 * line_width, rate * n * footprint, line_width);
@@ -68,19 +68,21 @@ double global_stripe_coverage(double u, double eta, double period_px, double lin
 Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
   const bool major = layer.direction == StripeDirection::kMajor;
   if (layer.coordinates == PatternCoordinates::kGlobal && p.has_phase[major ? 1 : 0]) {
-    const Eta eta = global_phase_eta(p, layer.scale);
-    // Levels from η (Eq. 5 folded in), the filter from how fast the phase really runs here (they
-    // differ where the phase itself carries Eq. 5: its sparse stripes are not blurred).
+    const Eta eta = global_phase_level_eta(p, layer.scale);
+    // Levels from the phase's nominal η (Eq. 5 folded in), the filter from how fast the phase
+    // really runs here (they differ where the phase itself carries Eq. 5: its sparse stripes
+    // are not blurred).
     const Eta rate = memo_frequency(p, p.phase_per_pixel);
     const double coverage = global_stripe_coverage(
         major ? p.phase.y : p.phase.x, major ? eta.t : eta.s, layer.scale.period_px,
-        layer.line_width, p.footprint, major ? rate.t : rate.s);
+        layer.line_width, p.footprint, major ? rate.t : rate.s, layer.scale.one_level(true));
     return over(opaque(layer.color.at(p), coverage), layer.background);
   }
   const Eta eta = pattern_eta(p, layer.scale);
   const double u = major ? p.st.y : p.st.x;
-  const double coverage = stripe_coverage(u, major ? eta.t : eta.s, layer.scale.period_px,
-                                          layer.line_width, p.footprint);
+  const double coverage =
+      stripe_coverage(u, major ? eta.t : eta.s, layer.scale.period_px, layer.line_width,
+                      p.footprint, layer.scale.one_level(false));
   return over(opaque(layer.color.at(p), coverage), layer.background);
 }
 
@@ -95,23 +97,27 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
   std::array<bool, kBatchLanes> global{}, infinite{};
   const auto count = static_cast<std::size_t>(b.count);
   if (count == 0) return;  // nothing to shade (and no sample 0 to pad with)
+  const bool one_global = layer.scale.one_level(true), one_cell = layer.scale.one_level(false);
   for (std::size_t i = 0; i < count; ++i) {
     const bool g = layer.coordinates == PatternCoordinates::kGlobal &&
                    (major ? b.has_phase_major[i] : b.has_phase_minor[i]);
-    // pattern_eta and global_phase_eta (pattern_frame.cpp) for the one direction used.
+    // pattern_eta and global_phase_level_eta (pattern_frame.cpp) for the one direction used.
     const double even =
         g ? (major ? b.phase_eta_t[i] : b.phase_eta_s[i]) : (major ? b.eta_t[i] : b.eta_s[i]);
-    double eta = even;
+    const double reference = major ? b.reference_major[i] : b.reference_minor[i];
+    const double nominal = b.phase_rate[major ? 1 : 0] * b.pixel_world[i];
+    const bool by_nominal = g && nominal > 0;
+    double eta = by_nominal ? nominal : even;
     if (eigenvalue) {
       const double mapped_lambda = major ? mapped.f2[i] : mapped.f1[i];
-      const double reference = major ? b.reference_major[i] : b.reference_minor[i];
-      eta = g && reference > 0 ? even * mapped_lambda / reference : even * mapped_lambda;
+      if (!by_nominal || !(reference > 0))
+        eta = g && reference > 0 ? even * mapped_lambda / reference : eta * mapped_lambda;
     }
     global[i] = g;
     infinite[i] = std::isinf(eta);
     u[i] = g ? (major ? b.phase_major[i] : b.phase_minor[i]) : (major ? b.t[i] : b.s[i]);
-    const FrequencyLevels l = g ? pattern_levels(eta, layer.scale.period_px, true)
-                                : frequency_levels(eta, layer.scale.period_px);
+    const FrequencyLevels l = g ? pattern_levels(eta, layer.scale.period_px, true, one_global)
+                                : frequency_levels(eta, layer.scale.period_px, one_cell);
     rate[i] = g && even >= 0 ? even : l.eta;
     n0[i] = l.n0, n1[i] = l.n1, f[i] = l.f;
   }

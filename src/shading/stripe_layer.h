@@ -13,6 +13,8 @@
 //                                            by the mapped eigenvalue λ̃2 (major) or λ̃1 (minor)
 //   mapping     "mapping"     {a:1, sigma:0.8}  F(λ) = a + σ·tanh(λ) of Eq. 2 (frequency
 //                                            "eigenvalue" only)
+//   levels      "levels"      "auto"         one level or Eq. 4's blend of two: "one", "blend",
+//                                            "auto" (one over global phases; frequency.h)
 //   coordinates "coordinates" "global"       global: the scene's global phase of the field
 //                                            (pattern_frame.h), continuous across cells, stripes
 //                                            centred on whole periods; cell: the cell's (s, t),
@@ -64,8 +66,10 @@ void shade(const StripeLayer& layer, const ShadingBatch& batch, LaneColors& out)
 void read_params(JsonReader& r, StripeLayer& layer, const LayerReadContext& context);
 
 // Line coverage in [0, 1] of stripe coordinate u with per-pixel derivative eta (> 0), with
-// the level blending above; `footprint` is the filter width in pixels.
-double stripe_coverage(double u, double eta, double period_px, double line_width, double footprint);
+// the level blending above; `footprint` is the filter width in pixels; `one`: one level
+// (frequency_levels).
+double stripe_coverage(double u, double eta, double period_px, double line_width, double footprint,
+                       bool one = false);
 
 // The same over a global phase u (periods of its base frequency): the levels are whole multiples
 // of the base (n ≥ 1: the base is the coarsest the phase allows) and each stripe is centred on a
@@ -74,7 +78,7 @@ double stripe_coverage(double u, double eta, double period_px, double line_width
 // `filter_eta` ≥ 0: the phase's own rate per pixel for the box filter, when the levels' η differs
 // from it (a phase that carries Eq. 5); < 0: η itself.
 double global_stripe_coverage(double u, double eta, double period_px, double line_width,
-                              double footprint, double filter_eta = -1);
+                              double footprint, double filter_eta = -1, bool one = false);
 
 // The mean over [u − w/2, u + w/2] of the square wave that is 1 where fract(u) < duty.
 double box_filtered_square_wave(double u, double w, double duty);

@@ -32,8 +32,8 @@ Rgba weave_pattern(const WeaveLayer& layer, double a, double b, const Rgb& major
 
 Rgba shade(const WeaveLayer& layer, const ShadingPoint& p) {
   const PatternFrame f = pattern_frame(p, layer.coordinates, layer.scale);
-  const FrequencyLevels ls = pattern_levels(f.eta.s, layer.scale.period_px, f.global);
-  const FrequencyLevels lt = pattern_levels(f.eta.t, layer.scale.period_px, f.global);
+  const FrequencyLevels ls = frame_levels(f, true, layer.scale);
+  const FrequencyLevels lt = frame_levels(f, false, layer.scale);
   const Rgb major = layer.major_color.at(p), minor = layer.minor_color.at(p);
   return blend_levels<Rgba>(ls, lt, [&](double ns, double nt) {
     return weave_pattern(layer, f.uv.x * ns + f.centre, f.uv.y * nt + f.centre, major, minor);

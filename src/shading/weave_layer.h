@@ -16,6 +16,9 @@
 //                                                  (pattern_frame.h)
 //   frequency     "frequency"     "even"           even (Eq. 3) | eigenvalue (Eq. 5)
 //   mapping       "mapping"       {a:1, sigma:0.8} F of Eq. 2 for frequency "eigenvalue"
+//   levels        "levels"        "auto"           one level or Eq. 4's blend of two: "one",
+//                                                  "blend", "auto" (one over global phases;
+//                                                  frequency.h)
 //   major_color   "major_color"   [0.75,0.08,0.06] threads following the major field
 //   minor_color   "minor_color"   [0.08,0.2,0.75]  threads following the minor field (either:
 //                                                   or {"scalar", "map", "range"}, pattern_color.h)

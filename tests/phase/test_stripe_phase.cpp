@@ -13,10 +13,12 @@
 #include "core/error.h"
 #include "field/eigen2.h"
 #include "field/invariants.h"
+#include "field/mesh_metrics.h"
 #include "phase/phase_alignment.h"
 #include "phase/phase_setup.h"
 #include "phase/stripe_phase.h"
 #include "phase/stripe_phase_io.h"
+#include "phase/subdivided_mesh.h"
 #include "sources/plane_cut.h"
 
 namespace tl {
@@ -354,7 +356,6 @@ TEST(StripePhaseCache, RoundTripAndRefusals) {
 }  // namespace
 }  // namespace tl
 
-
 namespace tl {
 
 // Eq. 5's hand-off (phase_setup.h) against the closed form: on a field with λ1 = 2 + y and
@@ -376,18 +377,48 @@ TEST(PhaseSetup, Eq5ScaleAndReferenceFollowTheMappedEigenvalues) {
     EXPECT_NEAR(s.frequency_reference, reference, 1e-15);
     ASSERT_EQ(s.params.frequency_scale.size(), f.mesh.points.size());
     for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
-      EXPECT_NEAR(s.params.frequency_scale[v], reference / F(lambda(f.mesh.points[v])), 1e-14)
-          << v;
+      EXPECT_NEAR(s.params.frequency_scale[v], reference / F(lambda(f.mesh.points[v])), 1e-14) << v;
     EXPECT_EQ(s.params.field, which);
     EXPECT_EQ(s.params.period, 1.0);  // the mesh carries it (four mean edges: 0.56)
   }
   const PhaseSetup even = phase_setup(f, EigenField::kMajor, 1.0, std::nullopt);
   EXPECT_TRUE(even.params.frequency_scale.empty());
   EXPECT_EQ(even.frequency_reference, 1);
-  // Too fine for the mesh: raised to four mean edge lengths.
-  const PhaseSetup fine = phase_setup(f, EigenField::kMajor, 1e-6, std::nullopt);
-  EXPECT_EQ(fine.params.period, stripe_phase_period(f.mesh, 1e-6));
-  EXPECT_GT(fine.params.period, 0.4);
+  // Too fine for the mesh: its triangles cut (as far as 64 segments an edge), and then, with
+  // no vertices to spare, the period raised by whole octaves to four mean edges.
+  const PhaseSetup cut = phase_setup(f, EigenField::kMajor, 0.1, std::nullopt);
+  EXPECT_EQ(cut.params.subdivision, stripe_phase_subdivision(f.mesh, 0.1, kPhaseVertexBudget));
+  EXPECT_GT(cut.params.subdivision, 1);
+  EXPECT_EQ(cut.params.period, 0.1);
+  const PhaseSetup raised = phase_setup(f, EigenField::kMajor, 0.1, std::nullopt, 1);
+  EXPECT_EQ(raised.params.subdivision, 1);
+  EXPECT_EQ(raised.params.period, stripe_phase_period(f.mesh, 0.1));
+  EXPECT_GT(raised.params.period, 0.4);
+}
+
+// The period solved for: four mean edges of the mesh solved on at least, a whole octave above
+// the one asked (or that limit when it lies within 10 % of an octave), so that one level of it
+// is exactly what a pattern draws.
+TEST(StripePhase, PeriodIsRaisedByWholeOctaves) {
+  const TensorField2 f = testing::grid_field(9, {0, 0}, {1, 1}, [](Vec2) {
+    return SymTensor2{2, 0, 1};
+  });
+  const double limit = 4 * mean_edge_length(f.mesh);
+  EXPECT_EQ(stripe_phase_period(f.mesh, 2 * limit), 2 * limit);  // carried as asked
+  EXPECT_EQ(stripe_phase_period(f.mesh, limit / 3), 4 * (limit / 3));
+  EXPECT_EQ(stripe_phase_period(f.mesh, limit / 1.05), limit);      // within 10 %: the limit
+  EXPECT_EQ(stripe_phase_period(f.mesh, limit / 3, 3), limit / 3);  // cut 3 times: carried
+  // The cut that brings four edges within 10 % of the period, and no more.
+  EXPECT_EQ(stripe_phase_subdivision(f.mesh, limit / 3, 1u << 30), 3);
+  EXPECT_EQ(stripe_phase_subdivision(f.mesh, limit / 3.2, 1u << 30), 3);
+  EXPECT_EQ(stripe_phase_subdivision(f.mesh, limit / 3.4, 1u << 30), 4);
+  EXPECT_EQ(stripe_phase_subdivision(f.mesh, 2 * limit, 1u << 30), 1);
+  // Within a vertex budget: 81 vertices, 208 edges, 128 triangles; cut k times,
+  // 81 + 208 (k − 1) + 128 (k − 1)(k − 2)/2 (k = 3: 625, k = 4: 1089).
+  EXPECT_EQ(subdivided_vertex_count(f.mesh, 3), 625u);
+  EXPECT_EQ(subdivided_vertex_count(f.mesh, 4), 1089u);
+  EXPECT_EQ(stripe_phase_subdivision(f.mesh, limit / 3.4, 1088), 3);
+  EXPECT_EQ(stripe_phase_subdivision(f.mesh, limit / 3.4, 1089), 4);
 }
 
 }  // namespace tl

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "common/grid_field.h"
+#include "common/stripe_measures.h"
 #include "field/invariants.h"
 #include "pipeline/prepared_scene.h"
 #include "scene/scene_file.h"
@@ -185,6 +186,32 @@ TEST(StripePattern, LevelsBlendWithoutPopping) {
   // At an exact level the pattern is one set of stripes: 2^5 per unit.
   EXPECT_EQ(stripe_coverage(0.5 / 32 + 0.001, 1.0 / 256, 8, 0.5, 0.0), 0.0);
   EXPECT_EQ(stripe_coverage(0.001, 1.0 / 256, 8, 0.5, 0.0), 1.0);
+}
+
+// "levels": "one" draws the nearest level alone: away from the half-way point between two levels
+// the weight of the other is exactly 0 (no half-contrast stripes), and within 1/20 of an octave
+// of it the two are mixed, so that a zoom through the levels never pops.
+TEST(StripePattern, OneLevelDrawsTheNearestLevelAlone) {
+  for (double m = -0.9; m < 3; m += 0.01) {
+    const double frac = m - std::floor(m);
+    const FrequencyLevels l = frequency_levels(std::exp2(-m) / 8, 8, true);
+    EXPECT_NEAR(l.n0, std::exp2(std::floor(m)), 1e-9 * l.n0) << m;
+    if (frac < 0.449) {
+      EXPECT_EQ(l.f, 0) << m;
+    } else if (frac > 0.551) {
+      EXPECT_EQ(l.f, 1) << m;
+    } else if (std::abs(frac - 0.5) < 0.04) {
+      EXPECT_GT(l.f * (1 - l.f), 0) << m;
+    }
+  }
+  for (double half : {2.5, 3.5, 3.45, 3.55}) {
+    const double eta = std::exp2(-half) / 8;
+    for (double u : {0.01, 0.2, 0.33, 0.77}) {
+      const double below = stripe_coverage(u, eta * (1 + 1e-9), 8, 0.5, 1.0, true);
+      const double above = stripe_coverage(u, eta * (1 - 1e-9), 8, 0.5, 1.0, true);
+      EXPECT_NEAR(below, above, 1e-6) << half << " " << u;
+    }
+  }
 }
 
 TEST(StripePattern, DegenerateEtaStillGivesAFinitePattern) {
@@ -389,9 +416,9 @@ TEST(StripeLayer, APeriodOnTheDomainIsTheSamePictureAtAnySize) {
   std::vector<std::unique_ptr<PreparedScene>> p;
   std::vector<int> dark;
   for (int width : {256, 1024}) {
-    SceneDesc d = load_scene_file(std::string(TL_SOURCE_DIR) + "/scenes/default.json",
-                                  {"field.builtin.resolution=\"129\"", "film.spp=1",
-                                   "film.width=" + std::to_string(width)});
+    SceneDesc d = load_scene_file(
+        std::string(TL_SOURCE_DIR) + "/scenes/default.json",
+        {"field.builtin.resolution=\"129\"", "film.spp=1", "film.width=" + std::to_string(width)});
     StripeLayer& stripes = as<StripeLayer>(d.layers.at(1));
     stripes.scale.period_domain = 1.0 / 32;
     p.push_back(prepare_scene(d, options));
@@ -416,9 +443,31 @@ TEST(StripeLayer, APeriodOnTheDomainIsTheSamePictureAtAnySize) {
   for (const auto& e : std::filesystem::directory_iterator(cache))
     phase_files += e.path().filename().string().rfind("phase-", 0) == 0;
   EXPECT_EQ(phase_files, 1);
-  EXPECT_GT(dark[0], 10);
+  EXPECT_GE(dark[0], 8) << dark[0] << " and " << dark[1];  // Eq. 5 spreads most of the 32
   EXPECT_NEAR(dark[1], dark[0], 0.02 * dark[0]) << dark[0] << " and " << dark[1] << " stripes";
   std::filesystem::remove_all(cache);
+}
+
+// Issue 33, item 1: no ghost stripes. Fig. 4a on a 129² field at 724 px (the 257² field at
+// 1448 px, scaled: the stripe period is 1.6 of the field's edges, which it cannot carry): at
+// most 0.2 % of the domain pixels farther than 0.6 periods from a fully dark pixel
+// (tools/bench/common/stripe_measures.h). Before the phase mesh was cut finer and the levels
+// chosen from the phase's nominal rate, Eq. 4 blended two levels there and 6 % of Fig. 4a at
+// 1448 px was that far (stripe_report on that render).
+TEST(StripeLayer, NoGhostStripesWhereThePeriodIsFinerThanTheFieldMesh) {
+  SceneDesc d = load_scene_file(
+      std::string(TL_SOURCE_DIR) + "/scenes/fig4a-major-even.json",
+      {"field.builtin.resolution=\"129\"", "film.spp=1", "film.width=724", "film.height=724"});
+  PipelineOptions options;
+  options.use_cache = false;
+  const std::unique_ptr<PreparedScene> p = prepare_scene(d, options);
+  ASSERT_TRUE(p->phase_major);
+  EXPECT_GT(p->phase_major->subdivision, 1);
+  const FilmBand f = render_window(p->inputs(), p->settings);
+  const double period = as<StripeLayer>(p->layers.at(0).layer).scale.period_px;
+  const StripeMeasures m = measure_stripes(f, period);
+  EXPECT_GT(m.domain_pixels, 300000u);
+  EXPECT_LT(m.ghost_share, 0.002) << 100 * m.ghost_share << " % of the domain pixels";
 }
 
 }  // namespace

@@ -37,3 +37,8 @@ add_executable(cut_bench cut_bench.cpp)
 target_link_libraries(cut_bench PRIVATE tl_sources)
 target_include_directories(cut_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(cut_bench)
+
+add_executable(stripe_report stripe_report.cpp)
+target_link_libraries(stripe_report PRIVATE tl_output fmt::fmt)
+target_include_directories(stripe_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(stripe_report)
