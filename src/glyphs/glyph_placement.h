@@ -20,7 +20,7 @@
 //                                             the mean mesh edge or the grid step; boundary
 //                                             points: the sphere radius (auto: ¼ of the median
 //                                             point spacing)
-//   fit        "fit"         "shrink"         how barycentroid glyphs meet their cells. scale:
+//   fit        "fit"         "scale"          how barycentroid glyphs meet their cells. scale:
 //                                             one scale for all, small enough that every glyph
 //                                             fits 0.9 of its cell's room (auto scale: the
 //                                             smallest fit), so sizes compare across the figure
@@ -74,7 +74,9 @@ struct GlyphPlacementParams {
   double scale = 0;
   // Not yet `scale` by default: at Fig. 5a's segmentation the four cells at the centre give
   // their glyphs 0.25 of the scale's room, which leaves every other glyph about 10 px long.
-  GlyphFit fit = GlyphFit::kShrink;
+  // Sizes that compare unless a scene asks otherwise (the glyphs-paper preset asks "shrink":
+  // at one scale Fig. 5a's glyphs are a quarter of the size, set by its small central cells).
+  GlyphFit fit = GlyphFit::kScale;
   double thickness = 0.4;
   bool eigenvalue_radii = false;  // "radii": "eigenvalues" (else Eq. 2's F)
   bool unit_circle = false;
