@@ -127,11 +127,11 @@ target_link_libraries(test_phase PRIVATE tl_phase tl_sources)
 
 tensorloom_test(test_segmentation segmentation/test_segmentation.cpp
   segmentation/test_segmentation_quality.cpp segmentation/test_uncut_regions.cpp
-  segmentation/test_segmentation_scale.cpp)
+  segmentation/test_segmentation_scale.cpp segmentation/test_segmentation_mirror.cpp)
 target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::tbb)
 # Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).
 target_compile_definitions(test_segmentation PRIVATE
-  TL_EXPECT_TWO_POINT_Z_CELLS=243 TL_EXPECT_TWO_POINT_Z_QUADS=182 TL_EXPECT_TWO_POINT_Y_CELLS=76 TL_EXPECT_ONE_POINT_CELLS=130)
+  TL_EXPECT_TWO_POINT_Z_CELLS=234 TL_EXPECT_TWO_POINT_Z_QUADS=173 TL_EXPECT_TWO_POINT_Y_CELLS=76 TL_EXPECT_ONE_POINT_CELLS=132)
 
 tensorloom_test(test_cells cells/test_cells.cpp cells/test_cache_round_trip.cpp)
 target_link_libraries(test_cells PRIVATE tl_cells tl_sources)

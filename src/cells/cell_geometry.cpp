@@ -178,20 +178,36 @@ int major_side_pair(const Context& ctx, const Loop& outer,
 // (s, t) of a quad-like cell with four corners: its triangulation mapped onto the unit square,
 // the major sides at the bottom and top. False (with m.flipped set) when the map folds, or the
 // cell is no such quad.
-bool map_quad_cell(const Context& ctx, const Cell& cell, const Loop& outer, CellMesh& m) {
+// Whether the outer loop visits its points in order, each once: a point stored once for two
+// loop points in a row (two arrangement vertices a rounding apart, where mirror-image lines meet
+// a third from either side) is still in order; a loop that comes back to a point it left
+// (pinched) is not, and cannot map onto the square's boundary.
+bool visits_in_order(const std::vector<uint32_t>& loop_index, std::size_t n) {
+  if (n == 0 || loop_index[0] != 0) return false;
+  for (std::size_t i = 1; i < n; ++i) {
+    const uint32_t step = loop_index[i] - loop_index[i - 1];
+    if (step > 1 && !(i == n - 1 && loop_index[i] == 0)) return false;
+  }
+  return true;
+}
+
+bool map_quad_cell(const Context& ctx, const Cell& cell, const Loop& outer,
+                   const std::vector<uint32_t>& loop_index, CellMesh& m) {
   const bool quad_like = cell.cls == CellClass::kQuad || cell.cls == CellClass::kBoundary;
   if (!quad_like) return false;
   const std::vector<std::size_t> corners =
       corners_of(outer, ctx.params.corner_angle_degrees * std::numbers::pi / 180);
-  // A loop that visits a point twice (pinched) cannot map onto the square's boundary.
-  const bool simple = m.outer_points == outer.points.size();
-  if (corners.size() != 4 || !cell.holes.empty() || !simple) return false;
+  if (corners.size() != 4 || !cell.holes.empty() ||
+      !visits_in_order(loop_index, outer.points.size()))
+    return false;
   const int first = major_side_pair(ctx, outer, corners);  // the bottom side
   QuadMapInput in;
   in.points = &m.points;
   in.triangles = &m.triangles;
   in.boundary_points = m.outer_points;
-  for (int k = 0; k < 4; ++k) in.corners[k] = corners[(first + k) % 4];
+  for (int k = 0; k < 4; ++k) in.corners[k] = loop_index[corners[(first + k) % 4]];
+  for (int k = 0; k < 4; ++k)
+    if (in.corners[k] == in.corners[(k + 1) % 4]) return false;  // two corners on one point
   int flipped = 0;
   std::vector<Vec2> st = map_quad_to_unit_square(in, &flipped);
   if (st.empty() || flipped != 0) {
@@ -240,7 +256,7 @@ CellMesh build_one(const Context& ctx, const Cell& cell) {
   m.tensors.reserve(m.points.size());
   for (const Vec2& p : m.points) m.tensors.push_back(tensor_at(ctx, p));
   place_barycentroid(ctx, outer, loops, m);
-  if (!map_quad_cell(ctx, cell, outer, m)) frame_coordinates(m);
+  if (!map_quad_cell(ctx, cell, outer, tri.loop_index, m)) frame_coordinates(m);
   return m;
 }
 

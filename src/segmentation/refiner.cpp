@@ -165,9 +165,11 @@ void Refiner::merge_until_stable() {
       if (l < 0 || r < 0 || l == r || !snap.faces[l].inside_domain || !snap.faces[r].inside_domain)
         continue;
       const std::pair<int, int> key{std::min(l, r), std::max(l, r)};
+      // A centre's spokes (refinement lines from a degenerate point) stay: its sectors are the
+      // structure around it, whatever the scalars say.
       bool refinement_only = true;
       for (int id : snap.chains[c].lines)
-        refinement_only &= lines_[id].origin == LineOrigin::kRefinement;
+        refinement_only &= lines_[id].origin == LineOrigin::kRefinement && lines_[id].from < 0;
       if (refinement_only)
         between[key].push_back(static_cast<int>(c));
       else

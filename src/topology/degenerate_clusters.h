@@ -8,7 +8,10 @@
 // around it rather than from any one linearization:
 //
 //   1. clusters: single linkage — points closer than `radius` (default 3 mean edge lengths)
-//      to another point of the cluster belong to it;
+//      to another point of the cluster belong to it; a lone point is a cluster of one, and
+//      is replaced only where its loop winds twice (an isotropic point of index +1 on a mesh
+//      vertex is found once, by one triangle, as a wedge: the one-point load's centre on a
+//      grid split along alternating diagonals);
 //   2. the loop: a circle around the members' mean, of radius (largest member distance +
 //      1.5 mean edge lengths), sampled at `loop_samples` points (refined while a step of the
 //      angle is above π/2); if it leaves the domain or meets an isotropic tensor, the cluster

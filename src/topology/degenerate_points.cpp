@@ -76,6 +76,72 @@ DegeneratePoint classify_degenerate_point(Vec2 position, double a, double b, dou
   return p;
 }
 
+namespace {
+
+// A point found by one or more triangles (two along an edge, a fan at a vertex).
+struct FoundPoint {
+  Vec2 position;
+  std::vector<uint32_t> triangles;  // ascending
+};
+
+// Each point once, with every triangle that found it; `found` sorted by x. In the order of
+// their lowest triangles.
+std::vector<FoundPoint> merge_found(const std::vector<std::pair<Vec2, uint32_t>>& found,
+                                    double merge_radius) {
+  std::vector<bool> taken(found.size(), false);
+  std::vector<FoundPoint> unique;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (taken[i]) continue;
+    FoundPoint f{found[i].first, {found[i].second}};
+    for (std::size_t j = i + 1;
+         j < found.size() && found[j].first.x - found[i].first.x <= merge_radius; ++j) {
+      if (!taken[j] && length(found[j].first - found[i].first) <= merge_radius) {
+        taken[j] = true;
+        f.triangles.push_back(found[j].second);
+      }
+    }
+    std::sort(f.triangles.begin(), f.triangles.end());
+    unique.push_back(std::move(f));
+  }
+  std::sort(unique.begin(), unique.end(), [](const FoundPoint& u, const FoundPoint& v) {
+    return u.triangles[0] < v.triangles[0];
+  });
+  return unique;
+}
+
+// The point classified by its linearization: the gradients of α and β, area-weighted over the
+// triangles that found it. One triangle of several would give the point rays that depend on how
+// the mesh is split there, not on the field: a point on a grid line between a triangle and its
+// mirror image would lose the mirror symmetry of its separatrices (issue 33).
+DegeneratePoint classify_found(const TensorField2& field, const FoundPoint& f,
+                               const DegenerateParams& params) {
+  const TriMesh2& mesh = field.mesh;
+  Vec2 ga{0, 0}, gb{0, 0};
+  double weight = 0;
+  for (uint32_t ti : f.triangles) {
+    const auto& t = mesh.triangles[ti];
+    const Vec2 p0 = mesh.points[t[0]], e1 = mesh.points[t[1]] - p0, e2 = mesh.points[t[2]] - p0;
+    const double area2 = cross(e1, e2);
+    const auto gradient = [&](double f0, double f1, double f2) {
+      // ∇f for a linear f with values at the vertices: solve [e1 e2]ᵀ ∇f = (f1 − f0, f2 − f0).
+      const double d1 = f1 - f0, d2 = f2 - f0;
+      return Vec2{(d1 * e2.y - d2 * e1.y) / area2, (d2 * e1.x - d1 * e2.x) / area2};
+    };
+    const double w = std::abs(area2);
+    ga = ga + w * gradient(field.tensors[t[0]].alpha(), field.tensors[t[1]].alpha(),
+                           field.tensors[t[2]].alpha());
+    gb = gb + w * gradient(field.tensors[t[0]].beta(), field.tensors[t[1]].beta(),
+                           field.tensors[t[2]].beta());
+    weight += w;
+  }
+  ga = (1 / weight) * ga, gb = (1 / weight) * gb;
+  DegeneratePoint dp = classify_degenerate_point(f.position, ga.x, ga.y, gb.x, gb.y, params);
+  dp.triangle = f.triangles[0];
+  return dp;
+}
+
+}  // namespace
+
 DegenerateSearch find_degenerate_points(const TensorField2& field, const DegenerateParams& params) {
   const TriMesh2& mesh = field.mesh;
   DegenerateSearch out;
@@ -129,40 +195,8 @@ DegenerateSearch find_degenerate_points(const TensorField2& field, const Degener
   std::sort(found.begin(), found.end(), [](const auto& u, const auto& v) {
     return u.first.x < v.first.x || (u.first.x == v.first.x && u.second < v.second);
   });
-  std::vector<bool> taken(found.size(), false);
-  std::vector<std::pair<Vec2, uint32_t>> unique;
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    if (taken[i]) continue;
-    uint32_t tri = found[i].second;
-    for (std::size_t j = i + 1;
-         j < found.size() && found[j].first.x - found[i].first.x <= merge_radius; ++j) {
-      if (!taken[j] && length(found[j].first - found[i].first) <= merge_radius) {
-        taken[j] = true;
-        tri = std::min(tri, found[j].second);
-      }
-    }
-    unique.push_back({found[i].first, tri});
-  }
-  std::sort(unique.begin(), unique.end(),
-            [](const auto& u, const auto& v) { return u.second < v.second; });
-
-  for (const auto& [p, ti] : unique) {
-    const auto& t = mesh.triangles[ti];
-    const Vec2 p0 = mesh.points[t[0]], e1 = mesh.points[t[1]] - p0, e2 = mesh.points[t[2]] - p0;
-    const double area2 = cross(e1, e2);
-    const auto gradient = [&](double f0, double f1, double f2) {
-      // ∇f for a linear f with values at the vertices: solve [e1 e2]ᵀ ∇f = (f1 − f0, f2 − f0).
-      const double d1 = f1 - f0, d2 = f2 - f0;
-      return Vec2{(d1 * e2.y - d2 * e1.y) / area2, (d2 * e1.x - d1 * e2.x) / area2};
-    };
-    const Vec2 ga = gradient(field.tensors[t[0]].alpha(), field.tensors[t[1]].alpha(),
-                             field.tensors[t[2]].alpha());
-    const Vec2 gb = gradient(field.tensors[t[0]].beta(), field.tensors[t[1]].beta(),
-                             field.tensors[t[2]].beta());
-    DegeneratePoint dp = classify_degenerate_point(p, ga.x, ga.y, gb.x, gb.y, params);
-    dp.triangle = ti;
-    out.points.push_back(std::move(dp));
-  }
+  for (const FoundPoint& f : merge_found(found, merge_radius))
+    out.points.push_back(classify_found(field, f, params));
   return out;
 }
 

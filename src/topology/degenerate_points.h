@@ -16,8 +16,11 @@
 // Worked example: α = x, β = y → δ = 1, a wedge; g(θ) = −sin θ, so θ = 0 (major) and θ = π
 // (minor), both separatrices (k = −½).
 //
-// Points on a shared edge or vertex are found by several triangles and merged (within 1e-9
-// of the mesh's mean edge length); the lowest-numbered triangle classifies them. Triangles or
+// Points on a shared edge or vertex are found by several triangles and merged (within 1e-3
+// of the mesh's mean edge length); they are classified by the area-weighted mean of those
+// triangles' gradients (a, b, c, d), so that the split of the mesh around them does not turn
+// their rays (a point on a grid line between two mirror-image triangles keeps its mirror
+// symmetry); `triangle` is the lowest-numbered of them. Triangles or
 // edges where α = β = 0 at all their vertices are degenerate elements of higher dimension:
 // they are reported as such, and no point is made up inside them.
 #pragma once

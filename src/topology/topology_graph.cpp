@@ -39,10 +39,29 @@ bool duplicates(const Separatrix& a, const Separatrix& b, double tol) {
   if (!(a.from == b.line.degenerate_point && b.from == a.line.degenerate_point)) return false;
   if (std::abs(a.line.length - b.line.length) > 0.05 * std::max(a.line.length, b.line.length))
     return false;
-  for (std::size_t i = 0; i < b.line.points.size();
-       i += std::max<std::size_t>(1, b.line.points.size() / 16))
-    if (distance_to_polyline(b.line.points[i], a.line.points) > tol) return false;
+  // Both ways, so that the relation is symmetric (which of two is dropped is decided apart).
+  for (const auto& [x, y] : {std::pair{&a, &b}, std::pair{&b, &a}})
+    for (std::size_t i = 0; i < y->line.points.size();
+         i += std::max<std::size_t>(1, y->line.points.size() / 16))
+      if (distance_to_polyline(y->line.points[i], x->line.points) > tol) return false;
   return true;
+}
+
+// Of separatrices traced from both ends, which to keep: of every set of duplicates the
+// shortest (the order of the tracing decides only between lines of one length), so that the
+// choice does not depend on which end point was numbered first — a field mirrored gets the
+// mirrored graph (issue 33: the two-point load's left wedge pair kept its straight joining
+// line, the right pair the two curves from its inner wedge, for one and the same structure).
+std::vector<bool> duplicate_mask(const std::vector<Separatrix>& traced, double tol) {
+  std::vector<bool> dropped(traced.size(), false);
+  for (std::size_t j = 0; j < traced.size(); ++j)
+    for (std::size_t k = 0; k < traced.size() && !dropped[j]; ++k) {
+      if (k == j) continue;
+      const double lj = traced[j].line.length, lk = traced[k].line.length;
+      if ((lk < lj || (lk == lj && k < j)) && duplicates(traced[k], traced[j], tol))
+        dropped[j] = true;
+    }
+  return dropped;
 }
 
 // Segments of accepted lines in a uniform grid, for "is any segment within d of p" queries.
@@ -189,12 +208,9 @@ TopologyGraph compute_topology(const TensorField2& field, const MeshTensorSource
     }
     traced[j] = std::move(s);
   });
-  const double tol = 10 * g.tensorline.snap_radius;
+  const std::vector<bool> dropped = duplicate_mask(traced, 10 * g.tensorline.snap_radius);
   for (std::size_t j = 0; j < traced.size(); ++j) {
-    bool dup = false;
-    for (const Separatrix& kept : g.separatrices)
-      if (duplicates(kept, traced[j], tol)) dup = true;
-    if (dup)
+    if (dropped[j])
       ++g.duplicates_dropped;
     else
       g.separatrices.push_back(std::move(traced[j]));

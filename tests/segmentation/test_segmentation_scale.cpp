@@ -144,14 +144,17 @@ CellSummary summarize_cells(const Segmentation& s) {
 }
 
 // Stored as float32 or as 6-digit ASCII, every fixture keeps its cells (count, every class,
-// area quantiles within 1e-3). Moved by ±1 float32 ulp at random, the two-point load and the
-// FreeFEM plate keep them too; the one-point load and the cantilever not yet, so for them the
-// bound is what holds today, ±5 % cells: the one-point load is rotationally symmetric, so its
-// centre's spokes follow a neutral direction and drift with the noise (1 cell of 130 lost in
-// two of three seeds), and in one seed two of the cantilever's 78 cells change class.
+// area quantiles within 1e-3). Moved by ±1 float32 ulp at random, the one-point load and the
+// FreeFEM plate keep them too; the two-point load and the cantilever not yet, so for them the
+// bound is what holds today, ±5 % cells. On the built-in grids' mirror-symmetric split
+// (grid_mesh.h) the two-point load has exact ties between mirror-image split seeds, and noise
+// of one ulp breaks one of them: one cell of 234 changes class in one seed of three. (Before
+// that split the one-point load was the unstable one — its centre's spokes drifted with the
+// noise, until spokes were kept from merges — and the two-point load the stable one.) In one
+// seed the cantilever gains a cell of 89 and four quads.
 TEST(SegmentationScale, StoredAsFloat32OrAsciiGivesTheSameCells) {
   for (const Fixture& f : fixtures()) {
-    const bool stable = f.name.rfind("two-point", 0) == 0 || f.name.rfind("FreeFEM", 0) == 0;
+    const bool stable = f.name.rfind("one-point", 0) == 0 || f.name.rfind("FreeFEM", 0) == 0;
     const CellSummary base = summarize_cells(segment_field(f.field));
     // 0: float32; 1: 6-digit ASCII; 2, 3, 4: ±1 float32 ulp at random.
     for (unsigned seed : {0u, 1u, 2u, 3u, 4u}) {
