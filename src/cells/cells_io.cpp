@@ -14,11 +14,15 @@ namespace tl {
 namespace {
 
 constexpr char kMagic[] = "TLCELv1\n";
+// Raised with every change of the cell stage that changes a result (segmentation/cache.cpp's
+// kSegmentationResults for the cells; 2: issue 33, quad cells with a point stored once for two).
+constexpr uint32_t kCellResults = 2;
 
 }  // namespace
 
 std::string cell_geometry_cache_key(const std::string& segmentation_key, const CellParams& p) {
   uint64_t h = fnv1a(kMagic, sizeof(kMagic));
+  h = fnv1a(&kCellResults, sizeof kCellResults, h);
   h = fnv1a(segmentation_key.data(), segmentation_key.size(), h);
   const double values[] = {p.resample.d_min, p.resample.d_max, p.resample.max_angle_degrees,
                            p.steiner_spacing, p.corner_angle_degrees};

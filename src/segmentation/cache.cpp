@@ -15,6 +15,11 @@ namespace tl {
 namespace {
 
 constexpr char kMagic[] = "TLSEGv3\n";
+// What the same field and parameters segment into: raised with every change of the algorithm
+// that changes a result, so that no cache made by an earlier version is read as this one's
+// (2: issue 33's mirror-symmetric topology — the shortest of duplicate separatrices, mean
+// linearizations, lone centres, spokes kept from merges).
+constexpr uint32_t kSegmentationResults = 2;
 
 Segmentation segmentation_of(BinaryReader& r) {
   Segmentation s;
@@ -132,6 +137,7 @@ std::string segmentation_cache_key(const TensorField2& field, const Segmentation
 
 std::string segmentation_cache_key(const FieldDigest& field, const SegmentationParams& params) {
   uint64_t h = field.hash;  // the FNV chain goes on from the field's bytes to the parameters'
+  h = fnv1a(&kSegmentationResults, sizeof kSegmentationResults, h);
   nlohmann::json j = to_json(params);
   // The scale as given; an automatic one is a function of the field, hashed above.
   const auto given = [](const std::optional<double>& v) {
