@@ -1,16 +1,19 @@
 // tensorloom compare A.exr B.exr — two renders compared channel by channel
 // (output/exr_compare.h): a table, or --json; exit 0 the same, 1 different, 2 cannot compare.
-//   tensorloom compare new.exr reference.exr [--tolerance tauR=1e-6 ...] [--json]
+//   tensorloom compare new.exr reference.exr [--tolerance tauR=1e-6 ...] [--json] [--diff d.png]
 #include <fmt/core.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "output/difference_png.h"
 #include "output/exr_compare.h"
+#include "pipeline/write_outputs.h"
 
 namespace tl {
 namespace {
@@ -71,6 +74,7 @@ void register_compare_command(CLI::App& app) {
     std::vector<std::string> tolerances;
     double colour_tolerance = 0.016, colour_fraction = 0.01;
     bool json = false;
+    std::string diff;
   };
   auto st = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand(
@@ -86,9 +90,21 @@ void register_compare_command(CLI::App& app) {
                   "Of the pixels that may exceed the colour tolerance")
       ->capture_default_str();
   cmd->add_flag("--json", st->json, "Print the numbers as JSON");
+  cmd->add_option("--diff", st->diff,
+                  "Write a picture of the differences (.png: black same, blue within the colour "
+                  "tolerance, red to yellow beyond it, magenta a data channel only)");
   cmd->callback([st] {
-    const Comparison c = compare_exrs(
-        st->a, st->b, settings_from(st->tolerances, st->colour_tolerance, st->colour_fraction));
+    ComparisonSettings settings =
+        settings_from(st->tolerances, st->colour_tolerance, st->colour_fraction);
+    settings.difference_map = !st->diff.empty();
+    if (!st->diff.empty()) {
+      if (std::filesystem::path(st->diff).extension() != ".png")
+        throw InputError(st->diff, "--diff", "the picture of the differences is a PNG",
+                         "name it NAME.png");
+      check_output_places({st->diff});  // before the comparison: no work lost to a bad place
+    }
+    const Comparison c = compare_exrs(st->a, st->b, settings);
+    if (!st->diff.empty()) write_difference_png(c.map, st->diff);
     if (st->json)
       std::cout << as_json(c).dump(1) << "\n";
     else

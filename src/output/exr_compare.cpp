@@ -94,11 +94,20 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
   std::vector<ChannelSlot> slots;
   result.channels = channels_of(ha, settings, slots);
   const PixelRect& w = ha.window;
+  DifferenceMap& map = result.map;
+  if (settings.difference_map) {
+    map.width = w.width(), map.height = w.height();
+    map.colour.assign(static_cast<std::size_t>(map.width) * map.height, 0.0f);
+    map.data.assign(map.colour.size(), 0);
+  }
+  const double colour_unit = settings.colour_tolerance > 0 ? settings.colour_tolerance : 1e-9;
   FilmBand pa, pb;
   for (int y = w.y0; y < w.y1; y += 64) {
     pa.rect = pb.rect = {w.x0, y, w.x1, std::min(w.y1, y + 64)};
     ra.read_band(pa);
     rb.read_band(pb);
+    const std::size_t first =
+        static_cast<std::size_t>(y - w.y0) * static_cast<std::size_t>(w.width());
     for (std::size_t i = 0; i < pa.pixels.size(); ++i)
       for (std::size_t k = 0; k < slots.size(); ++k) {
         ChannelDifference& c = result.channels[k];
@@ -107,6 +116,12 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
         c.sum_abs += d, c.sum_sq += d * d;
         c.over += d > c.tolerance;
         ++c.pixels;
+        if (!settings.difference_map) continue;
+        if (c.colour)
+          map.colour[first + i] =
+              std::max(map.colour[first + i], static_cast<float>(std::min(d / colour_unit, 1e30)));
+        else if (d > c.tolerance)
+          map.data[first + i] = 1;
       }
   }
   for (ChannelDifference& c : result.channels)

@@ -37,10 +37,21 @@ struct ComparisonSettings {
   double colour_tolerance = 0.016;          // per pixel and channel
   double colour_fraction = 0.01;            // of the pixels that may exceed it
   std::map<std::string, double> tolerance;  // per channel name: an absolute tolerance
+  bool difference_map = false;              // fill Comparison::map
+};
+
+// Where the two differ, per pixel of the data window (row-major), for a picture of it
+// (output/difference_png.h): the largest colour difference in units of the colour tolerance,
+// and whether any data channel is beyond its own.
+struct DifferenceMap {
+  int width = 0, height = 0;
+  std::vector<float> colour;        // max over R, G, B, A of |a − b| / colour tolerance
+  std::vector<unsigned char> data;  // 1: a data channel differs beyond its tolerance
 };
 
 struct Comparison {
   std::vector<ChannelDifference> channels;  // R, G, B, A, then the data channels
+  DifferenceMap map;                        // when the settings asked for it
   bool same() const;
 };
 

@@ -21,6 +21,14 @@ python3 -c "
 import json; j = json.load(open('cmp.json'))
 assert not j['same'] and not j['channels']['R']['passes'] and j['channels']['cell.id']['passes']"
 "$T" compare cmp_a.exr cmp_c.exr --colour-tolerance 1 > /dev/null  # loose enough: the same
+# --diff: a picture of the differences, as large as the images; not black where they differ.
+rm -f cmp_diff.png
+status=0; "$T" compare cmp_a.exr cmp_c.exr --diff cmp_diff.png > /dev/null || status=$?
+[ "$status" -eq 1 ] && test -s cmp_diff.png
+oiiotool --info cmp_diff.png | grep -q "96 x  *96"
+oiiotool cmp_diff.png --printstats | grep -q "Max: *[1-9]"
+status=0; "$T" compare cmp_a.exr cmp_c.exr --diff cmp_diff.tif 2> cmp.err || status=$?
+[ "$status" -eq 2 ] && grep -q "is a PNG" cmp.err
 status=0; "$T" compare cmp_a.exr cmp_d.exr 2> cmp.err || status=$?
 [ "$status" -eq 2 ] && grep -q "other sizes" cmp.err
 echo compare-command-ok

@@ -401,6 +401,22 @@ TEST(CompareExrs, CountsWhatDiffersAndJudgesByTheTolerances) {
     w.commit();
   }
   EXPECT_THROW(compare_exrs(a, small, {}), InputError);  // other sizes: cannot compare
+  // The map of the differences: colour in units of the tolerance where it was placed, data
+  // channels beyond theirs marked, nothing elsewhere.
+  ComparisonSettings mapped;
+  mapped.difference_map = true;
+  const Comparison m = compare_exrs(a, b, mapped);
+  ASSERT_EQ(m.map.width, 10);
+  ASSERT_EQ(m.map.colour.size(), 100u);
+  for (std::size_t i = 0; i < 100; ++i) {
+    const bool red = i == 3 || i == 40 || i == 77;
+    EXPECT_FLOAT_EQ(m.map.colour[i], red      ? 0.5f / 0.016f
+                                     : i == 5 ? 0.0078125f / 0.016f
+                                              : 0.0f)
+        << i;
+    EXPECT_EQ(m.map.data[i], i == 9 || i == 11 || i == 12 ? 1 : 0) << i;
+  }
+  EXPECT_TRUE(c.map.colour.empty());  // not asked: no map
 }
 
 }  // namespace
