@@ -1,15 +1,12 @@
 #include "output/difference_png.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "output/rgb_image.h"
 
 namespace tl {
 namespace {
@@ -38,17 +35,7 @@ void write_difference_png(const DifferenceMap& map, const std::string& path) {
     const auto c = heat(map.colour[i], map.data[i] != 0);
     std::copy(c.begin(), c.end(), bytes.begin() + static_cast<std::ptrdiff_t>(3 * i));
   }
-  const std::string temporary = temporary_name_keeping_extension(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw InputError(path, "", "no image writer for this file name", "use .png");
-  const OIIO::ImageSpec spec(map.width, map.height, 3, OIIO::TypeDesc::UINT8);
-  if (!out->open(temporary, spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
-      !out->close()) {
-    std::remove(temporary.c_str());
-    throw InputError(path, "", "writing the image failed: " + out->geterror(),
-                     "check the folder and free space");
-  }
-  commit_temporary(temporary, path);
+  write_rgb_image(path, map.width, map.height, bytes);
 }
 
 }  // namespace tl

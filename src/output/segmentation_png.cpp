@@ -1,14 +1,11 @@
 #include "output/segmentation_png.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "core/atomic_file.h"
-#include "core/error.h"
 #include "field/geometry2.h"
+#include "output/rgb_image.h"
 #include "shading/color.h"
 #include "shading/debug_layer.h"
 
@@ -159,23 +156,13 @@ void write_segmentation_png(const Segmentation& s, const std::string& path, int 
     if (d.type == DegenerateType::kTrisector) canvas.disc(d.position, 3 * px, {1, 1, 1});
   }
 
-  const std::string temporary = temporary_name_keeping_extension(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw InputError(path, "", "no image writer for this file name", "use .png or .tif");
-  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
   std::vector<unsigned char> bytes(static_cast<std::size_t>(w) * h * 3);
   for (std::size_t i = 0; i < canvas.pixels().size(); ++i)
     for (int k = 0; k < 3; ++k) {
       const double v = std::clamp(canvas.pixels()[i][k], 0.0f, 1.0f);
       bytes[3 * i + k] = static_cast<unsigned char>(std::lround(255 * linear_to_srgb(v)));
     }
-  if (!out->open(temporary, spec) || !out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) ||
-      !out->close()) {
-    std::remove(temporary.c_str());
-    throw InputError(path, "", "writing the image failed: " + out->geterror(),
-                     "check the folder and free space");
-  }
-  commit_temporary(temporary, path);
+  write_rgb_image(path, w, h, bytes);
 }
 
 }  // namespace tl
