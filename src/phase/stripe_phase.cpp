@@ -158,6 +158,7 @@ int stripe_phase_subdivision(const TriMesh2& mesh, double wanted, std::size_t ma
   if (!(wanted > 0) || mesh.triangles.empty()) return 1;
   const double ratio = 4 * mean_edge_length(mesh) / (1.1 * wanted);
   int k = std::clamp(static_cast<int>(std::ceil(ratio)), 1, kMaxSubdivision);
+  if (k == 1) return 1;  // the field's mesh carries it: no edges to count
   const auto v = static_cast<double>(mesh.points.size());
   const auto e = static_cast<double>(subdivided_vertex_count(mesh, 2)) - v;  // one per edge
   const auto t = static_cast<double>(mesh.triangles.size());

@@ -74,6 +74,7 @@ TriangleLattice lattice_of(const std::array<uint32_t, 3>& t, int k,
 }  // namespace
 
 std::size_t subdivided_vertex_count(const TriMesh2& mesh, int k) {
+  if (k <= 1) return mesh.points.size();
   const std::size_t kk = static_cast<std::size_t>(k);
   return mesh.points.size() + sorted_edges(mesh).size() * (kk - 1) +
          mesh.triangles.size() * (kk - 1) * (kk - 2) / 2;

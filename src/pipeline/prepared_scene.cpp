@@ -90,19 +90,19 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
     const double mantissa = std::frexp(px * pixel, &exponent);
     return std::ldexp(std::round(std::ldexp(mantissa, 40)), exponent - 40);
   };
-  const auto setup = [&](int k) {  // k = 1: the major field's stripes; 0: the minor's
-    return phase_setup(field, k == 1 ? EigenField::kMajor : EigenField::kMinor,
-                       world_period(request.wanted_px[k]),
-                       request.eq5[k] ? request.mapping[k] : std::nullopt);
-  };
-  // Both solves at once, each on its mesh cut as its period asks (phase_setup.h: 0.7 kB a
-  // vertex), refused before they start when they cannot fit.
-  double vertices = 0;
+  std::optional<PhaseSetup> setup[2];  // [1]: the major field's stripes; [0]: the minor's
   for (int k = 0; k < 2; ++k)
     if (request.wanted_px[k] > 0)
-      vertices += static_cast<double>(subdivided_vertex_count(
-          field.mesh, stripe_phase_subdivision(field.mesh, world_period(request.wanted_px[k]),
-                                               kPhaseVertexBudget)));
+      setup[k] = phase_setup(field, k == 1 ? EigenField::kMajor : EigenField::kMinor,
+                             world_period(request.wanted_px[k]),
+                             request.eq5[k] ? request.mapping[k] : std::nullopt);
+  // Both solves at once, each on its mesh cut as its period asks (phase_setup.h: 0.7 kB a
+  // vertex), refused before they start when they cannot fit. A phase on the field's own mesh
+  // is in the preparation's estimate already (check_preparation_memory).
+  double vertices = 0;
+  for (const std::optional<PhaseSetup>& s : setup)
+    if (s && s->params.subdivision > 1)
+      vertices += static_cast<double>(subdivided_vertex_count(field.mesh, s->params.subdivision));
   check_memory_estimate(700 * vertices, p.scene.path, "layers",
                         fmt::format("solving the stripe phases on {:.0f} vertices", vertices),
                         "lower the film's size or raise the layers' period");
@@ -112,12 +112,10 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
   // The two solves are independent (same bits whichever runs first): one per core.
   side_by_side(
       [&] {
-        if (request.wanted_px[1] > 0)
-          p.phase_major = prepare_stripe_phase(field, digest, setup(1), cache);
+        if (setup[1]) p.phase_major = prepare_stripe_phase(field, digest, *setup[1], cache);
       },
       [&] {
-        if (request.wanted_px[0] > 0)
-          p.phase_minor = prepare_stripe_phase(field, digest, setup(0), cache);
+        if (setup[0]) p.phase_minor = prepare_stripe_phase(field, digest, *setup[0], cache);
       });
 }
 

@@ -106,13 +106,15 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
         g ? (major ? b.phase_eta_t[i] : b.phase_eta_s[i]) : (major ? b.eta_t[i] : b.eta_s[i]);
     const double reference = major ? b.reference_major[i] : b.reference_minor[i];
     const double nominal = b.phase_rate[major ? 1 : 0] * b.pixel_world[i];
-    const bool by_nominal = g && nominal > 0;
-    double eta = by_nominal ? nominal : even;
-    if (eigenvalue) {
-      const double mapped_lambda = major ? mapped.f2[i] : mapped.f1[i];
-      if (!by_nominal || !(reference > 0))
-        eta = g && reference > 0 ? even * mapped_lambda / reference : eta * mapped_lambda;
-    }
+    const double mapped_lambda = eigenvalue ? (major ? mapped.f2[i] : mapped.f1[i]) : 1;
+    // Eq. 3, or Eq. 5 (pattern_eta); over a phase its nominal rate, times F where the phase
+    // does not carry Eq. 5 itself; a phase that does, without a nominal rate: its measured rate
+    // times F/F_ref.
+    double eta = even * mapped_lambda;
+    if (g && nominal > 0)
+      eta = reference > 0 ? nominal : nominal * mapped_lambda;
+    else if (g && eigenvalue && reference > 0)
+      eta = even * mapped_lambda / reference;
     global[i] = g;
     infinite[i] = std::isinf(eta);
     u[i] = g ? (major ? b.phase_major[i] : b.phase_minor[i]) : (major ? b.t[i] : b.s[i]);

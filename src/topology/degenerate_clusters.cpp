@@ -77,13 +77,12 @@ std::optional<DegeneratePoint> loop_structure(const TensorSource& source,
   for (std::size_t m : members) extent = std::max(extent, length(search.points[m].position - c));
   const double r = extent + 1.5 * mean_edge;
   int w = 0;
-  std::vector<LoopSample> loop;
-  if (!winding_index2(source, c, r, params.loop_samples, w) ||
-      !sample_loop(source, c, r, std::max(params.loop_samples, 8), loop))
-    return std::nullopt;
+  if (!winding_index2(source, c, r, params.loop_samples, w)) return std::nullopt;
   // A single point stays as it is unless the field around it is a centre (w = 2), which no
   // linearization holds: the case lone points are looped for.
   if (members.size() == 1 && w != 2) return search.points[members[0]];
+  std::vector<LoopSample> loop;
+  if (!sample_loop(source, c, r, std::max(params.loop_samples, 8), loop)) return std::nullopt;
   // First Fourier mode of α and β on the loop: the structure's linearization.
   double a = 0, b = 0, cc = 0, d = 0;
   for (const LoopSample& s : loop) {

@@ -1,8 +1,10 @@
 // Symmetry as an oracle (issue 33, item 7), for the topology: degenerate points and separatrices.
 // (The refinement's cells do not mirror yet: a split seed chosen between two mirror-image
-// vertices that tie goes to the lower vertex number, and every later split follows; measured
-// with the centroid test of the closing note, 108 of 296 cells of the two-point load at 257²
-// have no image under x → −x, 3 of 133 of the one-point load's under y → −y.) The two-point load
+// vertices that tie goes to the lower vertex number, and every later split follows; 108 of 296
+// cells of the two-point load at 257² have no cell of their area around the image of their
+// centroid under x → −x, 3 of 133 of the one-point load's under y → −y. That a mirrored field
+// segments into the mirrored cells is SegmentationScale.MirroredFieldGivesTheMirroredSegmentation.)
+// The two-point load
 // (+P at x = −0.5, −P at +0.5) is antisymmetric under the mirror x → −x: σ(Mp) = −M σ(p) M with M =
 // diag(−1, 1), so its major and minor eigenvector fields swap; it is symmetric under y → −y. The
 // one-point load is symmetric under x → −x, y → −y and x ↔ y: σ(Mp) = M σ(p) M, nothing swaps. The

@@ -195,10 +195,11 @@ TensorField2 mirrored(TensorField2 f) {
   return f;
 }
 
-// A mirrored field gives the mirrored topology (every degenerate point and its type) and, on
-// three of the fixtures, the same cells by count and class; on the two-point load one cell of
-// 243 differs: seeds that tie are taken by vertex index, which the mirror does not keep, so
-// there the bound is ±1 %.
+// A mirrored field gives the mirrored topology (every degenerate point and its type) and the
+// same cells by count and class on every fixture. (Until issue 33 the two-point load lost one
+// cell of 243 here, and was held to ±1 %: on its grid split along one diagonal the mirrored
+// mesh was another mesh. A field's own symmetry — the segmentation of a symmetric field
+// mirroring itself — is test_segmentation_mirror.cpp's.)
 TEST(SegmentationScale, MirroredFieldGivesTheMirroredSegmentation) {
   for (const Fixture& f : fixtures()) {
     const Segmentation a = segment_field(f.field), b = segment_field(mirrored(f.field));
@@ -214,11 +215,6 @@ TEST(SegmentationScale, MirroredFieldGivesTheMirroredSegmentation) {
     const CellSummary ca = summarize_cells(a), cb = summarize_cells(b);
     std::printf("%s mirrored: %zu cells (%zu), quads %d (%d)\n", f.name.c_str(), cb.cells, ca.cells,
                 cb.classes[0], ca.classes[0]);
-    if (f.name.rfind("two-point", 0) == 0) {
-      EXPECT_NEAR(static_cast<double>(cb.cells), static_cast<double>(ca.cells),
-                  0.01 * static_cast<double>(ca.cells));
-      continue;
-    }
     EXPECT_EQ(cb.cells, ca.cells) << f.name;
     for (int k = 0; k < 4; ++k) EXPECT_EQ(cb.classes[k], ca.classes[k]) << f.name;
   }
