@@ -141,7 +141,7 @@ add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp output/exr_com
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
 tensorloom_target_defaults(tl_output)
 add_library(tl_preview output/preview_writer.cpp output/segmentation_png.cpp
-                       output/difference_png.cpp output/rgb_image.cpp)
+                       output/difference_png.cpp output/rgb_image.cpp output/exr_preview.cpp)
 target_link_libraries(tl_preview PUBLIC tl_render tl_segmentation tl_output
                       PRIVATE OpenImageIO::OpenImageIO)
 tensorloom_target_defaults(tl_preview)
@@ -171,7 +171,7 @@ target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_
                                          tl_sources PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_pipeline)
 add_library(tl_pipeline_output pipeline/write_outputs.cpp pipeline/figure_outputs.cpp
-                               pipeline/farm.cpp)
+                               pipeline/farm.cpp pipeline/test_suite.cpp pipeline/suite_report.cpp)
 target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview tl_figure
                                          PRIVATE fmt::fmt OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_pipeline_output)
@@ -187,6 +187,7 @@ add_executable(tensorloom
   app/cmd_farm.cpp
   app/cmd_cache.cpp
   app/cmd_compare.cpp
+  app/cmd_test.cpp
   app/scene_overrides.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)

@@ -179,8 +179,9 @@ target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DI
 tensorloom_test(test_figure figure/test_figure.cpp)
 target_link_libraries(test_figure PRIVATE tl_pipeline_output fmt::fmt)
 
-tensorloom_test(test_output output/test_output.cpp output/test_regression.cpp)
-target_link_libraries(test_output PRIVATE tl_pipeline tl_output tl_preview OpenImageIO::OpenImageIO)
+tensorloom_test(test_output output/test_output.cpp pipeline/test_test_suite.cpp)
+target_link_libraries(test_output PRIVATE tl_pipeline tl_pipeline_output tl_output tl_preview
+                                          OpenImageIO::OpenImageIO)
 
 # render: the default scene, small, to EXR and PNG; exrheader shows the data channels at their
 # types. A bad key is a one-line error naming it, exit 2, and leaves no output behind.
@@ -265,12 +266,16 @@ set_tests_properties(cli.render_one_point_cache_reused PROPERTIES
 add_test(NAME cli.render_every_scene
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_every_scene.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR}/scenes cache_cli_render_every_scene)
 set_tests_properties(cli.render_every_scene PROPERTIES PASS_REGULAR_EXPRESSION "all-scenes-rendered")
-# Two figure scenes against committed references, with idiff's tolerances (docs/testing.md).
-foreach(scene fig4c-both-relative-shear fig5a-glyphs)
-  add_test(NAME cli.regression.${scene}
-           COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/${scene}.json -q --size 128x128 --spp 2 --cache-dir cache_regression_${scene} -o regression_${scene}.png && idiff -fail 0.016 -failpercent 1 -hardfail 0.25 ${CMAKE_CURRENT_SOURCE_DIR}/data/render/${scene}-128.png regression_${scene}.png")
-  set_tests_properties(cli.regression.${scene} PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
-endforeach()
+# The project's regression renders as a user's suite (tests/suite/suite.json, docs/testing.md):
+# every scene against its reference EXR, colour at Blender's tolerance, data channels exact.
+add_test(NAME cli.test_suite
+         COMMAND $<TARGET_FILE:tensorloom> test ${CMAKE_CURRENT_SOURCE_DIR}/suite --report test_suite_report --threads 2)
+set_tests_properties(cli.test_suite PROPERTIES PASS_REGULAR_EXPRESSION "^.*[1-9][0-9]* passed, 0 failed")
+# A suite with one failing test; its HTML report read by headless Chromium (the DOM after the
+# page's script ran) and a screenshot taken (tests/cli/suite_report_browser.py).
+add_test(NAME cli.suite_report_browser
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/suite_report_browser.py $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.suite_report_browser PROPERTIES PASS_REGULAR_EXPRESSION "suite-report-browser-ok")
 
 # No partial outputs: SIGINT mid-render exits 130, leaves the previous file and no temporary;
 # a file size limit (as a full disk) fails with exit 2 the same way.

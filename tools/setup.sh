@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libcairo2-dev fonts-dejavu-core poppler-utils librsvg2-bin
   libhdf5-dev libnetcdf-dev libexodusii-dev
+  chromium
 )
 for option in "$@"; do
   case "$option" in

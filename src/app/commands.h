@@ -12,6 +12,7 @@ void register_render_command(CLI::App& app);
 void register_farm_commands(CLI::App& app);  // farm and assemble
 void register_cache_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
+void register_test_command(CLI::App& app);
 
 // Thrown by a command whose outcome is an exit status other than 0 without an error (compare:
 // 1 for "different"); main returns it.

@@ -7,6 +7,7 @@
 //   tensorloom assemble DIR       the crops into the final image
 //   tensorloom cache list|size|clear   the stage cache folder
 //   tensorloom compare A.exr B.exr     two renders channel by channel (0 same, 1 different)
+//   tensorloom test SUITE              a suite of renders against references, an HTML report
 // Errors a user can fix are printed as one line on stderr with exit status 2 (the command
 // line's own errors too); out of memory 3, internal errors 4, an interrupt 128 + the signal
 // (130 for SIGINT, 143 for SIGTERM) — docs/command-line.md, "Exit status".
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   tl::register_farm_commands(app);
   tl::register_cache_command(app);
   tl::register_compare_command(app);
+  tl::register_test_command(app);
   try {
     app.parse(argc, argv);
   } catch (const tl::CommandExit& e) {
