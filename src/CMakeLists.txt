@@ -171,7 +171,8 @@ target_link_libraries(tl_pipeline PUBLIC tl_scene tl_render tl_post tl_cells tl_
                                          tl_sources PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_pipeline)
 add_library(tl_pipeline_output pipeline/write_outputs.cpp pipeline/figure_outputs.cpp
-                               pipeline/farm.cpp pipeline/test_suite.cpp pipeline/suite_report.cpp)
+                               pipeline/farm.cpp pipeline/test_suite.cpp pipeline/suite_report.cpp
+                               pipeline/provenance.cpp)
 target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview tl_figure
                                          PRIVATE fmt::fmt OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_pipeline_output)
@@ -188,11 +189,29 @@ add_executable(tensorloom
   app/cmd_cache.cpp
   app/cmd_compare.cpp
   app/cmd_test.cpp
+  app/build_info.cpp
   app/scene_overrides.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                          OpenImageIO::OpenImageIO TBB::tbb)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"
                                               TENSORLOOM_ISA_NAME="${TENSORLOOM_ISA_EFFECTIVE}")
+# The source revision every render records (pipeline/provenance.h), read when CMake configures
+# and again whenever a commit or a checkout moves HEAD (.git/logs/HEAD); "unknown" outside git.
+set(TENSORLOOM_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND IS_DIRECTORY "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_revision
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
+  if(git_status EQUAL 0 AND git_revision)
+    set(TENSORLOOM_REVISION "${git_revision}")
+  endif()
+  if(EXISTS "${PROJECT_SOURCE_DIR}/.git/logs/HEAD")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/logs/HEAD")
+  endif()
+endif()
+set_source_files_properties(app/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "TENSORLOOM_REVISION=\"${TENSORLOOM_REVISION}\"")
 # The guard must itself run on any x86-64 CPU (the last -march wins).
 if(TENSORLOOM_ISA_EFFECTIVE STREQUAL "x86-64-v3")
   set_source_files_properties(app/isa_guard.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64"

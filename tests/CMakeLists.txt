@@ -179,7 +179,8 @@ target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DI
 tensorloom_test(test_figure figure/test_figure.cpp)
 target_link_libraries(test_figure PRIVATE tl_pipeline_output fmt::fmt)
 
-tensorloom_test(test_output output/test_output.cpp pipeline/test_test_suite.cpp)
+tensorloom_test(test_output output/test_output.cpp pipeline/test_test_suite.cpp
+                            pipeline/test_provenance.cpp)
 target_link_libraries(test_output PRIVATE tl_pipeline tl_pipeline_output tl_output tl_preview
                                           OpenImageIO::OpenImageIO)
 
@@ -271,6 +272,11 @@ set_tests_properties(cli.render_every_scene PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli.test_suite
          COMMAND $<TARGET_FILE:tensorloom> test ${CMAKE_CURRENT_SOURCE_DIR}/suite --report test_suite_report --threads 2)
 set_tests_properties(cli.test_suite PROPERTIES PASS_REGULAR_EXPRESSION "^.*[1-9][0-9]* passed, 0 failed")
+# A render says how it was made (info IMAGE.exr) and is made again from that alone (render --from),
+# the committed references of the suite included (tests/cli/render_from.sh).
+add_test(NAME cli.render_from
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_from.sh $<TARGET_FILE:tensorloom> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.render_from PROPERTIES PASS_REGULAR_EXPRESSION "render-from-ok")
 # A suite with one failing test; its HTML report read by headless Chromium (the DOM after the
 # page's script ran) and a screenshot taken (tests/cli/suite_report_browser.py).
 add_test(NAME cli.suite_report_browser

@@ -6,8 +6,9 @@
 # Renders every scene in scenes/ and scenes/print/ size pixels wide (the height from the
 # scene's aspect) with both binaries, each computing
 # its own segmentation, cells and phases (a fresh cache folder per binary, so the whole pipeline
-# is compared, not a cache the first one wrote), and compares the EXRs byte for byte. Exits 1 if
-# any differs. The base is usually the previous commit's build (a `git worktree` of it built with
+# is compared, not a cache the first one wrote), and compares the EXRs pixel for pixel, every
+# channel exact (`tensorloom compare` with no tolerance: the headers differ, as each records its
+# build's revision). Exits 1 if any differs. The base is usually the previous commit's build (a `git worktree` of it built with
 # `cmake --preset release && cmake --build --preset release --target tensorloom`).
 # Not part of CI (two builds); about a minute per binary at 128² on 2 cores.
 set -eu
@@ -27,7 +28,8 @@ for scene in "$root"/scenes/*.json "$root"/scenes/print/*.json; do
       -o "$out/$name.$which.exr"
   done
   scenes=$((scenes + 1))
-  if cmp -s "$out/$name.base.exr" "$out/$name.new.exr"; then
+  if "$new" compare "$out/$name.new.exr" "$out/$name.base.exr" --colour-tolerance 0 \
+    --colour-fraction 0 > /dev/null 2>&1; then
     echo "same bits  $name"
   else
     echo "DIFFERENT  $name"

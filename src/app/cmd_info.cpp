@@ -1,6 +1,7 @@
 // tensorloom info — what a field file holds, or the field of a scene (after its cut).
 //   tensorloom info field.vtu [--json] [--array NAME] [--components xx,yy,xy] [--time T]
 //   tensorloom info scene.json [--json]       (the scene's "field" block: its file or built-in)
+//   tensorloom info image.exr [--json]        (how a render was made: pipeline/provenance.h)
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -11,8 +12,11 @@
 #include "app/commands.h"
 #include "app/field_options.h"
 #include "core/error.h"
+#include "core/json_reader.h"
+#include "core/output_kinds.h"
 #include "field/field_scale.h"
 #include "field/field_summary.h"
+#include "output/exr_reader.h"
 #include "pipeline/prepared_scene.h"
 #include "scene/scene_file.h"
 #include "sources/read_field.h"
@@ -39,6 +43,42 @@ TensorField2 info_field(const std::string& input, const ReadOptions& read, const
   return field;
 }
 
+// What an EXR tensorloom wrote records of its making (pipeline/provenance.h), and what has
+// changed since (an input, the build).
+void print_image_info(const std::string& image, bool json) {
+  const ExrHeader h = ExrReader(image).header();
+  const RecordedRender r = recorded_render(image, h.provenance, this_build());
+  const nlohmann::json p = parse_json_text(h.provenance, image);
+  if (json) {
+    nlohmann::json j = p;
+    j["file"] = image;
+    j["image"] = {{"width", h.width},
+                  {"height", h.height},
+                  {"window", {h.window.x0, h.window.y0, h.window.x1, h.window.y1}},
+                  {"spp", h.samples_per_pixel},
+                  {"seed", h.seed}};
+    j["changes"] = r.changes;
+    fmt::print("{}\n", j.dump(2));
+    return;
+  }
+  const nlohmann::json& b = p.at("tensorloom");
+  fmt::print("{}\n  made by    tensorloom {} (revision {}, instruction set {})\n", image,
+             b.at("version").get<std::string>(), b.at("revision").get<std::string>(),
+             b.at("isa").get<std::string>());
+  fmt::print("  scene      {} (hash {})\n", p.at("scene").at("path").get<std::string>(),
+             p.at("scene").at("hash").get<std::string>());
+  fmt::print("  image      {}x{}, window [{},{},{},{}], {} spp, seed {}\n", h.width, h.height,
+             h.window.x0, h.window.y0, h.window.x1, h.window.y1, h.samples_per_pixel, h.seed);
+  fmt::print("  field      digest {}\n", p.at("field").at("digest").get<std::string>());
+  for (const nlohmann::json& in : p.at("inputs"))
+    fmt::print("  input      {} ({} bytes, FNV-1a {})\n", in.at("file").get<std::string>(),
+               in.at("bytes").dump(), in.at("fnv1a").get<std::string>());
+  fmt::print("  cache      segmentation {}\n", p.at("cache").at("segmentation").get<std::string>());
+  for (const std::string& c : r.changes) fmt::print("  changed    {}\n", c);
+  fmt::print("  again      tensorloom render --from {} -o NEW.exr{}\n", image,
+             r.changes.empty() ? " (the same bits expected)" : " (the bits may differ)");
+}
+
 }  // namespace
 
 void register_info_command(CLI::App& app) {
@@ -52,7 +92,8 @@ void register_info_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "info", "Print vertex and triangle counts, bounds and eigenvalue ranges of a field file");
   cmd->add_option("file", state->input,
-                  "A field file (.vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo) or a scene (.json)")
+                  "A field file (.vtk, .vtu, .vtp, .pvtu, .pvd, .xdmf, .exo), a scene (.json), or "
+                  "an EXR tensorloom rendered (how it was made)")
       ->required();
   cmd->add_flag("--json", state->json, "Print JSON instead of text");
   add_read_options(*cmd, state->read);
@@ -60,6 +101,8 @@ void register_info_command(CLI::App& app) {
       ->capture_default_str();
   add_field_scale_options(*cmd, state->scale);
   cmd->callback([state, cmd] {
+    if (output_kind(state->input) == OutputKind::kExr)
+      return print_image_info(state->input, state->json);
     FieldScaleParams params = state->scale;
     const TensorField2 field = info_field(state->input, state->read, *cmd, params);
     // The scale render draws this field at (resolve_field_scale, the one function both use), so

@@ -2,6 +2,7 @@
 //   tensorloom render SCENE.json [-o out.exr] [-o out.png] [--threads N] [--spp N]
 //                     [--size WxH] [--crop x0,y0,x1,y1] [--set key.path=value]… [--quiet]
 //                     [--cache-dir DIR] [--no-cache]
+//   tensorloom render --from IMAGE.exr [-o out.exr] …   the render IMAGE.exr records, again
 // The options are shorthands for scene keys (--spp N is --set film.spp=N) and are applied on
 // top of the file, so they are validated like it. Outputs appear under their names only when
 // complete.
@@ -22,6 +23,7 @@
 #include "core/error.h"
 #include "core/output_kinds.h"
 #include "field/field_summary.h"
+#include "output/exr_reader.h"
 #include "pipeline/prepared_scene.h"
 #include "pipeline/write_outputs.h"
 #include "scene/scene_file.h"
@@ -64,11 +66,30 @@ void print_summary(const PreparedScene& prepared, const std::vector<std::string>
   for (const std::string& o : outputs) fmt::print("  wrote     {}\n", o);
 }
 
+// The scene an EXR's provenance records (pipeline/provenance.h), with what has changed since
+// said on stderr; no overrides (the scene recorded is the one rendered, after its own).
+SceneDesc recorded_scene(const std::string& image, const std::vector<std::string>& overrides,
+                         bool quiet) {
+  if (!overrides.empty())
+    throw InputError("", "--from", "the recorded scene is rendered as it was",
+                     "drop --set, --spp, --size and --crop, or render the scene file itself");
+  if (output_kind(image) != OutputKind::kExr)
+    throw InputError(image, "--from", "re-renders from an EXR's provenance",
+                     "give the EXR the render wrote");
+  const RecordedRender r =
+      recorded_render(image, ExrReader(image).header().provenance, this_build());
+  for (const std::string& change : r.changes)
+    fmt::print(stderr, "tensorloom: warning: {}: the bits may differ\n", change);
+  if (!quiet && r.changes.empty())
+    fmt::print("{}: inputs and build as recorded: the same bits expected\n", image);
+  return r.scene;
+}
+
 }  // namespace
 
 void register_render_command(CLI::App& app) {
   struct State {
-    std::string scene, size, crop, cache_dir;
+    std::string scene, size, crop, cache_dir, from;
     std::vector<std::string> outputs, sets;
     int threads = 0, spp = 0;
     double max_pixels = 2.2e9, max_samples = 1e11, max_page_pixels = OutputRun{}.max_page_pixels;
@@ -78,8 +99,11 @@ void register_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene file to EXR and/or PNG/TIFF");
   cmd->add_option("scene", st->scene,
                   "The scene (JSON; see scenes/default.json), or a field file: rendered as "
-                  "relative shear beneath the major stripes, to NAME.exr and NAME.png")
-      ->required();
+                  "relative shear beneath the major stripes, to NAME.exr and NAME.png");
+  cmd->add_option("--from", st->from,
+                  "Render again what an EXR records (its scene as resolved), saying which input "
+                  "or build changed since")
+      ->excludes(cmd->get_option("scene"));
   cmd->add_option("-o,--output", st->outputs,
                   std::string("Output file(s), repeatable (default: the scene's output.files): ") +
                       output_kinds_help());
@@ -113,11 +137,19 @@ void register_render_command(CLI::App& app) {
                                                       st->threads);
     const std::vector<std::string> overrides =
         scene_overrides(st->sets, st->spp, st->size, st->crop);
-    const SceneDesc scene = looks_like_scene_file(st->scene)
+    if (st->scene.empty() && st->from.empty())
+      throw InputError("", "render", "nothing to render", "name a scene file, or --from IMAGE.exr");
+    const SceneDesc scene = !st->from.empty() ? recorded_scene(st->from, overrides, st->quiet)
+                            : looks_like_scene_file(st->scene)
                                 ? load_scene_file(st->scene, overrides)
                                 : scene_for_field_file(st->scene, overrides);
     const std::vector<std::string> outputs = st->outputs.empty() ? scene.output.files : st->outputs;
-    check_output_names(outputs, st->scene);
+    check_output_names(outputs, st->from.empty() ? st->scene : st->from);
+    for (const std::string& o : outputs)
+      if (!st->from.empty() && std::filesystem::exists(o) &&
+          std::filesystem::equivalent(o, st->from))
+        throw InputError(st->from, "-o " + o, "would write over the file it renders again",
+                         "name another output with -o");
 
     const bool terminal = !st->quiet && ::isatty(2);
     PipelineOptions options;
@@ -136,6 +168,7 @@ void register_render_command(CLI::App& app) {
     const double render_start = elapsed();
     OutputRun run;
     run.software = std::string("tensorloom ") + TENSORLOOM_VERSION;
+    run.build = this_build();
     run.max_page_pixels = st->max_page_pixels;
     run.progress = [&](int done, int total) {
       if (!terminal) return;

@@ -79,7 +79,7 @@ void register_test_command(CLI::App& app) {
         static_cast<int>(st->threads > 0 ? st->threads : tbb::info::default_concurrency()));
     std::filesystem::create_directories(st->report);
     SuiteRun run{st->report, st->cache_dir, std::string("tensorloom ") + TENSORLOOM_VERSION,
-                 st->update};
+                 st->update, this_build()};
     std::vector<TestOutcome> outcomes;
     std::size_t failed = 0, updated = 0;
     for (const SuiteTest& t : tests) {

@@ -94,6 +94,8 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:sceneHash"))
     out.scene_hash = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:note")) out.note = a->value();
+  if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:provenance"))
+    out.provenance = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:renderIdentity"))
     out.render_identity = a->value();
   if (const auto* a = attribute<Imf::StringAttribute>(h, "tensorloom:seed"))

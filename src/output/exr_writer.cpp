@@ -71,6 +71,8 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   header.insert("software", Imf::StringAttribute(h.software));
   header.insert("tensorloom:sceneHash", Imf::StringAttribute(h.scene_hash));
   if (!h.note.empty()) header.insert("tensorloom:note", Imf::StringAttribute(h.note));
+  if (!h.provenance.empty())
+    header.insert("tensorloom:provenance", Imf::StringAttribute(h.provenance));
   if (!h.render_identity.empty())
     header.insert("tensorloom:renderIdentity", Imf::StringAttribute(h.render_identity));
   header.insert("tensorloom:seed", Imf::StringAttribute(std::to_string(h.seed)));

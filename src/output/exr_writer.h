@@ -32,6 +32,8 @@ struct ExrHeader {
   // and the field's digest, "<16 hex>-<16 hex>" — equal for every crop of one render.
   std::string render_identity;
   std::string note;  // "tensorloom:note" when not empty: what a reader must know of the image
+  // "tensorloom:provenance" when not empty: how the render was made (pipeline/provenance.h).
+  std::string provenance;
   std::array<double, 16> world_to_camera{}, world_to_ndc{};  // row-major, column vectors
   int samples_per_pixel = 1;
   unsigned long long seed = 0;

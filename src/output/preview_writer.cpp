@@ -29,7 +29,7 @@ bool PreviewWriter::handles(const std::string& path) {
 
 PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
                              const std::string& software, double dpi,
-                             const std::string& render_identity)
+                             const std::string& render_identity, const std::string& provenance)
     : impl_(new Impl) {
   Impl& s = *impl_;
   s.path = path;
@@ -44,11 +44,12 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   spec.attribute("XResolution", static_cast<float>(dpi));
   spec.attribute("YResolution", static_cast<float>(dpi));
   spec.attribute("ResolutionUnit", "in");
-  if (!render_identity.empty()) {
-    spec.attribute("tensorloom:renderIdentity", render_identity);  // PNG: a tEXt chunk
-    if (s.sixteen_bit)                                             // TIFF keeps only its own tags
-      spec.attribute("ImageDescription", "tensorloom:renderIdentity=" + render_identity);
-  }
+  if (!render_identity.empty()) spec.attribute("tensorloom:renderIdentity", render_identity);
+  if (!provenance.empty()) spec.attribute("tensorloom:provenance", provenance);  // PNG: tEXt
+  if (s.sixteen_bit && !render_identity.empty())  // TIFF keeps only its own tags
+    spec.attribute("ImageDescription", "tensorloom:renderIdentity=" + render_identity +
+                                           (provenance.empty() ? "" : "\ntensorloom:provenance=") +
+                                           provenance);
   if (s.sixteen_bit) spec.attribute("compression", "zip");
   // zlib level 3, not libpng's 6: Fig. 4c at 2048² renders to PNG 10 % faster (the encoder
   // runs in the band sink, beside the renderer) for a file 6 % larger (docs/performance.md).

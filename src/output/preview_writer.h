@@ -19,9 +19,12 @@ class PreviewWriter {
  public:
   // Chooses PNG (8 bit) or TIFF (16 bit) by the extension of `path`. `render_identity` (the
   // EXR's, exr_writer.h) goes into the file as the text "tensorloom:renderIdentity" (a PNG
-  // tEXt chunk, TIFF's ImageDescription), so a farm's preview crops can be checked.
+  // tEXt chunk, TIFF's ImageDescription), so a farm's preview crops can be checked; and
+  // `provenance` (pipeline/provenance.h) as "tensorloom:provenance" (PNG: a tEXt chunk; TIFF:
+  // the description's second line).
   PreviewWriter(const std::string& path, const PixelRect& window, const std::string& software,
-                double dpi = 300, const std::string& render_identity = "");
+                double dpi = 300, const std::string& render_identity = "",
+                const std::string& provenance = "");
   ~PreviewWriter();
   PreviewWriter(const PreviewWriter&) = delete;
   PreviewWriter& operator=(const PreviewWriter&) = delete;

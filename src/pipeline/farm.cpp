@@ -1,4 +1,5 @@
 #include "pipeline/farm.h"
+#include "pipeline/provenance.h"
 
 #include <fmt/core.h>
 #include <sys/stat.h>
@@ -322,7 +323,8 @@ std::string preview_identity(const OIIO::ImageSpec& spec) {
   if (!text.empty()) return text;
   const std::string description = spec.get_string_attribute("ImageDescription");
   const std::string key = "tensorloom:renderIdentity=";
-  return description.rfind(key, 0) == 0 ? description.substr(key.size()) : std::string();
+  if (description.rfind(key, 0) != 0) return std::string();
+  return description.substr(key.size(), description.find('\n') - key.size());  // then provenance
 }
 
 // The rows of every preview crop of `kind`, copied as encoded (bands of rows too).
@@ -392,6 +394,7 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
   final_header.scene_hash = m.scene_hash;
   final_header.tile_size = m.band_rows;
   final_header.software = software;
+  final_header.provenance = without_crop(final_header.provenance);
   std::vector<std::unique_ptr<ExrWriter>> exrs;
   std::vector<std::unique_ptr<PreviewWriter>> previews;
   std::vector<OutputKind> preview_kinds;
@@ -401,8 +404,9 @@ AssemblyReport assemble_farm(const std::string& dir, const FarmManifest& m,
     if (kind == OutputKind::kExr) {
       exrs.push_back(std::make_unique<ExrWriter>(path, final_header));
     } else {
-      previews.push_back(std::make_unique<PreviewWriter>(
-          path, final_header.window, software, final_header.dpi, final_header.render_identity));
+      previews.push_back(
+          std::make_unique<PreviewWriter>(path, final_header.window, software, final_header.dpi,
+                                          final_header.render_identity, final_header.provenance));
       preview_kinds.push_back(kind);
     }
   }

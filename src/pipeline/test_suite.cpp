@@ -188,6 +188,7 @@ void render_test(const SuiteTest& test, const SuiteRun& run, const fs::path& fol
   const std::unique_ptr<PreparedScene> prepared = prepare_scene(scene, options);
   OutputRun out;
   out.software = run.software;
+  out.build = run.build;
   write_outputs(*prepared, {(folder / "new.exr").string()}, out);
   // Drawn from the EXR as the reference is, so that equal renders show equal pictures (the
   // render's own PNG is encoded from the film before its colour is rounded to half).

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "output/exr_compare.h"
+#include "pipeline/provenance.h"
 
 namespace tl {
 
@@ -49,6 +50,7 @@ struct SuiteRun {
   std::string cache_dir;   // empty: nothing cached (each test solves its field afresh)
   std::string software;    // written into the renders' metadata
   bool update = false;     // write the new render as the reference where it differs or is none
+  BuildInfo build = {};    // into the renders' provenance (provenance.h)
 };
 
 enum class TestStatus {

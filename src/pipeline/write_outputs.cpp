@@ -142,6 +142,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
                    const OutputRun& run) {
   check_output_names(files, prepared.scene.path);
   const std::string identity = render_identity(prepared);
+  const std::string provenance = render_provenance(prepared, run.build);
   for (const std::string& o : files)  // left by a run of these outputs that was killed
     remove_stale_temporaries(std::filesystem::path(o).parent_path().string(), {o});
   DeferredCommits commits;  // all files take their names at the end, or none does
@@ -163,6 +164,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       h.software = run.software;
       h.scene_hash = scene.hash;
       h.render_identity = identity;
+      h.provenance = provenance;
       h.note = isotropy_note(prepared);
       // In the field's own coordinates, as the data channels and the plane frame are.
       h.world_to_camera =
@@ -181,7 +183,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       exrs.push_back(std::make_unique<ExrWriter>(o, h));
     } else {
       previews.push_back(std::make_unique<PreviewWriter>(o, settings.window, run.software,
-                                                         scene.film.dpi, identity));
+                                                         scene.film.dpi, identity, provenance));
     }
   }
   // A figure's render leaves the topology layers out (they become vector paths): it needs a

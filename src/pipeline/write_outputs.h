@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pipeline/prepared_scene.h"
+#include "pipeline/provenance.h"
 
 namespace tl {
 
@@ -19,6 +20,7 @@ struct OutputRun {
   // refused before the render (the command line's --max-page-pixels). An A0 page at 600 dpi
   // is 5.6e8.
   double max_page_pixels = 6e8;
+  BuildInfo build = {};  // into each file's provenance (provenance.h); unknown unless given
 };
 
 // Throws InputError for an unknown extension (before any work), a raster figure page over

@@ -133,6 +133,9 @@ struct OutputDesc {
 struct SceneDesc {
   std::string path;  // the scene file
   std::string hash;  // of the validated scene, hex
+  // The scene as read: the file's JSON after the overrides, presets expanded (keys sorted) —
+  // what `hash` hashes, and what a render's provenance records (pipeline/provenance.h).
+  std::string resolved;
   // The same without film.crop: one for every crop of one image (the farm's render identity).
   std::string image_hash;
   std::string title, description, look_for;

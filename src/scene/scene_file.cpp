@@ -301,6 +301,7 @@ SceneDesc read_scene(nlohmann::json j, const std::string& path,
   s.path = path;
   const std::string canonical = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   s.hash = hex64(fnv1a(canonical.data(), canonical.size()));
+  s.resolved = canonical;
   nlohmann::json whole = j;
   if (whole.contains("film") && whole["film"].is_object()) whole["film"].erase("crop");
   const std::string whole_text =
