@@ -60,7 +60,8 @@ std::vector<ChannelDifference> channels_of(const ExrHeader& h, const ComparisonS
   }
   if (h.data_channels)
     for (const DataChannel& c : kDataChannels) {
-      out.push_back({c.name, false, c.type == ChannelType::kUint, 0});
+      out.push_back({c.name, false, c.type == ChannelType::kUint,
+                     c.type == ChannelType::kUint ? 0.0 : s.data_tolerance});
       slots.push_back({c.offset, c.type});
     }
   for (const auto& [name, tolerance] : s.tolerance) {
@@ -127,7 +128,7 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
   for (ChannelDifference& c : result.channels)
     c.passes = c.colour && !settings.tolerance.count(c.name)
                    ? c.fraction_over() <= settings.colour_fraction
-                   : c.over == 0;
+                   : c.over == 0 || c.fraction_over() <= settings.data_fraction;
   return result;
 }
 

@@ -37,7 +37,11 @@ struct ComparisonSettings {
   double colour_tolerance = 0.016;          // per pixel and channel
   double colour_fraction = 0.01;            // of the pixels that may exceed it
   std::map<std::string, double> tolerance;  // per channel name: an absolute tolerance
-  bool difference_map = false;              // fill Comparison::map
+  // For a suite whose references come from another kind of machine (docs/determinism.md):
+  // the tolerance of every float data channel not named above, and the fraction of pixels
+  // each data channel (ids too) may have beyond its tolerance. Both 0: exact.
+  double data_tolerance = 0, data_fraction = 0;
+  bool difference_map = false;  // fill Comparison::map
 };
 
 // Where the two differ, per pixel of the data window (row-major), for a picture of it

@@ -42,6 +42,8 @@ void read_test_keys(const nlohmann::json& object, JsonReader& r, TestKeys& k) {
   k.sets.insert(k.sets.end(), sets.begin(), sets.end());
   r.number("colour_tolerance", k.compare.colour_tolerance, 0, 1);
   r.number("colour_fraction", k.compare.colour_fraction, 0, 1);
+  r.number("data_tolerance", k.compare.data_tolerance, 0, 1e300);
+  r.number("data_fraction", k.compare.data_fraction, 0, 1);
   if (r.has_object("tolerance")) {
     JsonReader t = r.object("tolerance");
     for (const auto& [channel, value] : object.at("tolerance").items()) {

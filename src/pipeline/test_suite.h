@@ -7,14 +7,17 @@
 //
 // | key | meaning | default |
 // |---|---|---|
-// | `name` | the test's name: letters, digits, `.`, `_`, `-` (its folder in the report) | required
-// | | `scene` | the scene file, relative to the suite folder | required | | `reference` | its
-// reference EXR, relative to the suite folder | `references/NAME.exr` | | `width`, `height` | the
-// image size in pixels (film.width, film.height) | the scene's | | `spp` | samples per pixel
-// (film.spp) | the scene's | | `set` | more overrides, `key.path=value` as `render --set` takes
-// them | none | | `tolerance` | per data channel an absolute per-pixel tolerance, `{"tauR": 1e-6}`
-// | exact | | `colour_tolerance` | per pixel and colour channel | 0.016 | | `colour_fraction` | of
-// the pixels that may exceed the colour tolerance | 0.01 |
+// | `name` | the test's name: letters, digits, `.`, `_`, `-` (its report folder) | required |
+// | `scene` | the scene file, relative to the suite folder | required |
+// | `reference` | its reference EXR, relative to the suite folder | `references/NAME.exr` |
+// | `width`, `height` | the image size in pixels (film.width, film.height) | the scene's |
+// | `spp` | samples per pixel (film.spp) | the scene's |
+// | `set` | more overrides, `key.path=value` as `render --set` takes them | none |
+// | `tolerance` | per data channel an absolute per-pixel tolerance, `{"tauR": 1e-6}` | exact |
+// | `colour_tolerance` | per pixel and colour channel | 0.016 |
+// | `colour_fraction` | of the pixels that may exceed the colour tolerance | 0.01 |
+// | `data_tolerance` | of every float data channel `tolerance` does not name | 0 (exact) |
+// | `data_fraction` | of the pixels each data channel may have beyond its tolerance | 0 |
 //
 //   TestSuite suite = read_test_suite("tests/suite");
 //   for (const SuiteTest& t : suite.tests) outcomes.push_back(run_suite_test(t, run));

@@ -70,7 +70,8 @@ TEST(TestSuite, AManifestIsRefusedNamingTheKey) {
 
 TEST(TestSuite, DefaultsApplyAndTestsAddTheirOwn) {
   const fs::path dir = suite_folder("defaults", R"({
-    "defaults": {"width": 32, "spp": 2, "set": ["film.seed=3"], "tolerance": {"tauR": 0.5}},
+    "defaults": {"width": 32, "spp": 2, "set": ["film.seed=3"], "tolerance": {"tauR": 0.5},
+                 "data_tolerance": 1e-4, "data_fraction": 0.002},
     "tests": [{"name": "a", "scene": "small.json", "height": 16, "set": ["film.spp=1"],
                "colour_fraction": 0.5},
               {"name": "b", "scene": "small.json", "reference": "elsewhere/b.exr"}]})");
@@ -82,6 +83,8 @@ TEST(TestSuite, DefaultsApplyAndTestsAddTheirOwn) {
   EXPECT_EQ(a.reference, (dir / "references" / "a.exr").string());
   EXPECT_EQ(a.compare.tolerance.at("tauR"), 0.5);
   EXPECT_EQ(a.compare.colour_fraction, 0.5);
+  EXPECT_EQ(a.compare.data_tolerance, 1e-4);
+  EXPECT_EQ(a.compare.data_fraction, 0.002);
   EXPECT_EQ(suite.tests[1].reference, (dir / "elsewhere" / "b.exr").string());
   EXPECT_EQ(suite.tests[1].compare.colour_fraction, 0.01);
 }
