@@ -137,7 +137,8 @@ target_link_libraries(tl_post PUBLIC tl_render PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_post)
 
 # EXR through OpenEXR (per-channel types, streaming tiles); previews through OpenImageIO.
-add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp output/exr_compare.cpp)
+add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp output/exr_compare.cpp
+                      output/flip.cpp)
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
 tensorloom_target_defaults(tl_output)
 add_library(tl_preview output/preview_writer.cpp output/segmentation_png.cpp

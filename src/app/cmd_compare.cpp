@@ -37,6 +37,7 @@ ComparisonSettings settings_from(const std::vector<std::string>& tolerances,
 nlohmann::json as_json(const Comparison& c) {
   nlohmann::json j;
   j["same"] = c.same();
+  if (c.flip.computed) j["flip"] = {{"mean", c.flip.mean}, {"max", c.flip.max}};
   for (const ChannelDifference& d : c.channels)
     j["channels"][d.name] = {{"max_abs", std::isfinite(d.max_abs) ? d.max_abs : -1},
                              {"mean_abs", d.mean_abs()},
@@ -58,6 +59,9 @@ void print_table(const Comparison& c) {
     fmt::print("{:<12} {:>12.4g} {:>12.4g} {:>12.4g} {:>10}  {}\n", d.name, d.max_abs, d.mean_abs(),
                d.rms(), over, d.passes ? "" : "DIFFERS");
   }
+  if (c.flip.computed)
+    fmt::print("FLIP (perceptual, the colour at 67 pixels per degree): mean {:.4g}, max {:.4g}\n",
+               c.flip.mean, c.flip.max);
   std::size_t differ = 0;
   for (const ChannelDifference& d : c.channels) differ += !d.passes;
   if (differ == 0)

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "output/exr_reader.h"
+#include "output/flip.h"
 #include "render/film.h"
 
 namespace tl {
@@ -75,6 +76,18 @@ std::vector<ChannelDifference> channels_of(const ExrHeader& h, const ComparisonS
   return out;
 }
 
+void append_colour(const FilmBand& band, LinearRgbImage& image) {
+  for (const FilmPixel& p : band.pixels) image.rgb.insert(image.rgb.end(), {p.r, p.g, p.b});
+}
+
+FlipSummary summarize_flip(const std::vector<float>& errors) {
+  FlipSummary s;
+  s.computed = true;
+  for (float e : errors) s.mean += e, s.max = std::max(s.max, double(e));
+  if (!errors.empty()) s.mean /= static_cast<double>(errors.size());
+  return s;
+}
+
 }  // namespace
 
 double ChannelDifference::rms() const {
@@ -102,6 +115,9 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
     map.data.assign(map.colour.size(), 0);
   }
   const double colour_unit = settings.colour_tolerance > 0 ? settings.colour_tolerance : 1e-9;
+  const bool flip = static_cast<double>(w.width()) * w.height() <= settings.flip_max_pixels;
+  LinearRgbImage test{w.width(), w.height(), {}}, reference = test;
+  if (flip) test.rgb.reserve(3 * static_cast<std::size_t>(w.width()) * w.height());
   FilmBand pa, pb;
   for (int y = w.y0; y < w.y1; y += 64) {
     pa.rect = pb.rect = {w.x0, y, w.x1, std::min(w.y1, y + 64)};
@@ -109,6 +125,7 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
     rb.read_band(pb);
     const std::size_t first =
         static_cast<std::size_t>(y - w.y0) * static_cast<std::size_t>(w.width());
+    if (flip) append_colour(pa, test), append_colour(pb, reference);
     for (std::size_t i = 0; i < pa.pixels.size(); ++i)
       for (std::size_t k = 0; k < slots.size(); ++k) {
         ChannelDifference& c = result.channels[k];
@@ -125,6 +142,7 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
           map.data[first + i] = 1;
       }
   }
+  if (flip) result.flip = summarize_flip(flip_errors(reference, test));
   for (ChannelDifference& c : result.channels)
     c.passes = c.colour && !settings.tolerance.count(c.name)
                    ? c.fraction_over() <= settings.colour_fraction

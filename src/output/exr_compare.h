@@ -42,6 +42,16 @@ struct ComparisonSettings {
   // each data channel (ids too) may have beyond its tolerance. Both 0: exact.
   double data_tolerance = 0, data_fraction = 0;
   bool difference_map = false;  // fill Comparison::map
+  // Also the perceptual difference of the colour (output/flip.h), up to this many pixels (the
+  // two pictures are held whole, 24 bytes a pixel); 0: never.
+  double flip_max_pixels = 16.8e6;
+};
+
+// LDR-FLIP of the colour (the new render against the reference, premultiplied RGB as over
+// black) at flip.h's default viewing: its mean and largest value over the pixels.
+struct FlipSummary {
+  bool computed = false;
+  double mean = 0, max = 0;
 };
 
 // Where the two differ, per pixel of the data window (row-major), for a picture of it
@@ -56,6 +66,7 @@ struct DifferenceMap {
 struct Comparison {
   std::vector<ChannelDifference> channels;  // R, G, B, A, then the data channels
   DifferenceMap map;                        // when the settings asked for it
+  FlipSummary flip;                         // a = test, b = reference
   bool same() const;
 };
 

@@ -100,6 +100,11 @@ void write_test(std::ostream& out, const TestOutcome& o) {
   out << fmt::format("<h2>{}<span class=\"status\">{}</span> <small>{:.1f} s</small></h2>\n",
                      xml_escaped(o.name), status_name(o.status), o.seconds);
   if (!o.message.empty()) out << "<p class=\"message\">" << xml_escaped(o.message) << "</p>\n";
+  if (o.compared && o.comparison.flip.computed)
+    out << fmt::format(
+        "<p class=\"flip\">FLIP (perceptual difference of the colour, 0 to 1): "
+        "mean <span class=\"flip-mean\">{:.4f}</span>, max {:.4f}</p>\n",
+        o.comparison.flip.mean, o.comparison.flip.max);
   out << "<div class=\"images\">\n";
   const std::string swap =
       o.reference_image.empty()

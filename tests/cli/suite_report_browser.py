@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Issue 35: `tensorloom test` on a suite with one failing test, and its report read by a real
 browser (Debian's chromium, headless): the page's DOM after its script has run lists the
-failure with the channels that differ (R, G, B: the changed colour range; no data channel),
+failure with the channels that differ (R, G, B: the changed colour range; no data channel) and
+its FLIP mean,
 the passing test without any, the totals, and every picture loaded. A screenshot is left in
 suite_report_browser/report/screenshot.png to look at.
 
@@ -30,7 +31,8 @@ class Dom(html.parser.HTMLParser):
 
     def __init__(self):
         super().__init__()
-        self.body, self.sections, self.summary, self._section, self._in_summary = {}, {}, "", None, False
+        self.body, self.sections, self.summary, self._section = {}, {}, "", None
+        self._in_summary = self._in_flip = False
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
@@ -45,6 +47,8 @@ class Dom(html.parser.HTMLParser):
             self._section["images"].append(a)
         elif tag == "p" and a.get("id") == "summary":
             self._in_summary = True
+        elif tag == "span" and a.get("class") == "flip-mean" and self._section is not None:
+            self._in_flip = True
 
     def handle_endtag(self, tag):
         if tag == "p":
@@ -53,6 +57,9 @@ class Dom(html.parser.HTMLParser):
     def handle_data(self, data):
         if self._in_summary:
             self.summary += data
+        if self._in_flip:
+            self._section["flip"] = float(data)
+            self._in_flip = False
 
 
 def main():
@@ -93,6 +100,8 @@ def main():
     expect(differs == ["B", "G", "R"], f"channels marked as differing: {differs}")
     expect(len(failed["rows"]) > 10, f"rows of the failing test: {failed['rows']}")
     expect(not any(cls == "differs" for cls in passed["rows"].values()), "the passing test differs")
+    expect(failed.get("flip", 0) > 0.01 and passed.get("flip") == 0.0,
+           f"FLIP means shown: {failed.get('flip')} failing, {passed.get('flip')} passing")
     swap = [i for i in failed["images"] if "data-reference" in i]
     expect(len(swap) == 1 and os.path.isfile(os.path.join(REPORT, swap[0]["data-reference"])),
            f"the new picture's swap to the reference: {swap}")

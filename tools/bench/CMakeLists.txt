@@ -42,3 +42,8 @@ add_executable(stripe_report stripe_report.cpp)
 target_link_libraries(stripe_report PRIVATE tl_output fmt::fmt)
 target_include_directories(stripe_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 tensorloom_target_defaults(stripe_report)
+
+add_executable(embree_isa_report embree_isa_report.cpp)
+target_link_libraries(embree_isa_report PRIVATE tl_pipeline fmt::fmt embree)
+target_include_directories(embree_isa_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+tensorloom_target_defaults(embree_isa_report)
