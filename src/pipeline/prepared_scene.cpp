@@ -288,7 +288,8 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   }
   if (scene.glyphs && scene.glyphs->placement.fit == GlyphFit::kClip)  // given glyphs too
     p->glyph_clips = glyph_clip_regions(p->glyphs, p->stages.cells);
-  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs, &p->glyph_clips);
+  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs, &p->glyph_clips,
+                                            p->scene.film.embree_kernels);
 
   RenderSettings& s = p->settings;
   s.width = framing.width;

@@ -18,7 +18,8 @@ void throw_on_error(RTCDevice device, const char* what) {
 }  // namespace
 
 EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs,
-                         const std::vector<std::vector<std::array<Vec2, 2>>>* glyph_clips)
+                         const std::vector<std::vector<std::array<Vec2, 2>>>* glyph_clips,
+                         EmbreeKernels kernels)
     : cells_(cells), glyphs_(glyphs) {
   static const std::vector<Ellipsoid> kNone;
   if (!glyphs_) glyphs_ = &kNone;
@@ -29,7 +30,7 @@ EmbreeScene::EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>
     for (uint32_t t = 0; t < m.triangles.size(); ++t) triangles_.push_back({c, t});
     vertex_count += m.points.size();
   }
-  device_ = rtcNewDevice(nullptr);
+  device_ = rtcNewDevice(kernels == EmbreeKernels::kAvx2 ? "max_isa=avx2" : nullptr);
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   try {
     scene_ = rtcNewScene(device_);

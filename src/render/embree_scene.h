@@ -20,6 +20,7 @@
 #include "cells/cell_geometry.h"
 #include "glyphs/ellipsoid.h"
 #include "render/ray_differentials.h"
+#include "render/render_settings.h"
 
 namespace tl {
 
@@ -37,7 +38,8 @@ class EmbreeScene {
   // `glyphs` (optional) must outlive the scene, like `cells`.
   // `glyph_clips`: per glyph, the region it is cut to (an empty list: none; EllipsoidFrame).
   explicit EmbreeScene(const CellGeometry& cells, const std::vector<Ellipsoid>* glyphs = nullptr,
-                       const std::vector<std::vector<std::array<Vec2, 2>>>* glyph_clips = nullptr);
+                       const std::vector<std::vector<std::array<Vec2, 2>>>* glyph_clips = nullptr,
+                       EmbreeKernels kernels = EmbreeKernels::kAvx2);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

@@ -28,6 +28,8 @@
 //   "film":         {"width": 1024, "height": 0 (from the camera's aspect), "spp": 4, "seed": 0,
 //                    "crop": [x0, y0, x1, y1] (half-open pixels), "tile": 32,
 //                    "background": [r, g, b, a], "data_channels": true, "tracer": "packets",
+//                    "embree_kernels": "avx2" (at most: the same bits on every x86-64-v3
+//                    machine) | "native" (Embree's widest: bits per CPU; render_settings.h),
 //                    "dpi": 300, "size_mm": [w, h] (h 0: from the aspect), "print":
 //                    "single-column" | "double-column" | "a0-portrait" | "a0-landscape"}
 //                   (print size: src/scene/print_size.h; the dpi also converts "period_mm")
@@ -109,6 +111,7 @@ struct FilmDesc {
   double dpi = 300;
   std::array<double, 2> size_mm{0, 0};  // as asked (0: not asked); print_size.h resolves
   Tracer tracer = Tracer::kPackets;
+  EmbreeKernels embree_kernels = EmbreeKernels::kAvx2;
 };
 
 struct GlyphsDesc {

@@ -132,6 +132,9 @@ void read_film(JsonReader r, const std::string& scene_path, FilmDesc& f) {
   std::string tracer = "packets";
   r.string("tracer", tracer, {"packets", "single"});
   f.tracer = tracer == "single" ? Tracer::kSingle : Tracer::kPackets;
+  std::string kernels = "avx2";
+  r.string("embree_kernels", kernels, {"avx2", "native"});
+  f.embree_kernels = kernels == "native" ? EmbreeKernels::kNative : EmbreeKernels::kAvx2;
   r.finish();
 }
 

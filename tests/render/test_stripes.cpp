@@ -79,10 +79,12 @@ Layer black_on_white(double period, FrequencyMode mode = FrequencyMode::kEven) {
 TEST(StripeLayer, EtaChannelsAreExactForTheOrthographicCamera) {
   const SquareScene scene;
   const FilmBand film = scene.render({black_on_white(8)});
+  // To Embree's precision: the differential rays' hits by its AVX2 kernels are within 2e-5
+  // (relative) of the exact ones; its AVX-512 kernels give 1/256 to the last bit.
   for (const FilmPixel& p : film.pixels) {
     ASSERT_EQ(p.cell_id, 0u);
-    EXPECT_FLOAT_EQ(p.eta_s, 1.0f / 256);
-    EXPECT_FLOAT_EQ(p.eta_t, 1.0f / 256);
+    EXPECT_NEAR(p.eta_s, 1.0f / 256, 1e-4f / 256);
+    EXPECT_NEAR(p.eta_t, 1.0f / 256, 1e-4f / 256);
   }
 }
 
@@ -91,17 +93,21 @@ TEST(StripeLayer, EightPixelPeriodGivesThirtyTwoStripesOfFourPixels) {
   const FilmBand film = scene.render({black_on_white(8)});
   for (int x : {0, 100, 255}) {
     int runs = 0, dark = 0;
+    // Dark or light to Embree's precision: its AVX2 kernels (render/render_settings.h) place a
+    // hit within about 1e-5 of a pixel, so an edge on a pixel boundary leaks that much.
+    const auto dark_at = [&](int y) { return film.at(x, y).r < 1e-3f; };
     for (int y = 0; y < 256; ++y) {
       const float r = film.at(x, y).r;
-      ASSERT_TRUE(r == 0.0f || r == 1.0f) << "a stripe edge falls inside pixel " << x << "," << y;
-      dark += r == 0.0f;
-      if (r == 0.0f && (y == 0 || film.at(x, y - 1).r != 0.0f)) ++runs;
+      ASSERT_TRUE(r < 1e-3f || r > 1 - 1e-3f)
+          << "a stripe edge falls inside pixel " << x << "," << y;
+      dark += dark_at(y);
+      if (dark_at(y) && (y == 0 || !dark_at(y - 1))) ++runs;
     }
     EXPECT_EQ(runs, 32);
     EXPECT_EQ(dark, 128);
   }
   // Lines of constant t are horizontal: every row is uniform.
-  for (int y = 0; y < 256; ++y) EXPECT_EQ(film.at(0, y).r, film.at(200, y).r);
+  for (int y = 0; y < 256; ++y) EXPECT_NEAR(film.at(0, y).r, film.at(200, y).r, 1e-3f);
 }
 
 // The mean of the square wave (1 where fract(v) < duty) over [v − w/2, v + w/2], by brute-force
@@ -468,6 +474,34 @@ TEST(StripeLayer, NoGhostStripesWhereThePeriodIsFinerThanTheFieldMesh) {
   const StripeMeasures m = measure_stripes(f, period);
   EXPECT_GT(m.domain_pixels, 300000u);
   EXPECT_LT(m.ghost_share, 0.002) << 100 * m.ghost_share << " % of the domain pixels";
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// The device takes at most Embree's AVX2 kernels unless the scene says "native"
+// (render/render_settings.h): on a CPU with wider kernels the two see other bits of some hits
+// (measured by tools/bench/embree_isa_report), on one without they are the same; either way
+// both render the same picture to the colour's tolerance.
+TEST(EmbreeKernels, NativeKernelsGiveTheSamePictureToTheColoursTolerance) {
+  SceneDesc d = load_scene_file(std::string(TL_SOURCE_DIR) + "/scenes/fig5a-glyphs.json",
+                                {"film.width=96", "film.spp=1"});
+  EXPECT_EQ(d.film.embree_kernels, EmbreeKernels::kAvx2);
+  PipelineOptions options;
+  options.use_cache = false;
+  const auto pinned = prepare_scene(d, options);
+  d.film.embree_kernels = EmbreeKernels::kNative;
+  const auto native = prepare_scene(d, options);
+  const FilmBand a = render_window(pinned->inputs(), pinned->settings);
+  const FilmBand b = render_window(native->inputs(), native->settings);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  std::size_t far = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    far += std::abs(a.pixels[i].r - b.pixels[i].r) > 0.016f;
+  EXPECT_LE(far, a.pixels.size() / 100) << far << " pixels beyond 0.016";
 }
 
 }  // namespace

@@ -41,10 +41,13 @@ double luminance(const FilmPixel& p) {
 }
 
 // Pixels (x, y) and (x + dx, y + dy) equal over the image (where both exist).
+// Within 1e-3 of luminance: Embree's AVX2 kernels (render/render_settings.h) place a hit within
+// about 1e-5 of a pixel, so a pattern edge on a pixel boundary leaks that much into the pixel;
+// a wrong period differs by a whole stripe's contrast.
 bool periodic(const FilmBand& f, int dx, int dy) {
   for (int y = std::max(0, -dy); y < f.rect.y1 - std::max(0, dy); ++y)
     for (int x = std::max(0, -dx); x < f.rect.x1 - std::max(0, dx); ++x)
-      if (std::abs(luminance(f.at(x, y)) - luminance(f.at(x + dx, y + dy))) > 1e-6) return false;
+      if (std::abs(luminance(f.at(x, y)) - luminance(f.at(x + dx, y + dy))) > 1e-3) return false;
   return true;
 }
 

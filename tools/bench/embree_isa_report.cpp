@@ -3,13 +3,13 @@
 // flags: robust, medium quality), one ray per pixel of a size × size grid over the domain's
 // bounding box traced down the z axis as rtcIntersect16 packets of 4 × 4 pixels (as the renderer
 // traces them), and each set's hits (triangle, distance, barycentrics) compared bit for bit with
-// those of the renderer's own device (no config). Prints, per set, how many rays hit another
-// triangle and how many hit the same one at other bits. docs/determinism.md quotes it.
+// those of Embree's own choice (no config: what film.embree_kernels "native" gets; the renderer
+// by default takes at most AVX2, render/render_settings.h). Prints, per set, how many rays hit
+// another triangle and how many hit the same one at other bits. docs/determinism.md quotes it.
 //
 //   build/tools/bench/embree_isa_report scenes/default.json [size=512]
 //
-// An instruction set the CPU lacks makes rtcNewDevice fail: reported and skipped. The renderer
-// itself passes no config (Embree picks the widest the CPU has).
+// An instruction set the CPU lacks makes rtcNewDevice fail: reported and skipped.
 #include <embree3/rtcore.h>
 #include <fmt/core.h>
 
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   std::vector<Hit> first;
   std::string first_isa;
   for (const char* isa : {"", "sse2", "sse4.2", "avx", "avx2", "avx512"}) {
-    // "": the renderer's device (no config: the widest set the CPU has), the baseline.
+    // "": Embree's own choice (no config: the widest set the CPU has), the baseline.
     RTCDevice device = rtcNewDevice(*isa ? (std::string("isa=") + isa).c_str() : nullptr);
     if (!device || rtcGetDeviceError(device) != RTC_ERROR_NONE) {
       fmt::print("{:<8} not available on this CPU or in this Embree\n", isa);
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     rtcReleaseDevice(device);
     if (first.empty()) {
       first = hits, first_isa = "default";
-      fmt::print("{:<8} the renderer's device, the baseline: {} rays over {}\n", "default",
+      fmt::print("{:<8} Embree's own choice, the baseline: {} rays over {}\n", "default",
                  hits.size(), path);
       continue;
     }
