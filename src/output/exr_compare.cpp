@@ -117,7 +117,10 @@ Comparison compare_exrs(const std::string& a, const std::string& b,
   const double colour_unit = settings.colour_tolerance > 0 ? settings.colour_tolerance : 1e-9;
   const bool flip = static_cast<double>(w.width()) * w.height() <= settings.flip_max_pixels;
   LinearRgbImage test{w.width(), w.height(), {}}, reference = test;
-  if (flip) test.rgb.reserve(3 * static_cast<std::size_t>(w.width()) * w.height());
+  if (flip) {
+    test.rgb.reserve(3 * static_cast<std::size_t>(w.width()) * w.height());
+    reference.rgb.reserve(test.rgb.capacity());
+  }
   FilmBand pa, pb;
   for (int y = w.y0; y < w.y1; y += 64) {
     pa.rect = pb.rect = {w.x0, y, w.x1, std::min(w.y1, y + 64)};

@@ -121,10 +121,13 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
 
 }  // namespace
 
+FieldDigest field_digest(const PreparedScene& prepared) {
+  return prepared.stages.field_digest ? *prepared.stages.field_digest
+                                      : digest_field(prepared.stages.field);
+}
+
 std::string render_identity(const PreparedScene& prepared) {
-  const FieldDigest digest = prepared.stages.field_digest ? *prepared.stages.field_digest
-                                                          : digest_field(prepared.stages.field);
-  return prepared.scene.image_hash + "-" + hex64(digest.hash);
+  return prepared.scene.image_hash + "-" + hex64(field_digest(prepared).hash);
 }
 
 RenderInputs PreparedScene::inputs() const {

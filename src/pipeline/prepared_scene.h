@@ -105,6 +105,8 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const Pipel
 // hash (after overrides, without the crop) and the field's digest, "<16 hex>-<16 hex>". Two
 // crops of one image have the same; a changed scene or field file changes it.
 std::string render_identity(const PreparedScene& prepared);
+// The field's digest: the one the cache keys were made from, or made now (synthetic stages).
+FieldDigest field_digest(const PreparedScene& prepared);
 // `cache`: where solved stripe phases are kept (null: solved every time).
 std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResults stages,
                                               const PipelineOptions* cache = nullptr);

@@ -30,8 +30,7 @@ nlohmann::json describe_input_file(const std::string& path) {
 
 std::string render_provenance(const PreparedScene& prepared, const BuildInfo& build) {
   const SceneDesc& scene = prepared.scene;
-  const FieldDigest digest = prepared.stages.field_digest ? *prepared.stages.field_digest
-                                                          : digest_field(prepared.stages.field);
+  const FieldDigest digest = field_digest(prepared);
   nlohmann::json j;
   j["tensorloom"] = {{"version", build.version}, {"revision", build.revision}, {"isa", build.isa}};
   const std::string path =
@@ -72,10 +71,10 @@ std::vector<std::string> changes_since(const nlohmann::json& recorded, const Bui
                         " now)");
   }
   const nlohmann::json& then = recorded.at("tensorloom");
-  for (const char* key : {"version", "revision", "isa"})
-    if (then.at(key).get<std::string>() != (key[0] == 'v'   ? build.version
-                                            : key[0] == 'r' ? build.revision
-                                                            : build.isa))
+  const std::pair<const char*, const std::string*> now[] = {
+      {"version", &build.version}, {"revision", &build.revision}, {"isa", &build.isa}};
+  for (const auto& [key, value] : now)
+    if (then.at(key).get<std::string>() != *value)
       changes.push_back(std::string("rendered by another build (") + key + " " +
                         then.at(key).get<std::string>() + ")");
   return changes;
