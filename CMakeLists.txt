@@ -16,11 +16,18 @@ option(TENSORLOOM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(TENSORLOOM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TENSORLOOM_BUILD_BENCH "Build the benchmark programs in tools/bench" ON)
 option(TENSORLOOM_FUZZ "Build the libFuzzer targets in tools/fuzz (clang; see tools/fuzz.sh)" OFF)
+# The Python module (docs/python.md). Not under the sanitizers: Python itself is not built with
+# them, so an ASan module cannot be loaded into it.
+option(TENSORLOOM_PYTHON "Build the Python module (pybind11, Python's headers, numpy)" ON)
+if(TENSORLOOM_SANITIZE OR TENSORLOOM_FUZZ)
+  set(TENSORLOOM_PYTHON OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(TensorloomDependencies)
 include(TensorloomWarnings)
 include(TensorloomIsa)
+include(TensorloomPython)
 
 enable_testing()
 add_subdirectory(src)

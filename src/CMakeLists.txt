@@ -178,24 +178,6 @@ target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview
                                          PRIVATE fmt::fmt OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_pipeline_output)
 
-add_executable(tensorloom
-  app/main.cpp
-  app/isa_guard.cpp
-  app/field_options.cpp
-  app/cmd_field.cpp
-  app/cmd_info.cpp
-  app/cmd_segment.cpp
-  app/cmd_render.cpp
-  app/cmd_farm.cpp
-  app/cmd_cache.cpp
-  app/cmd_compare.cpp
-  app/cmd_test.cpp
-  app/build_info.cpp
-  app/scene_overrides.cpp)
-target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                                         OpenImageIO::OpenImageIO TBB::tbb)
-target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"
-                                              TENSORLOOM_ISA_NAME="${TENSORLOOM_ISA_EFFECTIVE}")
 # The source revision every render records (pipeline/provenance.h), read when CMake configures
 # and again whenever a commit or a checkout moves HEAD (.git/logs/HEAD); "unknown" outside git.
 set(TENSORLOOM_REVISION "unknown")
@@ -211,11 +193,40 @@ if(GIT_FOUND AND IS_DIRECTORY "${PROJECT_SOURCE_DIR}/.git")
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/logs/HEAD")
   endif()
 endif()
-set_source_files_properties(app/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "TENSORLOOM_REVISION=\"${TENSORLOOM_REVISION}\"")
+# This build as every render records it, for the command and the Python module: its own small
+# library, so that a new revision recompiles one file.
+add_library(tl_build_info pipeline/build_info.cpp)
+target_link_libraries(tl_build_info PUBLIC tl_core)
+target_compile_definitions(tl_build_info PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"
+                           TENSORLOOM_ISA_NAME="${TENSORLOOM_ISA_EFFECTIVE}"
+                           TENSORLOOM_REVISION="${TENSORLOOM_REVISION}")
+tensorloom_target_defaults(tl_build_info)
+
+add_executable(tensorloom
+  app/main.cpp
+  app/isa_guard.cpp
+  app/field_options.cpp
+  app/cmd_field.cpp
+  app/cmd_info.cpp
+  app/cmd_segment.cpp
+  app/cmd_render.cpp
+  app/cmd_farm.cpp
+  app/cmd_cache.cpp
+  app/cmd_compare.cpp
+  app/cmd_test.cpp
+  app/scene_overrides.cpp)
+target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_build_info tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                                         OpenImageIO::OpenImageIO TBB::tbb)
+target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"
+                                              TENSORLOOM_ISA_NAME="${TENSORLOOM_ISA_EFFECTIVE}")
 # The guard must itself run on any x86-64 CPU (the last -march wins).
 if(TENSORLOOM_ISA_EFFECTIVE STREQUAL "x86-64-v3")
   set_source_files_properties(app/isa_guard.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64"
                               COMPILE_DEFINITIONS TENSORLOOM_ISA_V3=1)
 endif()
 tensorloom_target_defaults(tensorloom)
+
+# The Python module (docs/python.md): the same libraries behind `import tensorloom`.
+if(TENSORLOOM_PYTHON)
+  add_subdirectory(python)
+endif()

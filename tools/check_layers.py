@@ -17,7 +17,7 @@ import sys
 LEVEL = {
     "core": 0, "field": 1, "sources": 2, "topology": 2, "phase": 3, "segmentation": 3, "cells": 4,
     "shading": 5, "glyphs": 6, "render": 7, "post": 8, "output": 8, "figure": 8, "scene": 9,
-    "pipeline": 10, "app": 11,
+    "pipeline": 10, "app": 11, "python": 11,
 }
 BEGIN, END = "<!-- levels -->", "<!-- /levels -->"
 

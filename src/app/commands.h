@@ -16,9 +16,6 @@ void register_cache_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
 void register_test_command(CLI::App& app);
 
-// This build: version, source revision, instruction set (build_info.cpp).
-BuildInfo this_build();
-
 // Thrown by a command whose outcome is an exit status other than 0 without an error (compare:
 // 1 for "different"); main returns it.
 struct CommandExit {

@@ -199,12 +199,19 @@ SceneDesc with_local_camera(SceneDesc scene, Vec2 origin) {
 
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, const PipelineOptions& options,
                                              const RenderLimits& limits) {
-  const auto run_start = std::filesystem::file_time_type::clock::now();
-  StageResults stages;
   if (given.field.file.empty())  // before the built-in field is made (36 s at 8193²)
     check_preparation_memory(builtin_vertex_count(given.field.builtin), given.path,
                              "field.builtin.resolution");
-  stages.field = load_scene_field(given.field);
+  return prepare_scene(given, load_scene_field(given.field), "", options, limits);
+}
+
+std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, TensorField2 field,
+                                             const std::string& field_given,
+                                             const PipelineOptions& options,
+                                             const RenderLimits& limits) {
+  const auto run_start = std::filesystem::file_time_type::clock::now();
+  StageResults stages;
+  stages.field = std::move(field);
   // Everything from here on sees the field near the origin (single precision in Embree and
   // the camera); the files' matrices put the origin back (write_outputs.cpp).
   const Vec2 origin = local_origin(stages.field.mesh);
@@ -235,6 +242,7 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, const Pipel
   std::unique_ptr<PreparedScene> prepared = assemble_scene(scene, std::move(stages), &options);
   prepared->seconds_prepare = seconds;
   prepared->local_origin = origin;
+  prepared->field_given = field_given;
   if (options.use_cache)  // the least recently used files beyond the limit, not this run's
     trim_cache(cache_folder(options), options.cache_limit_bytes, run_start);
   return prepared;

@@ -77,6 +77,10 @@ struct PreparedScene {
   // λ_ref and A of the field (field_scale.h), in every eigenvalue mapping and τ_R of the scene.
   FieldScale field_scale;
   double seconds_prepare = 0;  // field, segmentation and cells (not the assembly)
+  // Empty: the field is the scene's "field" block. Else what the caller gave instead (the
+  // Python module's arrays), recorded in the provenance: such a render cannot be made again
+  // from its file alone.
+  std::string field_given;
   // Where the field's own origin lies: the field, the camera and everything prepared are in
   // local coordinates, the field's minus this (field/local_origin.h); 0 for most fields.
   Vec2 local_origin{0, 0};
@@ -99,6 +103,13 @@ struct PreparedScene {
 TensorField2 load_scene_field(const FieldDesc& field);
 
 std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, const PipelineOptions& options,
+                                             const RenderLimits& limits = {});
+// The same with a field the caller made (the Python module's arrays) in place of the scene's
+// "field" block (its scale, unit and segmentation keys still apply); `field_given` says what
+// it is, for the provenance ("arrays from Python"), and must not be empty.
+std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& scene, TensorField2 field,
+                                             const std::string& field_given,
+                                             const PipelineOptions& options,
                                              const RenderLimits& limits = {});
 
 // What every output of this render carries (ExrHeader::render_identity): the image's scene

@@ -43,6 +43,7 @@ std::string render_provenance(const PreparedScene& prepared, const BuildInfo& bu
   // The digest, not the field's origin: that names the file as the scene's path reached it
   // (relative or absolute), and the inputs name it already.
   j["field"] = {{"digest", hex64(digest.hash)}};
+  if (!prepared.field_given.empty()) j["field"]["given"] = prepared.field_given;
   j["inputs"] = nlohmann::json::array();
   if (!scene.path.empty() && fs::is_regular_file(scene.path))
     j["inputs"].push_back(describe_input_file(scene.path));
@@ -95,6 +96,13 @@ RecordedRender recorded_render(const std::string& file, const std::string& prove
     if (j.at("scene").at("resolved").is_null())
       throw InputError(file, "tensorloom:provenance", "its scene was made in code, not read",
                        "run the program that made it again");
+    if (j.at("field").contains("given"))
+      throw InputError(file, "tensorloom:provenance",
+                       "its field was given in memory (" +
+                           j.at("field").at("given").get<std::string>() +
+                           "), not read from the scene",
+                       "run the program that made it again, or write the field to a .vtu and "
+                       "name it in the scene's field.file");
     r.scene = read_scene(j.at("scene").at("resolved"), path.empty() ? file : path);
     r.changes = changes_since(j, build);
     return r;

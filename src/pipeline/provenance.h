@@ -4,7 +4,8 @@
 //
 //   {"tensorloom": {"version", "revision", "isa"},        the build
 //    "scene": {"path", "hash", "resolved"},                 the scene after --set, --size, presets
-//    "field": {"digest"},                                   what was read (points, tensors)
+//    "field": {"digest", "given"},                          what was read (points, tensors);
+//                                                           "given": a field made in memory
 //    "inputs": [{"file", "bytes", "fnv1a"}],                the scene file and the field's file
 //    "cache": {"segmentation"}}                             the key of the cached segmentation
 //
@@ -17,13 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/build_info.h"
 #include "pipeline/prepared_scene.h"
 
 namespace tl {
-
-struct BuildInfo {
-  std::string version = "unknown", revision = "unknown", isa = "unknown";
-};
 
 // The provenance JSON of a render of `prepared` by `build` (keys sorted: the same render, the
 // same text).

@@ -4,12 +4,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <set>
 
 #include "core/atomic_file.h"
+#include "core/check.h"
 #include "core/error.h"
 #include "core/file_names.h"
 #include "core/output_kinds.h"
@@ -136,7 +138,47 @@ void render_scene(const PreparedScene& prepared, const RenderSettings& settings,
   render_with_post(inputs, settings, blur, opacity, sink, progress);
 }
 
+// Rows [y0, y1) of a film, as the renderer streams them.
+FilmBand band_of(const FilmBand& film, int y0, int y1) {
+  FilmBand band;
+  band.rect = {film.rect.x0, y0, film.rect.x1, y1};
+  band.pixels.assign(
+      film.pixels.begin() + static_cast<std::ptrdiff_t>(film.index(film.rect.x0, y0)),
+      film.pixels.begin() + static_cast<std::ptrdiff_t>(film.index(film.rect.x0, y0)) +
+          static_cast<std::ptrdiff_t>(band.rect.width()) * (y1 - y0));
+  return band;
+}
+
+// Copies each band into the window's film.
+BandSink collect_into(FilmBand& film) {
+  return [&film](const FilmBand& band) {
+    for (int y = band.rect.y0; y < band.rect.y1; ++y)
+      std::copy_n(&band.at(band.rect.x0, y), band.rect.width(), &film.at(film.rect.x0, y));
+  };
+}
+
 }  // namespace
+
+FilmBand render_to_memory(const PreparedScene& prepared, const TileProgress& progress,
+                          double max_bytes) {
+  const RenderSettings& settings = prepared.settings;
+  const double bytes =
+      static_cast<double>(settings.window.width()) * settings.window.height() * sizeof(FilmPixel);
+  if (bytes > max_bytes)
+    throw InputError(prepared.scene.path, "film",
+                     fmt::format("the image held in memory would take {:.1f} GB (more than "
+                                 "{:.1f} GB)",
+                                 bytes / 1e9, max_bytes / 1e9),
+                     "render it to files, or in crops (film.crop)");
+  FilmBand film;
+  film.rect = settings.window;
+  film.pixels.resize(static_cast<std::size_t>(settings.window.width()) *
+                     static_cast<std::size_t>(settings.window.height()));
+  RenderSettings with_data = settings;
+  with_data.data_channels = true;
+  render_scene(prepared, with_data, prepared.inputs(), collect_into(film), progress);
+  return film;
+}
 
 void write_outputs(const PreparedScene& prepared, const std::vector<std::string>& files,
                    const OutputRun& run) {
@@ -217,7 +259,13 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
     RenderSettings plain_settings = settings;
     plain_settings.data_channels =
         (!exrs.empty() && scene.film.data_channels) || prepared.blur || prepared.opacity;
-    render_scene(prepared, plain_settings, prepared.inputs(), write, run.progress);
+    if (run.rendered) {
+      TL_CHECK(run.rendered->rect == settings.window, "a render given is of this window");
+      for (int y0 = settings.window.y0; y0 < settings.window.y1; y0 += settings.band_rows)
+        write(band_of(*run.rendered, y0, std::min(settings.window.y1, y0 + settings.band_rows)));
+    } else {
+      render_scene(prepared, plain_settings, prepared.inputs(), write, run.progress);
+    }
   }
   if (canvas && (figure_render_differs || !plain_files)) {
     RenderInputs inputs = prepared.inputs();

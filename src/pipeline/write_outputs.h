@@ -21,7 +21,17 @@ struct OutputRun {
   // is 5.6e8.
   double max_page_pixels = 6e8;
   BuildInfo build = {};  // into each file's provenance (provenance.h); unknown unless given
+  // The render already made (render_to_memory): the EXRs, previews and figure pages that show
+  // the render as it is are written from it, not rendered again (a figure whose topology layers
+  // become vector paths still renders its own picture).
+  const FilmBand* rendered = nullptr;
 };
+
+// The whole render window in memory, through post-processing, data channels included: what
+// write_outputs would stream to its files (the Python module's images). Throws InputError when
+// the window would take more than `max_bytes`.
+FilmBand render_to_memory(const PreparedScene& prepared, const TileProgress& progress = {},
+                          double max_bytes = 8e9);
 
 // Throws InputError for an unknown extension (before any work), a raster figure page over
 // run.max_page_pixels or a post-processed window too large to hold in memory (both before the

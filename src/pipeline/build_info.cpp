@@ -2,7 +2,7 @@
 // the source revision CMake read (src/CMakeLists.txt: again after each commit or checkout) and
 // the instruction set it was compiled for. Alone in its file, so a new revision recompiles
 // this file only.
-#include "app/commands.h"
+#include "pipeline/build_info.h"
 
 namespace tl {
 
