@@ -226,6 +226,8 @@ if(TENSORLOOM_ISA_EFFECTIVE STREQUAL "x86-64-v3")
 endif()
 tensorloom_target_defaults(tensorloom)
 
+install(TARGETS tensorloom RUNTIME DESTINATION bin)
+
 # The Python module (docs/python.md): the same libraries behind `import tensorloom`.
 if(TENSORLOOM_PYTHON)
   add_subdirectory(python)

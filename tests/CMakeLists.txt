@@ -313,3 +313,24 @@ set_tests_properties(cli.zero_field_refused_before_segmentation PROPERTIES PASS_
 add_test(NAME cli.render_field_file
          COMMAND sh -c "R='$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 48x48 --spp 1 --cache-dir cache_cli_render_field_file' && $<TARGET_FILE:tensorloom> field --resolution 33 -q -o render_field.vtu && $R --set \"field={\\\"file\\\": \\\"$(pwd)/render_field.vtu\\\"}\" -o render_field.exr -o render_field.png && $R -q --set 'field.builtin.resolution=\"33\"' -o render_builtin.png && exrheader render_field.exr && idiff -fail 0 -warn 0 render_builtin.png render_field.png")
 set_tests_properties(cli.render_field_file PROPERTIES PASS_REGULAR_EXPRESSION "render_field.vtu: [0-9]+ cells.*cell.id, 32-bit unsigned integer.*PASS")
+
+# The Python module (docs/python.md): its pytest suite against the command (tests/python), the
+# import from the build tree as the README says, and the package `cmake --install` installs.
+if(TENSORLOOM_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TENSORLOOM_BIN=$<TARGET_FILE:tensorloom>;TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_pytest"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed"
+    FAIL_REGULAR_EXPRESSION "failed|error|skipped")
+  add_test(NAME python.import_from_build_tree
+           COMMAND ${Python3_EXECUTABLE} -c "import tensorloom; print('imported', tensorloom.__version__, tensorloom.__file__)"
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  set_tests_properties(python.import_from_build_tree PROPERTIES
+    PASS_REGULAR_EXPRESSION "imported ${PROJECT_VERSION} ${CMAKE_BINARY_DIR}/python/tensorloom/__init__.py")
+  add_test(NAME python.installed_package
+           COMMAND sh -c "rm -rf py_install && cmake --install ${CMAKE_BINARY_DIR} --prefix py_install > /dev/null && cd /tmp && PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/py_install/${TENSORLOOM_PYTHON_INSTALL_DIR} TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_installed ${Python3_EXECUTABLE} -c \"import tensorloom as tl; i = tl.render({'field': {'builtin': {'resolution': '17'}}, 'film': {'width': 32, 'spp': 1}}); print('installed', tl.__file__, i.rgba.shape)\" && test -x py_install/bin/tensorloom")
+  set_tests_properties(python.installed_package PROPERTIES
+    PASS_REGULAR_EXPRESSION "installed ${CMAKE_CURRENT_BINARY_DIR}/py_install/${TENSORLOOM_PYTHON_INSTALL_DIR}/tensorloom/__init__.py \\(32, 32, 4\\)")
+endif()

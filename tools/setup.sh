@@ -18,10 +18,11 @@ packages=(
   libcairo2-dev fonts-dejavu-core poppler-utils librsvg2-bin
   libhdf5-dev libnetcdf-dev libexodusii-dev
   chromium
+  python3-dev python3-numpy pybind11-dev python3-pytest python3-meshio
 )
 for option in "$@"; do
   case "$option" in
-    --fixtures) packages+=(python3-vtk9 python3-numpy freefem++ libfreefem++ python3-dolfinx python3-meshio
+    --fixtures) packages+=(python3-vtk9 freefem++ libfreefem++ python3-dolfinx
                            python3-netcdf4 python3-h5py) ;;
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     *) echo "tools/setup.sh: unknown option $option (use --fixtures or --fuzz)" >&2; exit 2 ;;

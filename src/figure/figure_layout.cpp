@@ -40,15 +40,31 @@ std::vector<std::pair<double, Rgb>> gradient_stops(ColorMap map) {
   return stops;
 }
 
+// The ticks of a bar `length` points long: about five, fewer where their labels would touch —
+// side by side (a horizontal bar) a label's width and half an em of air between neighbours,
+// stacked (vertical) one and a half lines. Fills `labels` and the widest label's width.
+Ticks fitting_ticks(const ColorBarSpec& bar, double font, double length, bool vertical,
+                    std::vector<std::string>& labels, double& widest) {
+  const double span = bar.hi > bar.lo ? bar.hi - bar.lo : 1;
+  for (int target = 5;; --target) {
+    const Ticks ticks = nice_ticks(bar.lo, bar.hi, target);
+    labels.clear();
+    widest = 0;
+    for (double v : ticks.values) {
+      labels.push_back(tick_label(v, ticks));
+      widest = std::max(widest, text_width_pt(labels.back(), font));
+    }
+    const double room = length * ticks.step / span;  // between neighbouring ticks
+    const double needed = vertical ? 1.5 * font : widest + 0.5 * font;
+    if (room >= needed || target <= 2 || ticks.values.size() <= 2) return ticks;
+  }
+}
+
 Block color_bar_block(const ColorBarSpec& bar, double font, double length, bool vertical,
                       int index) {
-  const Ticks ticks = nice_ticks(bar.lo, bar.hi, 5);
   std::vector<std::string> labels;
   double widest = 0;
-  for (double v : ticks.values) {
-    labels.push_back(tick_label(v, ticks));
-    widest = std::max(widest, text_width_pt(labels.back(), font));
-  }
+  const Ticks ticks = fitting_ticks(bar, font, length, vertical, labels, widest);
   const double thickness = font, tick = 0.3 * font, title_h = 1.4 * font;
   const double hair = 0.05 * font;  // tick and outline strokes (0.4 pt at 8 pt)
   const double top = vertical ? title_h + 0.5 * font : title_h;  // room for the top label

@@ -138,6 +138,39 @@ void render_scene(const PreparedScene& prepared, const RenderSettings& settings,
   render_with_post(inputs, settings, blur, opacity, sink, progress);
 }
 
+// What an EXR of this render says of itself: its windows, channels and compression, the
+// render's identity and provenance, its camera in the field's own coordinates, the field's scale
+// and plane, and the print resolution.
+ExrHeader exr_header(const PreparedScene& prepared, const OutputRun& run,
+                     const std::string& identity, const std::string& provenance) {
+  const SceneDesc& scene = prepared.scene;
+  const RenderSettings& settings = prepared.settings;
+  ExrHeader h;
+  h.width = settings.width, h.height = settings.height, h.window = settings.window;
+  h.data_channels = scene.film.data_channels;
+  h.tile_size = settings.band_rows;
+  h.compression = scene.output.compression;
+  h.software = run.software;
+  h.scene_hash = scene.hash;
+  h.render_identity = identity;
+  h.provenance = provenance;
+  h.note = isotropy_note(prepared);
+  // In the field's own coordinates, as the data channels and the plane frame are.
+  h.world_to_camera =
+      from_field_coordinates(prepared.camera.world_to_camera(), prepared.local_origin);
+  h.world_to_ndc = from_field_coordinates(prepared.camera.world_to_ndc(), prepared.local_origin);
+  h.samples_per_pixel = settings.spp;
+  h.seed = settings.seed;
+  h.lambda_ref = prepared.field_scale.lambda_ref;
+  h.relative_shear_constant = prepared.field_scale.relative_shear_constant;
+  h.stress_unit = scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
+  h.dpi = scene.film.dpi;
+  const PlaneFrame& f = prepared.stages.field.frame;
+  h.plane_frame = {f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y,
+                   f.e1.z,     f.e2.x,     f.e2.y,     f.e2.z};
+  return h;
+}
+
 // Rows [y0, y1) of a film, as the renderer streams them.
 FilmBand band_of(const FilmBand& film, int y0, int y1) {
   FilmBand band;
@@ -198,31 +231,8 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
       figures.push_back(o);
     } else if (output_kind(o) == OutputKind::kExr) {
       if (scene.film.data_channels) check_stresses_fit_data_channels(prepared);
-      ExrHeader h;
-      h.width = settings.width, h.height = settings.height, h.window = settings.window;
-      h.data_channels = scene.film.data_channels;
-      h.tile_size = settings.band_rows;
-      h.compression = scene.output.compression;
-      h.software = run.software;
-      h.scene_hash = scene.hash;
-      h.render_identity = identity;
-      h.provenance = provenance;
-      h.note = isotropy_note(prepared);
-      // In the field's own coordinates, as the data channels and the plane frame are.
-      h.world_to_camera =
-          from_field_coordinates(prepared.camera.world_to_camera(), prepared.local_origin);
-      h.world_to_ndc =
-          from_field_coordinates(prepared.camera.world_to_ndc(), prepared.local_origin);
-      h.samples_per_pixel = settings.spp;
-      h.seed = settings.seed;
-      h.lambda_ref = prepared.field_scale.lambda_ref;
-      h.relative_shear_constant = prepared.field_scale.relative_shear_constant;
-      h.stress_unit = scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;
-      h.dpi = scene.film.dpi;
-      const PlaneFrame& f = prepared.stages.field.frame;
-      h.plane_frame = {f.origin.x, f.origin.y, f.origin.z, f.e1.x, f.e1.y,
-                       f.e1.z,     f.e2.x,     f.e2.y,     f.e2.z};
-      exrs.push_back(std::make_unique<ExrWriter>(o, h));
+      exrs.push_back(
+          std::make_unique<ExrWriter>(o, exr_header(prepared, run, identity, provenance)));
     } else {
       previews.push_back(std::make_unique<PreviewWriter>(o, settings.window, run.software,
                                                          scene.film.dpi, identity, provenance));

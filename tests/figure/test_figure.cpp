@@ -11,8 +11,8 @@
 #include "figure/ticks.h"
 #include "pipeline/color_ranges.h"
 #include "pipeline/figure_outputs.h"
-#include "shading/stripe_layer.h"
 #include "render/render_fixture.h"
+#include "shading/stripe_layer.h"
 
 namespace tl {
 namespace {
@@ -113,6 +113,28 @@ TEST(FigureLayout, TickLabelsSitWhereTheirValuesAreOnTheBar) {
               1e-9)
         ++across;
   EXPECT_EQ(across, 1);
+}
+
+// A narrow page's horizontal bar over [0.77, 1.32] (the Python example's τ_R): five ticks of
+// step 0.1 put their labels on top of each other ("0.80.91.01.1…" on the page); the layout
+// takes fewer so that neighbours keep half an em between them.
+TEST(FigureLayout, HorizontalTickLabelsDoNotTouch) {
+  FigureContent c = one_bar(0.77, 1.32);
+  c.image_width = c.image_height = 768;
+  AnnotationsDesc a;
+  a.placement = AnnotationPlacement::kMarginBottom;
+  const FigureDoc doc = layout_figure(c, a);
+  const FigGroup* bar = find_group(doc, "color-bar-1");
+  ASSERT_NE(bar, nullptr);
+  std::vector<const FigText*> labels;
+  for (const FigItem& item : bar->items)
+    if (const auto* t = std::get_if<FigText>(&item)) labels.push_back(t);
+  ASSERT_GE(labels.size(), 3u);  // the title and at least two ticks
+  for (std::size_t i = 2; i < labels.size(); ++i) {
+    const double gap = (labels[i]->at.x - 0.5 * text_width_pt(labels[i]->text, 8)) -
+                       (labels[i - 1]->at.x + 0.5 * text_width_pt(labels[i - 1]->text, 8));
+    EXPECT_GE(gap, 0.5 * 8 - 1e-9) << labels[i - 1]->text << " and " << labels[i]->text;
+  }
 }
 
 TEST(FigureLayout, ScaleBarIsItsLengthOnThePage) {

@@ -20,7 +20,7 @@ import pathlib as _pathlib
 import tempfile as _tempfile
 
 from . import _tensorloom as _core
-from ._tensorloom import Field, Image, read_exr  # noqa: F401  (the public names)
+from ._tensorloom import Field, Image  # noqa: F401  (the public names)
 
 __version__ = _core.__version__
 __all__ = ["Field", "Image", "Scene", "Segmentation", "Error", "SceneError", "render", "segment",
@@ -222,6 +222,12 @@ def _image_repr(self):
     x0, y0, x1, y1 = self.window
     crop = "" if (x0, y0, x1, y1) == (0, 0, w, h) else f", window {self.window}"
     return f"<tensorloom.Image {w}x{h}{crop}>"
+
+
+def read_exr(path):
+    """An EXR tensorloom wrote, as an Image: its colour and data channels as arrays (an
+    image read back is not written again: copy the file)."""
+    return _core.read_exr(_os.fspath(path))
 
 
 Image.write = _write

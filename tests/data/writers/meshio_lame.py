@@ -8,6 +8,7 @@
 #                             `//Grid[@Name=...]` xpointer, the stress a point "Matrix" of 2×2
 #   meshio_lame.exo           meshio's Exodus II writer (netCDF-4): the stress as three nodal
 #                             variables stress_xx, stress_yy, stress_xy, as Exodus codes keep it
+#   meshio_lame.vtu           meshio's VTU writer: the stress one point array (xx, yy, xy)
 #
 # The annulus 1 ≤ r ≤ 2 as a polar grid (9 radii × 72 angles) of triangles; at each node the
 # closed form for a thick cylinder under internal pressure p, outer wall free (Lamé):
@@ -48,3 +49,10 @@ xx, yy, xy = stress(1.0)
 meshio.write("meshio_lame.exo", meshio.Mesh(
     np.column_stack([points, np.zeros(len(points))]), [("triangle", triangles)],
     point_data={"stress_xx": xx, "stress_yy": yy, "stress_xy": xy}))
+
+# meshio_lame.vtu: meshio's VTU writer, the stress at p = 1 as one point array of three
+# components (xx, yy, xy), as 2-D codes that use meshio write it (the Python module's tests
+# build the same field from numpy arrays and compare).
+meshio.write("meshio_lame.vtu", meshio.Mesh(
+    np.column_stack([points, np.zeros(len(points))]), [("triangle", triangles)],
+    point_data={"stress": np.column_stack([xx, yy, xy])}))
