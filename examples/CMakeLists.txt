@@ -9,6 +9,6 @@ if(TENSORLOOM_PYTHON)
   add_test(NAME example.python_figure
            COMMAND sh -c "rm -rf python_figure && mkdir python_figure && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_figure.py python_figure && test -s python_figure/kirsch.png && test -s python_figure/kirsch.pdf && echo example-ok")
   set_tests_properties(example.python_figure PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_figure"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR};TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_figure"
     PASS_REGULAR_EXPRESSION "example-ok")
 endif()

@@ -5,7 +5,7 @@ uniaxial stress S along x), sampled at the nodes of a mesh of the annulus a ≤ 
 code's nodal stresses would be; tensorloom draws the major stress trajectories as stripes over
 the relative shear and writes a PNG and a PDF page with the colour bar and a scale bar.
 
-    PYTHONPATH=build/python python3 example.python_figure.py [OUT_DIR]
+    PYTHONPATH=build python3 examples/python_figure.py [OUT_DIR]
 
 docs/python.md walks through it; CI runs it (ctest: example.python_figure).
 """

@@ -182,7 +182,7 @@ target_link_libraries(test_figure PRIVATE tl_pipeline_output fmt::fmt)
 tensorloom_test(test_output output/test_output.cpp pipeline/test_test_suite.cpp
                             pipeline/test_provenance.cpp output/test_flip.cpp)
 target_link_libraries(test_output PRIVATE tl_pipeline tl_pipeline_output tl_output tl_preview
-                                          OpenImageIO::OpenImageIO)
+                                          OpenImageIO::OpenImageIO Imath::Imath)
 
 # render: the default scene, small, to EXR and PNG; exrheader shows the data channels at their
 # types. A bad key is a one-line error naming it, exit 2, and leaves no output behind.
@@ -320,15 +320,15 @@ if(TENSORLOOM_PYTHON)
   add_test(NAME python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TENSORLOOM_BIN=$<TARGET_FILE:tensorloom>;TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_pytest"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR};TENSORLOOM_BIN=$<TARGET_FILE:tensorloom>;TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_pytest"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PASS_REGULAR_EXPRESSION "[1-9][0-9]* passed"
     FAIL_REGULAR_EXPRESSION "failed|error|skipped")
   add_test(NAME python.import_from_build_tree
            COMMAND ${Python3_EXECUTABLE} -c "import tensorloom; print('imported', tensorloom.__version__, tensorloom.__file__)"
-           WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(python.import_from_build_tree PROPERTIES
-    PASS_REGULAR_EXPRESSION "imported ${PROJECT_VERSION} ${CMAKE_BINARY_DIR}/python/tensorloom/__init__.py")
+    PASS_REGULAR_EXPRESSION "imported ${PROJECT_VERSION} ${CMAKE_BINARY_DIR}/tensorloom/__init__.py")
   add_test(NAME python.installed_package
            COMMAND sh -c "rm -rf py_install && cmake --install ${CMAKE_BINARY_DIR} --prefix py_install > /dev/null && cd /tmp && PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/py_install/${TENSORLOOM_PYTHON_INSTALL_DIR} TENSORLOOM_CACHE=${CMAKE_CURRENT_BINARY_DIR}/cache_python_installed ${Python3_EXECUTABLE} -c \"import tensorloom as tl; i = tl.render({'field': {'builtin': {'resolution': '17'}}, 'film': {'width': 32, 'spp': 1}}); print('installed', tl.__file__, i.rgba.shape)\" && test -x py_install/bin/tensorloom")
   set_tests_properties(python.installed_package PROPERTIES

@@ -47,7 +47,9 @@ std::string render_provenance(const PreparedScene& prepared, const BuildInfo& bu
   j["inputs"] = nlohmann::json::array();
   if (!scene.path.empty() && fs::is_regular_file(scene.path))
     j["inputs"].push_back(describe_input_file(scene.path));
-  if (!scene.field.file.empty() && scene.field.file != scene.path &&  // a field given as scene
+  // (The scene's field file is no input when a field was given in its place, nor when the
+  // field file was given as the scene.)
+  if (prepared.field_given.empty() && !scene.field.file.empty() && scene.field.file != scene.path &&
       fs::is_regular_file(scene.field.file))
     j["inputs"].push_back(describe_input_file(scene.field.file));
   j["cache"] = {{"segmentation", segmentation_cache_key(digest, scene.segmentation)}};

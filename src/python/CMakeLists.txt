@@ -1,6 +1,6 @@
 # The Python module: `import tensorloom` (docs/python.md). The compiled part `_tensorloom` and
-# the package's Python files are put together in ${CMAKE_BINARY_DIR}/python/tensorloom, so the
-# build tree's python/ folder is importable as it is (PYTHONPATH=build/python), and
+# the package's Python files are put together in ${CMAKE_BINARY_DIR}/tensorloom, so the
+# build folder is importable as it is (PYTHONPATH=build, or Python started in build/), and
 # `cmake --install` copies the same package into Python's site-packages.
 # NO_EXTRAS: no link-time optimisation, so the libraries' code is what the command runs.
 pybind11_add_module(_tensorloom MODULE NO_EXTRAS
@@ -17,7 +17,7 @@ tensorloom_target_defaults(_tensorloom)
 # pybind11's headers are not ours to hold to our warnings.
 target_compile_options(_tensorloom PRIVATE -Wno-shadow -Wno-conversion)
 
-set(tensorloom_package ${CMAKE_BINARY_DIR}/python/tensorloom)
+set(tensorloom_package ${CMAKE_BINARY_DIR}/tensorloom)
 set_target_properties(_tensorloom PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${tensorloom_package})
 file(GLOB tensorloom_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tensorloom/*.py)
 foreach(file ${tensorloom_python_files})

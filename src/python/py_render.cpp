@@ -4,10 +4,8 @@
 // writes, from the same pixels (pipeline/write_outputs.h), so a file written from Python is the
 // command's file bit for bit.
 //
-// The render runs on a thread of its own with the GIL released; the calling thread waits in
-// short steps, checking Python's signals (Ctrl-C stops the render between tiles: the
-// renderer's interrupt flag, core/interrupt.h) and passing progress to the callback, so the
-// callback always runs on the thread that called render.
+// The render runs off the Python thread with the GIL released, Ctrl-C stopping it between
+// tiles and progress reported on the calling thread (worker_thread.h).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -16,19 +14,14 @@
 #include <tbb/info.h>
 
 #include <fmt/core.h>
-#include <atomic>
-#include <chrono>
-#include <exception>
-#include <future>
 #include <optional>
-#include <thread>
 
-#include "core/interrupt.h"
 #include "output/exr_reader.h"
 #include "pipeline/build_info.h"
 #include "pipeline/prepared_scene.h"
 #include "pipeline/write_outputs.h"
 #include "python/py_module.h"
+#include "python/worker_thread.h"
 #include "render/film.h"
 
 namespace tl::python {
@@ -74,61 +67,6 @@ PyImage render_now(const RenderRequest& r, const TileProgress& progress) {
   image.source = prepared->scene.path;
   image.prepared = std::move(prepared);
   return image;
-}
-
-// The render's thread, stopped and joined however the waiting ends: at an exception on the
-// Python side (Ctrl-C, a callback that raised) the renderer is told to stop between tiles.
-class WorkerThread {
- public:
-  template <typename Task>
-  explicit WorkerThread(Task task) : thread_(std::move(task)) {}
-  ~WorkerThread() {
-    if (!thread_.joinable()) return;
-    interrupt_flag().store(true);
-    {
-      py::gil_scoped_release unlocked;
-      thread_.join();
-    }
-    interrupt_flag().store(false);
-  }
-  void join() {
-    py::gil_scoped_release unlocked;
-    thread_.join();
-  }
-  WorkerThread(const WorkerThread&) = delete;
-  WorkerThread& operator=(const WorkerThread&) = delete;
-
- private:
-  std::thread thread_;
-};
-
-// Runs `work` on its own thread while this one, holding the GIL between waits, checks for
-// Ctrl-C and reports progress (done, total) to `callback` (None: no reports).
-template <typename Work>
-auto run_interruptible(Work work, const py::object& callback) {
-  std::atomic<int> done{0}, total{0};
-  const TileProgress progress = [&](int d, int t) {
-    total.store(t, std::memory_order_relaxed);
-    done.store(d, std::memory_order_relaxed);
-  };
-  std::packaged_task<decltype(work(progress))()> task([&] { return work(progress); });
-  auto result = task.get_future();
-  WorkerThread worker(std::move(task));
-  int reported = -1;
-  for (bool ready = false; !ready;) {
-    {
-      py::gil_scoped_release unlocked;
-      ready = result.wait_for(std::chrono::milliseconds(20)) == std::future_status::ready;
-    }
-    // Ctrl-C (or another signal handler that raised): the worker is stopped by its destructor.
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-    if (!callback.is_none() && done.load() != reported && total.load() > 0) {
-      reported = done.load();
-      callback(reported, total.load());
-    }
-  }
-  worker.join();
-  return result.get();  // rethrows the worker's exception
 }
 
 PyImage render(const SceneSource& source, const std::optional<PyField>& field, int threads,

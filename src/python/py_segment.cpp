@@ -4,19 +4,21 @@
 // writes (JSON text; __init__.py turns its points into numpy) and each cell's outer polygon.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <tbb/global_control.h>
 
+#include <filesystem>
 #include <optional>
+#include <utility>
 
 #include "cells/cells_io.h"
 #include "core/json_reader.h"
 #include "pipeline/cache_folder.h"
 #include "pipeline/stage_cache.h"
 #include "python/py_module.h"
+#include "python/worker_thread.h"
 #include "segmentation/export.h"
 #include "segmentation/params_json.h"
 #include "segmentation/quality.h"
-
-#include <tbb/global_control.h>
 
 namespace tl::python {
 namespace {
@@ -42,10 +44,8 @@ py::tuple segment(const PyField& f, const SegmentRequest& r) {
   PipelineOptions options;
   options.cache_dir = r.cache_dir;
   options.use_cache = r.use_cache;
-  std::string report;
-  std::vector<std::vector<Vec2>> polygons;
-  {
-    py::gil_scoped_release unlocked;
+  using Result = std::pair<std::string, std::vector<std::vector<Vec2>>>;
+  const auto work = [&](const TileProgress&) {
     std::optional<tbb::global_control> limit;
     if (r.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, r.threads);
     const auto run_start = std::filesystem::file_time_type::clock::now();
@@ -57,9 +57,11 @@ py::tuple segment(const PyField& f, const SegmentRequest& r) {
     nlohmann::json j = segmentation_report(seg, params, &quality);
     add_cells_to_report(j, *stages.cells);
     j["from_cache"] = stages.segmentation_from_cache;
-    report = j.dump();
-    for (const Cell& c : seg.cells) polygons.push_back(cell_polygon(seg, c));
-  }
+    Result result{j.dump(), {}};
+    for (const Cell& c : seg.cells) result.second.push_back(cell_polygon(seg, c));
+    return result;
+  };
+  const auto [report, polygons] = run_interruptible(work, py::none());
   py::list outlines;
   for (const std::vector<Vec2>& p : polygons) {
     py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});

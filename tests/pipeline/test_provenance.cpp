@@ -8,7 +8,12 @@
 
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "output/exr_reader.h"
 #include "pipeline/provenance.h"
+#include "pipeline/write_outputs.h"
+
+#include <Imath/half.h>
+#include <iterator>
 #include "scene/scene_file.h"
 
 namespace fs = std::filesystem;
@@ -74,6 +79,62 @@ TEST(Provenance, ACropWithoutItsCropIsTheWholeImage) {
   EXPECT_EQ(j["scene"]["hash"], crop.image_hash);
   EXPECT_EQ(j["scene"]["hash"], whole.hash);
   EXPECT_EQ(j.dump(), parse_json_text(provenance_of(whole, BuildInfo{}), "p").dump());
+}
+
+// A field made in memory (the Python module's arrays) in place of the scene's: the provenance
+// says so, lists no field file, and a render from it alone is refused, naming what was given.
+TEST(Provenance, AFieldGivenInMemoryIsRecordedAndNotRenderedAgain) {
+  const fs::path file = small_scene_file("given");
+  const SceneDesc scene = load_scene_file(file.string());
+  PipelineOptions options;
+  options.use_cache = false;
+  const std::string p = render_provenance(
+      *prepare_scene(scene, load_scene_field(scene.field), "arrays from a test", options),
+      BuildInfo{});
+  const nlohmann::json j = parse_json_text(p, "provenance");
+  EXPECT_EQ(j["field"]["given"], "arrays from a test");
+  EXPECT_EQ(j["field"]["digest"],
+            parse_json_text(provenance_of(scene, BuildInfo{}), "p")["field"]["digest"]);
+  try {
+    recorded_render("a.exr", p, BuildInfo{});
+    ADD_FAILURE() << "rendered again from a field it does not have";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("given in memory (arrays from a test)"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The render held in memory is what write_outputs streams to an EXR, pixel for pixel, and the
+// files written from it (OutputRun::rendered) are the files a render writes, byte for byte.
+TEST(RenderToMemory, IsTheStreamedRenderAndWritesTheSameFiles) {
+  const fs::path dir = small_scene_file("memory").parent_path();
+  PipelineOptions options;
+  options.use_cache = false;
+  const auto prepared = prepare_scene(
+      load_scene_file(
+          (dir / "small.json").string(),
+          {R"(post.blur={"scalar": "tauR", "invert": true, "radius_px": 2, "range": [0.7, 1]})"}),
+      options);
+  const FilmBand film = render_to_memory(*prepared);
+  write_outputs(*prepared, {(dir / "streamed.exr").string()}, OutputRun{});
+  OutputRun from_memory;
+  from_memory.rendered = &film;
+  write_outputs(*prepared, {(dir / "held.exr").string()}, from_memory);
+  std::ifstream a(dir / "streamed.exr", std::ios::binary), b(dir / "held.exr", std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(a)), {}),
+      sb((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_FALSE(sa.empty());
+  EXPECT_EQ(sa, sb);
+  ExrReader reader((dir / "streamed.exr").string());
+  FilmBand read;
+  read.rect = film.rect;
+  read.pixels.resize(film.pixels.size());
+  reader.read_band(read);
+  for (std::size_t i = 0; i < film.pixels.size(); ++i) {
+    ASSERT_EQ(read.pixels[i].tau_r, film.pixels[i].tau_r) << i;
+    ASSERT_EQ(read.pixels[i].cell_id, film.pixels[i].cell_id) << i;
+    ASSERT_EQ(read.pixels[i].r, static_cast<float>(Imath::half(film.pixels[i].r))) << i;
+  }
 }
 
 }  // namespace

@@ -80,7 +80,10 @@ def test_a_field_from_numpy_renders_as_the_same_field_from_its_file(tl, cli, sou
     np.testing.assert_array_equal(from_numpy.rgba, from_file.rgba)
     np.testing.assert_array_equal(from_numpy.channels["lambda1"], from_file.channels["lambda1"])
     # The provenance says the field came from Python; the command will not pretend to redo it.
-    assert json.loads(from_numpy.provenance)["field"]["given"] == "arrays from Python"
+    recorded = json.loads(from_numpy.provenance)
+    assert recorded["field"]["given"] == "arrays from Python"
+    assert not any(i["file"].endswith("meshio_lame.vtu") for i in recorded["inputs"])
+    assert "given" not in json.loads(from_file.provenance)["field"]
     from_numpy.write(tmp_path / "numpy.exr")
     r = cli("render", "--from", tmp_path / "numpy.exr", "-o", tmp_path / "again.exr", check=False)
     assert r.returncode == 2 and "its field was given in memory (arrays from Python)" in r.stderr
