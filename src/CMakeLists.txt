@@ -4,10 +4,23 @@
 add_library(tl_core core/error.cpp core/check.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
                     core/file_names.cpp
                     core/interrupt.cpp core/input_file.cpp
-                    core/memory_estimate.cpp)
+                    core/memory_estimate.cpp core/image_files.cpp)
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 tensorloom_target_defaults(tl_core)
+
+# PNG and TIFF files through OpenImageIO, in a plugin opened when a run first needs one
+# (core/image_files.h): the command and the Python module link no OpenImageIO, so
+# an EXR-only run does not load its ~200 libraries.
+add_library(tensorloom-images MODULE core/image_plugin.cpp)
+target_include_directories(tensorloom-images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tensorloom-images PRIVATE OpenImageIO::OpenImageIO)
+tensorloom_target_defaults(tensorloom-images)
+add_dependencies(tl_core tensorloom-images)
+include(GNUInstallDirs)
+set_source_files_properties(core/image_files.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TENSORLOOM_PLUGIN_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";TENSORLOOM_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/tensorloom\"")
+install(TARGETS tensorloom-images LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tensorloom)
 
 add_library(tl_field
   field/eigen2.cpp
@@ -143,16 +156,14 @@ target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath:
 tensorloom_target_defaults(tl_output)
 add_library(tl_preview output/preview_writer.cpp output/segmentation_png.cpp
                        output/difference_png.cpp output/rgb_image.cpp output/exr_preview.cpp)
-target_link_libraries(tl_preview PUBLIC tl_render tl_segmentation tl_output
-                      PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(tl_preview PUBLIC tl_render tl_segmentation tl_output)
 tensorloom_target_defaults(tl_preview)
 
 # Figures: page layout, colour bars, ticks, and their PDF, SVG and raster pages (Cairo).
 add_library(tl_figure figure/ticks.cpp figure/text_metrics.cpp figure/figure_layout.cpp
                       figure/figure_canvas.cpp figure/cairo_figure.cpp figure/svg_figure.cpp
                       figure/annotation_overlay.cpp)
-target_link_libraries(tl_figure PUBLIC tl_render tl_shading PRIVATE PkgConfig::CAIRO
-                                       OpenImageIO::OpenImageIO fmt::fmt)
+target_link_libraries(tl_figure PUBLIC tl_render tl_shading PRIVATE PkgConfig::CAIRO fmt::fmt)
 tensorloom_target_defaults(tl_figure)
 
 # Scene files: JSON → SceneDesc (plain data), material presets.
@@ -175,7 +186,7 @@ add_library(tl_pipeline_output pipeline/write_outputs.cpp pipeline/figure_output
                                pipeline/farm.cpp pipeline/test_suite.cpp pipeline/suite_report.cpp
                                pipeline/provenance.cpp)
 target_link_libraries(tl_pipeline_output PUBLIC tl_pipeline tl_output tl_preview tl_figure
-                                         PRIVATE fmt::fmt OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+                                         PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 tensorloom_target_defaults(tl_pipeline_output)
 
 # The source revision every render records (pipeline/provenance.h), read when CMake configures
@@ -216,7 +227,7 @@ add_executable(tensorloom
   app/cmd_test.cpp
   app/scene_overrides.cpp)
 target_link_libraries(tensorloom PRIVATE tl_pipeline_output tl_build_info tl_pipeline tl_sources tl_segmentation tl_cells tl_scene tl_output tl_preview OpenEXR::OpenEXR CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                                         OpenImageIO::OpenImageIO TBB::tbb)
+                                         TBB::tbb)
 target_compile_definitions(tensorloom PRIVATE TENSORLOOM_VERSION="${PROJECT_VERSION}"
                                               TENSORLOOM_ISA_NAME="${TENSORLOOM_ISA_EFFECTIVE}")
 # The guard must itself run on any x86-64 CPU (the last -march wins).

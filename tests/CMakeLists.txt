@@ -334,3 +334,9 @@ if(TENSORLOOM_PYTHON)
   set_tests_properties(python.installed_package PROPERTIES
     PASS_REGULAR_EXPRESSION "installed ${CMAKE_CURRENT_BINARY_DIR}/py_install/${TENSORLOOM_PYTHON_INSTALL_DIR}/tensorloom/__init__.py \\(32, 32, 4\\)")
 endif()
+
+# Start-up (issue 37): OpenImageIO is a plugin opened at the first PNG or TIFF
+# (core/image_files.h); `--version` and an EXR-only render never load it, a PNG does.
+add_test(NAME cli.exr_only_loads_no_openimageio
+         COMMAND sh -c "rm -rf noiio && mkdir noiio && cd noiio && LD_DEBUG=files $<TARGET_FILE:tensorloom> --version 2> version.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json --cache-dir ../cache_cli_noiio -q -o a.exr 2> exr.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json --cache-dir ../cache_cli_noiio -q -o a.png 2> png.log && ! grep -q libOpenImageIO version.log && ! grep -q libOpenImageIO exr.log && grep -q libtensorloom-images png.log && grep -q libOpenImageIO png.log && test -s a.exr && test -s a.png && echo loads-openimageio-only-for-png")
+set_tests_properties(cli.exr_only_loads_no_openimageio PROPERTIES PASS_REGULAR_EXPRESSION "loads-openimageio-only-for-png")

@@ -1,6 +1,5 @@
 #include "figure/cairo_figure.h"
 
-#include <OpenImageIO/imageio.h>
 #include <cairo-pdf.h>
 #include <cairo.h>
 
@@ -11,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/image_files.h"
 #include "core/output_kinds.h"
 
 namespace tl {
@@ -182,25 +182,26 @@ void write_figure_raster(const std::string& path, const FigureDoc& doc, const Fi
   cairo_surface_flush(page);
 
   const bool sixteen = output_kind(path) != OutputKind::kPng;
-  OIIO::ImageSpec spec(w, h, 3, sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("Software", software);
-  spec.attribute("XResolution", static_cast<float>(doc.dpi));
-  spec.attribute("YResolution", static_cast<float>(doc.dpi));
-  spec.attribute("ResolutionUnit", "in");
-  if (sixteen) spec.attribute("compression", "zip");
+  ImageFileSpec spec{w, h, 3, sixteen, {}};
+  spec.attributes = {{"oiio:ColorSpace", std::string("sRGB")},
+                     {"Software", software},
+                     {"XResolution", static_cast<float>(doc.dpi)},
+                     {"YResolution", static_cast<float>(doc.dpi)},
+                     {"ResolutionUnit", std::string("in")}};
+  if (sixteen) spec.attributes.push_back({"compression", std::string("zip")});
   Temporary tmp{temporary_name_keeping_extension(path)};
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp.name);
-  if (!out || !out->open(tmp.name, spec)) {
+  std::string error;
+  std::unique_ptr<ImageFileWriter> out =
+      image_plugin().create_writer(tmp.name, tmp.name, spec, error);
+  if (!out) {
     cairo_surface_destroy(page);
-    throw InputError(path, "", "cannot create the page: " + OIIO::geterror(),
+    throw InputError(path, "", "cannot create the page: " + error,
                      "check that the folder exists and is writable");
   }
   const unsigned char* data = cairo_image_surface_get_data(page);
   const int stride = cairo_image_surface_get_stride(page);
   std::vector<uint16_t> row(static_cast<std::size_t>(w) * 3);
-  bool ok = true;
-  for (int y = 0; y < h && ok; ++y) {
+  for (int y = 0; y < h && error.empty(); ++y) {
     const auto* px =
         reinterpret_cast<const uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
     for (int x = 0; x < w; ++x)
@@ -208,12 +209,12 @@ void write_figure_raster(const std::string& path, const FigureDoc& doc, const Fi
         row[3 * static_cast<std::size_t>(x) + static_cast<std::size_t>(c)] =
             static_cast<uint16_t>((px[x] >> (16 - 8 * c)) & 0xFF) *
             257;  // to 16 bits; OIIO narrows PNG exactly
-    ok = out->write_scanline(y, 0, OIIO::TypeDesc::UINT16, row.data());
+    error = out->write_rows(y, y + 1, true, row.data());
   }
   cairo_surface_destroy(page);
-  if (!ok || !out->close())
-    throw InputError(path, "", "cannot write the page: " + out->geterror(),
-                     "check the free disk space");
+  if (error.empty()) error = out->close();
+  if (!error.empty())
+    throw InputError(path, "", "cannot write the page: " + error, "check the free disk space");
   out.reset();
   commit_temporary(tmp.name, path);
   tmp.committed = true;

@@ -1,7 +1,5 @@
 #include "output/preview_writer.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -9,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/image_files.h"
 #include "core/output_kinds.h"
 #include "shading/color.h"
 
@@ -18,7 +17,7 @@ struct PreviewWriter::Impl {
   std::string path, temporary;
   PixelRect window;
   bool sixteen_bit = false;
-  std::unique_ptr<OIIO::ImageOutput> out;
+  std::unique_ptr<ImageFileWriter> out;
   bool committed = false;
 };
 
@@ -36,33 +35,36 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   s.temporary = temporary_name_keeping_extension(path);
   s.window = window;
   s.sixteen_bit = output_kind(path) != OutputKind::kPng;
-  OIIO::ImageSpec spec(window.width(), window.height(), 4,
-                       s.sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("Software", software);
-  spec.attribute("XResolution", static_cast<float>(dpi));
-  spec.attribute("YResolution", static_cast<float>(dpi));
-  spec.attribute("ResolutionUnit", "in");
-  if (!render_identity.empty()) spec.attribute("tensorloom:renderIdentity", render_identity);
-  if (!provenance.empty()) spec.attribute("tensorloom:provenance", provenance);  // PNG: tEXt
+  ImageFileSpec spec{window.width(), window.height(), 4, s.sixteen_bit, {}};
+  const auto set = [&](std::string name, std::variant<std::string, float, int> v) {
+    spec.attributes.push_back({std::move(name), std::move(v)});
+  };
+  set("oiio:UnassociatedAlpha", 1);
+  set("oiio:ColorSpace", "sRGB");
+  set("Software", software);
+  set("XResolution", static_cast<float>(dpi));
+  set("YResolution", static_cast<float>(dpi));
+  set("ResolutionUnit", "in");
+  if (!render_identity.empty()) set("tensorloom:renderIdentity", render_identity);
+  if (!provenance.empty()) set("tensorloom:provenance", provenance);  // PNG: tEXt
   if (s.sixteen_bit && !render_identity.empty())  // TIFF keeps only its own tags
-    spec.attribute("ImageDescription", "tensorloom:renderIdentity=" + render_identity +
-                                           (provenance.empty() ? "" : "\ntensorloom:provenance=") +
-                                           provenance);
-  if (s.sixteen_bit) spec.attribute("compression", "zip");
+    set("ImageDescription", "tensorloom:renderIdentity=" + render_identity +
+                                (provenance.empty() ? "" : "\ntensorloom:provenance=") +
+                                provenance);
+  if (s.sixteen_bit) set("compression", "zip");
   // zlib level 3, not libpng's 6: Fig. 4c at 2048² renders to PNG 10 % faster (the encoder
   // runs in the band sink, beside the renderer) for a file 6 % larger (docs/performance.md).
-  spec.attribute("png:compressionLevel", 3);
-  s.out = OIIO::ImageOutput::create(s.temporary);
-  if (!s.out || !s.out->open(s.temporary, spec))
-    throw InputError(path, "", "cannot create the preview: " + OIIO::geterror(),
+  set("png:compressionLevel", 3);
+  std::string error;
+  s.out = image_plugin().create_writer(s.temporary, s.temporary, spec, error);
+  if (!s.out)
+    throw InputError(path, "", "cannot create the preview: " + error,
                      "check that the folder exists and is writable");
 }
 
 PreviewWriter::~PreviewWriter() {
   if (impl_ && !impl_->committed) {
-    if (impl_->out) impl_->out->close();
+    impl_->out.reset();  // closes the file before it is removed
     std::error_code ec;
     std::filesystem::remove(impl_->temporary, ec);
   }
@@ -90,28 +92,24 @@ void PreviewWriter::write_band(const FilmBand& band) {
     }
   }
   const int y0 = band.rect.y0 - s.window.y0, y1 = band.rect.y1 - s.window.y0;
-  const bool ok = s.sixteen_bit
-                      ? s.out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT16, wide.data())
-                      : s.out->write_scanlines(y0, y1, 0, OIIO::TypeDesc::UINT8, narrow.data());
-  if (!ok)
-    throw InputError(s.path, "", "cannot write the preview: " + s.out->geterror(),
-                     "check the free disk space");
+  const std::string error = s.sixteen_bit ? s.out->write_rows(y0, y1, true, wide.data())
+                                          : s.out->write_rows(y0, y1, false, narrow.data());
+  if (!error.empty())
+    throw InputError(s.path, "", "cannot write the preview: " + error, "check the free disk space");
 }
 
 void PreviewWriter::write_encoded(int y0, int y1, const void* rgba) {
   Impl& s = *impl_;
-  const bool ok =
-      s.out->write_scanlines(y0 - s.window.y0, y1 - s.window.y0, 0,
-                             s.sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8, rgba);
-  if (!ok)
-    throw InputError(s.path, "", "cannot write the preview: " + s.out->geterror(),
-                     "check the free disk space");
+  const std::string error =
+      s.out->write_rows(y0 - s.window.y0, y1 - s.window.y0, s.sixteen_bit, rgba);
+  if (!error.empty())
+    throw InputError(s.path, "", "cannot write the preview: " + error, "check the free disk space");
 }
 
 void PreviewWriter::commit() {
   Impl& s = *impl_;
-  if (!s.out->close())
-    throw InputError(s.path, "", "cannot finish the preview: " + s.out->geterror(),
+  if (const std::string error = s.out->close(); !error.empty())
+    throw InputError(s.path, "", "cannot finish the preview: " + error,
                      "check the free disk space");
   s.out.reset();
   commit_temporary(s.temporary, s.path);

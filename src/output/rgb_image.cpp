@@ -1,12 +1,11 @@
 #include "output/rgb_image.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstdio>
 
 #include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/error.h"
+#include "core/image_files.h"
 
 namespace tl {
 
@@ -16,14 +15,15 @@ void write_rgb_image(const std::string& path, int width, int height,
                rgb.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3,
            "width·height·3 bytes");
   const std::string temporary = temporary_name_keeping_extension(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw InputError(path, "", "no image writer for this file name", "use .png or .tif");
-  const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  if (!out->open(temporary, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) ||
-      !out->close()) {
+  std::string error;
+  auto out = image_plugin().create_writer(path, temporary, {width, height, 3, false, {}}, error);
+  if (out) error = out->write_rows(0, height, false, rgb.data());
+  if (out && error.empty()) error = out->close();
+  if (!out || !error.empty()) {
+    out.reset();
     std::remove(temporary.c_str());
-    throw InputError(path, "", "writing the image failed: " + out->geterror(),
-                     "check the folder and free space");
+    throw InputError(path, "", "writing the image failed: " + error,
+                     "check the file name (.png or .tif), the folder and free space");
   }
   commit_temporary(temporary, path);
 }

@@ -1,4 +1,4 @@
-// rgb_image.h — an 8-bit RGB picture written by OpenImageIO under its final name only when whole
+// rgb_image.h — an 8-bit RGB picture written (image_files.h) under its final name only when whole
 // (a temporary beside it, renamed: core/atomic_file.h). For the pictures that are not renders:
 // a segmentation's (segmentation_png.h), the differences of two renders (difference_png.h).
 #pragma once

@@ -13,13 +13,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/image_files.h"
 #include "core/json_reader.h"
 #include "core/output_kinds.h"
 #include "output/exr_reader.h"
 #include "output/exr_writer.h"
 #include "output/preview_writer.h"
-
-#include <OpenImageIO/imageio.h>
 
 namespace fs = std::filesystem;
 
@@ -318,10 +317,10 @@ ExrHeader check_crops(const std::string& dir, const FarmManifest& m,
 }
 
 // The render identity a preview wrote (preview_writer.h): PNG's text, TIFF's description.
-std::string preview_identity(const OIIO::ImageSpec& spec) {
-  const std::string text = spec.get_string_attribute("tensorloom:renderIdentity");
+std::string preview_identity(const ImageFileReader& in) {
+  const std::string text = in.string_attribute("tensorloom:renderIdentity");
   if (!text.empty()) return text;
-  const std::string description = spec.get_string_attribute("ImageDescription");
+  const std::string description = in.string_attribute("ImageDescription");
   const std::string key = "tensorloom:renderIdentity=";
   if (description.rfind(key, 0) != 0) return std::string();
   return description.substr(key.size(), description.find('\n') - key.size());  // then provenance
@@ -329,18 +328,17 @@ std::string preview_identity(const OIIO::ImageSpec& spec) {
 
 // The rows of every preview crop of `kind`, copied as encoded (bands of rows too).
 // Preview crop k of `ext`, opened and checked (its size, its render identity).
-std::unique_ptr<OIIO::ImageInput> open_preview_crop(const std::string& dir, const FarmManifest& m,
-                                                    const std::string& ext, std::size_t k) {
+std::unique_ptr<ImageFileReader> open_preview_crop(const std::string& dir, const FarmManifest& m,
+                                                   const std::string& ext, std::size_t k) {
   const std::string file = farm_crop_file(dir, k, ext);
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // as written: no premultiplication
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file, &config);
+  std::string error;
+  std::unique_ptr<ImageFileReader> in = image_plugin().open_reader(file, error);
   const PixelRect& c = m.crops[k];
   if (!in || in->spec().width != m.width || in->spec().height != c.height() ||
-      in->spec().nchannels != 4)
+      in->spec().channels != 4)
     throw InputError(file, "", "this preview crop is missing or not of its crop's size",
                      fmt::format("run task.sh {} again, then assemble", k));
-  check_identity(file, preview_identity(in->spec()), m, k);
+  check_identity(file, preview_identity(*in), m, k);
   return in;
 }
 
@@ -366,15 +364,15 @@ void copy_preview_crops(const std::string& dir, const FarmManifest& m, OutputKin
   std::vector<uint16_t> rows;
   for (std::size_t k = 0; k < m.crops.size(); ++k) {
     const std::string file = farm_crop_file(dir, k, ext);
-    const std::unique_ptr<OIIO::ImageInput> in = open_preview_crop(dir, m, ext, k);
+    const std::unique_ptr<ImageFileReader> in = open_preview_crop(dir, m, ext, k);
     const PixelRect& c = m.crops[k];
-    const OIIO::TypeDesc type =
-        kind == OutputKind::kPng ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    const bool sixteen_bit = kind != OutputKind::kPng;
     for (int y = c.y0; y < c.y1; y += m.band_rows) {
       const int y1 = std::min(c.y1, y + m.band_rows);
       rows.resize(static_cast<std::size_t>(m.width) * 4 * static_cast<std::size_t>(y1 - y));
-      if (!in->read_scanlines(0, 0, y - c.y0, y1 - c.y0, 0, 0, 4, type, rows.data()))
-        throw InputError(file, "", "cannot read the preview crop: " + in->geterror(),
+      if (const std::string error = in->read_rows(y - c.y0, y1 - c.y0, sixteen_bit, rows.data());
+          !error.empty())
+        throw InputError(file, "", "cannot read the preview crop: " + error,
                          fmt::format("run task.sh {} again, then assemble", k));
       out.write_encoded(y, y1, rows.data());
     }

@@ -35,3 +35,5 @@ set(TENSORLOOM_PYTHON_INSTALL_DIR ${tensorloom_python_site} CACHE STRING
     "Where cmake --install puts the Python package, under the prefix")
 install(TARGETS _tensorloom LIBRARY DESTINATION ${TENSORLOOM_PYTHON_INSTALL_DIR}/tensorloom)
 install(FILES ${tensorloom_python_files} DESTINATION ${TENSORLOOM_PYTHON_INSTALL_DIR}/tensorloom)
+# The image plugin beside the package too (core/image_files.h looks in the module's folder).
+install(TARGETS tensorloom-images LIBRARY DESTINATION ${TENSORLOOM_PYTHON_INSTALL_DIR}/tensorloom)
