@@ -42,7 +42,7 @@ const ImagePlugin* load_plugin(std::string& looked) {
     looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
     std::error_code ec;
     if (!fs::is_regular_file(candidate, ec)) continue;
-    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* handle = dlopen(candidate.c_str(), RTLD_LAZY | RTLD_LOCAL);
     if (!handle) {
       looked += std::string(" (") + dlerror() + ")";
       continue;
