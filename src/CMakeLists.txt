@@ -17,9 +17,18 @@ target_include_directories(tensorloom-images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(tensorloom-images PRIVATE OpenImageIO::OpenImageIO)
 tensorloom_target_defaults(tensorloom-images)
 add_dependencies(tl_core tensorloom-images)
+# Under the sanitizers the plugin's code is linked in instead (OpenImageIO loaded at start-up, as
+# before the plugin): LeakSanitizer's stop-the-world tracer crashed at exit, now and then, in
+# processes that had opened it by dlopen (2 of ~400 ASan runs of PNG writers; never with it
+# linked, in three earlier full CI runs) — a fault of the sanitizer, which would fail CI at random.
+if(TENSORLOOM_SANITIZE)
+  target_sources(tl_core PRIVATE core/image_plugin.cpp)
+  target_link_libraries(tl_core PRIVATE OpenImageIO::OpenImageIO)
+  set(tensorloom_plugin_linked ";TENSORLOOM_IMAGE_PLUGIN_LINKED=1")
+endif()
 include(GNUInstallDirs)
 set_source_files_properties(core/image_files.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TENSORLOOM_PLUGIN_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";TENSORLOOM_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/tensorloom\"")
+  "TENSORLOOM_PLUGIN_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";TENSORLOOM_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/tensorloom\"${tensorloom_plugin_linked}")
 install(TARGETS tensorloom-images LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tensorloom)
 
 add_library(tl_field

@@ -337,6 +337,9 @@ endif()
 
 # Start-up (issue 37): OpenImageIO is a plugin opened at the first PNG or TIFF
 # (core/image_files.h); `--version` and an EXR-only render never load it, a PNG does.
+# (Release builds: the sanitizer builds link the plugin in, src/CMakeLists.txt.)
+if(NOT TENSORLOOM_SANITIZE)
 add_test(NAME cli.exr_only_loads_no_openimageio
          COMMAND sh -c "rm -rf noiio && mkdir noiio && cd noiio && LD_DEBUG=files $<TARGET_FILE:tensorloom> --version 2> version.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json --cache-dir ../cache_cli_noiio -q -o a.exr 2> exr.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json --cache-dir ../cache_cli_noiio -q -o a.png 2> png.log && ! grep -q libOpenImageIO version.log && ! grep -q libOpenImageIO exr.log && grep -q libtensorloom-images png.log && grep -q libOpenImageIO png.log && test -s a.exr && test -s a.png && echo loads-openimageio-only-for-png")
 set_tests_properties(cli.exr_only_loads_no_openimageio PROPERTIES PASS_REGULAR_EXPRESSION "loads-openimageio-only-for-png")
+endif()

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 constexpr const char* kPluginFile = "libtensorloom-images.so";
 
 // The folder of the program or shared object this code is part of.
-fs::path folder_of_this_code() {
+[[maybe_unused]] fs::path folder_of_this_code() {
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&image_plugin), &info) == 0 || !info.dli_fname) return {};
   std::error_code ec;
@@ -25,7 +25,7 @@ fs::path folder_of_this_code() {
   return ec ? fs::path() : self.parent_path();
 }
 
-std::vector<fs::path> plugin_candidates() {
+[[maybe_unused]] std::vector<fs::path> plugin_candidates() {  // (unused when linked)
   std::vector<fs::path> c;
   if (const char* p = std::getenv("TENSORLOOM_IMAGE_PLUGIN"); p && *p) c.emplace_back(p);
   if (const fs::path here = folder_of_this_code(); !here.empty()) {
@@ -38,6 +38,10 @@ std::vector<fs::path> plugin_candidates() {
 }
 
 const ImagePlugin* load_plugin(std::string& looked) {
+#ifdef TENSORLOOM_IMAGE_PLUGIN_LINKED  // the sanitizer builds (src/CMakeLists.txt says why)
+  (void)looked;
+  return tensorloom_image_plugin();
+#else
   for (const fs::path& candidate : plugin_candidates()) {
     looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
     std::error_code ec;
@@ -55,6 +59,7 @@ const ImagePlugin* load_plugin(std::string& looked) {
     dlclose(handle);
   }
   return nullptr;
+#endif
 }
 
 }  // namespace
