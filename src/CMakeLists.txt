@@ -19,8 +19,9 @@ tensorloom_target_defaults(tensorloom-images)
 add_dependencies(tl_core tensorloom-images)
 # Under the sanitizers the plugin's code is linked in instead (OpenImageIO loaded at start-up, as
 # before the plugin): LeakSanitizer's stop-the-world tracer crashed at exit, now and then, in
-# processes that had opened it by dlopen (2 of ~400 ASan runs of PNG writers; never with it
-# linked, in three earlier full CI runs) — a fault of the sanitizer, which would fail CI at random.
+# processes that had opened it by dlopen (twice, in two ASan suites: a PNG writer each time, at
+# the same code address; never in three full CI runs with it linked) — a fault of the sanitizer,
+# which would fail CI at random.
 if(TENSORLOOM_SANITIZE)
   target_sources(tl_core PRIVATE core/image_plugin.cpp)
   target_link_libraries(tl_core PRIVATE OpenImageIO::OpenImageIO)
