@@ -45,7 +45,8 @@ class ImageFileWriter {
 class ImageFileReader {
  public:
   virtual ~ImageFileReader() = default;
-  virtual const ImageFileSpec& spec() const = 0;  // string attributes only
+  // Size, channels and sample width; its attributes through string_attribute().
+  virtual const ImageFileSpec& spec() const = 0;
   virtual std::string string_attribute(const std::string& name) const = 0;  // "" when absent
   virtual std::string read_rows(int y0, int y1, bool sixteen_bit_data, void* data) = 0;
 };
