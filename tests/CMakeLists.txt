@@ -38,7 +38,8 @@ tensorloom_test(test_field
   field/test_mesh_validation.cpp
   field/test_mesh_repair.cpp
   field/test_local_origin.cpp
-  field/test_field_scale.cpp)
+  field/test_field_scale.cpp
+  field/test_scalar.cpp)
 target_link_libraries(test_field PRIVATE tl_sources Eigen3::Eigen)
 
 tensorloom_test(test_sources

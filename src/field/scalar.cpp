@@ -1,10 +1,15 @@
 #include "field/scalar.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace tl {
 
 const std::vector<std::string>& scalar_names() {
-  static const std::vector<std::string> names = {"lambda1", "lambda2", "tau",
-                                                 "tauR",    "det",     "trace"};
+  static const std::vector<std::string> names = {
+      "lambda1",    "lambda2",   "tau",    "tauR",          "det",
+      "trace",      "von_mises", "tresca", "max_principal", "max_abs_principal",
+      "hydrostatic"};
   return names;
 }
 
@@ -24,6 +29,10 @@ int stress_power(Scalar s) {
   return s == Scalar::kTauR ? 0 : s == Scalar::kDet ? 2 : 1;
 }
 
+bool is_signed(Scalar s) {
+  return s != Scalar::kTau && s != Scalar::kTauR && s != Scalar::kVonMises && s != Scalar::kTresca;
+}
+
 double scalar_value(Scalar s, const Eigen2& e, const Invariants& inv) {
   switch (s) {
     case Scalar::kLambda1:
@@ -38,6 +47,17 @@ double scalar_value(Scalar s, const Eigen2& e, const Invariants& inv) {
       return inv.det;
     case Scalar::kTrace:
       return inv.trace;
+    case Scalar::kVonMises:  // plane stress: σ3 = 0
+      return std::sqrt(
+          std::max(0.0, e.lambda1 * e.lambda1 - e.lambda1 * e.lambda2 + e.lambda2 * e.lambda2));
+    case Scalar::kTresca:  // the largest difference of σ1, σ2 and σ3 = 0
+      return std::max({e.lambda1 - e.lambda2, std::abs(e.lambda1), std::abs(e.lambda2)});
+    case Scalar::kMaxPrincipal:
+      return e.lambda1;
+    case Scalar::kMaxAbsPrincipal:
+      return std::abs(e.lambda1) >= std::abs(e.lambda2) ? e.lambda1 : e.lambda2;
+    case Scalar::kHydrostatic:  // the 2-D mean of the in-plane principal stresses
+      return 0.5 * (e.lambda1 + e.lambda2);
   }
   return 0;
 }

@@ -20,9 +20,7 @@ ScalarRange scalar_range(Scalar scalar, const TensorField2& field, double A, boo
   if (values.empty()) lo = 0, hi = 1;
   // A signed scalar on a diverging map: zero is the middle colour even when the field has one
   // sign only (an all-compressive λ2 uses the cool half), so the colour tells the sign.
-  const bool is_signed = scalar == Scalar::kLambda1 || scalar == Scalar::kLambda2 ||
-                         scalar == Scalar::kDet || scalar == Scalar::kTrace;
-  if (symmetric && is_signed && (lo < 0 || hi > 0)) {
+  if (symmetric && is_signed(scalar) && (lo < 0 || hi > 0)) {
     const double m = std::max(-lo, hi);
     lo = -m, hi = m;
   }

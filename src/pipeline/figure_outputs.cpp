@@ -36,6 +36,16 @@ std::string scalar_title(Scalar s, const std::string& unit) {
       return with("det = λ₁λ₂", unit.empty() ? "" : unit + "²");
     case Scalar::kTrace:
       return with("trace λ₁ + λ₂", unit);
+    case Scalar::kVonMises:
+      return with("von Mises stress (plane stress)", unit);
+    case Scalar::kTresca:
+      return with("Tresca stress (plane stress)", unit);
+    case Scalar::kMaxPrincipal:
+      return with("largest principal stress λ₁", unit);
+    case Scalar::kMaxAbsPrincipal:
+      return with("principal stress of largest |σ|", unit);
+    case Scalar::kHydrostatic:
+      return with("mean in-plane stress (λ₁ + λ₂)/2", unit);
   }
   return to_string(s);
 }

@@ -2,7 +2,7 @@
 // Quantities"), applied to the rendered colour after rendering.
 //
 //   parameter  JSON key (scene "post.blur" / "post.opacity")  default  meaning
-//   scalar     "scalar"     "tauR"   lambda1 | lambda2 | tau | tauR | det | trace, read from the
+//   scalar     "scalar"     "tauR"   any scalar (field/scalar.h), read from the
 //                                    pixel's data channels
 //   range      "range"      "auto"   [lo, hi] mapped to a weight in [0, 1]; auto: the field's
 //                                    area-weighted 1st to 99th percentile

@@ -1,7 +1,9 @@
 // scalar_color_layer.h — colour by a scalar of the tensor (§5.2.2 "Color Mapping").
 //
 //   parameter  JSON key   default     meaning
-//   scalar     "scalar"   "tauR"      lambda1 | lambda2 | tau | tauR | det | trace (Eq. 1)
+//   scalar     "scalar"   "tauR"      any of field/scalar.h: lambda1, lambda2, tau, tauR (Eq. 1),
+//                                     det, trace, von_mises, tresca, max_principal,
+//                                     max_abs_principal, hydrostatic
 //   map        "map"      "viridis"   viridis | cividis | cool-warm | blue-red | light-dark-blue |
 //                                     gray
 //   range      "range"    "auto"      [lo, hi], or "auto": the scalar's area-weighted 1st to 99th
