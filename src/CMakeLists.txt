@@ -81,7 +81,8 @@ add_library(tl_topology
   topology/degenerate_points.cpp
   topology/degenerate_clusters.cpp
   topology/tensorline.cpp
-  topology/topology_graph.cpp)
+  topology/topology_graph.cpp
+  topology/even_tensorlines.cpp)
 target_link_libraries(tl_topology PUBLIC tl_field PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_topology)
 
@@ -100,8 +101,9 @@ add_library(tl_segmentation
   segmentation/params_json.cpp
   segmentation/cache.cpp
   segmentation/export.cpp
-  segmentation/quality.cpp)
-target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE tl_sources CGAL::CGAL TBB::tbb)
+  segmentation/quality.cpp
+  segmentation/trajectories.cpp)
+target_link_libraries(tl_segmentation PUBLIC tl_topology PRIVATE tl_sources CGAL::CGAL TBB::tbb fmt::fmt)
 tensorloom_target_defaults(tl_segmentation)
 
 

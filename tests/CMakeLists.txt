@@ -120,7 +120,8 @@ add_test(NAME cli.bad_parameter_fails
 
 tensorloom_test(test_topology
   topology/test_degenerate_points.cpp
-  topology/test_tensorline.cpp)
+  topology/test_tensorline.cpp
+  topology/test_even_tensorlines.cpp)
 target_link_libraries(test_topology PRIVATE tl_topology)
 
 tensorloom_test(test_phase phase/test_stripe_phase.cpp phase/test_subdivided_mesh.cpp)
@@ -128,7 +129,8 @@ target_link_libraries(test_phase PRIVATE tl_phase tl_sources)
 
 tensorloom_test(test_segmentation segmentation/test_segmentation.cpp
   segmentation/test_segmentation_quality.cpp segmentation/test_uncut_regions.cpp
-  segmentation/test_segmentation_scale.cpp segmentation/test_segmentation_mirror.cpp)
+  segmentation/test_segmentation_scale.cpp segmentation/test_segmentation_mirror.cpp
+  segmentation/test_trajectories.cpp)
 target_link_libraries(test_segmentation PRIVATE tl_segmentation tl_sources TBB::tbb)
 # Regression counts of the built-in fields at 97² (update deliberately, with docs/segmentation.md).
 target_compile_definitions(test_segmentation PRIVATE

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/xml_escape.h"
@@ -39,6 +40,16 @@ void VtuBuilder::field_array(const std::string& name, int components, std::vecto
 }
 
 void VtuBuilder::write(const std::string& path, const std::string& comment) const {
+  write_as(path, comment, false);
+}
+
+void VtuBuilder::write_poly_lines(const std::string& path, const std::string& comment) const {
+  for (uint8_t t : types_)
+    if (t != kPolyLine) throw std::logic_error("VtuBuilder::write_poly_lines: a cell not a line");
+  write_as(path, comment, true);
+}
+
+void VtuBuilder::write_as(const std::string& path, const std::string& comment, bool poly) const {
   static_assert(std::endian::native == std::endian::little,
                 "the writer assumes a little-endian host");
   std::vector<std::vector<char>> blocks;
@@ -62,17 +73,18 @@ void VtuBuilder::write(const std::string& path, const std::string& comment) cons
     }
   };
   const std::size_t n_points = points.size() / 3;
+  const char* kind = poly ? "PolyData" : "UnstructuredGrid";
   xml << "<?xml version=\"1.0\"?>\n<!-- " << xml_escaped(comment) << " -->\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n"
-      << "  <UnstructuredGrid>\n";
+      << "<VTKFile type=\"" << kind << "\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      << "header_type=\"UInt64\">\n"
+      << "  <" << kind << ">\n";
   if (!field_arrays_.empty()) {
     xml << "    <FieldData>\n";
     arrays(field_arrays_, true);
     xml << "    </FieldData>\n";
   }
-  xml << "    <Piece NumberOfPoints=\"" << n_points << "\" NumberOfCells=\"" << types_.size()
-      << "\">\n";
+  xml << "    <Piece NumberOfPoints=\"" << n_points << "\" "
+      << (poly ? "NumberOfLines" : "NumberOfCells") << "=\"" << types_.size() << "\">\n";
   xml << "      <PointData";
   if (!active_tensors.empty()) xml << " Tensors=\"" << xml_escaped(active_tensors) << "\"";
   if (!active_scalars.empty()) xml << " Scalars=\"" << xml_escaped(active_scalars) << "\"";
@@ -82,12 +94,13 @@ void VtuBuilder::write(const std::string& path, const std::string& comment) cons
   arrays(cell_arrays_, false);
   xml << "      </CellData>\n      <Points>\n";
   place("type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", block(points));
-  xml << "      </Points>\n      <Cells>\n";
+  // PolyData keeps its lines in <Lines> (no cell types); an unstructured grid in <Cells>.
+  xml << "      </Points>\n      <" << (poly ? "Lines" : "Cells") << ">\n";
   place("type=\"Int64\" Name=\"connectivity\"", block(connectivity_));
   place("type=\"Int64\" Name=\"offsets\"", block(offsets_));
-  place("type=\"UInt8\" Name=\"types\"", block(types_));
-  xml << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n "
-         "  _";
+  if (!poly) place("type=\"UInt8\" Name=\"types\"", block(types_));
+  xml << "      </" << (poly ? "Lines" : "Cells") << ">\n    </Piece>\n  </" << kind
+      << ">\n  <AppendedData encoding=\"raw\">\n   _";
 
   write_file_atomically(path, [&](std::ostream& out) {
     const std::string head = xml.str();

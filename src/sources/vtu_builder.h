@@ -1,5 +1,6 @@
 // vtu_builder.h — writes any unstructured grid as a VTK XML .vtu (appended raw binary,
-// little endian, UInt64 headers), for the field writer and the segmentation export.
+// little endian, UInt64 headers), for the field writer and the segmentation export; poly-lines
+// alone also as a .vtp (PolyData), for the trajectories.
 //
 //   VtuBuilder b;
 //   b.points = {...};                                 // x, y, z triples
@@ -28,8 +29,11 @@ class VtuBuilder {
   std::string active_tensors, active_scalars;
 
   void write(const std::string& path, const std::string& comment) const;
+  // The same as a VTK XML PolyData (.vtp) file: every cell must be a poly-line.
+  void write_poly_lines(const std::string& path, const std::string& comment) const;
 
  private:
+  void write_as(const std::string& path, const std::string& comment, bool poly) const;
   struct Array {
     std::string name;
     int components;
