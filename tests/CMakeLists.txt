@@ -149,6 +149,12 @@ add_test(NAME cli.segment_bad_config
          COMMAND sh -c "$<TARGET_FILE:tensorloom> segment --resolution 17 --no-cache --config ${CMAKE_CURRENT_BINARY_DIR}/bad_seg.json 2>&1; test $? -eq 2 && echo exit-status-2")
 # (A pass expression replaces the exit-status check, so the status is echoed and matched too.)
 set_tests_properties(cli.segment_bad_config PROPERTIES PASS_REGULAR_EXPRESSION "bad_seg.json:refine.acuracy: unknown key. Fix: did you mean \"accuracy\".*exit-status-2")
+# segment --trajectories: both fields' lines as .csv (each line's points one field, spaced as
+# asked: tests/cli/check_trajectories_csv.py); a wrong ending is refused before the work, nothing
+# written.
+add_test(NAME cli.segment_trajectories
+         COMMAND sh -c "rm -f traj.csv traj.txt; $<TARGET_FILE:tensorloom> segment --load cantilever --resolution 129 --no-cache -q --trajectories traj.csv --trajectory-separation 0.05 && python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_trajectories_csv.py traj.csv 0.05 && $<TARGET_FILE:tensorloom> segment --resolution 17 --no-cache -q --trajectories traj.txt 2>&1; echo exit-status-$?; test ! -e traj.txt && echo none-written")
+set_tests_properties(cli.segment_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "trajectories-csv-consistent.*traj.txt: trajectories are written as .vtp or .csv.*exit-status-2.*none-written")
 # The build's instruction set (cmake/TensorloomIsa.cmake) is named by --version.
 add_test(NAME cli.version_names_the_instruction_set COMMAND tensorloom --version)
 set_tests_properties(cli.version_names_the_instruction_set PROPERTIES

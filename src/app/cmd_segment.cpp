@@ -1,7 +1,8 @@
 // tensorloom segment — topology, cells and refinement of a field, cached.
 //   tensorloom segment [FIELD.vtu] [field options] [--config seg.json] [--json report.json]
 //                      [--vtk seg.vtu] [--cells cells.vtu] [--png seg.png] [--cache-dir DIR]
-//                      [--no-cache]
+//                      [--no-cache] [--trajectories lines.vtp|lines.csv
+//                      [--trajectory-separation F] [--trajectory-fields major|minor|both]]
 // Without a file, the field comes from the `tensorloom field` options (built-in loads).
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -25,6 +26,7 @@
 #include "segmentation/cache.h"
 #include "segmentation/export.h"
 #include "segmentation/params_json.h"
+#include "segmentation/trajectories.h"
 #include "sources/read_field.h"
 
 namespace tl {
@@ -84,11 +86,21 @@ void print_summary(const TensorField2& field, const Segmentation& seg, const Cel
         seg.stats.seconds_refine);
 }
 
+template <typename State>
+Trajectories trajectories_of(const State& st, const TensorField2& field, const Segmentation& seg) {
+  TrajectoryParams p;
+  parse_trajectory_fields(st.trajectory_fields, p.fields);  // checked by the option
+  p.separation = st.trajectory_separation;
+  return trace_trajectories(field, seg, p);
+}
+
 }  // namespace
 
 void register_segment_command(CLI::App& app) {
   struct State {
-    std::string input, config, json, vtk, cells, png, cache_dir;
+    std::string input, config, json, vtk, cells, png, cache_dir, trajectories;
+    double trajectory_separation = TrajectoryParams{}.separation;
+    std::string trajectory_fields = "both";
     BuiltinField field;
     FieldScaleParams scale;
     ReadOptions read;
@@ -113,6 +125,13 @@ void register_segment_command(CLI::App& app) {
   cmd->add_option("--cells", st->cells,
                   "Write the triangulated cells with (s,t), tensors and barycentroids as .vtu");
   cmd->add_option("--png", st->png, "Write a picture of the segmentation");
+  cmd->add_option("--trajectories", st->trajectories,
+                  "Write evenly spaced principal stress trajectories (.vtp for ParaView, or .csv)");
+  cmd->add_option("--trajectory-separation", st->trajectory_separation,
+                  "Their spacing, a fraction of the domain width (default 0.04)")
+      ->check(CLI::Range(0.00025, 0.5));
+  cmd->add_option("--trajectory-fields", st->trajectory_fields, "major, minor or both (default)")
+      ->check(CLI::IsMember({"major", "minor", "both"}));
   cmd->add_option("--cache-dir", st->cache_dir,
                   "Where segmentations are cached (default: " + default_cache_dir() + ")");
   cmd->add_flag("--no-cache", st->no_cache, "Neither read nor write the cache");
@@ -122,9 +141,10 @@ void register_segment_command(CLI::App& app) {
   cmd->callback([st, cmd] {
     check_field_source_options(*cmd, st->input);
     std::vector<std::string> outputs;  // checked before the segmentation, which can be long
-    for (const std::string* o : {&st->json, &st->vtk, &st->cells, &st->png})
+    for (const std::string* o : {&st->json, &st->vtk, &st->cells, &st->png, &st->trajectories})
       if (!o->empty()) outputs.push_back(*o);
     check_output_places(outputs);
+    if (!st->trajectories.empty()) check_trajectory_file_name(st->trajectories);
     std::unique_ptr<tbb::global_control> threads;
     if (st->threads > 0)
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
@@ -164,6 +184,8 @@ void register_segment_command(CLI::App& app) {
     if (!st->cells.empty()) write_cells_vtu(*cells, st->cells, seg->scale.relative_shear_constant);
     if (!st->vtk.empty()) write_segmentation_vtu(*seg, st->vtk);
     if (!st->png.empty()) write_segmentation_png(*seg, st->png);
+    if (!st->trajectories.empty())
+      write_trajectories(trajectories_of(*st, field, *seg), st->trajectories);
     commits.commit();
     if (st->quiet) return;
     const double seconds =

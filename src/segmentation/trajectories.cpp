@@ -12,6 +12,13 @@
 
 namespace tl {
 
+bool parse_trajectory_fields(const std::string& text, std::vector<EigenField>& out) {
+  if (text == "major") return out = {EigenField::kMajor}, true;
+  if (text == "minor") return out = {EigenField::kMinor}, true;
+  if (text == "both") return out = {EigenField::kMajor, EigenField::kMinor}, true;
+  return false;
+}
+
 Trajectories trace_trajectories(const TensorField2& input, const Segmentation& seg,
                                 const TrajectoryParams& params) {
   // The tracer's thresholds (τ_R with Â) are the segmentation's: the field in its own scale.
@@ -66,15 +73,19 @@ void write_csv(const Trajectories& t, const std::string& path) {
 
 }  // namespace
 
-void write_trajectories(const Trajectories& t, const std::string& path) {
+void check_trajectory_file_name(const std::string& path) {
   const std::string ending = lowercase_extension(path);
-  if (ending == ".vtp")
-    write_vtp(t, path);
-  else if (ending == ".csv")
-    write_csv(t, path);
-  else
+  if (ending != ".vtp" && ending != ".csv")
     throw InputError(path, "", "trajectories are written as .vtp or .csv, not '" + ending + "'",
                      "name the file out.vtp (ParaView) or out.csv");
+}
+
+void write_trajectories(const Trajectories& t, const std::string& path) {
+  check_trajectory_file_name(path);
+  if (lowercase_extension(path) == ".vtp")
+    write_vtp(t, path);
+  else
+    write_csv(t, path);
 }
 
 }  // namespace tl

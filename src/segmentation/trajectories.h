@@ -28,9 +28,12 @@ struct TrajectoryParams {
 };
 
 struct Trajectories {
-  double separation = 0;              // d_sep in the field's length unit
-  std::vector<Tensorline> lines;      // in `fields` order, each field's lines in seeding order
+  double separation = 0;          // d_sep in the field's length unit
+  std::vector<Tensorline> lines;  // in `fields` order, each field's lines in seeding order
 };
+
+// "major", "minor" or "both" (major first) as the fields to trace; false for another word.
+bool parse_trajectory_fields(const std::string& text, std::vector<EigenField>& out);
 
 Trajectories trace_trajectories(const TensorField2& field, const Segmentation& seg,
                                 const TrajectoryParams& params);
@@ -39,5 +42,7 @@ Trajectories trace_trajectories(const TensorField2& field, const Segmentation& s
 // 0 major / 1 minor and `id`) or a .csv of their points (line, field, point, x, y), by the file's
 // ending; written atomically. Throws InputError for another ending.
 void write_trajectories(const Trajectories& t, const std::string& path);
+// The check write_trajectories makes, for a command to refuse the name before the work.
+void check_trajectory_file_name(const std::string& path);
 
 }  // namespace tl

@@ -35,13 +35,12 @@ class LineIndex {
   // nearer (the index sees no farther).
   double distance(Vec2 p, uint32_t skip = UINT32_MAX) const {
     double best = reach_;
-    grid_.for_each_bin({p.x - reach_, p.y - reach_}, {p.x + reach_, p.y + reach_},
-                       [&](std::size_t bin) {
-                         for (uint32_t s : bins_[bin])
-                           if (segments_[s].line != skip)
-                             best = std::min(best,
-                                             distance_to_segment(p, segments_[s].a, segments_[s].b));
-                       });
+    grid_.for_each_bin(
+        {p.x - reach_, p.y - reach_}, {p.x + reach_, p.y + reach_}, [&](std::size_t bin) {
+          for (uint32_t s : bins_[bin])
+            if (segments_[s].line != skip)
+              best = std::min(best, distance_to_segment(p, segments_[s].a, segments_[s].b));
+        });
     return best;
   }
 
@@ -228,8 +227,7 @@ bool any_lines_cross(const std::vector<Tensorline>& lines) {
   const BinGrid grid = BinGrid::with_bin_size(
       box.lo, box.hi, std::max(longest, 1e-3 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y)));
   std::vector<std::vector<uint32_t>> bins(grid.size());
-  for (uint32_t s = 0; s < segs.size(); ++s)
-    bins[grid.bin_of(segs[s].a)].push_back(s);
+  for (uint32_t s = 0; s < segs.size(); ++s) bins[grid.bin_of(segs[s].a)].push_back(s);
   for (const Seg& s : segs) {
     const Vec2 lo{std::min(s.a.x, s.b.x) - longest, std::min(s.a.y, s.b.y) - longest},
         hi{std::max(s.a.x, s.b.x) + longest, std::max(s.a.y, s.b.y) + longest};

@@ -2,7 +2,8 @@
 // trajectories of an engineering drawing, by Jobard & Lefer's seeding ("Creating evenly-spaced
 // streamlines of arbitrary density", 1997) on the tracer the segmentation uses (tensorline.h).
 //
-//   1. Seeds on a lattice of spacing d_sep over the domain, nearest the domain's centre first, start
+//   1. Seeds on a lattice of spacing d_sep over the domain, nearest the domain's centre first,
+//   start
 //      a line where no line is yet within d_sep (the first seed, and every region the lines
 //      below do not reach: a part cut off by an isotropic zone or a degenerate point).
 //   2. A line is traced both ways from its seed and stops, besides the tracer's own stops (the
@@ -38,9 +39,9 @@
 namespace tl {
 
 struct EvenTensorlineParams {
-  double separation = 0;        // d_sep, a length in the field's units (> 0)
-  double test_ratio = 0.5;      // d_test / d_sep, in (0, 1]
-  double min_length_ratio = 1;  // a line shorter than this · d_sep is dropped
+  double separation = 0;         // d_sep, a length in the field's units (> 0)
+  double test_ratio = 0.5;       // d_test / d_sep, in (0, 1]
+  double min_length_ratio = 1;   // a line shorter than this · d_sep is dropped
   double seed_step_ratio = 0.5;  // seeds along a line every this · d_sep
   int max_lines = 20000;         // the most lines of one field (a bound for tiny separations)
 };

@@ -32,7 +32,8 @@ std::vector<Tensorline> of_field(const Trajectories& t, EigenField f) {
 LineAlignment alignment(const TensorField2& field, const Segmentation& seg,
                         const std::vector<Tensorline>& lines) {
   std::vector<SegLine> seg_lines;
-  for (const Tensorline& l : lines) seg_lines.push_back({l.points, LineOrigin::kRefinement, l.field});
+  for (const Tensorline& l : lines)
+    seg_lines.push_back({l.points, LineOrigin::kRefinement, l.field});
   std::vector<const SegLine*> refs;
   for (const SegLine& l : seg_lines) refs.push_back(&l);
   std::vector<CaptureDisc> discs;  // the tracer's capture radius, as the separatrices' measure

@@ -40,8 +40,7 @@ TEST(EvenTensorlines, ConstantFieldGivesStraightLinesDsepApart) {
       ASSERT_GE(l.points.size(), 2u);
       // Major along x (constant y), minor along y; from one side of the square to the other.
       const double across = f == EigenField::kMajor ? l.points[0].y : l.points[0].x;
-      for (const Vec2& p : l.points)
-        EXPECT_NEAR(f == EigenField::kMajor ? p.y : p.x, across, 1e-9);
+      for (const Vec2& p : l.points) EXPECT_NEAR(f == EigenField::kMajor ? p.y : p.x, across, 1e-9);
       EXPECT_NEAR(l.length, 1.0, 1e-9);
       offsets.push_back(across);
     }
@@ -63,8 +62,7 @@ TEST(EvenTensorlines, CircularFieldGivesConcentricCirclesThatNeverCross) {
   box.add({-1, -1}), box.add({1, 1});
   EvenTensorlineParams even;
   even.separation = 0.1;
-  const auto lines =
-      evenly_spaced_tensorlines(source, {}, tracer(), EigenField::kMajor, box, even);
+  const auto lines = evenly_spaced_tensorlines(source, {}, tracer(), EigenField::kMajor, box, even);
   ASSERT_GE(lines.size(), 6u);
   for (const Tensorline& l : lines) {
     // Every point of a line on one circle (a tensorline of this field is a circle).
@@ -98,11 +96,13 @@ TEST(EvenTensorlines, MeasuresOnKnownLines) {
 TEST(EvenTensorlines, RefusesImpossibleParameters) {
   const testing::FunctionSource source([](Vec2) { return SymTensor2{2, 0, 1}; }, in_unit_square);
   EvenTensorlineParams even;
-  EXPECT_THROW(evenly_spaced_tensorlines(source, {}, tracer(), EigenField::kMajor, unit_box(), even),
-               std::invalid_argument);  // separation 0
+  EXPECT_THROW(
+      evenly_spaced_tensorlines(source, {}, tracer(), EigenField::kMajor, unit_box(), even),
+      std::invalid_argument);  // separation 0
   even.separation = 1e-6;
-  EXPECT_THROW(evenly_spaced_tensorlines(source, {}, tracer(), EigenField::kMajor, unit_box(), even),
-               std::invalid_argument);
+  EXPECT_THROW(
+      evenly_spaced_tensorlines(source, {}, tracer(), EigenField::kMajor, unit_box(), even),
+      std::invalid_argument);
 }
 
 }  // namespace
