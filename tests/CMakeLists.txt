@@ -215,6 +215,17 @@ set_tests_properties(cli.figure_outputs PROPERTIES PASS_REGULAR_EXPRESSION "figu
 # A farm's crops, rendered by its local script and assembled, equal the single render byte for
 # byte (tests/cli/farm_local.sh); tools/farm-test.sh runs the same on a local Slurm.
 # Issue 35 (first part): `tensorloom compare` exits 0 same, 1 different, 2 cannot compare.
+# The trajectories layer as vector paths in PDF / SVG and as raster lines in the render, the
+# same lines within a pixel (tests/cli/trajectories_figure.sh; numpy from the Python CMake found,
+# else Debian's, which tools/setup.sh gives numpy).
+if(Python3_EXECUTABLE)
+  set(TENSORLOOM_TEST_PYTHON ${Python3_EXECUTABLE})
+else()
+  set(TENSORLOOM_TEST_PYTHON /usr/bin/python3)
+endif()
+add_test(NAME cli.trajectories_figure
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/trajectories_figure.sh $<TARGET_FILE:tensorloom> ${TENSORLOOM_TEST_PYTHON})
+set_tests_properties(cli.trajectories_figure PROPERTIES PASS_REGULAR_EXPRESSION "line-art-within-a-pixel")
 add_test(NAME cli.compare_command
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_command.sh $<TARGET_FILE:tensorloom>
                  ${PROJECT_SOURCE_DIR}/scenes)

@@ -33,7 +33,9 @@ void fill_and_stroke(cairo_t* cr, const std::optional<Rgb>& fill, const FigStrok
   if (stroke.width > 0) {
     set_color(cr, stroke.color);
     cairo_set_line_width(cr, stroke.width);
+    if (stroke.dash > 0) cairo_set_dash(cr, &stroke.dash, 1, 0);
     cairo_stroke(cr);
+    if (stroke.dash > 0) cairo_set_dash(cr, nullptr, 0, 0);
   }
   cairo_new_path(cr);
 }

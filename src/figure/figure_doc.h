@@ -23,6 +23,7 @@ struct FigPoint {
 struct FigStroke {
   Rgb color;
   double width = 0;  // points; 0: not stroked
+  double dash = 0;   // dash and gap length, points, from the path's start; 0: solid
 };
 
 struct FigPath {

@@ -113,9 +113,9 @@ Block color_bar_block(const ColorBarSpec& bar, double font, double length, bool 
   return b;
 }
 
-Block legend_block(const std::vector<LegendEntry>& entries, double font) {
+Block legend_block(const std::vector<LegendEntry>& entries, const std::string& title, double font) {
   const double row = 1.5 * font, symbol = 2 * font;
-  double widest = text_width_pt("topology", font);
+  double widest = text_width_pt(title, font);
   for (const LegendEntry& e : entries)
     widest = std::max(widest, symbol + 0.5 * font + text_width_pt(e.label, font));
   Block b;
@@ -123,7 +123,7 @@ Block legend_block(const std::vector<LegendEntry>& entries, double font) {
   b.width = widest;
   b.height = 1.4 * font + row * static_cast<double>(entries.size());
   b.emit = [=](FigPoint at, FigGroup& g) {
-    g.items.push_back(FigText{{at.x, at.y + font}, "topology", font, TextAlign::kLeft, kInk});
+    g.items.push_back(FigText{{at.x, at.y + font}, title, font, TextAlign::kLeft, kInk});
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const LegendEntry& e = entries[i];
       const double y = at.y + 1.4 * font + row * (static_cast<double>(i) + 0.5);
@@ -270,7 +270,7 @@ FigureDoc layout_figure(const FigureContent& c, const std::optional<AnnotationsD
       blocks.push_back(color_bar_block(c.color_bars[i], font, length, !row, static_cast<int>(i)));
     }
   if (a->topology_legend && !c.topology_legend.empty())
-    blocks.push_back(legend_block(c.topology_legend, font));
+    blocks.push_back(legend_block(c.topology_legend, c.legend_title, font));
   if (a->glyph_legend && c.glyph_legend)
     blocks.push_back(glyph_legend_block(*c.glyph_legend, font));
   if (c.scale_bar) {  // in a column, no wider than the other blocks (or 6 em)

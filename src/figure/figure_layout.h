@@ -61,6 +61,7 @@ struct FigureContent {
   std::string title;
   std::vector<ColorBarSpec> color_bars;
   std::vector<LegendEntry> topology_legend;  // empty: none
+  std::string legend_title = "topology";     // its heading ("trajectories", "lines")
   std::optional<GlyphLegendSpec> glyph_legend;
   std::optional<ScaleBarSpec> scale_bar;
   // The overlay, with points in the render's pixels (x right, y down from its top-left) and

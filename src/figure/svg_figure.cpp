@@ -28,6 +28,7 @@ std::string paint(const std::optional<Rgb>& fill, const FigStroke& stroke) {
   std::string s = " fill=\"" + (fill ? hex(*fill) : std::string("none")) + "\"";
   if (stroke.width > 0)
     s += " stroke=\"" + hex(stroke.color) + "\" stroke-width=\"" + num(stroke.width) + "\"";
+  if (stroke.width > 0 && stroke.dash > 0) s += " stroke-dasharray=\"" + num(stroke.dash) + "\"";
   return s;
 }
 

@@ -186,6 +186,46 @@ void add_topology(const TopologyLayer& t, const PreparedScene& p, const Projecti
   }
 }
 
+// One trajectories layer as vector groups, one per field (each run a path: widths and dashes
+// in points from the layer's pixels at the film's dpi, so the page's lines are the render's).
+void add_trajectories(const PreparedLayer& l, const Projection& to_px, double dpi,
+                      std::vector<FigGroup>& groups, std::vector<LegendEntry>& legend) {
+  const auto& t = std::get<TrajectoryLayer>(l.layer.kind);
+  const double pt = 72.0 / dpi;
+  const auto list = [&](LegendEntry entry) {
+    if (std::none_of(legend.begin(), legend.end(),
+                     [&](const LegendEntry& e) { return e.label == entry.label; }))
+      legend.push_back(std::move(entry));
+  };
+  for (EigenField f : t.fields) {
+    const bool major = f == EigenField::kMajor;
+    FigGroup g{major ? "major-trajectories" : "minor-trajectories", false, {}, {}};
+    bool tension = false, compression = false;
+    for (const TrajectoryRun& run : l.trajectories->runs) {
+      if (run.field != f || run.points.size() < 2) continue;
+      FigPath path{
+          {}, false, {run.color, run.width_px * pt, run.dashed ? t.dash_px * pt : 0}, std::nullopt};
+      for (const Vec2& q : run.points) path.points.push_back(to_px(q));
+      g.items.push_back(std::move(path));
+      (run.compression ? compression : tension) = true;
+    }
+    if (g.items.empty()) continue;
+    groups.push_back(std::move(g));
+    if (!t.color_by_sign)
+      list({LegendSymbol::kLine, major ? t.major_color : t.minor_color,
+            major ? "major stress trajectory" : "minor stress trajectory"});
+    if (t.color_by_sign && tension) list({LegendSymbol::kLine, t.tension_color, "tension (σ > 0)"});
+    if (t.color_by_sign && compression)
+      list({LegendSymbol::kLine, t.compression_color,
+            t.dashed_compression ? "compression (σ < 0), dashed" : "compression (σ < 0)"});
+  }
+}
+
+bool is_vector_overlay(const PreparedLayer& l) {
+  return std::holds_alternative<TopologyLayer>(l.layer.kind) ||
+         std::holds_alternative<TrajectoryLayer>(l.layer.kind);
+}
+
 }  // namespace
 
 bool is_figure_output(const std::string& file, const SceneDesc& scene) {
@@ -194,16 +234,15 @@ bool is_figure_output(const std::string& file, const SceneDesc& scene) {
   return output_format(*kind).page || (scene.annotations && output_format(*kind).preview);
 }
 
-bool has_topology_layer(const std::vector<PreparedLayer>& layers) {
-  return std::any_of(layers.begin(), layers.end(), [](const PreparedLayer& l) {
-    return std::holds_alternative<TopologyLayer>(l.layer.kind);
-  });
+bool has_vector_overlay(const std::vector<PreparedLayer>& layers) {
+  return std::any_of(layers.begin(), layers.end(), is_vector_overlay);
 }
 
-std::vector<PreparedLayer> layers_without_topology(const std::vector<PreparedLayer>& layers) {
+std::vector<PreparedLayer> layers_without_vector_overlays(
+    const std::vector<PreparedLayer>& layers) {
   std::vector<PreparedLayer> out;
   for (const PreparedLayer& l : layers)
-    if (!std::holds_alternative<TopologyLayer>(l.layer.kind)) out.push_back(l);
+    if (!is_vector_overlay(l)) out.push_back(l);
   return out;
 }
 
@@ -220,9 +259,14 @@ FigureContent figure_content(const PreparedScene& p) {
                          static_cast<double>(s.height), static_cast<double>(s.window.x0),
                          static_cast<double>(s.window.y0)};
   const double line_pt = a ? a->line_width_pt : AnnotationsDesc{}.line_width_pt;
-  for (const PreparedLayer& l : p.layers)
+  bool topology = false, trajectories = false;
+  for (const PreparedLayer& l : p.layers) {
     if (const auto* t = std::get_if<TopologyLayer>(&l.layer.kind))
-      add_topology(*t, p, to_px, line_pt, c.overlay, c.topology_legend);
+      add_topology(*t, p, to_px, line_pt, c.overlay, c.topology_legend), topology = true;
+    if (l.trajectories)
+      add_trajectories(l, to_px, c.dpi, c.overlay, c.topology_legend), trajectories = true;
+  }
+  if (trajectories) c.legend_title = topology ? "lines" : "trajectories";
   if (!a) return c;
   c.color_bars = color_bars(p, unit);
   const double world_per_pixel = p.camera.world_per_pixel();

@@ -20,9 +20,9 @@ namespace tl {
 // Whether `file` is written as a figure page for this scene.
 bool is_figure_output(const std::string& file, const SceneDesc& scene);
 
-// The layers without the topology overlays (they are drawn as vectors).
-std::vector<PreparedLayer> layers_without_topology(const std::vector<PreparedLayer>& layers);
-bool has_topology_layer(const std::vector<PreparedLayer>& layers);
+// The layers without the topology and trajectory overlays (a figure draws them as vectors).
+std::vector<PreparedLayer> layers_without_vector_overlays(const std::vector<PreparedLayer>& layers);
+bool has_vector_overlay(const std::vector<PreparedLayer>& layers);
 
 // Throws InputError for a scale bar asked of a perspective camera.
 FigureContent figure_content(const PreparedScene& prepared);

@@ -278,9 +278,12 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
         p->locator = std::make_unique<PointLocator>(field.mesh);
         resolve_color_ranges(layers, scene.glyphs ? &p->glyph_style.color : nullptr, field, A);
         for (const Layer& layer : layers) {
-          PreparedLayer prepared{layer, nullptr};
+          PreparedLayer prepared{layer, nullptr, nullptr};
           if (const auto* topology = std::get_if<TopologyLayer>(&layer.kind))
             prepared.overlay = prepare_topology(*topology, p->stages.segmentation, p->stages.cells);
+          if (const auto* lines = std::get_if<TrajectoryLayer>(&layer.kind))
+            prepared.trajectories =
+                prepare_trajectories(*lines, field, p->stages.segmentation, domain_px);
           p->layers.push_back(std::move(prepared));
         }
       },

@@ -238,10 +238,10 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
                                                          scene.film.dpi, identity, provenance));
     }
   }
-  // A figure's render leaves the topology layers out (they become vector paths): it needs a
-  // render of its own when the scene has them and other files are written too.
+  // A figure's render leaves the topology and trajectory layers out (they become vector paths):
+  // it needs a render of its own when the scene has them and other files are written too.
   const bool plain_files = !exrs.empty() || !previews.empty();
-  const bool figure_render_differs = !figures.empty() && has_topology_layer(prepared.layers);
+  const bool figure_render_differs = !figures.empty() && has_vector_overlay(prepared.layers);
   std::unique_ptr<FigureCanvas> canvas;
   std::optional<FigureDoc> doc;  // laid out first: its errors come before any long work
   if (!figures.empty() || (scene.output.annotations_in_exr && !exrs.empty()))
@@ -252,7 +252,7 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
   std::unique_ptr<AnnotationOverlay> burnt;
   if (scene.output.annotations_in_exr && !exrs.empty())
     burnt = std::make_unique<AnnotationOverlay>(*doc, "annotations", settings.window);
-  const std::vector<PreparedLayer> figure_layers = layers_without_topology(prepared.layers);
+  const std::vector<PreparedLayer> figure_layers = layers_without_vector_overlays(prepared.layers);
   if (plain_files) {
     FilmBand annotated;
     const BandSink write = [&](const FilmBand& band) {

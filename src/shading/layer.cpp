@@ -19,15 +19,18 @@ void for_each_kind(F&& f) {
   for_each_kind(f, std::make_index_sequence<std::variant_size_v<LayerKind>>{});
 }
 
-Rgba shade_kind(const LayerKind& kind, const ShadingPoint& p, const TopologyGeometry* overlay) {
+Rgba shade_kind(const PreparedLayer& l, const ShadingPoint& p) {
   return std::visit(
       [&](const auto& k) -> Rgba {
-        if constexpr (std::is_same_v<std::decay_t<decltype(k)>, TopologyLayer>)
-          return shade(k, overlay, p);
+        using K = std::decay_t<decltype(k)>;
+        if constexpr (std::is_same_v<K, TopologyLayer>)
+          return shade(k, l.overlay.get(), p);
+        else if constexpr (std::is_same_v<K, TrajectoryLayer>)
+          return shade(k, l.trajectories.get(), p);
         else
           return shade(k, p);
       },
-      kind);
+      l.layer.kind);
 }
 
 // Runs the vector kernel of the layer's kind over the batch, if the kind has one.
@@ -103,20 +106,21 @@ void set_film_scale(Layer& layer, double domain_width_px) {
       layer.kind);
 }
 
-Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay) {
+Rgba shade(const PreparedLayer& prepared, const ShadingPoint& p) {
+  const Layer& layer = prepared.layer;
   if (p.cls == CellClass::kDegenerate && layer.degenerate != DegenerateCells::kPattern) {
     if (layer.degenerate == DegenerateCells::kSkip) return {};
     static const NoiseLayer kDegenerateNoise;  // the default grain (§5.2)
     const NoiseLayer* own = std::get_if<NoiseLayer>(&layer.kind);
     return layer.opacity * shade(own ? *own : kDegenerateNoise, p);
   }
-  return layer.opacity * shade_kind(layer.kind, p, overlay);
+  return layer.opacity * shade_kind(prepared, p);
 }
 
 Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& p) {
   Rgba result;  // transparent: an empty layer list shows the background
   for (const PreparedLayer& l : layers) {
-    const Rgba c = shade(l.layer, p, l.overlay.get());
+    const Rgba c = shade(l, p);
     result = l.layer.blend == BlendMode::kMultiply ? multiply(c, result) : over(c, result);
   }
   return result;
@@ -142,12 +146,12 @@ void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& 
       if (l.layer.degenerate != DegenerateCells::kPattern)
         for (std::size_t i = 0; i < count; ++i)
           if (b.cls[i] == CellClass::kDegenerate) {
-            const Rgba one = shade(l.layer, point(i), l.overlay.get());
+            const Rgba one = shade(l, point(i));
             c.r[i] = one.r, c.g[i] = one.g, c.b[i] = one.b, c.a[i] = one.a;
           }
     } else {
       for (std::size_t i = 0; i < count; ++i) {
-        const Rgba one = shade(l.layer, point(i), l.overlay.get());
+        const Rgba one = shade(l, point(i));
         c.r[i] = one.r, c.g[i] = one.g, c.b[i] = one.b, c.a[i] = one.a;
       }
     }
@@ -164,7 +168,7 @@ void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& 
 
 std::vector<PreparedLayer> prepared_without_overlays(const std::vector<Layer>& layers) {
   std::vector<PreparedLayer> out;
-  for (const Layer& l : layers) out.push_back({l, nullptr});
+  for (const Layer& l : layers) out.push_back({l, nullptr, nullptr});
   return out;
 }
 

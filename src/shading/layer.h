@@ -13,6 +13,7 @@
 //   ShearLayer        "shear"     shear_layer.h         lines along the maximal shear
 //   NoiseLayer        "noise"     noise_layer.h         isotropic grain (degenerate cells)
 //   TopologyLayer     "topology"  topology_layer.h      separatrices, degenerate points on top
+//   TrajectoryLayer   "trajectories" trajectory_layer.h principal stress trajectories (line art)
 //
 // Common parameters of every layer:
 //   opacity     "opacity"     1         scales the layer's colour and coverage
@@ -39,13 +40,14 @@
 #include "shading/shear_layer.h"
 #include "shading/stripe_layer.h"
 #include "shading/topology_layer.h"
+#include "shading/trajectory_layer.h"
 #include "shading/weave_layer.h"
 
 namespace tl {
 
 // The registry of layer kinds: a new kind is its own file plus one entry here.
 using LayerKind = std::variant<DebugLayer, ScalarColorLayer, StripeLayer, WeaveLayer, KnitLayer,
-                               ShearLayer, NoiseLayer, TopologyLayer>;
+                               ShearLayer, NoiseLayer, TopologyLayer, TrajectoryLayer>;
 
 enum class BlendMode { kOver, kMultiply };
 enum class DegenerateCells { kPattern, kSkip, kNoise };
@@ -58,10 +60,12 @@ struct Layer {
 };
 
 // A layer as the renderer uses it: a copy of the description (colour ranges resolved) and what
-// the pipeline computed for it (the topology overlay's indexed marks; null for other kinds).
+// the pipeline computed for it (the topology overlay's indexed marks, the trajectories' runs;
+// null for other kinds).
 struct PreparedLayer {
   Layer layer;
   std::shared_ptr<const TopologyGeometry> overlay;
+  std::shared_ptr<const TrajectoryGeometry> trajectories;
 };
 
 // What a layer asks of the scene's global phases: the stripe period (pixels) of the minor [0]
@@ -88,7 +92,7 @@ const std::vector<std::string>& layer_type_names();
 void read_layer_kind(const std::string& type, JsonReader& r, LayerKind& kind,
                      const LayerReadContext& context);
 
-Rgba shade(const Layer& layer, const ShadingPoint& p, const TopologyGeometry* overlay = nullptr);
+Rgba shade(const PreparedLayer& layer, const ShadingPoint& p);
 Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& p);
 // The same for every sample of a batch: lane i of `out` is shade_layers(layers, point_at(b, i)).
 // A kind with a vector kernel (a shade(kind, ShadingBatch, LaneColors) overload: stripes,
