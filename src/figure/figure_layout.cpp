@@ -130,7 +130,8 @@ Block legend_block(const std::vector<LegendEntry>& entries, const std::string& t
       const FigPoint mid{at.x + symbol / 2, y};
       switch (e.symbol) {
         case LegendSymbol::kLine:
-          g.items.push_back(segment({at.x, y}, {at.x + symbol, y}, {e.color, 0.3 * font}));
+          g.items.push_back(segment({at.x, y}, {at.x + symbol, y},
+                                    {e.color, 0.3 * font, e.dashed ? 0.4 * font : 0}));
           break;
         case LegendSymbol::kDisc:
           g.items.push_back(FigCircle{mid, 0.45 * font, {kInk, 0.05 * font}, e.color});

@@ -38,6 +38,7 @@ struct LegendEntry {
   LegendSymbol symbol = LegendSymbol::kLine;
   Rgb color;
   std::string label;
+  bool dashed = false;  // a line symbol drawn dashed (compression trajectories)
 };
 
 // A glyph key: sample glyphs drawn at the figure's own scale (points), each with its label.

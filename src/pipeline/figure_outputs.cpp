@@ -216,8 +216,7 @@ void add_trajectories(const PreparedLayer& l, const Projection& to_px, double dp
             major ? "major stress trajectory" : "minor stress trajectory"});
     if (t.color_by_sign && tension) list({LegendSymbol::kLine, t.tension_color, "tension (σ > 0)"});
     if (t.color_by_sign && compression)
-      list({LegendSymbol::kLine, t.compression_color,
-            t.dashed_compression ? "compression (σ < 0), dashed" : "compression (σ < 0)"});
+      list({LegendSymbol::kLine, t.compression_color, "compression (σ < 0)", t.dashed_compression});
   }
 }
 
