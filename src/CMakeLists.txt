@@ -131,6 +131,7 @@ add_library(tl_shading
   shading/pattern_frame.cpp
   shading/pattern_color.cpp
   shading/layer_params.cpp
+  shading/line_art.cpp
   shading/layer.cpp
   shading/shading_batch.cpp
   ${tl_layer_kinds})
@@ -140,7 +141,7 @@ tensorloom_target_defaults(tl_shading)
 # Glyphs: analytic ellipsoids (exact intersection), placement, shading — pure math.
 add_library(tl_glyphs glyphs/ellipsoid.cpp glyphs/ellipsoid_lanes.cpp glyphs/superquadric.cpp
             glyphs/glyph_placement.cpp
-            glyphs/glyph_style.cpp)
+            glyphs/glyph_style.cpp glyphs/cross_glyph.cpp)
 target_link_libraries(tl_glyphs PUBLIC tl_shading)
 tensorloom_target_defaults(tl_glyphs)
 

@@ -175,6 +175,7 @@ target_compile_definitions(test_render PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_D
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
 
 tensorloom_test(test_shading shading/test_patterns.cpp shading/test_glyphs.cpp shading/test_post.cpp
+                             shading/test_line_art.cpp
                              shading/test_shading_batch.cpp shading/test_parameter_tables.cpp)
 target_link_libraries(test_shading PRIVATE tl_pipeline)
 target_compile_definitions(test_shading PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -225,7 +226,7 @@ else()
 endif()
 add_test(NAME cli.trajectories_figure
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/trajectories_figure.sh $<TARGET_FILE:tensorloom> ${TENSORLOOM_TEST_PYTHON})
-set_tests_properties(cli.trajectories_figure PROPERTIES PASS_REGULAR_EXPRESSION "line-art-within-a-pixel")
+set_tests_properties(cli.trajectories_figure PROPERTIES PASS_REGULAR_EXPRESSION "line-art-within-a-pixel.*line-art-within-a-pixel")
 add_test(NAME cli.compare_command
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_command.sh $<TARGET_FILE:tensorloom>
                  ${PROJECT_SOURCE_DIR}/scenes)

@@ -47,7 +47,10 @@
 //   mapping    "mapping"     {a:1, sigma:0.8} F of Eq. 2
 //   shape      "shape"       "ellipsoid"      ellipsoid | superquadric (superquadric.h: its
 //                                             section also tells definite from indefinite
-//                                             tensors — tension and compression at once)
+//                                             tensors — tension and compression at once) |
+//                                             cross (cross_glyph.h: the engineers' principal
+//                                             stress crosses, flat on the plane, sized by the
+//                                             eigenvalues: "radii" is "eigenvalues")
 //   sharpness  "sharpness"   3                γ of the superquadric's exponent, (0, 10]
 //
 // Axes follow the eigenvectors (major first), the third axis is the plane's normal; the centre
@@ -65,7 +68,7 @@
 namespace tl {
 
 enum class GlyphPlacement { kBarycentroids, kVertices, kGrid, kBoundaryPoints };
-enum class GlyphShape { kEllipsoid, kSuperquadric };
+enum class GlyphShape { kEllipsoid, kSuperquadric, kCross };
 enum class GlyphFit { kScale, kShrink, kCell, kClip };
 
 struct GlyphPlacementParams {

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "field/vec.h"
+#include "glyphs/cross_glyph.h"
 #include "glyphs/ellipsoid.h"
 #include "shading/color.h"
 #include "shading/scalar_color_layer.h"
@@ -28,6 +29,7 @@ struct GlyphStyle {
   bool shadows = false;
   double shadow_strength = 0.5;
   double outline = 0;
+  CrossGlyphStyle cross;  // shape "cross" (cross_glyph.h's keys)
 };
 
 // What does not change over a glyph's surface, computed once per glyph: its tensor's eigen

@@ -72,7 +72,7 @@ std::vector<ColorBarSpec> color_bars(const PreparedScene& p, const std::string& 
           }
         },
         l.layer.kind);
-  if (!p.glyphs.empty()) add(p.glyph_style.color);
+  if (!p.glyphs.empty() && !p.glyph_art) add(p.glyph_style.color);  // crosses: sign colours
   std::vector<ColorBarSpec> bars;
   std::vector<Scalar> shown;  // the scalar of each bar
   const std::string both =
@@ -186,6 +186,17 @@ void add_topology(const TopologyLayer& t, const PreparedScene& p, const Projecti
   }
 }
 
+// A line-art run as a vector path: widths and dashes from its pixels at `pt` points a pixel.
+FigPath art_path(const ArtRun& run, const Projection& to_px, double pt, double dash_px) {
+  FigPath path{{}, false, {run.color, run.width_px * pt, run.dashed ? dash_px * pt : 0}, {}};
+  for (const Vec2& q : run.points) path.points.push_back(to_px(q));
+  return path;
+}
+
+FigPath art_triangle(const ArtTriangle& t, const Projection& to_px) {
+  return FigPath{{to_px(t.a), to_px(t.b), to_px(t.c)}, true, {}, t.color};
+}
+
 // One trajectories layer as vector groups, one per field (each run a path: widths and dashes
 // in points from the layer's pixels at the film's dpi, so the page's lines are the render's).
 void add_trajectories(const PreparedLayer& l, const Projection& to_px, double dpi,
@@ -201,13 +212,10 @@ void add_trajectories(const PreparedLayer& l, const Projection& to_px, double dp
     const bool major = f == EigenField::kMajor;
     FigGroup g{major ? "major-trajectories" : "minor-trajectories", false, {}, {}};
     bool tension = false, compression = false;
-    for (const TrajectoryRun& run : l.trajectories->runs) {
-      if (run.field != f || run.points.size() < 2) continue;
-      FigPath path{
-          {}, false, {run.color, run.width_px * pt, run.dashed ? t.dash_px * pt : 0}, std::nullopt};
-      for (const Vec2& q : run.points) path.points.push_back(to_px(q));
-      g.items.push_back(std::move(path));
-      (run.compression ? compression : tension) = true;
+    for (const ArtRun& run : l.trajectories->art.runs) {
+      if (group_field(run.group) != f || run.points.size() < 2) continue;
+      g.items.push_back(art_path(run, to_px, pt, l.trajectories->art.dash_px));
+      (group_compression(run.group) ? compression : tension) = true;
     }
     if (g.items.empty()) continue;
     groups.push_back(std::move(g));
@@ -218,6 +226,26 @@ void add_trajectories(const PreparedLayer& l, const Projection& to_px, double dp
     if (t.color_by_sign && compression)
       list({LegendSymbol::kLine, t.compression_color, "compression (σ < 0)", t.dashed_compression});
   }
+}
+
+// Cross glyphs as one vector group (bars, then heads), and their legend entries.
+void add_cross_glyphs(const PreparedScene& p, const Projection& to_px, double dpi,
+                      std::vector<FigGroup>& groups, std::vector<LegendEntry>& legend) {
+  const LineArt& art = *p.glyph_art;
+  FigGroup g{"glyph-crosses", false, {}, {}};
+  bool seen[2] = {false, false};
+  for (const ArtRun& run : art.runs) {
+    g.items.push_back(art_path(run, to_px, 72.0 / dpi, art.dash_px));
+    seen[run.group] = true;
+  }
+  for (const ArtTriangle& t : art.triangles) g.items.push_back(art_triangle(t, to_px));
+  if (g.items.empty()) return;
+  groups.push_back(std::move(g));
+  const CrossGlyphStyle& s = p.glyph_style.cross;
+  if (seen[kCrossTension])
+    legend.push_back({LegendSymbol::kLine, s.tension_color, "tension: arrows out (σ > 0)"});
+  if (seen[kCrossCompression])
+    legend.push_back({LegendSymbol::kLine, s.compression_color, "compression: arrows in (σ < 0)"});
 }
 
 bool is_vector_overlay(const PreparedLayer& l) {
@@ -265,7 +293,11 @@ FigureContent figure_content(const PreparedScene& p) {
     if (l.trajectories)
       add_trajectories(l, to_px, c.dpi, c.overlay, c.topology_legend), trajectories = true;
   }
-  if (trajectories) c.legend_title = topology ? "lines" : "trajectories";
+  if (p.glyph_art) add_cross_glyphs(p, to_px, c.dpi, c.overlay, c.topology_legend);
+  if (trajectories || p.glyph_art)
+    c.legend_title = topology || (trajectories && p.glyph_art) ? "lines"
+                     : trajectories                            ? "trajectories"
+                                                               : "principal stresses";
   if (!a) return c;
   c.color_bars = color_bars(p, unit);
   const double world_per_pixel = p.camera.world_per_pixel();
@@ -278,7 +310,7 @@ FigureContent figure_content(const PreparedScene& p) {
   // The glyph key: radii scale·F(λ / λref) (Eq. 2) at the figure's scale, when all glyphs
   // share one scale (sizes compare) and the camera has one scale.
   if (scene.glyphs && !p.glyphs.empty() && p.glyph_scale > 0 && world_per_pixel > 0 &&
-      scene.glyphs->placement.fit != GlyphFit::kCell) {
+      !p.glyph_art && scene.glyphs->placement.fit != GlyphFit::kCell) {
     EigenvalueMapping f = scene.glyphs->placement.mapping;
     f.lambda_ref = p.field_scale.lambda_ref;
     const double pt = p.glyph_scale / world_per_pixel * 72.0 / c.dpi;  // per unit of F

@@ -139,7 +139,8 @@ RenderInputs PreparedScene::inputs() const {
           field_scale.relative_shear_constant,
           glyph_style,
           phase_major ? &*phase_major : nullptr,
-          phase_minor ? &*phase_minor : nullptr};
+          phase_minor ? &*phase_minor : nullptr,
+          glyph_art.get()};
 }
 
 namespace {
@@ -302,8 +303,15 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   }
   if (scene.glyphs && scene.glyphs->placement.fit == GlyphFit::kClip)  // given glyphs too
     p->glyph_clips = glyph_clip_regions(p->glyphs, p->stages.cells);
-  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, &p->glyphs, &p->glyph_clips,
-                                            p->scene.film.embree_kernels);
+  const bool crosses = scene.glyphs && scene.glyphs->placement.shape == GlyphShape::kCross;
+  if (crosses) {
+    auto art = std::make_shared<LineArt>(
+        cross_glyph_art(p->glyphs, p->glyph_style.cross, default_pixel(field, framing)));
+    index_line_art(*art, box);
+    p->glyph_art = std::move(art);
+  }
+  p->embree = std::make_unique<EmbreeScene>(p->stages.cells, crosses ? nullptr : &p->glyphs,
+                                            &p->glyph_clips, p->scene.film.embree_kernels);
 
   RenderSettings& s = p->settings;
   s.width = framing.width;

@@ -64,6 +64,8 @@ struct PreparedScene {
   // misses a glyph outside its cell (EllipsoidFrame::clip).
   std::vector<std::vector<std::array<Vec2, 2>>> glyph_clips;
   GlyphStyle glyph_style;
+  // Cross glyphs (shape "cross"): the glyphs as line art on the plane, not Embree geometry.
+  std::shared_ptr<const LineArt> glyph_art;
   std::vector<PreparedLayer> layers;
   std::unique_ptr<EmbreeScene> embree;
   Camera camera;

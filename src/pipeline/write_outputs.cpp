@@ -238,10 +238,12 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
                                                          scene.film.dpi, identity, provenance));
     }
   }
-  // A figure's render leaves the topology and trajectory layers out (they become vector paths):
+  // A figure's render leaves the topology and trajectory layers and cross glyphs out (they become
+  // vector paths):
   // it needs a render of its own when the scene has them and other files are written too.
   const bool plain_files = !exrs.empty() || !previews.empty();
-  const bool figure_render_differs = !figures.empty() && has_vector_overlay(prepared.layers);
+  const bool figure_render_differs =
+      !figures.empty() && (has_vector_overlay(prepared.layers) || prepared.glyph_art);
   std::unique_ptr<FigureCanvas> canvas;
   std::optional<FigureDoc> doc;  // laid out first: its errors come before any long work
   if (!figures.empty() || (scene.output.annotations_in_exr && !exrs.empty()))

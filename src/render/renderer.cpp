@@ -405,6 +405,10 @@ class TileRenderer {
         const int i = lanes[j];
         const auto jj = static_cast<std::size_t>(j);
         c_[i] = {colors_.r[jj], colors_.g[jj], colors_.b[jj], colors_.a[jj]};
+        if (in_.plane_art)
+          c_[i] = over(
+              shade_line_art(*in_.plane_art, {batch_.x[jj], batch_.y[jj]}, batch_.pixel_world[jj]),
+              c_[i]);
         plane_point_[i] = {batch_.x[jj], batch_.y[jj]};
         wants_shadow[i] = shadows_;
       }

@@ -44,6 +44,8 @@ struct RenderInputs {
   // The global stripe phases of both fields, when a layer uses them (null: none solved).
   const StripePhase* phase_major = nullptr;
   const StripePhase* phase_minor = nullptr;
+  // Flat line art drawn over the layers on the plane (cross glyphs; null: none).
+  const LineArt* plane_art = nullptr;
 };
 
 using BandSink = std::function<void(const FilmBand&)>;

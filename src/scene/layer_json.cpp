@@ -67,8 +67,18 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
   p.eigenvalue_radii = radii == "eigenvalues";
   r.boolean("unit_circle", p.unit_circle);
   std::string shape = "ellipsoid";
-  r.string("shape", shape, {"ellipsoid", "superquadric"});
-  p.shape = shape == "superquadric" ? GlyphShape::kSuperquadric : GlyphShape::kEllipsoid;
+  r.string("shape", shape, {"ellipsoid", "superquadric", "cross"});
+  p.shape = shape == "superquadric" ? GlyphShape::kSuperquadric
+            : shape == "cross"      ? GlyphShape::kCross
+                                    : GlyphShape::kEllipsoid;
+  if (p.shape == GlyphShape::kCross) {
+    if (r.has("radii") && !p.eigenvalue_radii)
+      throw InputError("", r.path() + ".radii",
+                       "cross glyphs are sized by the eigenvalues (a bar of half-length "
+                       "scale·|λ|/λref), not by Eq. 2",
+                       "leave \"radii\" out, or use a shape of ellipsoid or superquadric");
+    p.eigenvalue_radii = true;
+  }
   r.number("sharpness", p.sharpness, 0, 10, true);
   read_mapping(r, p.mapping);
   GlyphStyle& s = g.style;
@@ -85,6 +95,13 @@ void read_glyphs(JsonReader r, GlyphsDesc& g) {
   r.boolean("shadows", s.shadows);
   r.number("shadow_strength", s.shadow_strength, 0, 1);
   r.number("outline", s.outline, 0, 1);
+  for (const char* key : {"line_width_px", "tension_color", "compression_color"})
+    if (r.has(key) && p.shape != GlyphShape::kCross)
+      throw InputError("", r.path() + "." + key, "is a key of cross glyphs",
+                       "add \"shape\": \"cross\", or leave it out");
+  r.number("line_width_px", s.cross.line_width_px, 0, 1000, true);
+  s.cross.tension_color = read_rgb(r, "tension_color", s.cross.tension_color);
+  s.cross.compression_color = read_rgb(r, "compression_color", s.cross.compression_color);
   r.finish();
 }
 

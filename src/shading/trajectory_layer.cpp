@@ -33,17 +33,17 @@ SegmentStyle style_at(const TrajectoryLayer& layer, const TensorSource& source, 
 
 // One trajectory cut into runs of one style.
 void add_runs(const TrajectoryLayer& layer, const Tensorline& line, uint32_t index,
-              const TensorSource& source, double lambda_ref, std::vector<TrajectoryRun>& runs) {
+              const TensorSource& source, double lambda_ref, std::vector<ArtRun>& runs) {
   SegmentStyle current;
   bool open = false;
   for (std::size_t k = 0; k + 1 < line.points.size(); ++k) {
     const SegmentStyle s = style_at(layer, source, line.field, line.points[k], line.points[k + 1],
                                     lambda_ref, current);
     if (!open || !(s == current)) {
-      TrajectoryRun run;
+      ArtRun run;
       run.points = {line.points[k]};
-      run.field = line.field, run.line = index;
-      run.compression = s.compression;
+      run.line = index;
+      run.group = trajectory_group(line.field, s.compression);
       run.color = layer.color_by_sign
                       ? (s.compression ? layer.compression_color : layer.tension_color)
                   : line.field == EigenField::kMajor ? layer.major_color
@@ -57,36 +57,17 @@ void add_runs(const TrajectoryLayer& layer, const Tensorline& line, uint32_t ind
   }
 }
 
-void index_segments(TrajectoryGeometry& g, const Box2& domain) {
-  for (uint32_t r = 0; r < g.runs.size(); ++r) {
-    double start = 0;
-    const std::vector<Vec2>& pts = g.runs[r].points;
-    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
-      g.segments.push_back({pts[k], pts[k + 1], r, start});
-      start += length(pts[k + 1] - pts[k]);
-    }
-    g.widest_px = std::max(g.widest_px, g.runs[r].width_px);
-  }
-  g.grid =
-      BinGrid::with_bin_size(domain.lo, domain.hi, std::max(domain.longer_side(), 1e-12) / 256);
-  g.bins.resize(g.grid.size());
-  for (uint32_t i = 0; i < g.segments.size(); ++i) {
-    const auto& s = g.segments[i];
-    g.grid.for_each_bin({std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y)},
-                        {std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y)},
-                        [&](std::size_t bin) { g.bins[bin].push_back(i); });
-  }
-}
-
-// Distance from a point to a dashed run's "on" pieces (dash, gap, dash, …, from its start),
-// given the perpendicular distance `across` and the arc position `along` of its closest point.
-double dashed_distance(double across, double along, double dash) {
-  const double phase = std::fmod(along, 2 * dash);
-  if (phase <= dash) return across;
-  return std::hypot(across, std::min(phase - dash, 2 * dash - phase));
-}
-
 }  // namespace
+
+int trajectory_group(EigenField field, bool compression) {
+  return (field == EigenField::kMajor ? 0 : 2) + (compression ? 1 : 0);
+}
+EigenField group_field(int group) {
+  return group < 2 ? EigenField::kMajor : EigenField::kMinor;
+}
+bool group_compression(int group) {
+  return group % 2 == 1;
+}
 
 std::shared_ptr<const TrajectoryGeometry> prepare_trajectories(const TrajectoryLayer& layer,
                                                                const TensorField2& field,
@@ -101,38 +82,16 @@ std::shared_ptr<const TrajectoryGeometry> prepare_trajectories(const TrajectoryL
   const Trajectories t = trace_trajectories(field, seg, params);
   auto g = std::make_shared<TrajectoryGeometry>();
   g->separation = t.separation;
-  g->dash_px = layer.dash_px;
+  g->art.dash_px = layer.dash_px;
   const MeshTensorSource source(field);
   for (uint32_t i = 0; i < t.lines.size(); ++i)
-    add_runs(layer, t.lines[i], i, source, seg.scale.lambda_ref, g->runs);
-  index_segments(*g, bounding_box(field.mesh.points));
+    add_runs(layer, t.lines[i], i, source, seg.scale.lambda_ref, g->art.runs);
+  index_line_art(g->art, bounding_box(field.mesh.points));
   return g;
 }
 
 Rgba shade(const TrajectoryLayer&, const TrajectoryGeometry* lines, const ShadingPoint& p) {
-  if (!lines || !(p.pixel_world > 0)) return {};
-  const TrajectoryGeometry& g = *lines;
-  const double pixel = p.pixel_world;
-  const double reach = (0.5 * g.widest_px + 1) * pixel;
-  double best = 0;
-  uint32_t best_run = 0;
-  g.grid.for_each_bin({p.position.x - reach, p.position.y - reach},
-                      {p.position.x + reach, p.position.y + reach}, [&](std::size_t bin) {
-                        for (uint32_t i : g.bins[bin]) {
-                          const auto& s = g.segments[i];
-                          const TrajectoryRun& run = g.runs[s.run];
-                          const Vec2 c = closest_point_on_segment(p.position, s.a, s.b);
-                          double d = length(p.position - c);
-                          if (run.dashed)
-                            d = dashed_distance(d, s.start + length(c - s.a), g.dash_px * pixel);
-                          const double half = 0.5 * run.width_px * pixel;
-                          const double cover = std::clamp(0.5 + (half - d) / pixel, 0.0, 1.0);
-                          // The strongest cover wins, ties to the first run: order-free.
-                          if (cover > best || (cover == best && cover > 0 && s.run < best_run))
-                            best = cover, best_run = s.run;
-                        }
-                      });
-  return best > 0 ? opaque(g.runs[best_run].color, best) : Rgba{};
+  return lines ? shade_line_art(lines->art, p.position, p.pixel_world) : Rgba{};
 }
 
 void read_params(JsonReader& r, TrajectoryLayer& t, const LayerReadContext& context) {

@@ -34,11 +34,11 @@
 #include <memory>
 #include <vector>
 
-#include "field/bin_grid.h"
 #include "field/tensor_field.h"
 #include "segmentation/segmentation.h"
 #include "shading/color.h"
 #include "shading/layer_params.h"
+#include "shading/line_art.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -59,32 +59,16 @@ struct TrajectoryLayer {
   double dash_px = 6;
 };
 
-// A piece of one trajectory drawn alike: its points (world), colour, width and dashing.
-struct TrajectoryRun {
-  std::vector<Vec2> points;
-  EigenField field = EigenField::kMajor;
-  uint32_t line = 0;  // the trajectory's index
-  Rgb color;
-  double width_px = 1;  // the line's width
-  bool dashed = false;
-  bool compression = false;
-};
-
-// The runs of every trajectory and their segments indexed for shading.
+// The trajectories as line art (line_art.h): one run per piece of a trajectory drawn alike (its
+// colour, width and dashing), ArtRun::line the trajectory's index, ArtRun::group its field and
+// sign (trajectory_group).
 struct TrajectoryGeometry {
   double separation = 0;  // d_sep used, in the field's length unit
-  double dash_px = 6;
-  std::vector<TrajectoryRun> runs;
-  struct Segment {
-    Vec2 a, b;
-    uint32_t run;
-    double start;  // arc length of a from the run's first point (world)
-  };
-  std::vector<Segment> segments;
-  BinGrid grid;
-  std::vector<std::vector<uint32_t>> bins;
-  double widest_px = 1;
+  LineArt art;
 };
+int trajectory_group(EigenField field, bool compression);
+EigenField group_field(int group);
+bool group_compression(int group);
 
 // Traces the trajectories of `field` (as segmented) for `layer`; `domain_px`: the domain's
 // width in film pixels (for separation_mm). Computed state of the prepared scene.

@@ -3,7 +3,8 @@
 # backdrop image that has none of them (pdfimages: one image, and it is one colour: the layer
 # alone on white), the SVG one <g> per field with its <path>s (dashed where compressed), and the
 # render's raster lines (PNG from the EXR path) lie within a pixel of the PDF's vector ones
-# rasterised by pdftoppm at the film's dpi (tests/cli/compare_line_art.py).
+# rasterised by pdftoppm at the film's dpi (tests/cli/compare_line_art.py). The same for cross
+# glyphs (glyphs.shape "cross": one <g id="glyph-crosses">, bars and filled heads).
 #   trajectories_figure.sh TENSORLOOM PYTHON
 set -eu
 T=$1 PY=$2
@@ -38,3 +39,23 @@ PY
 oiiotool raster.png --pattern constant:color=1,1,1,1 800x80 4 --over --ch R,G,B -o raster.ppm
 pdftoppm -r 150 vector.pdf vector
 "$PY" "$here/compare_line_art.py" raster.ppm vector-1.ppm
+cat > crosses.json <<'JSON'
+{
+  "field": {"builtin": {"load": "two-point", "resolution": "65"}},
+  "film": {"width": 400, "spp": 1, "dpi": 150, "background": [1, 1, 1, 1]},
+  "layers": [],
+  "glyphs": {"placement": "grid", "grid": [10, 10], "shape": "cross", "line_width_px": 2}
+}
+JSON
+"$T" render crosses.json -q --no-cache -o crosses.png -o crosses.pdf -o crosses.svg
+"$PY" - <<'PY'
+import xml.etree.ElementTree as ET
+ns = "{http://www.w3.org/2000/svg}"
+groups = {g.get("id"): g for g in ET.parse("crosses.svg").getroot().iter(ns + "g")}
+paths = list(groups["glyph-crosses"].iter(ns + "path"))
+filled = [p for p in paths if p.get("fill") not in (None, "none")]
+assert len(paths) >= 300 and len(filled) == 2 * (len(paths) - len(filled)), (len(paths), len(filled))
+PY
+oiiotool crosses.png --pattern constant:color=1,1,1,1 400x400 4 --over --ch R,G,B -o crosses.ppm
+pdftoppm -r 150 crosses.pdf crosses_pdf
+"$PY" "$here/compare_line_art.py" crosses.ppm crosses_pdf-1.ppm

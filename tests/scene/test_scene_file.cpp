@@ -158,7 +158,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"glyph shape",
                  {"glyphs={\"shape\":\"cube\"}"},
                  "glyphs.shape",
-                 "expected one of ellipsoid, superquadric"},
+                 "expected one of ellipsoid, superquadric, cross"},
+        BadScene{"cross glyphs sized by Eq. 2",
+                 {"glyphs={\"shape\":\"cross\",\"radii\":\"eq2\"}"},
+                 "glyphs.radii",
+                 "cross glyphs are sized by the eigenvalues"},
+        BadScene{"cross key on ellipsoids",
+                 {"glyphs={\"line_width_px\":3}"},
+                 "glyphs.line_width_px",
+                 "is a key of cross glyphs"},
+        BadScene{"trajectory direction",
+                 {"layers.1={\"type\":\"trajectories\",\"direction\":\"shear\"}"},
+                 "layers.1.direction",
+                 "expected one of major, minor, both"},
+        BadScene{"trajectory separation twice",
+                 {"layers.1={\"type\":\"trajectories\",\"separation\":0.05,"
+                  "\"separation_mm\":3}"},
+                 "layers.1.separation_mm",
+                 "not both"},
         BadScene{"segmentation key",
                  {"segmentation.refine.acuracy=0.2"},
                  "segmentation.refine.acuracy",
@@ -189,6 +206,18 @@ TEST(SceneFile, FieldScaleAndPatternColoursAreRead) {
   ASSERT_TRUE(s.glyphs);
   EXPECT_EQ(s.glyphs->placement.shape, GlyphShape::kSuperquadric);
   EXPECT_EQ(s.glyphs->placement.sharpness, 2);
+  // Cross glyphs take the eigenvalues as radii, and their own keys.
+  const SceneDesc x = load_scene_file(
+      kScenes + "/default.json",
+      {"glyphs={\"shape\":\"cross\",\"line_width_px\":3,\"tension_color\":[1,0,0]}",
+       "layers.1={\"type\":\"trajectories\",\"direction\":\"minor\",\"separation_mm\":3}"});
+  EXPECT_EQ(x.glyphs->placement.shape, GlyphShape::kCross);
+  EXPECT_TRUE(x.glyphs->placement.eigenvalue_radii);
+  EXPECT_EQ(x.glyphs->style.cross.line_width_px, 3);
+  EXPECT_EQ(x.glyphs->style.cross.tension_color.r, 1);
+  const TrajectoryLayer& t = as<TrajectoryLayer>(x.layers[1]);
+  EXPECT_EQ(t.fields, std::vector<EigenField>{EigenField::kMinor});
+  EXPECT_EQ(t.separation_mm, 3);
   // The component order of a field file (tensor_components.h) is carried to the reader.
   const SceneDesc fem =
       load_scene_file(kScenes + "/fem-plate-hole.json", {"field.components=\"xx,yy,xy\""});
