@@ -22,7 +22,8 @@ void add_bar(Vec2 centre, Vec2 u, double r, bool tension, const CrossGlyphStyle&
   for (double side : {1.0, -1.0}) {
     const Vec2 end = centre + (side * r) * u, back = end - (side * head) * u;
     const Vec2 tip = tension ? end : back, base = tension ? back : end;
-    art.triangles.push_back({tip, base + (0.5 * head) * n, base - (0.5 * head) * n, color, group});
+    art.triangles.push_back(
+        {tip, base + (0.5 * head) * n, base - (0.5 * head) * n, color, group, glyph});
   }
 }
 

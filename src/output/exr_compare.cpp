@@ -32,6 +32,9 @@ void check_comparable(const ExrHeader& a, const ExrHeader& b, const std::string&
   if (a.data_channels != b.data_channels)
     throw InputError(both, "channels", "one has the data channels and the other not",
                      "render both with the same film.data_channels");
+  if (a.extra_channels != b.extra_channels)
+    throw InputError(both, "channels", "the images hold other extra channels (trajectory.id)",
+                     "render both from scenes that draw the same kinds of lines");
 }
 
 double difference(const FilmPixel& p, const FilmPixel& q, const ChannelSlot& c) {
@@ -65,6 +68,10 @@ std::vector<ChannelDifference> channels_of(const ExrHeader& h, const ComparisonS
                      c.type == ChannelType::kUint ? 0.0 : s.data_tolerance});
       slots.push_back({c.offset, c.type});
     }
+  for (const DataChannel& c : extra_channels_of(h)) {  // ids: exact
+    out.push_back({c.name, false, true, 0.0});
+    slots.push_back({c.offset, c.type});
+  }
   for (const auto& [name, tolerance] : s.tolerance) {
     const auto it = std::find_if(out.begin(), out.end(),
                                  [&](const ChannelDifference& c) { return c.name == name; });

@@ -88,6 +88,8 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
       if (!h.channels().findChannel(c.name))
         throw InputError(path, std::string("channel ") + c.name, "missing",
                          "assemble the EXR files tensorloom render wrote");
+  for (const DataChannel& c : kExtraChannels)
+    if (h.channels().findChannel(c.name)) out.extra_channels.push_back(c.name);
   out.tile_size = h.hasTileDescription() ? static_cast<int>(h.tileDescription().ySize) : 64;
   out.compression = compression_name(h.compression());
   if (const auto* a = attribute<Imf::StringAttribute>(h, "software")) out.software = a->value();
@@ -150,6 +152,9 @@ void ExrReader::read_band(FilmBand& band) {
     for (const DataChannel& c : kDataChannels)
       fb.insert(c.name, Imf::Slice(c.type == ChannelType::kUint ? Imf::UINT : Imf::FLOAT,
                                    base(c.offset), xs, ys));
+  for (const DataChannel& c : extra_channels_of(s.header))
+    fb.insert(c.name, Imf::Slice(c.type == ChannelType::kUint ? Imf::UINT : Imf::FLOAT,
+                                 base(c.offset), xs, ys));
   try {
     s.file->setFrameBuffer(fb);
     s.file->readPixels(band.rect.y0, band.rect.y1 - 1);

@@ -1,5 +1,8 @@
 #include "output/exr_writer.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfDoubleAttribute.h>
@@ -41,6 +44,19 @@ Imf::PixelType pixel_type(ChannelType t) {
 
 }  // namespace
 
+std::vector<DataChannel> extra_channels_of(const ExrHeader& h) {
+  std::vector<DataChannel> out;
+  for (const DataChannel& c : kExtraChannels)
+    if (std::find(h.extra_channels.begin(), h.extra_channels.end(), c.name) !=
+        h.extra_channels.end())
+      out.push_back(c);
+  for (const std::string& name : h.extra_channels)
+    if (std::none_of(std::begin(kExtraChannels), std::end(kExtraChannels),
+                     [&](const DataChannel& c) { return name == c.name; }))
+      throw std::invalid_argument("no extra channel named " + name);
+  return out;
+}
+
 bool is_exr_compression(const std::string& name) {
   return compressions().count(name) > 0;
 }
@@ -68,6 +84,8 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
   if (h.data_channels)
     for (const DataChannel& c : kDataChannels)
       header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
+  for (const DataChannel& c : extra_channels_of(h))
+    header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
   header.insert("software", Imf::StringAttribute(h.software));
   header.insert("tensorloom:sceneHash", Imf::StringAttribute(h.scene_hash));
   if (!h.note.empty()) header.insert("tensorloom:note", Imf::StringAttribute(h.note));
@@ -160,6 +178,9 @@ void ExrWriter::write_band(const FilmBand& band) {
     for (const DataChannel& c : kDataChannels)
       fb.insert(c.name, Imf::Slice(c.type == ChannelType::kUint ? Imf::UINT : Imf::FLOAT,
                                    base(c.offset), xs, ys));
+  for (const DataChannel& c : extra_channels_of(s.header))
+    fb.insert(c.name, Imf::Slice(c.type == ChannelType::kUint ? Imf::UINT : Imf::FLOAT,
+                                 base(c.offset), xs, ys));
   try {
     const int ts = s.header.tile_size;
     const int row0 = (band.rect.y0 - s.header.window.y0) / ts;

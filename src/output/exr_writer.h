@@ -16,6 +16,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/film.h"
 
@@ -25,6 +26,7 @@ struct ExrHeader {
   int width = 0, height = 0;  // the display window
   PixelRect window;           // the data window
   bool data_channels = true;
+  std::vector<std::string> extra_channels;  // names of film.h's kExtraChannels it holds
   int tile_size = 64;
   std::string compression = "zip";  // none | zip | zips | piz | rle
   std::string software, scene_hash;
@@ -49,6 +51,10 @@ struct ExrHeader {
   // "tensorloom:sizeMm" (the full image's paper size, v2f in millimetres).
   double dpi = 300;
 };
+
+// The kExtraChannels a header names, in kExtraChannels order; throws std::invalid_argument for
+// a name that is not one.
+std::vector<DataChannel> extra_channels_of(const ExrHeader& h);
 
 class ExrWriter {
  public:

@@ -148,6 +148,10 @@ ExrHeader exr_header(const PreparedScene& prepared, const OutputRun& run,
   ExrHeader h;
   h.width = settings.width, h.height = settings.height, h.window = settings.window;
   h.data_channels = scene.film.data_channels;
+  if (h.data_channels &&
+      std::any_of(prepared.layers.begin(), prepared.layers.end(),
+                  [](const PreparedLayer& l) { return l.trajectories != nullptr; }))
+    h.extra_channels = {"trajectory.id"};
   h.tile_size = settings.band_rows;
   h.compression = scene.output.compression;
   h.software = run.software;

@@ -17,6 +17,11 @@
 //                      flips sign and jumps by whole periods only along the cut from a
 //                      degenerate point or fork. none (or not solved: no layer uses it): 0
 //   Z           float  depth along the camera axis; none: +infinity
+//
+// Extra channels, in an EXR only where the scene draws what they tell (kExtraChannels):
+//   trajectory.id  uint  the trajectory drawn at the pixel centre (its index among the scene's
+//                        trajectories, the topmost trajectories layer's; `segment
+//                        --trajectories` numbers them alike); none: 0xFFFFFFFF
 #pragma once
 
 #include <cstddef>
@@ -35,6 +40,7 @@ struct FilmPixel {
   float tau_r = 0, tau = 0, lambda1 = 0, lambda2 = 0, s = 0, t = 0, eta_s = 0, eta_t = 0;
   float phase_major = 0, phase_minor = 0;
   float z = std::numeric_limits<float>::infinity();
+  uint32_t trajectory_id = kNoCell;
 };
 
 // Half-open pixel bounds [x0, x1) × [y0, y1) in full-image coordinates (y down).
@@ -80,6 +86,11 @@ inline constexpr DataChannel kDataChannels[] = {
     {"phase.major", ChannelType::kFloat, offsetof(FilmPixel, phase_major)},
     {"phase.minor", ChannelType::kFloat, offsetof(FilmPixel, phase_minor)},
     {"Z", ChannelType::kFloat, offsetof(FilmPixel, z)},
+};
+
+// The extra channels (see the table above): written and read only where a header names them.
+inline constexpr DataChannel kExtraChannels[] = {
+    {"trajectory.id", ChannelType::kUint, offsetof(FilmPixel, trajectory_id)},
 };
 
 }  // namespace tl

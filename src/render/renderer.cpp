@@ -375,7 +375,11 @@ class TileRenderer {
       const int i = lanes[j];
       int x, y;
       lane_pixel(i, x, y);
-      fill_data(in_, batch_, j, rays_[i], hits_[i], band_.at(x, y));
+      FilmPixel& px = band_.at(x, y);
+      fill_data(in_, batch_, j, rays_[i], hits_[i], px);
+      const auto jj = static_cast<std::size_t>(j);
+      px.trajectory_id =
+          trajectory_at(in_.layers, {batch_.x[jj], batch_.y[jj]}, batch_.pixel_world[jj]);
     }
   }
 

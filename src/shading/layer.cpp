@@ -166,6 +166,16 @@ void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& 
   store(r, out.r), store(g, out.g), store(bl, out.b), store(a, out.a);
 }
 
+uint32_t trajectory_at(const std::vector<PreparedLayer>& layers, Vec2 position,
+                       double pixel_world) {
+  for (auto l = layers.rbegin(); l != layers.rend(); ++l)
+    if (l->trajectories) {
+      const uint32_t id = line_art_line_at(l->trajectories->art, position, pixel_world);
+      if (id != kNoLine) return id;
+    }
+  return kNoLine;
+}
+
 std::vector<PreparedLayer> prepared_without_overlays(const std::vector<Layer>& layers) {
   std::vector<PreparedLayer> out;
   for (const Layer& l : layers) out.push_back({l, nullptr, nullptr});

@@ -100,6 +100,11 @@ Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& 
 void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& batch,
                   LaneColors& out);
 
+// The trajectory drawn at a point (the topmost trajectories layer's line covering half the
+// pixel there: its index among that layer's trajectories), else kNoLine; the film's
+// trajectory.id.
+uint32_t trajectory_at(const std::vector<PreparedLayer>& layers, Vec2 position, double pixel_world);
+
 // Layers without computed state (tests and benchmarks that need no overlay).
 std::vector<PreparedLayer> prepared_without_overlays(const std::vector<Layer>& layers);
 

@@ -60,17 +60,24 @@ void index_line_art(LineArt& art, const Box2& domain) {
   }
 }
 
-Rgba shade_line_art(const LineArt& art, Vec2 position, double pixel_world) {
-  if (!(pixel_world > 0) || art.grid.size() == 0) return {};
-  const double pixel = pixel_world;
-  const double reach = (0.5 * art.widest_px + 1) * pixel;
-  // The strongest cover wins; ties to the lower index (runs before triangles): order-free.
-  double best = 0;
+namespace {
+
+// The mark that covers most of a pixel at `position`: its coverage, colour and index (runs
+// first, then triangles after them); cover 0 where none does.
+struct BestMark {
+  double cover = 0;
   const Rgb* color = nullptr;
-  uint32_t best_index = UINT32_MAX;
+  uint32_t index = UINT32_MAX;
+};
+
+BestMark best_mark(const LineArt& art, Vec2 position, double pixel) {
+  BestMark best;
+  if (!(pixel > 0) || art.grid.size() == 0) return best;
+  const double reach = (0.5 * art.widest_px + 1) * pixel;
+  // The strongest cover wins; ties to the lower index: order-free.
   const auto take = [&](double cover, uint32_t index, const Rgb& c) {
-    if (cover > best || (cover == best && cover > 0 && index < best_index))
-      best = cover, best_index = index, color = &c;
+    if (cover > best.cover || (cover == best.cover && cover > 0 && index < best.index))
+      best = {cover, &c, index};
   };
   const Vec2 lo{position.x - reach, position.y - reach}, hi{position.x + reach, position.y + reach};
   art.grid.for_each_bin(lo, hi, [&](std::size_t bin) {
@@ -89,7 +96,21 @@ Rgba shade_line_art(const LineArt& art, Vec2 position, double pixel_world) {
       take(cover, static_cast<uint32_t>(art.runs.size()) + i, t.color);
     }
   });
-  return color ? opaque(*color, best) : Rgba{};
+  return best;
+}
+
+}  // namespace
+
+Rgba shade_line_art(const LineArt& art, Vec2 position, double pixel_world) {
+  const BestMark m = best_mark(art, position, pixel_world);
+  return m.color ? opaque(*m.color, m.cover) : Rgba{};
+}
+
+uint32_t line_art_line_at(const LineArt& art, Vec2 position, double pixel_world) {
+  const BestMark m = best_mark(art, position, pixel_world);
+  if (m.cover < 0.5) return kNoLine;
+  return m.index < art.runs.size() ? art.runs[m.index].line
+                                   : art.triangles[m.index - art.runs.size()].line;
 }
 
 }  // namespace tl

@@ -36,7 +36,10 @@ struct ArtTriangle {
   Vec2 a, b, c;  // world
   Rgb color;
   int group = 0;
+  uint32_t line = 0;
 };
+
+inline constexpr uint32_t kNoLine = 0xFFFFFFFFu;
 
 struct LineArt {
   std::vector<ArtRun> runs;
@@ -60,5 +63,8 @@ void index_line_art(LineArt& art, const Box2& domain);
 
 // The art's colour at a point of the plane: premultiplied, transparent off the marks.
 Rgba shade_line_art(const LineArt& art, Vec2 position, double pixel_world);
+// The `line` of the mark covering at least half of the pixel there (the strongest), else
+// kNoLine: the id a data channel reports.
+uint32_t line_art_line_at(const LineArt& art, Vec2 position, double pixel_world);
 
 }  // namespace tl

@@ -1,0 +1,97 @@
+// The trajectory.id channel (film.h's extra channels): written to an EXR only for a scene that
+// draws trajectories, read back as rendered, and every pixel it names lies on that trajectory —
+// its centre within half the line's width (and half a pixel) of the line's own polyline, traced
+// again here by segmentation/trajectories.h as `segment --trajectories` does.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "field/geometry2.h"
+#include "output/exr_reader.h"
+#include "pipeline/write_outputs.h"
+#include "scene/scene_file.h"
+#include "segmentation/trajectories.h"
+
+namespace fs = std::filesystem;
+
+namespace tl {
+namespace {
+
+fs::path scene_file(const std::string& layers) {
+  const fs::path dir = fs::absolute("trajectory_channel_work");
+  fs::create_directories(dir);
+  const fs::path file = dir / (std::to_string(layers.size()) + ".json");
+  std::ofstream(file) << R"({"field": {"builtin": {"resolution": "65"}},
+      "camera": {"type": "orthographic"}, "film": {"width": 160, "spp": 1}, "layers": )"
+                      << layers << "}";
+  return file;
+}
+
+FilmBand read_all(const fs::path& exr, ExrHeader& header) {
+  ExrReader r(exr.string());
+  header = r.header();
+  FilmBand band;
+  band.rect = header.window;
+  r.read_band(band);
+  return band;
+}
+
+TEST(TrajectoryChannel, NamesTheLineDrawnAtEachPixel) {
+  const fs::path file = scene_file(
+      R"([{"type": "trajectories", "separation": 0.08, "line_width_px": 3, "direction": "major"}])");
+  PipelineOptions options;
+  options.use_cache = false;
+  const auto prepared = prepare_scene(load_scene_file(file.string()), options);
+  const fs::path exr = file.parent_path() / "lines.exr";
+  OutputRun run;
+  run.software = "test";
+  write_outputs(*prepared, {exr.string()}, run);
+  ExrHeader h;
+  const FilmBand film = read_all(exr, h);
+  ASSERT_EQ(h.extra_channels, std::vector<std::string>{"trajectory.id"});
+  // The same lines, traced as the layer traces them.
+  TrajectoryParams params;
+  params.fields = {EigenField::kMajor};
+  params.separation = 0.08;
+  const Trajectories lines =
+      trace_trajectories(prepared->stages.field, prepared->stages.segmentation, params);
+  const double pixel = prepared->camera.world_per_pixel();
+  ASSERT_GT(pixel, 0);
+  const std::array<double, 16> m = prepared->camera.world_to_ndc();
+  std::set<uint32_t> seen;
+  int named = 0;
+  for (int y = h.window.y0; y < h.window.y1; ++y)
+    for (int x = h.window.x0; x < h.window.x1; ++x) {
+      const FilmPixel& p = film.at(x, y);
+      if (p.trajectory_id == kNoCell) continue;
+      ASSERT_LT(p.trajectory_id, lines.lines.size());
+      // The pixel centre in the plane: the inverse of the orthographic world_to_ndc (no shear).
+      const double u = (x + 0.5) / h.width, v = (y + 0.5) / h.height;
+      const Vec2 at{(u - m[3]) / m[0], (v - m[7]) / m[5]};
+      EXPECT_LE(distance_to_polyline(at, lines.lines[p.trajectory_id].points), 2.0 * pixel)
+          << x << "," << y << " id " << p.trajectory_id;
+      EXPECT_GE(p.a, 0.4f) << x << "," << y;  // the line covers the pixel
+      seen.insert(p.trajectory_id), ++named;
+    }
+  EXPECT_GT(named, 500);
+  EXPECT_GE(seen.size(), lines.lines.size() * 9 / 10);  // nearly every line shows somewhere
+}
+
+TEST(TrajectoryChannel, OnlyInTheExrsOfScenesThatDrawTrajectories) {
+  const fs::path file = scene_file(R"([{"preset": "stripe-major"}])");
+  PipelineOptions options;
+  options.use_cache = false;
+  const auto prepared = prepare_scene(load_scene_file(file.string()), options);
+  const fs::path exr = file.parent_path() / "stripes.exr";
+  OutputRun run;
+  run.software = "test";
+  write_outputs(*prepared, {exr.string()}, run);
+  ExrHeader h;
+  read_all(exr, h);
+  EXPECT_TRUE(h.extra_channels.empty());
+}
+
+}  // namespace
+}  // namespace tl
