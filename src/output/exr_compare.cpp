@@ -32,8 +32,9 @@ void check_comparable(const ExrHeader& a, const ExrHeader& b, const std::string&
   if (a.data_channels != b.data_channels)
     throw InputError(both, "channels", "one has the data channels and the other not",
                      "render both with the same film.data_channels");
-  if (a.extra_channels != b.extra_channels)
-    throw InputError(both, "channels", "the images hold other extra channels (trajectory.id)",
+  if (a.extra_channels != b.extra_channels || a.scalar_channels != b.scalar_channels)
+    throw InputError(both, "channels",
+                     "the images hold other extra channels (trajectory.id, scalars)",
                      "render both from scenes that draw the same kinds of lines");
 }
 

@@ -90,6 +90,13 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
                          "assemble the EXR files tensorloom render wrote");
   for (const DataChannel& c : kExtraChannels)
     if (h.channels().findChannel(c.name)) out.extra_channels.push_back(c.name);
+  for (const std::string& name : scalar_names()) {
+    Scalar sc;
+    parse_scalar(name, sc);
+    const bool stored = sc == Scalar::kLambda1 || sc == Scalar::kLambda2 || sc == Scalar::kTau ||
+                        sc == Scalar::kTauR;
+    if (!stored && h.channels().findChannel(name)) out.scalar_channels.push_back(sc);
+  }
   out.tile_size = h.hasTileDescription() ? static_cast<int>(h.tileDescription().ySize) : 64;
   out.compression = compression_name(h.compression());
   if (const auto* a = attribute<Imf::StringAttribute>(h, "software")) out.software = a->value();

@@ -42,6 +42,31 @@ Imf::PixelType pixel_type(ChannelType t) {
   return t == ChannelType::kHalf ? Imf::HALF : t == ChannelType::kFloat ? Imf::FLOAT : Imf::UINT;
 }
 
+// The header's scalar channels of a band, computed from each pixel's λ1, λ2 into `values` (one
+// plane a scalar) and added to the frame buffer.
+void insert_scalar_channels(const ExrHeader& h, const FilmBand& band, std::vector<float>& values,
+                            Imf::FrameBuffer& fb) {
+  const std::size_t n = band.pixels.size();
+  values.resize(n * h.scalar_channels.size());
+  for (std::size_t k = 0; k < h.scalar_channels.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const FilmPixel& p = band.pixels[i];
+      Eigen2 e;
+      e.lambda1 = p.lambda1, e.lambda2 = p.lambda2;
+      const bool hit = p.cell_id != kNoCell || p.glyph_id != kNoCell;
+      values[k * n + i] =
+          hit ? static_cast<float>(scalar_value(h.scalar_channels[k], e,
+                                                compute_invariants(e, h.relative_shear_constant)))
+              : 0.0f;
+    }
+    const std::size_t xs = sizeof(float), ys = xs * static_cast<std::size_t>(band.rect.width());
+    char* base = reinterpret_cast<char*>(values.data() + k * n) -
+                 (static_cast<std::ptrdiff_t>(band.rect.x0) * static_cast<std::ptrdiff_t>(xs) +
+                  static_cast<std::ptrdiff_t>(band.rect.y0) * static_cast<std::ptrdiff_t>(ys));
+    fb.insert(to_string(h.scalar_channels[k]), Imf::Slice(Imf::FLOAT, base, xs, ys));
+  }
+}
+
 }  // namespace
 
 std::vector<DataChannel> extra_channels_of(const ExrHeader& h) {
@@ -67,6 +92,7 @@ struct ExrWriter::Impl {
   std::unique_ptr<Imf::TiledOutputFile> file;
   int next_tile_row = 0;
   std::vector<Imath::half> rgba;  // the band's colour as half, interleaved
+  std::vector<float> scalars;     // the band's scalar channels, one plane after another
   bool committed = false;
 };
 
@@ -86,6 +112,8 @@ ExrWriter::ExrWriter(const std::string& path, const ExrHeader& h) : impl_(new Im
       header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
   for (const DataChannel& c : extra_channels_of(h))
     header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
+  for (Scalar sc : h.scalar_channels)
+    header.channels().insert(to_string(sc), Imf::Channel(Imf::FLOAT));
   header.insert("software", Imf::StringAttribute(h.software));
   header.insert("tensorloom:sceneHash", Imf::StringAttribute(h.scene_hash));
   if (!h.note.empty()) header.insert("tensorloom:note", Imf::StringAttribute(h.note));
@@ -181,6 +209,7 @@ void ExrWriter::write_band(const FilmBand& band) {
   for (const DataChannel& c : extra_channels_of(s.header))
     fb.insert(c.name, Imf::Slice(c.type == ChannelType::kUint ? Imf::UINT : Imf::FLOAT,
                                  base(c.offset), xs, ys));
+  insert_scalar_channels(s.header, band, s.scalars, fb);
   try {
     const int ts = s.header.tile_size;
     const int row0 = (band.rect.y0 - s.header.window.y0) / ts;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "field/scalar.h"
 #include "render/film.h"
 
 namespace tl {
@@ -27,6 +28,10 @@ struct ExrHeader {
   PixelRect window;           // the data window
   bool data_channels = true;
   std::vector<std::string> extra_channels;  // names of film.h's kExtraChannels it holds
+  // Channels named by these scalars (field/scalar.h), computed from each pixel's λ1 and λ2 as
+  // it is written (0 where the pixel centre misses the domain); a reader lists them but does
+  // not read them back (they follow from lambda1 and lambda2). Never λ1, λ2, τ or τ_R.
+  std::vector<Scalar> scalar_channels;
   int tile_size = 64;
   std::string compression = "zip";  // none | zip | zips | piz | rle
   std::string software, scene_hash;

@@ -303,7 +303,8 @@ ExrHeader check_crops(const std::string& dir, const FarmManifest& m,
     } else if (h.seed != first->seed || h.samples_per_pixel != first->samples_per_pixel ||
                h.lambda_ref != first->lambda_ref || h.world_to_ndc != first->world_to_ndc ||
                h.plane_frame != first->plane_frame || h.data_channels != first->data_channels ||
-               h.extra_channels != first->extra_channels || h.compression != first->compression) {
+               h.extra_channels != first->extra_channels ||
+               h.scalar_channels != first->scalar_channels || h.compression != first->compression) {
       throw InputError(files.back(), "header",
                        "rendered with other settings than crop 0 (seed, samples, field scale, "
                        "camera, plane, channels or compression)",

@@ -152,6 +152,7 @@ ExrHeader exr_header(const PreparedScene& prepared, const OutputRun& run,
       std::any_of(prepared.layers.begin(), prepared.layers.end(),
                   [](const PreparedLayer& l) { return l.trajectories != nullptr; }))
     h.extra_channels = {"trajectory.id"};
+  if (h.data_channels) h.scalar_channels = scene.film.scalar_channels;
   h.tile_size = settings.band_rows;
   h.compression = scene.output.compression;
   h.software = run.software;

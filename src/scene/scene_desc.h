@@ -28,6 +28,9 @@
 //   "film":         {"width": 1024, "height": 0 (from the camera's aspect), "spp": 4, "seed": 0,
 //                    "crop": [x0, y0, x1, y1] (half-open pixels), "tile": 32,
 //                    "background": [r, g, b, a], "data_channels": true, "tracer": "packets",
+//                    "scalar_channels": ["von_mises", …] (more EXR channels, computed from
+//                    λ1, λ2 as they are written: any scalar of field/scalar.h but the four
+//                    already written),
 //                    "embree_kernels": "avx2" (at most: the same bits on every x86-64-v3
 //                    machine) | "native" (Embree's widest: bits per CPU; render_settings.h),
 //                    "dpi": 300, "size_mm": [w, h] (h 0: from the aspect), "print":
@@ -105,6 +108,7 @@ struct FilmDesc {
   int tile = 32;
   Rgba background;  // premultiplied (the file gives straight RGBA)
   bool data_channels = true;
+  std::vector<Scalar> scalar_channels;  // EXR channels computed from λ1, λ2 (exr_writer.h)
   // Pixels per inch on paper: the previews' resolution tags, the PDF/SVG page size, the EXR's
   // xDensity, and lengths in millimetres (period_mm of a layer). Resolved with the print size
   // (print_size.h), so it is the one the width was derived from or derived from the width.

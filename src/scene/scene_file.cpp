@@ -129,6 +129,21 @@ void read_film(JsonReader r, const std::string& scene_path, FilmDesc& f) {
   r.integer("tile", f.tile, 1, 4096);
   f.background = read_rgba(r, "background", f.background);
   r.boolean("data_channels", f.data_channels);
+  std::vector<std::string> scalars;
+  r.string_list("scalar_channels", scalars, scalar_names());
+  for (const std::string& name : scalars) {
+    Scalar s;
+    parse_scalar(name, s);
+    if (s == Scalar::kLambda1 || s == Scalar::kLambda2 || s == Scalar::kTau || s == Scalar::kTauR)
+      throw InputError("", r.path() + ".scalar_channels",
+                       "'" + name + "' is a data channel already", "leave it out of the list");
+    if (std::find(f.scalar_channels.begin(), f.scalar_channels.end(), s) == f.scalar_channels.end())
+      f.scalar_channels.push_back(s);
+  }
+  if (!f.scalar_channels.empty() && !f.data_channels)
+    throw InputError("", r.path() + ".scalar_channels",
+                     "scalar channels are data channels, and data_channels is false",
+                     "set \"data_channels\": true, or leave scalar_channels out");
   std::string tracer = "packets";
   r.string("tracer", tracer, {"packets", "single"});
   f.tracer = tracer == "single" ? Tracer::kSingle : Tracer::kPackets;

@@ -1,13 +1,21 @@
-// The trajectory.id channel (film.h's extra channels): written to an EXR only for a scene that
-// draws trajectories, read back as rendered, and every pixel it names lies on that trajectory —
-// its centre within half the line's width (and half a pixel) of the line's own polyline, traced
-// again here by segmentation/trajectories.h as `segment --trajectories` does.
+// The channels an EXR holds only on request. trajectory.id (film.h's extra channels): written
+// only for a scene that draws trajectories, read back as rendered, and every pixel it names lies
+// on that trajectory — its centre within half the line's width (and half a pixel) of the line's
+// own polyline, traced again here by segmentation/trajectories.h as `segment --trajectories`
+// does. Scalar channels (film.scalar_channels): the engineers' scalars of each pixel, read with
+// OpenEXR itself, against their formulas on the pixel's own λ1 and λ2 channels.
 #include <gtest/gtest.h>
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 
+#include "core/error.h"
 #include "field/geometry2.h"
 #include "output/exr_reader.h"
 #include "pipeline/write_outputs.h"
@@ -91,6 +99,58 @@ TEST(TrajectoryChannel, OnlyInTheExrsOfScenesThatDrawTrajectories) {
   ExrHeader h;
   read_all(exr, h);
   EXPECT_TRUE(h.extra_channels.empty());
+}
+
+// One float channel of an EXR, read by OpenEXR (the data window, row by row).
+std::vector<float> read_channel(const fs::path& exr, const char* name, int& width, int& height) {
+  Imf::InputFile in(exr.string().c_str());
+  const Imath::Box2i w = in.header().dataWindow();
+  width = w.max.x - w.min.x + 1, height = w.max.y - w.min.y + 1;
+  std::vector<float> out(static_cast<std::size_t>(width) * height);
+  Imf::FrameBuffer fb;
+  char* base =
+      reinterpret_cast<char*>(out.data()) -
+      (static_cast<std::ptrdiff_t>(w.min.x) + static_cast<std::ptrdiff_t>(w.min.y) * width) *
+          static_cast<std::ptrdiff_t>(sizeof(float));
+  fb.insert(name, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
+  in.setFrameBuffer(fb);
+  in.readPixels(w.min.y, w.max.y);
+  return out;
+}
+
+TEST(ScalarChannels, AreTheirFormulasOfEachPixelsEigenvalues) {
+  const fs::path file = scene_file(R"([{"preset": "stripe-major"}])");
+  PipelineOptions options;
+  options.use_cache = false;
+  SceneDesc scene = load_scene_file(
+      file.string(),
+      {"film.scalar_channels=[\"von_mises\",\"max_abs_principal\",\"hydrostatic\"]"});
+  const auto prepared = prepare_scene(scene, options);
+  const fs::path exr = file.parent_path() / "scalars.exr";
+  OutputRun run;
+  run.software = "test";
+  write_outputs(*prepared, {exr.string()}, run);
+  ExrHeader h;
+  read_all(exr, h);
+  EXPECT_EQ(h.scalar_channels, (std::vector<Scalar>{Scalar::kVonMises, Scalar::kMaxAbsPrincipal,
+                                                    Scalar::kHydrostatic}));
+  int w = 0, hh = 0;
+  const std::vector<float> l1 = read_channel(exr, "lambda1", w, hh),
+                           l2 = read_channel(exr, "lambda2", w, hh),
+                           vm = read_channel(exr, "von_mises", w, hh),
+                           ma = read_channel(exr, "max_abs_principal", w, hh),
+                           hy = read_channel(exr, "hydrostatic", w, hh);
+  int compressed = 0;
+  for (std::size_t i = 0; i < l1.size(); ++i) {
+    const double a = l1[i], b = l2[i];
+    const double tol = 1e-6 * (std::abs(a) + std::abs(b)) + 1e-30;
+    EXPECT_NEAR(vm[i], std::sqrt(a * a - a * b + b * b), tol) << i;
+    EXPECT_NEAR(ma[i], std::abs(a) >= std::abs(b) ? a : b, tol) << i;
+    EXPECT_NEAR(hy[i], 0.5 * (a + b), tol) << i;
+    compressed += ma[i] < 0;
+  }
+  EXPECT_GT(compressed, 100);  // the two-point load pushes at one end: signs are kept
+  EXPECT_THROW(load_scene_file(file.string(), {"film.scalar_channels=[\"tauR\"]"}), InputError);
 }
 
 }  // namespace
