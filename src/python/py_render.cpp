@@ -33,6 +33,7 @@ struct PyImage {
   FilmBand film;
   int width = 0, height = 0;  // the full image (film.rect is the window: a crop's part)
   bool data_channels = true;
+  bool trajectory_channel = false;  // the film's trajectory.id is shown (film.h)
   std::string provenance, source;
 };
 
@@ -63,6 +64,9 @@ PyImage render_now(const RenderRequest& r, const TileProgress& progress) {
   image.film = render_to_memory(*prepared, progress);
   image.width = prepared->settings.width, image.height = prepared->settings.height;
   image.data_channels = true;
+  image.trajectory_channel =
+      std::any_of(prepared->layers.begin(), prepared->layers.end(),
+                  [](const PreparedLayer& l) { return l.trajectories != nullptr; });
   image.provenance = render_provenance(*prepared, this_build());
   image.source = prepared->scene.path;
   image.prepared = std::move(prepared);
@@ -104,6 +108,7 @@ PyImage read_exr(const std::string& path) {
   reader.read_band(image.film);
   image.width = h.width, image.height = h.height;
   image.data_channels = h.data_channels;
+  image.trajectory_channel = !h.extra_channels.empty();
   image.provenance = h.provenance;
   image.source = path;
   return image;
@@ -130,6 +135,8 @@ py::dict channels(const py::object& owner) {
   for (const DataChannel& c : kDataChannels)
     out[c.name] = c.type == ChannelType::kUint ? pixel_view<uint32_t>(owner, c.offset, 1)
                                                : pixel_view<float>(owner, c.offset, 1);
+  if (owner.cast<const PyImage&>().trajectory_channel)
+    out["trajectory.id"] = pixel_view<uint32_t>(owner, offsetof(FilmPixel, trajectory_id), 1);
   return out;
 }
 

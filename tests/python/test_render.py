@@ -110,3 +110,21 @@ def test_figure_pages_are_written(tl, source, tmp_path):
     image.write(tmp_path / "fig.pdf", tmp_path / "fig.svg")
     assert (tmp_path / "fig.pdf").read_bytes()[:5] == b"%PDF-"
     assert b"<svg" in (tmp_path / "fig.svg").read_bytes()[:400]
+
+
+def test_trajectory_ids_are_the_exrs_and_name_lines(tl, cli, tmp_path):
+    scene = {"field": {"builtin": {"resolution": "33"}}, "film": {"width": 64, "spp": 1},
+             "layers": [{"type": "trajectories", "separation": 0.1, "line_width_px": 3}]}
+    path = tmp_path / "lines.json"
+    path.write_text(json.dumps(scene))
+    image = tl.render(path, cache_dir=tmp_path / "c")
+    cli("render", path, "--cache-dir", tmp_path / "c", "-q", "-o", tmp_path / "cli.exr")
+    exr = tl.read_exr(tmp_path / "cli.exr")
+    ids = image.channels["trajectory.id"]
+    np.testing.assert_array_equal(ids, exr.channels["trajectory.id"])
+    on = ids != 0xFFFFFFFF
+    assert on.sum() > 100 and len(np.unique(ids[on])) > 5
+    assert (image.rgba[..., 3][on] >= 0.4).all()  # a named pixel is covered by its line
+    plain = tl.render({"field": {"builtin": {"resolution": "17"}}, "film": {"width": 16, "spp": 1}},
+                      cache_dir=tmp_path / "c")
+    assert "trajectory.id" not in plain.channels
