@@ -64,7 +64,7 @@ std::vector<ColorBarSpec> color_bars(const PreparedScene& p, const std::string& 
           using K = std::decay_t<decltype(k)>;
           if constexpr (std::is_same_v<K, ScalarColorLayer>) add(k);
           if constexpr (std::is_same_v<K, StripeLayer> || std::is_same_v<K, KnitLayer> ||
-                        std::is_same_v<K, ShearLayer>)
+                        std::is_same_v<K, ShearLayer> || std::is_same_v<K, TrajectoryLayer>)
             add_pattern(k.color);
           if constexpr (std::is_same_v<K, WeaveLayer>) {
             add_pattern(k.major_color);

@@ -66,6 +66,8 @@ namespace {
 // first, then triangles after them); cover 0 where none does.
 struct BestMark {
   double cover = 0;
+  double distance =
+      INFINITY;  // from the mark's centre line (a run) or sides (a triangle: < 0 inside)
   const Rgb* color = nullptr;
   uint32_t index = UINT32_MAX;
 };
@@ -74,10 +76,14 @@ BestMark best_mark(const LineArt& art, Vec2 position, double pixel) {
   BestMark best;
   if (!(pixel > 0) || art.grid.size() == 0) return best;
   const double reach = (0.5 * art.widest_px + 1) * pixel;
-  // The strongest cover wins; ties to the lower index: order-free.
-  const auto take = [&](double cover, uint32_t index, const Rgb& c) {
-    if (cover > best.cover || (cover == best.cover && cover > 0 && index < best.index))
-      best = {cover, &c, index};
+  // The strongest cover wins; among marks that cover alike (the pixel inside several), the
+  // nearest, then the lower index: order-free, and a line's colour is its nearest segment's.
+  const auto take = [&](double cover, double distance, uint32_t index, const Rgb& c) {
+    if (cover == 0) return;
+    if (cover > best.cover ||
+        (cover == best.cover &&
+         (distance < best.distance || (distance == best.distance && index < best.index))))
+      best = {cover, distance, &c, index};
   };
   const Vec2 lo{position.x - reach, position.y - reach}, hi{position.x + reach, position.y + reach};
   art.grid.for_each_bin(lo, hi, [&](std::size_t bin) {
@@ -87,13 +93,14 @@ BestMark best_mark(const LineArt& art, Vec2 position, double pixel) {
       const Vec2 c = closest_point_on_segment(position, s.a, s.b);
       double d = length(position - c);
       if (run.dashed) d = dashed_distance(d, s.start + length(c - s.a), art.dash_px * pixel);
-      take(std::clamp(0.5 + (0.5 * run.width_px * pixel - d) / pixel, 0.0, 1.0), s.run, run.color);
+      take(std::clamp(0.5 + (0.5 * run.width_px * pixel - d) / pixel, 0.0, 1.0), d, s.run,
+           run.color);
     }
     for (uint32_t i : art.triangle_bins[bin]) {
       const ArtTriangle& t = art.triangles[i];
-      const double cover =
-          std::clamp(0.5 + signed_distance_to_triangle(position, t) / pixel, 0.0, 1.0);
-      take(cover, static_cast<uint32_t>(art.runs.size()) + i, t.color);
+      const double sd = signed_distance_to_triangle(position, t);
+      take(std::clamp(0.5 + sd / pixel, 0.0, 1.0), -sd, static_cast<uint32_t>(art.runs.size()) + i,
+           t.color);
     }
   });
   return best;

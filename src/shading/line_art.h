@@ -11,7 +11,8 @@
 // Widths and dashes are in pixels at the hit (the sample's world-per-pixel size), so marks keep
 // their width under any zoom; a dashed run is dash, gap, dash, … from its first point, each dash
 // with round caps (as Cairo and SVG stroke it). Where marks overlap, the strongest coverage wins
-// (ties to the earlier mark), so the result does not depend on the order marks are visited in.
+// (ties to the nearer mark, then the earlier), so the result does not depend on the order marks
+// are visited in, and a pixel inside a line shows its nearest segment's colour.
 #pragma once
 
 #include <cstdint>

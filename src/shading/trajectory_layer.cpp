@@ -15,11 +15,15 @@ namespace {
 struct SegmentStyle {
   bool compression = false;
   double width_factor = 1;
+  int level = -1;  // colour by a scalar: its map position in 1/64 steps
   bool operator==(const SegmentStyle&) const = default;
 };
 
+constexpr int kColorLevels = 64;
+
 SegmentStyle style_at(const TrajectoryLayer& layer, const TensorSource& source, EigenField field,
-                      Vec2 a, Vec2 b, double lambda_ref, SegmentStyle previous) {
+                      Vec2 a, Vec2 b, const FieldScale& scale, SegmentStyle previous) {
+  const double lambda_ref = scale.lambda_ref;
   const std::optional<SymTensor2> t = source.sample(0.5 * (a + b));
   if (!t) return previous;  // a midpoint on the boundary's far side of a concave corner
   const Eigen2 e = eigen_decompose(*t);
@@ -28,17 +32,23 @@ SegmentStyle style_at(const TrajectoryLayer& layer, const TensorSource& source, 
   s.compression = (layer.color_by_sign || layer.dashed_compression) && sigma < 0;
   if (layer.width_by_stress)
     s.width_factor = std::clamp(std::round(4 * std::abs(sigma) / lambda_ref) / 4, 0.25, 2.0);
+  if (const auto& c = layer.color.by_scalar) {
+    const double v =
+        scalar_value(c->scalar, e, compute_invariants(e, scale.relative_shear_constant));
+    const double x = c->hi > c->lo ? std::clamp((v - c->lo) / (c->hi - c->lo), 0.0, 1.0) : 0.5;
+    s.level = static_cast<int>(std::lround(x * (kColorLevels - 1)));
+  }
   return s;
 }
 
 // One trajectory cut into runs of one style.
 void add_runs(const TrajectoryLayer& layer, const Tensorline& line, uint32_t index,
-              const TensorSource& source, double lambda_ref, std::vector<ArtRun>& runs) {
+              const TensorSource& source, const FieldScale& scale, std::vector<ArtRun>& runs) {
   SegmentStyle current;
   bool open = false;
   for (std::size_t k = 0; k + 1 < line.points.size(); ++k) {
-    const SegmentStyle s = style_at(layer, source, line.field, line.points[k], line.points[k + 1],
-                                    lambda_ref, current);
+    const SegmentStyle s =
+        style_at(layer, source, line.field, line.points[k], line.points[k + 1], scale, current);
     if (!open || !(s == current)) {
       ArtRun run;
       run.points = {line.points[k]};
@@ -48,6 +58,9 @@ void add_runs(const TrajectoryLayer& layer, const Tensorline& line, uint32_t ind
                       ? (s.compression ? layer.compression_color : layer.tension_color)
                   : line.field == EigenField::kMajor ? layer.major_color
                                                      : layer.minor_color;
+      if (s.level >= 0)
+        run.color =
+            evaluate(layer.color.by_scalar->map, static_cast<double>(s.level) / (kColorLevels - 1));
       run.width_px = layer.line_width_px * s.width_factor;
       run.dashed = layer.dashed_compression && s.compression;
       runs.push_back(std::move(run));
@@ -85,7 +98,7 @@ std::shared_ptr<const TrajectoryGeometry> prepare_trajectories(const TrajectoryL
   g->art.dash_px = layer.dash_px;
   const MeshTensorSource source(field);
   for (uint32_t i = 0; i < t.lines.size(); ++i)
-    add_runs(layer, t.lines[i], i, source, seg.scale.lambda_ref, g->art.runs);
+    add_runs(layer, t.lines[i], i, source, seg.scale, g->art.runs);
   index_line_art(g->art, bounding_box(field.mesh.points));
   return g;
 }
@@ -111,6 +124,11 @@ void read_params(JsonReader& r, TrajectoryLayer& t, const LayerReadContext& cont
   std::string color_by = "field", width_by = "none";
   r.string("color_by", color_by, {"field", "sign"});
   t.color_by_sign = color_by == "sign";
+  read_pattern_color(r, "color", t.color);
+  if (r.has("color") && !t.color.by_scalar) t.major_color = t.minor_color = t.color.rgb;
+  if (t.color.by_scalar && t.color_by_sign)
+    throw InputError("", r.path() + ".color", "colours the lines by a scalar, and color_by by sign",
+                     "give one of them");
   t.tension_color = read_rgb(r, "tension_color", t.tension_color);
   t.compression_color = read_rgb(r, "compression_color", t.compression_color);
   r.string("width_by", width_by, {"none", "stress"});

@@ -17,6 +17,12 @@
 //   color_by           "color_by"            "field"           field: the two colours above;
 //                                                              sign: by the sign of the line's
 //                                                              own principal stress
+//   color              "color"               (unset)           {scalar, map, range}: the lines
+//                                                              coloured by a scalar
+//                                                              (pattern_color.h; 64 levels
+//                                                              along a line) in place of the
+//                                                              field or sign colours; or one
+//                                                              RGB for both fields
 //   tension_color      "tension_color"       [0.75,0.08,0.05]  color_by sign: σ > 0
 //   compression_color  "compression_color"   [0.05,0.2,0.7]    color_by sign: σ < 0
 //   width_by           "width_by"            "none"            none | stress: width × the line's
@@ -39,6 +45,7 @@
 #include "shading/color.h"
 #include "shading/layer_params.h"
 #include "shading/line_art.h"
+#include "shading/pattern_color.h"
 #include "shading/shading_point.h"
 
 namespace tl {
@@ -53,6 +60,7 @@ struct TrajectoryLayer {
   double line_width_px = 1.5;
   Rgb major_color{0.1, 0.1, 0.1}, minor_color{0.1, 0.1, 0.1};
   bool color_by_sign = false;
+  PatternColor color;  // by_scalar given: the lines' colour (its range resolved with the others)
   Rgb tension_color{0.75, 0.08, 0.05}, compression_color{0.05, 0.2, 0.7};
   bool width_by_stress = false;
   bool dashed_compression = false;

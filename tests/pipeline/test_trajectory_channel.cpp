@@ -21,6 +21,7 @@
 #include "pipeline/write_outputs.h"
 #include "scene/scene_file.h"
 #include "segmentation/trajectories.h"
+#include "shading/color_map.h"
 
 namespace fs = std::filesystem;
 
@@ -85,6 +86,53 @@ TEST(TrajectoryChannel, NamesTheLineDrawnAtEachPixel) {
     }
   EXPECT_GT(named, 500);
   EXPECT_GE(seen.size(), lines.lines.size() * 9 / 10);  // nearly every line shows somewhere
+}
+
+TEST(TrajectoryChannel, LinesColouredByAScalarShowItsValueWhereTheyLie) {
+  // von Mises through the grey map on [0, 0.4]: at the middle of a line (fully covered, so the
+  // colour is the line's) the colour is the map at the von Mises of the nearest segment's
+  // midpoint (a segment is drawn in one colour), within half a colour level (1/126).
+  const fs::path file = scene_file(
+      R"([{"type": "trajectories", "separation": 0.08, "line_width_px": 4,
+           "color": {"scalar": "von_mises", "map": "gray", "range": [0, 0.4]}}])");
+  PipelineOptions options;
+  options.use_cache = false;
+  const auto prepared = prepare_scene(load_scene_file(file.string()), options);
+  const FilmBand film = render_to_memory(*prepared);
+  TrajectoryParams params;
+  params.separation = 0.08;
+  const TensorField2& field = prepared->stages.field;
+  const Trajectories lines = trace_trajectories(field, prepared->stages.segmentation, params);
+  const MeshTensorSource source(field);
+  const std::array<double, 16> m = prepared->camera.world_to_ndc();
+  const auto map_at = [](double x) { return evaluate(ColorMap::kGray, std::clamp(x, 0.0, 1.0)).g; };
+  int checked = 0;
+  for (int y = film.rect.y0; y < film.rect.y1; ++y)
+    for (int x = film.rect.x0; x < film.rect.x1; ++x) {
+      const FilmPixel& p = film.at(x, y);
+      if (p.trajectory_id == kNoCell || p.a < 0.999f) continue;
+      const Vec2 at{((x + 0.5) / film.rect.width() - m[3]) / m[0],
+                    ((y + 0.5) / film.rect.height() - m[7]) / m[5]};
+      const std::vector<Vec2>& pts = lines.lines.at(p.trajectory_id).points;
+      std::size_t nearest = 0;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+        if (distance_to_segment(at, pts[k], pts[k + 1]) <
+            distance_to_segment(at, pts[nearest], pts[nearest + 1]))
+          nearest = k;
+      // At a vertex the pixel may show either neighbouring segment: the best of the three.
+      double best = 1;
+      for (std::size_t k = nearest > 0 ? nearest - 1 : 0; k <= nearest + 1 && k + 1 < pts.size();
+           ++k) {
+        const SymTensor2 t = *source.sample(0.5 * (pts[k] + pts[k + 1]));
+        const double v = scalar_value(Scalar::kVonMises, t, 1.0) / 0.4;
+        const double slack = std::max(std::abs(map_at(v + 1.0 / 126) - map_at(v)),
+                                      std::abs(map_at(v - 1.0 / 126) - map_at(v)));
+        best = std::min(best, std::max(0.0, std::abs(p.g - map_at(v)) - slack));
+      }
+      EXPECT_LE(best, 1e-5) << x << "," << y << " line " << p.trajectory_id;
+      ++checked;
+    }
+  EXPECT_GT(checked, 200);
 }
 
 TEST(TrajectoryChannel, OnlyInTheExrsOfScenesThatDrawTrajectories) {
