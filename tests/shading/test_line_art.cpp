@@ -1,6 +1,6 @@
-// Line art (line_art.h) against coverage computed by hand, and the cross glyphs (cross_glyph.h)
-// of the header's worked example: bar lengths from the eigenvalues, heads outward for tension
-// and inward for compression, colours by sign.
+// Line art (line_art.h) against coverage computed by hand, the cross glyphs (cross_glyph.h) of
+// the header's worked example (bar lengths from the eigenvalues, heads outward for tension and
+// inward for compression, colours by sign), and the trajectories' spacing on paper.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,8 @@
 #include "glyphs/cross_glyph.h"
 #include "glyphs/glyph_placement.h"
 #include "shading/line_art.h"
+#include "shading/trajectory_layer.h"
+#include "sources/builtin_field.h"
 
 namespace tl {
 namespace {
@@ -92,6 +94,34 @@ TEST(CrossGlyphs, TheWorkedExample) {
   for (const ArtRun& r : art.runs)
     EXPECT_TRUE(
         same(r.color, r.group == kCrossTension ? style.tension_color : style.compression_color));
+}
+
+}  // namespace
+}  // namespace tl
+
+namespace tl {
+namespace {
+
+// separation_mm is a length on paper: at twice the film's width (the domain twice as many
+// pixels) the lines are twice as dense in the field; separation, a fraction of the domain, is
+// the same at every size.
+TEST(TrajectoryLayer, SeparationOnPaperScalesWithTheFilm) {
+  BuiltinField b;
+  b.resolution = "33";
+  const TensorField2 field = make_builtin_field(b);
+  const Segmentation seg = segment_field(field);
+  TrajectoryLayer layer;
+  layer.separation_mm = 5, layer.dpi = 300;  // 59.06 px
+  const auto narrow = prepare_trajectories(layer, field, seg, 1000);
+  const auto wide = prepare_trajectories(layer, field, seg, 2000);
+  const double width = bounding_box(field.mesh.points).longer_side();
+  EXPECT_NEAR(narrow->separation, width * 5 / 25.4 * 300 / 1000, 1e-12);
+  EXPECT_NEAR(narrow->separation / wide->separation, 2.0, 1e-12);
+  EXPECT_GT(wide->art.runs.size(), narrow->art.runs.size());
+  TrajectoryLayer fraction;
+  fraction.separation = 0.05;
+  EXPECT_EQ(prepare_trajectories(fraction, field, seg, 1000)->separation,
+            prepare_trajectories(fraction, field, seg, 2000)->separation);
 }
 
 }  // namespace
