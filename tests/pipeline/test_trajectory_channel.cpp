@@ -47,18 +47,27 @@ FilmBand read_all(const fs::path& exr, ExrHeader& header) {
   return band;
 }
 
+std::unique_ptr<PreparedScene> prepared_from(const fs::path& file,
+                                             const std::vector<std::string>& overrides = {}) {
+  PipelineOptions options;
+  options.use_cache = false;
+  return prepare_scene(load_scene_file(file.string(), overrides), options);
+}
+
+// The render as an EXR next to its scene, read back whole.
+FilmBand exr_of(const PreparedScene& prepared, const fs::path& exr, ExrHeader& header) {
+  OutputRun run;
+  run.software = "test";
+  write_outputs(prepared, {exr.string()}, run);
+  return read_all(exr, header);
+}
+
 TEST(TrajectoryChannel, NamesTheLineDrawnAtEachPixel) {
   const fs::path file = scene_file(
       R"([{"type": "trajectories", "separation": 0.08, "line_width_px": 3, "direction": "major"}])");
-  PipelineOptions options;
-  options.use_cache = false;
-  const auto prepared = prepare_scene(load_scene_file(file.string()), options);
-  const fs::path exr = file.parent_path() / "lines.exr";
-  OutputRun run;
-  run.software = "test";
-  write_outputs(*prepared, {exr.string()}, run);
+  const auto prepared = prepared_from(file);
   ExrHeader h;
-  const FilmBand film = read_all(exr, h);
+  const FilmBand film = exr_of(*prepared, file.parent_path() / "lines.exr", h);
   ASSERT_EQ(h.extra_channels, std::vector<std::string>{"trajectory.id"});
   // The same lines, traced as the layer traces them.
   TrajectoryParams params;
@@ -95,9 +104,7 @@ TEST(TrajectoryChannel, LinesColouredByAScalarShowItsValueWhereTheyLie) {
   const fs::path file = scene_file(
       R"([{"type": "trajectories", "separation": 0.08, "line_width_px": 4,
            "color": {"scalar": "von_mises", "map": "gray", "range": [0, 0.4]}}])");
-  PipelineOptions options;
-  options.use_cache = false;
-  const auto prepared = prepare_scene(load_scene_file(file.string()), options);
+  const auto prepared = prepared_from(file);
   const FilmBand film = render_to_memory(*prepared);
   TrajectoryParams params;
   params.separation = 0.08;
@@ -137,15 +144,8 @@ TEST(TrajectoryChannel, LinesColouredByAScalarShowItsValueWhereTheyLie) {
 
 TEST(TrajectoryChannel, OnlyInTheExrsOfScenesThatDrawTrajectories) {
   const fs::path file = scene_file(R"([{"preset": "stripe-major"}])");
-  PipelineOptions options;
-  options.use_cache = false;
-  const auto prepared = prepare_scene(load_scene_file(file.string()), options);
-  const fs::path exr = file.parent_path() / "stripes.exr";
-  OutputRun run;
-  run.software = "test";
-  write_outputs(*prepared, {exr.string()}, run);
   ExrHeader h;
-  read_all(exr, h);
+  exr_of(*prepared_from(file), file.parent_path() / "stripes.exr", h);
   EXPECT_TRUE(h.extra_channels.empty());
 }
 
@@ -168,18 +168,11 @@ std::vector<float> read_channel(const fs::path& exr, const char* name, int& widt
 
 TEST(ScalarChannels, AreTheirFormulasOfEachPixelsEigenvalues) {
   const fs::path file = scene_file(R"([{"preset": "stripe-major"}])");
-  PipelineOptions options;
-  options.use_cache = false;
-  SceneDesc scene = load_scene_file(
-      file.string(),
-      {"film.scalar_channels=[\"von_mises\",\"max_abs_principal\",\"hydrostatic\"]"});
-  const auto prepared = prepare_scene(scene, options);
+  const auto prepared = prepared_from(
+      file, {"film.scalar_channels=[\"von_mises\",\"max_abs_principal\",\"hydrostatic\"]"});
   const fs::path exr = file.parent_path() / "scalars.exr";
-  OutputRun run;
-  run.software = "test";
-  write_outputs(*prepared, {exr.string()}, run);
   ExrHeader h;
-  read_all(exr, h);
+  exr_of(*prepared, exr, h);
   EXPECT_EQ(h.scalar_channels, (std::vector<Scalar>{Scalar::kVonMises, Scalar::kMaxAbsPrincipal,
                                                     Scalar::kHydrostatic}));
   int w = 0, hh = 0;
