@@ -92,10 +92,8 @@ ExrReader::ExrReader(const std::string& path) : impl_(new Impl) {
     if (h.channels().findChannel(c.name)) out.extra_channels.push_back(c.name);
   for (const std::string& name : scalar_names()) {
     Scalar sc;
-    parse_scalar(name, sc);
-    const bool stored = sc == Scalar::kLambda1 || sc == Scalar::kLambda2 || sc == Scalar::kTau ||
-                        sc == Scalar::kTauR;
-    if (!stored && h.channels().findChannel(name)) out.scalar_channels.push_back(sc);
+    if (!is_data_channel(name) && h.channels().findChannel(name.c_str()) && parse_scalar(name, sc))
+      out.scalar_channels.push_back(sc);
   }
   out.tile_size = h.hasTileDescription() ? static_cast<int>(h.tileDescription().ySize) : 64;
   out.compression = compression_name(h.compression());

@@ -284,7 +284,7 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
             prepared.overlay = prepare_topology(*topology, p->stages.segmentation, p->stages.cells);
           if (const auto* lines = std::get_if<TrajectoryLayer>(&layer.kind))
             prepared.trajectories =
-                prepare_trajectories(*lines, field, p->stages.segmentation, domain_px);
+                prepare_trajectories(*lines, field, *p->locator, p->stages.segmentation, domain_px);
           p->layers.push_back(std::move(prepared));
         }
       },

@@ -148,10 +148,7 @@ ExrHeader exr_header(const PreparedScene& prepared, const OutputRun& run,
   ExrHeader h;
   h.width = settings.width, h.height = settings.height, h.window = settings.window;
   h.data_channels = scene.film.data_channels;
-  if (h.data_channels &&
-      std::any_of(prepared.layers.begin(), prepared.layers.end(),
-                  [](const PreparedLayer& l) { return l.trajectories != nullptr; }))
-    h.extra_channels = {"trajectory.id"};
+  if (h.data_channels && draws_trajectories(prepared.layers)) h.extra_channels = {"trajectory.id"};
   if (h.data_channels) h.scalar_channels = scene.film.scalar_channels;
   h.tile_size = settings.band_rows;
   h.compression = scene.output.compression;
@@ -244,8 +241,8 @@ void write_outputs(const PreparedScene& prepared, const std::vector<std::string>
     }
   }
   // A figure's render leaves the topology and trajectory layers and cross glyphs out (they become
-  // vector paths):
-  // it needs a render of its own when the scene has them and other files are written too.
+  // vector paths): it needs a render of its own when the scene has them and other files are
+  // written too.
   const bool plain_files = !exrs.empty() || !previews.empty();
   const bool figure_render_differs =
       !figures.empty() && (has_vector_overlay(prepared.layers) || prepared.glyph_art);

@@ -64,9 +64,7 @@ PyImage render_now(const RenderRequest& r, const TileProgress& progress) {
   image.film = render_to_memory(*prepared, progress);
   image.width = prepared->settings.width, image.height = prepared->settings.height;
   image.data_channels = true;
-  image.trajectory_channel =
-      std::any_of(prepared->layers.begin(), prepared->layers.end(),
-                  [](const PreparedLayer& l) { return l.trajectories != nullptr; });
+  image.trajectory_channel = draws_trajectories(prepared->layers);
   image.provenance = render_provenance(*prepared, this_build());
   image.source = prepared->scene.path;
   image.prepared = std::move(prepared);

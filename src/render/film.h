@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 namespace tl {
@@ -87,6 +88,14 @@ inline constexpr DataChannel kDataChannels[] = {
     {"phase.minor", ChannelType::kFloat, offsetof(FilmPixel, phase_minor)},
     {"Z", ChannelType::kFloat, offsetof(FilmPixel, z)},
 };
+
+// Whether `name` is one of the data channels above (a scalar written as a channel of its own
+// must not repeat one: lambda1, lambda2, tau, tauR).
+inline bool is_data_channel(std::string_view name) {
+  for (const DataChannel& c : kDataChannels)
+    if (name == c.name) return true;
+  return false;
+}
 
 // The extra channels (see the table above): written and read only where a header names them.
 inline constexpr DataChannel kExtraChannels[] = {

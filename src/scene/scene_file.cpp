@@ -134,7 +134,7 @@ void read_film(JsonReader r, const std::string& scene_path, FilmDesc& f) {
   for (const std::string& name : scalars) {
     Scalar s;
     parse_scalar(name, s);
-    if (s == Scalar::kLambda1 || s == Scalar::kLambda2 || s == Scalar::kTau || s == Scalar::kTauR)
+    if (is_data_channel(name))
       throw InputError("", r.path() + ".scalar_channels",
                        "'" + name + "' is a data channel already", "leave it out of the list");
     if (std::find(f.scalar_channels.begin(), f.scalar_channels.end(), s) == f.scalar_channels.end())

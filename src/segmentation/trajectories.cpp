@@ -20,10 +20,12 @@ bool parse_trajectory_fields(const std::string& text, std::vector<EigenField>& o
 }
 
 Trajectories trace_trajectories(const TensorField2& input, const Segmentation& seg,
-                                const TrajectoryParams& params) {
-  // The tracer's thresholds (τ_R with Â) are the segmentation's: the field in its own scale.
+                                const TrajectoryParams& params, const PointLocator* locator) {
+  // The tracer's thresholds (τ_R with Â) are the segmentation's: the field in its own scale
+  // (the same mesh, so the same locator).
   const ScaledField scaled = scaled_field(input, seg.scale);
-  const MeshTensorSource source(scaled.field);
+  const MeshTensorSource source =
+      locator ? MeshTensorSource(scaled.field, *locator) : MeshTensorSource(scaled.field);
   TensorlineParams tracer = seg.tensorline;
   tracer.relative_shear_constant = scaled.relative_shear_constant;
   const Box2 domain = bounding_box(input.mesh.points);

@@ -35,8 +35,10 @@ struct Trajectories {
 // "major", "minor" or "both" (major first) as the fields to trace; false for another word.
 bool parse_trajectory_fields(const std::string& text, std::vector<EigenField>& out);
 
+// `locator`, when given, is one already built for the field's mesh (the render's).
 Trajectories trace_trajectories(const TensorField2& field, const Segmentation& seg,
-                                const TrajectoryParams& params);
+                                const TrajectoryParams& params,
+                                const PointLocator* locator = nullptr);
 
 // The lines as a .vtp ParaView opens (PolyData: one poly-line a line, cell data `field`
 // 0 major / 1 minor and `id`) or a .csv of their points (line, field, point, x, y), by the file's

@@ -1,5 +1,6 @@
 #include "shading/layer.h"
 
+#include <algorithm>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -164,6 +165,11 @@ void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& 
     }
   }
   store(r, out.r), store(g, out.g), store(bl, out.b), store(a, out.a);
+}
+
+bool draws_trajectories(const std::vector<PreparedLayer>& layers) {
+  return std::any_of(layers.begin(), layers.end(),
+                     [](const PreparedLayer& l) { return l.trajectories != nullptr; });
 }
 
 uint32_t trajectory_at(const std::vector<PreparedLayer>& layers, Vec2 position,

@@ -100,6 +100,9 @@ Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& 
 void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& batch,
                   LaneColors& out);
 
+// Whether any layer draws trajectories (the film's trajectory.id is then meaningful).
+bool draws_trajectories(const std::vector<PreparedLayer>& layers);
+
 // The trajectory drawn at a point (the topmost trajectories layer's line covering half the
 // pixel there: its index among that layer's trajectories), else kNoLine; the film's
 // trajectory.id.

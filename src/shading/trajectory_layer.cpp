@@ -84,6 +84,7 @@ bool group_compression(int group) {
 
 std::shared_ptr<const TrajectoryGeometry> prepare_trajectories(const TrajectoryLayer& layer,
                                                                const TensorField2& field,
+                                                               const PointLocator& locator,
                                                                const Segmentation& seg,
                                                                double domain_px) {
   TrajectoryParams params;
@@ -92,11 +93,11 @@ std::shared_ptr<const TrajectoryGeometry> prepare_trajectories(const TrajectoryL
   params.separation = layer.separation;
   if (layer.separation_mm > 0 && domain_px > 0)
     params.separation = std::clamp(layer.separation_mm / 25.4 * layer.dpi / domain_px, 2.5e-4, 0.5);
-  const Trajectories t = trace_trajectories(field, seg, params);
+  const Trajectories t = trace_trajectories(field, seg, params, &locator);
   auto g = std::make_shared<TrajectoryGeometry>();
   g->separation = t.separation;
   g->art.dash_px = layer.dash_px;
-  const MeshTensorSource source(field);
+  const MeshTensorSource source(field, locator);
   for (uint32_t i = 0; i < t.lines.size(); ++i)
     add_runs(layer, t.lines[i], i, source, seg.scale, g->art.runs);
   index_line_art(g->art, bounding_box(field.mesh.points));

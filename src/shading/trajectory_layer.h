@@ -79,9 +79,11 @@ EigenField group_field(int group);
 bool group_compression(int group);
 
 // Traces the trajectories of `field` (as segmented) for `layer`; `domain_px`: the domain's
-// width in film pixels (for separation_mm). Computed state of the prepared scene.
+// width in film pixels (for separation_mm); `locator`: the field's (the render's). Computed
+// state of the prepared scene.
 std::shared_ptr<const TrajectoryGeometry> prepare_trajectories(const TrajectoryLayer& layer,
                                                                const TensorField2& field,
+                                                               const PointLocator& locator,
                                                                const Segmentation& seg,
                                                                double domain_px);
 

@@ -26,10 +26,17 @@ class TensorSource {
   virtual std::optional<SymTensor2> sample(Vec2 p) const = 0;
 };
 
-// The piecewise-linear field of a TensorField2.
+// The piecewise-linear field of a TensorField2: with a point locator of its own, or with one
+// already built for a mesh of the same points and triangles (a field and its scaled copy share
+// one), which must outlive the source.
 class MeshTensorSource final : public TensorSource {
  public:
-  explicit MeshTensorSource(const TensorField2& field) : field_(field), locator_(field.mesh) {}
+  explicit MeshTensorSource(const TensorField2& field)
+      : field_(field), own_(std::in_place, field.mesh), locator_(*own_) {}
+  MeshTensorSource(const TensorField2& field, const PointLocator& locator)
+      : field_(field), locator_(locator) {}
+  MeshTensorSource(const MeshTensorSource&) = delete;  // locator_ may point into own_
+  MeshTensorSource& operator=(const MeshTensorSource&) = delete;
   std::optional<SymTensor2> sample(Vec2 p) const override {
     return interpolate(field_, locator_, p);
   }
@@ -38,7 +45,8 @@ class MeshTensorSource final : public TensorSource {
 
  private:
   const TensorField2& field_;
-  PointLocator locator_;
+  std::optional<PointLocator> own_;
+  const PointLocator& locator_;
 };
 
 }  // namespace tl

@@ -112,16 +112,17 @@ TEST(TrajectoryLayer, SeparationOnPaperScalesWithTheFilm) {
   const Segmentation seg = segment_field(field);
   TrajectoryLayer layer;
   layer.separation_mm = 5, layer.dpi = 300;  // 59.06 px
-  const auto narrow = prepare_trajectories(layer, field, seg, 1000);
-  const auto wide = prepare_trajectories(layer, field, seg, 2000);
+  const PointLocator locator(field.mesh);
+  const auto narrow = prepare_trajectories(layer, field, locator, seg, 1000);
+  const auto wide = prepare_trajectories(layer, field, locator, seg, 2000);
   const double width = bounding_box(field.mesh.points).longer_side();
   EXPECT_NEAR(narrow->separation, width * 5 / 25.4 * 300 / 1000, 1e-12);
   EXPECT_NEAR(narrow->separation / wide->separation, 2.0, 1e-12);
   EXPECT_GT(wide->art.runs.size(), narrow->art.runs.size());
   TrajectoryLayer fraction;
   fraction.separation = 0.05;
-  EXPECT_EQ(prepare_trajectories(fraction, field, seg, 1000)->separation,
-            prepare_trajectories(fraction, field, seg, 2000)->separation);
+  EXPECT_EQ(prepare_trajectories(fraction, field, locator, seg, 1000)->separation,
+            prepare_trajectories(fraction, field, locator, seg, 2000)->separation);
 }
 
 }  // namespace
