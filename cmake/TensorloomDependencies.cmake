@@ -38,10 +38,13 @@ endif()
 # that one. Exodus II (libexodusii-dev) ships a static library and a header, no CMake package.
 pkg_check_modules(HDF5_SERIAL QUIET IMPORTED_TARGET hdf5-serial)
 pkg_check_modules(NETCDF QUIET IMPORTED_TARGET netcdf)
+# xxHash (checksums of cache files, the field's digest): its header alone, compiled inline
+# (core/hash.cpp), so the command loads no further library.
+find_path(XXHASH_INCLUDE_DIR xxhash.h)
 find_library(EXODUSII_LIBRARY NAMES exoIIv2c)
 find_path(EXODUSII_INCLUDE_DIR exodusII.h)
 foreach(_dep HDF5_SERIAL:libhdf5-dev NETCDF:libnetcdf-dev EXODUSII_LIBRARY:libexodusii-dev
-             EXODUSII_INCLUDE_DIR:libexodusii-dev)
+             EXODUSII_INCLUDE_DIR:libexodusii-dev XXHASH_INCLUDE_DIR:libxxhash-dev)
   string(REPLACE ":" ";" _pair "${_dep}")
   list(GET _pair 0 _var)
   list(GET _pair 1 _pkg)

@@ -1,11 +1,12 @@
 # One library per pipeline stage; each links only what it needs, so that test binaries stay
 # small and CGAL's -frounding-math never reaches render code.
 
-add_library(tl_core core/error.cpp core/check.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
+add_library(tl_core core/error.cpp core/check.cpp core/hash.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
                     core/file_names.cpp
                     core/interrupt.cpp core/input_file.cpp
                     core/memory_estimate.cpp core/image_files.cpp)
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tl_core SYSTEM PRIVATE ${XXHASH_INCLUDE_DIR})
 target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 tensorloom_target_defaults(tl_core)
 
@@ -44,7 +45,7 @@ add_library(tl_field
   field/field_summary.cpp
   field/mesh_boundary.cpp
   field/field_scale.cpp)
-target_link_libraries(tl_field PUBLIC tl_core PRIVATE fmt::fmt)
+target_link_libraries(tl_field PUBLIC tl_core PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_field)
 
 add_library(tl_sources
@@ -229,6 +230,7 @@ tensorloom_target_defaults(tl_build_info)
 add_executable(tensorloom
   app/main.cpp
   app/isa_guard.cpp
+  app/huge_page_new.cpp
   app/field_options.cpp
   app/cmd_field.cpp
   app/cmd_info.cpp

@@ -16,7 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libcairo2-dev fonts-dejavu-core poppler-utils librsvg2-bin
-  libhdf5-dev libnetcdf-dev libexodusii-dev
+  libhdf5-dev libnetcdf-dev libexodusii-dev libxxhash-dev
   chromium
   python3-dev python3-numpy pybind11-dev python3-pytest python3-meshio
 )

@@ -11,7 +11,7 @@ namespace tl {
 
 void write_checked_file(const std::string& path, const std::string& magic, const std::string& key,
                         const std::string& payload) {
-  const uint64_t size = payload.size(), sum = fnv1a(payload.data(), payload.size());
+  const uint64_t size = payload.size(), sum = xxh3(payload.data(), payload.size());
   write_file_atomically(
       path,
       [&](std::ostream& out) {
@@ -71,7 +71,7 @@ std::optional<std::string> read_checked_file(const std::string& path, const std:
     return std::nullopt;
   }
   std::memcpy(&sum, bytes.data() + head + size, 8);
-  if (sum != fnv1a(bytes.data() + head, size)) {
+  if (sum != xxh3(bytes.data() + head, size)) {
     why = "checksum mismatch (corrupt or tampered)";
     return std::nullopt;
   }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <fmt/core.h>
+#include <tbb/parallel_sort.h>
 
 #include "core/error.h"
 #include "field/eigen2.h"
@@ -20,14 +21,16 @@ std::vector<double> weighted_quantiles(const std::vector<double>& values,
   if (values.empty() || !(total > 0)) return out;
   // (value, index) pairs sorted directly: the order of an index sort by value with ties by
   // index, so the sums below and the result do not depend on the sort's stability, at half
-  // the cost (no indirection into `values` in each comparison).
+  // the cost (no indirection into `values` in each comparison). The order is total, so the
+  // parallel sort gives the same sequence on any number of threads (20 ms of the default
+  // scene's start on one core at 513²).
   struct Ranked {
     double value;
     std::size_t index;
   };
   std::vector<Ranked> order(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) order[i] = {values[i], i};
-  std::sort(order.begin(), order.end(), [](const Ranked& a, const Ranked& b) {
+  tbb::parallel_sort(order.begin(), order.end(), [](const Ranked& a, const Ranked& b) {
     return a.value < b.value || (a.value == b.value && a.index < b.index);
   });
   for (std::size_t k = 0; k < qs.size(); ++k) {

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "core/check.h"
+
 namespace tl {
 
-PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(mesh) {
+PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(&mesh) {
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for (const Vec2& p : mesh.points) {
     xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
@@ -68,6 +70,12 @@ PointLocator::PointLocator(const TriMesh2& mesh) : mesh_(mesh) {
         break;
       }
     }
+}
+
+void PointLocator::follow_move(const TriMesh2& moved) {
+  TL_CHECK(moved.points.empty() || moved.triangles.size() == across_.size(),
+           "a locator follows the mesh it was built on");
+  mesh_ = &moved;
 }
 
 std::optional<PointLocation> PointLocator::locate(Vec2 p) const {

@@ -29,6 +29,11 @@ class PointLocator {
  public:
   explicit PointLocator(const TriMesh2& mesh);
 
+  // The mesh it was built on has been moved into `moved` (its vectors moved with it, so the
+  // same points and triangles at the same addresses): the locator follows it. The pipeline
+  // builds the locator beside the segmentation and then moves the field into its final place.
+  void follow_move(const TriMesh2& moved);
+
   // The triangle holding p, or nothing when p is outside the domain (beyond a relative
   // tolerance of 1e-12 of the triangle's size, so points on the boundary are inside).
   std::optional<PointLocation> locate(Vec2 p) const;
@@ -54,8 +59,8 @@ class PointLocator {
  private:
   // The barycentric weights of p in triangle t (both queries use this one arithmetic).
   std::array<double, 3> weights(uint32_t t, Vec2 p) const {
-    const auto& tri = mesh_.triangles[t];
-    const Vec2 a = mesh_.points[tri[0]], b = mesh_.points[tri[1]], c = mesh_.points[tri[2]];
+    const auto& tri = mesh_->triangles[t];
+    const Vec2 a = mesh_->points[tri[0]], b = mesh_->points[tri[1]], c = mesh_->points[tri[2]];
     const double area2 = cross(b - a, c - a);
     const double w0 = cross(b - p, c - p) / area2;
     const double w1 = cross(c - p, a - p) / area2;
@@ -63,7 +68,7 @@ class PointLocator {
   }
   // Whether p lies in triangle t by the hint margin; `w` gets its weights.
   bool inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const {
-    if (t >= mesh_.triangles.size()) return false;
+    if (t >= mesh_->triangles.size()) return false;
     w = weights(t, p);  // as locate() computes them
     constexpr double kMargin = 1e-6;
     return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
@@ -71,7 +76,7 @@ class PointLocator {
   // locate(p, hint) where the hint failed (`w`: p's weights in it): the walk, then the bins.
   std::optional<PointLocation> locate_near(Vec2 p, uint32_t& hint, std::array<double, 3> w) const;
 
-  const TriMesh2& mesh_;
+  const TriMesh2* mesh_;
   BinGrid grid_;
   std::vector<uint32_t> bin_start_;  // nx*ny + 1 offsets into bin_items_
   std::vector<uint32_t> bin_items_;  // triangle indices

@@ -10,7 +10,7 @@
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLPHSv4\n";
+constexpr char kMagic[] = "TLPHSv5\n";  // v5: XXH3 checksums
 
 }  // namespace
 
@@ -26,7 +26,7 @@ std::string stripe_phase_cache_key(const std::string& field_key, const StripePha
   h = fnv1a(&direct_below, sizeof direct_below, h);
   h = fnv1a(&p.sweeps, sizeof p.sweeps, h);
   h = fnv1a(&p.subdivision, sizeof p.subdivision, h);
-  h = fnv1a(p.frequency_scale.data(), p.frequency_scale.size() * sizeof(double), h);
+  h = xxh3(p.frequency_scale.data(), p.frequency_scale.size() * sizeof(double), h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;

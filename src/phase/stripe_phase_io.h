@@ -1,5 +1,5 @@
 // stripe_phase_io.h — the stripe phase in the cache, in the checked file format of
-// core/checked_file.h (magic "TLPHSv1\n", key, size, payload, checksum), so a second render of
+// core/checked_file.h (magic "TLPHSv5\n", key, size, payload, checksum), so a second render of
 // the same field and period loads it instead of solving again.
 //
 //   const std::string key = stripe_phase_cache_key(field_key, params);

@@ -223,16 +223,24 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, TensorField
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
   check_limits(scene, frame_scene(scene, stages.field), limits);
-  // The scale before the segmentation, not beside it: a field with no stress level is refused
-  // here, before a segmentation that can take minutes (and a cache file nothing can use).
-  stages.scale = resolve_field_scale(stages.field, scene.field.scale);
-  // The segmentation decides on the field in this same scale (segmentation.h).
-  SegmentationParams segmentation = scene.segmentation;
-  segmentation.scale = scene.field.scale;
-  CachedStages cached = prepare_segmentation(stages.field, segmentation, options);
-  TL_CHECK(cached.segmentation->scale == *stages.scale,
-           "the segmentation and the encodings use one field scale");
-  prepare_cells(cached, stages.field, scene.cells, options);
+  // The point locator (60 ms at 513²) beside the scale, the segmentation and the cells (read
+  // from the cache, 70 ms; or made, minutes): it needs only the mesh.
+  CachedStages cached;
+  side_by_side(
+      [&] {
+        // The scale before the segmentation, not beside it: a field with no stress level is
+        // refused here, before a segmentation that can take minutes (and a cache file nothing
+        // can use).
+        stages.scale = resolve_field_scale(stages.field, scene.field.scale);
+        // The segmentation decides on the field in this same scale (segmentation.h).
+        SegmentationParams segmentation = scene.segmentation;
+        segmentation.scale = scene.field.scale;
+        cached = prepare_segmentation(stages.field, segmentation, options);
+        TL_CHECK(cached.segmentation->scale == *stages.scale,
+                 "the segmentation and the encodings use one field scale");
+        prepare_cells(cached, stages.field, scene.cells, options);
+      },
+      [&] { stages.locator = std::make_unique<PointLocator>(stages.field.mesh); });
   stages.segmentation = std::move(*cached.segmentation);
   stages.cells = std::move(*cached.cells);
   stages.field_digest = cached.field_digest;
@@ -254,6 +262,10 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   const Framing framing = frame_scene(scene, stages.field);
   auto p = std::make_unique<PreparedScene>(scene, std::move(stages), framing.camera);
   const TensorField2& field = p->stages.field;
+  if (p->stages.locator) {  // built beside the segmentation, on the field now moved here
+    p->locator = std::move(p->stages.locator);
+    p->locator->follow_move(field.mesh);
+  }
   p->field_scale =
       p->stages.scale ? *p->stages.scale : resolve_field_scale(field, scene.field.scale);
   const double A = p->field_scale.relative_shear_constant;
@@ -271,12 +283,12 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   for (Layer& l : layers) set_field_scale(l, lambda_ref), set_film_scale(l, domain_px);
   const PhaseRequest phases = phase_request(layers);
   if (scene.glyphs) p->glyph_style = scene.glyphs->style;  // its colour range resolved below
-  // The point locator and the colour ranges beside the global phases (read from the cache or
-  // solved): about a tenth and two tenths of a second at 513². The phase side reads only
-  // `phases`, made above; the other side alone touches `layers`.
+  // The colour ranges (and the point locator, when not built already) beside the global phases
+  // (read from the cache or solved): 30 and 50 ms at 513², the phases read. The phase side
+  // reads only `phases`, made above; the other side alone touches `layers`.
   side_by_side(
       [&] {
-        p->locator = std::make_unique<PointLocator>(field.mesh);
+        if (!p->locator) p->locator = std::make_unique<PointLocator>(field.mesh);
         resolve_color_ranges(layers, scene.glyphs ? &p->glyph_style.color : nullptr, field, A);
         for (const Layer& layer : layers) {
           PreparedLayer prepared{layer, nullptr, nullptr};

@@ -48,6 +48,8 @@ struct StageResults {
   std::optional<std::vector<Ellipsoid>> glyphs;  // given: used instead of the scene's placement
   std::optional<FieldScale> scale;  // none: resolved from the field and the scene's "field" keys
   std::optional<FieldDigest> field_digest;  // none: made from the field where a cache needs it
+  // Of field.mesh, built beside the segmentation (prepare_scene); none: assemble_scene builds it.
+  std::unique_ptr<PointLocator> locator;
   bool segmentation_from_cache = false, cells_from_cache = false;
 };
 

@@ -14,7 +14,7 @@
 namespace tl {
 namespace {
 
-constexpr char kMagic[] = "TLSEGv3\n";
+constexpr char kMagic[] = "TLSEGv4\n";  // v4: XXH3 checksums and digest
 // What the same field and parameters segment into: raised with every change of the algorithm
 // that changes a result, so that no cache made by an earlier version is read as this one's
 // (2: issue 33's mirror-symmetric topology — the shortest of duplicate separatrices, mean
@@ -123,11 +123,11 @@ std::string encode_segmentation(const Segmentation& s) {
 }
 
 FieldDigest digest_field(const TensorField2& field) {
-  uint64_t h = fnv1a(kMagic, sizeof(kMagic));
-  h = fnv1a(field.mesh.points.data(), field.mesh.points.size() * sizeof(Vec2), h);
-  h = fnv1a(field.mesh.triangles.data(),
-            field.mesh.triangles.size() * sizeof(field.mesh.triangles[0]), h);
-  h = fnv1a(field.tensors.data(), field.tensors.size() * sizeof(SymTensor2), h);
+  uint64_t h = xxh3(kMagic, sizeof(kMagic));
+  h = xxh3(field.mesh.points.data(), field.mesh.points.size() * sizeof(Vec2), h);
+  h = xxh3(field.mesh.triangles.data(),
+           field.mesh.triangles.size() * sizeof(field.mesh.triangles[0]), h);
+  h = xxh3(field.tensors.data(), field.tensors.size() * sizeof(SymTensor2), h);
   return {h};
 }
 

@@ -1,8 +1,8 @@
 // cache.h — preprocessing runs once: a segmentation is saved under a key made from the field
 // and every parameter, and loaded instead of recomputed when nothing changed.
 //
-// File layout (little endian): "TLSEGv1\n", the 16-hex-digit key, the payload size (u64),
-// the payload, and an FNV-1a 64 checksum of the payload. A file with another key, a wrong
+// File layout (little endian): "TLSEGv4\n", the 16-hex-digit key, the payload size (u64),
+// the payload, and an XXH3 64 checksum of the payload. A file with another key, a wrong
 // size or checksum (truncated, tampered) is not used: the caller recomputes and says why.
 #pragma once
 

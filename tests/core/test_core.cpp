@@ -2,13 +2,16 @@
 // bisection, the table of output kinds, bounding boxes, and the test printers themselves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/bisect.h"
 #include "core/check.h"
 #include "core/error.h"
+#include "core/hash.h"
 #include "core/json_reader.h"
 #include "core/output_kinds.h"
 #include "field/geometry2.h"
@@ -47,6 +50,25 @@ TEST(JsonReader, UnknownKeyNamesTheKeyAndTheFile) {
 
 // A broken invariant is an InternalError naming what should hold and where, never an
 // InputError (which the command would print as the user's mistake, with a fix).
+// xxh3 is xxHash's XXH3_64bits_withSeed: the published value of the empty input, and the same
+// value for the same bytes at any alignment and for every length across the implementation's
+// block sizes (a cache file's checksum must not depend on where its bytes sit in memory).
+TEST(Hash, Xxh3IsTheLibrarysAndIgnoresAlignment) {
+  EXPECT_EQ(xxh3(nullptr, 0), 0x2D06800538D394C2ull);  // xxHash's sanity-check vector
+  std::vector<unsigned char> bytes(4096 + 16);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<unsigned char>(mix64(i));
+  for (std::size_t n : {1u, 3u, 16u, 17u, 128u, 129u, 240u, 241u, 1024u, 4096u}) {
+    const uint64_t at0 = xxh3(bytes.data(), n);
+    std::vector<unsigned char> shifted(n + 8);
+    for (std::size_t offset = 1; offset < 8; ++offset) {
+      std::copy_n(bytes.begin(), n, shifted.begin() + static_cast<std::ptrdiff_t>(offset));
+      EXPECT_EQ(xxh3(shifted.data() + offset, n), at0) << n << " bytes at offset " << offset;
+    }
+    EXPECT_NE(xxh3(bytes.data(), n, 1), at0) << "the seed chains";
+    EXPECT_NE(xxh3(bytes.data() + 1, n), at0) << "other bytes, another hash";
+  }
+}
+
 TEST(Check, BrokenInvariantNamesItselfAndItsPlace) {
   const auto fails = [] { TL_CHECK_MSG(1 + 1 == 3, "arithmetic holds", "seen 2"); };
   EXPECT_THROW(fails(), InternalError);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "common/grid_field.h"
+#include "core/check.h"
 #include "field/point_locator.h"
 #include "sources/plane_cut.h"
 
@@ -41,6 +42,29 @@ TEST(PointLocator, LinearFieldIsInterpolatedExactly) {
     EXPECT_NEAR(t->xy, 0.5 * p.x + 3 * p.y, 1e-12);
     EXPECT_NEAR(t->yy, -p.x + 0.25 * p.y - 2, 1e-12);
   }
+}
+
+// Built on a mesh that then moves into another object (as the pipeline moves the field into the
+// prepared scene), the locator follows it and answers as one built on the moved mesh; one
+// asked to follow another mesh refuses.
+TEST(PointLocator, FollowsItsMeshWhenTheMeshMoves) {
+  TensorField2 f = linear_field(9, 0, 1, 0, 1);
+  const TensorField2 copy = f;
+  PointLocator locator(f.mesh);
+  const TriMesh2 moved = std::move(f.mesh);
+  locator.follow_move(moved);
+  const PointLocator fresh(copy.mesh);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 p{u(rng), u(rng)};
+    const auto a = locator.locate(p), b = fresh.locate(p);
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->triangle, b->triangle);
+    EXPECT_EQ(a->bary, b->bary);
+  }
+  const TensorField2 other = linear_field(5, 0, 1, 0, 1);
+  EXPECT_THROW(locator.follow_move(other.mesh), InternalError);
 }
 
 TEST(PointLocator, BarycentricWeightsReproducePosition) {
