@@ -98,6 +98,9 @@ struct TileMemo {
   std::array<uint32_t, kLanes> field_hint;
   uint32_t jacobian_prim = UINT32_MAX;
   StJacobian jacobian;
+  // Whether the (s, t) rates are computed (reads_cell_rates, or data channels with η): 12 % of
+  // a glyph scene's samples whose plane is only coloured. Without them they stay 0.
+  bool cell_rates = true;
   TileMemo() { field_hint.fill(UINT32_MAX); }
   // The lane a pixel to the left (or, in the packet's first column, above) of `lane`, gathered
   // before it; lane 0's is lane 3 of the packet to the left, whose hint lane 3 still holds.
@@ -161,13 +164,15 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   double pixel_world = 0;
   const Vec3 hit_point{s.position.x, s.position.y, 0};
   if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
-    if (memo.jacobian_prim != hit.prim) {
-      memo.jacobian = st_jacobian(in.scene.triangle_st(hit.prim));
-      memo.jacobian_prim = hit.prim;
+    if (memo.cell_rates) {
+      if (memo.jacobian_prim != hit.prim) {
+        memo.jacobian = st_jacobian(in.scene.triangle_st(hit.prim));
+        memo.jacobian_prim = hit.prim;
+      }
+      const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
+      per_pixel = {scale.divide(d.ds_dx), scale.divide(d.ds_dy), scale.divide(d.dt_dx),
+                   scale.divide(d.dt_dy)};
     }
-    const SurfaceDerivatives d = st_derivatives(memo.jacobian, dpdx, dpdy);
-    per_pixel = {scale.divide(d.ds_dx), scale.divide(d.ds_dy), scale.divide(d.dt_dx),
-                 scale.divide(d.dt_dy)};
     pixel_world = scale.divide(std::sqrt(0.5 * (dot(dpdx, dpdx) + dot(dpdy, dpdy))));
   }
   b.ds_dx[j] = per_pixel.ds_dx, b.ds_dy[j] = per_pixel.ds_dy;
@@ -297,7 +302,9 @@ class TileRenderer {
         spp_(static_cast<uint32_t>(rs.spp)),
         strata_(pixel_strata(spp_)),
         data_from_sample_(spp_ == 1 && rs.data_channels),
-        shadows_(in.glyph_style.shadows && !in.scene.glyphs().empty()) {}
+        shadows_(in.glyph_style.shadows && !in.scene.glyphs().empty()) {
+    memo_.cell_rates = rs.data_channels || reads_cell_rates(in.layers);
+  }
 
   void render() {
     const int bx0 = tile_.x0 - tile_.x0 % kBlock, by0 = tile_.y0 - tile_.y0 % kBlock;

@@ -167,6 +167,14 @@ void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& 
   store(r, out.r), store(g, out.g), store(bl, out.b), store(a, out.a);
 }
 
+bool reads_cell_rates(const std::vector<PreparedLayer>& layers) {
+  return std::any_of(layers.begin(), layers.end(), [](const PreparedLayer& l) {
+    const LayerKind& k = l.layer.kind;
+    return !std::holds_alternative<ScalarColorLayer>(k) &&
+           !std::holds_alternative<TopologyLayer>(k) && !std::holds_alternative<TrajectoryLayer>(k);
+  });
+}
+
 bool draws_trajectories(const std::vector<PreparedLayer>& layers) {
   return std::any_of(layers.begin(), layers.end(),
                      [](const PreparedLayer& l) { return l.trajectories != nullptr; });

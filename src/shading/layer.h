@@ -100,6 +100,11 @@ Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& 
 void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& batch,
                   LaneColors& out);
 
+// Whether any layer reads the cell parameterization's rates per pixel (the (s, t) derivatives
+// and η of Eq. 3): patterns and the debug views do; colour, topology and trajectory layers do
+// not, and a render of only those (with no data channels) skips computing them.
+bool reads_cell_rates(const std::vector<PreparedLayer>& layers);
+
 // Whether any layer draws trajectories (the film's trajectory.id is then meaningful).
 bool draws_trajectories(const std::vector<PreparedLayer>& layers);
 
