@@ -168,7 +168,7 @@ add_library(tl_output output/exr_writer.cpp output/exr_reader.cpp output/exr_com
                       output/flip.cpp)
 target_link_libraries(tl_output PUBLIC tl_render PRIVATE OpenEXR::OpenEXR Imath::Imath)
 tensorloom_target_defaults(tl_output)
-add_library(tl_preview output/preview_writer.cpp output/segmentation_png.cpp
+add_library(tl_preview output/preview_writer.cpp output/quantize8.cpp output/segmentation_png.cpp
                        output/difference_png.cpp output/rgb_image.cpp output/exr_preview.cpp)
 target_link_libraries(tl_preview PUBLIC tl_render tl_segmentation tl_output)
 tensorloom_target_defaults(tl_preview)

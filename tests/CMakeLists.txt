@@ -189,7 +189,7 @@ target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DI
 tensorloom_test(test_figure figure/test_figure.cpp)
 target_link_libraries(test_figure PRIVATE tl_pipeline_output fmt::fmt)
 
-tensorloom_test(test_output output/test_output.cpp pipeline/test_test_suite.cpp
+tensorloom_test(test_output output/test_output.cpp output/test_quantize8.cpp pipeline/test_test_suite.cpp
                             pipeline/test_provenance.cpp output/test_flip.cpp
                             pipeline/test_trajectory_channel.cpp)
 target_link_libraries(test_output PRIVATE tl_pipeline tl_pipeline_output tl_output tl_preview

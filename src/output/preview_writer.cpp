@@ -9,6 +9,7 @@
 #include "core/file_names.h"
 #include "core/image_files.h"
 #include "core/output_kinds.h"
+#include "output/quantize8.h"
 #include "shading/color.h"
 
 namespace tl {
@@ -55,6 +56,12 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   // zlib level 3, not libpng's 6: Fig. 4c at 2048² renders to PNG 10 % faster (the encoder
   // runs in the band sink, beside the renderer) for a file 6 % larger (docs/performance.md).
   set("png:compressionLevel", 3);
+  // No row filter (PNG_FILTER_NONE), not libpng's choice among all five per row: the filters'
+  // trials were 7 % of a poster's process, and on these pictures (flat colour, stripes, the
+  // samples' noise at edges) no filter also gives the smaller file (Fig. 4c at 2048²: 2.80
+  // against 3.34 MB; Fig. 5a 1.20 against 1.20; a poster band 25.1 against 25.5).
+  constexpr int kPngFilterNone = 0x08;
+  set("png:filter", kPngFilterNone);
   std::string error;
   s.out = image_plugin().create_writer(s.temporary, s.temporary, spec, error);
   if (!s.out)
@@ -77,19 +84,21 @@ void PreviewWriter::write_band(const FilmBand& band) {
   std::vector<uint8_t> narrow;
   const std::size_t n = band.pixels.size() * 4;
   (s.sixteen_bit ? wide.resize(n) : narrow.resize(n));
+  const Quantizer8 &srgb8 = srgb8_table(), &linear8 = linear8_table();
   for (std::size_t i = 0; i < band.pixels.size(); ++i) {
     const FilmPixel& p = band.pixels[i];
     const double a = clamp01(p.a);
     const double inv = a > 0 ? 1.0 / a : 0.0;
+    if (!s.sixteen_bit) {  // the same bytes as below, by table (quantize8.h)
+      uint8_t* out = &narrow[4 * i];
+      out[0] = srgb8(p.r * inv), out[1] = srgb8(p.g * inv), out[2] = srgb8(p.b * inv);
+      out[3] = linear8(a);
+      continue;
+    }
     const double v[4] = {linear_to_srgb(p.r * inv), linear_to_srgb(p.g * inv),
                          linear_to_srgb(p.b * inv), a};
-    for (int c = 0; c < 4; ++c) {
-      const double q = std::round(v[c] * levels);
-      if (s.sixteen_bit)
-        wide[4 * i + static_cast<std::size_t>(c)] = static_cast<uint16_t>(q);
-      else
-        narrow[4 * i + static_cast<std::size_t>(c)] = static_cast<uint8_t>(q);
-    }
+    for (int c = 0; c < 4; ++c)
+      wide[4 * i + static_cast<std::size_t>(c)] = static_cast<uint16_t>(std::round(v[c] * levels));
   }
   const int y0 = band.rect.y0 - s.window.y0, y1 = band.rect.y1 - s.window.y0;
   const std::string error = s.sixteen_bit ? s.out->write_rows(y0, y1, true, wide.data())

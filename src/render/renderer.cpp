@@ -98,9 +98,10 @@ struct TileMemo {
   std::array<uint32_t, kLanes> field_hint;
   uint32_t jacobian_prim = UINT32_MAX;
   StJacobian jacobian;
-  // Whether the (s, t) rates are computed (reads_cell_rates, or data channels with η): 12 % of
-  // a glyph scene's samples whose plane is only coloured. Without them they stay 0.
-  bool cell_rates = true;
+  // Where the (s, t) rates are computed (cell_rates_read, or everywhere for data channels
+  // with η): 12 % of a glyph scene's samples whose plane is only coloured, 6 % of a poster's.
+  // Where not, they stay 0.
+  CellRates cell_rates = CellRates::kEverywhere;
   TileMemo() { field_hint.fill(UINT32_MAX); }
   // The lane a pixel to the left (or, in the packet's first column, above) of `lane`, gathered
   // before it; lane 0's is lane 3 of the packet to the left, whose hint lane 3 still holds.
@@ -164,7 +165,8 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   double pixel_world = 0;
   const Vec3 hit_point{s.position.x, s.position.y, 0};
   if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
-    if (memo.cell_rates) {
+    if (memo.cell_rates == CellRates::kEverywhere ||
+        (memo.cell_rates == CellRates::kWhereNoPhase && !at)) {
       if (memo.jacobian_prim != hit.prim) {
         memo.jacobian = st_jacobian(in.scene.triangle_st(hit.prim));
         memo.jacobian_prim = hit.prim;
@@ -303,7 +305,9 @@ class TileRenderer {
         strata_(pixel_strata(spp_)),
         data_from_sample_(spp_ == 1 && rs.data_channels),
         shadows_(in.glyph_style.shadows && !in.scene.glyphs().empty()) {
-    memo_.cell_rates = rs.data_channels || reads_cell_rates(in.layers);
+    memo_.cell_rates = rs.data_channels ? CellRates::kEverywhere
+                                        : cell_rates_read(in.layers, in.phase_minor != nullptr,
+                                                          in.phase_major != nullptr);
   }
 
   void render() {

@@ -167,12 +167,22 @@ void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& 
   store(r, out.r), store(g, out.g), store(bl, out.b), store(a, out.a);
 }
 
-bool reads_cell_rates(const std::vector<PreparedLayer>& layers) {
-  return std::any_of(layers.begin(), layers.end(), [](const PreparedLayer& l) {
+CellRates cell_rates_read(const std::vector<PreparedLayer>& layers, bool has_phase_minor,
+                          bool has_phase_major) {
+  CellRates most = CellRates::kNowhere;
+  for (const PreparedLayer& l : layers) {
     const LayerKind& k = l.layer.kind;
-    return !std::holds_alternative<ScalarColorLayer>(k) &&
-           !std::holds_alternative<TopologyLayer>(k) && !std::holds_alternative<TrajectoryLayer>(k);
-  });
+    CellRates here = CellRates::kEverywhere;
+    if (std::holds_alternative<ScalarColorLayer>(k) || std::holds_alternative<TopologyLayer>(k) ||
+        std::holds_alternative<TrajectoryLayer>(k))
+      here = CellRates::kNowhere;
+    if (const auto* s = std::get_if<StripeLayer>(&k);
+        s && s->coordinates == PatternCoordinates::kGlobal &&
+        (s->direction == StripeDirection::kMajor ? has_phase_major : has_phase_minor))
+      here = CellRates::kWhereNoPhase;  // stripe_layer.cpp reads η of the cell only there
+    most = std::max(most, here);
+  }
+  return most;
 }
 
 bool draws_trajectories(const std::vector<PreparedLayer>& layers) {

@@ -100,10 +100,14 @@ Rgba shade_layers(const std::vector<PreparedLayer>& layers, const ShadingPoint& 
 void shade_layers(const std::vector<PreparedLayer>& layers, const ShadingBatch& batch,
                   LaneColors& out);
 
-// Whether any layer reads the cell parameterization's rates per pixel (the (s, t) derivatives
-// and η of Eq. 3): patterns and the debug views do; colour, topology and trajectory layers do
-// not, and a render of only those (with no data channels) skips computing them.
-bool reads_cell_rates(const std::vector<PreparedLayer>& layers);
+// Where the layers read the cell parameterization's rates per pixel (the (s, t) derivatives and
+// η of Eq. 3): patterns over cell coordinates and the debug views everywhere; stripes over a
+// global phase only where the sample has no phase (outside the field's mesh, or no phase
+// solved for their field); colour, topology and trajectory layers nowhere. A colour-only
+// render (no data channels) computes them only there.
+enum class CellRates { kNowhere, kWhereNoPhase, kEverywhere };
+CellRates cell_rates_read(const std::vector<PreparedLayer>& layers, bool has_phase_minor,
+                          bool has_phase_major);
 
 // Whether any layer draws trajectories (the film's trajectory.id is then meaningful).
 bool draws_trajectories(const std::vector<PreparedLayer>& layers);

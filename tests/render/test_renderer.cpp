@@ -112,41 +112,49 @@ TEST(Renderer, ColourOnlyKeepsTheColourAndLeavesTheDataEmpty) {
   }
 }
 
-// A scene of colour layers alone skips the cell rates ((s, t) derivatives, η) in a colour-only
-// render; its colours are those of the same scene with a pattern layer of opacity 0 above
-// them, which makes the renderer compute the rates.
-TEST(Renderer, ColourLayersAloneSkipTheCellRatesAndKeepTheirColours) {
-  const auto render_with = [](bool with_pattern) {
+// Colour layers alone skip the cell rates ((s, t) derivatives, η) in a colour-only render, and
+// stripes over a global phase need them only where a sample has no phase: the colours are
+// those of the same layers with a debug view of opacity 0 above them, which makes the renderer
+// compute the rates everywhere.
+TEST(Renderer, LayersThatDoNotReadTheCellRatesSkipThemAndKeepTheirColours) {
+  Layer colour;
+  colour.kind = ScalarColorLayer{Scalar::kVonMises, ColorMap::kViridis, true, 0, 1};
+  const Layer global_stripes = testing::small_scene_desc().layers[1];
+  const auto render_with = [](std::vector<Layer> layers, bool everywhere, CellRates expected) {
     SceneDesc d = testing::small_scene_desc();
-    Layer colour;
-    colour.kind = ScalarColorLayer{Scalar::kVonMises, ColorMap::kViridis, true, 0, 1};
-    d.layers = {colour};
-    if (with_pattern) {
-      Layer invisible = testing::small_scene_desc().layers[1];  // the fixture's stripes
+    if (everywhere) {
+      Layer invisible = testing::small_scene_desc().layers[0];  // the fixture's debug view
       invisible.opacity = 0;
-      d.layers.push_back(invisible);
+      layers.push_back(invisible);
     }
+    d.layers = layers;
     StageResults stages;
     stages.field = make_builtin_field(d.field.builtin);
     stages.segmentation = segment_field(stages.field, d.segmentation);
     stages.cells = build_cell_geometry(stages.field, stages.segmentation, d.cells);
     const std::unique_ptr<PreparedScene> p = assemble_scene(d, std::move(stages));
-    EXPECT_EQ(reads_cell_rates(p->layers), with_pattern);
+    EXPECT_EQ(cell_rates_read(p->layers, p->phase_minor.has_value(), p->phase_major.has_value()),
+              everywhere ? CellRates::kEverywhere : expected);
     RenderSettings s = p->settings;
     s.spp = 4, s.seed = 7, s.data_channels = false;
     return render_window(p->inputs(), s);
   };
-  const FilmBand skipped = render_with(false), computed = render_with(true);
-  ASSERT_EQ(skipped.pixels.size(), computed.pixels.size());
-  int coloured = 0;
-  for (std::size_t i = 0; i < skipped.pixels.size(); ++i) {
-    const FilmPixel &a = skipped.pixels[i], &b = computed.pixels[i];
-    ASSERT_EQ(a.r, b.r) << i;
-    ASSERT_EQ(a.g, b.g) << i;
-    ASSERT_EQ(a.b, b.b) << i;
-    coloured += a.r != skipped.pixels[0].r;
+  for (const auto& [layers, rule] :
+       {std::pair{std::vector<Layer>{colour}, CellRates::kNowhere},
+        std::pair{std::vector<Layer>{colour, global_stripes}, CellRates::kWhereNoPhase}}) {
+    const FilmBand skipped = render_with(layers, false, rule),
+                   computed = render_with(layers, true, rule);
+    ASSERT_EQ(skipped.pixels.size(), computed.pixels.size());
+    int coloured = 0;
+    for (std::size_t i = 0; i < skipped.pixels.size(); ++i) {
+      const FilmPixel &a = skipped.pixels[i], &b = computed.pixels[i];
+      ASSERT_EQ(a.r, b.r) << i;
+      ASSERT_EQ(a.g, b.g) << i;
+      ASSERT_EQ(a.b, b.b) << i;
+      coloured += a.r != skipped.pixels[0].r;
+    }
+    EXPECT_GT(coloured, 0);  // the picture varies
   }
-  EXPECT_GT(coloured, 0);  // the colour layer varies across the picture
 }
 
 // The world point under pixel centre (x, y) of the fixture's top-down orthographic camera.
