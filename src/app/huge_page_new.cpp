@@ -13,14 +13,24 @@
 // glibc.malloc.hugetlb=1), but reads that only from the environment at exec.
 //
 // Only in the command: a shared library (the Python module) does not own the process's
-// operator new. Not under AddressSanitizer, which brings its own.
+// operator new. Not under the sanitizers, which bring their own.
 #include <sys/mman.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <new>
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || \
+    __has_feature(thread_sanitizer)
+#define TENSORLOOM_SANITIZED_ALLOCATOR 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define TENSORLOOM_SANITIZED_ALLOCATOR 1
+#endif
+
+#if !defined(TENSORLOOM_SANITIZED_ALLOCATOR)
 
 namespace {
 

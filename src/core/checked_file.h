@@ -1,6 +1,6 @@
 // checked_file.h — a payload saved with a magic line, a 16-character key, its size and an
-// XXH3 64 checksum (core/hash.h), so that a reader can tell "made for other inputs", "truncated" and
-// "corrupt" apart from a good file (the cache files of the segmentation and cell stages).
+// XXH3 64 checksum (core/hash.h), so that a reader can tell "made for other inputs", "truncated"
+// and "corrupt" apart from a good file (the cache files of the segmentation and cell stages).
 #pragma once
 
 #include <optional>

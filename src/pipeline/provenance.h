@@ -44,7 +44,8 @@ RecordedRender recorded_render(const std::string& file, const std::string& prove
 // scene's hash that of the scene without it.
 std::string without_crop(const std::string& provenance);
 
-// An input file as the provenance lists it: its name, size and FNV-1a of its bytes (kept FNV-1a: older EXRs compare against it).
+// An input file as the provenance lists it: its name, size and FNV-1a of its bytes (kept FNV-1a:
+// older EXRs compare against it).
 nlohmann::json describe_input_file(const std::string& path);
 
 }  // namespace tl
