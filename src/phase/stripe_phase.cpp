@@ -652,24 +652,55 @@ PhaseSample sample_solved_triangle(const StripePhase& phase, std::size_t t,
   return s;
 }
 
+// i / k for the lattice of a triangle cut k times: the same quotients, looked up for the small
+// k the phase mesh uses (the table is filled by the same division).
+double lattice_fraction(int i, int k) {
+  constexpr int kTabled = kMaxSubdivision;
+  static const auto table = [] {
+    std::array<std::array<double, kTabled + 1>, kTabled + 1> t{};
+    for (int kk = 1; kk <= kTabled; ++kk)
+      for (int ii = 0; ii <= kk; ++ii) t[kk][ii] = static_cast<double>(ii) / kk;
+    return t;
+  }();
+  if (k <= kTabled && i >= 0 && i <= k)
+    return table[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+  return static_cast<double>(i) / k;
+}
+
 }  // namespace
+
+SolvedLocation locate_solved(int subdivision, const TriMesh2& mesh, uint32_t triangle,
+                             const std::array<double, 3>& bary) {
+  const auto& tri = mesh.triangles[triangle];
+  const std::array<Vec2, 3> p{mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
+  const int k = subdivision;
+  SolvedLocation at;
+  at.subdivision = k;
+  if (k <= 1) {
+    at.triangle = triangle, at.corner = p, at.bary = bary;
+    return at;
+  }
+  // The sub-triangle holding the point (subdivided_mesh.h), its corners from the lattice.
+  const SubTriangle sub = locate_sub_triangle(k, bary);
+  for (int c = 0; c < 3; ++c) {
+    const double bi = lattice_fraction(sub.corner[c][0], k);
+    const double bj = lattice_fraction(sub.corner[c][1], k);
+    at.corner[c] = p[0] + bi * (p[1] - p[0]) + bj * (p[2] - p[0]);
+  }
+  const std::size_t kk = static_cast<std::size_t>(k);
+  at.triangle = triangle * kk * kk + sub.local;
+  at.bary = sub.bary;
+  return at;
+}
+
+PhaseSample sample_phase(const StripePhase& phase, const SolvedLocation& at) {
+  TL_CHECK(at.subdivision == phase.subdivision, "a location for the phase's subdivision");
+  return sample_solved_triangle(phase, at.triangle, at.corner, at.bary);
+}
 
 PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_t triangle,
                          const std::array<double, 3>& bary) {
-  const auto& tri = mesh.triangles[triangle];
-  const std::array<Vec2, 3> p{mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
-  const int k = phase.subdivision;
-  if (k <= 1) return sample_solved_triangle(phase, triangle, p, bary);
-  // The sub-triangle holding the point (subdivided_mesh.h), its corners from the lattice.
-  const SubTriangle sub = locate_sub_triangle(k, bary);
-  std::array<Vec2, 3> q;
-  for (int c = 0; c < 3; ++c) {
-    const double bi = static_cast<double>(sub.corner[c][0]) / k;
-    const double bj = static_cast<double>(sub.corner[c][1]) / k;
-    q[c] = p[0] + bi * (p[1] - p[0]) + bj * (p[2] - p[0]);
-  }
-  const std::size_t kk = static_cast<std::size_t>(k);
-  return sample_solved_triangle(phase, triangle * kk * kk + sub.local, q, sub.bary);
+  return sample_phase(phase, locate_solved(phase.subdivision, mesh, triangle, bary));
 }
 
 }  // namespace tl

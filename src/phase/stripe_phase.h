@@ -130,6 +130,24 @@ struct PhaseSample {
 PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_t triangle,
                          const std::array<double, 3>& bary);
 
+// Where a point of a field triangle lies on a mesh solved on (its sub-triangle when the field's
+// triangles are cut `subdivision`² times): found once per sample and shared by the phases cut
+// alike (both of a render, as a rule), so the renderer locates a sample once, not per phase.
+//
+//   const SolvedLocation at = locate_solved(minor.subdivision, mesh, triangle, bary);
+//   sample_phase(minor, at), sample_phase(major, at);  // = sample_phase(·, mesh, triangle, bary)
+struct SolvedLocation {
+  int subdivision = 1;
+  std::size_t triangle = 0;      // on the mesh solved on
+  std::array<Vec2, 3> corner{};  // its corners in the plane
+  std::array<double, 3> bary{};  // the point's barycentric coordinates in it
+};
+SolvedLocation locate_solved(int subdivision, const TriMesh2& mesh, uint32_t triangle,
+                             const std::array<double, 3>& bary);
+// The same bits as sample_phase(phase, mesh, triangle, bary) for the location of that point;
+// `at` is located for phase.subdivision (checked).
+PhaseSample sample_phase(const StripePhase& phase, const SolvedLocation& at);
+
 // θ(b) of a fork triangle: 0 at corner 0, 2π/3 at corner 1, 4π/3 at corner 2, linear along the
 // sides and constant along rays from the centroid; it jumps by 2π on the segment from the
 // centroid to corner 0.

@@ -102,6 +102,9 @@ struct TileMemo {
   // with η): 12 % of a glyph scene's samples whose plane is only coloured, 6 % of a poster's.
   // Where not, they stay 0.
   CellRates cell_rates = CellRates::kEverywhere;
+  // Whether plane hits need their ray differentials at all (the rates, pixel_world, the phases'
+  // derivatives): not for colour layers alone in a colour-only render (pixel_size_read).
+  bool differentials = true;
   TileMemo() { field_hint.fill(UINT32_MAX); }
   // The lane a pixel to the left (or, in the packet's first column, above) of `lane`, gathered
   // before it; lane 0's is lane 3 of the packet to the left, whose hint lane 3 still holds.
@@ -118,8 +121,12 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
       py{scale.divide(dpdy.x), scale.divide(dpdy.y)};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
   // The phase in periods at the hit and its derivatives per pixel.
+  // Both phases are cut alike as a rule (their periods are one): then one location serves both.
+  std::optional<SolvedLocation> solved;
   const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
-    const PhaseSample s = sample_phase(phase, in.field.mesh, at.triangle, at.bary);
+    if (!solved || solved->subdivision != phase.subdivision)
+      solved = locate_solved(phase.subdivision, in.field.mesh, at.triangle, at.bary);
+    const PhaseSample s = sample_phase(phase, *solved);
     value = kPerPeriod * s.phase;
     d_dx = kPerPeriod * dot(s.gradient, px);
     d_dy = kPerPeriod * dot(s.gradient, py);
@@ -164,7 +171,7 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   SurfaceDerivatives per_pixel;
   double pixel_world = 0;
   const Vec3 hit_point{s.position.x, s.position.y, 0};
-  if (hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
+  if (memo.differentials && hit_differentials(rays, hit_point, {0, 0, 1}, dpdx, dpdy)) {
     if (memo.cell_rates == CellRates::kEverywhere ||
         (memo.cell_rates == CellRates::kWhereNoPhase && !at)) {
       if (memo.jacobian_prim != hit.prim) {
@@ -308,6 +315,8 @@ class TileRenderer {
     memo_.cell_rates = rs.data_channels ? CellRates::kEverywhere
                                         : cell_rates_read(in.layers, in.phase_minor != nullptr,
                                                           in.phase_major != nullptr);
+    memo_.differentials = memo_.cell_rates != CellRates::kNowhere || pixel_size_read(in.layers) ||
+                          in.phase_minor != nullptr || in.phase_major != nullptr;
   }
 
   void render() {

@@ -185,6 +185,12 @@ CellRates cell_rates_read(const std::vector<PreparedLayer>& layers, bool has_pha
   return most;
 }
 
+bool pixel_size_read(const std::vector<PreparedLayer>& layers) {
+  return std::any_of(layers.begin(), layers.end(), [](const PreparedLayer& l) {
+    return !std::holds_alternative<ScalarColorLayer>(l.layer.kind);
+  });
+}
+
 bool draws_trajectories(const std::vector<PreparedLayer>& layers) {
   return std::any_of(layers.begin(), layers.end(),
                      [](const PreparedLayer& l) { return l.trajectories != nullptr; });

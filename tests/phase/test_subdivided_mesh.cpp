@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "common/grid_field.h"
 #include "field/geometry2.h"
@@ -68,6 +69,44 @@ TEST(SubdividedMesh, CutsEveryTriangleIntoKSquaredThatTileIt) {
         EXPECT_EQ(m.points[v], f.mesh.points[v]);
       }
     }
+  }
+}
+
+// The edges are counted and numbered whatever the vertex numbering (a renumbered field's edges
+// do not come in the grid's order): the count against a set of the edges, and the cut mesh
+// conforming across every field edge (a wrong edge number leaves a sub-edge used once inside).
+TEST(SubdividedMesh, RenumberedVerticesGiveTheSameCountAndAConformingMesh) {
+  TensorField2 f = testing::grid_field(6, {0, 0}, {1, 1}, linear_tensor);
+  const std::size_t n = f.mesh.points.size();
+  std::vector<uint32_t> to(n);
+  for (std::size_t v = 0; v < n; ++v)
+    to[v] = static_cast<uint32_t>((v * 17 + 5) % n);  // 17 ⊥ 36: a permutation
+  TensorField2 g = f;
+  for (std::size_t v = 0; v < n; ++v) {
+    g.mesh.points[to[v]] = f.mesh.points[v];
+    g.tensors[to[v]] = f.tensors[v];
+  }
+  for (auto& t : g.mesh.triangles)
+    for (uint32_t& v : t) v = to[v];
+  std::set<std::pair<uint32_t, uint32_t>> edges;
+  for (const auto& t : g.mesh.triangles)
+    for (int c = 0; c < 3; ++c)
+      edges.insert({std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])});
+  for (int k : {2, 3, 4}) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    EXPECT_EQ(subdivided_vertex_count(g.mesh, k),
+              n + edges.size() * (kk - 1) + g.mesh.triangles.size() * (kk - 1) * (kk - 2) / 2);
+    const TriMesh2 m = subdivide_field(g, k, {}).field.mesh;
+    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    for (const auto& t : m.triangles)
+      for (int c = 0; c < 3; ++c)
+        ++uses[{std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])}];
+    int boundary = 0;
+    for (const auto& [edge, count] : uses) {
+      ASSERT_LE(count, 2);
+      boundary += count == 1;
+    }
+    EXPECT_EQ(boundary, 4 * 5 * k);  // the square's sides: 20 field edges, k pieces each
   }
 }
 

@@ -112,10 +112,10 @@ TEST(Renderer, ColourOnlyKeepsTheColourAndLeavesTheDataEmpty) {
   }
 }
 
-// Colour layers alone skip the cell rates ((s, t) derivatives, η) in a colour-only render, and
-// stripes over a global phase need them only where a sample has no phase: the colours are
-// those of the same layers with a debug view of opacity 0 above them, which makes the renderer
-// compute the rates everywhere.
+// Colour layers alone skip the cell rates ((s, t) derivatives, η) and the ray differentials in a
+// colour-only render, and stripes over a global phase need them only where a sample has no phase:
+// the colours are those of the same layers with a debug view of opacity 0 above them, which makes
+// the renderer compute the rates everywhere.
 TEST(Renderer, LayersThatDoNotReadTheCellRatesSkipThemAndKeepTheirColours) {
   Layer colour;
   colour.kind = ScalarColorLayer{Scalar::kVonMises, ColorMap::kViridis, true, 0, 1};
@@ -135,6 +135,8 @@ TEST(Renderer, LayersThatDoNotReadTheCellRatesSkipThemAndKeepTheirColours) {
     const std::unique_ptr<PreparedScene> p = assemble_scene(d, std::move(stages));
     EXPECT_EQ(cell_rates_read(p->layers, p->phase_minor.has_value(), p->phase_major.has_value()),
               everywhere ? CellRates::kEverywhere : expected);
+    // Colour alone skips the ray differentials too (nothing reads the pixel's size).
+    EXPECT_EQ(pixel_size_read(p->layers), everywhere || expected != CellRates::kNowhere);
     RenderSettings s = p->settings;
     s.spp = 4, s.seed = 7, s.data_channels = false;
     return render_window(p->inputs(), s);
