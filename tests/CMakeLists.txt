@@ -181,7 +181,7 @@ target_link_libraries(test_shading PRIVATE tl_pipeline)
 target_compile_definitions(test_shading PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 tensorloom_test(test_scene scene/test_scene_file.cpp scene/test_print_size.cpp
-  pipeline/test_side_by_side.cpp)
+  pipeline/test_side_by_side.cpp pipeline/test_phases_beside_segmentation.cpp)
 target_link_libraries(test_scene PRIVATE tl_pipeline)
 target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

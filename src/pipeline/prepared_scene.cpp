@@ -54,6 +54,8 @@ struct PhaseRequest {
   std::optional<EigenvalueMapping> mapping[2];
 };
 
+using PhaseSetups = std::array<std::optional<PhaseSetup>, 2>;  // minor, major
+
 PhaseRequest phase_request(const std::vector<Layer>& layers) {
   PhaseRequest r;
   for (const Layer& l : layers) {
@@ -77,10 +79,13 @@ double default_pixel(const TensorField2& field, const Framing& framing) {
   return bounding_box(field.mesh.points).longer_side() / std::max(framing.width, framing.height);
 }
 
-void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const Framing& framing,
-                           const PipelineOptions* cache) {
-  const TensorField2& field = p.stages.field;
-  if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty()) return;
+// The setups of the phases `request` asks for ([1]: the major field's stripes; [0]: the
+// minor's), refused before any solve when the two solves cannot fit together.
+PhaseSetups plan_global_phases(const TensorField2& field, const PhaseRequest& request,
+                               const Framing& framing, const std::string& scene_path) {
+  PhaseSetups setup;
+  if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty())
+    return setup;
   const double pixel = default_pixel(field, framing);
   // The period in world units to 40 bits: a period on paper or on the domain comes back from
   // pixels with a rounding that differs with the film's size, and one phase (one cache file)
@@ -90,33 +95,52 @@ void prepare_global_phases(PreparedScene& p, const PhaseRequest& request, const 
     const double mantissa = std::frexp(px * pixel, &exponent);
     return std::ldexp(std::round(std::ldexp(mantissa, 40)), exponent - 40);
   };
-  std::optional<PhaseSetup> setup[2];  // [1]: the major field's stripes; [0]: the minor's
   for (int k = 0; k < 2; ++k)
     if (request.wanted_px[k] > 0)
       setup[k] = phase_setup(field, k == 1 ? EigenField::kMajor : EigenField::kMinor,
                              world_period(request.wanted_px[k]),
                              request.eq5[k] ? request.mapping[k] : std::nullopt);
   // Both solves at once, each on its mesh cut as its period asks (phase_setup.h: 0.7 kB a
-  // vertex), refused before they start when they cannot fit. A phase on the field's own mesh
-  // is in the preparation's estimate already (check_preparation_memory).
+  // vertex). A phase on the field's own mesh is in the preparation's estimate already
+  // (check_preparation_memory).
   double vertices = 0;
   for (const std::optional<PhaseSetup>& s : setup)
     if (s && s->params.subdivision > 1)
       vertices += static_cast<double>(subdivided_vertex_count(field.mesh, s->params.subdivision));
-  check_memory_estimate(700 * vertices, p.scene.path, "layers",
+  check_memory_estimate(700 * vertices, scene_path, "layers",
                         fmt::format("solving the stripe phases on {:.0f} vertices", vertices),
                         "lower the film's size or raise the layers' period");
-  const FieldDigest digest = !cache                  ? FieldDigest{}
-                             : p.stages.field_digest ? *p.stages.field_digest
-                                                     : digest_field(field);
+  return setup;
+}
+
+// The phases of `setup`, read from the cache or solved. `digest`: the field's, where known.
+GlobalPhases solve_global_phases(const TensorField2& field, const PhaseSetups& setup,
+                                 const std::optional<FieldDigest>& known,
+                                 const PipelineOptions* cache) {
+  GlobalPhases phases;
+  if (!setup[0] && !setup[1]) return phases;
+  const FieldDigest digest = !cache ? FieldDigest{} : known ? *known : digest_field(field);
   // The two solves are independent (same bits whichever runs first): one per core.
   side_by_side(
       [&] {
-        if (setup[1]) p.phase_major = prepare_stripe_phase(field, digest, *setup[1], cache);
+        if (setup[1]) phases.major = prepare_stripe_phase(field, digest, *setup[1], cache);
       },
       [&] {
-        if (setup[0]) p.phase_minor = prepare_stripe_phase(field, digest, *setup[0], cache);
+        if (setup[0]) phases.minor = prepare_stripe_phase(field, digest, *setup[0], cache);
       });
+  return phases;
+}
+
+// The scene's layers in the field's scale and the film's (λ_ref, the domain's width in pixels
+// at the default framing, as the phases take pixels: default_pixel).
+std::vector<Layer> resolved_layers(const SceneDesc& scene, const TensorField2& field,
+                                   const Framing& framing, double lambda_ref) {
+  std::vector<Layer> layers = scene.layers;
+  const Box2 box = bounding_box(field.mesh.points);
+  const double domain_px =
+      field.mesh.points.empty() ? 0 : (box.hi.x - box.lo.x) / default_pixel(field, framing);
+  for (Layer& l : layers) set_field_scale(l, lambda_ref), set_film_scale(l, domain_px);
+  return layers;
 }
 
 }  // namespace
@@ -222,16 +246,23 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, TensorField
                            "field");
   // The crop and the limits are checked before any long work (bands keep memory bounded
   // whatever the size, but time grows with it).
-  check_limits(scene, frame_scene(scene, stages.field), limits);
-  // The point locator (60 ms at 513²) beside the scale, the segmentation and the cells (read
-  // from the cache, 70 ms; or made, minutes): it needs only the mesh.
+  const Framing framing = frame_scene(scene, stages.field);
+  check_limits(scene, framing, limits);
+  // The scale first: a field with no stress level is refused here, before a segmentation that
+  // can take minutes (and a cache file nothing can use); the phases' Eq. 5 mapping needs it.
+  stages.scale = resolve_field_scale(stages.field, scene.field.scale);
+  // The phases need the field, its scale and the framing, not the cells: planned (and refused
+  // when they cannot fit) before the long work, solved beside it.
+  const PhaseSetups phase_setups = plan_global_phases(
+      stages.field,
+      phase_request(resolved_layers(scene, stages.field, framing, stages.scale->lambda_ref)),
+      framing, scene.path);
+  // The segmentation and the cells (read from the cache, 70 ms at 513²; or made: 2 s there,
+  // minutes on large fields, one core) beside the point locator (60 ms) and the phases (read,
+  // 50 ms; or solved, 0.4 s: the first picture of a field waits for the longer of the two).
   CachedStages cached;
   side_by_side(
       [&] {
-        // The scale before the segmentation, not beside it: a field with no stress level is
-        // refused here, before a segmentation that can take minutes (and a cache file nothing
-        // can use).
-        stages.scale = resolve_field_scale(stages.field, scene.field.scale);
         // The segmentation decides on the field in this same scale (segmentation.h).
         SegmentationParams segmentation = scene.segmentation;
         segmentation.scale = scene.field.scale;
@@ -240,7 +271,10 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, TensorField
                  "the segmentation and the encodings use one field scale");
         prepare_cells(cached, stages.field, scene.cells, options);
       },
-      [&] { stages.locator = std::make_unique<PointLocator>(stages.field.mesh); });
+      [&] {
+        stages.locator = std::make_unique<PointLocator>(stages.field.mesh);
+        stages.phases = solve_global_phases(stages.field, phase_setups, std::nullopt, &options);
+      });
   stages.segmentation = std::move(*cached.segmentation);
   stages.cells = std::move(*cached.cells);
   stages.field_digest = cached.field_digest;
@@ -275,13 +309,10 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
     p->largest_relative_shear =
         std::max(p->largest_relative_shear, (e.lambda1 - e.lambda2) / lambda_ref);
   }
-  std::vector<Layer> layers = scene.layers;
-  // The domain's width in film pixels, in the pixels the phases take (default_pixel).
+  std::vector<Layer> layers = resolved_layers(scene, field, framing, lambda_ref);
   const Box2 box = bounding_box(field.mesh.points);
   const double domain_px =
       field.mesh.points.empty() ? 0 : (box.hi.x - box.lo.x) / default_pixel(field, framing);
-  for (Layer& l : layers) set_field_scale(l, lambda_ref), set_film_scale(l, domain_px);
-  const PhaseRequest phases = phase_request(layers);
   if (scene.glyphs) p->glyph_style = scene.glyphs->style;  // its colour range resolved below
   // The colour ranges (and the point locator, when not built already) beside the global phases
   // (read from the cache or solved): 30 and 50 ms at 513², the phases read. The phase side
@@ -300,7 +331,17 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
           p->layers.push_back(std::move(prepared));
         }
       },
-      [&] { prepare_global_phases(*p, phases, framing, cache); });
+      [&] {
+        if (p->stages.phases) {  // solved beside the segmentation (prepare_scene)
+          p->phase_major = std::move(p->stages.phases->major);
+          p->phase_minor = std::move(p->stages.phases->minor);
+          return;
+        }
+        const GlobalPhases phases = solve_global_phases(
+            field, plan_global_phases(field, phase_request(layers), framing, p->scene.path),
+            p->stages.field_digest, cache);
+        p->phase_major = phases.major, p->phase_minor = phases.minor;
+      });
 
   if (p->stages.glyphs) {
     p->glyphs = *p->stages.glyphs;

@@ -40,6 +40,11 @@ struct RenderLimits {
   double max_samples = 1e11;  // window pixels × (spp + 1)
 };
 
+// The global stripe phases of both fields (see PreparedScene::phase_major).
+struct GlobalPhases {
+  std::optional<StripePhase> major, minor;
+};
+
 // What the stages before rendering produced, for assemble_scene.
 struct StageResults {
   TensorField2 field;
@@ -50,6 +55,9 @@ struct StageResults {
   std::optional<FieldDigest> field_digest;  // none: made from the field where a cache needs it
   // Of field.mesh, built beside the segmentation (prepare_scene); none: assemble_scene builds it.
   std::unique_ptr<PointLocator> locator;
+  // The scene's global phases, solved beside the segmentation (prepare_scene); none:
+  // assemble_scene solves them.
+  std::optional<GlobalPhases> phases;
   bool segmentation_from_cache = false, cells_from_cache = false;
 };
 

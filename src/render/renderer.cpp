@@ -315,8 +315,10 @@ class TileRenderer {
     memo_.cell_rates = rs.data_channels ? CellRates::kEverywhere
                                         : cell_rates_read(in.layers, in.phase_minor != nullptr,
                                                           in.phase_major != nullptr);
+    // Line art on the plane (cross glyphs) takes its widths in pixels as the layers' lines do.
     memo_.differentials = memo_.cell_rates != CellRates::kNowhere || pixel_size_read(in.layers) ||
-                          in.phase_minor != nullptr || in.phase_major != nullptr;
+                          in.plane_art != nullptr || in.phase_minor != nullptr ||
+                          in.phase_major != nullptr;
   }
 
   void render() {

@@ -111,8 +111,9 @@ CellRates cell_rates_read(const std::vector<PreparedLayer>& layers, bool has_pha
 
 // Whether any layer reads a sample's pixel size on the plane (ShadingPoint::pixel_world: the
 // level of global stripes, the patterns' filters, the widths of topology and trajectory lines).
-// Colour layers do not: a colour-only render whose layers are all colour layers, over no phase,
-// skips the plane hits' ray differentials (pixel_world and the rates stay 0).
+// Colour layers do not: a colour-only render whose layers are all colour layers, over no phase
+// and with no line art on the plane (cross glyphs), skips the plane hits' ray differentials
+// (pixel_world and the rates stay 0).
 bool pixel_size_read(const std::vector<PreparedLayer>& layers);
 
 // Whether any layer draws trajectories (the film's trajectory.id is then meaningful).
