@@ -310,6 +310,7 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
         std::max(p->largest_relative_shear, (e.lambda1 - e.lambda2) / lambda_ref);
   }
   std::vector<Layer> layers = resolved_layers(scene, field, framing, lambda_ref);
+  const PhaseRequest phases = phase_request(layers);
   const Box2 box = bounding_box(field.mesh.points);
   const double domain_px =
       field.mesh.points.empty() ? 0 : (box.hi.x - box.lo.x) / default_pixel(field, framing);
@@ -337,10 +338,10 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
           p->phase_minor = std::move(p->stages.phases->minor);
           return;
         }
-        const GlobalPhases phases = solve_global_phases(
-            field, plan_global_phases(field, phase_request(layers), framing, p->scene.path),
-            p->stages.field_digest, cache);
-        p->phase_major = phases.major, p->phase_minor = phases.minor;
+        GlobalPhases solved =
+            solve_global_phases(field, plan_global_phases(field, phases, framing, p->scene.path),
+                                p->stages.field_digest, cache);
+        p->phase_major = std::move(solved.major), p->phase_minor = std::move(solved.minor);
       });
 
   if (p->stages.glyphs) {

@@ -120,8 +120,8 @@ void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, V
   const Vec2 px{scale.divide(dpdx.x), scale.divide(dpdx.y)},
       py{scale.divide(dpdy.x), scale.divide(dpdy.y)};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
-  // The phase in periods at the hit and its derivatives per pixel.
-  // Both phases are cut alike as a rule (their periods are one): then one location serves both.
+  // The phase in periods at the hit and its derivatives per pixel. Phases cut alike (as both
+  // are where their layers ask one period) share one location on the phase mesh.
   std::optional<SolvedLocation> solved;
   const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
     if (!solved || solved->subdivision != phase.subdivision)
