@@ -113,7 +113,7 @@ PhaseSetups plan_global_phases(const TensorField2& field, const PhaseRequest& re
   return setup;
 }
 
-// The phases of `setup`, read from the cache or solved. `digest`: the field's, where known.
+// The phases of `setup`, read from the cache or solved. `known`: the field's digest, where made.
 GlobalPhases solve_global_phases(const TensorField2& field, const PhaseSetups& setup,
                                  const std::optional<FieldDigest>& known,
                                  const PipelineOptions* cache) {
@@ -131,14 +131,18 @@ GlobalPhases solve_global_phases(const TensorField2& field, const PhaseSetups& s
   return phases;
 }
 
-// The scene's layers in the field's scale and the film's (λ_ref, the domain's width in pixels
-// at the default framing, as the phases take pixels: default_pixel).
+// The domain's width in film pixels, in the pixels the phases take (default_pixel).
+double domain_width_px(const TensorField2& field, const Framing& framing) {
+  if (field.mesh.points.empty()) return 0;
+  const Box2 box = bounding_box(field.mesh.points);
+  return (box.hi.x - box.lo.x) / default_pixel(field, framing);
+}
+
+// The scene's layers in the field's scale (λ_ref) and the film's (domain_width_px).
 std::vector<Layer> resolved_layers(const SceneDesc& scene, const TensorField2& field,
                                    const Framing& framing, double lambda_ref) {
   std::vector<Layer> layers = scene.layers;
-  const Box2 box = bounding_box(field.mesh.points);
-  const double domain_px =
-      field.mesh.points.empty() ? 0 : (box.hi.x - box.lo.x) / default_pixel(field, framing);
+  const double domain_px = domain_width_px(field, framing);
   for (Layer& l : layers) set_field_scale(l, lambda_ref), set_film_scale(l, domain_px);
   return layers;
 }
@@ -260,20 +264,21 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, TensorField
   // The segmentation and the cells (read from the cache, 70 ms at 513²; or made: 2 s there,
   // minutes on large fields, one core) beside the point locator (60 ms) and the phases (read,
   // 50 ms; or solved, 0.4 s: the first picture of a field waits for the longer of the two).
+  const FieldDigest digest = digest_field(stages.field);  // both sides' cache keys
   CachedStages cached;
   side_by_side(
       [&] {
         // The segmentation decides on the field in this same scale (segmentation.h).
         SegmentationParams segmentation = scene.segmentation;
         segmentation.scale = scene.field.scale;
-        cached = prepare_segmentation(stages.field, segmentation, options);
+        cached = prepare_segmentation(stages.field, digest, segmentation, options);
         TL_CHECK(cached.segmentation->scale == *stages.scale,
                  "the segmentation and the encodings use one field scale");
         prepare_cells(cached, stages.field, scene.cells, options);
       },
       [&] {
         stages.locator = std::make_unique<PointLocator>(stages.field.mesh);
-        stages.phases = solve_global_phases(stages.field, phase_setups, std::nullopt, &options);
+        stages.phases = solve_global_phases(stages.field, phase_setups, digest, &options);
       });
   stages.segmentation = std::move(*cached.segmentation);
   stages.cells = std::move(*cached.cells);
@@ -311,9 +316,7 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   }
   std::vector<Layer> layers = resolved_layers(scene, field, framing, lambda_ref);
   const PhaseRequest phases = phase_request(layers);
-  const Box2 box = bounding_box(field.mesh.points);
-  const double domain_px =
-      field.mesh.points.empty() ? 0 : (box.hi.x - box.lo.x) / default_pixel(field, framing);
+  const double domain_px = domain_width_px(field, framing);
   if (scene.glyphs) p->glyph_style = scene.glyphs->style;  // its colour range resolved below
   // The colour ranges (and the point locator, when not built already) beside the global phases
   // (read from the cache or solved): 30 and 50 ms at 513², the phases read. The phase side
@@ -361,7 +364,7 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
   if (crosses) {
     auto art = std::make_shared<LineArt>(
         cross_glyph_art(p->glyphs, p->glyph_style.cross, default_pixel(field, framing)));
-    index_line_art(*art, box);
+    index_line_art(*art, bounding_box(field.mesh.points));
     p->glyph_art = std::move(art);
   }
   p->embree = std::make_unique<EmbreeScene>(p->stages.cells, crosses ? nullptr : &p->glyphs,

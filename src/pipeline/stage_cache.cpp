@@ -55,8 +55,14 @@ std::string cache_folder(const PipelineOptions& o) {
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options) {
+  return prepare_segmentation(field, digest_field(field), params, options);
+}
+
+CachedStages prepare_segmentation(const TensorField2& field, const FieldDigest& digest,
+                                  const SegmentationParams& params,
+                                  const PipelineOptions& options) {
   CachedStages p;
-  p.field_digest = digest_field(field);
+  p.field_digest = digest;
   p.segmentation_key = segmentation_cache_key(p.field_digest, params);
   const std::string dir = cache_folder(options);
   // Temporaries of runs killed while they wrote the cache (13 MB each for a phase).

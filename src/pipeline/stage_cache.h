@@ -38,6 +38,10 @@ std::string cache_folder(const PipelineOptions& options);
 
 CachedStages prepare_segmentation(const TensorField2& field, const SegmentationParams& params,
                                   const PipelineOptions& options);
+// The same with the field's digest made once by the caller (digest_field(field)), who needs it
+// for the phases too.
+CachedStages prepare_segmentation(const TensorField2& field, const FieldDigest& digest,
+                                  const SegmentationParams& params, const PipelineOptions& options);
 // The stripe phase from the cache when it holds it, else solved and stored (no cache: solved),
 // with the setup's F_ref. `digest`: digest_field(field), made once by the caller.
 StripePhase prepare_stripe_phase(const TensorField2& field, const FieldDigest& digest,

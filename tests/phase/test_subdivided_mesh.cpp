@@ -26,6 +26,23 @@ double signed_area(const TriMesh2& m, const std::array<uint32_t, 3>& t) {
   return 0.5 * cross(m.points[t[1]] - m.points[t[0]], m.points[t[2]] - m.points[t[0]]);
 }
 
+// The edges of `m` used by one triangle, its boundary; −1 if an edge is used by more than two
+// (not a conforming mesh: an inner edge used once also shows, as a boundary too long).
+int boundary_edges_if_conforming(const TriMesh2& m) {
+  std::map<std::pair<uint32_t, uint32_t>, int> uses;
+  for (const auto& t : m.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = t[c], b = t[(c + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  int boundary = 0;
+  for (const auto& [edge, n] : uses) {
+    if (n > 2) return -1;
+    boundary += n == 1;
+  }
+  return boundary;
+}
+
 TEST(SubdividedMesh, CutsEveryTriangleIntoKSquaredThatTileIt) {
   const TensorField2 f = testing::grid_field(4, {0, 0}, {1, 1}, linear_tensor);
   std::vector<double> values(f.mesh.points.size());
@@ -46,18 +63,7 @@ TEST(SubdividedMesh, CutsEveryTriangleIntoKSquaredThatTileIt) {
     }
     // Conforming: every edge belongs to two triangles, or to one along the square's sides
     // (12 field edges there, k pieces each).
-    std::map<std::pair<uint32_t, uint32_t>, int> uses;
-    for (const auto& t : m.triangles)
-      for (int c = 0; c < 3; ++c) {
-        const uint32_t a = t[c], b = t[(c + 1) % 3];
-        ++uses[{std::min(a, b), std::max(a, b)}];
-      }
-    int boundary = 0;
-    for (const auto& [edge, n] : uses) {
-      ASSERT_LE(n, 2);
-      boundary += n == 1;
-    }
-    EXPECT_EQ(boundary, 12 * k);
+    EXPECT_EQ(boundary_edges_if_conforming(m), 12 * k);
     // The field's vertices keep their numbers; new vertices carry the field's interpolation.
     for (std::size_t v = 0; v < m.points.size(); ++v) {
       const SymTensor2 want = linear_tensor(m.points[v]);
@@ -96,17 +102,8 @@ TEST(SubdividedMesh, RenumberedVerticesGiveTheSameCountAndAConformingMesh) {
     const std::size_t kk = static_cast<std::size_t>(k);
     EXPECT_EQ(subdivided_vertex_count(g.mesh, k),
               n + edges.size() * (kk - 1) + g.mesh.triangles.size() * (kk - 1) * (kk - 2) / 2);
-    const TriMesh2 m = subdivide_field(g, k, {}).field.mesh;
-    std::map<std::pair<uint32_t, uint32_t>, int> uses;
-    for (const auto& t : m.triangles)
-      for (int c = 0; c < 3; ++c)
-        ++uses[{std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])}];
-    int boundary = 0;
-    for (const auto& [edge, count] : uses) {
-      ASSERT_LE(count, 2);
-      boundary += count == 1;
-    }
-    EXPECT_EQ(boundary, 4 * 5 * k);  // the square's sides: 20 field edges, k pieces each
+    // The square's sides: 20 field edges, k pieces each.
+    EXPECT_EQ(boundary_edges_if_conforming(subdivide_field(g, k, {}).field.mesh), 4 * 5 * k);
   }
 }
 

@@ -12,10 +12,10 @@
 namespace tl {
 namespace {
 
-SceneDesc two_field_scene(const std::string& resolution) {
+// A 65² two-point field under stripes of both fields.
+SceneDesc two_field_scene() {
   return read_scene(nlohmann::json::parse(R"({
-      "field": {"builtin": {"load": "two-point", "resolution": ")" +
-                                          resolution + R"("}},
+      "field": {"builtin": {"load": "two-point", "resolution": "65"}},
       "film": {"width": 256, "spp": 1},
       "layers": [
         {"type": "stripes", "direction": "major", "period_px": 6, "frequency": "eigenvalue"},
@@ -30,7 +30,7 @@ PipelineOptions no_cache() {
 }
 
 TEST(PhasesBesideSegmentation, AreThePhasesAssemblySolvesFromTheSameStages) {
-  const SceneDesc scene = two_field_scene("65");
+  const SceneDesc scene = two_field_scene();
   const std::unique_ptr<PreparedScene> beside = prepare_scene(scene, no_cache());
   ASSERT_TRUE(beside->phase_major && beside->phase_minor);
   EXPECT_TRUE(beside->phase_major->frequency_scaled);  // Eq. 5 in the major field's solve
