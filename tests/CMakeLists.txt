@@ -242,6 +242,11 @@ add_test(NAME cli.cache_command
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/cache_command.sh $<TARGET_FILE:tensorloom>
                  ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.cache_command PROPERTIES PASS_REGULAR_EXPRESSION "cache-command-ok")
+# Issue 33: a phase period raised by film.phase_memory_mb is said, with the budget it needs.
+add_test(NAME cli.phase_budget
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/phase_budget.sh $<TARGET_FILE:tensorloom>
+                 ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.phase_budget PROPERTIES PASS_REGULAR_EXPRESSION "phase-budget-ok")
 # Issue 34, item 3: a mesh at 10^6 and 10^9 renders the EXR it renders at the origin.
 add_test(NAME cli.far_from_origin
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/far_from_origin.sh $<TARGET_FILE:tensorloom>)

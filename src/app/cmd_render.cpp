@@ -50,6 +50,7 @@ void print_summary(const PreparedScene& prepared, const std::vector<std::string>
                  : fmt::format(", crop [{},{},{},{}]", w.x0, w.y0, w.x1, w.y1),
              settings.spp, settings.seed);
   for (const std::string& note : prepared.stages.field.notes) fmt::print("  field     {}\n", note);
+  for (const std::string& note : prepared.phase_notes) fmt::print("  phase     {}\n", note);
   // The scene's unit, else the one the field's file names.
   const std::string& unit =
       scene.field.unit.empty() ? prepared.stages.field.unit : scene.field.unit;

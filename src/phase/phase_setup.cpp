@@ -4,8 +4,14 @@
 #include <cmath>
 
 #include "field/eigen2.h"
+#include "phase/subdivided_mesh.h"
 
 namespace tl {
+
+std::size_t phase_vertex_budget(double memory_mb) {
+  return static_cast<std::size_t>(
+      std::max(1.0, std::floor(memory_mb * 1e6 / kPhaseBytesPerVertex)));
+}
 
 PhaseSetup phase_setup(const TensorField2& field, EigenField which, double period,
                        const std::optional<EigenvalueMapping>& eq5, std::size_t max_vertices) {
@@ -13,6 +19,9 @@ PhaseSetup phase_setup(const TensorField2& field, EigenField which, double perio
   setup.params.field = which;
   setup.params.subdivision = stripe_phase_subdivision(field.mesh, period, max_vertices);
   setup.params.period = stripe_phase_period(field.mesh, period, setup.params.subdivision);
+  setup.period_asked = period;
+  setup.vertices_asked =
+      subdivided_vertex_count(field.mesh, stripe_phase_subdivision(field.mesh, period, SIZE_MAX));
   if (!eq5) return setup;
   std::vector<double>& scale = setup.params.frequency_scale;
   scale.resize(field.tensors.size());

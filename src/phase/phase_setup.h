@@ -17,6 +17,7 @@
 //   phase.frequency_reference = s.frequency_reference;
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "field/invariants.h"
@@ -28,13 +29,29 @@ namespace tl {
 struct PhaseSetup {
   StripePhaseParams params;
   double frequency_reference = 1;  // F_ref (1 without Eq. 5 in the solve)
+  // What was asked, for a render to say when the budget raised the period (params.period is
+  // then about period_asked · 2^j, j ≥ 1, and every fork ends 2^j stripes at once): the period,
+  // and the vertices of the mesh cut as finely as it needs, budget aside. (Within the budget
+  // the period solved may still be up to 10 % longer: stripe_phase_period.)
+  double period_asked = 0;
+  std::size_t vertices_asked = 0;
+  bool raised() const { return params.period > 1.5 * period_asked; }
+  int stripes_per_fork() const {  // 2^j
+    return raised()
+               ? static_cast<int>(std::exp2(std::round(std::log2(params.period / period_asked))))
+               : 1;
+  }
 };
 
-// The most vertices a phase is solved on (the field's triangles cut finer for short periods,
-// subdivided_mesh.h): about 0.7 kB each while solving (Fig. 4a at 2048 px: 1.6 M vertices, a
-// 1.2 GB peak) and 50 B each in the cache, so 2.8 GB and a 200 MB cache file at most; beyond
-// it the period is raised by whole octaves (stripe_phase_period).
+// A phase mesh's memory while it is solved: about 0.7 kB a vertex (Fig. 4a at 2048 px: 1.6 M
+// vertices, a 1.2 GB peak; at 4096 px 3.2 M, 2.2 GB), and 50 B a vertex in the cache.
+constexpr double kPhaseBytesPerVertex = 700;
+// The most vertices a phase is solved on by default (the field's triangles cut finer for short
+// periods, subdivided_mesh.h): 2.8 GB solving, a 200 MB cache file; beyond it the period is
+// raised by whole octaves (stripe_phase_period). A scene raises it with film.phase_memory_mb.
 constexpr std::size_t kPhaseVertexBudget = 4'000'000;
+// The budget in vertices for `memory_mb` megabytes per phase solve (2800 MB: the default).
+std::size_t phase_vertex_budget(double memory_mb);
 
 // `period`: the finest stripe period asked, in world units (the field's triangles cut so that
 // the phase mesh carries it, within `max_vertices`; else raised, stripe_phase_period);

@@ -82,7 +82,7 @@ double default_pixel(const TensorField2& field, const Framing& framing) {
 // The setups of the phases `request` asks for ([1]: the major field's stripes; [0]: the
 // minor's), refused before any solve when the two solves cannot fit together.
 PhaseSetups plan_global_phases(const TensorField2& field, const PhaseRequest& request,
-                               const Framing& framing, const std::string& scene_path) {
+                               const Framing& framing, const SceneDesc& scene) {
   PhaseSetups setup;
   if ((request.wanted_px[0] <= 0 && request.wanted_px[1] <= 0) || field.mesh.points.empty())
     return setup;
@@ -99,7 +99,8 @@ PhaseSetups plan_global_phases(const TensorField2& field, const PhaseRequest& re
     if (request.wanted_px[k] > 0)
       setup[k] = phase_setup(field, k == 1 ? EigenField::kMajor : EigenField::kMinor,
                              world_period(request.wanted_px[k]),
-                             request.eq5[k] ? request.mapping[k] : std::nullopt);
+                             request.eq5[k] ? request.mapping[k] : std::nullopt,
+                             phase_vertex_budget(scene.film.phase_memory_mb));
   // Both solves at once, each on its mesh cut as its period asks (phase_setup.h: 0.7 kB a
   // vertex). A phase on the field's own mesh is in the preparation's estimate already
   // (check_preparation_memory).
@@ -107,10 +108,23 @@ PhaseSetups plan_global_phases(const TensorField2& field, const PhaseRequest& re
   for (const std::optional<PhaseSetup>& s : setup)
     if (s && s->params.subdivision > 1)
       vertices += static_cast<double>(subdivided_vertex_count(field.mesh, s->params.subdivision));
-  check_memory_estimate(700 * vertices, scene_path, "layers",
+  check_memory_estimate(kPhaseBytesPerVertex * vertices, scene.path, "layers",
                         fmt::format("solving the stripe phases on {:.0f} vertices", vertices),
-                        "lower the film's size or raise the layers' period");
+                        "lower the film's size, film.phase_memory_mb or the layers' period");
   return setup;
+}
+
+// What a render says of a phase whose period the budget raised: a reader sees forks that end
+// 2^j stripes at once, and the fix is a number in the scene.
+std::string raised_phase_note(const PhaseSetup& s) {
+  const int factor = s.stripes_per_fork();
+  const double needed_mb = kPhaseBytesPerVertex * static_cast<double>(s.vertices_asked) / 1e6;
+  return fmt::format(
+      "{} stripes: solved for {}x the period asked, every fork ends {} stripes at once "
+      "(the period asked needs {:.3g} M phase vertices, about {:.0f} MB; raise "
+      "film.phase_memory_mb to that for one stripe a fork)",
+      s.params.field == EigenField::kMajor ? "major" : "minor", factor, factor,
+      static_cast<double>(s.vertices_asked) / 1e6, std::ceil(needed_mb / 10) * 10);
 }
 
 // The phases of `setup`, read from the cache or solved. `known`: the field's digest, where made.
@@ -118,6 +132,8 @@ GlobalPhases solve_global_phases(const TensorField2& field, const PhaseSetups& s
                                  const std::optional<FieldDigest>& known,
                                  const PipelineOptions* cache) {
   GlobalPhases phases;
+  for (const std::optional<PhaseSetup>& s : setup)
+    if (s && s->raised()) phases.notes.push_back(raised_phase_note(*s));
   if (!setup[0] && !setup[1]) return phases;
   const FieldDigest digest = !cache ? FieldDigest{} : known ? *known : digest_field(field);
   // The two solves are independent (same bits whichever runs first): one per core.
@@ -260,7 +276,7 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneDesc& given, TensorField
   const PhaseSetups phase_setups = plan_global_phases(
       stages.field,
       phase_request(resolved_layers(scene, stages.field, framing, stages.scale->lambda_ref)),
-      framing, scene.path);
+      framing, scene);
   // The segmentation and the cells (read from the cache, 70 ms at 513²; or made: 2 s there,
   // minutes on large fields, one core) beside the point locator (60 ms) and the phases (read,
   // 50 ms; or solved, 0.4 s: the first picture of a field waits for the longer of the two).
@@ -336,15 +352,13 @@ std::unique_ptr<PreparedScene> assemble_scene(const SceneDesc& scene, StageResul
         }
       },
       [&] {
-        if (p->stages.phases) {  // solved beside the segmentation (prepare_scene)
-          p->phase_major = std::move(p->stages.phases->major);
-          p->phase_minor = std::move(p->stages.phases->minor);
-          return;
-        }
         GlobalPhases solved =
-            solve_global_phases(field, plan_global_phases(field, phases, framing, p->scene.path),
-                                p->stages.field_digest, cache);
+            p->stages.phases  // solved beside the segmentation (prepare_scene)
+                ? std::move(*p->stages.phases)
+                : solve_global_phases(field, plan_global_phases(field, phases, framing, p->scene),
+                                      p->stages.field_digest, cache);
         p->phase_major = std::move(solved.major), p->phase_minor = std::move(solved.minor);
+        p->phase_notes = std::move(solved.notes);
       });
 
   if (p->stages.glyphs) {

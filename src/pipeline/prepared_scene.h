@@ -17,6 +17,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "cells/cell_geometry.h"
@@ -43,6 +44,7 @@ struct RenderLimits {
 // The global stripe phases of both fields (see PreparedScene::phase_major).
 struct GlobalPhases {
   std::optional<StripePhase> major, minor;
+  std::vector<std::string> notes;  // what the plan gave up (a period raised by the budget)
 };
 
 // What the stages before rendering produced, for assemble_scene.
@@ -84,7 +86,8 @@ struct PreparedScene {
   // the finest period any layer asks at the default framing, no finer than the mesh carries
   // (phase/phase_setup.h); a layer's Eq. 4 levels are whole multiples of that base.
   std::optional<StripePhase> phase_major, phase_minor;
-  std::optional<BlurParams> blur;  // weight ranges resolved
+  std::vector<std::string> phase_notes;  // a period the phase budget raised, said by the render
+  std::optional<BlurParams> blur;        // weight ranges resolved
   std::optional<OpacityParams> opacity;
   // λ_ref and A of the field (field_scale.h), in every eigenvalue mapping and τ_R of the scene.
   FieldScale field_scale;

@@ -34,7 +34,9 @@
 //                    "embree_kernels": "avx2" (at most: the same bits on every x86-64-v3
 //                    machine) | "native" (Embree's widest: bits per CPU; render_settings.h),
 //                    "dpi": 300, "size_mm": [w, h] (h 0: from the aspect), "print":
-//                    "single-column" | "double-column" | "a0-portrait" | "a0-landscape"}
+//                    "single-column" | "double-column" | "a0-portrait" | "a0-landscape",
+//                    "phase_memory_mb": 2800 (per stripe phase solve; beyond it the phase's
+//                    period is raised by octaves, its forks ending 2^j stripes at once)}
 //                   (print size: src/scene/print_size.h; the dpi also converts "period_mm")
 //   "layers":       [{"type": "debug", "view": "cell-id"}, {"preset": "stripes-major"}, …]
 //                   bottom to top (kinds and keys: src/shading/layer.h and the file of each
@@ -116,6 +118,11 @@ struct FilmDesc {
   std::array<double, 2> size_mm{0, 0};  // as asked (0: not asked); print_size.h resolves
   Tracer tracer = Tracer::kPackets;
   EmbreeKernels embree_kernels = EmbreeKernels::kAvx2;
+  // The memory one stripe phase's solve may take (phase/phase_setup.h, 0.7 kB a vertex of the
+  // phase mesh): a period finer than a phase mesh of that size carries is raised by whole
+  // octaves, and its forks end 2^j stripes at once (the render says so). 2800 MB: 4 M vertices,
+  // enough for 8 px stripes over a 257² field at 2048 px; Fig. 4a at 8192 px needs about 15 GB.
+  double phase_memory_mb = 2800;
 };
 
 struct GlyphsDesc {

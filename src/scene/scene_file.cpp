@@ -127,6 +127,7 @@ void read_film(JsonReader r, const std::string& scene_path, FilmDesc& f) {
                        static_cast<int>(crop[2]), static_cast<int>(crop[3])};
   }
   r.integer("tile", f.tile, 1, 4096);
+  r.number("phase_memory_mb", f.phase_memory_mb, 1, 1e8);
   f.background = read_rgba(r, "background", f.background);
   r.boolean("data_channels", f.data_channels);
   std::vector<std::string> scalars;

@@ -390,10 +390,30 @@ TEST(PhaseSetup, Eq5ScaleAndReferenceFollowTheMappedEigenvalues) {
   EXPECT_EQ(cut.params.subdivision, stripe_phase_subdivision(f.mesh, 0.1, kPhaseVertexBudget));
   EXPECT_GT(cut.params.subdivision, 1);
   EXPECT_EQ(cut.params.period, 0.1);
+  EXPECT_FALSE(cut.raised());
+  EXPECT_EQ(cut.period_asked, 0.1);
+  EXPECT_EQ(cut.vertices_asked, subdivided_vertex_count(f.mesh, cut.params.subdivision));
   const PhaseSetup raised = phase_setup(f, EigenField::kMajor, 0.1, std::nullopt, 1);
   EXPECT_EQ(raised.params.subdivision, 1);
   EXPECT_EQ(raised.params.period, stripe_phase_period(f.mesh, 0.1));
   EXPECT_GT(raised.params.period, 0.4);
+  // What the render says (film.phase_memory_mb): the period asked, and the vertices it needs.
+  EXPECT_TRUE(raised.raised());
+  EXPECT_EQ(raised.stripes_per_fork(), 8);  // 0.1 → 0.8, the first octave past the limit 0.56
+  EXPECT_EQ(cut.stripes_per_fork(), 1);
+  EXPECT_EQ(raised.period_asked, 0.1);
+  EXPECT_EQ(raised.vertices_asked, cut.vertices_asked);
+  // A budget of exactly the vertices asked carries the period; one fewer does not.
+  EXPECT_FALSE(phase_setup(f, EigenField::kMajor, 0.1, std::nullopt, cut.vertices_asked).raised());
+  EXPECT_TRUE(
+      phase_setup(f, EigenField::kMajor, 0.1, std::nullopt, cut.vertices_asked - 1).raised());
+}
+
+// film.phase_memory_mb in vertices: the default 2800 MB is the default budget.
+TEST(PhaseSetup, MemoryBudgetInVerticesAtSevenHundredBytesEach) {
+  EXPECT_EQ(phase_vertex_budget(2800), kPhaseVertexBudget);
+  EXPECT_EQ(phase_vertex_budget(14000), 20'000'000u);
+  EXPECT_EQ(phase_vertex_budget(1e-9), 1u);
 }
 
 // The period solved for: four mean edges of the mesh solved on at least, a whole octave above
