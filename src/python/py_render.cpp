@@ -78,6 +78,8 @@ PyImage render(const SceneSource& source, const std::optional<PyField>& field, i
       run_interruptible([&](const TileProgress& p) { return render_now(r, p); }, progress);
   if (const std::string note = isotropy_note(*image.prepared); !note.empty())
     PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1);
+  for (const std::string& note : image.prepared->phase_notes)  // a period the budget raised
+    PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1);
   return image;
 }
 

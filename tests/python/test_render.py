@@ -128,3 +128,15 @@ def test_trajectory_ids_are_the_exrs_and_name_lines(tl, cli, tmp_path):
     plain = tl.render({"field": {"builtin": {"resolution": "17"}}, "film": {"width": 16, "spp": 1}},
                       cache_dir=tmp_path / "c")
     assert "trajectory.id" not in plain.channels
+
+
+def test_a_phase_period_raised_by_its_budget_is_a_warning(tl, tmp_path):
+    # film.phase_memory_mb (issue 33): 6 px stripes over a 33² field at 96 px need its
+    # triangles cut; a budget of 1 MB cannot, and the render says what it gave up.
+    scene = small_scene()
+    with pytest.warns(UserWarning, match=r"stripes: solved for \d+x the period asked"):
+        tl.render(scene, set={"film.phase_memory_mb": 1}, use_cache=False)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        tl.render(scene, use_cache=False)  # within the default budget: no warning
