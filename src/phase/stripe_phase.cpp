@@ -34,27 +34,44 @@ struct Edge {
 };
 
 // The edges of the mesh, sorted by (i, j), and per triangle the index of the edge opposite
-// each corner (so the result does not depend on hash order).
+// each corner (so the result does not depend on hash order). The triangles' sides are bucketed
+// by their smaller vertex (a counting sort: linear, where sorting them all was a quarter of a
+// large phase's solve) and each bucket, a handful of sides in triangle order, sorted by the
+// larger vertex: the order (i, j, triangle) of a full sort.
 void collect_edges(const TriMesh2& mesh, std::vector<Edge>& edges,
                    std::vector<std::array<uint32_t, 3>>& triangle_edges) {
   struct Use {
-    uint32_t i, j, triangle, corner;
+    uint32_t j, triangle, corner;
   };
-  std::vector<Use> uses;
-  uses.reserve(3 * mesh.triangles.size());
-  for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
-    for (uint32_t c = 0; c < 3; ++c) {
-      const uint32_t a = mesh.triangles[t][(c + 1) % 3], b = mesh.triangles[t][(c + 2) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), t, c});
-    }
-  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) {
-    return x.i != y.i ? x.i < y.i : x.j != y.j ? x.j < y.j : x.triangle < y.triangle;
-  });
+  const auto side = [&](uint32_t t, uint32_t c) {
+    const uint32_t a = mesh.triangles[t][(c + 1) % 3], b = mesh.triangles[t][(c + 2) % 3];
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  const auto triangles = static_cast<uint32_t>(mesh.triangles.size());
+  std::vector<uint32_t> start(mesh.points.size() + 1, 0);
+  for (uint32_t t = 0; t < triangles; ++t)
+    for (uint32_t c = 0; c < 3; ++c) ++start[side(t, c).first + 1];
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
+  std::vector<Use> uses(3 * mesh.triangles.size());
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t t = 0; t < triangles; ++t)
+      for (uint32_t c = 0; c < 3; ++c) {
+        const auto [i, j] = side(t, c);
+        uses[fill[i]++] = {j, t, c};
+      }
+  }
   triangle_edges.assign(mesh.triangles.size(), {0, 0, 0});
-  for (std::size_t k = 0; k < uses.size(); ++k) {
-    if (k == 0 || uses[k].i != uses[k - 1].i || uses[k].j != uses[k - 1].j)
-      edges.push_back({uses[k].i, uses[k].j});
-    triangle_edges[uses[k].triangle][uses[k].corner] = static_cast<uint32_t>(edges.size() - 1);
+  edges.reserve(mesh.points.size() + mesh.triangles.size());  // Euler: V − E + T = 1 per piece
+  for (uint32_t i = 0; i + 1 < start.size(); ++i) {
+    const auto first = uses.begin() + start[i], last = uses.begin() + start[i + 1];
+    // An insertion sort, stable (a bucket is filled in triangle order) and allocation-free.
+    for (auto u = first; u != last; ++u)
+      for (auto w = u; w != first && (w - 1)->j > w->j; --w) std::iter_swap(w, w - 1);
+    for (auto u = first; u != last; ++u) {
+      if (u == first || u->j != (u - 1)->j) edges.push_back({i, u->j});
+      triangle_edges[u->triangle][u->corner] = static_cast<uint32_t>(edges.size() - 1);
+    }
   }
 }
 
