@@ -90,7 +90,7 @@ tensorloom_target_defaults(tl_topology)
 # The global stripe phase per eigenvector field (Knöppel et al. 2015) on the field's own mesh.
 add_library(tl_phase phase/stripe_phase.cpp phase/subdivided_mesh.cpp phase/phase_setup.cpp phase/stripe_phase_io.cpp
                      phase/phase_alignment.cpp)
-target_link_libraries(tl_phase PUBLIC tl_topology PRIVATE Eigen3::Eigen)
+target_link_libraries(tl_phase PUBLIC tl_topology PRIVATE Eigen3::Eigen TBB::tbb)
 tensorloom_target_defaults(tl_phase)
 
 # CGAL lives here only, linked PRIVATE so that -frounding-math stays in this library.

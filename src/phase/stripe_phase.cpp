@@ -1,5 +1,7 @@
 #include "phase/stripe_phase.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <Eigen/Sparse>
 
 #include <algorithm>
@@ -370,30 +372,38 @@ Level coarsen(const Level& fine, Prolongation& p) {
   return coarse;
 }
 
-// Damped Jacobi sweeps of the local minimiser under |ψ| = 1: each unknown takes the mean of its
-// own value and its neighbours' carried to it (weighted by the links), scaled to magnitude 1.
+// One unknown's step of a smoothing sweep: the mean of its own value and its neighbours'
+// carried to it (weighted by the links), scaled to magnitude 1, from `psi` into `next`.
+void sweep_unknown(const Level& level, const Eigen::VectorXd& psi, Eigen::VectorXd& next,
+                   std::size_t v) {
+  const auto re = static_cast<Eigen::Index>(2 * v);
+  double acc[2] = {0, 0}, total = 0;
+  for (uint32_t k = level.start[v]; k < level.start[v + 1]; ++k) {
+    const Link& l = level.links[level.link[k]];
+    if (l.weight <= 0) continue;
+    const uint32_t u = l.i == v ? l.j : l.i;
+    const Map2 t = map_from(l, u);
+    const auto ur = static_cast<Eigen::Index>(2 * u);
+    acc[0] += t.m[0][0] * psi[ur] + t.m[0][1] * psi[ur + 1];
+    acc[1] += t.m[1][0] * psi[ur] + t.m[1][1] * psi[ur + 1];
+    total += l.weight;
+  }
+  const double r0 = std::sqrt(psi[re] * psi[re] + psi[re + 1] * psi[re + 1]);
+  if (r0 > 0) acc[0] += total * psi[re] / r0, acc[1] += total * psi[re + 1] / r0;
+  const double r = std::sqrt(acc[0] * acc[0] + acc[1] * acc[1]);
+  next[re] = r > 0 ? acc[0] / r : psi[re];
+  next[re + 1] = r > 0 ? acc[1] / r : psi[re + 1];
+}
+
+// Damped Jacobi sweeps of the local minimiser under |ψ| = 1 (sweep_unknown). Each sweep reads
+// only the last one's values, so its unknowns are updated in parallel with the same bits on any
+// number of threads (smoothing is the largest share of a large phase's solve).
 void smooth(const Level& level, Eigen::VectorXd& psi, int sweeps) {
   Eigen::VectorXd next(psi.size());
   for (int it = 0; it < sweeps; ++it) {
-    for (std::size_t v = 0; v < level.n; ++v) {
-      const auto re = static_cast<Eigen::Index>(2 * v);
-      double acc[2] = {0, 0}, total = 0;
-      for (uint32_t k = level.start[v]; k < level.start[v + 1]; ++k) {
-        const Link& l = level.links[level.link[k]];
-        if (l.weight <= 0) continue;
-        const uint32_t u = l.i == v ? l.j : l.i;
-        const Map2 t = map_from(l, u);
-        const auto ur = static_cast<Eigen::Index>(2 * u);
-        acc[0] += t.m[0][0] * psi[ur] + t.m[0][1] * psi[ur + 1];
-        acc[1] += t.m[1][0] * psi[ur] + t.m[1][1] * psi[ur + 1];
-        total += l.weight;
-      }
-      const double r0 = std::sqrt(psi[re] * psi[re] + psi[re + 1] * psi[re + 1]);
-      if (r0 > 0) acc[0] += total * psi[re] / r0, acc[1] += total * psi[re + 1] / r0;
-      const double r = std::sqrt(acc[0] * acc[0] + acc[1] * acc[1]);
-      next[re] = r > 0 ? acc[0] / r : psi[re];
-      next[re + 1] = r > 0 ? acc[1] / r : psi[re + 1];
-    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, level.n, 4096), [&](const auto& range) {
+      for (std::size_t v = range.begin(); v != range.end(); ++v) sweep_unknown(level, psi, next, v);
+    });
     psi.swap(next);
   }
 }
