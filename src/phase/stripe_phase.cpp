@@ -26,6 +26,15 @@ double wrap(double x) {
   return x - kTwoPi * std::ceil((x - std::numbers::pi) / kTwoPi);
 }
 
+// f(k) for k in [0, n) in parallel: for loops whose every k writes only its own element (the
+// same bits on any thread count).
+template <typename F>
+void for_each_in_parallel(std::size_t n, const F& f) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+    for (std::size_t k = range.begin(); k != range.end(); ++k) f(k);
+  });
+}
+
 struct Edge {
   uint32_t i = 0, j = 0;  // i < j
   double weight = 0;      // cotangent weight from the non-branch triangles beside it
@@ -401,9 +410,7 @@ void sweep_unknown(const Level& level, const Eigen::VectorXd& psi, Eigen::Vector
 void smooth(const Level& level, Eigen::VectorXd& psi, int sweeps) {
   Eigen::VectorXd next(psi.size());
   for (int it = 0; it < sweeps; ++it) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, level.n, 4096), [&](const auto& range) {
-      for (std::size_t v = range.begin(); v != range.end(); ++v) sweep_unknown(level, psi, next, v);
-    });
+    for_each_in_parallel(level.n, [&](std::size_t v) { sweep_unknown(level, psi, next, v); });
     psi.swap(next);
   }
 }
@@ -472,10 +479,10 @@ namespace {
 // The line field the phase grows along (step 0 of the header): across the stripes' own field.
 std::vector<Vec2> growth_directions(const TensorField2& field, EigenField stripes) {
   std::vector<Vec2> x(field.tensors.size());
-  for (std::size_t v = 0; v < x.size(); ++v) {
+  for_each_in_parallel(x.size(), [&](std::size_t v) {
     const Eigen2 e = eigen_decompose(field.tensors[v]);
     x[v] = stripes == EigenField::kMajor ? e.minor : e.major;
-  }
+  });
   return x;
 }
 
@@ -483,12 +490,13 @@ std::vector<Vec2> growth_directions(const TensorField2& field, EigenField stripe
 void edge_forms(const TriMesh2& mesh, const std::vector<Vec2>& x, double nu,
                 const std::vector<double>& frequency_scale, std::vector<Edge>& edges) {
   const auto scale = [&](uint32_t v) { return frequency_scale.empty() ? 1.0 : frequency_scale[v]; };
-  for (Edge& e : edges) {
+  for_each_in_parallel(edges.size(), [&](std::size_t k) {  // each edge alone
+    Edge& e = edges[k];
     e.sign = dot(x[e.i], x[e.j]) < 0 ? -1 : 1;
     const Vec2 d = mesh.points[e.j] - mesh.points[e.i];
     e.omega = 0.5 * nu * (scale(e.i) * dot(d, x[e.i]) + e.sign * scale(e.j) * dot(d, x[e.j]));
     e.cos_omega = std::cos(e.omega), e.sin_omega = std::sin(e.omega);
-  }
+  });
 }
 
 // The weights of step 2: marks branch triangles (the line field flips an odd number of times
@@ -545,7 +553,10 @@ std::vector<double> lift_phases(const Eigen::VectorXd& psi, const OrientationTre
     return std::atan2(sign * psi[static_cast<Eigen::Index>(2 * v + 1)],
                       psi[static_cast<Eigen::Index>(2 * v)]);
   };
-  for (Edge& e : edges) e.delta = e.omega + wrap(arg(e.j, e.sign) - arg(e.i, 1) - e.omega);
+  for_each_in_parallel(edges.size(), [&](std::size_t k) {
+    Edge& e = edges[k];
+    e.delta = e.omega + wrap(arg(e.j, e.sign) - arg(e.i, 1) - e.omega);
+  });
   std::vector<double> lifted(tree.parent_edge.size(), 0.0);
   for (uint32_t v : tree.order) {
     const uint32_t via = tree.parent_edge[v];
