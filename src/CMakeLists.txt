@@ -44,6 +44,7 @@ add_library(tl_field
   field/point_locator.cpp
   field/field_summary.cpp
   field/mesh_boundary.cpp
+  field/mesh_edges.cpp
   field/field_scale.cpp)
 target_link_libraries(tl_field PUBLIC tl_core PRIVATE fmt::fmt TBB::tbb)
 tensorloom_target_defaults(tl_field)

@@ -37,6 +37,7 @@ tensorloom_test(test_field
   field/test_point_locator.cpp
   field/test_mesh_validation.cpp
   field/test_mesh_repair.cpp
+  field/test_mesh_boundary.cpp
   field/test_local_origin.cpp
   field/test_field_scale.cpp
   field/test_scalar.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "field/mesh_edges.h"
 
 namespace tl {
 namespace {
@@ -12,31 +13,12 @@ uint64_t edge_key(uint32_t a, uint32_t b) {
   return (static_cast<uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
-// The field's edges, each once, sorted by edge_key: edge e's k − 1 inner vertices are numbered
-// from V + e·(k − 1), running from its smaller vertex to its larger. Bucketed by the smaller
-// vertex (a counting sort), then each bucket's few larger vertices sorted: the order of one sort
-// of all keys, in linear time (a render asks for the count of a 513² field's 786 000 edges).
+// The field's edges, each once, sorted by edge_key (mesh_edges' order): edge e's k − 1 inner
+// vertices are numbered from V + e·(k − 1), running from its smaller vertex to its larger.
 std::vector<uint64_t> sorted_edges(const TriMesh2& mesh) {
-  const std::size_t n = mesh.points.size();
-  std::vector<std::size_t> start(n + 1, 0);
-  const auto each_edge = [&](auto&& f) {
-    for (const auto& t : mesh.triangles)
-      for (int c = 0; c < 3; ++c) f(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3]));
-  };
-  each_edge([&](uint32_t a, uint32_t) { ++start[a + 1]; });
-  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> larger(start[n]);
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  each_edge([&](uint32_t a, uint32_t b) { larger[fill[a]++] = b; });
-  std::vector<uint64_t> keys;
-  keys.reserve(start[n] / 2 + n);
-  for (std::size_t a = 0; a < n; ++a) {
-    const auto first = larger.begin() + static_cast<std::ptrdiff_t>(start[a]);
-    const auto last = larger.begin() + static_cast<std::ptrdiff_t>(start[a + 1]);
-    std::sort(first, last);
-    for (auto b = first; b != last; ++b)
-      if (b == first || *b != *(b - 1)) keys.push_back(edge_key(static_cast<uint32_t>(a), *b));
-  }
+  const std::vector<std::array<uint32_t, 2>> edges = mesh_edges(mesh);
+  std::vector<uint64_t> keys(edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e) keys[e] = edge_key(edges[e][0], edges[e][1]);
   return keys;
 }
 

@@ -3,7 +3,9 @@
 // to its sides, the kind of a chain's side).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "field/geometry2.h"
@@ -63,6 +65,25 @@ struct FaceRegion {
   }
   double distance_to_boundary(Vec2 p) const { return nearest(p, nullptr, nullptr); }
   double distance_to_kind(Vec2 p, SideKind k) const { return nearest(p, &k, nullptr); }
+  // distance_to_kind(p, k) < r, found without measuring every side: it stops at the first side
+  // closer than r and skips sides whose bounding box is farther (by a margin far above the
+  // distance's rounding, so that the answer is distance_to_kind's). The refiner asks it for
+  // every seed candidate and every point of a traced split line.
+  bool kind_within(Vec2 p, SideKind k, double r) const {
+    const double slack = 1e-9 * (r + std::abs(p.x) + std::abs(p.y));
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const auto& poly = loops[l];
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        if (kinds[l][i] != k) continue;
+        const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+        const double dx = std::max({0.0, std::min(a.x, b.x) - p.x, p.x - std::max(a.x, b.x)});
+        const double dy = std::max({0.0, std::min(a.y, b.y) - p.y, p.y - std::max(a.y, b.y)});
+        if (dx > r + slack || dy > r + slack) continue;  // the side is farther than r
+        if (distance_to_segment(p, a, b) < r) return true;
+      }
+    }
+    return false;
+  }
 };
 
 inline SideKind side_kind(const std::vector<SegLine>& lines, const Chain& chain) {

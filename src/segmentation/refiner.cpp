@@ -364,8 +364,8 @@ std::optional<Refiner::SplitPlan> Refiner::plan_split(const MapSnapshot& snap, i
   struct Candidate {
     double band, dist;
     uint32_t vertex;
-    bool operator<(const Candidate& o) const {
-      return std::tie(band, dist, vertex) < std::tie(o.band, o.dist, o.vertex);
+    bool operator>(const Candidate& o) const {
+      return std::tie(band, dist, vertex) > std::tie(o.band, o.dist, o.vertex);
     }
   };
   std::vector<Candidate> candidates;
@@ -375,15 +375,19 @@ std::optional<Refiner::SplitPlan> Refiner::plan_split(const MapSnapshot& snap, i
     const double off = std::abs(values_[which][v] - mid);
     candidates.push_back({too_varied && band > 0 ? std::floor(off / band) : 0.0, dist, v});
   }
-  std::sort(candidates.begin(), candidates.end());
+  // Best first, as a sort would give them (the keys are distinct), but only as far as needed:
+  // the first candidate has room as a rule, and a face holds thousands of vertices.
+  std::make_heap(candidates.begin(), candidates.end(), std::greater<>());
   std::optional<FaceRegion> region;
-  for (const Candidate& c : candidates) {
+  for (auto end = candidates.end(); end != candidates.begin(); --end) {
+    std::pop_heap(candidates.begin(), end, std::greater<>());
+    const Candidate& c = *(end - 1);
     const uint32_t v = c.vertex;
     const EigenField fv = field_at(v);
     if (separation_ > 0) {
       if (!region) region = region_of(snap, lines_, f);
       const SideKind own = fv == EigenField::kMajor ? SideKind::kMajor : SideKind::kMinor;
-      if (region->distance_to_kind(field_.mesh.points[v], own) < separation_) continue;
+      if (region->kind_within(field_.mesh.points[v], own, separation_)) continue;
     }
     return SplitPlan{face, v, fv};
   }
@@ -438,7 +442,7 @@ std::vector<Vec2> Refiner::trace_split(const FaceRegion& region, uint32_t seed,
     }
     const std::size_t end = l->points.size() - (at_point ? 1 : 0);
     for (std::size_t i = 1; i < end; ++i)
-      if (region.distance_to_kind(l->points[i], own) < keep) return {};
+      if (region.kind_within(l->points[i], own, keep)) return {};
   }
   std::vector<Vec2> line(back.points.rbegin(), back.points.rend());
   line.insert(line.end(), fwd.points.begin() + 1, fwd.points.end());

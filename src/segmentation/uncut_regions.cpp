@@ -33,19 +33,6 @@ uint32_t find_root(std::vector<uint32_t>& parent, uint32_t v) {
 
 }  // namespace
 
-std::vector<std::array<uint32_t, 2>> mesh_edges(const TriMesh2& mesh) {
-  std::vector<std::array<uint32_t, 2>> edges;
-  edges.reserve(3 * mesh.triangles.size());
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = t[k], b = t[(k + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b)});
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  return edges;
-}
-
 UncutRegions uncut_regions(const std::vector<Vec2>& points,
                            const std::vector<std::array<uint32_t, 2>>& edges,
                            const std::vector<char>& member, const std::vector<int>& group,

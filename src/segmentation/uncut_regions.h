@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "field/mesh_edges.h"
 #include "field/tensor_field.h"
 
 namespace tl {
@@ -32,9 +33,6 @@ struct UncutRegions {
   std::vector<uint32_t> region;           // per vertex: its region's representative vertex
   std::vector<uint32_t> representatives;  // ascending
 };
-
-// The unique edges of a triangle mesh (lower index first, sorted).
-std::vector<std::array<uint32_t, 2>> mesh_edges(const TriMesh2& mesh);
 
 // Regions of the vertices with member[v] set; an edge joins two members only when they have
 // the same `group` (their face before the lines changed) and it passes no segment closer than

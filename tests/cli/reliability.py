@@ -376,6 +376,9 @@ def signalled(args, sig, delay, outputs, bound):
     p = subprocess.Popen([TL] + args + sum((["-o", o] for o in outputs), []), cwd=WORK,
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     time.sleep(delay)
+    if p.poll() is not None:
+        raise AssertionError(f"ended (exit {p.returncode}) before the signal at {delay} s: "
+                             "the case needs longer work")
     p.send_signal(sig)
     try:
         _, err = p.communicate(timeout=60)
@@ -397,11 +400,14 @@ def signalled(args, sig, delay, outputs, bound):
 
 
 def case_signal_while_preparing():
+    # The default scene on a 1025² field: about 6 s of field, segmentation, cells and phases
+    # (its 513² field is prepared in under 2 s now), signalled in each.
     cache = path("signal_cache")
-    for delay in (1.0, 2.0, 3.5):
+    for delay in (1.0, 2.5, 4.0):
         shutil.rmtree(cache, ignore_errors=True)
         signalled(["render", os.path.join(SCENES, "default.json"), "--size", "256x0",
-                   "--cache-dir", cache, "-q"], signal.SIGTERM, delay, ["sg.exr", "sg.png"], 4)
+                   "--set", 'field.builtin.resolution="1025"', "--cache-dir", cache, "-q"],
+                  signal.SIGTERM, delay, ["sg.exr", "sg.png"], 4)
         if os.path.isdir(cache):
             expect(not temporaries(cache), "no cache temporaries left", str(temporaries(cache)))
 
