@@ -175,7 +175,11 @@ double difference(const Edge& e, uint32_t a) {
 }  // namespace
 
 double stripe_phase_period(const TriMesh2& mesh, double wanted, int subdivision) {
-  const double limit = 4 * mean_edge_length(mesh) / subdivision;
+  return stripe_phase_period(mean_edge_length(mesh), wanted, subdivision);
+}
+
+double stripe_phase_period(double mean_edge, double wanted, int subdivision) {
+  const double limit = 4 * mean_edge / subdivision;
   if (!(wanted > 0) || limit <= wanted) return wanted;
   double period = wanted;
   while (1.1 * period < limit) period *= 2;
@@ -183,8 +187,13 @@ double stripe_phase_period(const TriMesh2& mesh, double wanted, int subdivision)
 }
 
 int stripe_phase_subdivision(const TriMesh2& mesh, double wanted, std::size_t max_vertices) {
+  return stripe_phase_subdivision(mesh, mean_edge_length(mesh), wanted, max_vertices);
+}
+
+int stripe_phase_subdivision(const TriMesh2& mesh, double mean_edge, double wanted,
+                             std::size_t max_vertices) {
   if (!(wanted > 0) || mesh.triangles.empty()) return 1;
-  const double ratio = 4 * mean_edge_length(mesh) / (1.1 * wanted);
+  const double ratio = 4 * mean_edge / (1.1 * wanted);
   int k = std::clamp(static_cast<int>(std::ceil(ratio)), 1, kMaxSubdivision);
   if (k == 1) return 1;  // the field's mesh carries it: no edges to count
   const auto v = static_cast<double>(mesh.points.size());

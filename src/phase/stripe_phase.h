@@ -110,12 +110,16 @@ struct StripePhase {
 // patterns draw one whole level of it (frequency.h's "levels": "one") and never blend two.
 // A 257² grid on [−1, 1]² (mean edge 0.0092) asked 0.01: 0.04; cut twice, 0.02.
 double stripe_phase_period(const TriMesh2& mesh, double wanted, int subdivision = 1);
+// The same for a mesh whose mean_edge_length is `mean_edge` (one pass over the mesh saved).
+double stripe_phase_period(double mean_edge, double wanted, int subdivision);
 
 // How finely to cut the field's triangles for a phase of period `wanted`: the smallest k that
 // brings four mean edges within 10 % of the period (1 where the mesh is fine enough), no larger
 // than keeps the phase mesh within `max_vertices` (then stripe_phase_period raises the period).
 // The default scene's 513² field at 9 px: 1 at 1024 px, 2 at 1448 and 2048, 4 at 4096.
 int stripe_phase_subdivision(const TriMesh2& mesh, double wanted, std::size_t max_vertices);
+int stripe_phase_subdivision(const TriMesh2& mesh, double mean_edge, double wanted,
+                             std::size_t max_vertices);
 
 // Throws InternalError (core/check.h) for parameters out of their ranges above.
 StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParams& params);
