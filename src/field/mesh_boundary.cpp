@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "field/geometry2.h"
+
 namespace tl {
 namespace {
 
@@ -35,6 +37,13 @@ DirectedSides directed_sides(const TriMesh2& mesh) {
     s.end[v] = static_cast<uint32_t>(std::unique(first, last) - s.head.begin());
   }
   return s;
+}
+
+std::vector<Vec2> loop_positions(const TriMesh2& mesh, const BoundaryLoop& loop) {
+  std::vector<Vec2> points;
+  points.reserve(loop.vertices.size());
+  for (uint32_t v : loop.vertices) points.push_back(mesh.points[v]);
+  return points;
 }
 
 }  // namespace
@@ -86,11 +95,7 @@ std::vector<BoundaryLoop> boundary_loops(const TriMesh2& mesh) {
       cur = side[pick].second;
       used[pick] = 1;
     }
-    double area2 = 0;
-    for (std::size_t i = 0; i < loop.vertices.size(); ++i)
-      area2 += cross(mesh.points[loop.vertices[i]],
-                     mesh.points[loop.vertices[(i + 1) % loop.vertices.size()]]);
-    loop.outer = area2 > 0;
+    loop.outer = signed_area(loop_positions(mesh, loop)) > 0;
     loops.push_back(std::move(loop));
   }
   return loops;

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "common/grid_field.h"
+#include "field/geometry2.h"
 #include "field/mesh_boundary.h"
 #include "field/mesh_edges.h"
 
@@ -50,11 +51,9 @@ std::vector<BoundaryLoop> by_definition(const TriMesh2& mesh) {
       prev = cur, cur = pick->second;
       next.erase(pick);
     }
-    double area2 = 0;
-    for (std::size_t i = 0; i < loop.vertices.size(); ++i)
-      area2 += cross(mesh.points[loop.vertices[i]],
-                     mesh.points[loop.vertices[(i + 1) % loop.vertices.size()]]);
-    loop.outer = area2 > 0;
+    std::vector<Vec2> points;
+    for (uint32_t v : loop.vertices) points.push_back(mesh.points[v]);
+    loop.outer = signed_area(points) > 0;
     loops.push_back(std::move(loop));
   }
   return loops;
@@ -67,6 +66,19 @@ void expect_same_loops(const TriMesh2& mesh) {
     EXPECT_EQ(got[i].vertices, want[i].vertices) << "loop " << i;
     EXPECT_EQ(got[i].outer, want[i].outer) << "loop " << i;
   }
+}
+
+// The mesh's vertices renumbered at random (the triangles keep their corners' order).
+TriMesh2 renumbered(const TriMesh2& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<uint32_t> perm(m.points.size());
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  TriMesh2 out;
+  out.points.resize(m.points.size());
+  for (std::size_t v = 0; v < perm.size(); ++v) out.points[perm[v]] = m.points[v];
+  for (auto t : m.triangles) out.triangles.push_back({perm[t[0]], perm[t[1]], perm[t[2]]});
+  return out;
 }
 
 TriMesh2 grid(int n) {
@@ -116,15 +128,8 @@ TEST(MeshBoundary, BowtiePinchedAtOneVertexIsOneLoopThroughThePinchTwice) {
 }
 
 TEST(MeshBoundary, ShuffledVerticesAndTrianglesGiveTheDefinitionsLoops) {
-  TriMesh2 m = grid(33);
-  std::mt19937 rng(7);
-  std::vector<uint32_t> perm(m.points.size());
-  std::iota(perm.begin(), perm.end(), 0u);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  TriMesh2 shuffled;
-  shuffled.points.resize(m.points.size());
-  for (std::size_t v = 0; v < perm.size(); ++v) shuffled.points[perm[v]] = m.points[v];
-  for (auto t : m.triangles) shuffled.triangles.push_back({perm[t[0]], perm[t[1]], perm[t[2]]});
+  TriMesh2 shuffled = renumbered(grid(33), 7);
+  std::mt19937 rng(8);
   std::shuffle(shuffled.triangles.begin(), shuffled.triangles.end(), rng);
   expect_same_loops(shuffled);
   const std::vector<BoundaryLoop> loops = boundary_loops(shuffled);
@@ -133,12 +138,7 @@ TEST(MeshBoundary, ShuffledVerticesAndTrianglesGiveTheDefinitionsLoops) {
 }
 
 TEST(MeshEdges, EachEdgeOnceInTheOrderOfOneSortOfAllSides) {
-  TriMesh2 m = grid(9);
-  std::mt19937 rng(3);
-  std::vector<uint32_t> perm(m.points.size());
-  std::iota(perm.begin(), perm.end(), 0u);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  for (auto& t : m.triangles) t = {perm[t[0]], perm[t[1]], perm[t[2]]};
+  const TriMesh2 m = renumbered(grid(9), 3);
   std::vector<std::array<uint32_t, 2>> want;
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k)
