@@ -121,7 +121,7 @@ struct FilmDesc {
   // The memory one stripe phase's solve may take (phase/phase_setup.h, 0.7 kB a vertex of the
   // phase mesh): a period finer than a phase mesh of that size carries is raised by whole
   // octaves, and its forks end 2^j stripes at once (the render says so). 2800 MB: 4 M vertices,
-  // enough for 8 px stripes over a 257² field at 2048 px; Fig. 4a at 8192 px needs about 15 GB.
+  // enough for 8 px stripes over a 257² field at 2048 px; Fig. 4a at 8192 px needs 13.3 GB.
   double phase_memory_mb = 2800;
 };
 
