@@ -43,8 +43,10 @@ struct PhaseSetup {
   }
 };
 
-// A phase mesh's memory while it is solved: about 0.7 kB a vertex (Fig. 4a at 2048 px: 1.6 M
-// vertices, a 1.2 GB peak; at 4096 px 3.2 M, 2.2 GB), and 50 B a vertex in the cache.
+// A phase mesh's memory while it is solved: at most 0.7 kB a vertex (measured 0.6 kB since the
+// edge terms are dropped before the solve: Fig. 4a at 2048 px, 1.6 M vertices, a 1.0 GB peak; at
+// 8192 px 18.9 M, 10.7 GB), and 50 B a vertex in the cache. Kept at 0.7 so that the default
+// budget, and the periods it raises, stay those of the references.
 constexpr double kPhaseBytesPerVertex = 700;
 // The most vertices a phase is solved on by default (the field's triangles cut finer for short
 // periods, subdivided_mesh.h): 2.8 GB solving, a 200 MB cache file; beyond it the period is

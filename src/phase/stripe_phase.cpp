@@ -37,11 +37,16 @@ void for_each_in_parallel(std::size_t n, const F& f) {
 
 struct Edge {
   uint32_t i = 0, j = 0;  // i < j
-  double weight = 0;      // cotangent weight from the non-branch triangles beside it
   int sign = 1;           // s_ij = sign⟨X_i, X_j⟩
   double omega = 0;       // ω_ij, in X_i's orientation
-  double cos_omega = 1, sin_omega = 0;
-  double delta = 0;  // ω̃_ij: the phase difference i → j in X_i's orientation
+  double delta = 0;       // ω̃_ij: the phase difference i → j in X_i's orientation
+};
+
+// What only the energy of step 2 needs of each edge, dropped once the mesh's level is built (a
+// large solve's peak memory is the mesh's level beside its first coarsening).
+struct EdgeTerms {
+  std::vector<double> weight;  // cotangent weight from the non-branch triangles beside it
+  std::vector<double> cos_omega, sin_omega;
 };
 
 // The edges of the mesh, sorted by (i, j), and per triangle the index of the edge opposite
@@ -161,10 +166,10 @@ Map2 transposed(const Map2& t) {
   return {{{t.m[0][0], t.m[1][0]}, {t.m[0][1], t.m[1][1]}}};
 }
 
-Map2 transport(const Edge& e, uint32_t from) {
-  const double c = e.cos_omega, s = e.sin_omega;
-  const Map2 mr{{{c, -s}, {e.sign * s, e.sign * c}}};
-  return from == e.i ? mr : transposed(mr);
+// Of edge k (`e`), from its end i.
+Map2 transport(const Edge& e, const EdgeTerms& terms, std::size_t k) {
+  const double c = terms.cos_omega[k], s = terms.sin_omega[k];
+  return {{{c, -s}, {e.sign * s, e.sign * c}}};
 }
 
 // The phase difference a → b along `e` in the orientation of X_a.
@@ -219,9 +224,11 @@ struct Level {
   std::size_t n = 0;
   std::vector<Link> links;  // sorted by (i, j)
   std::vector<double> mass;
-  std::vector<std::array<double, 3>> self;  // S_v as (xx, xy, yy)
+  std::vector<std::array<double, 3>> self;  // S_v as (xx, xy, yy); empty: all zero (the mesh)
   std::vector<uint32_t> start, link;        // the links at v: link[start[v] .. start[v + 1])
 };
+
+constexpr std::array<double, 3> kNoSelf{0, 0, 0};  // a vertex's S on the mesh's own level
 
 void index_links(Level& level) {
   VertexRows rows = rows_by_vertex(level.n, level.links);
@@ -261,7 +268,7 @@ void assemble(const Level& level, Eigen::SparseMatrix<double>& A, Eigen::SparseM
   }
   for (std::size_t v = 0; v < level.n; ++v) {
     const int d = static_cast<int>(2 * v);
-    const auto& s = level.self[v];
+    const auto& s = level.self.empty() ? kNoSelf : level.self[v];
     a.emplace_back(d, d, diagonal[v] + s[0]);
     a.emplace_back(d + 1, d + 1, diagonal[v] + s[2]);
     if (s[1] != 0) a.emplace_back(d, d + 1, s[1]), a.emplace_back(d + 1, d, s[1]);
@@ -348,7 +355,7 @@ Level coarsen(const Level& fine, Prolongation& p) {
   for (std::size_t v = 0; v < n; ++v) {
     const uint32_t a = p.aggregate[v];
     coarse.mass[a] += fine.mass[v];
-    const auto& s = fine.self[v];
+    const auto& s = fine.self.empty() ? kNoSelf : fine.self[v];
     if (s[0] != 0 || s[1] != 0 || s[2] != 0) {  // CᵀSC
       const Map2 c = p.map[v],
                  sc{{{s[0] * c.m[0][0] + s[1] * c.m[1][0], s[0] * c.m[0][1] + s[1] * c.m[1][1]},
@@ -495,17 +502,22 @@ std::vector<Vec2> growth_directions(const TensorField2& field, EigenField stripe
   return x;
 }
 
-// Step 1 of the header: s_ij and ω_ij per edge, for the oriented line field x.
-void edge_forms(const TriMesh2& mesh, const std::vector<Vec2>& x, double nu,
-                const std::vector<double>& frequency_scale, std::vector<Edge>& edges) {
+// Step 1 of the header: s_ij and ω_ij per edge, for the oriented line field x; the terms'
+// cos ω and sin ω (their weights follow, weigh_edges).
+EdgeTerms edge_forms(const TriMesh2& mesh, const std::vector<Vec2>& x, double nu,
+                     const std::vector<double>& frequency_scale, std::vector<Edge>& edges) {
   const auto scale = [&](uint32_t v) { return frequency_scale.empty() ? 1.0 : frequency_scale[v]; };
+  EdgeTerms terms;
+  terms.weight.assign(edges.size(), 0.0);
+  terms.cos_omega.resize(edges.size()), terms.sin_omega.resize(edges.size());
   for_each_in_parallel(edges.size(), [&](std::size_t k) {  // each edge alone
     Edge& e = edges[k];
     e.sign = dot(x[e.i], x[e.j]) < 0 ? -1 : 1;
     const Vec2 d = mesh.points[e.j] - mesh.points[e.i];
     e.omega = 0.5 * nu * (scale(e.i) * dot(d, x[e.i]) + e.sign * scale(e.j) * dot(d, x[e.j]));
-    e.cos_omega = std::cos(e.omega), e.sin_omega = std::sin(e.omega);
+    terms.cos_omega[k] = std::cos(e.omega), terms.sin_omega[k] = std::sin(e.omega);
   });
+  return terms;
 }
 
 // The weights of step 2: marks branch triangles (the line field flips an odd number of times
@@ -513,7 +525,8 @@ void edge_forms(const TriMesh2& mesh, const std::vector<Vec2>& x, double nu,
 // vertex areas A_i (a third of each triangle beside the vertex, branch triangles included).
 std::vector<double> weigh_edges(const TriMesh2& mesh,
                                 const std::vector<std::array<uint32_t, 3>>& triangle_edges,
-                                std::vector<Edge>& edges, std::vector<PhaseTriangle>& kind) {
+                                const std::vector<Edge>& edges, std::vector<double>& weight,
+                                std::vector<PhaseTriangle>& kind) {
   kind.assign(mesh.triangles.size(), PhaseTriangle::kRegular);
   std::vector<double> area(mesh.points.size(), 0.0);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -528,7 +541,7 @@ std::vector<double> weigh_edges(const TriMesh2& mesh,
     for (int c = 0; c < 3; ++c) {
       const Vec2 u = p[(c + 1) % 3] - p[c], w = p[(c + 2) % 3] - p[c];
       const double s = std::abs(cross(u, w));
-      if (s > 0) edges[te[c]].weight += 0.5 * dot(u, w) / s;  // cot of the angle at c
+      if (s > 0) weight[te[c]] += 0.5 * dot(u, w) / s;  // cot of the angle at c
     }
   }
   return area;
@@ -536,19 +549,18 @@ std::vector<double> weigh_edges(const TriMesh2& mesh,
 
 // The energy of step 2 on the mesh: one link per edge of non-zero weight; ψ_v = x[2v] +
 // i·x[2v + 1].
-Level mesh_level(const std::vector<Edge>& edges, std::vector<double> area) {
+Level mesh_level(const std::vector<Edge>& edges, const EdgeTerms& terms, std::vector<double> area) {
   Level fine;
   fine.n = area.size();
-  fine.mass = std::move(area);
-  fine.self.assign(fine.n, {0, 0, 0});
-  for (const Edge& e : edges) {
-    if (e.weight == 0) continue;
-    const Map2 t = transport(e, e.i);
-    fine.links.push_back({e.i,
-                          e.j,
-                          e.weight,
-                          {{{e.weight * t.m[0][0], e.weight * t.m[0][1]},
-                            {e.weight * t.m[1][0], e.weight * t.m[1][1]}}}});
+  fine.mass = std::move(area);  // no self terms on the mesh (Level::self empty)
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const double w = terms.weight[k];
+    if (w == 0) continue;
+    const Map2 t = transport(edges[k], terms, k);
+    fine.links.push_back({edges[k].i,
+                          edges[k].j,
+                          w,
+                          {{{w * t.m[0][0], w * t.m[0][1]}, {w * t.m[1][0], w * t.m[1][1]}}}});
   }
   index_links(fine);
   return fine;
@@ -637,13 +649,19 @@ StripePhase solve_stripe_phase(const TensorField2& field, const StripePhaseParam
   out.frequency_scaled = !params.frequency_scale.empty();
   const double nu = out.frequency;
 
-  std::vector<Vec2> x = growth_directions(field, params.field);
   std::vector<Edge> edges;
   std::vector<std::array<uint32_t, 3>> triangle_edges;
   collect_edges(mesh, edges, triangle_edges);
-  const OrientationTree tree = orient_along_tree(mesh.points.size(), edges, x);  // step 0
-  edge_forms(mesh, x, nu, params.frequency_scale, edges);                        // step 1
-  const Level fine = mesh_level(edges, weigh_edges(mesh, triangle_edges, edges, out.kind));
+  OrientationTree tree;
+  // What only builds the mesh's level (the line field, the terms' weights and rotations) is
+  // dropped before the solve.
+  const Level fine = [&] {
+    std::vector<Vec2> x = growth_directions(field, params.field);
+    tree = orient_along_tree(mesh.points.size(), edges, x);                    // step 0
+    EdgeTerms terms = edge_forms(mesh, x, nu, params.frequency_scale, edges);  // step 1
+    std::vector<double> area = weigh_edges(mesh, triangle_edges, edges, terms.weight, out.kind);
+    return mesh_level(edges, terms, std::move(area));
+  }();
   const double sigma = 1e-3 * nu * nu;
   const Eigen::VectorXd psi = multilevel_minimiser(fine, sigma, params);  // step 2
   out.eigenvalue = rayleigh_quotient(fine, psi);
