@@ -13,6 +13,7 @@
 
 #include "core/check.h"
 #include "field/eigen2.h"
+#include "field/mesh_edges.h"
 #include "field/mesh_metrics.h"
 #include "phase/subdivided_mesh.h"
 
@@ -49,46 +50,28 @@ struct EdgeTerms {
   std::vector<double> cos_omega, sin_omega;
 };
 
-// The edges of the mesh, sorted by (i, j), and per triangle the index of the edge opposite
-// each corner (so the result does not depend on hash order). The triangles' sides are bucketed
-// by their smaller vertex (a counting sort: linear, where sorting them all was a quarter of a
-// large phase's solve) and each bucket, a handful of sides in triangle order, sorted by the
-// larger vertex: the order (i, j, triangle) of a full sort.
+// The edges of the mesh, sorted by (i, j) (field/mesh_edges.h), and per triangle the index of
+// the edge opposite each corner (so the result does not depend on hash order): found among the
+// few edges whose smaller vertex is the side's.
 void collect_edges(const TriMesh2& mesh, std::vector<Edge>& edges,
                    std::vector<std::array<uint32_t, 3>>& triangle_edges) {
-  struct Use {
-    uint32_t j, triangle, corner;
-  };
-  const auto side = [&](uint32_t t, uint32_t c) {
-    const uint32_t a = mesh.triangles[t][(c + 1) % 3], b = mesh.triangles[t][(c + 2) % 3];
-    return std::make_pair(std::min(a, b), std::max(a, b));
-  };
-  const auto triangles = static_cast<uint32_t>(mesh.triangles.size());
-  std::vector<uint32_t> start(mesh.points.size() + 1, 0);
-  for (uint32_t t = 0; t < triangles; ++t)
-    for (uint32_t c = 0; c < 3; ++c) ++start[side(t, c).first + 1];
-  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
-  std::vector<Use> uses(3 * mesh.triangles.size());
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (uint32_t t = 0; t < triangles; ++t)
-      for (uint32_t c = 0; c < 3; ++c) {
-        const auto [i, j] = side(t, c);
-        uses[fill[i]++] = {j, t, c};
-      }
+  const std::vector<std::array<uint32_t, 2>> pairs = mesh_edges(mesh);
+  edges.resize(pairs.size());
+  std::vector<uint32_t> first(mesh.points.size() + 1, 0);  // edges from v: first[v] ..
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    edges[k] = {pairs[k][0], pairs[k][1]};
+    ++first[pairs[k][0] + 1];
   }
-  triangle_edges.assign(mesh.triangles.size(), {0, 0, 0});
-  edges.reserve(mesh.points.size() + mesh.triangles.size());  // Euler: V − E + T = 1 per piece
-  for (uint32_t i = 0; i + 1 < start.size(); ++i) {
-    const auto first = uses.begin() + start[i], last = uses.begin() + start[i + 1];
-    // An insertion sort, stable (a bucket is filled in triangle order) and allocation-free.
-    for (auto u = first; u != last; ++u)
-      for (auto w = u; w != first && (w - 1)->j > w->j; --w) std::iter_swap(w, w - 1);
-    for (auto u = first; u != last; ++u) {
-      if (u == first || u->j != (u - 1)->j) edges.push_back({i, u->j});
-      triangle_edges[u->triangle][u->corner] = static_cast<uint32_t>(edges.size() - 1);
+  for (std::size_t v = 0; v + 1 < first.size(); ++v) first[v + 1] += first[v];
+  triangle_edges.resize(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = mesh.triangles[t][(c + 1) % 3], b = mesh.triangles[t][(c + 2) % 3];
+      const uint32_t lo = std::min(a, b), hi = std::max(a, b);
+      uint32_t k = first[lo];
+      while (pairs[k][1] != hi) ++k;  // the side is one of lo's edges
+      triangle_edges[t][static_cast<std::size_t>(c)] = k;
     }
-  }
 }
 
 constexpr uint32_t kNoEdge = UINT32_MAX;
