@@ -20,6 +20,8 @@ tensorloom_require(Imath libopenexr-dev)
 tensorloom_require(OpenImageIO libopenimageio-dev)
 tensorloom_require(CGAL libcgal-dev)
 tensorloom_require(ZLIB zlib1g-dev)
+# PNG previews are written with libpng itself (src/core/png_file.h), not through OpenImageIO.
+tensorloom_require(PNG libpng-dev)
 tensorloom_require(nlohmann_json nlohmann-json3-dev)
 tensorloom_require(CLI11 libcli11-dev)
 tensorloom_require(fmt libfmt-dev)

@@ -4,10 +4,10 @@
 add_library(tl_core core/error.cpp core/check.cpp core/hash.cpp core/atomic_file.cpp core/json_reader.cpp core/checked_file.cpp
                     core/file_names.cpp
                     core/interrupt.cpp core/input_file.cpp
-                    core/memory_estimate.cpp core/image_files.cpp)
+                    core/memory_estimate.cpp core/image_files.cpp core/png_file.cpp)
 target_include_directories(tl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tl_core SYSTEM PRIVATE ${XXHASH_INCLUDE_DIR})
-target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(tl_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 tensorloom_target_defaults(tl_core)
 
 # PNG and TIFF files through OpenImageIO, in a plugin opened when a run first needs one

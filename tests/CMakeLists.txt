@@ -190,7 +190,7 @@ target_compile_definitions(test_scene PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DI
 tensorloom_test(test_figure figure/test_figure.cpp)
 target_link_libraries(test_figure PRIVATE tl_pipeline_output fmt::fmt)
 
-tensorloom_test(test_output output/test_output.cpp output/test_quantize8.cpp pipeline/test_test_suite.cpp
+tensorloom_test(test_output output/test_output.cpp output/test_png_file.cpp output/test_quantize8.cpp pipeline/test_test_suite.cpp
                             pipeline/test_provenance.cpp output/test_flip.cpp
                             pipeline/test_trajectory_channel.cpp)
 target_link_libraries(test_output PRIVATE tl_pipeline tl_pipeline_output tl_output tl_preview
@@ -206,10 +206,11 @@ add_test(NAME cli.render_unit
          COMMAND sh -c "rm -f cli_unit.exr && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 32x24 --spp 1 --cache-dir cache_cli_render_default --set 'field.unit=\"MPa\"' -o cli_unit.exr && exrheader cli_unit.exr")
 set_tests_properties(cli.render_unit PROPERTIES PASS_REGULAR_EXPRESSION "lambda_ref [0-9.]+ MPa .*tensorloom:stressUnit \\(type string\\): \"MPa\"")
 # A paper size with the pixels gives the dpi (64 px on 50.8 mm = 2 in: 32 dpi): in the PNG's pHYs
-# (whole pixels per metre: 1259, 31.98 dpi), the TIFF's resolution and the EXR's xDensity.
+# (whole pixels per metre, the nearest: 1260, 32.004 dpi), the TIFF's resolution and the EXR's
+# xDensity.
 add_test(NAME cli.render_print_resolution
          COMMAND sh -c "rm -f print.png print.tif print.exr && $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 64x0 --spp 1 --cache-dir cache_cli_render_default --set 'film.size_mm=[50.8,0]' -q -o print.png -o print.tif -o print.exr && iinfo -v print.png && iinfo -v print.tif && exrheader print.exr")
-set_tests_properties(cli.render_print_resolution PROPERTIES PASS_REGULAR_EXPRESSION "ResolutionUnit: \"inch\".*XResolution: 31.97.*YResolution: 31.97.*XResolution: 32\n.*YResolution: 32\n.*sizeMm \\(type v2f\\): \\(50.8 [0-9.]+\\).*xDensity \\(type float\\): 32\n")
+set_tests_properties(cli.render_print_resolution PROPERTIES PASS_REGULAR_EXPRESSION "ResolutionUnit: \"inch\".*XResolution: 32.004\n.*YResolution: 32.004\n.*XResolution: 32\n.*YResolution: 32\n.*sizeMm \\(type v2f\\): \\(50.8 [0-9.]+\\).*xDensity \\(type float\\): 32\n")
 # Figures (PDF, SVG, annotated PNG) read back with pdfinfo, pdffonts, pdftotext, pdfimages,
 # an XML parse and rsvg-convert (tests/cli/figure_outputs.sh says what each checks).
 add_test(NAME cli.figure_outputs
@@ -319,11 +320,12 @@ set_tests_properties(cli.render_interrupt_leaves_previous_output PROPERTIES PASS
 add_test(NAME cli.render_full_disk_leaves_previous_output
          COMMAND sh -c "rm -rf fsz && mkdir fsz && cd fsz && echo previous > big.exr && prlimit --fsize=300000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 1200x1200 --cache-dir ../cache_cli_render_full_disk_leaves_previous_output -o big.exr 2>&1; echo exit-status-$? && grep -q previous big.exr && test -z \"$(ls | grep tmp)\" && echo clean")
 set_tests_properties(cli.render_full_disk_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "File too large.*exit-status-2.*clean")
-# The same for a PNG, whose writer (OpenImageIO) does not report the failed writes (issue 34):
-# the file is checked for PNG's end chunk before it takes the final name.
+# The same for a PNG: libpng's writer (core/png_file.h) reports the failed write with the
+# system's reason; the file is also checked for PNG's end chunk before it takes the final name
+# (issue 34: OpenImageIO's writer reported nothing).
 add_test(NAME cli.render_full_disk_png_leaves_previous_output
          COMMAND sh -c "rm -rf fszp && mkdir fszp && cd fszp && echo previous > big.png && prlimit --fsize=100000 $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 512x0 --no-cache -o big.png 2>&1; echo exit-status-$? && grep -q previous big.png && test -z \"$(ls | grep tmp)\" && echo clean")
-set_tests_properties(cli.render_full_disk_png_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "not written whole.*exit-status-2.*clean")
+set_tests_properties(cli.render_full_disk_png_leaves_previous_output PROPERTIES PASS_REGULAR_EXPRESSION "big.png: cannot write the preview: writing the file failed: File too large.*exit-status-2.*clean")
 add_test(NAME cli.render_limits
          COMMAND sh -c "$<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/scenes/default.json --size 100000x100000 -o never.exr 2>&1; echo exit-status-$?")
 set_tests_properties(cli.render_limits PROPERTIES PASS_REGULAR_EXPRESSION "more than the limit.*--max-pixels.*exit-status-2")
@@ -363,11 +365,12 @@ if(TENSORLOOM_PYTHON)
     PASS_REGULAR_EXPRESSION "installed ${CMAKE_CURRENT_BINARY_DIR}/py_install/${TENSORLOOM_PYTHON_INSTALL_DIR}/tensorloom/__init__.py \\(32, 32, 4\\)")
 endif()
 
-# Start-up (issue 37): OpenImageIO is a plugin opened at the first PNG or TIFF
-# (core/image_files.h); `--version` and an EXR-only render never load it, a PNG does.
+# Start-up (issue 37): OpenImageIO is a plugin opened at the first TIFF or image read
+# (core/image_files.h); `--version`, an EXR-only render and a PNG (written by libpng,
+# core/png_file.h) never load it, a TIFF does.
 # (Release builds: the sanitizer builds link the plugin in, src/CMakeLists.txt.)
 if(NOT TENSORLOOM_SANITIZE)
-add_test(NAME cli.exr_only_loads_no_openimageio
-         COMMAND sh -c "rm -rf noiio && mkdir noiio && cd noiio && LD_DEBUG=files $<TARGET_FILE:tensorloom> --version 2> version.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json --cache-dir ../cache_cli_noiio -q -o a.exr 2> exr.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render ${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json --cache-dir ../cache_cli_noiio -q -o a.png 2> png.log && ! grep -q libOpenImageIO version.log && ! grep -q libOpenImageIO exr.log && grep -q libtensorloom-images png.log && grep -q libOpenImageIO png.log && test -s a.exr && test -s a.png && echo loads-openimageio-only-for-png")
-set_tests_properties(cli.exr_only_loads_no_openimageio PROPERTIES PASS_REGULAR_EXPRESSION "loads-openimageio-only-for-png")
+add_test(NAME cli.exr_and_png_load_no_openimageio
+         COMMAND sh -c "rm -rf noiio && mkdir noiio && cd noiio && S=${PROJECT_SOURCE_DIR}/tests/suite/two-point-stripes.json && LD_DEBUG=files $<TARGET_FILE:tensorloom> --version 2> version.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render $S --cache-dir ../cache_cli_noiio -q -o a.exr 2> exr.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render $S --cache-dir ../cache_cli_noiio -q -o a.png 2> png.log && LD_DEBUG=files $<TARGET_FILE:tensorloom> render $S --cache-dir ../cache_cli_noiio -q -o a.tif 2> tif.log && ! grep -q libOpenImageIO version.log && ! grep -q libOpenImageIO exr.log && ! grep -q libOpenImageIO png.log && grep -q libtensorloom-images tif.log && grep -q libOpenImageIO tif.log && test -s a.exr && test -s a.png && test -s a.tif && echo loads-openimageio-only-for-tiff")
+set_tests_properties(cli.exr_and_png_load_no_openimageio PROPERTIES PASS_REGULAR_EXPRESSION "loads-openimageio-only-for-tiff")
 endif()

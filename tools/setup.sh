@@ -12,7 +12,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config clang-format python3
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev openexr
-  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libcairo2-dev fonts-dejavu-core poppler-utils librsvg2-bin

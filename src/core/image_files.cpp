@@ -8,6 +8,8 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "core/output_kinds.h"
+#include "core/png_file.h"
 
 namespace tl {
 namespace {
@@ -76,6 +78,15 @@ const ImagePlugin& image_plugin() {
                      "build or install tensorloom whole, or name the file in "
                      "TENSORLOOM_IMAGE_PLUGIN");
   return *plugin;
+}
+
+std::unique_ptr<ImageFileWriter> create_image_writer(const std::string& format_path,
+                                                     const std::string& temporary,
+                                                     const ImageFileSpec& spec,
+                                                     std::string& error) {
+  if (output_kind(format_path) == OutputKind::kPng)
+    return create_png_writer(temporary, spec, error);
+  return image_plugin().create_writer(format_path, temporary, spec, error);
 }
 
 }  // namespace tl

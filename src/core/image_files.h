@@ -1,5 +1,6 @@
-// image_files.h — PNG and TIFF files, written and read row by row, through OpenImageIO loaded
-// only when a run needs one. OpenImageIO brings about 200 shared libraries with it (its codecs:
+// image_files.h — PNG and TIFF files, written and read row by row: PNG written by libpng
+// (png_file.h), TIFF written and every image read through OpenImageIO, loaded only when a run
+// needs it. OpenImageIO brings about 200 shared libraries with it (its codecs:
 // OpenCV, GDAL, DCMTK, x265, …); loading them is most of a short run's time (0.4 of 0.5 s for
 // `tensorloom --version`, measured with perf: the dynamic linker's symbol lookups and page
 // faults), so it lives in a plugin (`libtensorloom-images.so`, image_plugin.cpp) that this file
@@ -7,7 +8,8 @@
 //
 //   const ImagePlugin& images = image_plugin();   // throws InputError if it cannot be found
 //   std::string error;
-//   std::unique_ptr<ImageFileWriter> w = images.create_writer("a.png", "a.tmp.png", spec, error);
+//   std::unique_ptr<ImageFileWriter> w = images.create_writer("a.tif", "a.tmp.tif", spec, error);
+//   std::unique_ptr<ImageFileWriter> p = create_image_writer("a.png", "a.tmp.png", spec, error);
 //
 // Found, in order: the file $TENSORLOOM_IMAGE_PLUGIN names, the folder of the program or module
 // holding this code, its ../lib/tensorloom, the build's src/ folder and the install prefix's
@@ -68,6 +70,13 @@ inline constexpr int kImagePluginAbi = 1;
 
 // Loaded on the first call (thread-safe); throws InputError naming where it looked.
 const ImagePlugin& image_plugin();
+
+// A writer of `temporary` in the format `format_path`'s extension names: a PNG by libpng
+// (png_file.h, no plugin loaded), any other through the plugin. Null and `error` set on failure;
+// throws InputError as image_plugin() does when a TIFF needs the plugin and it is not found.
+std::unique_ptr<ImageFileWriter> create_image_writer(const std::string& format_path,
+                                                     const std::string& temporary,
+                                                     const ImageFileSpec& spec, std::string& error);
 
 }  // namespace tl
 

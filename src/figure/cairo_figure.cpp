@@ -194,7 +194,7 @@ void write_figure_raster(const std::string& path, const FigureDoc& doc, const Fi
   Temporary tmp{temporary_name_keeping_extension(path)};
   std::string error;
   std::unique_ptr<ImageFileWriter> out =
-      image_plugin().create_writer(tmp.name, tmp.name, spec, error);
+      create_image_writer(tmp.name, tmp.name, spec, error);
   if (!out) {
     cairo_surface_destroy(page);
     throw InputError(path, "", "cannot create the page: " + error,

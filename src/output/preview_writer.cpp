@@ -63,7 +63,7 @@ PreviewWriter::PreviewWriter(const std::string& path, const PixelRect& window,
   constexpr int kPngFilterNone = 0x08;
   set("png:filter", kPngFilterNone);
   std::string error;
-  s.out = image_plugin().create_writer(s.temporary, s.temporary, spec, error);
+  s.out = create_image_writer(s.temporary, s.temporary, spec, error);
   if (!s.out)
     throw InputError(path, "", "cannot create the preview: " + error,
                      "check that the folder exists and is writable");

@@ -16,7 +16,7 @@ void write_rgb_image(const std::string& path, int width, int height,
            "width·height·3 bytes");
   const std::string temporary = temporary_name_keeping_extension(path);
   std::string error;
-  auto out = image_plugin().create_writer(path, temporary, {width, height, 3, false, {}}, error);
+  auto out = create_image_writer(path, temporary, {width, height, 3, false, {}}, error);
   if (out) error = out->write_rows(0, height, false, rgb.data());
   if (out && error.empty()) error = out->close();
   if (!out || !error.empty()) {
