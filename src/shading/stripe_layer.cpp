@@ -89,24 +89,33 @@ Rgba shade(const StripeLayer& layer, const ShadingPoint& p) {
 void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
   const bool major = layer.direction == StripeDirection::kMajor;
   const bool eigenvalue = layer.scale.frequency == FrequencyMode::kEigenvalue;
+  const auto count = static_cast<std::size_t>(b.count);
+  if (count == 0) return;  // nothing to shade (and no sample 0 to pad with)
+  const auto on_phase = [&](std::size_t i) {
+    return layer.coordinates == PatternCoordinates::kGlobal &&
+           (major ? b.has_phase_major[i] : b.has_phase_minor[i]);
+  };
+  // F(λ) of Eq. 2 (two tanh a sample: 8 % of a poster's samples) only when a lane reads it: not
+  // over a phase that carries Eq. 5 itself at its nominal rate (the default scene, Fig. 4c).
   MappedLanes mapped;
-  if (eigenvalue) mapped_eigenvalues(b, layer.scale.mapping, mapped.f1, mapped.f2);
+  bool reads_mapped = false;
+  for (std::size_t i = 0; i < count && eigenvalue && !reads_mapped; ++i)
+    reads_mapped = !(on_phase(i) && b.phase_rate[major ? 1 : 0] * b.pixel_world[i] > 0 &&
+                     (major ? b.reference_major[i] : b.reference_minor[i]) > 0);
+  if (reads_mapped) mapped_eigenvalues(b, layer.scale.mapping, mapped.f1, mapped.f2);
   // Per sample, as the scalar shade() above: which coordinates, η, the filter's rate and the
   // levels (log2 has no exact vector form).
   LaneDoubles u, rate, n0, n1, f;
   std::array<bool, kBatchLanes> global{}, infinite{};
-  const auto count = static_cast<std::size_t>(b.count);
-  if (count == 0) return;  // nothing to shade (and no sample 0 to pad with)
   const bool one_global = layer.scale.one_level(true), one_cell = layer.scale.one_level(false);
   for (std::size_t i = 0; i < count; ++i) {
-    const bool g = layer.coordinates == PatternCoordinates::kGlobal &&
-                   (major ? b.has_phase_major[i] : b.has_phase_minor[i]);
+    const bool g = on_phase(i);
     // pattern_eta and global_phase_level_eta (pattern_frame.cpp) for the one direction used.
     const double even =
         g ? (major ? b.phase_eta_t[i] : b.phase_eta_s[i]) : (major ? b.eta_t[i] : b.eta_s[i]);
     const double reference = major ? b.reference_major[i] : b.reference_minor[i];
     const double nominal = b.phase_rate[major ? 1 : 0] * b.pixel_world[i];
-    const double mapped_lambda = eigenvalue ? (major ? mapped.f2[i] : mapped.f1[i]) : 1;
+    const double mapped_lambda = reads_mapped ? (major ? mapped.f2[i] : mapped.f1[i]) : 1;
     // Eq. 3, or Eq. 5 (pattern_eta); over a phase its nominal rate, times F where the phase
     // does not carry Eq. 5 itself; a phase that does, without a nominal rate: its measured rate
     // times F/F_ref.
