@@ -70,7 +70,12 @@ BarycentroidResult barycentroid(const std::vector<Vec2>& poly, const std::vector
       if (point_in_polygon(h, p)) return false;
     return true;
   };
-  std::vector<double> P(dims);
+  // E again, coordinate-major: the distance loop below runs over the vertices innermost, each
+  // vertex's sum still taken coordinate by coordinate in order (the same bits), as vector code.
+  std::vector<double> E_by_coordinate(dims * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t d = 0; d < dims; ++d) E_by_coordinate[d * n + i] = E[i * dims + d];
+  std::vector<double> P(dims), d2(n);
   // Each boundary vertex stands for half of each edge beside it: an arc-length mean, not a
   // mean over however the boundary happens to be sampled.
   std::vector<double> wj(n);
@@ -82,13 +87,14 @@ BarycentroidResult barycentroid(const std::vector<Vec2>& poly, const std::vector
     std::fill(P.begin(), P.end(), 0.0);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t d = 0; d < dims; ++d) P[d] += b[i] * E[i * dims + d];
-    double total = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      double d2 = 0;
-      for (std::size_t d = 0; d < dims; ++d)
-        d2 += (P[d] - E[j * dims + d]) * (P[d] - E[j * dims + d]);
-      total += wj[j] * std::sqrt(d2);
+    std::fill(d2.begin(), d2.end(), 0.0);
+    for (std::size_t d = 0; d < dims; ++d) {
+      const double p = P[d];
+      const double* e = &E_by_coordinate[d * n];
+      for (std::size_t j = 0; j < n; ++j) d2[j] += (p - e[j]) * (p - e[j]);
     }
+    double total = 0;
+    for (std::size_t j = 0; j < n; ++j) total += wj[j] * std::sqrt(d2[j]);
     return total;
   };
 
