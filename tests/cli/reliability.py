@@ -418,9 +418,11 @@ def case_signal_while_rendering():
 
 
 def case_signal_while_drawing_the_page():
-    # The page (about 1e8 pixels) takes seconds to draw after a 64 px render from the cache.
-    args = ["render", FIG6A, *SMALL, "--set", "film.dpi=600", "--set", "annotations.font_pt=80"]
-    signalled(args, signal.SIGINT, 4.0, ["page.png", "page.svg", "page.pdf"], 4)
+    # The page (about 2e8 pixels at 800 dpi) takes seconds to draw after a 64 px render from
+    # the cache: 5.8 s in all here since its PNG is written by libpng (3.5 s at 600 dpi, too
+    # close to the signal), signalled at 2.5 s, well inside the drawing.
+    args = ["render", FIG6A, *SMALL, "--set", "film.dpi=800", "--set", "annotations.font_pt=80"]
+    signalled(args, signal.SIGINT, 2.5, ["page.png", "page.svg", "page.pdf"], 4)
 
 
 def main():
