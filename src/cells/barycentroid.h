@@ -13,9 +13,10 @@
 //    over L). A plain mean over the vertices would weight densely sampled parts of the
 //    boundary more: measured on a 3×1 rectangle sampled 24 points per side, it has two minima,
 //    at x = 0.64 and 2.36, instead of the centre. Evaluated at the candidate points given (the
-//    cell's triangulation vertices and triangle centroids), then refined by gradient descent with
-//    backtracking that never leaves the polygon. The result is always inside: at worst, the
-//    best candidate.
+//    cell's triangle centroids), then refined by Newton's method (derivatives by central
+//    differences, steps halved until f falls, never leaving the polygon) from each of the four
+//    best candidates — f has more than one minimum in cells around holes or with long arms —
+//    and the lowest end kept. The result is always inside: at worst, the best candidate.
 //
 // Worked example: for a rectangle or a regular polygon the result is the centre (symmetry);
 // for an L or U shape it sits in the bend, not in the empty corner the area centroid falls in.
@@ -30,8 +31,8 @@ namespace tl {
 struct BarycentroidResult {
   Vec2 point;
   double mean_distance = 0;
-  int iterations = 0;
-  bool refined = false;  // gradient descent improved on the best candidate
+  int iterations = 0;    // Newton steps over all starts
+  bool refined = false;  // the descent improved on its start
 };
 
 // `polygon` counter-clockwise (holes are ignored for the distance, but respected by
@@ -39,6 +40,10 @@ struct BarycentroidResult {
 BarycentroidResult barycentroid(const std::vector<Vec2>& polygon,
                                 const std::vector<Vec2>& candidates,
                                 const std::vector<std::vector<Vec2>>& holes = {});
+
+// f(x) of step 3, the quantity the barycentroid minimizes (for tests and plots; the search
+// evaluates it without rebuilding the embedding each time).
+double mean_interior_distance(const std::vector<Vec2>& polygon, Vec2 x);
 
 // Mean value coordinates of x with respect to the polygon's vertices (sum 1).
 std::vector<double> mean_value_coordinates(const std::vector<Vec2>& polygon, Vec2 x);

@@ -118,12 +118,13 @@ void remove_ears(const Loop& outer, const std::vector<std::vector<Vec2>>& loops,
   if (!ears.empty()) tri = triangulate_cell(loops, spacing, ears);
 }
 
-// Barycentroid: candidates are triangle centroids (inside by construction), at most 256;
-// the distance polygon is the outer loop thinned to at most 256 vertices.
+// Barycentroid: candidates are triangle centroids (inside by construction), every (T/128)-th
+// triangle's, so fewer than 256 (where the descent starts: barycentroid.h); the distance
+// polygon is the outer loop thinned to at most 256 vertices.
 void place_barycentroid(const Context& ctx, const Loop& outer,
                         const std::vector<std::vector<Vec2>>& loops, CellMesh& m) {
   std::vector<Vec2> candidates;
-  const std::size_t stride = std::max<std::size_t>(1, m.triangles.size() / 256);
+  const std::size_t stride = std::max<std::size_t>(1, m.triangles.size() / 128);
   for (std::size_t i = 0; i < m.triangles.size(); i += stride) {
     const auto& t = m.triangles[i];
     candidates.push_back((1.0 / 3) * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]));

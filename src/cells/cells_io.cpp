@@ -15,8 +15,9 @@ namespace {
 
 constexpr char kMagic[] = "TLCELv2\n";  // v2: XXH3 checksums
 // Raised with every change of the cell stage that changes a result (segmentation/cache.cpp's
-// kSegmentationResults for the cells; 2: issue 33, quad cells with a point stored once for two).
-constexpr uint32_t kCellResults = 2;
+// kSegmentationResults for the cells; 2: issue 33, quad cells with a point stored once for two;
+// 3: barycentroids by Newton's method from four starts, the fallback (s, t) with them).
+constexpr uint32_t kCellResults = 3;
 
 }  // namespace
 

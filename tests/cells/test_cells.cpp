@@ -184,6 +184,33 @@ TEST(Barycentroid, CentreOfSymmetricShapes) {
   EXPECT_NEAR(r.y, 0.5, 1e-3);
 }
 
+// The result is a minimum of f, not a point where the descent gave up: no point a small step
+// away in any of 16 directions is lower (the gradient descent before Newton stopped 3e-4 above
+// the minimum in long cells, where f is a shallow valley).
+TEST(Barycentroid, IsALocalMinimumOfTheMeanInteriorDistance) {
+  std::vector<Vec2> ellipse;  // long and thin: f is a shallow valley along its axis
+  for (int k = 0; k < 96; ++k)
+    ellipse.push_back(
+        {6 * std::cos(k * std::numbers::pi / 48), std::sin(k * std::numbers::pi / 48)});
+  for (const auto& poly : {l_shape(), u_shape(), comb(), spiral(), ellipse,
+                           densify({{0, 0}, {8, 0}, {8, 0.5}, {0, 0.5}}, 24)}) {
+    const CellTriangulation t = triangulate_cell({poly}, 0);
+    const BarycentroidResult b = barycentroid(poly, centroids(t));
+    const double f0 = mean_interior_distance(poly, b.point);
+    EXPECT_EQ(f0, b.mean_distance);  // the value reported is f at the point
+    double extent = 0;
+    for (const Vec2& p : poly) extent = std::max(extent, length(p - b.point));
+    for (const double r : {1e-2 * extent, 1e-3 * extent})
+      for (int k = 0; k < 16; ++k) {
+        const Vec2 q = b.point + r * Vec2{std::cos(k * std::numbers::pi / 8),
+                                          std::sin(k * std::numbers::pi / 8)};
+        if (!inside(poly, q)) continue;
+        EXPECT_GE(mean_interior_distance(poly, q), f0 * (1 - 1e-12))
+            << "direction " << k << " at " << r << " from " << b.point.x << ", " << b.point.y;
+      }
+  }
+}
+
 TEST(Barycentroid, InvariantUnderRotationAndTranslation) {
   const std::vector<Vec2> poly = l_shape();
   const Vec2 b = barycentroid_of(poly);
