@@ -82,54 +82,52 @@ TEST(PngFile, EightBitRgbaReadsBackByteForByteWithItsChunks) {
   fs::remove(path);
 }
 
+// Writes `data` (w × h RGB, 16-bit samples when `sixteen_data`) as a PNG of 8 or 16 bits and
+// reads it back with OpenImageIO as `Sample`s.
+template <typename Sample, typename Data>
+std::vector<Sample> round_trip(const std::string& name, int w, int h, bool sixteen_file,
+                               const std::vector<Data>& data) {
+  const std::string path = png_path(name);
+  std::string error;
+  auto out = create_png_writer(path, {w, h, 3, sixteen_file, {}}, error);
+  EXPECT_TRUE(out) << error;
+  if (!out) return {};
+  EXPECT_EQ(out->write_rows(0, h, sizeof(Data) == 2, data.data()), "");
+  EXPECT_EQ(out->close(), "");
+  auto in = open_back(path);
+  if (!in) return {};
+  EXPECT_EQ(in->spec().format, sixteen_file ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+  std::vector<Sample> back(data.size());
+  const OIIO::TypeDesc type = sizeof(Sample) == 2 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  EXPECT_TRUE(in->read_image(0, 0, 0, 3, type, back.data()));
+  in.reset();
+  fs::remove(path);
+  return back;
+}
+
 TEST(PngFile, SixteenBitFilesAndWidthsAcrossDataAndFile) {
   const int w = 9, h = 4;
   // 16-bit data into a 16-bit file: every sample kept (big-endian on disk, native here).
   std::vector<uint16_t> wide(static_cast<std::size_t>(w * h * 3));
   for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = static_cast<uint16_t>(i * 1733 + 1);
-  const std::string path16 = png_path("rgb16");
-  std::string error;
-  auto out = create_png_writer(path16, {w, h, 3, true, {}}, error);
-  ASSERT_TRUE(out) << error;
-  EXPECT_EQ(out->write_rows(0, h, true, wide.data()), "");
-  EXPECT_EQ(out->close(), "");
-  auto in = open_back(path16);
-  ASSERT_TRUE(in);
-  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
-  std::vector<uint16_t> back(wide.size());
-  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, back.data()));
-  EXPECT_EQ(back, wide);
+  EXPECT_EQ(round_trip<uint16_t>("rgb16", w, h, true, wide), wide);
 
   // 8-bit data widens by 257; 16-bit data x·257 (a Cairo page's) narrows back to x exactly,
   // and any 16-bit value to its nearest 8-bit step.
   const std::vector<uint8_t> narrow = pattern8(w, h, 3);
-  const std::string widened = png_path("widened");
-  out = create_png_writer(widened, {w, h, 3, true, {}}, error);
-  ASSERT_TRUE(out) << error;
-  EXPECT_EQ(out->write_rows(0, h, false, narrow.data()), "");
-  EXPECT_EQ(out->close(), "");
-  in = open_back(widened);
-  ASSERT_TRUE(in);
-  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, back.data()));
-  for (std::size_t i = 0; i < back.size(); ++i) ASSERT_EQ(back[i], narrow[i] * 257) << i;
+  const std::vector<uint16_t> widened = round_trip<uint16_t>("widened", w, h, true, narrow);
+  ASSERT_EQ(widened.size(), narrow.size());
+  for (std::size_t i = 0; i < widened.size(); ++i) ASSERT_EQ(widened[i], narrow[i] * 257) << i;
 
   std::vector<uint16_t> steps(wide.size());
   for (std::size_t i = 0; i < steps.size(); ++i)
     steps[i] = static_cast<uint16_t>(i % 2 ? narrow[i] * 257 : wide[i]);
-  const std::string narrowed = png_path("narrowed");
-  out = create_png_writer(narrowed, {w, h, 3, false, {}}, error);
-  ASSERT_TRUE(out) << error;
-  EXPECT_EQ(out->write_rows(0, h, true, steps.data()), "");
-  EXPECT_EQ(out->close(), "");
-  in = open_back(narrowed);
-  ASSERT_TRUE(in);
-  std::vector<uint8_t> eight(steps.size());
-  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, eight.data()));
+  const std::vector<uint8_t> eight = round_trip<uint8_t>("narrowed", w, h, false, steps);
+  ASSERT_EQ(eight.size(), steps.size());
   for (std::size_t i = 0; i < eight.size(); ++i) {
     const long nearest = std::lround(steps[i] / 257.0);
     ASSERT_EQ(eight[i], nearest) << i << ": " << steps[i];
   }
-  for (const std::string& p : {path16, widened, narrowed}) fs::remove(p);
 }
 
 TEST(PngFile, MisuseAndFailuresAreErrorTexts) {
