@@ -1,9 +1,9 @@
 // png_file.cpp — the PNG writer of png_file.h on libpng.
 //
 // libpng reports an error by longjmp to the setjmp of the call that failed. Every libpng call
-// here sits in one of three small steps (start, write_row, finish) that set the jump point first
-// and hold no object with a destructor between it and the calls, so a jump only returns false;
-// after one the writer is failed and only destroyed.
+// here sits in one of three small steps (write_header, write_row, finish) that set the jump point
+// first and hold no object with a destructor between it and the calls, so a jump only returns
+// false; after one the writer is failed and only destroyed.
 #include "core/png_file.h"
 
 #include <png.h>
@@ -248,7 +248,11 @@ std::unique_ptr<ImageFileWriter> create_png_writer(const std::string& path,
     return nullptr;
   }
   auto writer = std::make_unique<PngWriter>(file, spec);
-  if (error = writer->start(chunks); !error.empty()) return nullptr;
+  if (error = writer->start(chunks); !error.empty()) {
+    writer.reset();  // closes the file, which holds at most a header: nothing left behind
+    std::remove(path.c_str());
+    return nullptr;
+  }
   return writer;
 }
 

@@ -95,13 +95,22 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
     return layer.coordinates == PatternCoordinates::kGlobal &&
            (major ? b.has_phase_major[i] : b.has_phase_minor[i]);
   };
-  // F(λ) of Eq. 2 (two tanh a sample: 8 % of a poster's samples) only when a lane reads it: not
-  // over a phase that carries Eq. 5 itself at its nominal rate (the default scene, Fig. 4c).
+  const auto nominal_rate = [&](std::size_t i) {
+    return b.phase_rate[major ? 1 : 0] * b.pixel_world[i];
+  };
+  const auto reference_of = [&](std::size_t i) {
+    return major ? b.reference_major[i] : b.reference_minor[i];
+  };
+  // Over a phase that carries Eq. 5 itself, at its nominal rate, η is that rate: F is not read.
+  const auto at_nominal_rate = [&](std::size_t i) {
+    return on_phase(i) && nominal_rate(i) > 0 && reference_of(i) > 0;
+  };
+  // F(λ) of Eq. 2 (two tanh a sample: 8 % of a poster's samples) only when a lane reads it (not
+  // in the default scene or Fig. 4c, whose phases carry Eq. 5).
   MappedLanes mapped;
   bool reads_mapped = false;
   for (std::size_t i = 0; i < count && eigenvalue && !reads_mapped; ++i)
-    reads_mapped = !(on_phase(i) && b.phase_rate[major ? 1 : 0] * b.pixel_world[i] > 0 &&
-                     (major ? b.reference_major[i] : b.reference_minor[i]) > 0);
+    reads_mapped = !at_nominal_rate(i);
   if (reads_mapped) mapped_eigenvalues(b, layer.scale.mapping, mapped.f1, mapped.f2);
   // Per sample, as the scalar shade() above: which coordinates, η, the filter's rate and the
   // levels (log2 has no exact vector form).
@@ -113,15 +122,17 @@ void shade(const StripeLayer& layer, const ShadingBatch& b, LaneColors& out) {
     // pattern_eta and global_phase_level_eta (pattern_frame.cpp) for the one direction used.
     const double even =
         g ? (major ? b.phase_eta_t[i] : b.phase_eta_s[i]) : (major ? b.eta_t[i] : b.eta_s[i]);
-    const double reference = major ? b.reference_major[i] : b.reference_minor[i];
-    const double nominal = b.phase_rate[major ? 1 : 0] * b.pixel_world[i];
+    const double reference = reference_of(i);
+    const double nominal = nominal_rate(i);
     const double mapped_lambda = reads_mapped ? (major ? mapped.f2[i] : mapped.f1[i]) : 1;
     // Eq. 3, or Eq. 5 (pattern_eta); over a phase its nominal rate, times F where the phase
     // does not carry Eq. 5 itself; a phase that does, without a nominal rate: its measured rate
     // times F/F_ref.
     double eta = even * mapped_lambda;
-    if (g && nominal > 0)
-      eta = reference > 0 ? nominal : nominal * mapped_lambda;
+    if (at_nominal_rate(i))
+      eta = nominal;
+    else if (g && nominal > 0)
+      eta = nominal * mapped_lambda;
     else if (g && eigenvalue && reference > 0)
       eta = even * mapped_lambda / reference;
     global[i] = g;

@@ -185,8 +185,8 @@ TEST(Barycentroid, CentreOfSymmetricShapes) {
 }
 
 // The result is a minimum of f, not a point where the descent gave up: no point a small step
-// away in any of 16 directions is lower (the gradient descent before Newton stopped 3e-4 above
-// the minimum in long cells, where f is a shallow valley).
+// away in any of 16 directions is lower (on the fields' cells the gradient descent before
+// Newton had stopped up to 0.7 % above the minimum Newton finds; one Newton step fails this).
 TEST(Barycentroid, IsALocalMinimumOfTheMeanInteriorDistance) {
   std::vector<Vec2> ellipse;  // long and thin: f is a shallow valley along its axis
   for (int k = 0; k < 96; ++k)
