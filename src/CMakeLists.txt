@@ -155,6 +155,7 @@ add_library(tl_render
   render/fp_mode.cpp
   render/embree_scene.cpp
   render/embree_glyphs.cpp
+  render/field_records.cpp
   render/renderer.cpp)
 target_link_libraries(tl_render PUBLIC tl_shading tl_glyphs tl_phase embree PRIVATE TBB::tbb)
 tensorloom_target_defaults(tl_render)

@@ -169,7 +169,8 @@ tensorloom_test(test_render
   render/test_sampler.cpp
   render/test_renderer.cpp
   render/test_stripes.cpp
-  render/test_camera_matrices.cpp)
+  render/test_camera_matrices.cpp
+  render/test_field_records.cpp)
 target_link_libraries(test_render PRIVATE tl_pipeline TBB::tbb)
 target_compile_definitions(test_render PRIVATE TL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # tools/bench/common/stripe_measures.h: the measures the figures are judged by.

@@ -664,13 +664,11 @@ double fork_angle(const std::array<double, 3>& b) {
 
 namespace {
 
-// The phase at `bary` of triangle `t` of the mesh the phase was solved on, whose corners are
-// p0, p1, p2.
-PhaseSample sample_solved_triangle(const StripePhase& phase, std::size_t t,
-                                   const std::array<Vec2, 3>& p,
-                                   const std::array<double, 3>& bary) {
-  const std::array<double, 3>* c = &phase.corner_phase[t];
-  double extra = 0;
+// The corner phases triangle `t` of the mesh solved on interpolates at `bary` (a branch
+// triangle's continued from the nearest corner), and the fork correction added to them.
+const std::array<double, 3>& phases_at(const StripePhase& phase, std::size_t t,
+                                       const std::array<double, 3>& bary, double& extra) {
+  extra = 0;
   switch (phase.kind[t]) {
     case PhaseTriangle::kRegular:
       break;
@@ -685,16 +683,26 @@ PhaseSample sample_solved_triangle(const StripePhase& phase, std::size_t t,
           std::lower_bound(phase.branches.begin(), phase.branches.end(), t,
                            [](const BranchPhases& b, std::size_t at) { return b.triangle < at; });
       const int nearest = bary[0] >= bary[1] && bary[0] >= bary[2] ? 0 : bary[1] >= bary[2] ? 1 : 2;
-      if (it != phase.branches.end() && it->triangle == t) c = &it->phase[nearest];
+      if (it != phase.branches.end() && it->triangle == t) return it->phase[nearest];
       break;
     }
   }
+  return phase.corner_phase[t];
+}
+
+// The phase at `bary` of triangle `t` of the mesh the phase was solved on, whose corners are
+// p0, p1, p2.
+PhaseSample sample_solved_triangle(const StripePhase& phase, std::size_t t,
+                                   const std::array<Vec2, 3>& p,
+                                   const std::array<double, 3>& bary) {
+  double extra = 0;
+  const std::array<double, 3>& c = phases_at(phase, t, bary, extra);
   const Vec2 e1 = p[1] - p[0], e2 = p[2] - p[0];
   const double det = cross(e1, e2);
   PhaseSample s;
-  s.phase = bary[0] * (*c)[0] + bary[1] * (*c)[1] + bary[2] * (*c)[2] + extra;
+  s.phase = bary[0] * c[0] + bary[1] * c[1] + bary[2] * c[2] + extra;
   if (det != 0) {
-    const double d1 = (*c)[1] - (*c)[0], d2 = (*c)[2] - (*c)[0];
+    const double d1 = c[1] - c[0], d2 = c[2] - c[0];
     s.gradient = {(d1 * e2.y - d2 * e1.y) / det, (d2 * e1.x - d1 * e2.x) / det};
   }
   return s;
@@ -744,6 +752,23 @@ SolvedLocation locate_solved(int subdivision, const TriMesh2& mesh, uint32_t tri
 PhaseSample sample_phase(const StripePhase& phase, const SolvedLocation& at) {
   TL_CHECK(at.subdivision == phase.subdivision, "a location for the phase's subdivision");
   return sample_solved_triangle(phase, at.triangle, at.corner, at.bary);
+}
+
+PhaseSample sample_phase(const StripePhase& phase, const SolvedPoint& at, const Vec2& grad_w1,
+                         const Vec2& grad_w2) {
+  TL_CHECK(at.subdivision == phase.subdivision, "a location for the phase's subdivision");
+  double extra = 0;
+  const std::array<double, 3>& c = phases_at(phase, at.triangle, at.bary, extra);
+  PhaseSample s;
+  s.phase = at.bary[0] * c[0] + at.bary[1] * c[1] + at.bary[2] * c[2] + extra;
+  // The sub-triangle's weights are k·w1 − i and k·w2 − j ("up"), or 1 − (k·w2 − j),
+  // k·w1 − i + k·w2 − j − 1 and 1 − (k·w1 − i) ("down"): the phase's rates along k·∇w1, k·∇w2.
+  const double k = at.subdivision;
+  const double along1 = at.up ? c[1] - c[0] : c[1] - c[2];
+  const double along2 = at.up ? c[2] - c[0] : c[1] - c[0];
+  s.gradient = {k * (along1 * grad_w1.x + along2 * grad_w2.x),
+                k * (along1 * grad_w1.y + along2 * grad_w2.y)};
+  return s;
 }
 
 PhaseSample sample_phase(const StripePhase& phase, const TriMesh2& mesh, uint32_t triangle,

@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "field/tensor_field.h"
+#include "phase/subdivided_mesh.h"
 #include "topology/eigen_field.h"
 
 namespace tl {
@@ -151,6 +152,36 @@ SolvedLocation locate_solved(int subdivision, const TriMesh2& mesh, uint32_t tri
 // The same bits as sample_phase(phase, mesh, triangle, bary) for the location of that point;
 // `at` is located for phase.subdivision (checked).
 PhaseSample sample_phase(const StripePhase& phase, const SolvedLocation& at);
+
+// The renderer's form (render/field_records.h): the point's sub-triangle and weights, no
+// corners, and the phase's gradient from the gradients of the field triangle's weights of
+// corners 1 and 2 — no division. sample_phase(phase, at, ∇w1, ∇w2) gives sample_phase(phase,
+// mesh, triangle, bary)'s phase bit for bit and its gradient to rounding. (The gradients by
+// reference: by value they went through the stack as 8-byte stores read back as a 16-byte load,
+// half this call's time.)
+struct SolvedPoint {
+  int subdivision = 1;
+  std::size_t triangle = 0;      // on the mesh solved on
+  std::array<double, 3> bary{};  // in it
+  bool up = true;                // an "up" sub-triangle (subdivided_mesh.h; all are for k = 1)
+};
+inline SolvedPoint locate_solved_point(int subdivision, uint32_t triangle,
+                                       const std::array<double, 3>& bary) {
+  SolvedPoint at;
+  at.subdivision = subdivision;
+  if (subdivision <= 1) {
+    at.triangle = triangle, at.bary = bary;
+    return at;
+  }
+  const SubTriangle sub = locate_sub_triangle(subdivision, bary);
+  const auto k = static_cast<std::size_t>(subdivision);
+  at.triangle = triangle * k * k + sub.local;
+  at.bary = sub.bary;
+  at.up = sub.local < k * (k + 1) / 2;  // subdivided_mesh.h's numbering: the "up" ones first
+  return at;
+}
+PhaseSample sample_phase(const StripePhase& phase, const SolvedPoint& at, const Vec2& grad_w1,
+                         const Vec2& grad_w2);
 
 // θ(b) of a fork triangle: 0 at corner 0, 2π/3 at corner 1, 4π/3 at corner 2, linear along the
 // sides and constant along rays from the centroid; it jumps by 2π on the segment from the

@@ -140,28 +140,4 @@ SubdividedField subdivide_field(const TensorField2& field, int k,
   return out;
 }
 
-SubTriangle locate_sub_triangle(int k, const std::array<double, 3>& bary) {
-  const double u = std::clamp(k * bary[1], 0.0, static_cast<double>(k));
-  const double v = std::clamp(k * bary[2], 0.0, static_cast<double>(k));
-  int j = std::min(static_cast<int>(v), k - 1);
-  int i = std::min(static_cast<int>(u), k - 1 - j);
-  const double fu = u - i, fv = v - j;
-  SubTriangle s;
-  if (fu + fv <= 1 || i + j == k - 1) {
-    s.local = static_cast<uint32_t>(j * k - j * (j - 1) / 2 + i);
-    s.bary = {1 - fu - fv, fu, fv};
-    s.corner = {{{i, j}, {i + 1, j}, {i, j + 1}}};
-  } else {
-    s.local = static_cast<uint32_t>(k * (k + 1) / 2 + j * (k - 1) - j * (j - 1) / 2 + i);
-    s.bary = {1 - fv, fu + fv - 1, 1 - fu};
-    s.corner = {{{i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
-  }
-  // A point a rounding outside its triangle: the nearest point of the sub-triangle.
-  double sum = 0;
-  for (double& b : s.bary) sum += (b = std::max(b, 0.0));
-  if (sum != 1)  // as a rule it is 1, and x / 1 is x: the division only where it changes a bit
-    for (double& b : s.bary) b /= sum;
-  return s;
-}
-
 }  // namespace tl

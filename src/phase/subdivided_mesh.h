@@ -21,6 +21,7 @@
 //   k = 2: a triangle becomes four (three "up" at its corners, one "down" in the middle).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -52,6 +53,33 @@ struct SubTriangle {
 // The sub-triangle of a field triangle that holds barycentric coordinates `bary` (a point on a
 // side between two sub-triangles goes to either; coordinates a rounding outside go to the
 // nearest sub-triangle, clamped).
-SubTriangle locate_sub_triangle(int k, const std::array<double, 3>& bary);
+// Inline: it is part of every phase sample of a render.
+inline SubTriangle locate_sub_triangle(int k, const std::array<double, 3>& bary) {
+  const double u = std::clamp(k * bary[1], 0.0, static_cast<double>(k));
+  const double v = std::clamp(k * bary[2], 0.0, static_cast<double>(k));
+  int j = std::min(static_cast<int>(v), k - 1);
+  int i = std::min(static_cast<int>(u), k - 1 - j);
+  const double fu = u - i, fv = v - j;
+  // The weights as three scalars until the end: kept in an array through the clamping loops
+  // they went through memory and back as a wider load, a stall in every phase sample.
+  SubTriangle s;
+  double b0, b1, b2;
+  if (fu + fv <= 1 || i + j == k - 1) {
+    s.local = static_cast<uint32_t>(j * k - j * (j - 1) / 2 + i);
+    b0 = 1 - fu - fv, b1 = fu, b2 = fv;
+    s.corner = {{{i, j}, {i + 1, j}, {i, j + 1}}};
+  } else {
+    s.local = static_cast<uint32_t>(k * (k + 1) / 2 + j * (k - 1) - j * (j - 1) / 2 + i);
+    b0 = 1 - fv, b1 = fu + fv - 1, b2 = 1 - fu;
+    s.corner = {{{i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+  }
+  // A point a rounding outside its triangle: the nearest point of the sub-triangle.
+  b0 = std::max(b0, 0.0), b1 = std::max(b1, 0.0), b2 = std::max(b2, 0.0);
+  const double sum = b0 + b1 + b2;
+  if (sum != 1)  // as a rule it is 1, and x / 1 is x: the division only where it changes a bit
+    b0 /= sum, b1 /= sum, b2 /= sum;
+  s.bary = {b0, b1, b2};
+  return s;
+}
 
 }  // namespace tl

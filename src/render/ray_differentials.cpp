@@ -4,22 +4,6 @@
 
 namespace tl {
 
-bool hit_differentials(const RayWithDifferentials& rays, Vec3 p, Vec3 n, Vec3& dpdx, Vec3& dpdy) {
-  const double d = dot(n, p);
-  const auto on_plane = [&](const Ray& r, Vec3& out) {
-    const double denom = dot(n, r.direction);
-    if (denom == 0 || !std::isfinite(denom)) return false;
-    const double t = (d - dot(n, r.origin)) / denom;
-    out = r.origin + t * r.direction;
-    return std::isfinite(t);
-  };
-  Vec3 px, py;
-  if (!on_plane(rays.dx, px) || !on_plane(rays.dy, py)) return false;
-  dpdx = px - p;
-  dpdy = py - p;
-  return true;
-}
-
 StJacobian st_jacobian(const TriangleSt& tri) {
   // dp/ds, dp/dt of the triangle (pbrt's form).
   const Vec2 d02 = tri.st[0] - tri.st[2], d12 = tri.st[1] - tri.st[2];

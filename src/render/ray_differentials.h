@@ -9,6 +9,8 @@
 // For an orthographic camera looking straight at the plane these are exact.
 #pragma once
 
+#include <cmath>
+
 #include "field/vec.h"
 #include "render/camera.h"
 #include "shading/surface_derivatives.h"
@@ -21,8 +23,24 @@ struct TriangleSt {
 };
 
 // dp/dx, dp/dy at hit point `p` with normal `n` from the offset rays; false when an offset ray
-// is parallel to the plane.
-bool hit_differentials(const RayWithDifferentials& rays, Vec3 p, Vec3 n, Vec3& dpdx, Vec3& dpdy);
+// is parallel to the plane. Inline: out of line, p and n went through the stack as 8-byte stores
+// read back as 16-byte loads, a stall that was a sixth of the gather's own time (Fig. 4c).
+inline bool hit_differentials(const RayWithDifferentials& rays, Vec3 p, Vec3 n, Vec3& dpdx,
+                              Vec3& dpdy) {
+  const double d = dot(n, p);
+  const auto on_plane = [&](const Ray& r, Vec3& out) {
+    const double denom = dot(n, r.direction);
+    if (denom == 0 || !std::isfinite(denom)) return false;
+    const double t = (d - dot(n, r.origin)) / denom;
+    out = r.origin + t * r.direction;
+    return std::isfinite(t);
+  };
+  Vec3 px, py;
+  if (!on_plane(rays.dx, px) || !on_plane(rays.dy, py)) return false;
+  dpdx = px - p;
+  dpdy = py - p;
+  return true;
+}
 
 SurfaceDerivatives st_derivatives(const TriangleSt& tri, Vec3 dpdx, Vec3 dpdy);
 

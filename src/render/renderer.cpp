@@ -15,6 +15,7 @@
 
 #include "core/exact_divisor.h"
 #include "core/interrupt.h"
+#include "render/field_records.h"
 #include "render/fp_mode.h"
 #include "render/sampler.h"
 #include "shading/frequency.h"
@@ -96,6 +97,8 @@ void trace(RTCScene scene, Tracer tracer, const RayWithDifferentials* rays, cons
 // (s, t) Jacobian of the last cell triangle hit (st_jacobian: the same bits as computing it again).
 struct TileMemo {
   std::array<uint32_t, kLanes> field_hint;
+  // Each hint's triangle's record (field_records.h), made when the lane entered it.
+  std::array<FieldRecord, kLanes> field_record;
   uint32_t jacobian_prim = UINT32_MAX;
   StJacobian jacobian;
   // Where the (s, t) rates are computed (cell_rates_read, or everywhere for data channels
@@ -115,18 +118,22 @@ struct TileMemo {
 
 // The global phases at the hit, in periods, and their derivatives per pixel (the phase's
 // gradient at the hit times dp/dx, dp/dy), into slot j of the batch.
-void gather_phases(const RenderInputs& in, const PointLocation& at, Vec3 dpdx, Vec3 dpdy,
-                   const ExactDivisor& scale, ShadingBatch& b, std::size_t j) {
+void gather_phases(const RenderInputs& in, const FieldRecord& record, const PointLocation& at,
+                   Vec3 dpdx, Vec3 dpdy, const ExactDivisor& scale, ShadingBatch& b,
+                   std::size_t j) {
   const Vec2 px{scale.divide(dpdx.x), scale.divide(dpdx.y)},
       py{scale.divide(dpdy.x), scale.divide(dpdy.y)};
   constexpr double kPerPeriod = 1 / (2 * std::numbers::pi);
   // The phase in periods at the hit and its derivatives per pixel. Phases cut alike (as both
   // are where their layers ask one period) share one location on the phase mesh.
-  std::optional<SolvedLocation> solved;
+  // (A plain local, not an optional: copying one went through the stack as 8-byte stores read
+  // back as 16-byte loads, a third of the gather's own time.)
+  const int first_subdivision = (in.phase_minor ? in.phase_minor : in.phase_major)->subdivision;
+  SolvedPoint solved = locate_solved_point(first_subdivision, at.triangle, at.bary);
   const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
-    if (!solved || solved->subdivision != phase.subdivision)
-      solved = locate_solved(phase.subdivision, in.field.mesh, at.triangle, at.bary);
-    const PhaseSample s = sample_phase(phase, *solved);
+    if (solved.subdivision != phase.subdivision)
+      solved = locate_solved_point(phase.subdivision, at.triangle, at.bary);
+    const PhaseSample s = sample_phase(phase, solved, record.grad_w1, record.grad_w2);
     value = kPerPeriod * s.phase;
     d_dx = kPerPeriod * dot(s.gradient, px);
     d_dy = kPerPeriod * dot(s.gradient, py);
@@ -162,10 +169,16 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   // triangle (its pixel's previous sample), but for a packet's first sample the one just found
   // a pixel to the left or above (the lane's own last one is a packet, 4 pixels, away).
   auto& hint = memo.field_hint[static_cast<std::size_t>(lane)];
-  if (first_of_packet) hint = memo.field_hint[memo.neighbour_of(lane)];
-  const std::optional<PointLocation> at = in.locator.locate(s.position, hint);
+  FieldRecord& record = memo.field_record[static_cast<std::size_t>(lane)];
+  if (first_of_packet && memo.field_hint[memo.neighbour_of(lane)] != hint) {
+    // Made again, not copied: the neighbour's record was just written, and a copy by wide
+    // loads would stall on those stores.
+    hint = memo.field_hint[memo.neighbour_of(lane)];
+    if (hint < in.field.mesh.triangles.size()) record = field_record(in.field, hint);
+  }
+  const std::optional<PointLocation> at = locate(in.field, in.locator, s.position, hint, record);
   const SymTensor2 tensor =
-      at ? interpolate_at(in.field, *at) : in.scene.vertex_tensor(hit.prim, hit.u, hit.v);
+      at ? tensor_at(record, at->bary) : in.scene.vertex_tensor(hit.prim, hit.u, hit.v);
   b.txx[j] = tensor.xx, b.txy[j] = tensor.xy, b.tyy[j] = tensor.yy;
   Vec3 dpdx, dpdy;
   SurfaceDerivatives per_pixel;
@@ -191,7 +204,8 @@ void gather_plane_hit(const RenderInputs& in, const RayWithDifferentials& rays, 
   b.reference_minor[j] = b.reference_major[j] = 0;
   b.phase_minor[j] = b.phase_major[j] = 0;
   b.pds_dx[j] = b.pds_dy[j] = b.pdt_dx[j] = b.pdt_dy[j] = 0;
-  if (at && (in.phase_major || in.phase_minor)) gather_phases(in, *at, dpdx, dpdy, scale, b, j);
+  if (at && (in.phase_major || in.phase_minor))
+    gather_phases(in, record, *at, dpdx, dpdy, scale, b, j);
 }
 
 // Gathers the plane hits of `lanes` (packet lanes, n of them) into `b` and analyses them.

@@ -50,10 +50,16 @@ using LaneMask = Lanes::mask_type;
 // left), step down where that rounded up. Written out because the library's floor for SSE2,
 // which has no rounding instruction, goes element by element.
 [[gnu::always_inline]] inline Lanes floor_of(const Lanes& x) {
+#if defined(__SSE4_1__)
+  // With a rounding instruction (x86-64-v3) the library's floor is that instruction: the same
+  // bits (floor is exact), without the emulation's two copysign calls.
+  return stdx::floor(x);
+#else
   const Lanes big = stdx::copysign(Lanes(0x1p52), x);
   Lanes r = (x + big) - big;
   stdx::where(r > x, r) -= 1.0;
   return select(stdx::abs(x) < 0x1p52, stdx::copysign(r, x), x);
+#endif
 }
 
 }  // namespace tl

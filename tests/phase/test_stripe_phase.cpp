@@ -280,6 +280,47 @@ TEST(StripePhase, BothSidesOfEveryEdgeAgree) {
   EXPECT_LT(jumps, edges / 10);
 }
 
+// The renderer's form of the phase sample (a sub-triangle and the field triangle's weight
+// gradients, no corners): the same phase, bit for bit, and the same gradient to rounding, in
+// regular, fork and branch triangles, on the field's own triangles and cut two and three times.
+TEST(StripePhase, SampleFromWeightGradientsIsTheCornersSample) {
+  const CubeLoadCase loads = two_point_load();
+  const TensorField2 f =
+      sample_plane_cut(loads, parse_axis_plane("z=0.5", loads.half_size), 33, 33);
+  for (int k : {1, 2, 3}) {
+    StripePhaseParams params{EigenField::kMajor, 0.15};
+    params.subdivision = k;
+    const StripePhase phase = solve_stripe_phase(f, params);
+    std::map<PhaseTriangle, int> kinds;
+    double worst = 0;
+    for (uint32_t t = 0; t < f.mesh.triangles.size(); ++t) {
+      const auto& tri = f.mesh.triangles[t];
+      const Vec2 a = f.mesh.points[tri[0]], e1 = f.mesh.points[tri[1]] - a,
+                 e2 = f.mesh.points[tri[2]] - a;
+      const double det = cross(e1, e2);
+      const Vec2 grad_w1{e2.y / det, -e2.x / det}, grad_w2{-e1.y / det, e1.x / det};
+      for (int i = 1; i < 12; ++i)
+        for (int j = 1; i + j < 12; ++j) {  // a lattice of points inside, sub-triangle sides too
+          const std::array<double, 3> bary{1 - (i + j) / 12.0, i / 12.0, j / 12.0};
+          const PhaseSample want = sample_phase(phase, f.mesh, t, bary);
+          const SolvedPoint at = locate_solved_point(k, t, bary);
+          ++kinds[phase.kind[at.triangle]];
+          const PhaseSample got = sample_phase(phase, at, grad_w1, grad_w2);
+          ASSERT_EQ(got.phase, want.phase) << "k " << k << " triangle " << t;
+          const double scale = std::max(1.0, std::hypot(want.gradient.x, want.gradient.y));
+          worst = std::max(worst, std::hypot(got.gradient.x - want.gradient.x,
+                                             got.gradient.y - want.gradient.y) /
+                                      scale);
+        }
+    }
+    EXPECT_LT(worst, 1e-11) << "k " << k;
+    EXPECT_GT(kinds[PhaseTriangle::kRegular], 1000);
+    EXPECT_GT(kinds[PhaseTriangle::kBranch], 0) << "k " << k;  // the field's degenerate points
+    EXPECT_GT(kinds[PhaseTriangle::kForkPositive] + kinds[PhaseTriangle::kForkNegative], 0)
+        << "k " << k;
+  }
+}
+
 // The alignment measure on a field whose answer is known: concentric major trajectories, the
 // phase's iso-lines circles, so nearly every point is within 10° (and the measure sees a
 // deliberately rotated phase as off).
