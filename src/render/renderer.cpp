@@ -127,7 +127,7 @@ void gather_phases(const RenderInputs& in, const FieldRecord& record, const Poin
   // The phase in periods at the hit and its derivatives per pixel. Phases cut alike (as both
   // are where their layers ask one period) share one location on the phase mesh.
   // (A plain local, not an optional: copying one went through the stack as 8-byte stores read
-  // back as 16-byte loads, a third of the gather's own time.)
+  // back as 16-byte loads, a fifth of the gather's own time.)
   const int first_subdivision = (in.phase_minor ? in.phase_minor : in.phase_major)->subdivision;
   SolvedPoint solved = locate_solved_point(first_subdivision, at.triangle, at.bary);
   const auto sample = [&](const StripePhase& phase, double& value, double& d_dx, double& d_dy) {
