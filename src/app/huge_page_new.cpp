@@ -37,12 +37,8 @@ namespace {
 constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
 constexpr std::size_t kAdviseFrom = 2 * kHugePage;  // a block holds at least one whole page
 
-void* allocate(std::size_t n, std::size_t alignment = 0) {
-  void* p = nullptr;
-  if (alignment == 0)
-    p = std::malloc(n ? n : 1);
-  else if (posix_memalign(&p, alignment, n ? n : 1) != 0)
-    p = nullptr;
+void* allocate(std::size_t n) {
+  void* p = std::malloc(n ? n : 1);
   if (!p) throw std::bad_alloc();
   if (n >= kAdviseFrom) {
     const auto begin = reinterpret_cast<std::uintptr_t>(p);
@@ -61,26 +57,6 @@ void* operator new(std::size_t n) {
 }
 void* operator new[](std::size_t n) {
   return allocate(n);
-}
-// Over-aligned types (the renderer's cache-line records) come here; posix_memalign's blocks
-// are freed by free as well.
-void* operator new(std::size_t n, std::align_val_t a) {
-  return allocate(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return allocate(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
 }
 void operator delete(void* p) noexcept {
   std::free(p);

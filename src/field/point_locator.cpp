@@ -98,14 +98,10 @@ std::optional<PointLocation> PointLocator::locate_near(Vec2 p, uint32_t& hint,
                                                        std::array<double, 3> w) const {
   // A short walk: step across the edge p lies farthest beyond, a few times (a packet's first
   // sample is a pixel from the one gathered before it, a few field triangles at most).
-  uint32_t walk = hint;
-  for (int step = 0; step < 4 && walk < across_.size(); ++step) {
-    const int k = w[0] <= w[1] && w[0] <= w[2] ? 0 : w[1] <= w[2] ? 1 : 2;
-    walk = across_[walk][static_cast<std::size_t>(k)];
-    if (inside_by_margin(walk, p, w)) {
-      hint = walk;
-      return PointLocation{hint, w};
-    }
+  if (const uint32_t reached = walk(hint, w, [&](uint32_t t) { return weights(t, p); });
+      reached != UINT32_MAX) {
+    hint = reached;
+    return PointLocation{hint, w};
   }
   std::optional<PointLocation> at = locate(p);
   if (at) hint = at->triangle;

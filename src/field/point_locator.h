@@ -48,8 +48,31 @@ class PointLocator {
   // stores read back as one 16-byte load, a stall that was a third of this call's time.
   std::optional<PointLocation> locate(Vec2 p, uint32_t& hint) const {
     std::array<double, 3> w{};
-    if (inside_by_margin(hint, p, w)) return PointLocation{hint, w};
+    if (holds_by_margin(hint, p, w)) return PointLocation{hint, w};
     return locate_near(p, hint, w);
+  }
+
+  // Whether weights `w` of a point lie inside their triangle by the hint's margin (1e-6 of its
+  // size), far beyond locate()'s tolerance: no other triangle of a valid mesh can hold it.
+  static bool inside_by_margin(const std::array<double, 3>& w) {
+    constexpr double kMargin = 1e-6;
+    return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
+  }
+
+  // locate(p, hint)'s short walk from triangle `from`, where p has weights `w`: across the edge
+  // p lies farthest beyond, at most four steps, `weights_in(t)` giving p's weights in t (the
+  // renderer walks on its own records' weights, render/field_records.h). The triangle reached
+  // that holds p by the margin (`w` then p's weights in it), or UINT32_MAX.
+  template <typename WeightsIn>
+  uint32_t walk(uint32_t from, std::array<double, 3>& w, const WeightsIn& weights_in) const {
+    for (int step = 0; step < 4 && from < across_.size(); ++step) {
+      const int k = w[0] <= w[1] && w[0] <= w[2] ? 0 : w[1] <= w[2] ? 1 : 2;
+      from = across(from, k);
+      if (from >= across_.size()) break;
+      w = weights_in(from);
+      if (inside_by_margin(w)) return from;
+    }
+    return UINT32_MAX;
   }
 
   // The triangle sharing the edge of t opposite its vertex k (0, 1, 2), or UINT32_MAX on the
@@ -67,11 +90,10 @@ class PointLocator {
     return {w0, w1, 1.0 - w0 - w1};
   }
   // Whether p lies in triangle t by the hint margin; `w` gets its weights.
-  bool inside_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const {
+  bool holds_by_margin(uint32_t t, Vec2 p, std::array<double, 3>& w) const {
     if (t >= mesh_->triangles.size()) return false;
     w = weights(t, p);  // as locate() computes them
-    constexpr double kMargin = 1e-6;
-    return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
+    return inside_by_margin(w);
   }
   // locate(p, hint) where the hint failed (`w`: p's weights in it): the walk, then the bins.
   std::optional<PointLocation> locate_near(Vec2 p, uint32_t& hint, std::array<double, 3> w) const;

@@ -52,30 +52,21 @@ inline SymTensor2 tensor_at(const FieldRecord& r, const std::array<double, 3>& w
 // The triangle holding p (the locator's answer: the same triangle whatever the hint) and p's
 // weights in it by weights() above, so the location is a pure function of p. `hint` and
 // `record` (the hint's record; unread while the hint is UINT32_MAX) are tried first and set to
-// the answer's. As PointLocator::locate's, the hint is taken only where p lies inside it by a
-// margin (1e-6) that no other triangle of a valid mesh can share; else the locator's short walk
-// across the edge p lies farthest beyond, on these weights, then its bins.
+// the answer's. As PointLocator::locate's, the hint is taken only where p lies inside it by
+// the locator's margin; else the locator's walk on these weights, then its bins.
 inline std::optional<PointLocation> locate(const TensorField2& field, const PointLocator& locator,
                                            Vec2 p, uint32_t& hint, FieldRecord& record) {
-  const auto inside_by_margin = [](const std::array<double, 3>& w) {
-    constexpr double kMargin = 1e-6;
-    return w[0] > kMargin && w[1] > kMargin && w[2] > kMargin;
-  };
-  const auto size = field.mesh.triangles.size();
-  if (hint < size) {
+  if (hint < field.mesh.triangles.size()) {
     std::array<double, 3> w = weights(record, p);
-    if (inside_by_margin(w)) return PointLocation{hint, w};
-    uint32_t walk = hint;
-    for (int step = 0; step < 4; ++step) {
-      const int k = w[0] <= w[1] && w[0] <= w[2] ? 0 : w[1] <= w[2] ? 1 : 2;
-      walk = locator.across(walk, k);
-      if (walk >= size) break;
-      const FieldRecord next = field_record(field, walk);
-      w = weights(next, p);
-      if (inside_by_margin(w)) {
-        hint = walk, record = next;
-        return PointLocation{hint, w};
-      }
+    if (PointLocator::inside_by_margin(w)) return PointLocation{hint, w};
+    FieldRecord next;
+    const uint32_t reached = locator.walk(hint, w, [&](uint32_t t) {
+      next = field_record(field, t);
+      return weights(next, p);
+    });
+    if (reached != UINT32_MAX) {
+      hint = reached, record = next;
+      return PointLocation{hint, w};
     }
   }
   const std::optional<PointLocation> at = locator.locate(p);
